@@ -1,0 +1,45 @@
+# aquasim: batch experiment runner for the Aquarobot thesis models.
+cmake_minimum_required(VERSION 3.22)
+project(aquasim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(AQUASIM_WERROR "Treat compiler warnings as errors" OFF)
+option(AQUASIM_BUILD_TESTS "Build the test suite" ON)
+
+include(cmake/RequireDebianPackage.cmake)
+aquasim_require_package(Eigen3 libeigen3-dev CONFIG)
+aquasim_require_package(SUNDIALS libsundials-dev CONFIG COMPONENTS cvode nvecserial)
+aquasim_require_package(yaml-cpp libyaml-cpp-dev CONFIG)
+aquasim_require_package(CLI11 libcli11-dev CONFIG)
+aquasim_require_package(HDF5 libhdf5-dev MODULE COMPONENTS C)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(AQUASIM_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# Program version and git revision, regenerated at every build so that the
+# provenance stored in results files is never stale.
+set(AQUASIM_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+add_custom_target(aquasim_version
+  COMMAND ${CMAKE_COMMAND}
+          -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DOUTPUT=${AQUASIM_GENERATED_DIR}/build_info.cc
+          -DVERSION=${PROJECT_VERSION}
+          -P ${CMAKE_SOURCE_DIR}/cmake/WriteBuildInfo.cmake
+  BYPRODUCTS ${AQUASIM_GENERATED_DIR}/build_info.cc
+  COMMENT "Recording aquasim version and git revision")
+
+add_subdirectory(src)
+
+if(AQUASIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Installs the Debian packages aquasim needs to build, test and draw figures.
+# Does nothing when all of them are present. Needs root (or sudo) only when
+# something is missing. Usage: scripts/bootstrap.sh [--check]
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev libsundials-dev libyaml-cpp-dev libcli11-dev libhdf5-dev
+  libgtest-dev libgmock-dev
+  python3 python3-h5py python3-numpy python3-matplotlib python3-jsonschema python3-yaml
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "bootstrap: all ${#packages[@]} Debian packages present"
+  exit 0
+fi
+
+if [ "${1:-}" = "--check" ]; then
+  echo "bootstrap: missing Debian packages: ${missing[*]}" >&2
+  exit 1
+fi
+
+echo "bootstrap: installing ${missing[*]}"
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then sudo_cmd=(sudo); else
+    echo "bootstrap: not root and no sudo; install as root: apt-get install ${missing[*]}" >&2
+    exit 1
+  fi
+fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -q
+"${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+echo "bootstrap: done"

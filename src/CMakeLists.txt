@@ -1,0 +1,35 @@
+# The aquasim library (everything but main) and the aquasim executable.
+add_library(aquasim_core STATIC
+  common/errors.cc
+  config/experiment_loader.cc
+  config/json.cc
+  config/number_format.cc
+  config/schema_writer.cc
+  config/yaml_reader.cc
+  config/yaml_writer.cc
+  integrators/explicit_euler.cc
+  io/results_reader.cc
+  io/results_writer.cc
+  models/joint_actuator/joint_actuator.cc
+  models/joint_actuator/joint_actuator_params.cc
+  models/joint_actuator/joint_command_sequencer.cc
+  runner/run_experiment.cc
+  sim/simulator.cc
+  ${AQUASIM_GENERATED_DIR}/build_info.cc
+)
+add_dependencies(aquasim_core aquasim_version)
+target_include_directories(aquasim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(aquasim_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+target_link_libraries(aquasim_core PUBLIC
+  Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES} SUNDIALS::cvode_shared
+  SUNDIALS::nvecserial_shared)
+target_compile_definitions(aquasim_core PUBLIC ${HDF5_DEFINITIONS})
+
+add_executable(aquasim
+  cli/main.cc
+  cli/run_command.cc
+  cli/validate_command.cc
+  cli/schema_command.cc
+  cli/info_command.cc
+)
+target_link_libraries(aquasim PRIVATE aquasim_core CLI11::CLI11)

@@ -1,0 +1,18 @@
+// The subcommands of `aquasim`, one file each; main.cc wires them to CLI11.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+namespace aquasim::cli {
+
+// Adds each subcommand with its options to `app`; the callback runs it and
+// stores its exit code in `exit_code`.
+void AddRunCommand(CLI::App& app, int& exit_code, const std::string& command_line);
+void AddValidateCommand(CLI::App& app, int& exit_code);
+void AddSchemaCommand(CLI::App& app, int& exit_code);
+void AddInfoCommand(CLI::App& app, int& exit_code);
+
+}  // namespace aquasim::cli

@@ -1,0 +1,72 @@
+// aquasim: batch experiment runner for the Aquarobot thesis models.
+// Parses the command line and dispatches to the subcommands; maps errors to
+// the documented exit codes (0 ok, 1 runs failed, 2 bad input, 3 I/O).
+#include <iostream>
+#include <string>
+
+#include "cli/commands.h"
+#include "common/build_info.h"
+#include "common/errors.h"
+
+namespace {
+
+// The command line as a shell would accept it back, for provenance.
+std::string JoinCommandLine(int argc, char** argv) {
+  std::string text;
+  for (int i = 0; i < argc; ++i) {
+    std::string arg = argv[i];
+    const bool plain =
+        !arg.empty() &&
+        arg.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                              "0123456789-_./=:,+@%") == std::string::npos;
+    if (!plain) {
+      std::string quoted = "'";
+      for (const char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      arg = quoted + "'";
+    }
+    text += (i > 0 ? " " : "") + arg;
+  }
+  return text;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "aquasim runs experiments on the models of the 1994 Aquarobot thesis\n"
+      "(a DC-servo joint actuator; later the hexapod) from YAML files and\n"
+      "writes HDF5 results.\n\n"
+      "  aquasim run experiments/thesis/fig6_5b.yaml -o fig6_5b.h5\n"
+      "  aquasim info fig6_5b.h5\n\n"
+      "Exit codes: 0 ok, 1 some runs failed or did not complete, 2 bad input\n"
+      "or usage, 3 a file could not be read or written.",
+      "aquasim"};
+  app.set_version_flag("--version", std::string("aquasim ") +
+                                        aquasim::ProgramVersion() + " (" +
+                                        aquasim::GitRevision() + ")");
+  app.require_subcommand(1);
+  app.fallthrough(false);
+
+  int exit_code = aquasim::kExitOk;
+  const std::string command_line = JoinCommandLine(argc, argv);
+  aquasim::cli::AddRunCommand(app, exit_code, command_line);
+  aquasim::cli::AddValidateCommand(app, exit_code);
+  aquasim::cli::AddSchemaCommand(app, exit_code);
+  aquasim::cli::AddInfoCommand(app, exit_code);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return aquasim::kExitBadInput;
+  } catch (const aquasim::InputError& e) {
+    std::cerr << "aquasim: error: " << e.what() << "\n";
+    return aquasim::kExitBadInput;
+  } catch (const aquasim::IoError& e) {
+    std::cerr << "aquasim: error: " << e.what() << "\n";
+    return aquasim::kExitIoError;
+  }
+  return exit_code;
+}

@@ -1,0 +1,32 @@
+// Formatting of input errors as "file:line:column: key.path: message".
+#include "common/errors.h"
+
+namespace aquasim {
+namespace {
+
+std::string Format(const SourceLocation& where, const std::string& key_path,
+                   const std::string& message) {
+  // Appends rather than operator+ chains: GCC 12 warns falsely (-Wrestrict,
+  // GCC bug 105329) on the latter.
+  std::string text;
+  text.append(where.file.empty() ? std::string("<input>") : where.file);
+  if (where.line > 0) {
+    text.append(":").append(std::to_string(where.line));
+    text.append(":").append(std::to_string(where.column));
+  }
+  text.append(": ");
+  if (!key_path.empty()) text.append(key_path).append(": ");
+  text.append(message);
+  return text;
+}
+
+}  // namespace
+
+InputError::InputError(SourceLocation where, std::string key_path,
+                       std::string message)
+    : std::runtime_error(Format(where, key_path, message)),
+      where_(std::move(where)),
+      key_path_(std::move(key_path)),
+      message_(std::move(message)) {}
+
+}  // namespace aquasim

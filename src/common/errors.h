@@ -1,0 +1,78 @@
+// Error types and exit codes shared by every module.
+//
+// Two tiers (DESIGN.md, "Errors"): bad user input is an InputError that
+// carries where it was found (file, line, column, key path) and maps to exit
+// code 2; a failure to read or write a file is an IoError (exit code 3).
+// A broken invariant inside the program is a bug: it aborts via AQUASIM_DEMAND.
+#pragma once
+
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+namespace aquasim {
+
+// Documented process exit codes.
+enum ExitCode : int {
+  kExitOk = 0,           // every run succeeded
+  kExitRunsFailed = 1,   // the sweep completed but some runs failed
+  kExitBadInput = 2,     // bad experiment file, bad option, bad usage
+  kExitIoError = 3,      // a file could not be read or written
+};
+
+// Where a problem in an input file is: 1-based line and column (0 = unknown).
+struct SourceLocation {
+  std::string file;
+  int line = 0;
+  int column = 0;
+};
+
+// Bad user input: formats as "file:line:column: key.path: message".
+class InputError : public std::runtime_error {
+ public:
+  InputError(SourceLocation where, std::string key_path, std::string message);
+  const SourceLocation& where() const { return where_; }
+  const std::string& key_path() const { return key_path_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  SourceLocation where_;
+  std::string key_path_;
+  std::string message_;
+};
+
+// A parameter rejected by a model's validate(): the key path is relative to
+// the parameter struct that was validated; the loader adds the location.
+class InvalidParameter : public std::runtime_error {
+ public:
+  InvalidParameter(std::string key_path, const std::string& message)
+      : std::runtime_error(message), key_path_(std::move(key_path)) {}
+  const std::string& key_path() const { return key_path_; }
+
+ private:
+  std::string key_path_;
+};
+
+// A file that could not be read, created, written or renamed.
+class IoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+[[noreturn]] inline void DemandFailed(const char* condition, const char* file,
+                                      int line) {
+  std::fprintf(stderr, "aquasim: internal error: %s failed at %s:%d\n",
+               condition, file, line);
+  std::abort();
+}
+
+}  // namespace aquasim
+
+// Aborts with a message when a program invariant is broken (a bug, not input).
+#define AQUASIM_DEMAND(condition)                                   \
+  do {                                                              \
+    if (!(condition)) {                                             \
+      ::aquasim::DemandFailed(#condition, __FILE__, __LINE__);      \
+    }                                                               \
+  } while (false)

@@ -1,0 +1,174 @@
+// The one field-visiting declaration behind every configuration key.
+//
+// Each config or parameter struct declares its keys once, in a
+// `template <class A> void Visit(A& a)` member that calls the methods below
+// (Drake's `a->Visit(DRAKE_NVP(x))` pattern). Archives implement them:
+// the strict YAML reader, the JSON-schema writer and the resolved-YAML writer.
+// A key is therefore never described in two places by hand.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace aquasim::config {
+
+// Documentation of a key: what it is, its SI unit ("" when dimensionless).
+struct FieldDoc {
+  const char* doc = "";
+  const char* unit = "";
+  bool required = false;
+};
+
+// A real-valued key with its valid range (finite values only).
+struct NumberSpec {
+  const char* doc = "";
+  const char* unit = "";
+  bool required = false;
+  std::optional<double> min{};
+  std::optional<double> max{};
+  bool min_exclusive = false;
+  bool max_exclusive = false;
+};
+
+// An integer key with its valid range.
+struct IntegerSpec {
+  const char* doc = "";
+  bool required = false;
+  long long min = 0;
+  long long max = 1000000000;
+};
+
+// A list of reals: bounds on its length and on every element.
+struct NumberListSpec {
+  const char* doc = "";
+  const char* unit = "";
+  bool required = false;
+  std::size_t min_items = 0;
+  std::size_t max_items = 1000000;
+  std::optional<double> min{};
+  std::optional<double> max{};
+};
+
+// A list of keywords, each one of `choices` (all keywords when empty).
+struct KeywordListSpec {
+  const char* doc = "";
+  bool required = false;
+  std::vector<std::string> choices{};
+};
+
+class Archive {
+ public:
+  virtual ~Archive() = default;
+
+  virtual void Number(std::string_view name, double& value,
+                      const NumberSpec& spec) = 0;
+  virtual void Integer(std::string_view name, int& value,
+                       const IntegerSpec& spec) = 0;
+  virtual void Boolean(std::string_view name, bool& value,
+                       const FieldDoc& doc) = 0;
+  virtual void Text(std::string_view name, std::string& value,
+                    const FieldDoc& doc) = 0;
+  virtual void Keyword(std::string_view name, std::string& value,
+                       const std::vector<std::string>& choices,
+                       const FieldDoc& doc) = 0;
+  virtual void NumberList(std::string_view name, std::vector<double>& value,
+                          const NumberListSpec& spec) = 0;
+  virtual void KeywordList(std::string_view name,
+                           std::vector<std::string>& value,
+                           const KeywordListSpec& spec) = 0;
+
+  // An enum stored as one of the given keywords.
+  template <class E>
+  void Choice(std::string_view name, E& value,
+              std::type_identity_t<
+                  std::initializer_list<std::pair<E, const char*>>> names,
+              const FieldDoc& doc) {
+    std::vector<std::string> choices;
+    std::string text;
+    for (const auto& [e, n] : names) {
+      choices.emplace_back(n);
+      if (e == value) text = n;
+    }
+    Keyword(name, text, choices, doc);
+    for (const auto& [e, n] : names) {
+      if (text == n) value = e;
+    }
+  }
+
+  // A nested mapping whose keys `section.Visit(*this)` declares.
+  template <class T>
+  void Section(std::string_view name, T& section, const FieldDoc& doc) {
+    if (BeginSection(name, doc)) {
+      section.Visit(*this);
+      EndSection();
+    }
+  }
+
+  // A mapping whose `type` key selects one of the alternatives Ts; each
+  // alternative names itself with `static constexpr const char* kType` and
+  // documents itself with `kDoc`.
+  template <class... Ts>
+  void Variant(std::string_view name, std::variant<Ts...>& value,
+               const FieldDoc& doc) {
+    const std::vector<std::string> types{std::string(Ts::kType)...};
+    std::string selected = types[value.index()];
+    if (!BeginVariant(name, doc, types, selected)) return;
+    if (VisitsAllAlternatives()) {
+      (VisitDefaultAlternative<Ts>(), ...);
+    } else {
+      for (std::size_t i = 0; i < types.size(); ++i) {
+        if (types[i] == selected && i != value.index()) {
+          Emplace<0, Ts...>(value, i);
+        }
+      }
+      std::visit([this](auto& alternative) { VisitAlternative(alternative); },
+                 value);
+    }
+    EndVariant();
+  }
+
+ protected:
+  // Returns false when the section is to be skipped.
+  virtual bool BeginSection(std::string_view name, const FieldDoc& doc) = 0;
+  virtual void EndSection() = 0;
+  // `selected` is in/out: the active type; a reader replaces it with the
+  // type read from the file. Returns false when the variant is to be skipped.
+  virtual bool BeginVariant(std::string_view name, const FieldDoc& doc,
+                            const std::vector<std::string>& types,
+                            std::string& selected) = 0;
+  virtual void BeginAlternative(std::string_view type, const char* doc) = 0;
+  virtual void EndAlternative() = 0;
+  virtual void EndVariant() = 0;
+  // The schema writer visits every alternative; readers and writers only the
+  // active one.
+  virtual bool VisitsAllAlternatives() const { return false; }
+
+ private:
+  template <class T>
+  void VisitDefaultAlternative() {
+    T alternative{};
+    VisitAlternative(alternative);
+  }
+  template <class T>
+  void VisitAlternative(T& alternative) {
+    BeginAlternative(T::kType, T::kDoc);
+    alternative.Visit(*this);
+    EndAlternative();
+  }
+  template <std::size_t I, class First, class... Rest, class V>
+  static void Emplace(V& value, std::size_t index) {
+    if (index == I) {
+      value.template emplace<I>();
+    } else if constexpr (sizeof...(Rest) > 0) {
+      Emplace<I + 1, Rest...>(value, index);
+    }
+  }
+};
+
+}  // namespace aquasim::config

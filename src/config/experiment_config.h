@@ -1,0 +1,90 @@
+// The experiment file's structure: plain structs with in-class defaults and
+// one Visit declaration each, from which the strict reader, the JSON schema
+// (schemas/experiment.schema.json), the resolved text stored with results
+// and the key reference in docs/experiment-format.md all derive.
+#pragma once
+
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "integrators/explicit_euler.h"
+#include "models/joint_actuator/joint_actuator_params.h"
+#include "models/joint_actuator/joint_commands.h"
+
+namespace aquasim::config {
+
+struct JointActuatorModel : joint_actuator::JointActuatorParams {
+  static constexpr const char* kType = "joint_actuator";
+  static constexpr const char* kDoc =
+      "the thesis's DC-servo joint actuator on the bench (Chapter IV, "
+      "Appendix A; MODEL.md section 1)";
+};
+
+using ModelConfig = std::variant<JointActuatorModel>;
+using IntegratorConfig = std::variant<integrators::EulerConfig>;
+
+struct StopConfig {
+  double time = 0.0;
+  bool at_completion = false;
+
+  template <class A>
+  void Visit(A& a) {
+    a.Number("time", time,
+             {.doc = "simulated time at which the run stops; a command not "
+                     "complete by then leaves the run 'incomplete'",
+              .unit = "s", .required = true, .min = 0.0, .max = 1e7,
+              .min_exclusive = true});
+    a.Boolean("at_completion", at_completion,
+              {.doc = "stop as soon as the command completes (not for "
+                      "open_loop, which never completes)"});
+  }
+};
+
+struct OutputConfig {
+  double sample_period = 0.01;
+  std::vector<std::string> signals;
+  int compression = 4;
+
+  template <class A>
+  void Visit(A& a) {
+    a.Number("sample_period", sample_period,
+             {.doc = "time between recorded samples; a whole number of "
+                     "control periods",
+              .unit = "s", .min = 0.0, .max = 1e6, .min_exclusive = true});
+    a.KeywordList("signals", signals,
+                  {.doc = "signals to record (empty: every signal of the "
+                          "model); see docs/experiment-format.md"});
+    a.Integer("compression", compression,
+              {.doc = "gzip level of the time-series datasets (0: none)",
+               .min = 0, .max = 9});
+  }
+};
+
+struct ExperimentConfig {
+  std::string name;
+  std::string description;
+  ModelConfig model;
+  joint_actuator::JointCommand command;
+  IntegratorConfig integrator;
+  StopConfig stop;
+  OutputConfig output;
+
+  template <class A>
+  void Visit(A& a) {
+    a.Text("name", name,
+           {.doc = "experiment name (default: the file name without .yaml)"});
+    a.Text("description", description, {.doc = "free text"});
+    a.Variant("model", model,
+              {.doc = "the model and its parameters", .required = true});
+    a.Variant("command", command,
+              {.doc = "what drives the model", .required = true});
+    a.Variant("integrator", integrator,
+              {.doc = "the integrator (default: Euler, 1 step per control "
+                      "period)"});
+    a.Section("stop", stop, {.doc = "when the run ends", .required = true});
+    a.Section("output", output, {.doc = "what is recorded, how often"});
+  }
+};
+
+}  // namespace aquasim::config

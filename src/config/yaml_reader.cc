@@ -1,0 +1,360 @@
+// Strict YAML reader (see yaml_reader.h).
+#include "config/yaml_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "config/number_format.h"
+
+namespace aquasim::config {
+namespace {
+
+std::string Describe(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "nothing (null)";
+  if (node.IsMap()) return "a mapping";
+  if (node.IsSequence()) return "a list";
+  if (node.Tag() == "!") return "the quoted string \"" + node.Scalar() + "\"";
+  return "'" + node.Scalar() + "'";
+}
+
+std::string JoinChoices(const std::vector<std::string>& choices) {
+  std::string text;
+  for (std::size_t i = 0; i < choices.size(); ++i) {
+    if (i > 0) text += ", ";
+    text += choices[i];
+  }
+  return text;
+}
+
+std::string RangeText(const NumberSpec& spec) {
+  std::string lo = spec.min ? (spec.min_exclusive ? "> " : ">= ") +
+                                  FormatNumber(*spec.min)
+                            : "";
+  std::string hi = spec.max ? (spec.max_exclusive ? "< " : "<= ") +
+                                  FormatNumber(*spec.max)
+                            : "";
+  if (!lo.empty() && !hi.empty()) return lo + " and " + hi;
+  return lo + hi;
+}
+
+bool IsPlainScalar(const YAML::Node& node) {
+  return node.IsScalar() && node.Tag() != "!";
+}
+
+}  // namespace
+
+std::size_t EditDistance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1,
+                         diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string ClosestMatch(std::string_view word,
+                         const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+  for (const auto& candidate : candidates) {
+    const std::size_t d = EditDistance(word, candidate);
+    if (d < best_distance) {
+      best_distance = d;
+      best = candidate;
+    }
+  }
+  // Close: at most a third of the word's letters differ (at least one).
+  const std::size_t allowed = std::max<std::size_t>(1, word.size() / 3);
+  return best_distance <= allowed ? best : "";
+}
+
+YamlReader::YamlReader(std::string file, YAML::Node root)
+    : file_(std::move(file)) {
+  SourceLocation where{file_, 1, 1};
+  if (!root.IsDefined() || root.IsNull()) {
+    throw InputError(where, "", "the experiment file is empty");
+  }
+  if (!root.IsMap()) {
+    Fail(root, "", "expected a mapping of keys at the top level, got " +
+                       Describe(root));
+  }
+  PushContext(root, "", where);
+}
+
+SourceLocation YamlReader::Locate(const std::string& key_path) const {
+  std::string path = key_path;
+  while (true) {
+    const auto it = locations_.find(path);
+    if (it != locations_.end()) return it->second;
+    const auto cut = path.find_last_of(".[");
+    if (cut == std::string::npos) break;
+    path.resize(cut);
+  }
+  return SourceLocation{file_, 0, 0};
+}
+
+std::string YamlReader::PathOf(std::string_view name) const {
+  const std::string& parent = stack_.back().path;
+  return parent.empty() ? std::string(name) : parent + "." + std::string(name);
+}
+
+SourceLocation YamlReader::Where(const YAML::Node& node) const {
+  const YAML::Mark mark = node.Mark();
+  if (mark.is_null()) return stack_.empty() ? SourceLocation{file_, 0, 0}
+                                            : stack_.back().where;
+  return SourceLocation{file_, mark.line + 1, mark.column + 1};
+}
+
+void YamlReader::Fail(const YAML::Node& node, const std::string& path,
+                      const std::string& message) const {
+  throw InputError(Where(node), path, message);
+}
+
+void YamlReader::PushContext(YAML::Node map, std::string path,
+                             SourceLocation where) {
+  // Reject duplicate and non-scalar keys before anything is read from it.
+  if (map.IsDefined() && map.IsMap()) {
+    std::map<std::string, int> seen;
+    for (const auto& entry : map) {
+      const YAML::Node& key = entry.first;
+      const std::string key_path =
+          path.empty() ? key.Scalar() : path + "." + key.Scalar();
+      if (!key.IsScalar()) {
+        Fail(key, path, "keys must be plain words, got " + Describe(key));
+      }
+      const auto [it, inserted] =
+          seen.emplace(key.Scalar(), key.Mark().line + 1);
+      if (!inserted) {
+        Fail(key, key_path,
+             "duplicate key '" + key.Scalar() + "' (first given on line " +
+                 std::to_string(it->second) + ")");
+      }
+    }
+  }
+  stack_.push_back(Context{map, std::move(path), std::move(where), {}});
+}
+
+void YamlReader::FinishContext() {
+  Context& context = stack_.back();
+  if (context.map.IsDefined() && context.map.IsMap()) {
+    for (const auto& entry : context.map) {
+      const std::string& key = entry.first.Scalar();
+      if (std::find(context.declared.begin(), context.declared.end(), key) !=
+          context.declared.end()) {
+        continue;
+      }
+      const std::string key_path =
+          context.path.empty() ? key : context.path + "." + key;
+      const std::string guess = ClosestMatch(key, context.declared);
+      std::string message = "unknown key '" + key + "'";
+      message += guess.empty() ? "; expected one of: " +
+                                     JoinChoices(context.declared)
+                               : "; did you mean '" + guess + "'?";
+      Fail(entry.first, key_path, message);
+    }
+  }
+  stack_.pop_back();
+}
+
+YAML::Node YamlReader::Lookup(std::string_view name, bool required) {
+  Context& context = stack_.back();
+  context.declared.emplace_back(name);
+  if (context.map.IsDefined() && context.map.IsMap()) {
+    for (const auto& entry : context.map) {
+      if (entry.first.Scalar() == name) {
+        const YAML::Mark mark = entry.first.Mark();
+        locations_[PathOf(name)] =
+            SourceLocation{file_, mark.line + 1, mark.column + 1};
+        return entry.second;
+      }
+    }
+  }
+  if (required) {
+    throw InputError(context.where, PathOf(name),
+                     "missing required key '" + std::string(name) + "'");
+  }
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
+double YamlReader::ReadNumber(const YAML::Node& node, const std::string& path,
+                              const NumberSpec& spec) const {
+  double value = 0.0;
+  if (!IsPlainScalar(node) || !YAML::convert<double>::decode(node, value)) {
+    Fail(node, path, "expected a number, got " + Describe(node));
+  }
+  if (!std::isfinite(value)) {
+    Fail(node, path, "expected a finite number, got " + Describe(node));
+  }
+  const bool below = spec.min && (spec.min_exclusive ? value <= *spec.min
+                                                     : value < *spec.min);
+  const bool above = spec.max && (spec.max_exclusive ? value >= *spec.max
+                                                     : value > *spec.max);
+  if (below || above) {
+    std::string unit = spec.unit[0] != '\0' ? std::string(" ") + spec.unit : "";
+    Fail(node, path,
+         "value " + FormatNumber(value) + unit + " is out of range: must be " +
+             RangeText(spec) + unit);
+  }
+  return value;
+}
+
+void YamlReader::Number(std::string_view name, double& value,
+                        const NumberSpec& spec) {
+  const YAML::Node node = Lookup(name, spec.required);
+  if (node.IsDefined()) value = ReadNumber(node, PathOf(name), spec);
+}
+
+void YamlReader::Integer(std::string_view name, int& value,
+                         const IntegerSpec& spec) {
+  const YAML::Node node = Lookup(name, spec.required);
+  if (!node.IsDefined()) return;
+  const std::string path = PathOf(name);
+  long long parsed = 0;
+  if (!IsPlainScalar(node) || !YAML::convert<long long>::decode(node, parsed)) {
+    Fail(node, path, "expected a whole number, got " + Describe(node));
+  }
+  if (parsed < spec.min || parsed > spec.max) {
+    Fail(node, path,
+         "value " + std::to_string(parsed) + " is out of range: must be >= " +
+             std::to_string(spec.min) + " and <= " + std::to_string(spec.max));
+  }
+  value = static_cast<int>(parsed);
+}
+
+void YamlReader::Boolean(std::string_view name, bool& value,
+                         const FieldDoc& doc) {
+  const YAML::Node node = Lookup(name, doc.required);
+  if (!node.IsDefined()) return;
+  if (!IsPlainScalar(node) || !YAML::convert<bool>::decode(node, value)) {
+    Fail(node, PathOf(name), "expected true or false, got " + Describe(node));
+  }
+}
+
+void YamlReader::Text(std::string_view name, std::string& value,
+                      const FieldDoc& doc) {
+  const YAML::Node node = Lookup(name, doc.required);
+  if (!node.IsDefined()) return;
+  if (!node.IsScalar()) {
+    Fail(node, PathOf(name), "expected text, got " + Describe(node));
+  }
+  value = node.Scalar();
+}
+
+std::string YamlReader::ReadKeyword(
+    const YAML::Node& node, const std::string& path,
+    const std::vector<std::string>& choices) const {
+  if (!node.IsScalar()) {
+    Fail(node, path,
+         "expected one of " + JoinChoices(choices) + ", got " + Describe(node));
+  }
+  const std::string& word = node.Scalar();
+  if (choices.empty() ||
+      std::find(choices.begin(), choices.end(), word) != choices.end()) {
+    return word;
+  }
+  const std::string guess = ClosestMatch(word, choices);
+  Fail(node, path,
+       "unknown value '" + word + "'" +
+           (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
+           " Expected one of: " + JoinChoices(choices));
+}
+
+void YamlReader::Keyword(std::string_view name, std::string& value,
+                         const std::vector<std::string>& choices,
+                         const FieldDoc& doc) {
+  const YAML::Node node = Lookup(name, doc.required);
+  if (node.IsDefined()) value = ReadKeyword(node, PathOf(name), choices);
+}
+
+void YamlReader::NumberList(std::string_view name, std::vector<double>& value,
+                            const NumberListSpec& spec) {
+  const YAML::Node node = Lookup(name, spec.required);
+  if (!node.IsDefined()) return;
+  const std::string path = PathOf(name);
+  if (!node.IsSequence()) {
+    Fail(node, path, "expected a list of numbers, got " + Describe(node));
+  }
+  if (node.size() < spec.min_items || node.size() > spec.max_items) {
+    Fail(node, path,
+         "expected between " + std::to_string(spec.min_items) + " and " +
+             std::to_string(spec.max_items) + " numbers, got " +
+             std::to_string(node.size()));
+  }
+  NumberSpec element{.doc = spec.doc, .unit = spec.unit, .min = spec.min,
+                     .max = spec.max};
+  std::vector<double> parsed;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const std::string element_path = path + "[" + std::to_string(i) + "]";
+    parsed.push_back(ReadNumber(node[i], element_path, element));
+    locations_[element_path] = Where(node[i]);
+  }
+  value = std::move(parsed);
+}
+
+void YamlReader::KeywordList(std::string_view name,
+                             std::vector<std::string>& value,
+                             const KeywordListSpec& spec) {
+  const YAML::Node node = Lookup(name, spec.required);
+  if (!node.IsDefined()) return;
+  const std::string path = PathOf(name);
+  if (!node.IsSequence()) {
+    Fail(node, path, "expected a list, got " + Describe(node));
+  }
+  std::vector<std::string> parsed;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const std::string element_path = path + "[" + std::to_string(i) + "]";
+    std::string word = ReadKeyword(node[i], element_path, spec.choices);
+    if (std::find(parsed.begin(), parsed.end(), word) != parsed.end()) {
+      Fail(node[i], element_path, "'" + word + "' is listed twice");
+    }
+    locations_[element_path] = Where(node[i]);
+    parsed.push_back(std::move(word));
+  }
+  value = std::move(parsed);
+}
+
+bool YamlReader::BeginSection(std::string_view name, const FieldDoc& doc) {
+  const YAML::Node node = Lookup(name, doc.required);
+  const std::string path = PathOf(name);
+  if (node.IsDefined() && !node.IsMap()) {
+    Fail(node, path, "expected a mapping of keys, got " + Describe(node));
+  }
+  // An absent section is read as an empty one, so that its required keys
+  // are still reported (at the enclosing section).
+  const SourceLocation where =
+      node.IsDefined() ? Where(node) : stack_.back().where;
+  PushContext(node, path, where);
+  return true;
+}
+
+void YamlReader::EndSection() { FinishContext(); }
+
+bool YamlReader::BeginVariant(std::string_view name, const FieldDoc& doc,
+                              const std::vector<std::string>& types,
+                              std::string& selected) {
+  const YAML::Node node = Lookup(name, doc.required);
+  const std::string path = PathOf(name);
+  if (!node.IsDefined()) return false;
+  if (!node.IsMap()) {
+    Fail(node, path,
+         "expected a mapping with a 'type' key (one of " + JoinChoices(types) +
+             "), got " + Describe(node));
+  }
+  PushContext(node, path, Where(node));
+  const YAML::Node type = Lookup("type", true);
+  selected = ReadKeyword(type, path + ".type", types);
+  return true;
+}
+
+void YamlReader::EndVariant() { FinishContext(); }
+
+}  // namespace aquasim::config

@@ -1,0 +1,98 @@
+// Strict YAML reader: fills config structs through their Visit declaration.
+//
+// Every problem is an InputError naming file:line:column and the key path:
+// YAML syntax, unknown keys (with a did-you-mean), duplicate keys, wrong
+// types (a quoted "150" is a string, not a number), non-finite or
+// out-of-range values, missing required keys. The reader also remembers the
+// location of every key it read so that later semantic checks (a model's
+// validate()) can point at the offending line.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "common/errors.h"
+#include "config/archive.h"
+
+namespace aquasim::config {
+
+class YamlReader final : public Archive {
+ public:
+  // `file` names the document in messages.
+  YamlReader(std::string file, YAML::Node root);
+
+  // Reads the whole document into `root`, then rejects unknown root keys.
+  template <class T>
+  void ReadRoot(T& root) {
+    root.Visit(*this);
+    FinishContext();
+  }
+
+  // The location of a key path, or of its nearest enclosing key.
+  SourceLocation Locate(const std::string& key_path) const;
+
+  void Number(std::string_view name, double& value,
+              const NumberSpec& spec) override;
+  void Integer(std::string_view name, int& value,
+               const IntegerSpec& spec) override;
+  void Boolean(std::string_view name, bool& value,
+               const FieldDoc& doc) override;
+  void Text(std::string_view name, std::string& value,
+            const FieldDoc& doc) override;
+  void Keyword(std::string_view name, std::string& value,
+               const std::vector<std::string>& choices,
+               const FieldDoc& doc) override;
+  void NumberList(std::string_view name, std::vector<double>& value,
+                  const NumberListSpec& spec) override;
+  void KeywordList(std::string_view name, std::vector<std::string>& value,
+                   const KeywordListSpec& spec) override;
+
+ protected:
+  bool BeginSection(std::string_view name, const FieldDoc& doc) override;
+  void EndSection() override;
+  bool BeginVariant(std::string_view name, const FieldDoc& doc,
+                    const std::vector<std::string>& types,
+                    std::string& selected) override;
+  void BeginAlternative(std::string_view, const char*) override {}
+  void EndAlternative() override {}
+  void EndVariant() override;
+
+ private:
+  // One mapping being read: its node, key path and the keys declared so far.
+  struct Context {
+    YAML::Node map;  // null when the section is absent from the file
+    std::string path;
+    SourceLocation where;
+    std::vector<std::string> declared;
+  };
+
+  // The value of key `name` in the current mapping (declares the key);
+  // an invalid node when absent. Errors if absent and required.
+  YAML::Node Lookup(std::string_view name, bool required);
+  std::string PathOf(std::string_view name) const;
+  SourceLocation Where(const YAML::Node& node) const;
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& path,
+                         const std::string& message) const;
+  double ReadNumber(const YAML::Node& node, const std::string& path,
+                    const NumberSpec& spec) const;
+  std::string ReadKeyword(const YAML::Node& node, const std::string& path,
+                          const std::vector<std::string>& choices) const;
+  void PushContext(YAML::Node map, std::string path, SourceLocation where);
+  // Rejects keys of the current mapping that nothing declared; pops it.
+  void FinishContext();
+
+  std::string file_;
+  std::vector<Context> stack_;
+  std::map<std::string, SourceLocation> locations_;
+};
+
+// Levenshtein distance, for did-you-mean suggestions.
+std::size_t EditDistance(std::string_view a, std::string_view b);
+// The closest of `candidates` to `word`, or "" when none is close.
+std::string ClosestMatch(std::string_view word,
+                         const std::vector<std::string>& candidates);
+
+}  // namespace aquasim::config

@@ -1,0 +1,57 @@
+// RAII ownership of HDF5 identifiers, and error checking that turns a failed
+// HDF5 call into an IoError naming the file and the operation.
+#pragma once
+
+#include <hdf5.h>
+
+#include <string>
+#include <utility>
+
+#include "common/errors.h"
+
+namespace aquasim::io {
+
+class H5Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  H5Handle() = default;
+  H5Handle(hid_t id, Closer close) : id_(id), close_(close) {}
+  H5Handle(const H5Handle&) = delete;
+  H5Handle& operator=(const H5Handle&) = delete;
+  H5Handle(H5Handle&& other) noexcept
+      : id_(std::exchange(other.id_, H5I_INVALID_HID)), close_(other.close_) {}
+  H5Handle& operator=(H5Handle&& other) noexcept {
+    if (this != &other) {
+      Reset();
+      id_ = std::exchange(other.id_, H5I_INVALID_HID);
+      close_ = other.close_;
+    }
+    return *this;
+  }
+  ~H5Handle() { Reset(); }
+
+  hid_t get() const { return id_; }
+  // Gives up ownership without closing.
+  hid_t Release() { return std::exchange(id_, H5I_INVALID_HID); }
+  bool valid() const { return id_ >= 0; }
+  void Reset() {
+    if (id_ >= 0 && close_ != nullptr) close_(id_);
+    id_ = H5I_INVALID_HID;
+  }
+
+ private:
+  hid_t id_ = H5I_INVALID_HID;
+  Closer close_ = nullptr;
+};
+
+// Throws IoError("<file>: <what> failed") when `status` is negative.
+inline hid_t CheckH5(hid_t status, const std::string& file, const char* what) {
+  if (status < 0) throw IoError(file + ": HDF5 " + what + " failed");
+  return status;
+}
+
+// Silences HDF5's automatic error stack printing for the process; errors
+// are reported through IoError instead.
+void SilenceHdf5Errors();
+
+}  // namespace aquasim::io

@@ -1,0 +1,23 @@
+// The results-file layout (version 1), shared by writer and reader.
+//
+//   /                 attrs format="aquasim-results", layout_version=1,
+//                     program_version, git_revision, command_line, created_utc
+//   /experiment       attrs name, source_path
+//   /experiment/source    the experiment file's text as given
+//   /experiment/resolved  every key with its value (YAML)
+//   /runs             table [run]: index, id, status, message, samples,
+//                     end_time [s], steps, rhs_evaluations
+//   /time             [sample] sample times [s] (attr unit)
+//   /signals/<name>   [run, sample] float64, attrs unit, description;
+//                     NaN after a run's last sample (runs.samples)
+//   /events           table [event]: run, time [s], kind, index, value
+//   /timing/wall_time [run] wall-clock seconds per run (the only part of
+//                     the datasets that differs between identical runs)
+#pragma once
+
+namespace aquasim::io {
+
+inline constexpr const char* kFormatName = "aquasim-results";
+inline constexpr int kLayoutVersion = 1;
+
+}  // namespace aquasim::io

@@ -1,0 +1,200 @@
+// Results file summary reader (see results_reader.h).
+#include "io/results_reader.h"
+
+#include <filesystem>
+
+#include "io/hdf5_handle.h"
+#include "io/results_layout.h"
+
+namespace aquasim::io {
+namespace {
+
+struct RunRowIn {
+  std::uint64_t index;
+  char* id;
+  char* status;
+  char* message;
+  std::uint64_t samples;
+  double end_time;
+  std::uint64_t steps;
+  std::uint64_t rhs_evaluations;
+};
+
+struct EventRowIn {
+  std::uint64_t run;
+  double time;
+  char* kind;
+  std::int32_t index;
+  double value;
+};
+
+H5Handle VariableString() {
+  H5Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type.get(), H5T_VARIABLE);
+  H5Tset_cset(type.get(), H5T_CSET_UTF8);
+  return type;
+}
+
+// A string attribute, or "" when absent.
+std::string StringAttribute(hid_t object, const char* name) {
+  if (H5Aexists(object, name) <= 0) return "";
+  const H5Handle attribute(H5Aopen(object, name, H5P_DEFAULT), H5Aclose);
+  const H5Handle type = VariableString();
+  char* value = nullptr;
+  if (H5Aread(attribute.get(), type.get(), &value) < 0 || value == nullptr) {
+    return "";
+  }
+  std::string text(value);
+  H5free_memory(value);
+  return text;
+}
+
+std::string StringDataset(hid_t file, const char* name) {
+  const H5Handle dataset(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose);
+  if (!dataset.valid()) return "";
+  const H5Handle type = VariableString();
+  char* value = nullptr;
+  if (H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT,
+              &value) < 0 ||
+      value == nullptr) {
+    return "";
+  }
+  std::string text(value);
+  H5free_memory(value);
+  return text;
+}
+
+hsize_t Length(hid_t dataset) {
+  const H5Handle space(H5Dget_space(dataset), H5Sclose);
+  hsize_t dims[2] = {0, 0};
+  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  return dims[0];
+}
+
+// Reads a whole 1-D compound table into rows of T, reclaiming its strings
+// after `convert` has copied them.
+template <class T, class Convert>
+void ReadTable(hid_t file, const char* name, hid_t type, const std::string& path,
+               Convert convert) {
+  const H5Handle dataset(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose);
+  if (!dataset.valid()) throw IoError(path + ": missing table /" + name);
+  std::vector<T> rows(Length(dataset.get()));
+  if (rows.empty()) return;
+  CheckH5(H5Dread(dataset.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                  rows.data()),
+          path, "table read");
+  for (const T& row : rows) convert(row);
+  const H5Handle space(H5Dget_space(dataset.get()), H5Sclose);
+  H5Dvlen_reclaim(type, space.get(), H5P_DEFAULT, rows.data());
+}
+
+}  // namespace
+
+void SilenceHdf5Errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+ResultsSummary ReadResultsSummary(const std::string& path) {
+  SilenceHdf5Errors();
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    throw IoError(path + ": no such results file");
+  }
+  if (H5Fis_hdf5(path.c_str()) <= 0) {
+    throw IoError(path + ": not an HDF5 file (or truncated)");
+  }
+  const H5Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT),
+                      H5Fclose);
+  if (!file.valid()) throw IoError(path + ": cannot open (corrupted?)");
+  const hid_t f = file.get();
+
+  // Identity and layout version.
+  if (StringAttribute(f, "format") != kFormatName) {
+    throw IoError(path + ": an HDF5 file, but not an aquasim results file");
+  }
+  ResultsSummary summary;
+  {
+    const H5Handle attribute(H5Aopen(f, "layout_version", H5P_DEFAULT), H5Aclose);
+    CheckH5(H5Aread(CheckH5(attribute.get(), path, "layout_version open"),
+                    H5T_NATIVE_INT, &summary.layout_version),
+            path, "layout_version read");
+  }
+  if (summary.layout_version != kLayoutVersion) {
+    throw IoError(path + ": results layout version " +
+                  std::to_string(summary.layout_version) +
+                  ", this aquasim reads version " +
+                  std::to_string(kLayoutVersion));
+  }
+  summary.program_version = StringAttribute(f, "program_version");
+  summary.git_revision = StringAttribute(f, "git_revision");
+  summary.command_line = StringAttribute(f, "command_line");
+  summary.created_utc = StringAttribute(f, "created_utc");
+  {
+    const H5Handle group(H5Gopen2(f, "experiment", H5P_DEFAULT), H5Gclose);
+    CheckH5(group.get(), path, "/experiment open");
+    summary.experiment_name = StringAttribute(group.get(), "name");
+    summary.source_path = StringAttribute(group.get(), "source_path");
+  }
+  summary.resolved_text = StringDataset(f, "experiment/resolved");
+
+  // The run table and wall times.
+  const H5Handle string_type = VariableString();
+  const H5Handle run_type(H5Tcreate(H5T_COMPOUND, sizeof(RunRowIn)), H5Tclose);
+  H5Tinsert(run_type.get(), "index", HOFFSET(RunRowIn, index), H5T_NATIVE_UINT64);
+  H5Tinsert(run_type.get(), "id", HOFFSET(RunRowIn, id), string_type.get());
+  H5Tinsert(run_type.get(), "status", HOFFSET(RunRowIn, status), string_type.get());
+  H5Tinsert(run_type.get(), "message", HOFFSET(RunRowIn, message), string_type.get());
+  H5Tinsert(run_type.get(), "samples", HOFFSET(RunRowIn, samples), H5T_NATIVE_UINT64);
+  H5Tinsert(run_type.get(), "end_time", HOFFSET(RunRowIn, end_time), H5T_NATIVE_DOUBLE);
+  H5Tinsert(run_type.get(), "steps", HOFFSET(RunRowIn, steps), H5T_NATIVE_UINT64);
+  H5Tinsert(run_type.get(), "rhs_evaluations", HOFFSET(RunRowIn, rhs_evaluations),
+            H5T_NATIVE_UINT64);
+  ReadTable<RunRowIn>(f, "runs", run_type.get(), path, [&](const RunRowIn& r) {
+    summary.runs.push_back({r.index, r.id ? r.id : "", r.status ? r.status : "",
+                            r.message ? r.message : "", r.samples, r.end_time,
+                            r.steps, r.rhs_evaluations, 0.0});
+  });
+  {
+    const H5Handle dataset(H5Dopen2(f, "timing/wall_time", H5P_DEFAULT), H5Dclose);
+    if (dataset.valid() && Length(dataset.get()) == summary.runs.size()) {
+      std::vector<double> wall(summary.runs.size());
+      if (!wall.empty() &&
+          H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL,
+                  H5P_DEFAULT, wall.data()) >= 0) {
+        for (std::size_t i = 0; i < wall.size(); ++i) summary.runs[i].wall_time = wall[i];
+      }
+    }
+  }
+
+  // Events.
+  const H5Handle event_type(H5Tcreate(H5T_COMPOUND, sizeof(EventRowIn)), H5Tclose);
+  H5Tinsert(event_type.get(), "run", HOFFSET(EventRowIn, run), H5T_NATIVE_UINT64);
+  H5Tinsert(event_type.get(), "time", HOFFSET(EventRowIn, time), H5T_NATIVE_DOUBLE);
+  H5Tinsert(event_type.get(), "kind", HOFFSET(EventRowIn, kind), string_type.get());
+  H5Tinsert(event_type.get(), "index", HOFFSET(EventRowIn, index), H5T_NATIVE_INT32);
+  H5Tinsert(event_type.get(), "value", HOFFSET(EventRowIn, value), H5T_NATIVE_DOUBLE);
+  ReadTable<EventRowIn>(f, "events", event_type.get(), path,
+                        [&](const EventRowIn& e) {
+                          summary.events.push_back(
+                              {e.run, e.time, e.kind ? e.kind : "", e.index, e.value});
+                        });
+
+  // Signals with their units.
+  {
+    const H5Handle time(H5Dopen2(f, "time", H5P_DEFAULT), H5Dclose);
+    if (time.valid()) summary.samples_per_run = Length(time.get());
+    const H5Handle group(H5Gopen2(f, "signals", H5P_DEFAULT), H5Gclose);
+    CheckH5(group.get(), path, "/signals open");
+    H5G_info_t info;
+    H5Gget_info(group.get(), &info);
+    for (hsize_t i = 0; i < info.nlinks; ++i) {
+      char name[256];
+      H5Lget_name_by_idx(group.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i,
+                         name, sizeof(name), H5P_DEFAULT);
+      const H5Handle dataset(H5Dopen2(group.get(), name, H5P_DEFAULT), H5Dclose);
+      summary.signals.push_back({name, StringAttribute(dataset.get(), "unit"),
+                                 StringAttribute(dataset.get(), "description")});
+    }
+  }
+  return summary;
+}
+
+}  // namespace aquasim::io

@@ -1,0 +1,56 @@
+// Reads the summary of a results file for `aquasim info` and checks that it
+// is an aquasim results file of a layout this program knows.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace aquasim::io {
+
+struct RunSummary {
+  std::uint64_t index = 0;
+  std::string id;
+  std::string status;
+  std::string message;
+  std::uint64_t samples = 0;
+  double end_time = 0.0;
+  std::uint64_t steps = 0;
+  std::uint64_t rhs_evaluations = 0;
+  double wall_time = 0.0;
+};
+
+struct SignalSummary {
+  std::string name;
+  std::string unit;
+  std::string description;
+};
+
+struct EventSummary {
+  std::uint64_t run = 0;
+  double time = 0.0;
+  std::string kind;
+  int index = -1;
+  double value = 0.0;
+};
+
+struct ResultsSummary {
+  int layout_version = 0;
+  std::string program_version;
+  std::string git_revision;
+  std::string command_line;
+  std::string created_utc;
+  std::string experiment_name;
+  std::string source_path;
+  std::string resolved_text;
+  std::vector<RunSummary> runs;
+  std::vector<SignalSummary> signals;
+  std::vector<EventSummary> events;
+  std::size_t samples_per_run = 0;
+};
+
+// Throws IoError for a file that cannot be opened, is not an aquasim results
+// file, or has a layout this program does not read.
+ResultsSummary ReadResultsSummary(const std::string& path);
+
+}  // namespace aquasim::io

@@ -1,0 +1,104 @@
+// Joint actuator hybrid model (see joint_actuator.h).
+#include "models/joint_actuator/joint_actuator.h"
+
+#include "models/joint_actuator/brush_drop.h"
+#include "models/joint_actuator/dc_motor.h"
+#include "models/joint_actuator/motor_driver.h"
+
+namespace aquasim::joint_actuator {
+
+const std::vector<sim::Channel>& JointActuator::OutputChannels() {
+  static const std::vector<sim::Channel> channels{
+      {"motor_position", "rad", "motor shaft angle theta_m"},
+      {"motor_speed", "rad/s", "motor shaft speed omega_m"},
+      {"joint_position", "rad", "joint (load) shaft angle theta_L = theta_m/n"},
+      {"joint_speed", "rad/s", "joint (load) shaft speed omega_L = omega_m/n"},
+      {"ordered_position", "rad", "sum of the orders entered into the pulse counter"},
+      {"position_error", "rad", "pulse counter count = ordered - joint position"},
+      {"source_voltage", "V", "driver output V_s (held over the control period)"},
+      {"driver_demand", "V", "driver sum before the clip"},
+      {"applied_voltage", "V", "armature voltage V_a after the brush drop"},
+      {"armature_current", "A", "armature current I_a"},
+      {"developed_torque", "N*m", "motor developed torque K_t*I_a"},
+  };
+  return channels;
+}
+
+JointActuator::JointActuator(const JointActuatorParams& params,
+                             const JointCommand& command)
+    : params_(params),
+      reflected_(ReflectToMotor(params.motor, params.gear, params.load)),
+      friction_{reflected_.coulomb_friction, reflected_.viscous_friction},
+      sequencer_(command, params.control_period) {}
+
+Eigen::VectorXd JointActuator::InitialState() const {
+  return Eigen::VectorXd::Zero(2);
+}
+
+std::vector<std::string> JointActuator::StateNames() const {
+  return {"motor_position", "motor_speed"};
+}
+
+double JointActuator::Current(double motor_speed) const {
+  return ArmatureCurrent(params_.motor,
+                         AppliedVoltage(params_.motor, source_voltage_),
+                         motor_speed);
+}
+
+double JointActuator::DrivingTorque(double motor_speed) const {
+  return DevelopedTorque(params_.motor, Current(motor_speed));
+}
+
+void JointActuator::Derivatives(double, const Eigen::VectorXd& x,
+                                Eigen::VectorXd& xdot) const {
+  const double speed = x[kMotorSpeed];
+  const double torque = DrivingTorque(speed);
+  const double loss = FrictionLoss(friction_, speed, torque);
+  xdot[kMotorPosition] = speed;
+  xdot[kMotorSpeed] = (torque - loss) / reflected_.inertia;
+}
+
+void JointActuator::AfterFixedStep(const Eigen::VectorXd& before,
+                                   Eigen::VectorXd& after) const {
+  after[kMotorSpeed] =
+      StickRule(friction_, before[kMotorSpeed], after[kMotorSpeed],
+                DrivingTorque(before[kMotorSpeed]));
+}
+
+sim::TickReport JointActuator::ControlTick(double t, const Eigen::VectorXd& x,
+                                           std::vector<sim::Event>& events) {
+  const double n = params_.gear.ratio;
+  const ShaftState shaft{x[kMotorPosition] / n, x[kMotorSpeed] / n,
+                         x[kMotorSpeed]};
+  const sim::TickReport report = sequencer_.Tick(t, shaft, counter_, events);
+  if (sequencer_.open_loop()) {
+    source_voltage_ = driver_demand_ = sequencer_.open_loop_voltage();
+    return report;
+  }
+  const DriverOutput drive =
+      DriveVoltage(params_.driver, counter_.Count(shaft.joint_position),
+                   shaft.motor_speed, Current(shaft.motor_speed));
+  source_voltage_ = drive.source_voltage;
+  driver_demand_ = drive.demand;
+  return report;
+}
+
+void JointActuator::Outputs(double, const Eigen::VectorXd& x, double* y) const {
+  const double n = params_.gear.ratio;
+  const double theta = x[kMotorPosition];
+  const double omega = x[kMotorSpeed];
+  const double current = Current(omega);
+  y[0] = theta;
+  y[1] = omega;
+  y[2] = theta / n;
+  y[3] = omega / n;
+  y[4] = sequencer_.open_loop() ? 0.0 : counter_.Ordered();
+  y[5] = sequencer_.open_loop() ? 0.0 : counter_.Count(theta / n);
+  y[6] = source_voltage_;
+  y[7] = driver_demand_;
+  y[8] = AppliedVoltage(params_.motor, source_voltage_);
+  y[9] = current;
+  y[10] = DevelopedTorque(params_.motor, current);
+}
+
+}  // namespace aquasim::joint_actuator

@@ -1,0 +1,77 @@
+// The thesis's joint actuator (Chapter IV, Appendix A; MODEL.md §1):
+// pulse counter → driver (clip) → brush drop → DC motor → reduction gear →
+// load, with Coulomb/viscous friction and stick/slip, as a hybrid model.
+//
+// State (motor shaft; the load is rigid behind the gear, θ_L = θ_m/n):
+//   x0 = θ_m motor position [rad], x1 = ω_m motor speed [rad/s].
+// Dynamics between controller ticks, V_s held (eqs 4.6, 4.7, 4.12, 4.24,
+// 4.27):
+//   V_a = V_s − sgn(V_s)·V_bd,max·(1 − 0.5^(|V_s|/V_bd,half))
+//   I_a = (V_a − K_b·ω_m)/R_a,  τ = K_t·I_a
+//   ω̇_m = (τ − loss(ω_m, τ))/J,  θ̇_m = ω_m,  J, Fc, Fv reflected to the motor.
+// Sampled controller, every T_c: the command enters orders into the pulse
+// counter; V_s = clip(G_e·count − G_v·k_fv·ω_m + G_i·I_a, ±V_max) with
+// I_a the armature current at the tick (held V_s, present ω_m).
+// Fixed-step guard: the stick rule (friction.h).
+//
+// Outputs (all SI): motor_position rad, motor_speed rad/s, joint_position
+// rad, joint_speed rad/s, ordered_position rad, position_error rad (the
+// count), source_voltage V, driver_demand V (unclipped), applied_voltage V,
+// armature_current A, developed_torque N·m. Parameters: see
+// joint_actuator_params.h.
+#pragma once
+
+#include <vector>
+
+#include "models/joint_actuator/friction.h"
+#include "models/joint_actuator/joint_actuator_params.h"
+#include "models/joint_actuator/joint_command_sequencer.h"
+#include "models/joint_actuator/pulse_counter.h"
+#include "sim/hybrid_model.h"
+
+namespace aquasim::joint_actuator {
+
+class JointActuator final : public sim::HybridModel {
+ public:
+  enum StateIndex { kMotorPosition = 0, kMotorSpeed = 1 };
+
+  JointActuator(const JointActuatorParams& params, const JointCommand& command);
+
+  // The output channels of this model, in order.
+  static const std::vector<sim::Channel>& OutputChannels();
+
+  int StateSize() const override { return 2; }
+  Eigen::VectorXd InitialState() const override;
+  std::vector<std::string> StateNames() const override;
+  double ControlPeriod() const override { return params_.control_period; }
+  bool HasCompletion() const override { return !sequencer_.open_loop(); }
+  void Derivatives(double t, const Eigen::VectorXd& x,
+                   Eigen::VectorXd& xdot) const override;
+  void AfterFixedStep(const Eigen::VectorXd& before,
+                      Eigen::VectorXd& after) const override;
+  sim::TickReport ControlTick(double t, const Eigen::VectorXd& x,
+                              std::vector<sim::Event>& events) override;
+  const std::vector<sim::Channel>& Channels() const override {
+    return OutputChannels();
+  }
+  void Outputs(double t, const Eigen::VectorXd& x, double* y) const override;
+  std::string Progress() const override { return sequencer_.Progress(); }
+
+  const ReflectedLoad& reflected() const { return reflected_; }
+  double source_voltage() const { return source_voltage_; }
+  // Armature current [A] at motor speed ω_m with the held V_s.
+  double Current(double motor_speed) const;
+  // Developed plus external torque at the motor [N·m] (no external torque).
+  double DrivingTorque(double motor_speed) const;
+
+ private:
+  JointActuatorParams params_;
+  ReflectedLoad reflected_;
+  Friction friction_;
+  JointCommandSequencer sequencer_;
+  PulseCounter counter_;
+  double source_voltage_ = 0.0;  // held V_s [V]
+  double driver_demand_ = 0.0;   // unclipped driver sum [V]
+};
+
+}  // namespace aquasim::joint_actuator

@@ -1,0 +1,159 @@
+// Joint command sequencing per control tick (see joint_command_sequencer.h).
+#include "models/joint_actuator/joint_command_sequencer.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "common/units.h"
+
+namespace aquasim::joint_actuator {
+namespace {
+
+std::string Printf(const char* format, double a, double b = 0.0,
+                   double c = 0.0, double d = 0.0) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof(buffer), format, a, b, c, d);
+  return buffer;
+}
+
+}  // namespace
+
+JointCommandSequencer::JointCommandSequencer(const JointCommand& command,
+                                             double control_period)
+    : control_period_(control_period) {
+  if (const auto* list = std::get_if<MoveListCommand>(&command)) {
+    kind_ = Kind::kMoves;
+    for (const double rev : list->moves_rev) moves_.push_back(units::RevToRad(rev));
+    settings_ = list->settings;
+  } else if (const auto* repeat = std::get_if<RepeatMoveCommand>(&command)) {
+    kind_ = Kind::kMoves;
+    moves_.assign(static_cast<std::size_t>(repeat->repeat),
+                  units::RevToRad(repeat->move_rev));
+    settings_ = repeat->settings;
+  } else if (const auto* speed = std::get_if<SpeedCommand>(&command)) {
+    kind_ = Kind::kSpeed;
+    speed_order_ = units::RpmToRadPerSec(speed->joint_speed_rpm);
+    speed_tolerance_ = speed->speed_tolerance;
+    speed_timeout_ = speed->timeout;
+  } else {
+    kind_ = Kind::kOpenLoop;
+    open_loop_voltage_ = std::get<OpenLoopCommand>(command).source_voltage;
+  }
+  if (kind_ == Kind::kMoves) StartMove(0, 0.0);
+}
+
+void JointCommandSequencer::StartMove(std::size_t index, double t) {
+  move_ = index;
+  phase_ = Phase::kEntering;
+  move_start_ = t;
+  const double delta = moves_[index];
+  const double step = units::RevToRad(settings_.order_step_rev);
+  // Whole pieces, robust to the rounding of |Δ|/step near an integer.
+  pieces_left_ = static_cast<long long>(std::floor(std::abs(delta) / step + 1e-9));
+  const double rest = std::max(0.0, std::abs(delta) - pieces_left_ * step);
+  step_ = std::copysign(step, delta);
+  remainder_ = std::copysign(rest, delta);
+}
+
+sim::TickReport JointCommandSequencer::Tick(double t, const ShaftState& shaft,
+                                            PulseCounter& counter,
+                                            std::vector<sim::Event>& events) {
+  switch (kind_) {
+    case Kind::kMoves:
+      return TickMoves(t, shaft, counter, events);
+    case Kind::kSpeed:
+      return TickSpeed(t, shaft, counter, events);
+    case Kind::kOpenLoop:
+      break;
+  }
+  return {};
+}
+
+sim::TickReport JointCommandSequencer::TickMoves(
+    double t, const ShaftState& shaft, PulseCounter& counter,
+    std::vector<sim::Event>& events) {
+  sim::TickReport report;
+  while (true) {
+    if (phase_ == Phase::kDone) {
+      report.complete = true;
+      return report;
+    }
+    if (phase_ == Phase::kEntering) {
+      if (pieces_left_ > 0) {
+        counter.Enter(step_);
+        --pieces_left_;
+        break;
+      }
+      counter.Enter(remainder_);
+      phase_ = Phase::kSettling;
+    }
+    // Settling: the completion test of the listing's second do* loop.
+    const double count = counter.Count(shaft.joint_position);
+    if (std::abs(count) < settings_.completion_error &&
+        std::abs(shaft.motor_speed) < settings_.completion_motor_speed) {
+      events.push_back({t, "move_complete", static_cast<int>(move_),
+                        t - move_start_});
+      if (move_ + 1 == moves_.size()) {
+        phase_ = Phase::kDone;
+        events.push_back({t, "command_complete", -1, t});
+        continue;
+      }
+      StartMove(move_ + 1, t);
+      continue;
+    }
+    break;
+  }
+  if (t - move_start_ > settings_.move_timeout) {
+    report.failure =
+        "move " + std::to_string(move_ + 1) + " of " +
+        std::to_string(moves_.size()) +
+        Printf(" (%+g rev) not complete %g s after it started "
+               "(|count| = %.4g rad, |motor speed| = %.4g rad/s)",
+               units::RadToRev(moves_[move_]), settings_.move_timeout,
+               std::abs(counter.Count(shaft.joint_position)),
+               std::abs(shaft.motor_speed));
+  }
+  return report;
+}
+
+sim::TickReport JointCommandSequencer::TickSpeed(
+    double t, const ShaftState& shaft, PulseCounter& counter,
+    std::vector<sim::Event>& events) {
+  sim::TickReport report;
+  last_joint_speed_ = shaft.joint_speed;
+  if (!speed_reached_ &&
+      std::abs(speed_order_ - shaft.joint_speed) < speed_tolerance_) {
+    speed_reached_ = true;
+    events.push_back({t, "speed_reached", -1, shaft.joint_speed});
+  }
+  counter.Enter(speed_order_ * control_period_);
+  report.complete = speed_reached_;
+  if (!speed_reached_ && t > speed_timeout_) {
+    report.failure = Printf(
+        "ordered joint speed %.4g RPM not reached within %g s (joint speed "
+        "%.4g RPM)",
+        units::RadPerSecToRpm(speed_order_), speed_timeout_,
+        units::RadPerSecToRpm(shaft.joint_speed));
+  }
+  return report;
+}
+
+std::string JointCommandSequencer::Progress() const {
+  switch (kind_) {
+    case Kind::kMoves:
+      if (phase_ == Phase::kDone) return "all moves complete";
+      return "move " + std::to_string(move_ + 1) + " of " +
+             std::to_string(moves_.size()) + " in progress";
+    case Kind::kSpeed:
+      return speed_reached_
+                 ? "ordered speed reached"
+                 : Printf("ordered speed %.4g RPM not reached (joint at %.4g RPM)",
+                          units::RadPerSecToRpm(speed_order_),
+                          units::RadPerSecToRpm(last_joint_speed_));
+    case Kind::kOpenLoop:
+      break;
+  }
+  return "open loop";
+}
+
+}  // namespace aquasim::joint_actuator

@@ -1,0 +1,74 @@
+// Runs a joint command at each control tick, exactly in the order of the
+// listing's `move-joint` / `run-joint` loops (MODEL.md §1.1):
+// - move: |Δ| is entered into the pulse counter order_step per update (the
+//   last piece, the remainder, together with the first completion test);
+//   the move is complete when |count| < completion_error and
+//   |ω_m| < completion_motor_speed, and the next move starts at that tick.
+//   Negative moves are entered in −order_step pieces (the OCR'd listing's
+//   negative branch would enter them in one piece).
+// - speed: ω_order·T_c is entered every update; complete once
+//   |ω_order − ω_L| < speed_tolerance (tested before the update's order).
+// - open loop: a constant V_s, no counter.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "models/joint_actuator/joint_commands.h"
+#include "models/joint_actuator/pulse_counter.h"
+#include "sim/hybrid_model.h"
+
+namespace aquasim::joint_actuator {
+
+// The shaft state the sequencer looks at, at a tick.
+struct ShaftState {
+  double joint_position;  // θ_L [rad]
+  double joint_speed;     // ω_L [rad/s]
+  double motor_speed;     // ω_m [rad/s]
+};
+
+class JointCommandSequencer {
+ public:
+  JointCommandSequencer(const JointCommand& command, double control_period);
+
+  sim::TickReport Tick(double t, const ShaftState& shaft,
+                       PulseCounter& counter, std::vector<sim::Event>& events);
+
+  bool open_loop() const { return kind_ == Kind::kOpenLoop; }
+  double open_loop_voltage() const { return open_loop_voltage_; }
+  std::string Progress() const;
+
+ private:
+  enum class Kind { kMoves, kSpeed, kOpenLoop };
+  enum class Phase { kEntering, kSettling, kDone };
+
+  void StartMove(std::size_t index, double t);
+  sim::TickReport TickMoves(double t, const ShaftState& shaft,
+                            PulseCounter& counter,
+                            std::vector<sim::Event>& events);
+  sim::TickReport TickSpeed(double t, const ShaftState& shaft,
+                            PulseCounter& counter,
+                            std::vector<sim::Event>& events);
+
+  Kind kind_;
+  double control_period_;
+  // Moves.
+  std::vector<double> moves_;  // [joint rad]
+  MoveSettings settings_;
+  std::size_t move_ = 0;
+  Phase phase_ = Phase::kEntering;
+  long long pieces_left_ = 0;
+  double step_ = 0.0;       // signed full piece [rad]
+  double remainder_ = 0.0;  // signed last piece [rad]
+  double move_start_ = 0.0;
+  // Speed.
+  double speed_order_ = 0.0;  // [joint rad/s]
+  double speed_tolerance_ = 0.0;
+  double speed_timeout_ = 0.0;
+  bool speed_reached_ = false;
+  double last_joint_speed_ = 0.0;
+  // Open loop.
+  double open_loop_voltage_ = 0.0;
+};
+
+}  // namespace aquasim::joint_actuator

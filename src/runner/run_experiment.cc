@@ -1,0 +1,72 @@
+// Model and integrator assembly for one run (see run_experiment.h).
+#include "runner/run_experiment.h"
+
+#include <algorithm>
+
+#include "config/experiment_loader.h"
+#include "integrators/explicit_euler.h"
+#include "models/joint_actuator/joint_actuator.h"
+
+namespace aquasim::runner {
+namespace {
+
+std::unique_ptr<sim::HybridModel> BuildModel(
+    const config::ExperimentConfig& config) {
+  const auto& params = std::get<config::JointActuatorModel>(config.model);
+  return std::make_unique<joint_actuator::JointActuator>(params, config.command);
+}
+
+std::unique_ptr<integrators::Integrator> BuildIntegrator(
+    const config::ExperimentConfig& config) {
+  const auto& euler = std::get<integrators::EulerConfig>(config.integrator);
+  return std::make_unique<integrators::ExplicitEuler>(euler.substeps);
+}
+
+// Indices into the model's channels of the recorded signals.
+std::vector<int> ChannelSelection(const config::ExperimentConfig& config,
+                                  const std::vector<sim::Channel>& all) {
+  std::vector<int> selection;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const bool wanted =
+        config.output.signals.empty() ||
+        std::find(config.output.signals.begin(), config.output.signals.end(),
+                  all[i].name) != config.output.signals.end();
+    if (wanted) selection.push_back(static_cast<int>(i));
+  }
+  return selection;
+}
+
+const std::vector<sim::Channel>& ModelChannels(const config::ExperimentConfig&) {
+  return joint_actuator::JointActuator::OutputChannels();
+}
+
+}  // namespace
+
+std::vector<sim::Channel> RecordedChannels(
+    const config::ExperimentConfig& config) {
+  const auto& all = ModelChannels(config);
+  std::vector<sim::Channel> recorded;
+  for (const int i : ChannelSelection(config, all)) {
+    recorded.push_back(all[static_cast<std::size_t>(i)]);
+  }
+  return recorded;
+}
+
+std::size_t MaxSamples(const config::ExperimentConfig& config) {
+  return static_cast<std::size_t>(config::StopTicks(config) /
+                                  config::TicksPerSample(config)) +
+         1;
+}
+
+sim::RunResult RunExperiment(const config::ExperimentConfig& config) {
+  auto model = BuildModel(config);
+  auto integrator = BuildIntegrator(config);
+  sim::SimulationSettings settings;
+  settings.ticks = config::StopTicks(config);
+  settings.sample_every = config::TicksPerSample(config);
+  settings.stop_at_completion = config.stop.at_completion;
+  return sim::Simulate(*model, *integrator, settings,
+                       ChannelSelection(config, model->Channels()));
+}
+
+}  // namespace aquasim::runner

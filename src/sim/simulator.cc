@@ -1,0 +1,99 @@
+// The simulation loop (see simulator.h).
+#include "sim/simulator.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace aquasim::sim {
+namespace {
+
+// A message naming the first non-finite state component.
+std::string NonFiniteMessage(const HybridModel& model, const Eigen::VectorXd& x,
+                             double t) {
+  const std::vector<std::string> names = model.StateNames();
+  for (int i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x[i])) {
+      char buffer[160];
+      std::snprintf(buffer, sizeof(buffer),
+                    "state %s became non-finite (%g) at t = %.6g s",
+                    names[static_cast<std::size_t>(i)].c_str(), x[i], t);
+      return buffer;
+    }
+  }
+  return "non-finite state";
+}
+
+}  // namespace
+
+const char* StatusName(RunStatus status) {
+  switch (status) {
+    case RunStatus::kOk: return "ok";
+    case RunStatus::kFailed: return "failed";
+    case RunStatus::kIncomplete: return "incomplete";
+  }
+  return "unknown";
+}
+
+RunResult Simulate(HybridModel& model, integrators::Integrator& integrator,
+                   const SimulationSettings& settings,
+                   const std::vector<int>& channels) {
+  const auto started = std::chrono::steady_clock::now();
+  RunResult result;
+  result.columns.resize(channels.size());
+  const long long expected_samples = settings.ticks / settings.sample_every + 1;
+  for (auto& column : result.columns) {
+    column.reserve(static_cast<std::size_t>(expected_samples));
+  }
+  std::vector<double> outputs(model.Channels().size());
+  const double period = model.ControlPeriod();
+  Eigen::VectorXd x = model.InitialState();
+
+  for (long long k = 0;; ++k) {
+    // Times from the tick index, never accumulated.
+    const double t = static_cast<double>(k) * period;
+    result.end_time = t;
+    const TickReport report = model.ControlTick(t, x, result.events);
+
+    // Record on the uniform sample grid.
+    if (k % settings.sample_every == 0) {
+      model.Outputs(t, x, outputs.data());
+      for (std::size_t c = 0; c < channels.size(); ++c) {
+        result.columns[c].push_back(outputs[static_cast<std::size_t>(channels[c])]);
+      }
+      ++result.samples;
+    }
+
+    // Stop conditions, in order: failure, completion, stop time.
+    if (report.failure) {
+      result.status = RunStatus::kFailed;
+      result.message = *report.failure;
+      break;
+    }
+    if (report.complete && settings.stop_at_completion) break;
+    if (k == settings.ticks) {
+      if (model.HasCompletion() && !report.complete) {
+        result.status = RunStatus::kIncomplete;
+        char buffer[64];
+        std::snprintf(buffer, sizeof(buffer), "stopped at t = %g s with ", t);
+        result.message = buffer + model.Progress();
+      }
+      break;
+    }
+
+    // Integrate to the next tick.
+    integrator.Advance(model, t, t + period, x, result.stats);
+    if (!x.allFinite()) {
+      result.status = RunStatus::kFailed;
+      result.end_time = t + period;
+      result.message = NonFiniteMessage(model, x, t + period);
+      break;
+    }
+  }
+  result.wall_time = std::chrono::duration<double>(
+                         std::chrono::steady_clock::now() - started)
+                         .count();
+  return result;
+}
+
+}  // namespace aquasim::sim
