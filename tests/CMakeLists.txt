@@ -1,5 +1,39 @@
-# Unit tests (GoogleTest) and end-to-end CLI tests, all run by CTest.
+# Unit tests (GoogleTest) and end-to-end CLI tests (Python), all run by CTest.
 find_package(GTest CONFIG QUIET)
 if(NOT GTest_FOUND)
-  message(FATAL_ERROR "aquasim tests need GoogleTest: apt-get install libgtest-dev")
+  message(FATAL_ERROR "aquasim tests need GoogleTest: apt-get install libgtest-dev "
+                      "(or run scripts/bootstrap.sh)")
 endif()
+include(GoogleTest)
+
+add_executable(aquasim_unit_tests
+  unit/brush_drop_test.cc
+  unit/friction_test.cc
+  unit/joint_actuator_test.cc
+  unit/joint_command_test.cc
+  unit/yaml_reader_test.cc
+  unit/experiment_loader_test.cc
+)
+target_link_libraries(aquasim_unit_tests PRIVATE aquasim_core GTest::gtest_main)
+target_compile_definitions(aquasim_unit_tests PRIVATE
+  AQUASIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(aquasim_unit_tests DISCOVERY_TIMEOUT 60)
+
+# End-to-end tests drive the built program and read its HDF5 output with h5py.
+execute_process(
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/find-python.sh
+  OUTPUT_VARIABLE AQUASIM_PYTHON OUTPUT_STRIP_TRAILING_WHITESPACE
+  ERROR_VARIABLE find_python_error RESULT_VARIABLE find_python_rc)
+if(NOT find_python_rc EQUAL 0)
+  message(FATAL_ERROR "${find_python_error}")
+endif()
+message(STATUS "Python for analysis and CLI tests: ${AQUASIM_PYTHON}")
+
+foreach(suite cli schema analysis)
+  add_test(NAME cli.${suite}
+           COMMAND ${AQUASIM_PYTHON} -m unittest -v test_${suite}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+  set_tests_properties(cli.${suite} PROPERTIES
+    ENVIRONMENT "AQUASIM=$<TARGET_FILE:aquasim>;AQUASIM_SOURCE_DIR=${CMAKE_SOURCE_DIR};AQUASIM_PYTHON=${AQUASIM_PYTHON}"
+    TIMEOUT 600)
+endforeach()
