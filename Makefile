@@ -35,6 +35,7 @@ test: build
 # Regenerates the checked-in schema from the loader's declaration.
 schema: build
 	$(AQUASIM) schema -o schemas/experiment.schema.json
+	$(AQUASIM) schema --format markdown -o docs/experiment-keys.md
 
 format:
 	@clang-format -i $$(git ls-files 'src/*.h' 'src/*.cc' 'tests/*.cc' 'tests/*.h')

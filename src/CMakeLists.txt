@@ -3,6 +3,7 @@ add_library(aquasim_core STATIC
   common/errors.cc
   config/experiment_loader.cc
   config/json.cc
+  config/markdown_writer.cc
   config/number_format.cc
   config/schema_writer.cc
   config/yaml_reader.cc

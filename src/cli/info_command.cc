@@ -10,15 +10,11 @@
 namespace aquasim::cli {
 namespace {
 
-void PrintSummary(const io::ResultsSummary& s, const std::string& path,
-                  bool show_experiment) {
-  std::printf("%s: aquasim results, layout version %d\n", path.c_str(),
-              s.layout_version);
-  std::printf("  experiment   %s (from %s)\n", s.experiment_name.c_str(),
-              s.source_path.c_str());
-  std::printf("  written by   aquasim %s, git %s, %s\n",
-              s.program_version.c_str(), s.git_revision.c_str(),
-              s.created_utc.c_str());
+void PrintSummary(const io::ResultsSummary& s, const std::string& path, bool show_experiment) {
+  std::printf("%s: aquasim results, layout version %d\n", path.c_str(), s.layout_version);
+  std::printf("  experiment   %s (from %s)\n", s.experiment_name.c_str(), s.source_path.c_str());
+  std::printf("  written by   aquasim %s, git %s, %s\n", s.program_version.c_str(),
+              s.git_revision.c_str(), s.created_utc.c_str());
   std::printf("  command      %s\n", s.command_line.c_str());
 
   std::map<std::string, int> statuses;
@@ -30,18 +26,17 @@ void PrintSummary(const io::ResultsSummary& s, const std::string& path,
     first = false;
   }
   std::printf(")\n");
-  std::printf("  %6s  %-16s  %-10s  %8s  %10s  %10s  %9s  %s\n", "index", "id",
-              "status", "samples", "end [s]", "steps", "wall [s]", "message");
+  std::printf("  %6s  %-16s  %-10s  %8s  %10s  %10s  %9s  %s\n", "index", "id", "status", "samples",
+              "end [s]", "steps", "wall [s]", "message");
   for (const auto& run : s.runs) {
     std::printf("  %6llu  %-16s  %-10s  %8llu  %10.4g  %10llu  %9.3g  %s\n",
-                static_cast<unsigned long long>(run.index), run.id.c_str(),
-                run.status.c_str(), static_cast<unsigned long long>(run.samples),
-                run.end_time, static_cast<unsigned long long>(run.steps),
-                run.wall_time, run.message.c_str());
+                static_cast<unsigned long long>(run.index), run.id.c_str(), run.status.c_str(),
+                static_cast<unsigned long long>(run.samples), run.end_time,
+                static_cast<unsigned long long>(run.steps), run.wall_time, run.message.c_str());
   }
 
-  std::printf("  signals      %zu, up to %zu samples per run\n",
-              s.signals.size(), s.samples_per_run);
+  std::printf("  signals      %zu, up to %zu samples per run\n", s.signals.size(),
+              s.samples_per_run);
   for (const auto& signal : s.signals) {
     std::printf("    %-20s [%s]  %s\n", signal.name.c_str(), signal.unit.c_str(),
                 signal.description.c_str());
@@ -50,8 +45,8 @@ void PrintSummary(const io::ResultsSummary& s, const std::string& path,
   std::printf("  events       %zu\n", s.events.size());
   for (const auto& event : s.events) {
     std::printf("    run %llu  t = %10.4f s  %-18s index %3d  value %.6g\n",
-                static_cast<unsigned long long>(event.run), event.time,
-                event.kind.c_str(), event.index, event.value);
+                static_cast<unsigned long long>(event.run), event.time, event.kind.c_str(),
+                event.index, event.value);
   }
   if (show_experiment) {
     std::printf("  resolved experiment:\n");
@@ -81,8 +76,7 @@ void AddInfoCommand(CLI::App& app, int& exit_code) {
       "Exit codes: 0 ok, 3 a file is missing, unreadable or not an aquasim\n"
       "results file.");
   info->add_option("results", *files, "results files (HDF5)")->required();
-  info->add_flag("-e,--experiment", *show_experiment,
-                 "also print the resolved experiment");
+  info->add_flag("-e,--experiment", *show_experiment, "also print the resolved experiment");
   info->callback([files, show_experiment, &exit_code] {
     exit_code = kExitOk;
     for (const std::string& file : *files) {

@@ -15,10 +15,9 @@ std::string JoinCommandLine(int argc, char** argv) {
   std::string text;
   for (int i = 0; i < argc; ++i) {
     std::string arg = argv[i];
-    const bool plain =
-        !arg.empty() &&
-        arg.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                              "0123456789-_./=:,+@%") == std::string::npos;
+    const bool plain = !arg.empty() && arg.find_first_not_of(
+                                           "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                           "0123456789-_./=:,+@%") == std::string::npos;
     if (!plain) {
       std::string quoted = "'";
       for (const char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -41,8 +40,7 @@ int main(int argc, char** argv) {
       "Exit codes: 0 ok, 1 some runs failed or did not complete, 2 bad input\n"
       "or usage, 3 a file could not be read or written.",
       "aquasim"};
-  app.set_version_flag("--version", std::string("aquasim ") +
-                                        aquasim::ProgramVersion() + " (" +
+  app.set_version_flag("--version", std::string("aquasim ") + aquasim::ProgramVersion() + " (" +
                                         aquasim::GitRevision() + ")");
   app.require_subcommand(1);
   app.fallthrough(false);

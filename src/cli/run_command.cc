@@ -27,8 +27,8 @@ int Run(const RunOptions& options, const std::string& command_line) {
       output.has_parent_path() ? output.parent_path() : std::filesystem::path(".");
   std::error_code error;
   if (!std::filesystem::is_directory(directory, error)) {
-    throw IoError("cannot write '" + options.output + "': directory '" +
-                  directory.string() + "' does not exist");
+    throw IoError("cannot write '" + options.output + "': directory '" + directory.string() +
+                  "' does not exist");
   }
   if (std::filesystem::is_directory(output, error)) {
     throw IoError("cannot write '" + options.output + "': it is a directory");
@@ -54,17 +54,14 @@ int Run(const RunOptions& options, const std::string& command_line) {
 
   const bool ok = result.status == sim::RunStatus::kOk;
   if (!options.quiet || !ok) {
-    std::cerr << config.name << ": run 0 (" << id << ") "
-              << sim::StatusName(result.status);
+    std::cerr << config.name << ": run 0 (" << id << ") " << sim::StatusName(result.status);
     if (!result.message.empty()) std::cerr << ": " << result.message;
     std::cerr << "\n";
   }
   if (!options.quiet) {
-    std::cerr << config.name << ": " << result.samples << " samples of "
-              << header.channels.size() << " signals, t = 0.."
-              << result.end_time << " s, " << result.stats.steps
-              << " steps in " << result.wall_time << " s -> " << options.output
-              << "\n";
+    std::cerr << config.name << ": " << result.samples << " samples of " << header.channels.size()
+              << " signals, t = 0.." << result.end_time << " s, " << result.stats.steps
+              << " steps in " << result.wall_time << " s -> " << options.output << "\n";
   }
   return ok ? kExitOk : kExitRunsFailed;
 }
@@ -73,23 +70,19 @@ int Run(const RunOptions& options, const std::string& command_line) {
 
 void AddRunCommand(CLI::App& app, int& exit_code, const std::string& command_line) {
   auto options = std::make_shared<RunOptions>();
-  CLI::App* run = app.add_subcommand(
-      "run",
-      "Run an experiment and write its results (HDF5).\n\n"
-      "The experiment file is checked completely first; on any error nothing\n"
-      "is written and the exit code is 2. Results go to a temporary file next\n"
-      "to OUTPUT that is renamed over OUTPUT only when complete.\n\n"
-      "  aquasim run experiments/thesis/fig6_5b.yaml -o fig6_5b.h5\n\n"
-      "Exit codes: 0 the run is ok, 1 it failed or did not complete\n"
-      "(see `aquasim info OUTPUT`), 2 bad input, 3 I/O error.");
-  run->add_option("experiment", options->experiment, "experiment file (YAML)")
-      ->required();
-  run->add_option("-o,--output", options->output, "results file to write (HDF5)")
-      ->required();
+  CLI::App* run =
+      app.add_subcommand("run",
+                         "Run an experiment and write its results (HDF5).\n\n"
+                         "The experiment file is checked completely first; on any error nothing\n"
+                         "is written and the exit code is 2. Results go to a temporary file next\n"
+                         "to OUTPUT that is renamed over OUTPUT only when complete.\n\n"
+                         "  aquasim run experiments/thesis/fig6_5b.yaml -o fig6_5b.h5\n\n"
+                         "Exit codes: 0 the run is ok, 1 it failed or did not complete\n"
+                         "(see `aquasim info OUTPUT`), 2 bad input, 3 I/O error.");
+  run->add_option("experiment", options->experiment, "experiment file (YAML)")->required();
+  run->add_option("-o,--output", options->output, "results file to write (HDF5)")->required();
   run->add_flag("-q,--quiet", options->quiet, "print only failures");
-  run->callback([options, &exit_code, command_line] {
-    exit_code = Run(*options, command_line);
-  });
+  run->callback([options, &exit_code, command_line] { exit_code = Run(*options, command_line); });
 }
 
 }  // namespace aquasim::cli

@@ -22,8 +22,7 @@ std::string Format(const SourceLocation& where, const std::string& key_path,
 
 }  // namespace
 
-InputError::InputError(SourceLocation where, std::string key_path,
-                       std::string message)
+InputError::InputError(SourceLocation where, std::string key_path, std::string message)
     : std::runtime_error(Format(where, key_path, message)),
       where_(std::move(where)),
       key_path_(std::move(key_path)),

@@ -15,10 +15,10 @@ namespace aquasim {
 
 // Documented process exit codes.
 enum ExitCode : int {
-  kExitOk = 0,           // every run succeeded
-  kExitRunsFailed = 1,   // the sweep completed but some runs failed
-  kExitBadInput = 2,     // bad experiment file, bad option, bad usage
-  kExitIoError = 3,      // a file could not be read or written
+  kExitOk = 0,          // every run succeeded
+  kExitRunsFailed = 1,  // the sweep completed but some runs failed
+  kExitBadInput = 2,    // bad experiment file, bad option, bad usage
+  kExitIoError = 3,     // a file could not be read or written
 };
 
 // Where a problem in an input file is: 1-based line and column (0 = unknown).
@@ -60,19 +60,17 @@ class IoError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-[[noreturn]] inline void DemandFailed(const char* condition, const char* file,
-                                      int line) {
-  std::fprintf(stderr, "aquasim: internal error: %s failed at %s:%d\n",
-               condition, file, line);
+[[noreturn]] inline void DemandFailed(const char* condition, const char* file, int line) {
+  std::fprintf(stderr, "aquasim: internal error: %s failed at %s:%d\n", condition, file, line);
   std::abort();
 }
 
 }  // namespace aquasim
 
 // Aborts with a message when a program invariant is broken (a bug, not input).
-#define AQUASIM_DEMAND(condition)                                   \
-  do {                                                              \
-    if (!(condition)) {                                             \
-      ::aquasim::DemandFailed(#condition, __FILE__, __LINE__);      \
-    }                                                               \
+#define AQUASIM_DEMAND(condition)                              \
+  do {                                                         \
+    if (!(condition)) {                                        \
+      ::aquasim::DemandFailed(#condition, __FILE__, __LINE__); \
+    }                                                          \
   } while (false)

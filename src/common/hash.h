@@ -20,8 +20,7 @@ inline std::uint64_t Fnv1a64(std::string_view text) {
 // 16 lower-case hex digits.
 inline std::string HexId(std::uint64_t value) {
   char buffer[17];
-  std::snprintf(buffer, sizeof(buffer), "%016llx",
-                static_cast<unsigned long long>(value));
+  std::snprintf(buffer, sizeof(buffer), "%016llx", static_cast<unsigned long long>(value));
   return buffer;
 }
 

@@ -66,28 +66,21 @@ class Archive {
  public:
   virtual ~Archive() = default;
 
-  virtual void Number(std::string_view name, double& value,
-                      const NumberSpec& spec) = 0;
-  virtual void Integer(std::string_view name, int& value,
-                       const IntegerSpec& spec) = 0;
-  virtual void Boolean(std::string_view name, bool& value,
-                       const FieldDoc& doc) = 0;
-  virtual void Text(std::string_view name, std::string& value,
-                    const FieldDoc& doc) = 0;
+  virtual void Number(std::string_view name, double& value, const NumberSpec& spec) = 0;
+  virtual void Integer(std::string_view name, int& value, const IntegerSpec& spec) = 0;
+  virtual void Boolean(std::string_view name, bool& value, const FieldDoc& doc) = 0;
+  virtual void Text(std::string_view name, std::string& value, const FieldDoc& doc) = 0;
   virtual void Keyword(std::string_view name, std::string& value,
-                       const std::vector<std::string>& choices,
-                       const FieldDoc& doc) = 0;
+                       const std::vector<std::string>& choices, const FieldDoc& doc) = 0;
   virtual void NumberList(std::string_view name, std::vector<double>& value,
                           const NumberListSpec& spec) = 0;
-  virtual void KeywordList(std::string_view name,
-                           std::vector<std::string>& value,
+  virtual void KeywordList(std::string_view name, std::vector<std::string>& value,
                            const KeywordListSpec& spec) = 0;
 
   // An enum stored as one of the given keywords.
   template <class E>
   void Choice(std::string_view name, E& value,
-              std::type_identity_t<
-                  std::initializer_list<std::pair<E, const char*>>> names,
+              std::type_identity_t<std::initializer_list<std::pair<E, const char*>>> names,
               const FieldDoc& doc) {
     std::vector<std::string> choices;
     std::string text;
@@ -114,8 +107,7 @@ class Archive {
   // alternative names itself with `static constexpr const char* kType` and
   // documents itself with `kDoc`.
   template <class... Ts>
-  void Variant(std::string_view name, std::variant<Ts...>& value,
-               const FieldDoc& doc) {
+  void Variant(std::string_view name, std::variant<Ts...>& value, const FieldDoc& doc) {
     const std::vector<std::string> types{std::string(Ts::kType)...};
     std::string selected = types[value.index()];
     if (!BeginVariant(name, doc, types, selected)) return;
@@ -127,8 +119,7 @@ class Archive {
           Emplace<0, Ts...>(value, i);
         }
       }
-      std::visit([this](auto& alternative) { VisitAlternative(alternative); },
-                 value);
+      std::visit([this](auto& alternative) { VisitAlternative(alternative); }, value);
     }
     EndVariant();
   }
@@ -140,8 +131,7 @@ class Archive {
   // `selected` is in/out: the active type; a reader replaces it with the
   // type read from the file. Returns false when the variant is to be skipped.
   virtual bool BeginVariant(std::string_view name, const FieldDoc& doc,
-                            const std::vector<std::string>& types,
-                            std::string& selected) = 0;
+                            const std::vector<std::string>& types, std::string& selected) = 0;
   virtual void BeginAlternative(std::string_view type, const char* doc) = 0;
   virtual void EndAlternative() = 0;
   virtual void EndVariant() = 0;

@@ -33,7 +33,10 @@ struct StopConfig {
     a.Number("time", time,
              {.doc = "simulated time at which the run stops; a command not "
                      "complete by then leaves the run 'incomplete'",
-              .unit = "s", .required = true, .min = 0.0, .max = 1e7,
+              .unit = "s",
+              .required = true,
+              .min = 0.0,
+              .max = 1e7,
               .min_exclusive = true});
     a.Boolean("at_completion", at_completion,
               {.doc = "stop as soon as the command completes (not for "
@@ -51,13 +54,15 @@ struct OutputConfig {
     a.Number("sample_period", sample_period,
              {.doc = "time between recorded samples; a whole number of "
                      "control periods",
-              .unit = "s", .min = 0.0, .max = 1e6, .min_exclusive = true});
+              .unit = "s",
+              .min = 0.0,
+              .max = 1e6,
+              .min_exclusive = true});
     a.KeywordList("signals", signals,
                   {.doc = "signals to record (empty: every signal of the "
                           "model); see docs/experiment-format.md"});
     a.Integer("compression", compression,
-              {.doc = "gzip level of the time-series datasets (0: none)",
-               .min = 0, .max = 9});
+              {.doc = "gzip level of the time-series datasets (0: none)", .min = 0, .max = 9});
   }
 };
 
@@ -72,13 +77,10 @@ struct ExperimentConfig {
 
   template <class A>
   void Visit(A& a) {
-    a.Text("name", name,
-           {.doc = "experiment name (default: the file name without .yaml)"});
+    a.Text("name", name, {.doc = "experiment name (default: the file name without .yaml)"});
     a.Text("description", description, {.doc = "free text"});
-    a.Variant("model", model,
-              {.doc = "the model and its parameters", .required = true});
-    a.Variant("command", command,
-              {.doc = "what drives the model", .required = true});
+    a.Variant("model", model, {.doc = "the model and its parameters", .required = true});
+    a.Variant("command", command, {.doc = "what drives the model", .required = true});
     a.Variant("integrator", integrator,
               {.doc = "the integrator (default: Euler, 1 step per control "
                       "period)"});

@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
-#include <system_error>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 
 #include "config/number_format.h"
 #include "config/yaml_reader.h"
@@ -52,19 +52,17 @@ void CheckExperiment(const ExperimentConfig& config, const YamlReader& reader) {
   const double period = ControlPeriod(config);
   if (WholeRatio(config.stop.time, period) < 0) {
     fail("stop.time", "stop time " + FormatNumber(config.stop.time) +
-                          " s is not a whole number of control periods (" +
-                          FormatNumber(period) + " s)");
+                          " s is not a whole number of control periods (" + FormatNumber(period) +
+                          " s)");
   }
   if (WholeRatio(config.output.sample_period, period) < 0) {
-    fail("output.sample_period",
-         "sample period " + FormatNumber(config.output.sample_period) +
-             " s is not a whole number of control periods (" +
-             FormatNumber(period) + " s)");
+    fail("output.sample_period", "sample period " + FormatNumber(config.output.sample_period) +
+                                     " s is not a whole number of control periods (" +
+                                     FormatNumber(period) + " s)");
   }
   if (config.stop.at_completion &&
       std::holds_alternative<joint_actuator::OpenLoopCommand>(config.command)) {
-    fail("stop.at_completion",
-         "an open_loop command never completes; remove at_completion");
+    fail("stop.at_completion", "an open_loop command never completes; remove at_completion");
   }
 
   // Recorded signals exist, and the recording fits in memory.
@@ -84,21 +82,18 @@ void CheckExperiment(const ExperimentConfig& config, const YamlReader& reader) {
   const double channels = config.output.signals.empty()
                               ? static_cast<double>(names.size())
                               : static_cast<double>(config.output.signals.size());
-  const double samples =
-      static_cast<double>(StopTicks(config) / TicksPerSample(config) + 1);
+  const double samples = static_cast<double>(StopTicks(config) / TicksPerSample(config) + 1);
   if (samples * channels > kMaxRecordedValues) {
-    fail("output.sample_period",
-         "a run would record " + FormatNumber(samples * channels) +
-             " values (more than " + FormatNumber(kMaxRecordedValues) +
-             "); use a longer sample period or fewer signals");
+    fail("output.sample_period", "a run would record " + FormatNumber(samples * channels) +
+                                     " values (more than " + FormatNumber(kMaxRecordedValues) +
+                                     "); use a longer sample period or fewer signals");
   }
 }
 
 }  // namespace
 
 double ControlPeriod(const ExperimentConfig& config) {
-  return std::visit([](const auto& model) { return model.control_period; },
-                    config.model);
+  return std::visit([](const auto& model) { return model.control_period; }, config.model);
 }
 
 long long StopTicks(const ExperimentConfig& config) {
@@ -109,14 +104,13 @@ long long TicksPerSample(const ExperimentConfig& config) {
   return WholeRatio(config.output.sample_period, ControlPeriod(config));
 }
 
-LoadedExperiment LoadExperimentText(const std::string& text,
-                                    const std::string& label) {
+LoadedExperiment LoadExperimentText(const std::string& text, const std::string& label) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw InputError(SourceLocation{label, e.mark.line + 1, e.mark.column + 1},
-                     "", "YAML syntax error: " + e.msg);
+    throw InputError(SourceLocation{label, e.mark.line + 1, e.mark.column + 1}, "",
+                     "YAML syntax error: " + e.msg);
   }
   LoadedExperiment loaded;
   loaded.source_path = label;
@@ -134,14 +128,12 @@ LoadedExperiment LoadExperimentText(const std::string& text,
 LoadedExperiment LoadExperiment(const std::string& path) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) {
-    throw InputError(SourceLocation{path, 0, 0}, "",
-                     "is a directory, not an experiment file");
+    throw InputError(SourceLocation{path, 0, 0}, "", "is a directory, not an experiment file");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw InputError(SourceLocation{path, 0, 0}, "",
-                     "cannot read the experiment file: " +
-                         std::generic_category().message(errno));
+                     "cannot read the experiment file: " + std::generic_category().message(errno));
   }
   std::ostringstream text;
   text << in.rdbuf();

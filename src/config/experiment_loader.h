@@ -20,8 +20,7 @@ struct LoadedExperiment {
 // Reads and checks `path`.
 LoadedExperiment LoadExperiment(const std::string& path);
 // Same for text already in memory; `label` names it in messages.
-LoadedExperiment LoadExperimentText(const std::string& text,
-                                    const std::string& label);
+LoadedExperiment LoadExperimentText(const std::string& text, const std::string& label);
 
 // Control ticks until stop.time and ticks per sample (checked by the loader).
 long long StopTicks(const ExperimentConfig& config);

@@ -16,14 +16,14 @@ class Json {
   using Object = std::vector<std::pair<std::string, Json>>;  // keeps order
 
   Json() : value_(nullptr) {}
-  Json(bool b) : value_(b) {}                       // NOLINT
-  Json(double d) : value_(d) {}                     // NOLINT
-  Json(long long i) : value_(i) {}                  // NOLINT
+  Json(bool b) : value_(b) {}                         // NOLINT
+  Json(double d) : value_(d) {}                       // NOLINT
+  Json(long long i) : value_(i) {}                    // NOLINT
   Json(int i) : value_(static_cast<long long>(i)) {}  // NOLINT
-  Json(const char* s) : value_(std::string(s)) {}   // NOLINT
-  Json(std::string s) : value_(std::move(s)) {}     // NOLINT
-  Json(Array a) : value_(std::move(a)) {}           // NOLINT
-  Json(Object o) : value_(std::move(o)) {}          // NOLINT
+  Json(const char* s) : value_(std::string(s)) {}     // NOLINT
+  Json(std::string s) : value_(std::move(s)) {}       // NOLINT
+  Json(Array a) : value_(std::move(a)) {}             // NOLINT
+  Json(Object o) : value_(std::move(o)) {}            // NOLINT
 
   static Json MakeObject() { return Json(Object{}); }
   static Json MakeArray() { return Json(Array{}); }
@@ -40,9 +40,7 @@ class Json {
 
  private:
   void DumpTo(std::string& out, int indent) const;
-  std::variant<std::nullptr_t, bool, double, long long, std::string, Array,
-               Object>
-      value_;
+  std::variant<std::nullptr_t, bool, double, long long, std::string, Array, Object> value_;
 };
 
 }  // namespace aquasim::config

@@ -15,8 +15,8 @@ Json SchemaWriter::Described(const char* doc, const char* unit) {
 }
 
 void SchemaWriter::AddBounds(Json& schema, const std::optional<double>& min,
-                             const std::optional<double>& max,
-                             bool min_exclusive, bool max_exclusive) {
+                             const std::optional<double>& max, bool min_exclusive,
+                             bool max_exclusive) {
   if (min) schema[min_exclusive ? "exclusiveMinimum" : "minimum"] = *min;
   if (max) schema[max_exclusive ? "exclusiveMaximum" : "maximum"] = *max;
 }
@@ -27,18 +27,15 @@ void SchemaWriter::Add(std::string_view name, bool required, Json schema) {
   if (required) frame.required_keys.emplace_back(name);
 }
 
-void SchemaWriter::Number(std::string_view name, double& value,
-                          const NumberSpec& spec) {
+void SchemaWriter::Number(std::string_view name, double& value, const NumberSpec& spec) {
   Json schema = Described(spec.doc, spec.unit);
   schema["type"] = "number";
-  AddBounds(schema, spec.min, spec.max, spec.min_exclusive,
-            spec.max_exclusive);
+  AddBounds(schema, spec.min, spec.max, spec.min_exclusive, spec.max_exclusive);
   if (!spec.required) schema["default"] = value;
   Add(name, spec.required, std::move(schema));
 }
 
-void SchemaWriter::Integer(std::string_view name, int& value,
-                           const IntegerSpec& spec) {
+void SchemaWriter::Integer(std::string_view name, int& value, const IntegerSpec& spec) {
   Json schema = Described(spec.doc, "");
   schema["type"] = "integer";
   schema["minimum"] = spec.min;
@@ -47,16 +44,14 @@ void SchemaWriter::Integer(std::string_view name, int& value,
   Add(name, spec.required, std::move(schema));
 }
 
-void SchemaWriter::Boolean(std::string_view name, bool& value,
-                           const FieldDoc& doc) {
+void SchemaWriter::Boolean(std::string_view name, bool& value, const FieldDoc& doc) {
   Json schema = Described(doc.doc, doc.unit);
   schema["type"] = "boolean";
   if (!doc.required) schema["default"] = value;
   Add(name, doc.required, std::move(schema));
 }
 
-void SchemaWriter::Text(std::string_view name, std::string& value,
-                        const FieldDoc& doc) {
+void SchemaWriter::Text(std::string_view name, std::string& value, const FieldDoc& doc) {
   Json schema = Described(doc.doc, doc.unit);
   schema["type"] = "string";
   if (!doc.required) schema["default"] = value;
@@ -64,8 +59,7 @@ void SchemaWriter::Text(std::string_view name, std::string& value,
 }
 
 void SchemaWriter::Keyword(std::string_view name, std::string& value,
-                           const std::vector<std::string>& choices,
-                           const FieldDoc& doc) {
+                           const std::vector<std::string>& choices, const FieldDoc& doc) {
   Json schema = Described(doc.doc, doc.unit);
   schema["type"] = "string";
   Json values = Json::MakeArray();
@@ -93,8 +87,7 @@ void SchemaWriter::NumberList(std::string_view name, std::vector<double>& value,
   Add(name, spec.required, std::move(schema));
 }
 
-void SchemaWriter::KeywordList(std::string_view name,
-                               std::vector<std::string>& value,
+void SchemaWriter::KeywordList(std::string_view name, std::vector<std::string>& value,
                                const KeywordListSpec& spec) {
   Json schema = Described(spec.doc, "");
   schema["type"] = "array";
@@ -134,8 +127,7 @@ SchemaWriter::Finished SchemaWriter::Pop() {
     for (const auto& key : frame.required_keys) required.Append(key);
     frame.object["required"] = std::move(required);
   }
-  return Finished{frame.name, frame.required,
-                  std::move(frame.object.AsObject())};
+  return Finished{frame.name, frame.required, std::move(frame.object.AsObject())};
 }
 
 bool SchemaWriter::BeginSection(std::string_view name, const FieldDoc& doc) {
@@ -149,13 +141,11 @@ void SchemaWriter::EndSection() {
 }
 
 bool SchemaWriter::BeginVariant(std::string_view name, const FieldDoc& doc,
-                                const std::vector<std::string>&,
-                                std::string&) {
+                                const std::vector<std::string>&, std::string&) {
   Json schema = Described(doc.doc, doc.unit);
   schema["type"] = "object";
   schema["oneOf"] = Json::MakeArray();
-  variants_.push_back(
-      VariantFrame{std::string(name), doc.required, std::move(schema)});
+  variants_.push_back(VariantFrame{std::string(name), doc.required, std::move(schema)});
   return true;
 }
 

@@ -27,16 +27,11 @@ class SchemaWriter final : public Archive {
     return schema;
   }
 
-  void Number(std::string_view name, double& value,
-              const NumberSpec& spec) override;
-  void Integer(std::string_view name, int& value,
-               const IntegerSpec& spec) override;
-  void Boolean(std::string_view name, bool& value,
-               const FieldDoc& doc) override;
-  void Text(std::string_view name, std::string& value,
-            const FieldDoc& doc) override;
-  void Keyword(std::string_view name, std::string& value,
-               const std::vector<std::string>& choices,
+  void Number(std::string_view name, double& value, const NumberSpec& spec) override;
+  void Integer(std::string_view name, int& value, const IntegerSpec& spec) override;
+  void Boolean(std::string_view name, bool& value, const FieldDoc& doc) override;
+  void Text(std::string_view name, std::string& value, const FieldDoc& doc) override;
+  void Keyword(std::string_view name, std::string& value, const std::vector<std::string>& choices,
                const FieldDoc& doc) override;
   void NumberList(std::string_view name, std::vector<double>& value,
                   const NumberListSpec& spec) override;
@@ -47,8 +42,7 @@ class SchemaWriter final : public Archive {
   bool BeginSection(std::string_view name, const FieldDoc& doc) override;
   void EndSection() override;
   bool BeginVariant(std::string_view name, const FieldDoc& doc,
-                    const std::vector<std::string>& types,
-                    std::string& selected) override;
+                    const std::vector<std::string>& types, std::string& selected) override;
   void BeginAlternative(std::string_view type, const char* doc) override;
   void EndAlternative() override;
   void EndVariant() override;
@@ -74,8 +68,7 @@ class SchemaWriter final : public Archive {
   void Add(std::string_view name, bool required, Json schema);
   static Json Described(const char* doc, const char* unit);
   static void AddBounds(Json& schema, const std::optional<double>& min,
-                        const std::optional<double>& max, bool min_exclusive,
-                        bool max_exclusive);
+                        const std::optional<double>& max, bool min_exclusive, bool max_exclusive);
 
   std::vector<Frame> stack_;
   // Variants under construction: their oneOf lists.

@@ -29,19 +29,13 @@ std::string JoinChoices(const std::vector<std::string>& choices) {
 }
 
 std::string RangeText(const NumberSpec& spec) {
-  std::string lo = spec.min ? (spec.min_exclusive ? "> " : ">= ") +
-                                  FormatNumber(*spec.min)
-                            : "";
-  std::string hi = spec.max ? (spec.max_exclusive ? "< " : "<= ") +
-                                  FormatNumber(*spec.max)
-                            : "";
+  std::string lo = spec.min ? (spec.min_exclusive ? "> " : ">= ") + FormatNumber(*spec.min) : "";
+  std::string hi = spec.max ? (spec.max_exclusive ? "< " : "<= ") + FormatNumber(*spec.max) : "";
   if (!lo.empty() && !hi.empty()) return lo + " and " + hi;
   return lo + hi;
 }
 
-bool IsPlainScalar(const YAML::Node& node) {
-  return node.IsScalar() && node.Tag() != "!";
-}
+bool IsPlainScalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() != "!"; }
 
 }  // namespace
 
@@ -53,16 +47,14 @@ std::size_t EditDistance(std::string_view a, std::string_view b) {
     row[0] = i;
     for (std::size_t j = 1; j <= b.size(); ++j) {
       const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1,
-                         diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
       diagonal = above;
     }
   }
   return row[b.size()];
 }
 
-std::string ClosestMatch(std::string_view word,
-                         const std::vector<std::string>& candidates) {
+std::string ClosestMatch(std::string_view word, const std::vector<std::string>& candidates) {
   std::string best;
   std::size_t best_distance = std::numeric_limits<std::size_t>::max();
   for (const auto& candidate : candidates) {
@@ -77,15 +69,13 @@ std::string ClosestMatch(std::string_view word,
   return best_distance <= allowed ? best : "";
 }
 
-YamlReader::YamlReader(std::string file, YAML::Node root)
-    : file_(std::move(file)) {
+YamlReader::YamlReader(std::string file, YAML::Node root) : file_(std::move(file)) {
   SourceLocation where{file_, 1, 1};
   if (!root.IsDefined() || root.IsNull()) {
     throw InputError(where, "", "the experiment file is empty");
   }
   if (!root.IsMap()) {
-    Fail(root, "", "expected a mapping of keys at the top level, got " +
-                       Describe(root));
+    Fail(root, "", "expected a mapping of keys at the top level, got " + Describe(root));
   }
   PushContext(root, "", where);
 }
@@ -109,8 +99,7 @@ std::string YamlReader::PathOf(std::string_view name) const {
 
 SourceLocation YamlReader::Where(const YAML::Node& node) const {
   const YAML::Mark mark = node.Mark();
-  if (mark.is_null()) return stack_.empty() ? SourceLocation{file_, 0, 0}
-                                            : stack_.back().where;
+  if (mark.is_null()) return stack_.empty() ? SourceLocation{file_, 0, 0} : stack_.back().where;
   return SourceLocation{file_, mark.line + 1, mark.column + 1};
 }
 
@@ -119,20 +108,17 @@ void YamlReader::Fail(const YAML::Node& node, const std::string& path,
   throw InputError(Where(node), path, message);
 }
 
-void YamlReader::PushContext(YAML::Node map, std::string path,
-                             SourceLocation where) {
+void YamlReader::PushContext(YAML::Node map, std::string path, SourceLocation where) {
   // Reject duplicate and non-scalar keys before anything is read from it.
   if (map.IsDefined() && map.IsMap()) {
     std::map<std::string, int> seen;
     for (const auto& entry : map) {
       const YAML::Node& key = entry.first;
-      const std::string key_path =
-          path.empty() ? key.Scalar() : path + "." + key.Scalar();
+      const std::string key_path = path.empty() ? key.Scalar() : path + "." + key.Scalar();
       if (!key.IsScalar()) {
         Fail(key, path, "keys must be plain words, got " + Describe(key));
       }
-      const auto [it, inserted] =
-          seen.emplace(key.Scalar(), key.Mark().line + 1);
+      const auto [it, inserted] = seen.emplace(key.Scalar(), key.Mark().line + 1);
       if (!inserted) {
         Fail(key, key_path,
              "duplicate key '" + key.Scalar() + "' (first given on line " +
@@ -152,12 +138,10 @@ void YamlReader::FinishContext() {
           context.declared.end()) {
         continue;
       }
-      const std::string key_path =
-          context.path.empty() ? key : context.path + "." + key;
+      const std::string key_path = context.path.empty() ? key : context.path + "." + key;
       const std::string guess = ClosestMatch(key, context.declared);
       std::string message = "unknown key '" + key + "'";
-      message += guess.empty() ? "; expected one of: " +
-                                     JoinChoices(context.declared)
+      message += guess.empty() ? "; expected one of: " + JoinChoices(context.declared)
                                : "; did you mean '" + guess + "'?";
       Fail(entry.first, key_path, message);
     }
@@ -172,8 +156,7 @@ YAML::Node YamlReader::Lookup(std::string_view name, bool required) {
     for (const auto& entry : context.map) {
       if (entry.first.Scalar() == name) {
         const YAML::Mark mark = entry.first.Mark();
-        locations_[PathOf(name)] =
-            SourceLocation{file_, mark.line + 1, mark.column + 1};
+        locations_[PathOf(name)] = SourceLocation{file_, mark.line + 1, mark.column + 1};
         return entry.second;
       }
     }
@@ -194,27 +177,23 @@ double YamlReader::ReadNumber(const YAML::Node& node, const std::string& path,
   if (!std::isfinite(value)) {
     Fail(node, path, "expected a finite number, got " + Describe(node));
   }
-  const bool below = spec.min && (spec.min_exclusive ? value <= *spec.min
-                                                     : value < *spec.min);
-  const bool above = spec.max && (spec.max_exclusive ? value >= *spec.max
-                                                     : value > *spec.max);
+  const bool below = spec.min && (spec.min_exclusive ? value <= *spec.min : value < *spec.min);
+  const bool above = spec.max && (spec.max_exclusive ? value >= *spec.max : value > *spec.max);
   if (below || above) {
     std::string unit = spec.unit[0] != '\0' ? std::string(" ") + spec.unit : "";
     Fail(node, path,
-         "value " + FormatNumber(value) + unit + " is out of range: must be " +
-             RangeText(spec) + unit);
+         "value " + FormatNumber(value) + unit + " is out of range: must be " + RangeText(spec) +
+             unit);
   }
   return value;
 }
 
-void YamlReader::Number(std::string_view name, double& value,
-                        const NumberSpec& spec) {
+void YamlReader::Number(std::string_view name, double& value, const NumberSpec& spec) {
   const YAML::Node node = Lookup(name, spec.required);
   if (node.IsDefined()) value = ReadNumber(node, PathOf(name), spec);
 }
 
-void YamlReader::Integer(std::string_view name, int& value,
-                         const IntegerSpec& spec) {
+void YamlReader::Integer(std::string_view name, int& value, const IntegerSpec& spec) {
   const YAML::Node node = Lookup(name, spec.required);
   if (!node.IsDefined()) return;
   const std::string path = PathOf(name);
@@ -230,8 +209,7 @@ void YamlReader::Integer(std::string_view name, int& value,
   value = static_cast<int>(parsed);
 }
 
-void YamlReader::Boolean(std::string_view name, bool& value,
-                         const FieldDoc& doc) {
+void YamlReader::Boolean(std::string_view name, bool& value, const FieldDoc& doc) {
   const YAML::Node node = Lookup(name, doc.required);
   if (!node.IsDefined()) return;
   if (!IsPlainScalar(node) || !YAML::convert<bool>::decode(node, value)) {
@@ -239,8 +217,7 @@ void YamlReader::Boolean(std::string_view name, bool& value,
   }
 }
 
-void YamlReader::Text(std::string_view name, std::string& value,
-                      const FieldDoc& doc) {
+void YamlReader::Text(std::string_view name, std::string& value, const FieldDoc& doc) {
   const YAML::Node node = Lookup(name, doc.required);
   if (!node.IsDefined()) return;
   if (!node.IsScalar()) {
@@ -249,28 +226,23 @@ void YamlReader::Text(std::string_view name, std::string& value,
   value = node.Scalar();
 }
 
-std::string YamlReader::ReadKeyword(
-    const YAML::Node& node, const std::string& path,
-    const std::vector<std::string>& choices) const {
+std::string YamlReader::ReadKeyword(const YAML::Node& node, const std::string& path,
+                                    const std::vector<std::string>& choices) const {
   if (!node.IsScalar()) {
-    Fail(node, path,
-         "expected one of " + JoinChoices(choices) + ", got " + Describe(node));
+    Fail(node, path, "expected one of " + JoinChoices(choices) + ", got " + Describe(node));
   }
   const std::string& word = node.Scalar();
-  if (choices.empty() ||
-      std::find(choices.begin(), choices.end(), word) != choices.end()) {
+  if (choices.empty() || std::find(choices.begin(), choices.end(), word) != choices.end()) {
     return word;
   }
   const std::string guess = ClosestMatch(word, choices);
   Fail(node, path,
-       "unknown value '" + word + "'" +
-           (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
+       "unknown value '" + word + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
            " Expected one of: " + JoinChoices(choices));
 }
 
 void YamlReader::Keyword(std::string_view name, std::string& value,
-                         const std::vector<std::string>& choices,
-                         const FieldDoc& doc) {
+                         const std::vector<std::string>& choices, const FieldDoc& doc) {
   const YAML::Node node = Lookup(name, doc.required);
   if (node.IsDefined()) value = ReadKeyword(node, PathOf(name), choices);
 }
@@ -286,11 +258,9 @@ void YamlReader::NumberList(std::string_view name, std::vector<double>& value,
   if (node.size() < spec.min_items || node.size() > spec.max_items) {
     Fail(node, path,
          "expected between " + std::to_string(spec.min_items) + " and " +
-             std::to_string(spec.max_items) + " numbers, got " +
-             std::to_string(node.size()));
+             std::to_string(spec.max_items) + " numbers, got " + std::to_string(node.size()));
   }
-  NumberSpec element{.doc = spec.doc, .unit = spec.unit, .min = spec.min,
-                     .max = spec.max};
+  NumberSpec element{.doc = spec.doc, .unit = spec.unit, .min = spec.min, .max = spec.max};
   std::vector<double> parsed;
   for (std::size_t i = 0; i < node.size(); ++i) {
     const std::string element_path = path + "[" + std::to_string(i) + "]";
@@ -300,8 +270,7 @@ void YamlReader::NumberList(std::string_view name, std::vector<double>& value,
   value = std::move(parsed);
 }
 
-void YamlReader::KeywordList(std::string_view name,
-                             std::vector<std::string>& value,
+void YamlReader::KeywordList(std::string_view name, std::vector<std::string>& value,
                              const KeywordListSpec& spec) {
   const YAML::Node node = Lookup(name, spec.required);
   if (!node.IsDefined()) return;
@@ -330,8 +299,7 @@ bool YamlReader::BeginSection(std::string_view name, const FieldDoc& doc) {
   }
   // An absent section is read as an empty one, so that its required keys
   // are still reported (at the enclosing section).
-  const SourceLocation where =
-      node.IsDefined() ? Where(node) : stack_.back().where;
+  const SourceLocation where = node.IsDefined() ? Where(node) : stack_.back().where;
   PushContext(node, path, where);
   return true;
 }
@@ -339,15 +307,14 @@ bool YamlReader::BeginSection(std::string_view name, const FieldDoc& doc) {
 void YamlReader::EndSection() { FinishContext(); }
 
 bool YamlReader::BeginVariant(std::string_view name, const FieldDoc& doc,
-                              const std::vector<std::string>& types,
-                              std::string& selected) {
+                              const std::vector<std::string>& types, std::string& selected) {
   const YAML::Node node = Lookup(name, doc.required);
   const std::string path = PathOf(name);
   if (!node.IsDefined()) return false;
   if (!node.IsMap()) {
     Fail(node, path,
-         "expected a mapping with a 'type' key (one of " + JoinChoices(types) +
-             "), got " + Describe(node));
+         "expected a mapping with a 'type' key (one of " + JoinChoices(types) + "), got " +
+             Describe(node));
   }
   PushContext(node, path, Where(node));
   const YAML::Node type = Lookup("type", true);

@@ -34,16 +34,11 @@ class YamlReader final : public Archive {
   // The location of a key path, or of its nearest enclosing key.
   SourceLocation Locate(const std::string& key_path) const;
 
-  void Number(std::string_view name, double& value,
-              const NumberSpec& spec) override;
-  void Integer(std::string_view name, int& value,
-               const IntegerSpec& spec) override;
-  void Boolean(std::string_view name, bool& value,
-               const FieldDoc& doc) override;
-  void Text(std::string_view name, std::string& value,
-            const FieldDoc& doc) override;
-  void Keyword(std::string_view name, std::string& value,
-               const std::vector<std::string>& choices,
+  void Number(std::string_view name, double& value, const NumberSpec& spec) override;
+  void Integer(std::string_view name, int& value, const IntegerSpec& spec) override;
+  void Boolean(std::string_view name, bool& value, const FieldDoc& doc) override;
+  void Text(std::string_view name, std::string& value, const FieldDoc& doc) override;
+  void Keyword(std::string_view name, std::string& value, const std::vector<std::string>& choices,
                const FieldDoc& doc) override;
   void NumberList(std::string_view name, std::vector<double>& value,
                   const NumberListSpec& spec) override;
@@ -54,8 +49,7 @@ class YamlReader final : public Archive {
   bool BeginSection(std::string_view name, const FieldDoc& doc) override;
   void EndSection() override;
   bool BeginVariant(std::string_view name, const FieldDoc& doc,
-                    const std::vector<std::string>& types,
-                    std::string& selected) override;
+                    const std::vector<std::string>& types, std::string& selected) override;
   void BeginAlternative(std::string_view, const char*) override {}
   void EndAlternative() override {}
   void EndVariant() override;
@@ -76,8 +70,7 @@ class YamlReader final : public Archive {
   SourceLocation Where(const YAML::Node& node) const;
   [[noreturn]] void Fail(const YAML::Node& node, const std::string& path,
                          const std::string& message) const;
-  double ReadNumber(const YAML::Node& node, const std::string& path,
-                    const NumberSpec& spec) const;
+  double ReadNumber(const YAML::Node& node, const std::string& path, const NumberSpec& spec) const;
   std::string ReadKeyword(const YAML::Node& node, const std::string& path,
                           const std::vector<std::string>& choices) const;
   void PushContext(YAML::Node map, std::string path, SourceLocation where);
@@ -92,7 +85,6 @@ class YamlReader final : public Archive {
 // Levenshtein distance, for did-you-mean suggestions.
 std::size_t EditDistance(std::string_view a, std::string_view b);
 // The closest of `candidates` to `word`, or "" when none is close.
-std::string ClosestMatch(std::string_view word,
-                         const std::vector<std::string>& candidates);
+std::string ClosestMatch(std::string_view word, const std::vector<std::string>& candidates);
 
 }  // namespace aquasim::config

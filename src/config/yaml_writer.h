@@ -23,16 +23,11 @@ class YamlWriter final : public Archive {
     return std::string(writer.out_.c_str()) + "\n";
   }
 
-  void Number(std::string_view name, double& value,
-              const NumberSpec& spec) override;
-  void Integer(std::string_view name, int& value,
-               const IntegerSpec& spec) override;
-  void Boolean(std::string_view name, bool& value,
-               const FieldDoc& doc) override;
-  void Text(std::string_view name, std::string& value,
-            const FieldDoc& doc) override;
-  void Keyword(std::string_view name, std::string& value,
-               const std::vector<std::string>& choices,
+  void Number(std::string_view name, double& value, const NumberSpec& spec) override;
+  void Integer(std::string_view name, int& value, const IntegerSpec& spec) override;
+  void Boolean(std::string_view name, bool& value, const FieldDoc& doc) override;
+  void Text(std::string_view name, std::string& value, const FieldDoc& doc) override;
+  void Keyword(std::string_view name, std::string& value, const std::vector<std::string>& choices,
                const FieldDoc& doc) override;
   void NumberList(std::string_view name, std::vector<double>& value,
                   const NumberListSpec& spec) override;
@@ -43,8 +38,7 @@ class YamlWriter final : public Archive {
   bool BeginSection(std::string_view name, const FieldDoc& doc) override;
   void EndSection() override;
   bool BeginVariant(std::string_view name, const FieldDoc& doc,
-                    const std::vector<std::string>& types,
-                    std::string& selected) override;
+                    const std::vector<std::string>& types, std::string& selected) override;
   void BeginAlternative(std::string_view, const char*) override {}
   void EndAlternative() override {}
   void EndVariant() override;

@@ -11,12 +11,10 @@ class ContinuousSystem {
   virtual ~ContinuousSystem() = default;
   virtual int StateSize() const = 0;
   // ẋ = f(t, x) with the mode and the controller's outputs held.
-  virtual void Derivatives(double t, const Eigen::VectorXd& x,
-                           Eigen::VectorXd& xdot) const = 0;
+  virtual void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const = 0;
   // Guard handling after one fixed explicit step from `before` to `after`,
   // the way the thesis listings apply it (e.g. the stick rule).
-  virtual void AfterFixedStep(const Eigen::VectorXd& before,
-                              Eigen::VectorXd& after) const {
+  virtual void AfterFixedStep(const Eigen::VectorXd& before, Eigen::VectorXd& after) const {
     (void)before;
     (void)after;
   }

@@ -3,9 +3,8 @@
 
 namespace aquasim::integrators {
 
-void ExplicitEuler::Advance(const ContinuousSystem& system, double t0,
-                            double t1, Eigen::VectorXd& x,
-                            IntegratorStats& stats) {
+void ExplicitEuler::Advance(const ContinuousSystem& system, double t0, double t1,
+                            Eigen::VectorXd& x, IntegratorStats& stats) {
   const double h = (t1 - t0) / substeps_;
   xdot_.resize(x.size());
   for (int i = 0; i < substeps_; ++i) {

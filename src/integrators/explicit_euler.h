@@ -20,15 +20,16 @@ struct EulerConfig {
     a.Integer("substeps", substeps,
               {.doc = "Euler steps per control period (dt = T_c/substeps); "
                       "1 is the thesis's scheme",
-               .min = 1, .max = 1000000});
+               .min = 1,
+               .max = 1000000});
   }
 };
 
 class ExplicitEuler final : public Integrator {
  public:
   explicit ExplicitEuler(int substeps) : substeps_(substeps) {}
-  void Advance(const ContinuousSystem& system, double t0, double t1,
-               Eigen::VectorXd& x, IntegratorStats& stats) override;
+  void Advance(const ContinuousSystem& system, double t0, double t1, Eigen::VectorXd& x,
+               IntegratorStats& stats) override;
 
  private:
   int substeps_;

@@ -18,8 +18,8 @@ struct IntegratorStats {
 class Integrator {
  public:
   virtual ~Integrator() = default;
-  virtual void Advance(const ContinuousSystem& system, double t0, double t1,
-                       Eigen::VectorXd& x, IntegratorStats& stats) = 0;
+  virtual void Advance(const ContinuousSystem& system, double t0, double t1, Eigen::VectorXd& x,
+                       IntegratorStats& stats) = 0;
 };
 
 }  // namespace aquasim::integrators

@@ -54,8 +54,7 @@ std::string StringDataset(hid_t file, const char* name) {
   if (!dataset.valid()) return "";
   const H5Handle type = VariableString();
   char* value = nullptr;
-  if (H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT,
-              &value) < 0 ||
+  if (H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &value) < 0 ||
       value == nullptr) {
     return "";
   }
@@ -74,15 +73,13 @@ hsize_t Length(hid_t dataset) {
 // Reads a whole 1-D compound table into rows of T, reclaiming its strings
 // after `convert` has copied them.
 template <class T, class Convert>
-void ReadTable(hid_t file, const char* name, hid_t type, const std::string& path,
-               Convert convert) {
+void ReadTable(hid_t file, const char* name, hid_t type, const std::string& path, Convert convert) {
   const H5Handle dataset(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose);
   if (!dataset.valid()) throw IoError(path + ": missing table /" + name);
   std::vector<T> rows(Length(dataset.get()));
   if (rows.empty()) return;
-  CheckH5(H5Dread(dataset.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT,
-                  rows.data()),
-          path, "table read");
+  CheckH5(H5Dread(dataset.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, rows.data()), path,
+          "table read");
   for (const T& row : rows) convert(row);
   const H5Handle space(H5Dget_space(dataset.get()), H5Sclose);
   H5Dvlen_reclaim(type, space.get(), H5P_DEFAULT, rows.data());
@@ -101,8 +98,7 @@ ResultsSummary ReadResultsSummary(const std::string& path) {
   if (H5Fis_hdf5(path.c_str()) <= 0) {
     throw IoError(path + ": not an HDF5 file (or truncated)");
   }
-  const H5Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT),
-                      H5Fclose);
+  const H5Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!file.valid()) throw IoError(path + ": cannot open (corrupted?)");
   const hid_t f = file.get();
 
@@ -113,15 +109,13 @@ ResultsSummary ReadResultsSummary(const std::string& path) {
   ResultsSummary summary;
   {
     const H5Handle attribute(H5Aopen(f, "layout_version", H5P_DEFAULT), H5Aclose);
-    CheckH5(H5Aread(CheckH5(attribute.get(), path, "layout_version open"),
-                    H5T_NATIVE_INT, &summary.layout_version),
+    CheckH5(H5Aread(CheckH5(attribute.get(), path, "layout_version open"), H5T_NATIVE_INT,
+                    &summary.layout_version),
             path, "layout_version read");
   }
   if (summary.layout_version != kLayoutVersion) {
-    throw IoError(path + ": results layout version " +
-                  std::to_string(summary.layout_version) +
-                  ", this aquasim reads version " +
-                  std::to_string(kLayoutVersion));
+    throw IoError(path + ": results layout version " + std::to_string(summary.layout_version) +
+                  ", this aquasim reads version " + std::to_string(kLayoutVersion));
   }
   summary.program_version = StringAttribute(f, "program_version");
   summary.git_revision = StringAttribute(f, "git_revision");
@@ -149,16 +143,15 @@ ResultsSummary ReadResultsSummary(const std::string& path) {
             H5T_NATIVE_UINT64);
   ReadTable<RunRowIn>(f, "runs", run_type.get(), path, [&](const RunRowIn& r) {
     summary.runs.push_back({r.index, r.id ? r.id : "", r.status ? r.status : "",
-                            r.message ? r.message : "", r.samples, r.end_time,
-                            r.steps, r.rhs_evaluations, 0.0});
+                            r.message ? r.message : "", r.samples, r.end_time, r.steps,
+                            r.rhs_evaluations, 0.0});
   });
   {
     const H5Handle dataset(H5Dopen2(f, "timing/wall_time", H5P_DEFAULT), H5Dclose);
     if (dataset.valid() && Length(dataset.get()) == summary.runs.size()) {
       std::vector<double> wall(summary.runs.size());
-      if (!wall.empty() &&
-          H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL,
-                  H5P_DEFAULT, wall.data()) >= 0) {
+      if (!wall.empty() && H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                                   wall.data()) >= 0) {
         for (std::size_t i = 0; i < wall.size(); ++i) summary.runs[i].wall_time = wall[i];
       }
     }
@@ -171,11 +164,9 @@ ResultsSummary ReadResultsSummary(const std::string& path) {
   H5Tinsert(event_type.get(), "kind", HOFFSET(EventRowIn, kind), string_type.get());
   H5Tinsert(event_type.get(), "index", HOFFSET(EventRowIn, index), H5T_NATIVE_INT32);
   H5Tinsert(event_type.get(), "value", HOFFSET(EventRowIn, value), H5T_NATIVE_DOUBLE);
-  ReadTable<EventRowIn>(f, "events", event_type.get(), path,
-                        [&](const EventRowIn& e) {
-                          summary.events.push_back(
-                              {e.run, e.time, e.kind ? e.kind : "", e.index, e.value});
-                        });
+  ReadTable<EventRowIn>(f, "events", event_type.get(), path, [&](const EventRowIn& e) {
+    summary.events.push_back({e.run, e.time, e.kind ? e.kind : "", e.index, e.value});
+  });
 
   // Signals with their units.
   {
@@ -187,8 +178,8 @@ ResultsSummary ReadResultsSummary(const std::string& path) {
     H5Gget_info(group.get(), &info);
     for (hsize_t i = 0; i < info.nlinks; ++i) {
       char name[256];
-      H5Lget_name_by_idx(group.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i,
-                         name, sizeof(name), H5P_DEFAULT);
+      H5Lget_name_by_idx(group.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof(name),
+                         H5P_DEFAULT);
       const H5Handle dataset(H5Dopen2(group.get(), name, H5P_DEFAULT), H5Dclose);
       summary.signals.push_back({name, StringAttribute(dataset.get(), "unit"),
                                  StringAttribute(dataset.get(), "description")});

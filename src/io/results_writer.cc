@@ -73,12 +73,11 @@ ResultsWriter::ResultsWriter(std::string final_path, const ResultsHeader& header
   temp_name.append(target.filename().string());
   temp_name.append(".tmp-").append(std::to_string(::getpid()));
   temp_path_ = (target.parent_path() / temp_name).string();
-  file_ = H5Handle(H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT,
-                             H5P_DEFAULT),
-                   H5Fclose);
+  file_ =
+      H5Handle(H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
   if (!file_.valid()) {
-    throw IoError("cannot create '" + temp_path_ + "' next to the output '" +
-                  final_path_ + "' (is the directory writable?)");
+    throw IoError("cannot create '" + temp_path_ + "' next to the output '" + final_path_ +
+                  "' (is the directory writable?)");
   }
   string_type_ = VariableString();
   WriteHeader(header);
@@ -97,37 +96,33 @@ void ResultsWriter::WriteHeader(const ResultsHeader& header) {
   const H5Handle group_plist = NoTimesPlist(H5P_GROUP_CREATE);
   const H5Handle scalar(H5Screate(H5S_SCALAR), H5Sclose);
 
-  const auto write_string_attribute = [&](hid_t object, const char* key,
-                                          const std::string& value) {
-    H5Handle attribute(H5Acreate2(object, key, string_type_.get(), scalar.get(),
-                                  H5P_DEFAULT, H5P_DEFAULT),
-                       H5Aclose);
+  const auto write_string_attribute = [&](hid_t object, const char* key, const std::string& value) {
+    H5Handle attribute(
+        H5Acreate2(object, key, string_type_.get(), scalar.get(), H5P_DEFAULT, H5P_DEFAULT),
+        H5Aclose);
     const char* data = value.c_str();
-    CheckH5(H5Awrite(CheckH5(attribute.get(), name, "attribute create"),
-                     string_type_.get(), &data),
+    CheckH5(H5Awrite(CheckH5(attribute.get(), name, "attribute create"), string_type_.get(), &data),
             name, "attribute write");
   };
-  const auto write_string_dataset = [&](hid_t parent, const char* key,
-                                        const std::string& value) {
+  const auto write_string_dataset = [&](hid_t parent, const char* key, const std::string& value) {
     const H5Handle plist = NoTimesPlist(H5P_DATASET_CREATE);
-    H5Handle dataset(H5Dcreate2(parent, key, string_type_.get(), scalar.get(),
-                                H5P_DEFAULT, plist.get(), H5P_DEFAULT),
+    H5Handle dataset(H5Dcreate2(parent, key, string_type_.get(), scalar.get(), H5P_DEFAULT,
+                                plist.get(), H5P_DEFAULT),
                      H5Dclose);
     const char* data = value.c_str();
-    CheckH5(H5Dwrite(CheckH5(dataset.get(), name, "dataset create"),
-                     string_type_.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &data),
+    CheckH5(H5Dwrite(CheckH5(dataset.get(), name, "dataset create"), string_type_.get(), H5S_ALL,
+                     H5S_ALL, H5P_DEFAULT, &data),
             name, "dataset write");
   };
 
   // Root attributes: format, layout version, provenance.
   write_string_attribute(file, "format", kFormatName);
   {
-    H5Handle attribute(H5Acreate2(file, "layout_version", H5T_STD_I32LE,
-                                  scalar.get(), H5P_DEFAULT, H5P_DEFAULT),
-                       H5Aclose);
+    H5Handle attribute(
+        H5Acreate2(file, "layout_version", H5T_STD_I32LE, scalar.get(), H5P_DEFAULT, H5P_DEFAULT),
+        H5Aclose);
     const int version = kLayoutVersion;
-    CheckH5(H5Awrite(attribute.get(), H5T_NATIVE_INT, &version), name,
-            "attribute write");
+    CheckH5(H5Awrite(attribute.get(), H5T_NATIVE_INT, &version), name, "attribute write");
   }
   write_string_attribute(file, "program_version", ProgramVersion());
   write_string_attribute(file, "git_revision", GitRevision());
@@ -136,8 +131,7 @@ void ResultsWriter::WriteHeader(const ResultsHeader& header) {
 
   // The experiment as given and as resolved.
   {
-    H5Handle group(H5Gcreate2(file, "experiment", H5P_DEFAULT,
-                              group_plist.get(), H5P_DEFAULT),
+    H5Handle group(H5Gcreate2(file, "experiment", H5P_DEFAULT, group_plist.get(), H5P_DEFAULT),
                    H5Gclose);
     CheckH5(group.get(), name, "group create");
     write_string_attribute(group.get(), "name", header.experiment_name);
@@ -170,17 +164,15 @@ void ResultsWriter::WriteHeader(const ResultsHeader& header) {
     const H5Handle space(H5Screate_simple(1, dims, max_dims), H5Sclose);
     const H5Handle plist = NoTimesPlist(H5P_DATASET_CREATE);
     H5Pset_chunk(plist.get(), 1, &chunk);
-    H5Handle dataset(H5Dcreate2(file, key, type, space.get(), H5P_DEFAULT,
-                                plist.get(), H5P_DEFAULT),
-                     H5Dclose);
+    H5Handle dataset(
+        H5Dcreate2(file, key, type, space.get(), H5P_DEFAULT, plist.get(), H5P_DEFAULT), H5Dclose);
     CheckH5(dataset.get(), name, "table create");
     return dataset;
   };
   runs_ = create_table("runs", run_type_.get(), 256);
   events_ = create_table("events", event_type_.get(), 1024);
   {
-    H5Handle group(H5Gcreate2(file, "timing", H5P_DEFAULT, group_plist.get(),
-                              H5P_DEFAULT),
+    H5Handle group(H5Gcreate2(file, "timing", H5P_DEFAULT, group_plist.get(), H5P_DEFAULT),
                    H5Gclose);
     wall_time_ = create_table("timing/wall_time", H5T_NATIVE_DOUBLE, 256);
   }
@@ -190,24 +182,22 @@ void ResultsWriter::WriteHeader(const ResultsHeader& header) {
     const hsize_t dims[1] = {static_cast<hsize_t>(header.max_samples)};
     const H5Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose);
     const H5Handle plist = NoTimesPlist(H5P_DATASET_CREATE);
-    H5Handle dataset(H5Dcreate2(file, "time", H5T_IEEE_F64LE, space.get(),
-                                H5P_DEFAULT, plist.get(), H5P_DEFAULT),
+    H5Handle dataset(H5Dcreate2(file, "time", H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, plist.get(),
+                                H5P_DEFAULT),
                      H5Dclose);
     std::vector<double> times(header.max_samples);
     for (std::size_t k = 0; k < times.size(); ++k) {
       times[k] = static_cast<double>(k) * header.sample_period;
     }
-    CheckH5(H5Dwrite(CheckH5(dataset.get(), name, "dataset create"),
-                     H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
-                     times.data()),
+    CheckH5(H5Dwrite(CheckH5(dataset.get(), name, "dataset create"), H5T_NATIVE_DOUBLE, H5S_ALL,
+                     H5S_ALL, H5P_DEFAULT, times.data()),
             name, "dataset write");
     write_string_attribute(dataset.get(), "unit", "s");
     write_string_attribute(dataset.get(), "description", "sample times");
   }
 
   // One [run, sample] dataset per signal, NaN-filled, chunked by run.
-  H5Handle signals(H5Gcreate2(file, "signals", H5P_DEFAULT, group_plist.get(),
-                              H5P_DEFAULT),
+  H5Handle signals(H5Gcreate2(file, "signals", H5P_DEFAULT, group_plist.get(), H5P_DEFAULT),
                    H5Gclose);
   CheckH5(signals.get(), name, "group create");
   const hsize_t dims[2] = {static_cast<hsize_t>(header.run_count),
@@ -223,9 +213,8 @@ void ResultsWriter::WriteHeader(const ResultsHeader& header) {
     H5Pset_deflate(plist.get(), static_cast<unsigned>(header.compression));
   }
   for (const sim::Channel& channel : header.channels) {
-    H5Handle dataset(H5Dcreate2(signals.get(), channel.name.c_str(),
-                                H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
-                                plist.get(), H5P_DEFAULT),
+    H5Handle dataset(H5Dcreate2(signals.get(), channel.name.c_str(), H5T_IEEE_F64LE, space.get(),
+                                H5P_DEFAULT, plist.get(), H5P_DEFAULT),
                      H5Dclose);
     CheckH5(dataset.get(), name, "signal dataset create");
     write_string_attribute(dataset.get(), "unit", channel.unit);
@@ -251,11 +240,9 @@ void ResultsWriter::AppendRunRow(std::uint64_t index, const std::string& id,
     const H5Handle file_space(H5Dget_space(dataset), H5Sclose);
     const hsize_t start[1] = {run_rows_};
     const hsize_t count[1] = {1};
-    H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count,
-                        nullptr);
+    H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr);
     const H5Handle memory_space(H5Screate_simple(1, count, nullptr), H5Sclose);
-    CheckH5(H5Dwrite(dataset, type, memory_space.get(), file_space.get(),
-                     H5P_DEFAULT, data),
+    CheckH5(H5Dwrite(dataset, type, memory_space.get(), file_space.get(), H5P_DEFAULT, data),
             final_path_, "table write");
   };
   append(runs_.get(), run_type_.get(), &row);
@@ -263,25 +250,22 @@ void ResultsWriter::AppendRunRow(std::uint64_t index, const std::string& id,
   ++run_rows_;
 }
 
-void ResultsWriter::AppendEvents(std::uint64_t index,
-                                 const sim::RunResult& result) {
+void ResultsWriter::AppendEvents(std::uint64_t index, const sim::RunResult& result) {
   if (result.events.empty()) return;
   std::vector<EventRow> rows;
   rows.reserve(result.events.size());
   for (const sim::Event& event : result.events) {
-    rows.push_back({index, event.time, event.kind.c_str(), event.index,
-                    event.value});
+    rows.push_back({index, event.time, event.kind.c_str(), event.index, event.value});
   }
   const hsize_t count[1] = {rows.size()};
   const hsize_t new_size[1] = {event_rows_ + rows.size()};
   CheckH5(H5Dset_extent(events_.get(), new_size), final_path_, "table extend");
   const H5Handle file_space(H5Dget_space(events_.get()), H5Sclose);
   const hsize_t start[1] = {event_rows_};
-  H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count,
-                      nullptr);
+  H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr);
   const H5Handle memory_space(H5Screate_simple(1, count, nullptr), H5Sclose);
-  CheckH5(H5Dwrite(events_.get(), event_type_.get(), memory_space.get(),
-                   file_space.get(), H5P_DEFAULT, rows.data()),
+  CheckH5(H5Dwrite(events_.get(), event_type_.get(), memory_space.get(), file_space.get(),
+                   H5P_DEFAULT, rows.data()),
           final_path_, "events write");
   event_rows_ += rows.size();
 }
@@ -299,10 +283,9 @@ void ResultsWriter::WriteRun(std::uint64_t index, const std::string& id,
   const H5Handle memory_space(H5Screate_simple(2, count, nullptr), H5Sclose);
   for (std::size_t c = 0; c < signals_.size(); ++c) {
     const H5Handle file_space(H5Dget_space(signals_[c].get()), H5Sclose);
-    H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count,
-                        nullptr);
-    CheckH5(H5Dwrite(signals_[c].get(), H5T_NATIVE_DOUBLE, memory_space.get(),
-                     file_space.get(), H5P_DEFAULT, result.columns[c].data()),
+    H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr);
+    CheckH5(H5Dwrite(signals_[c].get(), H5T_NATIVE_DOUBLE, memory_space.get(), file_space.get(),
+                     H5P_DEFAULT, result.columns[c].data()),
             final_path_, "signal write");
   }
 }

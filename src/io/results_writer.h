@@ -33,15 +33,13 @@ class ResultsWriter {
   ~ResultsWriter();
 
   // Stores run `index` (0-based, < run_count) with its id.
-  void WriteRun(std::uint64_t index, const std::string& id,
-                const sim::RunResult& result);
+  void WriteRun(std::uint64_t index, const std::string& id, const sim::RunResult& result);
   // Closes the file and moves it to the final path.
   void Commit();
 
  private:
   void WriteHeader(const ResultsHeader& header);
-  void AppendRunRow(std::uint64_t index, const std::string& id,
-                    const sim::RunResult& result);
+  void AppendRunRow(std::uint64_t index, const std::string& id, const sim::RunResult& result);
   void AppendEvents(std::uint64_t index, const sim::RunResult& result);
 
   std::string final_path_;

@@ -10,14 +10,12 @@
 namespace aquasim::runner {
 namespace {
 
-std::unique_ptr<sim::HybridModel> BuildModel(
-    const config::ExperimentConfig& config) {
+std::unique_ptr<sim::HybridModel> BuildModel(const config::ExperimentConfig& config) {
   const auto& params = std::get<config::JointActuatorModel>(config.model);
   return std::make_unique<joint_actuator::JointActuator>(params, config.command);
 }
 
-std::unique_ptr<integrators::Integrator> BuildIntegrator(
-    const config::ExperimentConfig& config) {
+std::unique_ptr<integrators::Integrator> BuildIntegrator(const config::ExperimentConfig& config) {
   const auto& euler = std::get<integrators::EulerConfig>(config.integrator);
   return std::make_unique<integrators::ExplicitEuler>(euler.substeps);
 }
@@ -27,10 +25,9 @@ std::vector<int> ChannelSelection(const config::ExperimentConfig& config,
                                   const std::vector<sim::Channel>& all) {
   std::vector<int> selection;
   for (std::size_t i = 0; i < all.size(); ++i) {
-    const bool wanted =
-        config.output.signals.empty() ||
-        std::find(config.output.signals.begin(), config.output.signals.end(),
-                  all[i].name) != config.output.signals.end();
+    const bool wanted = config.output.signals.empty() ||
+                        std::find(config.output.signals.begin(), config.output.signals.end(),
+                                  all[i].name) != config.output.signals.end();
     if (wanted) selection.push_back(static_cast<int>(i));
   }
   return selection;
@@ -42,8 +39,7 @@ const std::vector<sim::Channel>& ModelChannels(const config::ExperimentConfig&) 
 
 }  // namespace
 
-std::vector<sim::Channel> RecordedChannels(
-    const config::ExperimentConfig& config) {
+std::vector<sim::Channel> RecordedChannels(const config::ExperimentConfig& config) {
   const auto& all = ModelChannels(config);
   std::vector<sim::Channel> recorded;
   for (const int i : ChannelSelection(config, all)) {
@@ -53,9 +49,7 @@ std::vector<sim::Channel> RecordedChannels(
 }
 
 std::size_t MaxSamples(const config::ExperimentConfig& config) {
-  return static_cast<std::size_t>(config::StopTicks(config) /
-                                  config::TicksPerSample(config)) +
-         1;
+  return static_cast<std::size_t>(config::StopTicks(config) / config::TicksPerSample(config)) + 1;
 }
 
 sim::RunResult RunExperiment(const config::ExperimentConfig& config) {
@@ -65,8 +59,7 @@ sim::RunResult RunExperiment(const config::ExperimentConfig& config) {
   settings.ticks = config::StopTicks(config);
   settings.sample_every = config::TicksPerSample(config);
   settings.stop_at_completion = config.stop.at_completion;
-  return sim::Simulate(*model, *integrator, settings,
-                       ChannelSelection(config, model->Channels()));
+  return sim::Simulate(*model, *integrator, settings, ChannelSelection(config, model->Channels()));
 }
 
 }  // namespace aquasim::runner

@@ -9,14 +9,12 @@ namespace aquasim::sim {
 namespace {
 
 // A message naming the first non-finite state component.
-std::string NonFiniteMessage(const HybridModel& model, const Eigen::VectorXd& x,
-                             double t) {
+std::string NonFiniteMessage(const HybridModel& model, const Eigen::VectorXd& x, double t) {
   const std::vector<std::string> names = model.StateNames();
   for (int i = 0; i < x.size(); ++i) {
     if (!std::isfinite(x[i])) {
       char buffer[160];
-      std::snprintf(buffer, sizeof(buffer),
-                    "state %s became non-finite (%g) at t = %.6g s",
+      std::snprintf(buffer, sizeof(buffer), "state %s became non-finite (%g) at t = %.6g s",
                     names[static_cast<std::size_t>(i)].c_str(), x[i], t);
       return buffer;
     }
@@ -28,16 +26,18 @@ std::string NonFiniteMessage(const HybridModel& model, const Eigen::VectorXd& x,
 
 const char* StatusName(RunStatus status) {
   switch (status) {
-    case RunStatus::kOk: return "ok";
-    case RunStatus::kFailed: return "failed";
-    case RunStatus::kIncomplete: return "incomplete";
+    case RunStatus::kOk:
+      return "ok";
+    case RunStatus::kFailed:
+      return "failed";
+    case RunStatus::kIncomplete:
+      return "incomplete";
   }
   return "unknown";
 }
 
 RunResult Simulate(HybridModel& model, integrators::Integrator& integrator,
-                   const SimulationSettings& settings,
-                   const std::vector<int>& channels) {
+                   const SimulationSettings& settings, const std::vector<int>& channels) {
   const auto started = std::chrono::steady_clock::now();
   RunResult result;
   result.columns.resize(channels.size());
@@ -90,9 +90,8 @@ RunResult Simulate(HybridModel& model, integrators::Integrator& integrator,
       break;
     }
   }
-  result.wall_time = std::chrono::duration<double>(
-                         std::chrono::steady_clock::now() - started)
-                         .count();
+  result.wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
 }
 

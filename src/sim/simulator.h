@@ -22,9 +22,9 @@ struct SimulationSettings {
 
 struct RunResult {
   RunStatus status = RunStatus::kOk;
-  std::string message;        // why, when not ok
-  double end_time = 0.0;      // last simulated time [s]
-  std::size_t samples = 0;    // samples recorded
+  std::string message;                       // why, when not ok
+  double end_time = 0.0;                     // last simulated time [s]
+  std::size_t samples = 0;                   // samples recorded
   std::vector<std::vector<double>> columns;  // one per selected channel
   std::vector<Event> events;
   integrators::IntegratorStats stats;
@@ -34,7 +34,6 @@ struct RunResult {
 // Runs `model` from its initial state. `channels` selects, by index into
 // model.Channels(), the outputs to record.
 RunResult Simulate(HybridModel& model, integrators::Integrator& integrator,
-                   const SimulationSettings& settings,
-                   const std::vector<int>& channels);
+                   const SimulationSettings& settings, const std::vector<int>& channels);
 
 }  // namespace aquasim::sim

@@ -1,10 +1,11 @@
 // Brush drop (eq 4.27) and DC motor electrics (eqs 4.6-4.7) against
 // hand-computed values.
+#include "models/joint_actuator/brush_drop.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "models/joint_actuator/brush_drop.h"
 #include "models/joint_actuator/dc_motor.h"
 
 namespace aquasim::joint_actuator {
@@ -28,9 +29,9 @@ TEST(BrushDrop, MatchesTheListingsForm) {
   const MotorParams motor;
   for (const double vs : {0.01, 0.5, 1.0, 2.5, 10.0, 40.0, -0.3, -17.0}) {
     const double listing =
-        vs * (1.0 - (motor.brush_drop_max / std::abs(vs)) *
-                        (1.0 - std::exp(std::log(0.5) * std::abs(vs) /
-                                        motor.brush_drop_half_voltage)));
+        vs *
+        (1.0 - (motor.brush_drop_max / std::abs(vs)) *
+                   (1.0 - std::exp(std::log(0.5) * std::abs(vs) / motor.brush_drop_half_voltage)));
     EXPECT_NEAR(AppliedVoltage(motor, vs), listing, 1e-14 * std::max(1.0, std::abs(vs)))
         << "V_s = " << vs;
   }

@@ -12,15 +12,15 @@ namespace aquasim::config {
 namespace {
 
 const char* const kValid =
-    "model:\n"                           // 1
-    "  type: joint_actuator\n"           // 2
-    "  driver:\n"                        // 3
-    "    error_gain: 150\n"              // 4
-    "command:\n"                         // 5
-    "  type: move_list\n"                // 6
-    "  moves_rev: [0.25, 0.5]\n"         // 7
-    "stop:\n"                            // 8
-    "  time: 10\n";                      // 9
+    "model:\n"                    // 1
+    "  type: joint_actuator\n"    // 2
+    "  driver:\n"                 // 3
+    "    error_gain: 150\n"       // 4
+    "command:\n"                  // 5
+    "  type: move_list\n"         // 6
+    "  moves_rev: [0.25, 0.5]\n"  // 7
+    "stop:\n"                     // 8
+    "  time: 10\n";               // 9
 
 struct Expected {
   int line;
@@ -57,8 +57,7 @@ TEST(ExperimentLoader, AcceptsTheValidFile) {
 TEST(ExperimentLoader, UnknownKeyWithDidYouMean) {
   ExpectError(Replace(kValid, "    error_gain", "    eror_gain"),
               {4, 5, "model.driver.eror_gain", "did you mean 'error_gain'?"});
-  ExpectError(std::string(kValid) + "sweeep: {}\n",
-              {10, 1, "sweeep", "unknown key 'sweeep'"});
+  ExpectError(std::string(kValid) + "sweeep: {}\n", {10, 1, "sweeep", "unknown key 'sweeep'"});
 }
 
 TEST(ExperimentLoader, WrongType) {
@@ -77,8 +76,7 @@ TEST(ExperimentLoader, ValueOutOfRangeOrNotFinite) {
               {4, 17, "model.driver.error_gain", "out of range: must be >= 0"});
   ExpectError(Replace(kValid, "error_gain: 150", "error_gain: .nan"),
               {4, 17, "model.driver.error_gain", "finite"});
-  ExpectError(Replace(kValid, "time: 10", "time: 0"),
-              {9, 9, "stop.time", "must be > 0"});
+  ExpectError(Replace(kValid, "time: 10", "time: 0"), {9, 9, "stop.time", "must be > 0"});
 }
 
 TEST(ExperimentLoader, MissingRequiredKey) {
@@ -96,8 +94,9 @@ TEST(ExperimentLoader, UnknownTypeOfAVariant) {
 }
 
 TEST(ExperimentLoader, DuplicateKey) {
-  ExpectError(Replace(kValid, "    error_gain: 150\n", "    error_gain: 150\n    error_gain: 120\n"),
-              {5, 5, "model.driver.error_gain", "duplicate key"});
+  ExpectError(
+      Replace(kValid, "    error_gain: 150\n", "    error_gain: 150\n    error_gain: 120\n"),
+      {5, 5, "model.driver.error_gain", "duplicate key"});
 }
 
 TEST(ExperimentLoader, YamlSyntaxError) {

@@ -1,7 +1,8 @@
 // Friction with stick/slip (eqs 4.9-4.12) and the fixed-step stick rule.
+#include "models/joint_actuator/friction.h"
+
 #include <gtest/gtest.h>
 
-#include "models/joint_actuator/friction.h"
 #include "models/joint_actuator/joint_actuator_params.h"
 
 namespace aquasim::joint_actuator {

@@ -23,7 +23,7 @@ JointActuatorParams NoLoad() {
 }
 
 sim::RunResult SimulateJoint(const JointActuatorParams& params, const JointCommand& command,
-                   double stop_time, int substeps, long long sample_every = 1) {
+                             double stop_time, int substeps, long long sample_every = 1) {
   JointActuator model(params, command);
   integrators::ExplicitEuler euler(substeps);
   sim::SimulationSettings settings;
@@ -34,13 +34,24 @@ sim::RunResult SimulateJoint(const JointActuatorParams& params, const JointComma
   return sim::Simulate(model, euler, settings, all);
 }
 
-enum Column { kMotorPos, kMotorSpeed, kJointPos, kJointSpeed, kOrdered, kError,
-              kSource, kDemand, kApplied, kCurrent, kTorque };
+enum Column {
+  kMotorPos,
+  kMotorSpeed,
+  kJointPos,
+  kJointSpeed,
+  kOrdered,
+  kError,
+  kSource,
+  kDemand,
+  kApplied,
+  kCurrent,
+  kTorque
+};
 
 // Closed-form open-loop motion at constant V_s (ω > 0): J ω̇ = K_t(V_a − K_b ω)/R − Fc − Fv ω.
 struct FirstOrder {
-  double steady_speed;  // ω* [rad/s]
-  double time_constant; // J/(Fv + K_t K_b/R) [s]
+  double steady_speed;   // ω* [rad/s]
+  double time_constant;  // J/(Fv + K_t K_b/R) [s]
 };
 FirstOrder OpenLoopSolution(const JointActuatorParams& p, double source_voltage) {
   const ReflectedLoad r = ReflectToMotor(p.motor, p.gear, p.load);
@@ -58,8 +69,7 @@ TEST(JointActuator, NoLoadSteadySpeedMatchesClosedForm) {
   ASSERT_EQ(r.status, sim::RunStatus::kOk) << r.message;
   const double final_speed = r.columns[kMotorSpeed].back();
   EXPECT_NEAR(final_speed / exact.steady_speed, 1.0, 1e-6)
-      << "simulated " << final_speed << " rad/s, closed form "
-      << exact.steady_speed << " rad/s";
+      << "simulated " << final_speed << " rad/s, closed form " << exact.steady_speed << " rad/s";
   // The thesis motor's no-load speed, ~2596 RPM at the motor, 13 RPM at the joint.
   EXPECT_NEAR(units::RadPerSecToRpm(exact.steady_speed), 2596.0, 1.0);
   EXPECT_NEAR(r.columns[kJointSpeed].back(), final_speed / 200.0, 1e-12);
@@ -131,8 +141,7 @@ TEST(JointActuator, CoastingShaftSticksAtZeroWithoutChatter) {
 class EnergyMeter final : public integrators::ContinuousSystem {
  public:
   EnergyMeter(const JointActuator& model, const JointActuatorParams& p, double h)
-      : model_(model), p_(p), h_(h),
-        reflected_(ReflectToMotor(p.motor, p.gear, p.load)) {}
+      : model_(model), p_(p), h_(h), reflected_(ReflectToMotor(p.motor, p.gear, p.load)) {}
   int StateSize() const override { return 2; }
   void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override {
     model_.Derivatives(t, x, xdot);
@@ -151,8 +160,7 @@ class EnergyMeter final : public integrators::ContinuousSystem {
   void AfterFixedStep(const Eigen::VectorXd& before, Eigen::VectorXd& after) const override {
     model_.AfterFixedStep(before, after);
   }
-  mutable double electrical_in = 0, resistive = 0, mechanical = 0, frictional = 0,
-                 euler_bound = 0;
+  mutable double electrical_in = 0, resistive = 0, mechanical = 0, frictional = 0, euler_bound = 0;
 
  private:
   const JointActuator& model_;
@@ -180,8 +188,12 @@ EnergyAccount MeasureEnergy(const JointActuatorParams& p, const JointCommand& co
     euler.Advance(meter, t, t + p.control_period, x, stats);
   }
   const double inertia = ReflectToMotor(p.motor, p.gear, p.load).inertia;
-  return {0.5 * inertia * x[1] * x[1], meter.electrical_in, meter.resistive,
-          meter.mechanical, meter.frictional, meter.euler_bound};
+  return {0.5 * inertia * x[1] * x[1],
+          meter.electrical_in,
+          meter.resistive,
+          meter.mechanical,
+          meter.frictional,
+          meter.euler_bound};
 }
 
 TEST(JointActuator, EnergyBalanceWithAPhysicalMotor) {
@@ -236,8 +248,8 @@ TEST(JointActuator, DriverIsASampledControllerWithTheListingsSigns) {
     const double held = r.columns[kSource][k - 1];
     const double current = (AppliedVoltage(p.motor, held) - p.motor.back_emf_constant * w) /
                            p.motor.armature_resistance;
-    const double demand = d.error_gain * r.columns[kError][k] -
-                          d.velocity_gain * d.fv_gain * w + d.current_gain * current;
+    const double demand = d.error_gain * r.columns[kError][k] - d.velocity_gain * d.fv_gain * w +
+                          d.current_gain * current;
     ASSERT_NEAR(r.columns[kDemand][k], demand, 1e-9 * std::max(1.0, std::abs(demand)))
         << "tick " << k;
     ASSERT_EQ(r.columns[kSource][k], std::clamp(demand, -75.0, 75.0)) << "tick " << k;

@@ -1,11 +1,10 @@
 // The command sequencer against the listing's move-joint / run-joint loops:
 // order entry in 0.015 rev pieces with the remainder last, the completion
 // test, the next move starting at the completing tick, time-outs.
-#include "models/joint_actuator/joint_command_sequencer.h"
-
 #include <gtest/gtest.h>
 
 #include "common/units.h"
+#include "models/joint_actuator/joint_command_sequencer.h"
 
 namespace aquasim::joint_actuator {
 namespace {

@@ -14,8 +14,7 @@ inline double AppliedVoltage(const MotorParams& motor, double source_voltage) {
   if (source_voltage == 0.0) return 0.0;
   const double magnitude = std::abs(source_voltage);
   const double drop =
-      motor.brush_drop_max *
-      (1.0 - std::exp2(-magnitude / motor.brush_drop_half_voltage));
+      motor.brush_drop_max * (1.0 - std::exp2(-magnitude / motor.brush_drop_half_voltage));
   return std::copysign(magnitude - drop, source_voltage);
 }
 

@@ -9,8 +9,7 @@ namespace aquasim::joint_actuator {
 // Armature current [A] for armature voltage [V] and motor speed [rad/s].
 inline double ArmatureCurrent(const MotorParams& motor, double applied_voltage,
                               double motor_speed) {
-  return (applied_voltage - motor.back_emf_constant * motor_speed) /
-         motor.armature_resistance;
+  return (applied_voltage - motor.back_emf_constant * motor_speed) / motor.armature_resistance;
 }
 
 // Developed torque [N·m] for armature current [A].

@@ -26,10 +26,9 @@ inline double FrictionLoss(const Friction& f, double speed, double torque) {
 // Speed after a fixed step from `speed_before` to `speed_after` under the
 // driving torque `torque` held over the step: zero if the step crossed or
 // reached zero and friction can hold the shaft (stick).
-inline double StickRule(const Friction& f, double speed_before,
-                        double speed_after, double torque) {
-  const bool reversed = (speed_before > 0.0 && speed_after < 0.0) ||
-                        (speed_before < 0.0 && speed_after > 0.0);
+inline double StickRule(const Friction& f, double speed_before, double speed_after, double torque) {
+  const bool reversed =
+      (speed_before > 0.0 && speed_after < 0.0) || (speed_before < 0.0 && speed_after > 0.0);
   if (reversed && std::abs(torque) <= f.coulomb) return 0.0;
   return speed_after;
 }

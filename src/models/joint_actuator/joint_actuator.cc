@@ -24,24 +24,20 @@ const std::vector<sim::Channel>& JointActuator::OutputChannels() {
   return channels;
 }
 
-JointActuator::JointActuator(const JointActuatorParams& params,
-                             const JointCommand& command)
+JointActuator::JointActuator(const JointActuatorParams& params, const JointCommand& command)
     : params_(params),
       reflected_(ReflectToMotor(params.motor, params.gear, params.load)),
       friction_{reflected_.coulomb_friction, reflected_.viscous_friction},
       sequencer_(command, params.control_period) {}
 
-Eigen::VectorXd JointActuator::InitialState() const {
-  return Eigen::VectorXd::Zero(2);
-}
+Eigen::VectorXd JointActuator::InitialState() const { return Eigen::VectorXd::Zero(2); }
 
 std::vector<std::string> JointActuator::StateNames() const {
   return {"motor_position", "motor_speed"};
 }
 
 double JointActuator::Current(double motor_speed) const {
-  return ArmatureCurrent(params_.motor,
-                         AppliedVoltage(params_.motor, source_voltage_),
+  return ArmatureCurrent(params_.motor, AppliedVoltage(params_.motor, source_voltage_),
                          motor_speed);
 }
 
@@ -49,8 +45,7 @@ double JointActuator::DrivingTorque(double motor_speed) const {
   return DevelopedTorque(params_.motor, Current(motor_speed));
 }
 
-void JointActuator::Derivatives(double, const Eigen::VectorXd& x,
-                                Eigen::VectorXd& xdot) const {
+void JointActuator::Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const {
   const double speed = x[kMotorSpeed];
   const double torque = DrivingTorque(speed);
   const double loss = FrictionLoss(friction_, speed, torque);
@@ -58,26 +53,22 @@ void JointActuator::Derivatives(double, const Eigen::VectorXd& x,
   xdot[kMotorSpeed] = (torque - loss) / reflected_.inertia;
 }
 
-void JointActuator::AfterFixedStep(const Eigen::VectorXd& before,
-                                   Eigen::VectorXd& after) const {
-  after[kMotorSpeed] =
-      StickRule(friction_, before[kMotorSpeed], after[kMotorSpeed],
-                DrivingTorque(before[kMotorSpeed]));
+void JointActuator::AfterFixedStep(const Eigen::VectorXd& before, Eigen::VectorXd& after) const {
+  after[kMotorSpeed] = StickRule(friction_, before[kMotorSpeed], after[kMotorSpeed],
+                                 DrivingTorque(before[kMotorSpeed]));
 }
 
 sim::TickReport JointActuator::ControlTick(double t, const Eigen::VectorXd& x,
                                            std::vector<sim::Event>& events) {
   const double n = params_.gear.ratio;
-  const ShaftState shaft{x[kMotorPosition] / n, x[kMotorSpeed] / n,
-                         x[kMotorSpeed]};
+  const ShaftState shaft{x[kMotorPosition] / n, x[kMotorSpeed] / n, x[kMotorSpeed]};
   const sim::TickReport report = sequencer_.Tick(t, shaft, counter_, events);
   if (sequencer_.open_loop()) {
     source_voltage_ = driver_demand_ = sequencer_.open_loop_voltage();
     return report;
   }
-  const DriverOutput drive =
-      DriveVoltage(params_.driver, counter_.Count(shaft.joint_position),
-                   shaft.motor_speed, Current(shaft.motor_speed));
+  const DriverOutput drive = DriveVoltage(params_.driver, counter_.Count(shaft.joint_position),
+                                          shaft.motor_speed, Current(shaft.motor_speed));
   source_voltage_ = drive.source_voltage;
   driver_demand_ = drive.demand;
   return report;

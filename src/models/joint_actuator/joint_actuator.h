@@ -45,15 +45,11 @@ class JointActuator final : public sim::HybridModel {
   std::vector<std::string> StateNames() const override;
   double ControlPeriod() const override { return params_.control_period; }
   bool HasCompletion() const override { return !sequencer_.open_loop(); }
-  void Derivatives(double t, const Eigen::VectorXd& x,
-                   Eigen::VectorXd& xdot) const override;
-  void AfterFixedStep(const Eigen::VectorXd& before,
-                      Eigen::VectorXd& after) const override;
+  void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override;
+  void AfterFixedStep(const Eigen::VectorXd& before, Eigen::VectorXd& after) const override;
   sim::TickReport ControlTick(double t, const Eigen::VectorXd& x,
                               std::vector<sim::Event>& events) override;
-  const std::vector<sim::Channel>& Channels() const override {
-    return OutputChannels();
-  }
+  const std::vector<sim::Channel>& Channels() const override { return OutputChannels(); }
   void Outputs(double t, const Eigen::VectorXd& x, double* y) const override;
   std::string Progress() const override { return sequencer_.Progress(); }
 

@@ -12,14 +12,12 @@ namespace aquasim::joint_actuator {
 void JointActuatorParams::Validate() const {
   // Eq 4.27's drop grows fastest at V_s = 0, with slope V_bd,max·ln2/V_bd,half;
   // above 1 the drop would exceed the source voltage and reverse V_a.
-  const double slope =
-      motor.brush_drop_max * std::numbers::ln2 / motor.brush_drop_half_voltage;
+  const double slope = motor.brush_drop_max * std::numbers::ln2 / motor.brush_drop_half_voltage;
   if (slope > 1.0) {
-    throw InvalidParameter(
-        "motor.brush_drop_max",
-        "brush drop would exceed the source voltage at low voltage "
-        "(brush_drop_max*ln2/brush_drop_half_voltage = " +
-            std::to_string(slope) + " > 1)");
+    throw InvalidParameter("motor.brush_drop_max",
+                           "brush drop would exceed the source voltage at low voltage "
+                           "(brush_drop_max*ln2/brush_drop_half_voltage = " +
+                               std::to_string(slope) + " > 1)");
   }
 }
 
@@ -31,8 +29,7 @@ ReflectedLoad ReflectToMotor(const MotorParams& motor, const GearParams& gear,
   return ReflectedLoad{
       .inertia = motor.inertia + load.inertia / (n * n),
       .coulomb_friction = motor.coulomb_friction + load.coulomb_friction / n,
-      .viscous_friction =
-          motor.viscous_friction + load.viscous_friction / viscous_divisor,
+      .viscous_friction = motor.viscous_friction + load.viscous_friction / viscous_divisor,
   };
 }
 

@@ -29,43 +29,56 @@ namespace aquasim::joint_actuator {
 enum class ViscousReflection { kPhysical, kListing };
 
 struct MotorParams {
-  double inertia = 0.0005;              // J_m [kg·m²]
-  double coulomb_friction = 0.0075;     // Fc_m [N·m]
-  double viscous_friction = 0.00004;    // Fv_m [N·m·s/rad]
-  double torque_constant = 0.005;       // K_t [N·m/A]
-  double back_emf_constant = 0.255;     // K_b [V·s/rad]
-  double armature_resistance = 1.0;     // R_a [Ω]
-  double brush_drop_max = 2.0;          // V_bd,max [V]
-  double brush_drop_half_voltage = 3.0; // V_bd,half [V]
+  double inertia = 0.0005;               // J_m [kg·m²]
+  double coulomb_friction = 0.0075;      // Fc_m [N·m]
+  double viscous_friction = 0.00004;     // Fv_m [N·m·s/rad]
+  double torque_constant = 0.005;        // K_t [N·m/A]
+  double back_emf_constant = 0.255;      // K_b [V·s/rad]
+  double armature_resistance = 1.0;      // R_a [Ω]
+  double brush_drop_max = 2.0;           // V_bd,max [V]
+  double brush_drop_half_voltage = 3.0;  // V_bd,half [V]
 
   template <class A>
   void Visit(A& a) {
     a.Number("inertia", inertia,
-             {.doc = "rotor inertia J_m", .unit = "kg*m^2", .min = 0.0,
-              .max = 1e3, .min_exclusive = true});
-    a.Number("coulomb_friction", coulomb_friction,
-             {.doc = "Coulomb (constant) friction torque Fc_m", .unit = "N*m",
-              .min = 0.0, .max = 1e4});
-    a.Number("viscous_friction", viscous_friction,
-             {.doc = "viscous friction coefficient Fv_m",
-              .unit = "N*m*s/rad", .min = 0.0, .max = 1e4});
+             {.doc = "rotor inertia J_m",
+              .unit = "kg*m^2",
+              .min = 0.0,
+              .max = 1e3,
+              .min_exclusive = true});
+    a.Number(
+        "coulomb_friction", coulomb_friction,
+        {.doc = "Coulomb (constant) friction torque Fc_m", .unit = "N*m", .min = 0.0, .max = 1e4});
+    a.Number(
+        "viscous_friction", viscous_friction,
+        {.doc = "viscous friction coefficient Fv_m", .unit = "N*m*s/rad", .min = 0.0, .max = 1e4});
     a.Number("torque_constant", torque_constant,
-             {.doc = "torque constant K_t (eq 4.4)", .unit = "N*m/A",
-              .min = 0.0, .max = 1e4, .min_exclusive = true});
+             {.doc = "torque constant K_t (eq 4.4)",
+              .unit = "N*m/A",
+              .min = 0.0,
+              .max = 1e4,
+              .min_exclusive = true});
     a.Number("back_emf_constant", back_emf_constant,
-             {.doc = "back-EMF constant K_b (eq 4.5)", .unit = "V*s/rad",
-              .min = 0.0, .max = 1e4});
+             {.doc = "back-EMF constant K_b (eq 4.5)", .unit = "V*s/rad", .min = 0.0, .max = 1e4});
     a.Number("armature_resistance", armature_resistance,
-             {.doc = "armature resistance R_a (eq 4.6)", .unit = "ohm",
-              .min = 0.0, .max = 1e6, .min_exclusive = true});
+             {.doc = "armature resistance R_a (eq 4.6)",
+              .unit = "ohm",
+              .min = 0.0,
+              .max = 1e6,
+              .min_exclusive = true});
     a.Number("brush_drop_max", brush_drop_max,
              {.doc = "brush drop approached at high source voltage, "
                      "V_bd,max (eq 4.27)",
-              .unit = "V", .min = 0.0, .max = 1e3});
+              .unit = "V",
+              .min = 0.0,
+              .max = 1e3});
     a.Number("brush_drop_half_voltage", brush_drop_half_voltage,
              {.doc = "source voltage at which the brush drop is half of its "
                      "maximum, V_bd,half (eq 4.27)",
-              .unit = "V", .min = 0.0, .max = 1e4, .min_exclusive = true});
+              .unit = "V",
+              .min = 0.0,
+              .max = 1e4,
+              .min_exclusive = true});
   }
 };
 
@@ -78,10 +91,10 @@ struct GearParams {
     a.Number("ratio", ratio,
              {.doc = "reduction ratio n = motor angle / joint angle "
                      "(eqs 4.15-4.18)",
-              .min = 1.0, .max = 1e5});
+              .min = 1.0,
+              .max = 1e5});
     a.Choice("viscous_reflection", viscous_reflection,
-             {{ViscousReflection::kPhysical, "physical"},
-              {ViscousReflection::kListing, "listing"}},
+             {{ViscousReflection::kPhysical, "physical"}, {ViscousReflection::kListing, "listing"}},
              {.doc = "reflection of the load's viscous friction to the motor: "
                      "physical = Fv_L/n^2; listing = Fv_L/n, as the thesis's "
                      "Lisp code did for Chapter VI"});
@@ -95,15 +108,19 @@ struct LoadParams {
 
   template <class A>
   void Visit(A& a) {
-    a.Number("inertia", inertia,
-             {.doc = "load inertia J_L at the joint shaft", .unit = "kg*m^2",
-              .min = 0.0, .max = 1e6});
+    a.Number(
+        "inertia", inertia,
+        {.doc = "load inertia J_L at the joint shaft", .unit = "kg*m^2", .min = 0.0, .max = 1e6});
     a.Number("coulomb_friction", coulomb_friction,
              {.doc = "load Coulomb friction Fc_L at the joint shaft",
-              .unit = "N*m", .min = 0.0, .max = 1e6});
+              .unit = "N*m",
+              .min = 0.0,
+              .max = 1e6});
     a.Number("viscous_friction", viscous_friction,
              {.doc = "load viscous friction Fv_L at the joint shaft",
-              .unit = "N*m*s/rad", .min = 0.0, .max = 1e6});
+              .unit = "N*m*s/rad",
+              .min = 0.0,
+              .max = 1e6});
   }
 };
 
@@ -120,22 +137,32 @@ struct DriverParams {
     a.Number("error_gain", error_gain,
              {.doc = "gain G_e on the pulse counter's position error "
                      "(eq 3.4)",
-              .unit = "V/rad", .min = 0.0, .max = 1e6});
+              .unit = "V/rad",
+              .min = 0.0,
+              .max = 1e6});
     a.Number("velocity_gain", velocity_gain,
              {.doc = "gain G_v on the F/V converter's speed voltage "
                      "(degenerative feedback)",
-              .min = 0.0, .max = 1e4});
+              .min = 0.0,
+              .max = 1e4});
     a.Number("current_gain", current_gain,
              {.doc = "gain G_i on the armature current (regenerative "
                      "feedback)",
-              .unit = "V/A", .min = 0.0, .max = 1e4});
+              .unit = "V/A",
+              .min = 0.0,
+              .max = 1e4});
     a.Number("voltage_limit", voltage_limit,
              {.doc = "driver output clip: V_s is limited to +-voltage_limit",
-              .unit = "V", .min = 0.0, .max = 1e5, .min_exclusive = true});
+              .unit = "V",
+              .min = 0.0,
+              .max = 1e5,
+              .min_exclusive = true});
     a.Number("fv_gain", fv_gain,
              {.doc = "F/V converter gain k_fv (thesis: 0.003 V per motor "
                      "RPM)",
-              .unit = "V*s/rad", .min = 0.0, .max = 1e3});
+              .unit = "V*s/rad",
+              .min = 0.0,
+              .max = 1e3});
   }
 };
 
@@ -158,7 +185,9 @@ struct JointActuatorParams {
              {.doc = "period T_c of the sampled controller: pulse counter "
                      "entry, completion checks and driver voltage are "
                      "updated once per period",
-              .unit = "s", .min = 1e-7, .max = 1.0});
+              .unit = "s",
+              .min = 1e-7,
+              .max = 1.0});
   }
 
   // Rejects parameter combinations no single range can catch; throws

@@ -9,8 +9,7 @@
 namespace aquasim::joint_actuator {
 namespace {
 
-std::string Printf(const char* format, double a, double b = 0.0,
-                   double c = 0.0, double d = 0.0) {
+std::string Printf(const char* format, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
   char buffer[256];
   std::snprintf(buffer, sizeof(buffer), format, a, b, c, d);
   return buffer;
@@ -18,8 +17,7 @@ std::string Printf(const char* format, double a, double b = 0.0,
 
 }  // namespace
 
-JointCommandSequencer::JointCommandSequencer(const JointCommand& command,
-                                             double control_period)
+JointCommandSequencer::JointCommandSequencer(const JointCommand& command, double control_period)
     : control_period_(control_period) {
   if (const auto* list = std::get_if<MoveListCommand>(&command)) {
     kind_ = Kind::kMoves;
@@ -27,8 +25,7 @@ JointCommandSequencer::JointCommandSequencer(const JointCommand& command,
     settings_ = list->settings;
   } else if (const auto* repeat = std::get_if<RepeatMoveCommand>(&command)) {
     kind_ = Kind::kMoves;
-    moves_.assign(static_cast<std::size_t>(repeat->repeat),
-                  units::RevToRad(repeat->move_rev));
+    moves_.assign(static_cast<std::size_t>(repeat->repeat), units::RevToRad(repeat->move_rev));
     settings_ = repeat->settings;
   } else if (const auto* speed = std::get_if<SpeedCommand>(&command)) {
     kind_ = Kind::kSpeed;
@@ -69,9 +66,9 @@ sim::TickReport JointCommandSequencer::Tick(double t, const ShaftState& shaft,
   return {};
 }
 
-sim::TickReport JointCommandSequencer::TickMoves(
-    double t, const ShaftState& shaft, PulseCounter& counter,
-    std::vector<sim::Event>& events) {
+sim::TickReport JointCommandSequencer::TickMoves(double t, const ShaftState& shaft,
+                                                 PulseCounter& counter,
+                                                 std::vector<sim::Event>& events) {
   sim::TickReport report;
   while (true) {
     if (phase_ == Phase::kDone) {
@@ -91,8 +88,7 @@ sim::TickReport JointCommandSequencer::TickMoves(
     const double count = counter.Count(shaft.joint_position);
     if (std::abs(count) < settings_.completion_error &&
         std::abs(shaft.motor_speed) < settings_.completion_motor_speed) {
-      events.push_back({t, "move_complete", static_cast<int>(move_),
-                        t - move_start_});
+      events.push_back({t, "move_complete", static_cast<int>(move_), t - move_start_});
       if (move_ + 1 == moves_.size()) {
         phase_ = Phase::kDone;
         events.push_back({t, "command_complete", -1, t});
@@ -105,24 +101,22 @@ sim::TickReport JointCommandSequencer::TickMoves(
   }
   if (t - move_start_ > settings_.move_timeout) {
     report.failure =
-        "move " + std::to_string(move_ + 1) + " of " +
-        std::to_string(moves_.size()) +
-        Printf(" (%+g rev) not complete %g s after it started "
-               "(|count| = %.4g rad, |motor speed| = %.4g rad/s)",
-               units::RadToRev(moves_[move_]), settings_.move_timeout,
-               std::abs(counter.Count(shaft.joint_position)),
-               std::abs(shaft.motor_speed));
+        "move " + std::to_string(move_ + 1) + " of " + std::to_string(moves_.size()) +
+        Printf(
+            " (%+g rev) not complete %g s after it started "
+            "(|count| = %.4g rad, |motor speed| = %.4g rad/s)",
+            units::RadToRev(moves_[move_]), settings_.move_timeout,
+            std::abs(counter.Count(shaft.joint_position)), std::abs(shaft.motor_speed));
   }
   return report;
 }
 
-sim::TickReport JointCommandSequencer::TickSpeed(
-    double t, const ShaftState& shaft, PulseCounter& counter,
-    std::vector<sim::Event>& events) {
+sim::TickReport JointCommandSequencer::TickSpeed(double t, const ShaftState& shaft,
+                                                 PulseCounter& counter,
+                                                 std::vector<sim::Event>& events) {
   sim::TickReport report;
   last_joint_speed_ = shaft.joint_speed;
-  if (!speed_reached_ &&
-      std::abs(speed_order_ - shaft.joint_speed) < speed_tolerance_) {
+  if (!speed_reached_ && std::abs(speed_order_ - shaft.joint_speed) < speed_tolerance_) {
     speed_reached_ = true;
     events.push_back({t, "speed_reached", -1, shaft.joint_speed});
   }
@@ -142,14 +136,13 @@ std::string JointCommandSequencer::Progress() const {
   switch (kind_) {
     case Kind::kMoves:
       if (phase_ == Phase::kDone) return "all moves complete";
-      return "move " + std::to_string(move_ + 1) + " of " +
-             std::to_string(moves_.size()) + " in progress";
+      return "move " + std::to_string(move_ + 1) + " of " + std::to_string(moves_.size()) +
+             " in progress";
     case Kind::kSpeed:
-      return speed_reached_
-                 ? "ordered speed reached"
-                 : Printf("ordered speed %.4g RPM not reached (joint at %.4g RPM)",
-                          units::RadPerSecToRpm(speed_order_),
-                          units::RadPerSecToRpm(last_joint_speed_));
+      return speed_reached_ ? "ordered speed reached"
+                            : Printf("ordered speed %.4g RPM not reached (joint at %.4g RPM)",
+                                     units::RadPerSecToRpm(speed_order_),
+                                     units::RadPerSecToRpm(last_joint_speed_));
     case Kind::kOpenLoop:
       break;
   }

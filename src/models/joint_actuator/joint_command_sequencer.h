@@ -31,8 +31,8 @@ class JointCommandSequencer {
  public:
   JointCommandSequencer(const JointCommand& command, double control_period);
 
-  sim::TickReport Tick(double t, const ShaftState& shaft,
-                       PulseCounter& counter, std::vector<sim::Event>& events);
+  sim::TickReport Tick(double t, const ShaftState& shaft, PulseCounter& counter,
+                       std::vector<sim::Event>& events);
 
   bool open_loop() const { return kind_ == Kind::kOpenLoop; }
   double open_loop_voltage() const { return open_loop_voltage_; }
@@ -43,11 +43,9 @@ class JointCommandSequencer {
   enum class Phase { kEntering, kSettling, kDone };
 
   void StartMove(std::size_t index, double t);
-  sim::TickReport TickMoves(double t, const ShaftState& shaft,
-                            PulseCounter& counter,
+  sim::TickReport TickMoves(double t, const ShaftState& shaft, PulseCounter& counter,
                             std::vector<sim::Event>& events);
-  sim::TickReport TickSpeed(double t, const ShaftState& shaft,
-                            PulseCounter& counter,
+  sim::TickReport TickSpeed(double t, const ShaftState& shaft, PulseCounter& counter,
                             std::vector<sim::Event>& events);
 
   Kind kind_;

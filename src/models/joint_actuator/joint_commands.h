@@ -10,29 +10,40 @@ namespace aquasim::joint_actuator {
 
 // Completion and entry settings shared by the move commands (move-joint).
 struct MoveSettings {
-  double order_step_rev = 0.015;        // entered per control update [rev]
-  double completion_error = 0.05;       // |count| below this [rad]
-  double completion_motor_speed = 10.0; // |ω_m| below this [rad/s]
-  double move_timeout = 30.0;           // a move not complete by then fails [s]
+  double order_step_rev = 0.015;         // entered per control update [rev]
+  double completion_error = 0.05;        // |count| below this [rad]
+  double completion_motor_speed = 10.0;  // |ω_m| below this [rad/s]
+  double move_timeout = 30.0;            // a move not complete by then fails [s]
 
   template <class A>
   void Visit(A& a) {
     a.Number("order_step_rev", order_step_rev,
              {.doc = "order entered into the pulse counter per control "
                      "update; the last piece is the remainder",
-              .unit = "rev", .min = 0.0, .max = 1e3, .min_exclusive = true});
+              .unit = "rev",
+              .min = 0.0,
+              .max = 1e3,
+              .min_exclusive = true});
     a.Number("completion_error", completion_error,
              {.doc = "a move is complete when |count| is below this and "
                      "|motor speed| below completion_motor_speed",
-              .unit = "rad", .min = 0.0, .max = 1e3, .min_exclusive = true});
+              .unit = "rad",
+              .min = 0.0,
+              .max = 1e3,
+              .min_exclusive = true});
     a.Number("completion_motor_speed", completion_motor_speed,
              {.doc = "motor speed bound of the completion test",
-              .unit = "rad/s", .min = 0.0, .max = 1e6,
+              .unit = "rad/s",
+              .min = 0.0,
+              .max = 1e6,
               .min_exclusive = true});
     a.Number("move_timeout", move_timeout,
              {.doc = "a move not complete this long after it started fails "
                      "the run",
-              .unit = "s", .min = 0.0, .max = 1e6, .min_exclusive = true});
+              .unit = "s",
+              .min = 0.0,
+              .max = 1e6,
+              .min_exclusive = true});
   }
 };
 
@@ -48,8 +59,11 @@ struct MoveListCommand {
   void Visit(A& a) {
     a.NumberList("moves_rev", moves_rev,
                  {.doc = "joint moves (relative), in joint revolutions",
-                  .unit = "rev", .min_items = 1, .max_items = 100000,
-                  .min = -1e4, .max = 1e4});
+                  .unit = "rev",
+                  .min_items = 1,
+                  .max_items = 100000,
+                  .min = -1e4,
+                  .max = 1e4});
     settings.Visit(a);
   }
 };
@@ -66,9 +80,11 @@ struct RepeatMoveCommand {
   void Visit(A& a) {
     a.Number("move_rev", move_rev,
              {.doc = "joint move (relative), in joint revolutions",
-              .unit = "rev", .required = true, .min = -1e4, .max = 1e4});
-    a.Integer("repeat", repeat,
-              {.doc = "number of repetitions", .min = 1, .max = 100000});
+              .unit = "rev",
+              .required = true,
+              .min = -1e4,
+              .max = 1e4});
+    a.Integer("repeat", repeat, {.doc = "number of repetitions", .min = 1, .max = 100000});
     settings.Visit(a);
   }
 };
@@ -88,15 +104,23 @@ struct SpeedCommand {
     a.Number("joint_speed_rpm", joint_speed_rpm,
              {.doc = "ordered joint speed, in joint RPM (the thesis demo "
                      "asks for 15, more than this load allows)",
-              .unit = "rpm", .required = true, .min = -1e5, .max = 1e5});
+              .unit = "rpm",
+              .required = true,
+              .min = -1e5,
+              .max = 1e5});
     a.Number("speed_tolerance", speed_tolerance,
              {.doc = "the command completes when |ordered - joint speed| is "
                      "below this",
-              .unit = "rad/s", .min = 0.0, .max = 1e4,
+              .unit = "rad/s",
+              .min = 0.0,
+              .max = 1e4,
               .min_exclusive = true});
     a.Number("timeout", timeout,
              {.doc = "the run fails if the speed is not reached by then",
-              .unit = "s", .min = 0.0, .max = 1e6, .min_exclusive = true});
+              .unit = "s",
+              .min = 0.0,
+              .max = 1e6,
+              .min_exclusive = true});
   }
 };
 
@@ -112,11 +136,14 @@ struct OpenLoopCommand {
     a.Number("source_voltage", source_voltage,
              {.doc = "source voltage V_s applied to the motor (before the "
                      "brush drop)",
-              .unit = "V", .required = true, .min = -1e5, .max = 1e5});
+              .unit = "V",
+              .required = true,
+              .min = -1e5,
+              .max = 1e5});
   }
 };
 
-using JointCommand = std::variant<MoveListCommand, RepeatMoveCommand,
-                                  SpeedCommand, OpenLoopCommand>;
+using JointCommand =
+    std::variant<MoveListCommand, RepeatMoveCommand, SpeedCommand, OpenLoopCommand>;
 
 }  // namespace aquasim::joint_actuator

@@ -15,11 +15,10 @@ struct DriverOutput {
   double source_voltage;  // clipped V_s [V]
 };
 
-inline DriverOutput DriveVoltage(const DriverParams& d, double count,
-                                 double motor_speed, double current) {
-  const double demand = d.error_gain * count -
-                        d.velocity_gain * d.fv_gain * motor_speed +
-                        d.current_gain * current;
+inline DriverOutput DriveVoltage(const DriverParams& d, double count, double motor_speed,
+                                 double current) {
+  const double demand =
+      d.error_gain * count - d.velocity_gain * d.fv_gain * motor_speed + d.current_gain * current;
   return {demand, std::clamp(demand, -d.voltage_limit, d.voltage_limit)};
 }
 

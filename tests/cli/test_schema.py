@@ -1,0 +1,64 @@
+"""The checked-in schema is exactly what `aquasim schema` generates from the
+loader's declaration, and every shipped experiment validates against it."""
+import glob
+import json
+import os
+import unittest
+
+import jsonschema
+import yaml
+
+from aquasim_test_support import SOURCE_DIR, aquasim, experiment
+
+SCHEMA_PATH = os.path.join(SOURCE_DIR, "schemas", "experiment.schema.json")
+
+
+class Schema(unittest.TestCase):
+    def setUp(self):
+        with open(SCHEMA_PATH) as f:
+            self.text = f.read()
+        self.schema = json.loads(self.text)
+
+    def test_checked_in_schema_is_the_generated_one(self):
+        result = aquasim("schema")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(result.stdout, self.text,
+                         "schemas/experiment.schema.json is stale: run `make schema`")
+
+    def test_checked_in_key_reference_is_the_generated_one(self):
+        result = aquasim("schema", "--format", "markdown")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(os.path.join(SOURCE_DIR, "docs", "experiment-keys.md")) as f:
+            self.assertEqual(result.stdout, f.read(),
+                             "docs/experiment-keys.md is stale: run `make schema`")
+
+    def test_schema_is_valid_draft7(self):
+        jsonschema.Draft7Validator.check_schema(self.schema)
+
+    def test_every_experiment_validates(self):
+        files = sorted(glob.glob(os.path.join(experiment(), "**", "*.yaml"), recursive=True))
+        self.assertGreaterEqual(len(files), 2)
+        validator = jsonschema.Draft7Validator(self.schema)
+        for path in files:
+            with self.subTest(path=os.path.relpath(path, SOURCE_DIR)):
+                with open(path) as f:
+                    document = yaml.safe_load(f)
+                errors = [f"{list(e.path)}: {e.message}" for e in validator.iter_errors(document)]
+                self.assertEqual(errors, [])
+
+    def test_schema_rejects_what_the_loader_rejects(self):
+        validator = jsonschema.Draft7Validator(self.schema)
+        good = {"model": {"type": "joint_actuator"},
+                "command": {"type": "move_list", "moves_rev": [0.25]},
+                "stop": {"time": 2}}
+        self.assertTrue(validator.is_valid(good))
+        for bad in ({**good, "sweeep": {}},
+                    {**good, "model": {"type": "joint_actuator", "motor": {"inertia": -1}}},
+                    {**good, "command": {"type": "move_list", "moves_rev": []}},
+                    {**good, "stop": {}},
+                    {**good, "model": {"type": "joint_actuator", "gear": {"viscous_reflection": "x"}}}):
+            self.assertFalse(validator.is_valid(bad), bad)
+
+
+if __name__ == "__main__":
+    unittest.main()
