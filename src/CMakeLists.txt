@@ -1,20 +1,26 @@
 # The aquasim library (everything but main) and the aquasim executable.
 add_library(aquasim_core STATIC
   common/errors.cc
+  config/document.cc
   config/experiment_loader.cc
   config/json.cc
   config/markdown_writer.cc
   config/number_format.cc
+  config/provenance.cc
   config/schema_writer.cc
+  config/sweep.cc
   config/yaml_reader.cc
   config/yaml_writer.cc
   integrators/explicit_euler.cc
   io/results_reader.cc
   io/results_writer.cc
   models/joint_actuator/joint_actuator.cc
+  models/joint_actuator/joint_actuator_metrics.cc
   models/joint_actuator/joint_actuator_params.cc
   models/joint_actuator/joint_command_sequencer.cc
+  runner/progress.cc
   runner/run_experiment.cc
+  runner/sweep_runner.cc
   sim/simulator.cc
   ${AQUASIM_GENERATED_DIR}/build_info.cc
 )

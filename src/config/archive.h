@@ -77,6 +77,14 @@ class Archive {
   virtual void KeywordList(std::string_view name, std::vector<std::string>& value,
                            const KeywordListSpec& spec) = 0;
 
+  // A key whose content is not a config struct (`sweep`, `extends`): the
+  // loader consumes it before the structs are read; the schema and key
+  // reference describe it.
+  virtual void Extension(std::string_view name, const FieldDoc& doc) {
+    (void)name;
+    (void)doc;
+  }
+
   // An enum stored as one of the given keywords.
   template <class E>
   void Choice(std::string_view name, E& value,

@@ -66,6 +66,19 @@ struct OutputConfig {
   }
 };
 
+// Settings of the per-run metrics.
+struct MetricsConfig {
+  double settling_band = 0.02;
+
+  template <class A>
+  void Visit(A& a) {
+    a.Number("settling_band", settling_band,
+             {.doc = "settling band of a move, a fraction of the move's size: settled once "
+                     "the joint stays within target +- band*|move|",
+              .min = 0.0, .max = 1.0, .min_exclusive = true});
+  }
+};
+
 struct ExperimentConfig {
   std::string name;
   std::string description;
@@ -74,9 +87,13 @@ struct ExperimentConfig {
   IntegratorConfig integrator;
   StopConfig stop;
   OutputConfig output;
+  MetricsConfig metrics;
 
   template <class A>
   void Visit(A& a) {
+    a.Extension("extends",
+                {.doc = "a base experiment file deep-merged under this one (path relative "
+                        "to this file; mappings merge key by key, other values replace)"});
     a.Text("name", name, {.doc = "experiment name (default: the file name without .yaml)"});
     a.Text("description", description, {.doc = "free text"});
     a.Variant("model", model, {.doc = "the model and its parameters", .required = true});
@@ -86,6 +103,9 @@ struct ExperimentConfig {
                       "period)"});
     a.Section("stop", stop, {.doc = "when the run ends", .required = true});
     a.Section("output", output, {.doc = "what is recorded, how often"});
+    a.Section("metrics", metrics, {.doc = "how the per-run metrics are measured"});
+    a.Extension("sweep",
+                {.doc = "parameter sweep: grid, zip, cases, random (one run when absent)"});
   }
 };
 

@@ -4,11 +4,15 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <system_error>
 
+#include "common/hash.h"
+#include "config/flat_values.h"
 #include "config/number_format.h"
 #include "config/yaml_reader.h"
 #include "config/yaml_writer.h"
@@ -104,40 +108,155 @@ long long TicksPerSample(const ExperimentConfig& config) {
   return WholeRatio(config.output.sample_period, ControlPeriod(config));
 }
 
+std::size_t SampleCount(const ExperimentConfig& config) {
+  return static_cast<std::size_t>(StopTicks(config) / TicksPerSample(config)) + 1;
+}
+
+namespace {
+
+// Text of a scalar or small structure, for the run table.
+std::string ValueText(const YAML::Node& node) {
+  if (node.IsScalar()) return node.Scalar();
+  YAML::Emitter out;
+  out << YAML::Flow << node;
+  return out.c_str();
+}
+
+// The value at a dotted key path of `root`, or an invalid node.
+YAML::Node Find(YAML::Node root, const std::string& path) {
+  YAML::Node node = root;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = path.find('.', start);
+    const std::string key = path.substr(start, dot == std::string::npos ? dot : dot - start);
+    if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    node = node[key];
+    if (!node.IsDefined()) return node;
+    if (dot == std::string::npos) return node;
+    start = dot + 1;
+  }
+}
+
+}  // namespace
+
+Experiment::Experiment(const std::string& path, const TextSource& source,
+                       const LoadOptions& options)
+    : sets_(options.sets) {
+  // Read every file once, keeping its text for the runs.
+  document_ = AssembleDocument(
+      path,
+      [&](const std::string& file, const SourceLocation& asked_from, const std::string& key) {
+        std::string text = source(file, asked_from, key);
+        texts_[file] = text;
+        return text;
+      },
+      sets_);
+
+  // The merged text reruns everything: extends resolved, --set applied.
+  YAML::Emitter merged;
+  merged << document_.root;
+  merged_text_ = std::string(merged.c_str()) + "\n";
+
+  if (const YAML::Node sweep = document_.root["sweep"]) {
+    sweep_ = Sweep(sweep, document_.provenance.FileOf("sweep"));
+    if (sweep_.RunCount() > kMaxRunsWithoutAllowLarge && !options.allow_large) {
+      throw InputError(sweep_.where(), "sweep",
+                       "the sweep expands to " + std::to_string(sweep_.RunCount()) +
+                           " runs, more than " + std::to_string(kMaxRunsWithoutAllowLarge) +
+                           "; pass --allow-large to run it anyway");
+    }
+    // What is recorded is shared by every run of the results file.
+    for (const SweptKey& key : sweep_.keys()) {
+      if (key.path == "output" || key.path.rfind("output.", 0) == 0) {
+        throw InputError(sweep_.where(), "sweep",
+                         "'" + key.path +
+                             "' cannot be swept: the output settings are shared by all "
+                             "runs of a results file");
+      }
+    }
+  }
+  // Every run is checked now, so that bad input never starts a sweep.
+  for (std::uint64_t i = 0; i < RunCount(); ++i) {
+    LoadedRun run = LoadRun(i);
+    max_samples_ = std::max<std::size_t>(max_samples_, SampleCount(run.config));
+    if (i == 0) first_ = std::move(run);
+  }
+  name_ = first_.config.name;
+}
+
+ExperimentDocument Experiment::Reassemble() const {
+  return AssembleDocument(
+      document_.files.front(),
+      [this](const std::string& file, const SourceLocation& asked_from, const std::string& key) {
+        const auto it = texts_.find(file);
+        if (it == texts_.end()) return ReadTextFile(file, asked_from, key);
+        return it->second;
+      },
+      sets_);
+}
+
+LoadedRun Experiment::LoadRun(std::uint64_t index) const {
+  ExperimentDocument document = Reassemble();
+  YAML::Node root = document.root;
+  root.remove("sweep");
+  // The sweep's value nodes are shared by all threads: each run takes copies
+  // (under a lock: some const reads of yaml-cpp nodes update caches).
+  std::vector<Override> overrides = sweep_.Run(index);
+  {
+    static std::mutex clone_mutex;
+    const std::lock_guard<std::mutex> lock(clone_mutex);
+    for (Override& o : overrides) o.value = YAML::Clone(o.value);
+  }
+  for (const Override& o : overrides) {
+    SetPath(root, o.path, o.value, o.where, document.provenance);
+  }
+
+  LoadedRun run;
+  YamlReader reader(document.provenance, root);
+  reader.ReadRoot(run.config);
+  CheckExperiment(run.config, reader);
+  if (run.config.name.empty()) {
+    run.config.name = std::filesystem::path(source_path()).stem().string();
+  }
+  run.resolved_text = YamlWriter::Write(run.config);
+  run.id = HexId(Fnv1a64(run.resolved_text));
+  run.seed = Fnv1a64(run.id);
+  // Swept keys' values as resolved (defaults included), else as written.
+  const std::map<std::string, std::string> resolved = FlatValues::Collect(run.config);
+  for (const SweptKey& key : sweep_.keys()) {
+    const auto it = resolved.find(key.path);
+    if (it != resolved.end()) {
+      run.swept_values.push_back(it->second);
+    } else {
+      const YAML::Node value = Find(root, key.path);
+      run.swept_values.push_back(value.IsDefined() ? ValueText(value) : "");
+    }
+  }
+  return run;
+}
+
+Experiment Experiment::Load(const std::string& path, const LoadOptions& options) {
+  return Experiment(path, ReadTextFile, options);
+}
+
+Experiment Experiment::LoadText(const std::string& text, const std::string& label,
+                                const LoadOptions& options) {
+  return Experiment(
+      label,
+      [&](const std::string& file, const SourceLocation& asked_from, const std::string& key) {
+        return file == label ? text : ReadTextFile(file, asked_from, key);
+      },
+      options);
+}
+
 LoadedExperiment LoadExperimentText(const std::string& text, const std::string& label) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(SourceLocation{label, e.mark.line + 1, e.mark.column + 1}, "",
-                     "YAML syntax error: " + e.msg);
-  }
-  LoadedExperiment loaded;
-  loaded.source_path = label;
-  loaded.source_text = text;
-  YamlReader reader(label, root);
-  reader.ReadRoot(loaded.config);
-  CheckExperiment(loaded.config, reader);
-  if (loaded.config.name.empty()) {
-    loaded.config.name = std::filesystem::path(label).stem().string();
-  }
-  loaded.resolved_text = YamlWriter::Write(loaded.config);
-  return loaded;
+  const Experiment experiment = Experiment::LoadText(text, label);
+  return {experiment.first(), label, text, experiment.LoadRun(0).resolved_text};
 }
 
 LoadedExperiment LoadExperiment(const std::string& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) {
-    throw InputError(SourceLocation{path, 0, 0}, "", "is a directory, not an experiment file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(SourceLocation{path, 0, 0}, "",
-                     "cannot read the experiment file: " + std::generic_category().message(errno));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return LoadExperimentText(text.str(), path);
+  const Experiment experiment = Experiment::Load(path);
+  return {experiment.first(), path, experiment.source_text(), experiment.LoadRun(0).resolved_text};
 }
 
 }  // namespace aquasim::config

@@ -1,30 +1,89 @@
-// Loads an experiment file: YAML parse, strict reading into ExperimentConfig,
-// then the checks that need more than one key (model validate(), sampling
-// on the control grid, signals the model has). Every error is an InputError
-// with file:line:column and key path; nothing is run or written.
+// Loads an experiment: the document (extends chain merged, --set applied),
+// its sweep, and each run's configuration read strictly into
+// ExperimentConfig and checked across keys (model validate(), sampling on
+// the control grid, known signals). Every error is an InputError with
+// file:line:column and key path; nothing is run or written. Every run of the
+// sweep is checked when the experiment is loaded.
 #pragma once
 
+#include <cstdint>
+#include <map>
 #include <string>
+#include <vector>
 
+#include "config/document.h"
 #include "config/experiment_config.h"
+#include "config/sweep.h"
 
 namespace aquasim::config {
 
-struct LoadedExperiment {
-  ExperimentConfig config;
-  std::string source_path;    // as given
-  std::string source_text;    // the file as read
-  std::string resolved_text;  // every key with its value (YAML)
+struct LoadOptions {
+  std::vector<std::string> sets;  // "key.path=value" from --set
+  bool allow_large = false;       // allow more than kMaxRunsWithoutAllowLarge runs
 };
 
-// Reads and checks `path`.
+// One run, fully resolved.
+struct LoadedRun {
+  ExperimentConfig config;
+  std::string resolved_text;  // every key with its value (YAML)
+  std::string id;             // 16 hex digits, a hash of resolved_text
+  std::uint64_t seed = 0;     // for any randomness inside the run, from the id
+  std::vector<std::string> swept_values;  // text of each swept key's value
+};
+
+class Experiment {
+ public:
+  static Experiment Load(const std::string& path, const LoadOptions& options = {});
+  static Experiment LoadText(const std::string& text, const std::string& label,
+                             const LoadOptions& options = {});
+
+  std::uint64_t RunCount() const { return sweep_.RunCount(); }
+  // Run `index` resolved (thread-safe: the experiment is only read).
+  LoadedRun LoadRun(std::uint64_t index) const;
+
+  const std::string& name() const { return name_; }
+  const std::string& source_path() const { return document_.files.front(); }
+  const std::string& source_text() const { return document_.main_text; }
+  // The merged document with the sweep, which reruns the whole experiment.
+  const std::string& merged_text() const { return merged_text_; }
+  // Every file read (the main file first), for --depfile.
+  const std::vector<std::string>& files() const { return document_.files; }
+  const Sweep& sweep() const { return sweep_; }
+  // Run 0's configuration (the sweep's structure is the same in every run).
+  const ExperimentConfig& first() const { return first_.config; }
+  // Samples of the longest run.
+  std::size_t max_samples() const { return max_samples_; }
+
+ private:
+  Experiment(const std::string& path, const TextSource& source, const LoadOptions& options);
+  // The document again, parsed from the texts read at load.
+  ExperimentDocument Reassemble() const;
+
+  std::map<std::string, std::string> texts_;  // every file read, by path
+  std::vector<std::string> sets_;
+  ExperimentDocument document_;
+  Sweep sweep_;
+  std::string name_;
+  std::string merged_text_;
+  LoadedRun first_;
+  std::size_t max_samples_ = 0;
+};
+
+// Single-run convenience for tests and tools: run 0 of a file or text.
+struct LoadedExperiment {
+  ExperimentConfig config;
+  std::string source_path;
+  std::string source_text;
+  std::string resolved_text;
+};
 LoadedExperiment LoadExperiment(const std::string& path);
-// Same for text already in memory; `label` names it in messages.
 LoadedExperiment LoadExperimentText(const std::string& text, const std::string& label);
 
 // Control ticks until stop.time and ticks per sample (checked by the loader).
 long long StopTicks(const ExperimentConfig& config);
 long long TicksPerSample(const ExperimentConfig& config);
 double ControlPeriod(const ExperimentConfig& config);
+// Samples a run records if it runs to its stop time.
+std::size_t SampleCount(const ExperimentConfig& config);
 
 }  // namespace aquasim::config

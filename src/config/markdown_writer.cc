@@ -92,6 +92,11 @@ void MarkdownWriter::KeywordList(std::string_view name, std::vector<std::string>
          spec.required);
 }
 
+void MarkdownWriter::Extension(std::string_view name, const FieldDoc& doc) {
+  AddRow(name, name == "sweep" ? "mapping" : "text", "", "none",
+         "see experiment-format.md", doc.doc, doc.required);
+}
+
 bool MarkdownWriter::BeginSection(std::string_view name, const FieldDoc&) {
   path_.emplace_back(name);
   return true;

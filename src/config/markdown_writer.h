@@ -33,6 +33,7 @@ class MarkdownWriter final : public Archive {
                   const NumberListSpec& spec) override;
   void KeywordList(std::string_view name, std::vector<std::string>& value,
                    const KeywordListSpec& spec) override;
+  void Extension(std::string_view name, const FieldDoc& doc) override;
 
  protected:
   bool BeginSection(std::string_view name, const FieldDoc& doc) override;

@@ -2,6 +2,7 @@
 #include "config/schema_writer.h"
 
 #include "common/errors.h"
+#include "config/sweep.h"
 
 namespace aquasim::config {
 
@@ -106,6 +107,17 @@ void SchemaWriter::KeywordList(std::string_view name, std::vector<std::string>& 
     schema["default"] = std::move(defaults);
   }
   Add(name, spec.required, std::move(schema));
+}
+
+void SchemaWriter::Extension(std::string_view name, const FieldDoc& doc) {
+  Json schema = Json::MakeObject();
+  if (name == "sweep") {
+    schema = Sweep::Schema();
+  } else {
+    schema["type"] = "string";
+  }
+  schema["description"] = doc.doc;
+  Add(name, doc.required, std::move(schema));
 }
 
 void SchemaWriter::Push(std::string name, bool required, const FieldDoc* doc) {

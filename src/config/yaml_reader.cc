@@ -69,8 +69,9 @@ std::string ClosestMatch(std::string_view word, const std::vector<std::string>& 
   return best_distance <= allowed ? best : "";
 }
 
-YamlReader::YamlReader(std::string file, YAML::Node root) : file_(std::move(file)) {
-  SourceLocation where{file_, 1, 1};
+YamlReader::YamlReader(Provenance provenance, YAML::Node root)
+    : provenance_(std::move(provenance)) {
+  const SourceLocation where{provenance_.main_file(), 1, 1};
   if (!root.IsDefined() || root.IsNull()) {
     throw InputError(where, "", "the experiment file is empty");
   }
@@ -89,7 +90,7 @@ SourceLocation YamlReader::Locate(const std::string& key_path) const {
     if (cut == std::string::npos) break;
     path.resize(cut);
   }
-  return SourceLocation{file_, 0, 0};
+  return SourceLocation{provenance_.FileOf(key_path), 0, 0};
 }
 
 std::string YamlReader::PathOf(std::string_view name) const {
@@ -97,15 +98,19 @@ std::string YamlReader::PathOf(std::string_view name) const {
   return parent.empty() ? std::string(name) : parent + "." + std::string(name);
 }
 
-SourceLocation YamlReader::Where(const YAML::Node& node) const {
+SourceLocation YamlReader::Where(const YAML::Node& node, const std::string& path) const {
+  // A value placed by a sweep or --set: where that was written.
+  if (const auto placed = provenance_.OverrideOf(path)) return *placed;
   const YAML::Mark mark = node.Mark();
-  if (mark.is_null()) return stack_.empty() ? SourceLocation{file_, 0, 0} : stack_.back().where;
-  return SourceLocation{file_, mark.line + 1, mark.column + 1};
+  if (mark.is_null()) {
+    return stack_.empty() ? SourceLocation{provenance_.FileOf(path), 0, 0} : stack_.back().where;
+  }
+  return SourceLocation{provenance_.FileOf(path), mark.line + 1, mark.column + 1};
 }
 
 void YamlReader::Fail(const YAML::Node& node, const std::string& path,
                       const std::string& message) const {
-  throw InputError(Where(node), path, message);
+  throw InputError(Where(node, path), path, message);
 }
 
 void YamlReader::PushContext(YAML::Node map, std::string path, SourceLocation where) {
@@ -155,8 +160,7 @@ YAML::Node YamlReader::Lookup(std::string_view name, bool required) {
   if (context.map.IsDefined() && context.map.IsMap()) {
     for (const auto& entry : context.map) {
       if (entry.first.Scalar() == name) {
-        const YAML::Mark mark = entry.first.Mark();
-        locations_[PathOf(name)] = SourceLocation{file_, mark.line + 1, mark.column + 1};
+        locations_[PathOf(name)] = Where(entry.first, PathOf(name));
         return entry.second;
       }
     }
@@ -265,7 +269,7 @@ void YamlReader::NumberList(std::string_view name, std::vector<double>& value,
   for (std::size_t i = 0; i < node.size(); ++i) {
     const std::string element_path = path + "[" + std::to_string(i) + "]";
     parsed.push_back(ReadNumber(node[i], element_path, element));
-    locations_[element_path] = Where(node[i]);
+    locations_[element_path] = Where(node[i], element_path);
   }
   value = std::move(parsed);
 }
@@ -285,7 +289,7 @@ void YamlReader::KeywordList(std::string_view name, std::vector<std::string>& va
     if (std::find(parsed.begin(), parsed.end(), word) != parsed.end()) {
       Fail(node[i], element_path, "'" + word + "' is listed twice");
     }
-    locations_[element_path] = Where(node[i]);
+    locations_[element_path] = Where(node[i], element_path);
     parsed.push_back(std::move(word));
   }
   value = std::move(parsed);
@@ -299,7 +303,7 @@ bool YamlReader::BeginSection(std::string_view name, const FieldDoc& doc) {
   }
   // An absent section is read as an empty one, so that its required keys
   // are still reported (at the enclosing section).
-  const SourceLocation where = node.IsDefined() ? Where(node) : stack_.back().where;
+  const SourceLocation where = node.IsDefined() ? Where(node, path) : stack_.back().where;
   PushContext(node, path, where);
   return true;
 }
@@ -316,7 +320,7 @@ bool YamlReader::BeginVariant(std::string_view name, const FieldDoc& doc,
          "expected a mapping with a 'type' key (one of " + JoinChoices(types) + "), got " +
              Describe(node));
   }
-  PushContext(node, path, Where(node));
+  PushContext(node, path, Where(node, path));
   const YAML::Node type = Lookup("type", true);
   selected = ReadKeyword(type, path + ".type", types);
   return true;

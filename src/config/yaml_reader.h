@@ -16,13 +16,14 @@
 
 #include "common/errors.h"
 #include "config/archive.h"
+#include "config/provenance.h"
 
 namespace aquasim::config {
 
 class YamlReader final : public Archive {
  public:
-  // `file` names the document in messages.
-  YamlReader(std::string file, YAML::Node root);
+  // `provenance` names the file (and the sweep entry) each key came from.
+  YamlReader(Provenance provenance, YAML::Node root);
 
   // Reads the whole document into `root`, then rejects unknown root keys.
   template <class T>
@@ -44,6 +45,8 @@ class YamlReader final : public Archive {
                   const NumberListSpec& spec) override;
   void KeywordList(std::string_view name, std::vector<std::string>& value,
                    const KeywordListSpec& spec) override;
+  // Keys the loader consumed before reading (sweep, extends) are known keys.
+  void Extension(std::string_view name, const FieldDoc&) override { Lookup(name, false); }
 
  protected:
   bool BeginSection(std::string_view name, const FieldDoc& doc) override;
@@ -67,7 +70,8 @@ class YamlReader final : public Archive {
   // an invalid node when absent. Errors if absent and required.
   YAML::Node Lookup(std::string_view name, bool required);
   std::string PathOf(std::string_view name) const;
-  SourceLocation Where(const YAML::Node& node) const;
+  // Location of `node`, found at key path `path`.
+  SourceLocation Where(const YAML::Node& node, const std::string& path) const;
   [[noreturn]] void Fail(const YAML::Node& node, const std::string& path,
                          const std::string& message) const;
   double ReadNumber(const YAML::Node& node, const std::string& path, const NumberSpec& spec) const;
@@ -77,7 +81,7 @@ class YamlReader final : public Archive {
   // Rejects keys of the current mapping that nothing declared; pops it.
   void FinishContext();
 
-  std::string file_;
+  Provenance provenance_;
   std::vector<Context> stack_;
   std::map<std::string, SourceLocation> locations_;
 };

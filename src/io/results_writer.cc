@@ -9,6 +9,7 @@
 #include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <cstdlib>
 #include <limits>
 
 #include "common/build_info.h"
@@ -27,6 +28,7 @@ struct RunRow {
   double end_time;
   std::uint64_t steps;
   std::uint64_t rhs_evaluations;
+  std::uint64_t seed;
 };
 
 // Row of /events in memory.
@@ -64,8 +66,41 @@ std::string UtcNow() {
 
 }  // namespace
 
+AppendableTable::AppendableTable(hid_t parent, const char* name, H5Handle memory_type,
+                                 hsize_t chunk, const std::string& file)
+    : type_(std::move(memory_type)), file_(file) {
+  const hsize_t dims[1] = {0};
+  const hsize_t max_dims[1] = {H5S_UNLIMITED};
+  const H5Handle space(H5Screate_simple(1, dims, max_dims), H5Sclose);
+  const H5Handle plist = NoTimesPlist(H5P_DATASET_CREATE);
+  H5Pset_chunk(plist.get(), 1, &chunk);
+  dataset_ = H5Handle(
+      H5Dcreate2(parent, name, type_.get(), space.get(), H5P_DEFAULT, plist.get(), H5P_DEFAULT),
+      H5Dclose);
+  CheckH5(dataset_.get(), file_, "table create");
+}
+
+void AppendableTable::Append(const void* rows, hsize_t count) {
+  if (count == 0) return;
+  const hsize_t new_size[1] = {rows_ + count};
+  CheckH5(H5Dset_extent(dataset_.get(), new_size), file_, "table extend");
+  const H5Handle file_space(H5Dget_space(dataset_.get()), H5Sclose);
+  const hsize_t start[1] = {rows_};
+  const hsize_t counts[1] = {count};
+  H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, counts, nullptr);
+  const H5Handle memory_space(H5Screate_simple(1, counts, nullptr), H5Sclose);
+  CheckH5(H5Dwrite(dataset_.get(), type_.get(), memory_space.get(), file_space.get(),
+                   H5P_DEFAULT, rows),
+          file_, "table write");
+  rows_ += count;
+}
+
 ResultsWriter::ResultsWriter(std::string final_path, const ResultsHeader& header)
-    : final_path_(std::move(final_path)), max_samples_(header.max_samples) {
+    : final_path_(std::move(final_path)),
+      max_samples_(header.max_samples),
+      swept_keys_(header.swept_keys),
+      run_metric_count_(header.metrics.run.size()),
+      item_metric_count_(header.metrics.item.size()) {
   SilenceHdf5Errors();
   const std::filesystem::path target(final_path_);
   // A hidden name in the target's directory, so the rename is atomic.
@@ -73,133 +108,173 @@ ResultsWriter::ResultsWriter(std::string final_path, const ResultsHeader& header
   temp_name.append(target.filename().string());
   temp_name.append(".tmp-").append(std::to_string(::getpid()));
   temp_path_ = (target.parent_path() / temp_name).string();
-  file_ =
-      H5Handle(H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+  file_ = H5Handle(H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+                   H5Fclose);
   if (!file_.valid()) {
     throw IoError("cannot create '" + temp_path_ + "' next to the output '" + final_path_ +
                   "' (is the directory writable?)");
   }
   string_type_ = VariableString();
   WriteHeader(header);
+  CreateTables(header);
+  CreateSignals(header);
 }
 
 ResultsWriter::~ResultsWriter() {
   if (!committed_) {
+    signals_.clear();
     file_.Reset();
     std::remove(temp_path_.c_str());
   }
 }
 
+void ResultsWriter::WriteStringAttribute(hid_t object, const char* key,
+                                         const std::string& value) {
+  const H5Handle scalar(H5Screate(H5S_SCALAR), H5Sclose);
+  H5Handle attribute(
+      H5Acreate2(object, key, string_type_.get(), scalar.get(), H5P_DEFAULT, H5P_DEFAULT),
+      H5Aclose);
+  const char* data = value.c_str();
+  CheckH5(H5Awrite(CheckH5(attribute.get(), final_path_, "attribute create"), string_type_.get(),
+                   &data),
+          final_path_, "attribute write");
+}
+
+void ResultsWriter::WriteStringDataset(hid_t parent, const char* key, const std::string& value) {
+  const H5Handle scalar(H5Screate(H5S_SCALAR), H5Sclose);
+  const H5Handle plist = NoTimesPlist(H5P_DATASET_CREATE);
+  H5Handle dataset(H5Dcreate2(parent, key, string_type_.get(), scalar.get(), H5P_DEFAULT,
+                              plist.get(), H5P_DEFAULT),
+                   H5Dclose);
+  const char* data = value.c_str();
+  CheckH5(H5Dwrite(CheckH5(dataset.get(), final_path_, "dataset create"), string_type_.get(),
+                   H5S_ALL, H5S_ALL, H5P_DEFAULT, &data),
+          final_path_, "dataset write");
+}
+
 void ResultsWriter::WriteHeader(const ResultsHeader& header) {
   const hid_t file = file_.get();
-  const std::string& name = final_path_;
-  const H5Handle group_plist = NoTimesPlist(H5P_GROUP_CREATE);
-  const H5Handle scalar(H5Screate(H5S_SCALAR), H5Sclose);
-
-  const auto write_string_attribute = [&](hid_t object, const char* key, const std::string& value) {
-    H5Handle attribute(
-        H5Acreate2(object, key, string_type_.get(), scalar.get(), H5P_DEFAULT, H5P_DEFAULT),
-        H5Aclose);
-    const char* data = value.c_str();
-    CheckH5(H5Awrite(CheckH5(attribute.get(), name, "attribute create"), string_type_.get(), &data),
-            name, "attribute write");
-  };
-  const auto write_string_dataset = [&](hid_t parent, const char* key, const std::string& value) {
-    const H5Handle plist = NoTimesPlist(H5P_DATASET_CREATE);
-    H5Handle dataset(H5Dcreate2(parent, key, string_type_.get(), scalar.get(), H5P_DEFAULT,
-                                plist.get(), H5P_DEFAULT),
-                     H5Dclose);
-    const char* data = value.c_str();
-    CheckH5(H5Dwrite(CheckH5(dataset.get(), name, "dataset create"), string_type_.get(), H5S_ALL,
-                     H5S_ALL, H5P_DEFAULT, &data),
-            name, "dataset write");
-  };
-
   // Root attributes: format, layout version, provenance.
-  write_string_attribute(file, "format", kFormatName);
+  WriteStringAttribute(file, "format", kFormatName);
   {
+    const H5Handle scalar(H5Screate(H5S_SCALAR), H5Sclose);
     H5Handle attribute(
         H5Acreate2(file, "layout_version", H5T_STD_I32LE, scalar.get(), H5P_DEFAULT, H5P_DEFAULT),
         H5Aclose);
     const int version = kLayoutVersion;
-    CheckH5(H5Awrite(attribute.get(), H5T_NATIVE_INT, &version), name, "attribute write");
+    CheckH5(H5Awrite(attribute.get(), H5T_NATIVE_INT, &version), final_path_, "attribute write");
   }
-  write_string_attribute(file, "program_version", ProgramVersion());
-  write_string_attribute(file, "git_revision", GitRevision());
-  write_string_attribute(file, "command_line", header.command_line);
-  write_string_attribute(file, "created_utc", UtcNow());
+  WriteStringAttribute(file, "program_version", ProgramVersion());
+  WriteStringAttribute(file, "git_revision", GitRevision());
+  WriteStringAttribute(file, "command_line", header.command_line);
+  WriteStringAttribute(file, "created_utc", UtcNow());
 
-  // The experiment as given and as resolved.
-  {
-    H5Handle group(H5Gcreate2(file, "experiment", H5P_DEFAULT, group_plist.get(), H5P_DEFAULT),
-                   H5Gclose);
-    CheckH5(group.get(), name, "group create");
-    write_string_attribute(group.get(), "name", header.experiment_name);
-    write_string_attribute(group.get(), "source_path", header.source_path);
-    write_string_dataset(group.get(), "source", header.source_text);
-    write_string_dataset(group.get(), "resolved", header.resolved_text);
-  }
-
-  // Tables, appended run by run.
-  run_type_ = H5Handle(H5Tcreate(H5T_COMPOUND, sizeof(RunRow)), H5Tclose);
-  H5Tinsert(run_type_.get(), "index", HOFFSET(RunRow, index), H5T_NATIVE_UINT64);
-  H5Tinsert(run_type_.get(), "id", HOFFSET(RunRow, id), string_type_.get());
-  H5Tinsert(run_type_.get(), "status", HOFFSET(RunRow, status), string_type_.get());
-  H5Tinsert(run_type_.get(), "message", HOFFSET(RunRow, message), string_type_.get());
-  H5Tinsert(run_type_.get(), "samples", HOFFSET(RunRow, samples), H5T_NATIVE_UINT64);
-  H5Tinsert(run_type_.get(), "end_time", HOFFSET(RunRow, end_time), H5T_NATIVE_DOUBLE);
-  H5Tinsert(run_type_.get(), "steps", HOFFSET(RunRow, steps), H5T_NATIVE_UINT64);
-  H5Tinsert(run_type_.get(), "rhs_evaluations", HOFFSET(RunRow, rhs_evaluations),
-            H5T_NATIVE_UINT64);
-  event_type_ = H5Handle(H5Tcreate(H5T_COMPOUND, sizeof(EventRow)), H5Tclose);
-  H5Tinsert(event_type_.get(), "run", HOFFSET(EventRow, run), H5T_NATIVE_UINT64);
-  H5Tinsert(event_type_.get(), "time", HOFFSET(EventRow, time), H5T_NATIVE_DOUBLE);
-  H5Tinsert(event_type_.get(), "kind", HOFFSET(EventRow, kind), string_type_.get());
-  H5Tinsert(event_type_.get(), "index", HOFFSET(EventRow, index), H5T_NATIVE_INT32);
-  H5Tinsert(event_type_.get(), "value", HOFFSET(EventRow, value), H5T_NATIVE_DOUBLE);
-
-  const auto create_table = [&](const char* key, hid_t type, hsize_t chunk) {
-    const hsize_t dims[1] = {0};
-    const hsize_t max_dims[1] = {H5S_UNLIMITED};
-    const H5Handle space(H5Screate_simple(1, dims, max_dims), H5Sclose);
-    const H5Handle plist = NoTimesPlist(H5P_DATASET_CREATE);
-    H5Pset_chunk(plist.get(), 1, &chunk);
-    H5Handle dataset(
-        H5Dcreate2(file, key, type, space.get(), H5P_DEFAULT, plist.get(), H5P_DEFAULT), H5Dclose);
-    CheckH5(dataset.get(), name, "table create");
-    return dataset;
-  };
-  runs_ = create_table("runs", run_type_.get(), 256);
-  events_ = create_table("events", event_type_.get(), 1024);
-  {
-    H5Handle group(H5Gcreate2(file, "timing", H5P_DEFAULT, group_plist.get(), H5P_DEFAULT),
-                   H5Gclose);
-    wall_time_ = create_table("timing/wall_time", H5T_NATIVE_DOUBLE, 256);
-  }
+  // The experiment as given, merged, and resolved.
+  const H5Handle group_plist = NoTimesPlist(H5P_GROUP_CREATE);
+  const H5Handle group(H5Gcreate2(file, "experiment", H5P_DEFAULT, group_plist.get(), H5P_DEFAULT),
+                       H5Gclose);
+  CheckH5(group.get(), final_path_, "group create");
+  WriteStringAttribute(group.get(), "name", header.experiment_name);
+  WriteStringAttribute(group.get(), "source_path", header.source_path);
+  WriteStringDataset(group.get(), "source", header.source_text);
+  WriteStringDataset(group.get(), "merged", header.merged_text);
+  WriteStringDataset(group.get(), "resolved", header.resolved_text);
 
   // The shared sample times.
-  {
-    const hsize_t dims[1] = {static_cast<hsize_t>(header.max_samples)};
-    const H5Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose);
-    const H5Handle plist = NoTimesPlist(H5P_DATASET_CREATE);
-    H5Handle dataset(H5Dcreate2(file, "time", H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, plist.get(),
-                                H5P_DEFAULT),
-                     H5Dclose);
-    std::vector<double> times(header.max_samples);
-    for (std::size_t k = 0; k < times.size(); ++k) {
-      times[k] = static_cast<double>(k) * header.sample_period;
+  const hsize_t dims[1] = {static_cast<hsize_t>(header.max_samples)};
+  const H5Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose);
+  const H5Handle plist = NoTimesPlist(H5P_DATASET_CREATE);
+  H5Handle time(
+      H5Dcreate2(file, "time", H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, plist.get(), H5P_DEFAULT),
+      H5Dclose);
+  std::vector<double> times(header.max_samples);
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    times[k] = static_cast<double>(k) * header.sample_period;
+  }
+  CheckH5(H5Dwrite(CheckH5(time.get(), final_path_, "dataset create"), H5T_NATIVE_DOUBLE, H5S_ALL,
+                   H5S_ALL, H5P_DEFAULT, times.data()),
+          final_path_, "dataset write");
+  WriteStringAttribute(time.get(), "unit", "s");
+  WriteStringAttribute(time.get(), "description", "sample times");
+}
+
+void ResultsWriter::CreateTables(const ResultsHeader& header) {
+  const hid_t file = file_.get();
+  const hid_t text = string_type_.get();
+
+  H5Handle run_type(H5Tcreate(H5T_COMPOUND, sizeof(RunRow)), H5Tclose);
+  H5Tinsert(run_type.get(), "index", HOFFSET(RunRow, index), H5T_NATIVE_UINT64);
+  H5Tinsert(run_type.get(), "id", HOFFSET(RunRow, id), text);
+  H5Tinsert(run_type.get(), "status", HOFFSET(RunRow, status), text);
+  H5Tinsert(run_type.get(), "message", HOFFSET(RunRow, message), text);
+  H5Tinsert(run_type.get(), "samples", HOFFSET(RunRow, samples), H5T_NATIVE_UINT64);
+  H5Tinsert(run_type.get(), "end_time", HOFFSET(RunRow, end_time), H5T_NATIVE_DOUBLE);
+  H5Tinsert(run_type.get(), "steps", HOFFSET(RunRow, steps), H5T_NATIVE_UINT64);
+  H5Tinsert(run_type.get(), "rhs_evaluations", HOFFSET(RunRow, rhs_evaluations),
+            H5T_NATIVE_UINT64);
+  H5Tinsert(run_type.get(), "seed", HOFFSET(RunRow, seed), H5T_NATIVE_UINT64);
+  runs_ = AppendableTable(file, "runs", std::move(run_type), 256, final_path_);
+
+  H5Handle event_type(H5Tcreate(H5T_COMPOUND, sizeof(EventRow)), H5Tclose);
+  H5Tinsert(event_type.get(), "run", HOFFSET(EventRow, run), H5T_NATIVE_UINT64);
+  H5Tinsert(event_type.get(), "time", HOFFSET(EventRow, time), H5T_NATIVE_DOUBLE);
+  H5Tinsert(event_type.get(), "kind", HOFFSET(EventRow, kind), text);
+  H5Tinsert(event_type.get(), "index", HOFFSET(EventRow, index), H5T_NATIVE_INT32);
+  H5Tinsert(event_type.get(), "value", HOFFSET(EventRow, value), H5T_NATIVE_DOUBLE);
+  events_ = AppendableTable(file, "events", std::move(event_type), 1024, final_path_);
+
+  const H5Handle group_plist = NoTimesPlist(H5P_GROUP_CREATE);
+  const H5Handle timing(H5Gcreate2(file, "timing", H5P_DEFAULT, group_plist.get(), H5P_DEFAULT),
+                        H5Gclose);
+  wall_time_ = AppendableTable(timing.get(), "wall_time", H5Handle(H5Tcopy(H5T_NATIVE_DOUBLE),
+                                                                  H5Tclose),
+                               256, final_path_);
+  WriteStringAttribute(wall_time_.dataset(), "unit", "s");
+
+  // Swept parameters: one field per swept key, numbers or text, 8 bytes each.
+  if (!header.swept_keys.empty()) {
+    H5Handle type(H5Tcreate(H5T_COMPOUND, 8 * header.swept_keys.size()), H5Tclose);
+    for (std::size_t i = 0; i < header.swept_keys.size(); ++i) {
+      const config::SweptKey& key = header.swept_keys[i];
+      H5Tinsert(type.get(), key.path.c_str(), 8 * i, key.numeric ? H5T_NATIVE_DOUBLE : text);
     }
-    CheckH5(H5Dwrite(CheckH5(dataset.get(), name, "dataset create"), H5T_NATIVE_DOUBLE, H5S_ALL,
-                     H5S_ALL, H5P_DEFAULT, times.data()),
-            name, "dataset write");
-    write_string_attribute(dataset.get(), "unit", "s");
-    write_string_attribute(dataset.get(), "description", "sample times");
+    parameters_ = AppendableTable(file, "parameters", std::move(type), 256, final_path_);
   }
 
+  // Metrics: run-level [run], per item [row] (run, item index, columns).
+  const auto metric_type = [&](std::size_t header_fields, const char* first, const char* second,
+                               const std::vector<sim::MetricColumn>& columns) {
+    H5Handle type(H5Tcreate(H5T_COMPOUND, 8 * (header_fields + columns.size())), H5Tclose);
+    H5Tinsert(type.get(), first, 0, H5T_NATIVE_UINT64);
+    if (second != nullptr) H5Tinsert(type.get(), second, 8, H5T_NATIVE_INT64);
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+      H5Tinsert(type.get(), columns[i].name.c_str(), 8 * (header_fields + i), H5T_NATIVE_DOUBLE);
+    }
+    return type;
+  };
+  const auto label_units = [&](hid_t dataset, const std::vector<sim::MetricColumn>& columns) {
+    for (const auto& column : columns) {
+      WriteStringAttribute(dataset, column.name.c_str(), column.unit);
+    }
+  };
+  metrics_ = AppendableTable(file, "metrics", metric_type(1, "run", nullptr, header.metrics.run),
+                             256, final_path_);
+  label_units(metrics_.dataset(), header.metrics.run);
+  if (!header.metrics.item_table.empty()) {
+    item_metrics_ = AppendableTable(
+        file, header.metrics.item_table.c_str(),
+        metric_type(2, "run", header.metrics.item_name.c_str(), header.metrics.item), 1024,
+        final_path_);
+    label_units(item_metrics_.dataset(), header.metrics.item);
+  }
+}
+
+void ResultsWriter::CreateSignals(const ResultsHeader& header) {
   // One [run, sample] dataset per signal, NaN-filled, chunked by run.
-  H5Handle signals(H5Gcreate2(file, "signals", H5P_DEFAULT, group_plist.get(), H5P_DEFAULT),
-                   H5Gclose);
-  CheckH5(signals.get(), name, "group create");
+  const H5Handle group_plist = NoTimesPlist(H5P_GROUP_CREATE);
+  const H5Handle signals(
+      H5Gcreate2(file_.get(), "signals", H5P_DEFAULT, group_plist.get(), H5P_DEFAULT), H5Gclose);
+  CheckH5(signals.get(), final_path_, "group create");
   const hsize_t dims[2] = {static_cast<hsize_t>(header.run_count),
                            static_cast<hsize_t>(header.max_samples)};
   const hsize_t chunk[2] = {1, std::min<hsize_t>(dims[1], 1u << 16)};
@@ -216,69 +291,75 @@ void ResultsWriter::WriteHeader(const ResultsHeader& header) {
     H5Handle dataset(H5Dcreate2(signals.get(), channel.name.c_str(), H5T_IEEE_F64LE, space.get(),
                                 H5P_DEFAULT, plist.get(), H5P_DEFAULT),
                      H5Dclose);
-    CheckH5(dataset.get(), name, "signal dataset create");
-    write_string_attribute(dataset.get(), "unit", channel.unit);
-    write_string_attribute(dataset.get(), "description", channel.description);
-    channel_names_.push_back(channel.name);
+    CheckH5(dataset.get(), final_path_, "signal dataset create");
+    WriteStringAttribute(dataset.get(), "unit", channel.unit);
+    WriteStringAttribute(dataset.get(), "description", channel.description);
     signals_.push_back(std::move(dataset));
   }
 }
 
-void ResultsWriter::AppendRunRow(std::uint64_t index, const std::string& id,
-                                 const sim::RunResult& result) {
-  const RunRow row{index,
-                   id.c_str(),
-                   sim::StatusName(result.status),
-                   result.message.c_str(),
-                   result.samples,
-                   result.end_time,
-                   result.stats.steps,
-                   result.stats.rhs_evaluations};
-  const auto append = [&](hid_t dataset, hid_t type, const void* data) {
-    const hsize_t new_size[1] = {run_rows_ + 1};
-    CheckH5(H5Dset_extent(dataset, new_size), final_path_, "table extend");
-    const H5Handle file_space(H5Dget_space(dataset), H5Sclose);
-    const hsize_t start[1] = {run_rows_};
-    const hsize_t count[1] = {1};
-    H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr);
-    const H5Handle memory_space(H5Screate_simple(1, count, nullptr), H5Sclose);
-    CheckH5(H5Dwrite(dataset, type, memory_space.get(), file_space.get(), H5P_DEFAULT, data),
-            final_path_, "table write");
-  };
-  append(runs_.get(), run_type_.get(), &row);
-  append(wall_time_.get(), H5T_NATIVE_DOUBLE, &result.wall_time);
-  ++run_rows_;
-}
-
-void ResultsWriter::AppendEvents(std::uint64_t index, const sim::RunResult& result) {
-  if (result.events.empty()) return;
-  std::vector<EventRow> rows;
-  rows.reserve(result.events.size());
-  for (const sim::Event& event : result.events) {
-    rows.push_back({index, event.time, event.kind.c_str(), event.index, event.value});
-  }
-  const hsize_t count[1] = {rows.size()};
-  const hsize_t new_size[1] = {event_rows_ + rows.size()};
-  CheckH5(H5Dset_extent(events_.get(), new_size), final_path_, "table extend");
-  const H5Handle file_space(H5Dget_space(events_.get()), H5Sclose);
-  const hsize_t start[1] = {event_rows_};
-  H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr);
-  const H5Handle memory_space(H5Screate_simple(1, count, nullptr), H5Sclose);
-  CheckH5(H5Dwrite(events_.get(), event_type_.get(), memory_space.get(), file_space.get(),
-                   H5P_DEFAULT, rows.data()),
-          final_path_, "events write");
-  event_rows_ += rows.size();
-}
-
-void ResultsWriter::WriteRun(std::uint64_t index, const std::string& id,
-                             const sim::RunResult& result) {
+void ResultsWriter::WriteRun(const RunRecord& record) {
+  const sim::RunResult& result = record.result;
   AQUASIM_DEMAND(result.columns.size() == signals_.size());
   AQUASIM_DEMAND(result.samples <= max_samples_);
-  AppendRunRow(index, id, result);
-  AppendEvents(index, result);
-  if (result.samples == 0) return;
+  AQUASIM_DEMAND(record.swept_values.size() == swept_keys_.size());
+  AQUASIM_DEMAND(result.metrics.run.size() == run_metric_count_);
+
+  // The run table, wall time and swept parameters.
+  const RunRow row{record.index,         record.id.c_str(),
+                   sim::StatusName(result.status), result.message.c_str(),
+                   result.samples,       result.end_time,
+                   result.stats.steps,   result.stats.rhs_evaluations,
+                   record.seed};
+  runs_.Append(&row, 1);
+  wall_time_.Append(&result.wall_time, 1);
+  if (!swept_keys_.empty()) {
+    std::vector<unsigned char> buffer(8 * swept_keys_.size());
+    for (std::size_t i = 0; i < swept_keys_.size(); ++i) {
+      if (swept_keys_[i].numeric) {
+        char* end = nullptr;
+        const std::string& text = record.swept_values[i];
+        double value = std::strtod(text.c_str(), &end);
+        if (end == text.c_str()) value = std::numeric_limits<double>::quiet_NaN();
+        std::memcpy(&buffer[8 * i], &value, 8);
+      } else {
+        const char* text = record.swept_values[i].c_str();
+        std::memcpy(&buffer[8 * i], &text, sizeof(text));
+      }
+    }
+    parameters_.Append(buffer.data(), 1);
+  }
+
+  // Events and metrics.
+  std::vector<EventRow> events;
+  events.reserve(result.events.size());
+  for (const sim::Event& event : result.events) {
+    events.push_back({record.index, event.time, event.kind.c_str(), event.index, event.value});
+  }
+  events_.Append(events.data(), events.size());
+  std::vector<double> metric_row(1 + run_metric_count_);
+  const std::uint64_t run = record.index;
+  std::memcpy(&metric_row[0], &run, 8);
+  std::copy(result.metrics.run.begin(), result.metrics.run.end(), metric_row.begin() + 1);
+  metrics_.Append(metric_row.data(), 1);
+  if (!result.metrics.items.empty()) {
+    std::vector<double> item_rows;
+    for (std::size_t i = 0; i < result.metrics.items.size(); ++i) {
+      AQUASIM_DEMAND(result.metrics.items[i].size() == item_metric_count_);
+      double head[2];
+      const std::int64_t item = static_cast<std::int64_t>(i);
+      std::memcpy(&head[0], &run, 8);
+      std::memcpy(&head[1], &item, 8);
+      item_rows.insert(item_rows.end(), head, head + 2);
+      item_rows.insert(item_rows.end(), result.metrics.items[i].begin(),
+                       result.metrics.items[i].end());
+    }
+    item_metrics_.Append(item_rows.data(), result.metrics.items.size());
+  }
+
   // Row `index` of every signal dataset, its first `samples` columns.
-  const hsize_t start[2] = {index, 0};
+  if (result.samples == 0) return;
+  const hsize_t start[2] = {record.index, 0};
   const hsize_t count[2] = {1, result.samples};
   const H5Handle memory_space(H5Screate_simple(2, count, nullptr), H5Sclose);
   for (std::size_t c = 0; c < signals_.size(); ++c) {
@@ -293,9 +374,10 @@ void ResultsWriter::WriteRun(std::uint64_t index, const std::string& id,
 void ResultsWriter::Commit() {
   // Close everything so the file is complete on disk before it is renamed.
   signals_.clear();
-  runs_.Reset();
-  events_.Reset();
-  wall_time_.Reset();
+  for (AppendableTable* table :
+       {&runs_, &events_, &wall_time_, &parameters_, &metrics_, &item_metrics_}) {
+    table->Close();
+  }
   if (H5Fclose(file_.Release()) < 0) {
     std::remove(temp_path_.c_str());
     throw IoError("cannot finish writing '" + temp_path_ + "'");

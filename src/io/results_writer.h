@@ -1,13 +1,16 @@
 // Writes a results file (layout: results_layout.h) to a temporary file in
 // the target's directory and renames it over the target only on Commit(),
-// so the target path is never left truncated or half-written.
+// so the target path is never left truncated or half-written. Runs are
+// appended one at a time (streamed), in the order WriteRun is called.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "config/sweep.h"
 #include "io/hdf5_handle.h"
+#include "sim/metrics.h"
 #include "sim/simulator.h"
 
 namespace aquasim::io {
@@ -16,13 +19,42 @@ struct ResultsHeader {
   std::string experiment_name;
   std::string source_path;
   std::string source_text;
-  std::string resolved_text;
+  std::string merged_text;    // extends merged, --set applied, sweep kept
+  std::string resolved_text;  // run 0 with every key
   std::string command_line;
   std::vector<sim::Channel> channels;
+  std::vector<config::SweptKey> swept_keys;
+  sim::MetricsLayout metrics;
   std::size_t run_count = 1;
   std::size_t max_samples = 0;
   double sample_period = 0.0;  // [s]
   int compression = 4;
+};
+
+// One finished run, as the writer stores it.
+struct RunRecord {
+  std::uint64_t index = 0;
+  std::string id;
+  std::uint64_t seed = 0;
+  std::vector<std::string> swept_values;  // one per header.swept_keys
+  sim::RunResult result;
+};
+
+// A 1-D extendible table of fixed-size rows.
+class AppendableTable {
+ public:
+  AppendableTable() = default;
+  AppendableTable(hid_t parent, const char* name, H5Handle memory_type, hsize_t chunk,
+                  const std::string& file);
+  void Append(const void* rows, hsize_t count);
+  hid_t dataset() const { return dataset_.get(); }
+  void Close() { dataset_.Reset(); }
+
+ private:
+  H5Handle dataset_;
+  H5Handle type_;
+  hsize_t rows_ = 0;
+  std::string file_;
 };
 
 class ResultsWriter {
@@ -32,31 +64,33 @@ class ResultsWriter {
   ResultsWriter& operator=(const ResultsWriter&) = delete;
   ~ResultsWriter();
 
-  // Stores run `index` (0-based, < run_count) with its id.
-  void WriteRun(std::uint64_t index, const std::string& id, const sim::RunResult& result);
+  void WriteRun(const RunRecord& record);
   // Closes the file and moves it to the final path.
   void Commit();
 
  private:
   void WriteHeader(const ResultsHeader& header);
-  void AppendRunRow(std::uint64_t index, const std::string& id, const sim::RunResult& result);
-  void AppendEvents(std::uint64_t index, const sim::RunResult& result);
+  void WriteStringAttribute(hid_t object, const char* key, const std::string& value);
+  void WriteStringDataset(hid_t parent, const char* key, const std::string& value);
+  void CreateTables(const ResultsHeader& header);
+  void CreateSignals(const ResultsHeader& header);
 
   std::string final_path_;
   std::string temp_path_;
   bool committed_ = false;
   std::size_t max_samples_ = 0;
-  std::vector<std::string> channel_names_;
+  std::vector<config::SweptKey> swept_keys_;
+  std::size_t run_metric_count_ = 0;
+  std::size_t item_metric_count_ = 0;
   H5Handle file_;
   H5Handle string_type_;
-  H5Handle run_type_;
-  H5Handle event_type_;
-  H5Handle runs_;
-  H5Handle events_;
-  H5Handle wall_time_;
+  AppendableTable runs_;
+  AppendableTable events_;
+  AppendableTable wall_time_;
+  AppendableTable parameters_;
+  AppendableTable metrics_;
+  AppendableTable item_metrics_;
   std::vector<H5Handle> signals_;
-  hsize_t run_rows_ = 0;
-  hsize_t event_rows_ = 0;
 };
 
 }  // namespace aquasim::io

@@ -6,6 +6,7 @@
 #include "config/experiment_loader.h"
 #include "integrators/explicit_euler.h"
 #include "models/joint_actuator/joint_actuator.h"
+#include "models/joint_actuator/joint_actuator_metrics.h"
 
 namespace aquasim::runner {
 namespace {
@@ -48,8 +49,8 @@ std::vector<sim::Channel> RecordedChannels(const config::ExperimentConfig& confi
   return recorded;
 }
 
-std::size_t MaxSamples(const config::ExperimentConfig& config) {
-  return static_cast<std::size_t>(config::StopTicks(config) / config::TicksPerSample(config)) + 1;
+const sim::MetricsLayout& MetricsLayoutOf(const config::ExperimentConfig&) {
+  return joint_actuator::JointActuatorMetrics::Layout();
 }
 
 sim::RunResult RunExperiment(const config::ExperimentConfig& config) {
@@ -59,6 +60,7 @@ sim::RunResult RunExperiment(const config::ExperimentConfig& config) {
   settings.ticks = config::StopTicks(config);
   settings.sample_every = config::TicksPerSample(config);
   settings.stop_at_completion = config.stop.at_completion;
+  settings.metrics.settling_band = config.metrics.settling_band;
   return sim::Simulate(*model, *integrator, settings, ChannelSelection(config, model->Channels()));
 }
 

@@ -13,8 +13,8 @@ namespace aquasim::runner {
 // The channels an experiment records, in order.
 std::vector<sim::Channel> RecordedChannels(const config::ExperimentConfig& config);
 
-// Samples per run at most (the stop time on the sample grid).
-std::size_t MaxSamples(const config::ExperimentConfig& config);
+// The metrics an experiment's model reports.
+const sim::MetricsLayout& MetricsLayoutOf(const config::ExperimentConfig& config);
 
 // Runs the experiment once (it must have passed the loader's checks).
 sim::RunResult RunExperiment(const config::ExperimentConfig& config);

@@ -5,6 +5,7 @@
 // with units.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +13,14 @@
 #include "integrators/continuous_system.h"
 
 namespace aquasim::sim {
+
+struct MetricsLayout;
+class MetricsObserver;
+
+// How metrics are measured (from the experiment's `metrics` section).
+struct MetricsSettings {
+  double settling_band = 0.02;  // fraction of a move's size
+};
 
 // A recorded output signal. Units are SI.
 struct Channel {
@@ -51,6 +60,9 @@ class HybridModel : public integrators::ContinuousSystem {
   virtual void Outputs(double t, const Eigen::VectorXd& x, double* y) const = 0;
   // Where the command stands, for an incomplete run's message.
   virtual std::string Progress() const = 0;
+  // The observer that measures this run's metrics.
+  virtual std::unique_ptr<MetricsObserver> MakeMetricsObserver(
+      const MetricsSettings& settings) const = 0;
 };
 
 }  // namespace aquasim::sim

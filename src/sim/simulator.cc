@@ -48,16 +48,20 @@ RunResult Simulate(HybridModel& model, integrators::Integrator& integrator,
   std::vector<double> outputs(model.Channels().size());
   const double period = model.ControlPeriod();
   Eigen::VectorXd x = model.InitialState();
+  const std::unique_ptr<MetricsObserver> metrics = model.MakeMetricsObserver(settings.metrics);
 
   for (long long k = 0;; ++k) {
     // Times from the tick index, never accumulated.
     const double t = static_cast<double>(k) * period;
     result.end_time = t;
+    const std::size_t events_before = result.events.size();
     const TickReport report = model.ControlTick(t, x, result.events);
 
-    // Record on the uniform sample grid.
+    // Metrics see every tick; the recording only the sample grid.
+    model.Outputs(t, x, outputs.data());
+    metrics->OnTick(t, outputs.data(), result.events.data() + events_before,
+                    result.events.size() - events_before);
     if (k % settings.sample_every == 0) {
-      model.Outputs(t, x, outputs.data());
       for (std::size_t c = 0; c < channels.size(); ++c) {
         result.columns[c].push_back(outputs[static_cast<std::size_t>(channels[c])]);
       }
@@ -90,6 +94,7 @@ RunResult Simulate(HybridModel& model, integrators::Integrator& integrator,
       break;
     }
   }
+  result.metrics = metrics->Finish();
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;

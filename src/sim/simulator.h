@@ -8,6 +8,7 @@
 
 #include "integrators/integrator.h"
 #include "sim/hybrid_model.h"
+#include "sim/metrics.h"
 
 namespace aquasim::sim {
 
@@ -18,6 +19,7 @@ struct SimulationSettings {
   long long ticks = 0;              // control periods to simulate
   bool stop_at_completion = false;  // end at the tick the command completes
   long long sample_every = 1;       // ticks between samples
+  MetricsSettings metrics;
 };
 
 struct RunResult {
@@ -27,6 +29,7 @@ struct RunResult {
   std::size_t samples = 0;                   // samples recorded
   std::vector<std::vector<double>> columns;  // one per selected channel
   std::vector<Event> events;
+  RunMetrics metrics;
   integrators::IntegratorStats stats;
   double wall_time = 0.0;  // [s]
 };

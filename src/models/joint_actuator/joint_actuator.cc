@@ -3,6 +3,7 @@
 
 #include "models/joint_actuator/brush_drop.h"
 #include "models/joint_actuator/dc_motor.h"
+#include "models/joint_actuator/joint_actuator_metrics.h"
 #include "models/joint_actuator/motor_driver.h"
 
 namespace aquasim::joint_actuator {
@@ -72,6 +73,13 @@ sim::TickReport JointActuator::ControlTick(double t, const Eigen::VectorXd& x,
   source_voltage_ = drive.source_voltage;
   driver_demand_ = drive.demand;
   return report;
+}
+
+std::unique_ptr<sim::MetricsObserver> JointActuator::MakeMetricsObserver(
+    const sim::MetricsSettings& settings) const {
+  return std::make_unique<JointActuatorMetrics>(sequencer_.moves(), sequencer_.open_loop(),
+                                                params_.driver.voltage_limit,
+                                                settings.settling_band, params_.control_period);
 }
 
 void JointActuator::Outputs(double, const Eigen::VectorXd& x, double* y) const {

@@ -52,6 +52,8 @@ class JointActuator final : public sim::HybridModel {
   const std::vector<sim::Channel>& Channels() const override { return OutputChannels(); }
   void Outputs(double t, const Eigen::VectorXd& x, double* y) const override;
   std::string Progress() const override { return sequencer_.Progress(); }
+  std::unique_ptr<sim::MetricsObserver> MakeMetricsObserver(
+      const sim::MetricsSettings& settings) const override;
 
   const ReflectedLoad& reflected() const { return reflected_; }
   double source_voltage() const { return source_voltage_; }

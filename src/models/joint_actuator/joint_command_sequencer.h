@@ -36,6 +36,8 @@ class JointCommandSequencer {
 
   bool open_loop() const { return kind_ == Kind::kOpenLoop; }
   double open_loop_voltage() const { return open_loop_voltage_; }
+  // The moves in joint rad (empty unless a move command).
+  const std::vector<double>& moves() const { return moves_; }
   std::string Progress() const;
 
  private:

@@ -1,0 +1,212 @@
+// Experiment document assembly: extends chains, deep merge, --set (see document.h).
+#include "config/document.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "common/concat.h"
+
+namespace aquasim::config {
+namespace {
+
+SourceLocation MarkIn(const std::string& file, const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  if (mark.is_null()) return {file, 0, 0};
+  return {file, mark.line + 1, mark.column + 1};
+}
+
+std::string Child(const std::string& path, const std::string& key) {
+  return path.empty() ? key : Concat({path, ".", key});
+}
+
+// Rejects duplicate keys anywhere in a file's tree (merging would hide them)
+// and records the file of every key.
+void Survey(const YAML::Node& node, const std::string& path, const std::string& file,
+            Provenance& provenance) {
+  if (node.IsMap()) {
+    std::vector<std::string> seen;
+    for (const auto& entry : node) {
+      if (!entry.first.IsScalar()) {
+        throw InputError(MarkIn(file, entry.first), path, "keys must be plain words");
+      }
+      const std::string& key = entry.first.Scalar();
+      const std::string key_path = Child(path, key);
+      if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+        throw InputError(MarkIn(file, entry.first), key_path,
+                         Concat({"duplicate key '", key, "'"}));
+      }
+      seen.push_back(key);
+      provenance.SetFile(key_path, file);
+      Survey(entry.second, key_path, file, provenance);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      Survey(node[i], Concat({path, "[", std::to_string(i), "]"}), file, provenance);
+    }
+  }
+}
+
+// Mappings merge key by key; anything else in `over` replaces `base`. The
+// parsed key nodes are inserted themselves, keeping their line and column.
+void DeepMerge(YAML::Node base, const YAML::Node& over) {
+  for (const auto& entry : over) {
+    const std::string& key = entry.first.Scalar();
+    YAML::Node existing;
+    for (const auto& base_entry : base) {
+      if (base_entry.first.Scalar() == key) existing = base_entry.second;
+    }
+    if (existing.IsDefined() && existing.IsMap() && entry.second.IsMap()) {
+      DeepMerge(existing, entry.second);
+    } else {
+      if (existing.IsDefined()) base.remove(key);
+      base.force_insert(entry.first, entry.second);
+    }
+  }
+}
+
+YAML::Node Parse(const std::string& text, const std::string& label) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(SourceLocation{label, e.mark.line + 1, e.mark.column + 1}, "",
+                     "YAML syntax error: " + e.msg);
+  }
+}
+
+}  // namespace
+
+std::string ReadTextFile(const std::string& path, const SourceLocation& asked_from,
+                         const std::string& key) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw InputError(asked_from, key, Concat({"'", path, "' is a directory, not a file"}));
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(asked_from, key,
+                     Concat({"cannot read '", path, "': ", std::generic_category().message(errno)}));
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+namespace {
+
+// Reads `path` and, first, the files it extends.
+YAML::Node ReadWithBases(const std::string& path, const SourceLocation& asked_from,
+                         const TextSource& source, std::vector<std::string>& chain,
+                         ExperimentDocument& document) {
+  const std::string content = source(path, asked_from, asked_from.line > 0 ? "extends" : "");
+  if (document.files.empty()) document.main_text = content;
+  document.files.push_back(path);
+  YAML::Node root = Parse(content, path);
+  if (!root.IsDefined() || root.IsNull()) {
+    throw InputError(SourceLocation{path, 1, 1}, "", "the experiment file is empty");
+  }
+  if (!root.IsMap()) {
+    throw InputError(MarkIn(path, root), "", "expected a mapping of keys at the top level");
+  }
+  Provenance own(path);
+  Survey(root, "", path, own);
+
+  YAML::Node merged(YAML::NodeType::Map);
+  const YAML::Node extends = root["extends"];
+  if (!extends.IsDefined()) {
+    Survey(root, "", path, document.provenance);
+    return root;
+  }
+  {
+    const SourceLocation where = MarkIn(path, extends);
+    if (!extends.IsScalar() || extends.Scalar().empty()) {
+      throw InputError(where, "extends", "expected the path of a base experiment file");
+    }
+    const std::filesystem::path base =
+        std::filesystem::path(path).parent_path() / extends.Scalar();
+    std::error_code error;
+    const std::string canonical = std::filesystem::weakly_canonical(base, error).string();
+    if (std::find(chain.begin(), chain.end(), canonical) != chain.end()) {
+      std::string cycle;
+      for (const auto& file : chain) cycle += file + " -> ";
+      throw InputError(where, "extends", Concat({"extends cycle: ", cycle, canonical}));
+    }
+    chain.push_back(canonical);
+    merged = ReadWithBases(base.string(), where, source, chain, document);
+    chain.pop_back();
+    root.remove("extends");
+  }
+  // This file's keys win, and its provenance is recorded over the bases'.
+  Survey(root, "", path, document.provenance);
+  DeepMerge(merged, root);
+  return merged;
+}
+
+}  // namespace
+
+void SetPath(YAML::Node root, const std::string& path, const YAML::Node& value,
+             const SourceLocation& where, Provenance& provenance) {
+  YAML::Node node = root;
+  std::string walked;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = path.find('.', start);
+    const std::string key = path.substr(start, dot == std::string::npos ? dot : dot - start);
+    if (key.empty()) throw InputError(where, path, "empty key in the key path");
+    walked = Child(walked, key);
+    if (dot == std::string::npos) {
+      node[key] = value;
+      break;
+    }
+    YAML::Node next = node[key];
+    if (!next.IsDefined() || next.IsNull()) {
+      node[key] = YAML::Node(YAML::NodeType::Map);
+      next = node[key];
+    } else if (!next.IsMap()) {
+      throw InputError(where, path,
+                       Concat({"cannot set it: '", walked, "' holds a value, not a mapping of keys"}));
+    }
+    node = next;
+    start = dot + 1;
+  }
+  provenance.SetOverride(path, where);
+}
+
+void ApplySetArgument(ExperimentDocument& document, const std::string& argument) {
+  const SourceLocation where{Concat({"--set ", argument}), 0, 0};
+  const auto equals = argument.find('=');
+  if (equals == std::string::npos || equals == 0) {
+    throw InputError(where, "", "expected key.path=value");
+  }
+  const std::string path = argument.substr(0, equals);
+  if (path.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.") !=
+      std::string::npos) {
+    throw InputError(where, path, "a key path is dotted words, e.g. model.driver.error_gain");
+  }
+  YAML::Node value;
+  try {
+    value = YAML::Load(argument.substr(equals + 1));
+  } catch (const YAML::ParserException& e) {
+    throw InputError(where, path, "the value is not valid YAML: " + e.msg);
+  }
+  if (!value.IsDefined() || value.IsNull()) {
+    throw InputError(where, path, "missing value after '='");
+  }
+  SetPath(document.root, path, value, where, document.provenance);
+}
+
+ExperimentDocument AssembleDocument(const std::string& path, const TextSource& source,
+                                    const std::vector<std::string>& sets) {
+  ExperimentDocument document;
+  document.provenance = Provenance(path);
+  std::error_code error;
+  std::vector<std::string> chain{std::filesystem::weakly_canonical(path, error).string()};
+  document.root = ReadWithBases(path, SourceLocation{path, 0, 0}, source, chain, document);
+  for (const std::string& set : sets) ApplySetArgument(document, set);
+  return document;
+}
+
+}  // namespace aquasim::config

@@ -1,0 +1,377 @@
+// Sweep parsing and expansion (see sweep.h).
+#include "config/sweep.h"
+
+#include <cmath>
+#include <limits>
+
+#include "common/concat.h"
+#include "config/number_format.h"
+#include "config/yaml_reader.h"
+
+namespace aquasim::config {
+namespace {
+
+// Deterministic 64-bit generator (SplitMix64): the same draws on every
+// platform and standard library, unlike std::uniform_real_distribution.
+class SplitMix64 {
+ public:
+  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t Next() {
+    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  }
+  // Uniform in [0, 1) with 53 random bits.
+  double Uniform() { return static_cast<double>(Next() >> 11) * 0x1.0p-53; }
+  // Uniform integer in [0, n).
+  std::uint64_t Below(std::uint64_t n) {
+    return static_cast<std::uint64_t>(Uniform() * static_cast<double>(n));
+  }
+
+ private:
+  std::uint64_t state_;
+};
+
+class SweepParser {
+ public:
+  explicit SweepParser(std::string file) : file_(std::move(file)) {}
+
+  SourceLocation At(const YAML::Node& node) const {
+    const YAML::Mark mark = node.Mark();
+    if (mark.is_null()) return {file_, 0, 0};
+    return {file_, mark.line + 1, mark.column + 1};
+  }
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& path,
+                         const std::string& message) const {
+    throw InputError(At(node), path, message);
+  }
+
+  double Number(const YAML::Node& node, const std::string& path) const {
+    double value = 0.0;
+    if (!node.IsScalar() || node.Tag() == "!" || !YAML::convert<double>::decode(node, value) ||
+        !std::isfinite(value)) {
+      Fail(node, path, "expected a finite number");
+    }
+    return value;
+  }
+
+  long long Count(const YAML::Node& node, const std::string& path, long long max) const {
+    long long value = 0;
+    if (!node.IsScalar() || node.Tag() == "!" || !YAML::convert<long long>::decode(node, value) ||
+        value < 1 || value > max) {
+      Fail(node, path, Concat({"expected a whole number from 1 to ", std::to_string(max)}));
+    }
+    return value;
+  }
+
+  void RequireMap(const YAML::Node& node, const std::string& path) const {
+    if (!node.IsMap()) Fail(node, path, "expected a mapping");
+  }
+
+  // Rejects keys of `node` not in `allowed`.
+  void OnlyKeys(const YAML::Node& node, const std::string& path,
+                const std::vector<std::string>& allowed) const {
+    for (const auto& entry : node) {
+      const std::string& key = entry.first.Scalar();
+      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      const std::string guess = ClosestMatch(key, allowed);
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      Fail(entry.first, Concat({path, ".", key}),
+           Concat({"unknown key '", key, "'",
+                   guess.empty() ? Concat({"; expected one of: ", list})
+                                 : Concat({"; did you mean '", guess, "'?"})}));
+    }
+  }
+
+  // The values a grid or zip key takes: a list, or {linspace|logspace: [a, b, n]}.
+  std::vector<Override> Values(const std::string& key, const YAML::Node& node,
+                               const std::string& path, bool& numeric) const {
+    std::vector<Override> values;
+    if (node.IsSequence()) {
+      if (node.size() == 0) Fail(node, path, "empty list: a swept key needs at least one value");
+      for (std::size_t i = 0; i < node.size(); ++i) {
+        double ignored = 0.0;
+        if (!node[i].IsScalar() || node[i].Tag() == "!" ||
+            !YAML::convert<double>::decode(node[i], ignored)) {
+          numeric = false;
+        }
+        values.push_back({key, node[i], At(node[i])});
+      }
+      return values;
+    }
+    if (node.IsMap() && node.size() == 1) {
+      const std::string kind = node.begin()->first.Scalar();
+      const YAML::Node spec = node.begin()->second;
+      const std::string spec_path = Concat({path, ".", kind});
+      if (kind != "linspace" && kind != "logspace") {
+        Fail(node.begin()->first, spec_path,
+             "expected a list of values or {linspace: [first, last, count]} or "
+             "{logspace: [first, last, count]}");
+      }
+      if (!spec.IsSequence() || spec.size() != 3) {
+        Fail(spec, spec_path, "expected [first, last, count]");
+      }
+      const double first = Number(spec[0], spec_path + "[0]");
+      const double last = Number(spec[1], spec_path + "[1]");
+      const long long n = Count(spec[2], spec_path + "[2]", 10000000);
+      if (kind == "logspace" && (first <= 0.0 || last <= 0.0)) {
+        Fail(spec, spec_path, "logspace needs first and last > 0");
+      }
+      for (long long i = 0; i < n; ++i) {
+        const double f = n == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(n - 1);
+        double value = kind == "linspace"
+                           ? first + (last - first) * f
+                           : std::exp(std::log(first) + (std::log(last) - std::log(first)) * f);
+        if (i == n - 1) value = last;  // exact end point
+        values.push_back({key, YAML::Node(FormatNumber(value)), At(spec)});
+      }
+      return values;
+    }
+    Fail(node, path, "expected a list of values or {linspace: [first, last, count]}");
+  }
+
+ private:
+  std::string file_;
+};
+
+}  // namespace
+
+void Sweep::AddKey(const std::string& path, bool numeric) {
+  for (auto& key : keys_) {
+    if (key.path == path) {
+      key.numeric = key.numeric && numeric;
+      return;
+    }
+  }
+  keys_.push_back({path, numeric});
+}
+
+Sweep::Sweep(const YAML::Node& node, const std::string& file) {
+  const SweepParser parse(file);
+  where_ = parse.At(node);
+  parse.RequireMap(node, "sweep");
+  parse.OnlyKeys(node, "sweep", {"cases", "zip", "grid", "random"});
+  if (node.size() == 0) parse.Fail(node, "sweep", "empty sweep: give grid, zip, cases or random");
+
+  // cases: a list of override sets.
+  if (const YAML::Node cases = node["cases"]) {
+    if (!cases.IsSequence() || cases.size() == 0) {
+      parse.Fail(cases, "sweep.cases", "expected a non-empty list of {key.path: value} sets");
+    }
+    Axis axis;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      const std::string path = Concat({"sweep.cases[", std::to_string(i), "]"});
+      parse.RequireMap(cases[i], path);
+      std::vector<Override> setting;
+      for (const auto& entry : cases[i]) {
+        const std::string key = entry.first.Scalar();
+        double ignored = 0.0;
+        AddKey(key, entry.second.IsScalar() && entry.second.Tag() != "!" &&
+                        YAML::convert<double>::decode(entry.second, ignored));
+        setting.push_back({key, entry.second, parse.At(entry.second)});
+      }
+      axis.settings.push_back(std::move(setting));
+    }
+    axes_.push_back(std::move(axis));
+  }
+
+  // zip: lists of equal length, taken together.
+  if (const YAML::Node zip = node["zip"]) {
+    parse.RequireMap(zip, "sweep.zip");
+    if (zip.size() == 0) parse.Fail(zip, "sweep.zip", "empty zip");
+    Axis axis;
+    std::size_t length = 0;
+    std::string first_key;
+    for (const auto& entry : zip) {
+      const std::string key = entry.first.Scalar();
+      bool numeric = true;
+      const auto values = parse.Values(key, entry.second, "sweep.zip." + key, numeric);
+      AddKey(key, numeric);
+      if (axis.settings.empty()) {
+        length = values.size();
+        first_key = key;
+        axis.settings.resize(length);
+      } else if (values.size() != length) {
+        parse.Fail(entry.second, "sweep.zip." + key,
+                   Concat({"zip lists must have equal lengths: '", first_key, "' has ",
+                           std::to_string(length), " values, '", key, "' has ",
+                           std::to_string(values.size())}));
+      }
+      for (std::size_t i = 0; i < values.size(); ++i) axis.settings[i].push_back(values[i]);
+    }
+    axes_.push_back(std::move(axis));
+  }
+
+  // grid: one axis per key, the last key fastest.
+  if (const YAML::Node grid = node["grid"]) {
+    parse.RequireMap(grid, "sweep.grid");
+    if (grid.size() == 0) parse.Fail(grid, "sweep.grid", "empty grid");
+    for (const auto& entry : grid) {
+      const std::string key = entry.first.Scalar();
+      bool numeric = true;
+      Axis axis;
+      for (auto& value : parse.Values(key, entry.second, "sweep.grid." + key, numeric)) {
+        axis.settings.push_back({std::move(value)});
+      }
+      AddKey(key, numeric);
+      axes_.push_back(std::move(axis));
+    }
+  }
+
+  // random: `count` draws of every parameter in [low, high].
+  if (const YAML::Node random = node["random"]) {
+    parse.RequireMap(random, "sweep.random");
+    parse.OnlyKeys(random, "sweep.random", {"count", "seed", "method", "parameters"});
+    if (!random["count"]) parse.Fail(random, "sweep.random.count", "missing required key 'count'");
+    const long long count = parse.Count(random["count"], "sweep.random.count", 10000000);
+    std::uint64_t seed = 0;
+    if (const YAML::Node s = random["seed"]) {
+      if (!s.IsScalar() || s.Tag() == "!" || !YAML::convert<std::uint64_t>::decode(s, seed)) {
+        parse.Fail(s, "sweep.random.seed", "expected a whole number >= 0");
+      }
+    }
+    std::string method = "uniform";
+    if (const YAML::Node m = random["method"]) {
+      method = m.IsScalar() ? m.Scalar() : "";
+      if (method != "uniform" && method != "latin_hypercube") {
+        parse.Fail(m, "sweep.random.method", "expected uniform or latin_hypercube");
+      }
+    }
+    const YAML::Node parameters = random["parameters"];
+    if (!parameters || !parameters.IsMap() || parameters.size() == 0) {
+      parse.Fail(parameters ? parameters : random, "sweep.random.parameters",
+                 "expected a mapping {key.path: [low, high]}");
+    }
+    Axis axis;
+    axis.settings.resize(static_cast<std::size_t>(count));
+    SplitMix64 generator(seed);
+    for (const auto& entry : parameters) {
+      const std::string key = entry.first.Scalar();
+      const std::string path = "sweep.random.parameters." + key;
+      if (!entry.second.IsSequence() || entry.second.size() != 2) {
+        parse.Fail(entry.second, path, "expected [low, high]");
+      }
+      const double low = parse.Number(entry.second[0], path + "[0]");
+      const double high = parse.Number(entry.second[1], path + "[1]");
+      if (!(low < high)) parse.Fail(entry.second, path, "expected low < high");
+      // Latin hypercube: one draw in each of `count` equal strata, shuffled.
+      std::vector<std::uint64_t> strata(static_cast<std::size_t>(count));
+      for (std::size_t i = 0; i < strata.size(); ++i) strata[i] = i;
+      if (method == "latin_hypercube") {
+        for (std::size_t i = strata.size(); i > 1; --i) {
+          std::swap(strata[i - 1], strata[generator.Below(i)]);
+        }
+      }
+      for (std::size_t i = 0; i < strata.size(); ++i) {
+        const double u = method == "latin_hypercube"
+                             ? (static_cast<double>(strata[i]) + generator.Uniform()) /
+                                   static_cast<double>(count)
+                             : generator.Uniform();
+        axis.settings[i].push_back(
+            {key, YAML::Node(FormatNumber(low + (high - low) * u)), parse.At(entry.second)});
+      }
+      AddKey(key, true);
+    }
+    axes_.push_back(std::move(axis));
+  }
+
+  // The product's size, saturating rather than overflowing.
+  double total = 1.0;
+  for (const Axis& axis : axes_) total *= static_cast<double>(axis.settings.size());
+  count_ = total > 1e18 ? static_cast<std::uint64_t>(1e18) : static_cast<std::uint64_t>(total);
+}
+
+std::vector<Override> Sweep::Run(std::uint64_t index) const {
+  // Mixed-radix digits of `index`, the last axis fastest.
+  std::vector<std::size_t> digits(axes_.size());
+  for (std::size_t a = axes_.size(); a-- > 0;) {
+    const std::uint64_t size = axes_[a].settings.size();
+    digits[a] = static_cast<std::size_t>(index % size);
+    index /= size;
+  }
+  std::vector<Override> overrides;
+  for (std::size_t a = 0; a < axes_.size(); ++a) {
+    for (const Override& o : axes_[a].settings[digits[a]]) overrides.push_back(o);
+  }
+  return overrides;
+}
+
+Json Sweep::Schema() {
+  const auto values = [] {
+    Json range = Json::MakeObject();
+    range["type"] = "object";
+    range["minProperties"] = 1;
+    range["maxProperties"] = 1;
+    Json spec = Json::MakeObject();
+    spec["type"] = "array";
+    spec["minItems"] = 3;
+    spec["maxItems"] = 3;
+    Json properties = Json::MakeObject();
+    properties["linspace"] = spec;
+    properties["logspace"] = spec;
+    range["properties"] = std::move(properties);
+    range["additionalProperties"] = false;
+    Json list = Json::MakeObject();
+    list["type"] = "array";
+    list["minItems"] = 1;
+    Json any = Json::MakeObject();
+    Json choices = Json::MakeArray();
+    choices.Append(std::move(list));
+    choices.Append(std::move(range));
+    any["oneOf"] = std::move(choices);
+    return any;
+  };
+  const auto keyed = [](Json value_schema) {
+    Json map = Json::MakeObject();
+    map["type"] = "object";
+    map["minProperties"] = 1;
+    map["additionalProperties"] = std::move(value_schema);
+    return map;
+  };
+  Json schema = Json::MakeObject();
+  schema["description"] =
+      "parameter sweep: cases x zip x grid x random, keys are dotted key paths "
+      "(see docs/experiment-format.md)";
+  schema["type"] = "object";
+  schema["additionalProperties"] = false;
+  schema["minProperties"] = 1;
+  Json properties = Json::MakeObject();
+  properties["grid"] = keyed(values());
+  properties["zip"] = keyed(values());
+  Json cases = Json::MakeObject();
+  cases["type"] = "array";
+  cases["minItems"] = 1;
+  Json case_item = Json::MakeObject();
+  case_item["type"] = "object";
+  cases["items"] = std::move(case_item);
+  properties["cases"] = std::move(cases);
+  Json random = Json::MakeObject();
+  random["type"] = "object";
+  random["additionalProperties"] = false;
+  random["required"] = Json::Array{Json("count"), Json("parameters")};
+  Json random_properties = Json::MakeObject();
+  Json count = Json::MakeObject();
+  count["type"] = "integer";
+  count["minimum"] = 1;
+  random_properties["count"] = std::move(count);
+  Json seed = Json::MakeObject();
+  seed["type"] = "integer";
+  seed["minimum"] = 0;
+  random_properties["seed"] = std::move(seed);
+  Json method = Json::MakeObject();
+  method["enum"] = Json::Array{Json("uniform"), Json("latin_hypercube")};
+  random_properties["method"] = std::move(method);
+  Json interval = Json::MakeObject();
+  interval["type"] = "array";
+  interval["minItems"] = 2;
+  interval["maxItems"] = 2;
+  random_properties["parameters"] = keyed(std::move(interval));
+  random["properties"] = std::move(random_properties);
+  properties["random"] = std::move(random);
+  schema["properties"] = std::move(properties);
+  return schema;
+}
+
+}  // namespace aquasim::config

@@ -1,0 +1,161 @@
+// Joint-actuator run metrics (see joint_actuator_metrics.h).
+#include "models/joint_actuator/joint_actuator_metrics.h"
+
+#include <cmath>
+#include <limits>
+#include <string_view>
+
+#include "common/units.h"
+
+namespace aquasim::joint_actuator {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Output channel indices (JointActuator::OutputChannels order).
+enum { kJointPosition = 2, kMotorSpeed = 1, kError = 5, kSource = 6, kDemand = 7, kCurrent = 9 };
+constexpr std::size_t kMaxHistory = 1u << 20;
+
+int Sign(double x) { return x > 0.0 ? 1 : (x < 0.0 ? -1 : 0); }
+
+// First time |ω| reaches `level` in a history sampled every `dt`, linearly
+// interpolated; NaN if never.
+double CrossingTime(const std::vector<double>& history, double dt, double level) {
+  for (std::size_t k = 1; k < history.size(); ++k) {
+    if (history[k] >= level) {
+      const double f = (level - history[k - 1]) / (history[k] - history[k - 1]);
+      return (static_cast<double>(k - 1) + f) * dt;
+    }
+  }
+  return kNaN;
+}
+
+}  // namespace
+
+const sim::MetricsLayout& JointActuatorMetrics::Layout() {
+  static const sim::MetricsLayout layout{
+      {
+          {"sequence_time", "s", "time at which the last move completed (NaN if not)"},
+          {"peak_source_voltage", "V", "largest |V_s|"},
+          {"clipped_fraction", "1", "fraction of control ticks with the driver clipped"},
+          {"peak_current", "A", "largest |I_a| just after a tick"},
+          {"rms_error", "rad", "RMS of the pulse counter's count over the run"},
+          {"final_motor_speed", "rad/s", "open loop: motor speed at the end"},
+          {"time_to_63_percent", "s", "open loop: time to 63.2 % of the final speed"},
+          {"time_to_95_percent", "s", "open loop: time to 95 % of the final speed"},
+      },
+      "move_metrics",
+      "move",
+      {
+          {"size", "rev", "the move, in joint revolutions"},
+          {"start_time", "s", "time the move started"},
+          {"completion_time", "s", "time from start to the thesis's completion test passing"},
+          {"overshoot", "rev", "largest travel beyond the target"},
+          {"overshoot_percent", "%", "overshoot as a percentage of |move|"},
+          {"settling_time", "s",
+           "time from start until the joint stays within the settling band (NaN: not "
+           "settled before the next move)"},
+          {"error_sign_changes", "1", "sign changes of target - joint position"},
+      }};
+  return layout;
+}
+
+JointActuatorMetrics::JointActuatorMetrics(std::vector<double> moves, bool open_loop,
+                                           double voltage_limit, double settling_band,
+                                           double control_period)
+    : move_sizes_(std::move(moves)),
+      open_loop_(open_loop),
+      voltage_limit_(voltage_limit),
+      settling_band_(settling_band),
+      period_(control_period) {
+  if (!move_sizes_.empty()) StartMove(0, 0.0);
+}
+
+void JointActuatorMetrics::StartMove(std::size_t index, double t) {
+  Move move;
+  move.size = move_sizes_[index];
+  target_ += move.size;
+  move.target = target_;
+  move.start = t;
+  moves_.push_back(move);
+}
+
+void JointActuatorMetrics::OnTick(double t, const double* y, const sim::Event* events,
+                                  std::size_t event_count) {
+  last_time_ = t;
+  ++ticks_;
+  // Driver and error.
+  if (!open_loop_ && std::abs(y[kDemand]) > voltage_limit_) ++clipped_ticks_;
+  peak_voltage_ = std::max(peak_voltage_, std::abs(y[kSource]));
+  peak_current_ = std::max(peak_current_, std::abs(y[kCurrent]));
+  error_squares_ += y[kError] * y[kError];
+
+  // The move in progress.
+  if (!moves_.empty()) {
+    Move& move = moves_.back();
+    const double travel = (y[kJointPosition] - move.target) * Sign(move.size);
+    move.overshoot = std::max(move.overshoot, travel);
+    const bool outside =
+        std::abs(y[kJointPosition] - move.target) > settling_band_ * std::abs(move.size);
+    if (outside) move.last_outside = t;
+    move.outside_at_end = outside;
+    const int sign = Sign(move.target - y[kJointPosition]);
+    if (sign != 0) {
+      if (move.last_sign != 0 && sign != move.last_sign) ++move.sign_changes;
+      move.last_sign = sign;
+    }
+  }
+  for (std::size_t e = 0; e < event_count; ++e) {
+    const std::string_view kind = events[e].kind;
+    if (kind == "move_complete") {
+      moves_.back().completion = events[e].value;
+      if (moves_.size() < move_sizes_.size()) StartMove(moves_.size(), t);
+    } else if (kind == "command_complete") {
+      sequence_time_ = t;
+    }
+  }
+
+  // Open loop: the speed history for the rise times.
+  if (open_loop_) {
+    final_speed_ = y[kMotorSpeed];
+    if ((ticks_ - 1) % stride_ == 0) speed_history_.push_back(std::abs(y[kMotorSpeed]));
+    if (speed_history_.size() >= kMaxHistory) {
+      for (std::size_t k = 0; 2 * k < speed_history_.size(); ++k) {
+        speed_history_[k] = speed_history_[2 * k];
+      }
+      speed_history_.resize((speed_history_.size() + 1) / 2);
+      stride_ *= 2;
+    }
+  }
+}
+
+sim::RunMetrics JointActuatorMetrics::Finish() {
+  sim::RunMetrics metrics;
+  const double dt = static_cast<double>(stride_) * period_;
+  const double final_speed = std::abs(final_speed_);
+  metrics.run = {
+      sequence_time_ >= 0.0 ? sequence_time_ : kNaN,
+      peak_voltage_,
+      open_loop_ ? kNaN : static_cast<double>(clipped_ticks_) / static_cast<double>(ticks_),
+      peak_current_,
+      open_loop_ ? kNaN : std::sqrt(error_squares_ / static_cast<double>(ticks_)),
+      open_loop_ ? final_speed_ : kNaN,
+      open_loop_ ? CrossingTime(speed_history_, dt, (1.0 - std::exp(-1.0)) * final_speed) : kNaN,
+      open_loop_ ? CrossingTime(speed_history_, dt, 0.95 * final_speed) : kNaN,
+  };
+  for (const Move& move : moves_) {
+    const double size = std::abs(move.size);
+    const bool settled = !move.outside_at_end && move.last_outside >= 0.0;
+    metrics.items.push_back({
+        units::RadToRev(move.size),
+        move.start,
+        move.completion >= 0.0 ? move.completion : kNaN,
+        units::RadToRev(move.overshoot),
+        size > 0.0 ? 100.0 * move.overshoot / size : kNaN,
+        settled ? move.last_outside + period_ - move.start : kNaN,
+        static_cast<double>(move.sign_changes),
+    });
+  }
+  return metrics;
+}
+
+}  // namespace aquasim::joint_actuator

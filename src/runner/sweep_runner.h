@@ -1,0 +1,30 @@
+// Runs every run of an experiment on a pool of worker threads and hands the
+// finished runs to one writer in run-index order. The experiment is shared
+// read-only; each worker owns its model, integrator and state. At most a
+// bounded window of finished runs waits for the writer, so memory does not
+// grow with the number of runs. The output is the same whatever the number
+// of threads.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+
+#include "config/experiment_loader.h"
+#include "io/results_writer.h"
+
+namespace aquasim::runner {
+
+struct SweepCounts {
+  std::uint64_t runs = 0;
+  std::uint64_t ok = 0;
+  std::uint64_t failed = 0;
+  std::uint64_t incomplete = 0;
+};
+
+// Runs `indices` (in this order) with `jobs` threads; `write` receives each
+// finished run, in the same order, on the calling thread.
+SweepCounts RunSweep(const config::Experiment& experiment,
+                     const std::vector<std::uint64_t>& indices, int jobs,
+                     const std::function<void(io::RunRecord&&)>& write);
+
+}  // namespace aquasim::runner

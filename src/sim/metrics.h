@@ -1,0 +1,43 @@
+// Per-run metrics: a model observes its own run tick by tick (at the control
+// rate, independent of the output sampling) and reports one row of run-level
+// metrics and a table of per-item metrics (per move, per leg, ...).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/hybrid_model.h"
+
+namespace aquasim::sim {
+
+struct MetricColumn {
+  std::string name;
+  std::string unit;  // "1" for dimensionless
+  std::string description;
+};
+
+// The metrics a model reports: run columns, and an item table.
+struct MetricsLayout {
+  std::vector<MetricColumn> run;
+  std::string item_table;  // e.g. "move_metrics"
+  std::string item_name;   // e.g. "move"
+  std::vector<MetricColumn> item;
+};
+
+struct RunMetrics {
+  std::vector<double> run;                 // one value per layout.run column
+  std::vector<std::vector<double>> items;  // one row per item, layout.item columns
+};
+
+class MetricsObserver {
+ public:
+  virtual ~MetricsObserver() = default;
+  // After the controller tick at time t: all outputs (model.Channels()
+  // order) and the events that tick emitted.
+  virtual void OnTick(double t, const double* outputs, const Event* events,
+                      std::size_t event_count) = 0;
+  virtual RunMetrics Finish() = 0;
+};
+
+}  // namespace aquasim::sim
