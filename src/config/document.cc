@@ -57,7 +57,7 @@ void DeepMerge(YAML::Node base, const YAML::Node& over) {
     const std::string& key = entry.first.Scalar();
     YAML::Node existing;
     for (const auto& base_entry : base) {
-      if (base_entry.first.Scalar() == key) existing = base_entry.second;
+      if (base_entry.first.Scalar() == key) existing.reset(base_entry.second);
     }
     if (existing.IsDefined() && existing.IsMap() && entry.second.IsMap()) {
       DeepMerge(existing, entry.second);
@@ -164,12 +164,12 @@ void SetPath(YAML::Node root, const std::string& path, const YAML::Node& value,
     YAML::Node next = node[key];
     if (!next.IsDefined() || next.IsNull()) {
       node[key] = YAML::Node(YAML::NodeType::Map);
-      next = node[key];
+      next.reset(node[key]);
     } else if (!next.IsMap()) {
       throw InputError(where, path,
                        Concat({"cannot set it: '", walked, "' holds a value, not a mapping of keys"}));
     }
-    node = next;
+    node.reset(next);  // rebinds; `=` would overwrite the mapping
     start = dot + 1;
   }
   provenance.SetOverride(path, where);

@@ -130,7 +130,7 @@ YAML::Node Find(YAML::Node root, const std::string& path) {
     const std::size_t dot = path.find('.', start);
     const std::string key = path.substr(start, dot == std::string::npos ? dot : dot - start);
     if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-    node = node[key];
+    node.reset(node[key]);  // rebinds; `=` would overwrite the mapping
     if (!node.IsDefined()) return node;
     if (dot == std::string::npos) return node;
     start = dot + 1;
@@ -205,7 +205,7 @@ LoadedRun Experiment::LoadRun(std::uint64_t index) const {
   {
     static std::mutex clone_mutex;
     const std::lock_guard<std::mutex> lock(clone_mutex);
-    for (Override& o : overrides) o.value = YAML::Clone(o.value);
+    for (Override& o : overrides) o.value.reset(YAML::Clone(o.value));
   }
   for (const Override& o : overrides) {
     SetPath(root, o.path, o.value, o.where, document.provenance);
