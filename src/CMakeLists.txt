@@ -35,6 +35,7 @@ target_compile_definitions(aquasim_core PUBLIC ${HDF5_DEFINITIONS})
 add_executable(aquasim
   cli/main.cc
   cli/run_command.cc
+  cli/plan_command.cc
   cli/validate_command.cc
   cli/schema_command.cc
   cli/info_command.cc

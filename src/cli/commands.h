@@ -11,6 +11,7 @@ namespace aquasim::cli {
 // stores its exit code in `exit_code`.
 void AddRunCommand(CLI::App& app, int& exit_code, const std::string& command_line);
 void AddValidateCommand(CLI::App& app, int& exit_code);
+void AddPlanCommand(CLI::App& app, int& exit_code);
 void AddSchemaCommand(CLI::App& app, int& exit_code);
 void AddInfoCommand(CLI::App& app, int& exit_code);
 

@@ -1,4 +1,6 @@
 // `aquasim info`: print the summary of a results file.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -9,6 +11,67 @@
 
 namespace aquasim::cli {
 namespace {
+
+// Runs shown in full before the listing is cut.
+constexpr std::size_t kRunsShown = 20;
+
+std::string Cell(const io::TableColumn& column, std::size_t row) {
+  if (!column.numeric) return column.texts[row];
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.6g", column.numbers[row]);
+  return buffer;
+}
+
+// One line per run: swept values, then the run metrics that apply.
+void PrintParametersAndMetrics(const io::ResultsSummary& s) {
+  const std::size_t runs = s.metrics.rows;
+  if (runs == 0) return;
+  std::printf("  metrics      per run (units: ");
+  bool first = true;
+  for (const auto& column : s.metrics.columns) {
+    if (column.name == "run") continue;
+    std::printf("%s%s [%s]", first ? "" : ", ", column.name.c_str(), column.unit.c_str());
+    first = false;
+  }
+  std::printf(")\n");
+  for (std::size_t r = 0; r < std::min(runs, kRunsShown); ++r) {
+    std::printf("    run %zu:", r);
+    if (r < s.parameters.rows) {
+      for (const auto& column : s.parameters.columns) {
+        std::printf(" %s=%s", column.name.c_str(), Cell(column, r).c_str());
+      }
+      std::printf(" |");
+    }
+    for (const auto& column : s.metrics.columns) {
+      if (column.name == "run" || (column.numeric && std::isnan(column.numbers[r]))) continue;
+      std::printf(" %s=%s", column.name.c_str(), Cell(column, r).c_str());
+    }
+    std::printf("\n");
+  }
+  if (runs > kRunsShown) std::printf("    ... %zu more runs\n", runs - kRunsShown);
+
+  // Per-move metrics, for the runs shown.
+  const io::Table& items = s.item_metrics;
+  const io::TableColumn* run_column = items.Find("run");
+  if (items.rows == 0 || run_column == nullptr) return;
+  std::printf("  %s\n    %4s", items.name.c_str(), "run");
+  for (const auto& column : items.columns) {
+    if (column.name != "run") std::printf(" %18s", column.name.c_str());
+  }
+  std::printf("\n    %4s", "");
+  for (const auto& column : items.columns) {
+    if (column.name != "run") std::printf(" %18s", ("[" + column.unit + "]").c_str());
+  }
+  std::printf("\n");
+  for (std::size_t r = 0; r < items.rows; ++r) {
+    if (run_column->numbers[r] >= static_cast<double>(kRunsShown)) break;
+    std::printf("    %4.0f", run_column->numbers[r]);
+    for (const auto& column : items.columns) {
+      if (column.name != "run") std::printf(" %18s", Cell(column, r).c_str());
+    }
+    std::printf("\n");
+  }
+}
 
 void PrintSummary(const io::ResultsSummary& s, const std::string& path, bool show_experiment) {
   std::printf("%s: aquasim results, layout version %d\n", path.c_str(), s.layout_version);
@@ -35,6 +98,8 @@ void PrintSummary(const io::ResultsSummary& s, const std::string& path, bool sho
                 static_cast<unsigned long long>(run.steps), run.wall_time, run.message.c_str());
   }
 
+  PrintParametersAndMetrics(s);
+
   std::printf("  signals      %zu, up to %zu samples per run\n", s.signals.size(),
               s.samples_per_run);
   for (const auto& signal : s.signals) {
@@ -44,6 +109,7 @@ void PrintSummary(const io::ResultsSummary& s, const std::string& path, bool sho
 
   std::printf("  events       %zu\n", s.events.size());
   for (const auto& event : s.events) {
+    if (event.run >= kRunsShown) break;
     std::printf("    run %llu  t = %10.4f s  %-18s index %3d  value %.6g\n",
                 static_cast<unsigned long long>(event.run), event.time, event.kind.c_str(),
                 event.index, event.value);

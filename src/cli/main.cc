@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   int exit_code = aquasim::kExitOk;
   const std::string command_line = JoinCommandLine(argc, argv);
   aquasim::cli::AddRunCommand(app, exit_code, command_line);
+  aquasim::cli::AddPlanCommand(app, exit_code);
   aquasim::cli::AddValidateCommand(app, exit_code);
   aquasim::cli::AddSchemaCommand(app, exit_code);
   aquasim::cli::AddInfoCommand(app, exit_code);

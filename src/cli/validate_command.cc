@@ -21,8 +21,9 @@ void AddValidateCommand(CLI::App& app, int& exit_code) {
     exit_code = kExitOk;
     for (const std::string& file : *files) {
       try {
-        const config::LoadedExperiment loaded = config::LoadExperiment(file);
-        std::cout << file << ": ok (" << loaded.config.name << ")\n";
+        const config::Experiment experiment = config::Experiment::Load(file);
+        std::cout << file << ": ok (" << experiment.name() << ", " << experiment.RunCount()
+                  << (experiment.RunCount() == 1 ? " run" : " runs") << ")\n";
       } catch (const InputError& e) {
         std::cerr << "aquasim: error: " << e.what() << "\n";
         exit_code = kExitBadInput;

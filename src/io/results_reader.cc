@@ -85,7 +85,66 @@ void ReadTable(hid_t file, const char* name, hid_t type, const std::string& path
   H5Dvlen_reclaim(type, space.get(), H5P_DEFAULT, rows.data());
 }
 
+// Every column of table `name` (absent: an empty table).
+Table ReadCompoundTable(hid_t file, const char* name, const std::string& path) {
+  Table table;
+  table.name = name;
+  if (H5Lexists(file, name, H5P_DEFAULT) <= 0) return table;
+  const H5Handle dataset(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose);
+  CheckH5(dataset.get(), path, "table open");
+  table.rows = Length(dataset.get());
+  const H5Handle file_type(H5Dget_type(dataset.get()), H5Tclose);
+  if (H5Tget_class(file_type.get()) != H5T_COMPOUND) {
+    throw IoError(path + ": /" + name + " is not a table");
+  }
+  const int members = H5Tget_nmembers(file_type.get());
+  for (int m = 0; m < members; ++m) {
+    char* member_name = H5Tget_member_name(file_type.get(), static_cast<unsigned>(m));
+    TableColumn column;
+    column.name = member_name;
+    H5free_memory(member_name);
+    const H5Handle member_type(H5Tget_member_type(file_type.get(), static_cast<unsigned>(m)),
+                               H5Tclose);
+    column.numeric = H5Tget_class(member_type.get()) != H5T_STRING;
+    column.unit = StringAttribute(dataset.get(), column.name.c_str());
+    // Read this one member through a one-member memory type.
+    if (column.numeric) {
+      const H5Handle memory(H5Tcreate(H5T_COMPOUND, sizeof(double)), H5Tclose);
+      H5Tinsert(memory.get(), column.name.c_str(), 0, H5T_NATIVE_DOUBLE);
+      column.numbers.resize(table.rows);
+      if (table.rows > 0) {
+        CheckH5(H5Dread(dataset.get(), memory.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                        column.numbers.data()),
+                path, "table read");
+      }
+    } else {
+      const H5Handle text = VariableString();
+      const H5Handle memory(H5Tcreate(H5T_COMPOUND, sizeof(char*)), H5Tclose);
+      H5Tinsert(memory.get(), column.name.c_str(), 0, text.get());
+      std::vector<char*> values(table.rows, nullptr);
+      if (table.rows > 0) {
+        CheckH5(H5Dread(dataset.get(), memory.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                        values.data()),
+                path, "table read");
+      }
+      for (char* value : values) {
+        column.texts.emplace_back(value != nullptr ? value : "");
+        H5free_memory(value);
+      }
+    }
+    table.columns.push_back(std::move(column));
+  }
+  return table;
+}
+
 }  // namespace
+
+const TableColumn* Table::Find(const std::string& column) const {
+  for (const auto& c : columns) {
+    if (c.name == column) return &c;
+  }
+  return nullptr;
+}
 
 void SilenceHdf5Errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
@@ -167,6 +226,11 @@ ResultsSummary ReadResultsSummary(const std::string& path) {
   ReadTable<EventRowIn>(f, "events", event_type.get(), path, [&](const EventRowIn& e) {
     summary.events.push_back({e.run, e.time, e.kind ? e.kind : "", e.index, e.value});
   });
+
+  // Swept parameters and metrics.
+  summary.parameters = ReadCompoundTable(f, "parameters", path);
+  summary.metrics = ReadCompoundTable(f, "metrics", path);
+  summary.item_metrics = ReadCompoundTable(f, "move_metrics", path);
 
   // Signals with their units.
   {

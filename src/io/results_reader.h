@@ -34,6 +34,23 @@ struct EventSummary {
   double value = 0.0;
 };
 
+// A column of a table: numbers, or text.
+struct TableColumn {
+  std::string name;
+  std::string unit;  // from the table's attribute of the same name, if any
+  bool numeric = true;
+  std::vector<double> numbers;
+  std::vector<std::string> texts;
+};
+
+// Every column of a compound table.
+struct Table {
+  std::string name;
+  std::vector<TableColumn> columns;
+  std::size_t rows = 0;
+  const TableColumn* Find(const std::string& column) const;
+};
+
 struct ResultsSummary {
   int layout_version = 0;
   std::string program_version;
@@ -46,6 +63,9 @@ struct ResultsSummary {
   std::vector<RunSummary> runs;
   std::vector<SignalSummary> signals;
   std::vector<EventSummary> events;
+  Table parameters;    // empty when there is no sweep
+  Table metrics;       // [run]
+  Table item_metrics;  // e.g. move_metrics [row]
   std::size_t samples_per_run = 0;
 };
 

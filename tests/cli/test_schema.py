@@ -13,6 +13,27 @@ from aquasim_test_support import SOURCE_DIR, aquasim, experiment
 SCHEMA_PATH = os.path.join(SOURCE_DIR, "schemas", "experiment.schema.json")
 
 
+def load_merged(path):
+    """The experiment with its `extends` chain merged under it, as documented:
+    mappings merge key by key, any other value replaces."""
+    with open(path) as f:
+        document = yaml.safe_load(f)
+    base_name = document.pop("extends", None)
+    if base_name is None:
+        return document
+    base = load_merged(os.path.join(os.path.dirname(path), base_name))
+
+    def merge(under, over):
+        for key, value in over.items():
+            if isinstance(value, dict) and isinstance(under.get(key), dict):
+                merge(under[key], value)
+            else:
+                under[key] = value
+        return under
+
+    return merge(base, document)
+
+
 class Schema(unittest.TestCase):
     def setUp(self):
         with open(SCHEMA_PATH) as f:
@@ -41,8 +62,7 @@ class Schema(unittest.TestCase):
         validator = jsonschema.Draft7Validator(self.schema)
         for path in files:
             with self.subTest(path=os.path.relpath(path, SOURCE_DIR)):
-                with open(path) as f:
-                    document = yaml.safe_load(f)
+                document = load_merged(path)
                 errors = [f"{list(e.path)}: {e.message}" for e in validator.iter_errors(document)]
                 self.assertEqual(errors, [])
 

@@ -1,0 +1,61 @@
+// `aquasim plan`: list the runs a sweep expands to, without simulating.
+#include <cstdio>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "common/errors.h"
+#include "config/experiment_loader.h"
+
+namespace aquasim::cli {
+namespace {
+
+struct PlanOptions {
+  std::string experiment;
+  std::vector<std::string> sets;
+  bool allow_large = false;
+  bool count_only = false;
+};
+
+int Plan(const PlanOptions& options) {
+  config::LoadOptions load;
+  load.sets = options.sets;
+  load.allow_large = options.allow_large;
+  const config::Experiment experiment = config::Experiment::Load(options.experiment, load);
+  const auto& keys = experiment.sweep().keys();
+  if (!options.count_only) {
+    std::printf("%8s  %-16s", "index", "id");
+    for (const auto& key : keys) std::printf("  %s", key.path.c_str());
+    std::printf("\n");
+    for (std::uint64_t i = 0; i < experiment.RunCount(); ++i) {
+      const config::LoadedRun run = experiment.LoadRun(i);
+      std::printf("%8llu  %-16s", static_cast<unsigned long long>(i), run.id.c_str());
+      for (const auto& value : run.swept_values) std::printf("  %s", value.c_str());
+      std::printf("\n");
+    }
+  }
+  std::printf("%s: %llu run%s\n", experiment.name().c_str(),
+              static_cast<unsigned long long>(experiment.RunCount()),
+              experiment.RunCount() == 1 ? "" : "s");
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddPlanCommand(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<PlanOptions>();
+  CLI::App* plan = app.add_subcommand(
+      "plan",
+      "List the runs an experiment's sweep expands to (index, run id, the swept\n"
+      "values) and their count, without simulating. Every run is checked as\n"
+      "`aquasim run` would check it.\n\n"
+      "  aquasim plan experiments/thesis/fig6_3.yaml\n"
+      "  aquasim plan --count study.yaml --set sweep.random.count=500\n\n"
+      "Exit codes: 0 ok, 2 bad input.");
+  plan->add_option("experiment", options->experiment, "experiment file (YAML)")->required();
+  plan->add_option("--set", options->sets, "override a key: key.path=value, repeatable");
+  plan->add_flag("--allow-large", options->allow_large, "allow sweeps of more than 1000000 runs");
+  plan->add_flag("--count", options->count_only, "print only the number of runs");
+  plan->callback([options, &exit_code] { exit_code = Plan(*options); });
+}
+
+}  // namespace aquasim::cli
