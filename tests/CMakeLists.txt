@@ -8,9 +8,13 @@ include(GoogleTest)
 
 add_executable(aquasim_unit_tests
   unit/brush_drop_test.cc
+  unit/document_test.cc
   unit/friction_test.cc
   unit/joint_actuator_test.cc
   unit/joint_command_test.cc
+  unit/metrics_test.cc
+  unit/sweep_runner_test.cc
+  unit/sweep_test.cc
   unit/yaml_reader_test.cc
   unit/experiment_loader_test.cc
 )

@@ -168,7 +168,7 @@ Experiment::Experiment(const std::string& path, const TextSource& source,
     // What is recorded is shared by every run of the results file.
     for (const SweptKey& key : sweep_.keys()) {
       if (key.path == "output" || key.path.rfind("output.", 0) == 0) {
-        throw InputError(sweep_.where(), "sweep",
+        throw InputError(key.where, key.path,
                          "'" + key.path +
                              "' cannot be swept: the output settings are shared by all "
                              "runs of a results file");

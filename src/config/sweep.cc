@@ -138,14 +138,14 @@ class SweepParser {
 
 }  // namespace
 
-void Sweep::AddKey(const std::string& path, bool numeric) {
+void Sweep::AddKey(const std::string& path, bool numeric, const SourceLocation& where) {
   for (auto& key : keys_) {
     if (key.path == path) {
       key.numeric = key.numeric && numeric;
       return;
     }
   }
-  keys_.push_back({path, numeric});
+  keys_.push_back({path, numeric, where});
 }
 
 Sweep::Sweep(const YAML::Node& node, const std::string& file) {
@@ -168,8 +168,10 @@ Sweep::Sweep(const YAML::Node& node, const std::string& file) {
       for (const auto& entry : cases[i]) {
         const std::string key = entry.first.Scalar();
         double ignored = 0.0;
-        AddKey(key, entry.second.IsScalar() && entry.second.Tag() != "!" &&
-                        YAML::convert<double>::decode(entry.second, ignored));
+        AddKey(key,
+               entry.second.IsScalar() && entry.second.Tag() != "!" &&
+                   YAML::convert<double>::decode(entry.second, ignored),
+               parse.At(entry.first));
         setting.push_back({key, entry.second, parse.At(entry.second)});
       }
       axis.settings.push_back(std::move(setting));
@@ -188,7 +190,7 @@ Sweep::Sweep(const YAML::Node& node, const std::string& file) {
       const std::string key = entry.first.Scalar();
       bool numeric = true;
       const auto values = parse.Values(key, entry.second, "sweep.zip." + key, numeric);
-      AddKey(key, numeric);
+      AddKey(key, numeric, parse.At(entry.first));
       if (axis.settings.empty()) {
         length = values.size();
         first_key = key;
@@ -215,7 +217,7 @@ Sweep::Sweep(const YAML::Node& node, const std::string& file) {
       for (auto& value : parse.Values(key, entry.second, "sweep.grid." + key, numeric)) {
         axis.settings.push_back({std::move(value)});
       }
-      AddKey(key, numeric);
+      AddKey(key, numeric, parse.At(entry.first));
       axes_.push_back(std::move(axis));
     }
   }
@@ -272,7 +274,7 @@ Sweep::Sweep(const YAML::Node& node, const std::string& file) {
         axis.settings[i].push_back(
             {key, YAML::Node(FormatNumber(low + (high - low) * u)), parse.At(entry.second)});
       }
-      AddKey(key, true);
+      AddKey(key, true, parse.At(entry.first));
     }
     axes_.push_back(std::move(axis));
   }

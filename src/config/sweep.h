@@ -28,6 +28,7 @@ struct Override {
 struct SweptKey {
   std::string path;
   bool numeric = true;
+  SourceLocation where;  // where the sweep first names it
 };
 
 class Sweep {
@@ -52,7 +53,7 @@ class Sweep {
   struct Axis {
     std::vector<std::vector<Override>> settings;
   };
-  void AddKey(const std::string& path, bool numeric);
+  void AddKey(const std::string& path, bool numeric, const SourceLocation& where);
 
   std::vector<Axis> axes_;  // outermost first
   std::vector<SweptKey> keys_;

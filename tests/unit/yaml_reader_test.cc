@@ -15,6 +15,7 @@ TEST(EditDistance, CountsInsertionsDeletionsSubstitutions) {
   EXPECT_EQ(EditDistance("gain", "gains"), 1u);
   EXPECT_EQ(EditDistance("kitten", "sitting"), 3u);
   EXPECT_EQ(EditDistance("", "abc"), 3u);
+  EXPECT_EQ(EditDistance("gird", "grid"), 1u);  // a swap is one edit
 }
 
 TEST(ClosestMatch, SuggestsOnlyCloseWords) {

@@ -1,0 +1,3 @@
+extends: bad_base.yaml
+stop:
+  time: 4

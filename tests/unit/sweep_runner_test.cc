@@ -1,0 +1,65 @@
+// The parallel runner delivers every run, in index order, with results
+// bit-identical to a single-threaded run.
+#include "runner/sweep_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+namespace aquasim::runner {
+namespace {
+
+const char* const kSweep =
+    "model: {type: joint_actuator}\n"
+    "command: {type: move_list, moves_rev: [0.25, -0.25], move_timeout: 5}\n"
+    "stop: {time: 12}\n"
+    "sweep:\n"
+    "  grid:\n"
+    "    model.driver.velocity_gain: [3, 5, 7]\n"
+    "    model.driver.current_gain: [0, 0.5, 6]\n";  // 6: unstable, times out
+
+std::vector<io::RunRecord> RunAll(const config::Experiment& e, int jobs) {
+  std::vector<std::uint64_t> indices(e.RunCount());
+  for (std::uint64_t i = 0; i < indices.size(); ++i) indices[i] = i;
+  std::vector<io::RunRecord> records;
+  RunSweep(e, indices, jobs, [&](io::RunRecord&& r) { records.push_back(std::move(r)); });
+  return records;
+}
+
+bool SameBits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+TEST(RunSweep, ParallelRunsAreBitIdenticalAndInOrder) {
+  const config::Experiment e = config::Experiment::LoadText(kSweep, "sweep.yaml");
+  const auto serial = RunAll(e, 1);
+  ASSERT_EQ(serial.size(), 9u);
+  for (const int jobs : {2, 3, 8}) {
+    const auto parallel = RunAll(e, jobs);
+    ASSERT_EQ(parallel.size(), serial.size());
+    for (std::size_t i = 0; i < serial.size(); ++i) {
+      const auto& a = serial[i];
+      const auto& b = parallel[i];
+      EXPECT_EQ(b.index, i);
+      EXPECT_EQ(a.id, b.id);
+      EXPECT_EQ(a.result.status, b.result.status);
+      EXPECT_EQ(a.result.message, b.result.message);
+      EXPECT_EQ(a.result.stats.steps, b.result.stats.steps);
+      ASSERT_EQ(a.result.columns.size(), b.result.columns.size());
+      for (std::size_t c = 0; c < a.result.columns.size(); ++c) {
+        EXPECT_TRUE(SameBits(a.result.columns[c], b.result.columns[c])) << "run " << i;
+      }
+      EXPECT_TRUE(SameBits(a.result.metrics.run, b.result.metrics.run)) << "run " << i;
+      EXPECT_EQ(a.result.events.size(), b.result.events.size());
+    }
+  }
+  // The unstable current gain fails its runs; the others complete.
+  for (const auto& r : serial) {
+    const bool unstable = r.swept_values[1] == "6";
+    EXPECT_EQ(r.result.status, unstable ? sim::RunStatus::kFailed : sim::RunStatus::kOk)
+        << r.swept_values[0] << " " << r.swept_values[1] << ": " << r.result.message;
+  }
+}
+
+}  // namespace
+}  // namespace aquasim::runner
