@@ -8,7 +8,17 @@ AQUASIM := $(BUILD)/src/aquasim
 DEMO    ?= experiments/thesis/fig6_5b.yaml
 DEMO_NAME := $(basename $(notdir $(DEMO)))
 
-.PHONY: all demo test build configure bootstrap schema format clean
+.PHONY: all demo test build configure bootstrap schema format clean figures thesis-figures
+
+# Every thesis experiment -> results/NAME.h5 -> figures/NAME.png (the
+# four-trace view, one panel per run) and figures/NAME_metrics.png.
+THESIS_EXPERIMENTS := $(wildcard experiments/thesis/*.yaml)
+THESIS_NAMES := $(basename $(notdir $(THESIS_EXPERIMENTS)))
+THESIS_FIGURES := $(foreach n,$(THESIS_NAMES),figures/$(n).png) \
+                  $(foreach n,$(filter-out fig6_1_no_load,$(THESIS_NAMES)),figures/$(n)_metrics.png)
+PYTHON = $$(scripts/find-python.sh)
+# Threads per experiment; with `make -j N figures` set e.g. AQUASIM_JOBS=1.
+AQUASIM_JOBS ?= 0
 
 all: build
 
@@ -31,6 +41,32 @@ demo: build
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# `make figures` builds the program first, then (in a sub-make that sees the
+# fresh binary) only what is out of date: touching one experiment, or a base
+# it extends (results/NAME.d), reruns just the experiments that read it.
+figures: build
+	@$(MAKE) --no-print-directory thesis-figures
+
+thesis-figures: $(THESIS_FIGURES)
+
+# Results are kept, not deleted as intermediates of the figure chain.
+.PRECIOUS: results/%.h5
+
+results/%.h5: experiments/thesis/%.yaml $(AQUASIM)
+	@mkdir -p results
+	@# Exit code 1 (some run failed) still leaves a complete results file.
+	$(AQUASIM) run $< -o $@ --depfile results/$*.d --quiet $(if $(filter-out 0,$(AQUASIM_JOBS)),-j $(AQUASIM_JOBS)) || [ $$? -eq 1 ]
+
+figures/%_metrics.png: results/%.h5 analysis/plot_metrics.py analysis/aquasim_results.py
+	@mkdir -p figures
+	$(PYTHON) analysis/plot_metrics.py $< -o $@ >/dev/null
+
+figures/%.png: results/%.h5 analysis/plot_joint_response.py analysis/aquasim_results.py
+	@mkdir -p figures
+	$(PYTHON) analysis/plot_joint_response.py $< -o $@ --thesis-scales >/dev/null
+
+-include $(wildcard results/*.d)
 
 # Regenerates the checked-in schema from the loader's declaration.
 schema: build

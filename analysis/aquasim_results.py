@@ -59,3 +59,22 @@ def runs(f):
 def fail(message):
     print(f"error: {message}", file=sys.stderr)
     sys.exit(1)
+
+
+def table(f, name):
+    """A compound dataset as {column: numpy array}, with its units."""
+    if name not in f:
+        return {}, {}
+    data = f[name][:]
+    columns = {field: data[field] for field in data.dtype.names}
+    units = {field: text(f[name].attrs[field]) for field in data.dtype.names
+             if field in f[name].attrs}
+    return columns, units
+
+
+def swept_parameters(f):
+    """[(key path, values per run)] of the numeric swept keys."""
+    if "parameters" not in f:
+        return []
+    data = f["parameters"][:]
+    return [(field, data[field]) for field in data.dtype.names if data[field].dtype.kind == "f"]

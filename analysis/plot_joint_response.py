@@ -22,7 +22,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from aquasim_results import ResultsError, fail, open_results, runs, signal, text  # noqa: E402
+from aquasim_results import (ResultsError, fail, open_results, runs, signal,  # noqa: E402
+                             swept_parameters, text)
 
 RAD_PER_REV = 2 * math.pi
 RAD_S_PER_RPM = math.pi / 30
@@ -86,9 +87,14 @@ def main():
             fail(f"{args.results}: no runs")
         fig, axes = plt.subplots(2 * len(all_runs), 1, sharex=True,
                                  figsize=(8, 4.2 * len(all_runs)), squeeze=False)
+        parameters = swept_parameters(f)
         try:
             for k, (index, run_id, status, message) in enumerate(all_runs):
                 label = f"run {index} ({run_id}): {status}"
+                swept = ", ".join(f"{key.split('.')[-1]} = {values[index]:g}"
+                                  for key, values in parameters)
+                if swept:
+                    label = f"{swept} - {label}"
                 if message:
                     label += f" - {message}"
                 draw_run(axes[2 * k: 2 * k + 2, 0], f, index, label, args.thesis_scales)

@@ -1,0 +1,102 @@
+#!/usr/bin/env python3
+"""Metrics-versus-parameter summary of a joint-actuator study.
+
+For a sweep: the run metrics (time to finish the move list, clipped
+fraction, peak current, RMS error) and the per-move metrics (overshoot in %
+of the move, completion time, settling time) against the first swept
+parameter, one line per move. For a single run: the per-move metrics as bars.
+
+    plot_metrics.py results.h5 -o summary.png
+"""
+import argparse
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from aquasim_results import (ResultsError, fail, open_results, swept_parameters,  # noqa: E402
+                             table, text)
+
+RUN_METRICS = [("sequence_time", "time to finish the moves"), ("clipped_fraction", "driver clipped"),
+               ("peak_current", "peak |I_a|"), ("rms_error", "RMS position error")]
+MOVE_METRICS = [("overshoot_percent", "overshoot"), ("completion_time", "completion time"),
+                ("settling_time", "settling time")]
+
+
+def label(name, units):
+    unit = units.get(name, "")
+    return f"{name} [{unit}]" if unit else name
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("results", help="aquasim results file (HDF5)")
+    parser.add_argument("-o", "--output", required=True, help="figure file")
+    args = parser.parse_args()
+    try:
+        f = open_results(args.results)
+    except ResultsError as e:
+        fail(str(e))
+    with f:
+        run_metrics, run_units = table(f, "metrics")
+        moves, move_units = table(f, "move_metrics")
+        if not moves:
+            fail(f"{args.results}: no move metrics (not a move-list experiment)")
+        name = text(f["experiment"].attrs["name"])
+        parameters = swept_parameters(f)
+        status = [text(s) for s in f["runs"]["status"]]
+
+    move_count = int(moves["move"].max()) + 1
+    fig, axes = plt.subplots(2, 4, figsize=(15, 6.5))
+    if parameters:
+        key, x = parameters[0]
+        xlabel = key.split(".")[-1]
+        order = np.argsort(x)
+        ok = np.array([s == "ok" for s in status])
+        for ax, (metric, title) in zip(axes[0], RUN_METRICS):
+            y = run_metrics[metric]
+            ax.plot(x[order], y[order], "o-", color="tab:blue")
+            if (~ok).any():
+                ax.plot(x[~ok], np.nan_to_num(y[~ok]), "x", color="tab:red", label="failed run")
+                ax.legend(fontsize=7)
+            ax.set_title(title, fontsize=9)
+            ax.set_xlabel(xlabel)
+            ax.set_ylabel(label(metric, run_units))
+        for ax, (metric, title) in zip(axes[1], MOVE_METRICS):
+            for move in range(move_count):
+                rows = moves["move"] == move
+                runs = moves["run"][rows].astype(int)
+                size = moves["size"][rows][0]
+                xs = x[runs]
+                o = np.argsort(xs)
+                ax.plot(xs[o], moves[metric][rows][o], "o-", lw=1, ms=3, label=f"{size:+g} rev")
+            ax.set_title(f"{title} per move", fontsize=9)
+            ax.set_xlabel(xlabel)
+            ax.set_ylabel(label(metric, move_units))
+        axes[1][0].legend(fontsize=7)
+    else:
+        for ax in axes[0]:
+            ax.axis("off")
+        axes[0][0].text(0, 0.5, "\n".join(
+            f"{m}: {run_metrics[m][0]:.4g} {run_units.get(m, '')}" for m, _ in RUN_METRICS),
+            fontsize=10, va="center")
+        labels = [f"{s:+g}" for s in moves["size"]]
+        for ax, (metric, title) in zip(axes[1], MOVE_METRICS):
+            ax.bar(range(len(labels)), moves[metric], tick_label=labels, color="tab:blue")
+            ax.set_title(f"{title} per move", fontsize=9)
+            ax.set_xlabel("move [rev]")
+            ax.set_ylabel(label(metric, move_units))
+    axes[1][3].axis("off")
+    fig.suptitle(f"{name}: metrics" + (f" against {parameters[0][0]}" if parameters else ""))
+    fig.tight_layout()
+    fig.savefig(args.output, dpi=110)
+    print(args.output)
+
+
+if __name__ == "__main__":
+    main()
