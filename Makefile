@@ -8,7 +8,8 @@ AQUASIM := $(BUILD)/src/aquasim
 DEMO    ?= experiments/thesis/fig6_5b.yaml
 DEMO_NAME := $(basename $(notdir $(DEMO)))
 
-.PHONY: all demo test build configure bootstrap schema format clean figures thesis-figures
+.PHONY: all demo test build configure bootstrap schema format clean figures thesis-figures \
+        reproduction
 
 # Every thesis experiment -> results/NAME.h5 -> figures/NAME.png (the
 # four-trace view, one panel per run) and figures/NAME_metrics.png.
@@ -67,6 +68,10 @@ figures/%.png: results/%.h5 analysis/plot_joint_response.py analysis/aquasim_res
 	$(PYTHON) analysis/plot_joint_response.py $< -o $@ --thesis-scales >/dev/null
 
 -include $(wildcard results/*.d)
+
+# Rewrites the generated tables of docs/reproduction.md from fresh results.
+reproduction: figures
+	$(PYTHON) analysis/reproduction.py --results results --update docs/reproduction.md
 
 # Regenerates the checked-in schema from the loader's declaration.
 schema: build
