@@ -12,6 +12,7 @@ endif()
 
 option(AQUASIM_WERROR "Treat compiler warnings as errors" OFF)
 option(AQUASIM_BUILD_TESTS "Build the test suite" ON)
+option(AQUASIM_BUILD_BENCHMARKS "Build the benchmarks (bench/)" ON)
 
 include(cmake/RequireDebianPackage.cmake)
 aquasim_require_package(Eigen3 libeigen3-dev CONFIG)
@@ -19,6 +20,7 @@ aquasim_require_package(SUNDIALS libsundials-dev CONFIG COMPONENTS cvode nvecser
 aquasim_require_package(yaml-cpp libyaml-cpp-dev CONFIG)
 aquasim_require_package(CLI11 libcli11-dev CONFIG)
 aquasim_require_package(HDF5 libhdf5-dev MODULE COMPONENTS C)
+aquasim_require_package(ZLIB zlib1g-dev MODULE)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(AQUASIM_WERROR)
@@ -38,6 +40,10 @@ add_custom_target(aquasim_version
   COMMENT "Recording aquasim version and git revision")
 
 add_subdirectory(src)
+
+if(AQUASIM_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 
 if(AQUASIM_BUILD_TESTS)
   enable_testing()

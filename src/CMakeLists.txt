@@ -12,6 +12,7 @@ add_library(aquasim_core STATIC
   config/yaml_reader.cc
   config/yaml_writer.cc
   integrators/explicit_euler.cc
+  io/chunk_encoder.cc
   io/results_reader.cc
   io/results_writer.cc
   models/joint_actuator/joint_actuator.cc
@@ -28,7 +29,7 @@ add_dependencies(aquasim_core aquasim_version)
 target_include_directories(aquasim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(aquasim_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(aquasim_core PUBLIC
-  Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES} SUNDIALS::cvode_shared
+  Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES} ZLIB::ZLIB SUNDIALS::cvode_shared
   SUNDIALS::nvecserial_shared)
 target_compile_definitions(aquasim_core PUBLIC ${HDF5_DEFINITIONS})
 

@@ -8,6 +8,7 @@ include(GoogleTest)
 
 add_executable(aquasim_unit_tests
   unit/brush_drop_test.cc
+  unit/chunk_encoder_test.cc
   unit/document_test.cc
   unit/friction_test.cc
   unit/joint_actuator_test.cc

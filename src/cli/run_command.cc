@@ -100,29 +100,32 @@ int Run(const RunOptions& options, const std::string& command_line) {
 
   std::vector<std::uint64_t> indices(experiment.RunCount());
   for (std::uint64_t i = 0; i < indices.size(); ++i) indices[i] = i;
-  const int jobs = options.jobs > 0 ? options.jobs
-                                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = options.jobs > 0
+                       ? options.jobs
+                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   runner::Progress progress(experiment.name(), indices.size(), options.quiet);
   const bool single = indices.size() == 1;
-  const runner::SweepCounts counts =
-      runner::RunSweep(experiment, indices, jobs, [&](io::RunRecord&& record) {
+  const runner::SweepCounts counts = runner::RunSweep(
+      experiment, indices, jobs,
+      [&](io::RunRecord&& record) {
         const bool ok = record.result.status == sim::RunStatus::kOk;
         if (!ok || (single && !options.quiet)) {
-          std::cerr << experiment.name() << ": run " << record.index << " (" << record.id
-                    << ") " << sim::StatusName(record.result.status);
+          std::cerr << experiment.name() << ": run " << record.index << " (" << record.id << ") "
+                    << sim::StatusName(record.result.status);
           if (!record.result.message.empty()) std::cerr << ": " << record.result.message;
           std::cerr << "\n";
         }
         writer.WriteRun(record);
         if (!single) progress.RunDone(!ok);
-      });
+      },
+      [&writer](io::RunRecord& record) { writer.Encode(record); });
   writer.Commit();
   if (!options.depfile.empty()) WriteDepfile(options.depfile, options.output, experiment.files());
 
   if (!single) progress.Finish();
   if (!options.quiet) {
-    std::cerr << experiment.name() << ": " << counts.runs << " run" << (single ? "" : "s")
-              << ", " << counts.ok << " ok, " << counts.failed << " failed, " << counts.incomplete
+    std::cerr << experiment.name() << ": " << counts.runs << " run" << (single ? "" : "s") << ", "
+              << counts.ok << " ok, " << counts.failed << " failed, " << counts.incomplete
               << " incomplete -> " << options.output << "\n";
   }
   return counts.ok == counts.runs ? kExitOk : kExitRunsFailed;
@@ -152,8 +155,7 @@ void AddRunCommand(CLI::App& app, int& exit_code, const std::string& command_lin
       ->check(CLI::Range(1, 4096));
   run->add_option("--set", options->sets,
                   "override a key for every run: key.path=value (YAML value), repeatable");
-  run->add_flag("--allow-large", options->allow_large,
-                "allow sweeps of more than 1000000 runs");
+  run->add_flag("--allow-large", options->allow_large, "allow sweeps of more than 1000000 runs");
   run->add_option("--depfile", options->depfile,
                   "write a Make dependency line: OUTPUT depends on every file read");
   run->add_flag("-q,--quiet", options->quiet, "print only failures");

@@ -37,10 +37,11 @@ void AddSchemaCommand(CLI::App& app, int& exit_code) {
                          "from the declaration the loader uses; schemas/experiment.schema.json\n"
                          "is this output, checked in.\n\n"
                          "  aquasim schema -o schemas/experiment.schema.json\n"
-      "  aquasim schema --format markdown -o docs/experiment-keys.md");
+                         "  aquasim schema --format markdown -o docs/experiment-keys.md");
   schema->add_option("-o,--output", *output, "write to this file instead of stdout");
-  schema->add_option("-f,--format", *format,
-                     "json: the JSON Schema; markdown: the key reference of docs/experiment-keys.md")
+  schema
+      ->add_option("-f,--format", *format,
+                   "json: the JSON Schema; markdown: the key reference of docs/experiment-keys.md")
       ->check(CLI::IsMember({"json", "markdown"}))
       ->capture_default_str();
   schema->callback([output, format, &exit_code] {

@@ -87,8 +87,9 @@ std::string ReadTextFile(const std::string& path, const SourceLocation& asked_fr
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw InputError(asked_from, key,
-                     Concat({"cannot read '", path, "': ", std::generic_category().message(errno)}));
+    throw InputError(
+        asked_from, key,
+        Concat({"cannot read '", path, "': ", std::generic_category().message(errno)}));
   }
   std::ostringstream text;
   text << in.rdbuf();
@@ -125,8 +126,7 @@ YAML::Node ReadWithBases(const std::string& path, const SourceLocation& asked_fr
     if (!extends.IsScalar() || extends.Scalar().empty()) {
       throw InputError(where, "extends", "expected the path of a base experiment file");
     }
-    const std::filesystem::path base =
-        std::filesystem::path(path).parent_path() / extends.Scalar();
+    const std::filesystem::path base = std::filesystem::path(path).parent_path() / extends.Scalar();
     std::error_code error;
     const std::string canonical = std::filesystem::weakly_canonical(base, error).string();
     if (std::find(chain.begin(), chain.end(), canonical) != chain.end()) {
@@ -166,8 +166,9 @@ void SetPath(YAML::Node root, const std::string& path, const YAML::Node& value,
       node[key] = YAML::Node(YAML::NodeType::Map);
       next.reset(node[key]);
     } else if (!next.IsMap()) {
-      throw InputError(where, path,
-                       Concat({"cannot set it: '", walked, "' holds a value, not a mapping of keys"}));
+      throw InputError(
+          where, path,
+          Concat({"cannot set it: '", walked, "' holds a value, not a mapping of keys"}));
     }
     node.reset(next);  // rebinds; `=` would overwrite the mapping
     start = dot + 1;

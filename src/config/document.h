@@ -22,9 +22,8 @@ struct ExperimentDocument {
 };
 
 // Supplies a file's text; `asked_from` and `key` say who asked, for errors.
-using TextSource = std::function<std::string(const std::string& path,
-                                             const SourceLocation& asked_from,
-                                             const std::string& key)>;
+using TextSource = std::function<std::string(
+    const std::string& path, const SourceLocation& asked_from, const std::string& key)>;
 // Reads files from disk.
 std::string ReadTextFile(const std::string& path, const SourceLocation& asked_from,
                          const std::string& key);

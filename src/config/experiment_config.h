@@ -75,7 +75,9 @@ struct MetricsConfig {
     a.Number("settling_band", settling_band,
              {.doc = "settling band of a move, a fraction of the move's size: settled once "
                      "the joint stays within target +- band*|move|",
-              .min = 0.0, .max = 1.0, .min_exclusive = true});
+              .min = 0.0,
+              .max = 1.0,
+              .min_exclusive = true});
   }
 };
 

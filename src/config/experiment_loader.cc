@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
-#include <map>
-#include <mutex>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <sstream>
 #include <system_error>
 

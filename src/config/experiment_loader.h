@@ -25,9 +25,9 @@ struct LoadOptions {
 // One run, fully resolved.
 struct LoadedRun {
   ExperimentConfig config;
-  std::string resolved_text;  // every key with its value (YAML)
-  std::string id;             // 16 hex digits, a hash of resolved_text
-  std::uint64_t seed = 0;     // for any randomness inside the run, from the id
+  std::string resolved_text;              // every key with its value (YAML)
+  std::string id;                         // 16 hex digits, a hash of resolved_text
+  std::uint64_t seed = 0;                 // for any randomness inside the run, from the id
   std::vector<std::string> swept_values;  // text of each swept key's value
 };
 

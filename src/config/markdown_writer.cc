@@ -42,9 +42,9 @@ std::string MarkdownWriter::Path(std::string_view name) const {
 void MarkdownWriter::AddRow(std::string_view name, std::string type, const char* unit,
                             std::string default_value, std::string range, const char* doc,
                             bool required) {
-  sections_[current_.back()].rows.push_back(
-      {Concat({"`", Path(name), "`"}), std::move(type), unit,
-       required ? "**required**" : std::move(default_value), std::move(range), doc});
+  sections_[current_.back()].rows.push_back({Concat({"`", Path(name), "`"}), std::move(type), unit,
+                                             required ? "**required**" : std::move(default_value),
+                                             std::move(range), doc});
 }
 
 void MarkdownWriter::Number(std::string_view name, double& value, const NumberSpec& spec) {
@@ -69,16 +69,15 @@ void MarkdownWriter::Text(std::string_view name, std::string& value, const Field
 
 void MarkdownWriter::Keyword(std::string_view name, std::string& value,
                              const std::vector<std::string>& choices, const FieldDoc& doc) {
-  AddRow(name, "keyword", doc.unit, value, "one of " + Join(choices, ", "), doc.doc,
-         doc.required);
+  AddRow(name, "keyword", doc.unit, value, "one of " + Join(choices, ", "), doc.doc, doc.required);
 }
 
 void MarkdownWriter::NumberList(std::string_view name, std::vector<double>& value,
                                 const NumberListSpec& spec) {
   std::vector<std::string> items;
   for (const double v : value) items.push_back(FormatNumber(v));
-  std::string range = std::to_string(spec.min_items) + " to " + std::to_string(spec.max_items) +
-                      " items";
+  std::string range =
+      std::to_string(spec.min_items) + " to " + std::to_string(spec.max_items) + " items";
   const std::string bounds = Range(spec.min, spec.max, false, false);
   if (!bounds.empty()) range += ", each " + bounds;
   AddRow(name, "list of numbers", spec.unit, Concat({"[", Join(items, ", "), "]"}), range, spec.doc,
@@ -93,8 +92,8 @@ void MarkdownWriter::KeywordList(std::string_view name, std::vector<std::string>
 }
 
 void MarkdownWriter::Extension(std::string_view name, const FieldDoc& doc) {
-  AddRow(name, name == "sweep" ? "mapping" : "text", "", "none",
-         "see experiment-format.md", doc.doc, doc.required);
+  AddRow(name, name == "sweep" ? "mapping" : "text", "", "none", "see experiment-format.md",
+         doc.doc, doc.required);
 }
 
 bool MarkdownWriter::BeginSection(std::string_view name, const FieldDoc&) {

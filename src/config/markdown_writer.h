@@ -27,8 +27,8 @@ class MarkdownWriter final : public Archive {
   void Integer(std::string_view name, int& value, const IntegerSpec& spec) override;
   void Boolean(std::string_view name, bool& value, const FieldDoc& doc) override;
   void Text(std::string_view name, std::string& value, const FieldDoc& doc) override;
-  void Keyword(std::string_view name, std::string& value,
-               const std::vector<std::string>& choices, const FieldDoc& doc) override;
+  void Keyword(std::string_view name, std::string& value, const std::vector<std::string>& choices,
+               const FieldDoc& doc) override;
   void NumberList(std::string_view name, std::vector<double>& value,
                   const NumberListSpec& spec) override;
   void KeywordList(std::string_view name, std::vector<std::string>& value,
@@ -56,8 +56,8 @@ class MarkdownWriter final : public Archive {
   };
 
   std::string Path(std::string_view name) const;
-  void AddRow(std::string_view name, std::string type, const char* unit,
-              std::string default_value, std::string range, const char* doc, bool required);
+  void AddRow(std::string_view name, std::string type, const char* unit, std::string default_value,
+              std::string range, const char* doc, bool required);
   std::string Render(const char* title, const char* introduction) const;
 
   std::vector<std::string> path_;

@@ -6,13 +6,23 @@ namespace aquasim::integrators {
 void ExplicitEuler::Advance(const ContinuousSystem& system, double t0, double t1,
                             Eigen::VectorXd& x, IntegratorStats& stats) {
   const double h = (t1 - t0) / substeps_;
-  xdot_.resize(x.size());
+  const Eigen::Index n = x.size();
+  if (xdot_.size() != n) {
+    xdot_.resize(n);
+    before_.resize(n);
+  }
+  double* state = x.data();
+  const double* rate = xdot_.data();
+  double* before = before_.data();
   for (int i = 0; i < substeps_; ++i) {
     // Substep times from the interval start, not by accumulation.
     const double t = t0 + i * h;
     system.Derivatives(t, x, xdot_);
-    before_ = x;
-    x += h * xdot_;
+    // x ← x + h·ẋ on raw storage: the states are few, the loop is hot.
+    for (Eigen::Index j = 0; j < n; ++j) {
+      before[j] = state[j];
+      state[j] += h * rate[j];
+    }
     system.AfterFixedStep(before_, x);
   }
   stats.steps += static_cast<std::uint64_t>(substeps_);

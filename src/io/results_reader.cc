@@ -123,8 +123,7 @@ Table ReadCompoundTable(hid_t file, const char* name, const std::string& path) {
       H5Tinsert(memory.get(), column.name.c_str(), 0, text.get());
       std::vector<char*> values(table.rows, nullptr);
       if (table.rows > 0) {
-        CheckH5(H5Dread(dataset.get(), memory.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT,
-                        values.data()),
+        CheckH5(H5Dread(dataset.get(), memory.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
                 path, "table read");
       }
       for (char* value : values) {

@@ -3,13 +3,14 @@
 
 #include <unistd.h>
 
+#include <bit>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
-#include <cstdlib>
 #include <limits>
 
 #include "common/build_info.h"
@@ -89,8 +90,8 @@ void AppendableTable::Append(const void* rows, hsize_t count) {
   const hsize_t counts[1] = {count};
   H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, counts, nullptr);
   const H5Handle memory_space(H5Screate_simple(1, counts, nullptr), H5Sclose);
-  CheckH5(H5Dwrite(dataset_.get(), type_.get(), memory_space.get(), file_space.get(),
-                   H5P_DEFAULT, rows),
+  CheckH5(H5Dwrite(dataset_.get(), type_.get(), memory_space.get(), file_space.get(), H5P_DEFAULT,
+                   rows),
           file_, "table write");
   rows_ += count;
 }
@@ -98,6 +99,8 @@ void AppendableTable::Append(const void* rows, hsize_t count) {
 ResultsWriter::ResultsWriter(std::string final_path, const ResultsHeader& header)
     : final_path_(std::move(final_path)),
       max_samples_(header.max_samples),
+      chunk_samples_(std::min<std::size_t>(std::max<std::size_t>(header.max_samples, 1), 1u << 16)),
+      compression_(header.compression),
       swept_keys_(header.swept_keys),
       run_metric_count_(header.metrics.run.size()),
       item_metric_count_(header.metrics.item.size()) {
@@ -108,8 +111,8 @@ ResultsWriter::ResultsWriter(std::string final_path, const ResultsHeader& header
   temp_name.append(target.filename().string());
   temp_name.append(".tmp-").append(std::to_string(::getpid()));
   temp_path_ = (target.parent_path() / temp_name).string();
-  file_ = H5Handle(H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
-                   H5Fclose);
+  file_ =
+      H5Handle(H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
   if (!file_.valid()) {
     throw IoError("cannot create '" + temp_path_ + "' next to the output '" + final_path_ +
                   "' (is the directory writable?)");
@@ -128,8 +131,7 @@ ResultsWriter::~ResultsWriter() {
   }
 }
 
-void ResultsWriter::WriteStringAttribute(hid_t object, const char* key,
-                                         const std::string& value) {
+void ResultsWriter::WriteStringAttribute(hid_t object, const char* key, const std::string& value) {
   const H5Handle scalar(H5Screate(H5S_SCALAR), H5Sclose);
   H5Handle attribute(
       H5Acreate2(object, key, string_type_.get(), scalar.get(), H5P_DEFAULT, H5P_DEFAULT),
@@ -210,8 +212,7 @@ void ResultsWriter::CreateTables(const ResultsHeader& header) {
   H5Tinsert(run_type.get(), "samples", HOFFSET(RunRow, samples), H5T_NATIVE_UINT64);
   H5Tinsert(run_type.get(), "end_time", HOFFSET(RunRow, end_time), H5T_NATIVE_DOUBLE);
   H5Tinsert(run_type.get(), "steps", HOFFSET(RunRow, steps), H5T_NATIVE_UINT64);
-  H5Tinsert(run_type.get(), "rhs_evaluations", HOFFSET(RunRow, rhs_evaluations),
-            H5T_NATIVE_UINT64);
+  H5Tinsert(run_type.get(), "rhs_evaluations", HOFFSET(RunRow, rhs_evaluations), H5T_NATIVE_UINT64);
   H5Tinsert(run_type.get(), "seed", HOFFSET(RunRow, seed), H5T_NATIVE_UINT64);
   runs_ = AppendableTable(file, "runs", std::move(run_type), 256, final_path_);
 
@@ -226,9 +227,8 @@ void ResultsWriter::CreateTables(const ResultsHeader& header) {
   const H5Handle group_plist = NoTimesPlist(H5P_GROUP_CREATE);
   const H5Handle timing(H5Gcreate2(file, "timing", H5P_DEFAULT, group_plist.get(), H5P_DEFAULT),
                         H5Gclose);
-  wall_time_ = AppendableTable(timing.get(), "wall_time", H5Handle(H5Tcopy(H5T_NATIVE_DOUBLE),
-                                                                  H5Tclose),
-                               256, final_path_);
+  wall_time_ = AppendableTable(timing.get(), "wall_time",
+                               H5Handle(H5Tcopy(H5T_NATIVE_DOUBLE), H5Tclose), 256, final_path_);
   WriteStringAttribute(wall_time_.dataset(), "unit", "s");
 
   // Swept parameters: one field per swept key, numbers or text, 8 bytes each.
@@ -277,7 +277,7 @@ void ResultsWriter::CreateSignals(const ResultsHeader& header) {
   CheckH5(signals.get(), final_path_, "group create");
   const hsize_t dims[2] = {static_cast<hsize_t>(header.run_count),
                            static_cast<hsize_t>(header.max_samples)};
-  const hsize_t chunk[2] = {1, std::min<hsize_t>(dims[1], 1u << 16)};
+  const hsize_t chunk[2] = {1, static_cast<hsize_t>(chunk_samples_)};
   const H5Handle space(H5Screate_simple(2, dims, nullptr), H5Sclose);
   const H5Handle plist = NoTimesPlist(H5P_DATASET_CREATE);
   H5Pset_chunk(plist.get(), 2, chunk);
@@ -298,6 +298,18 @@ void ResultsWriter::CreateSignals(const ResultsHeader& header) {
   }
 }
 
+void ResultsWriter::Encode(RunRecord& record) const {
+  // The chunk bytes are the file's (little-endian doubles): on other hosts,
+  // and without compression, HDF5 converts and stores them itself.
+  if (compression_ == 0 || std::endian::native != std::endian::little) return;
+  const ChunkEncoder encoder(chunk_samples_, compression_);
+  record.encoded.clear();
+  for (std::vector<double>& column : record.result.columns) {
+    record.encoded.push_back(encoder.Encode(column));
+    std::vector<double>().swap(column);
+  }
+}
+
 void ResultsWriter::WriteRun(const RunRecord& record) {
   const sim::RunResult& result = record.result;
   AQUASIM_DEMAND(result.columns.size() == signals_.size());
@@ -306,10 +318,14 @@ void ResultsWriter::WriteRun(const RunRecord& record) {
   AQUASIM_DEMAND(result.metrics.run.size() == run_metric_count_);
 
   // The run table, wall time and swept parameters.
-  const RunRow row{record.index,         record.id.c_str(),
-                   sim::StatusName(result.status), result.message.c_str(),
-                   result.samples,       result.end_time,
-                   result.stats.steps,   result.stats.rhs_evaluations,
+  const RunRow row{record.index,
+                   record.id.c_str(),
+                   sim::StatusName(result.status),
+                   result.message.c_str(),
+                   result.samples,
+                   result.end_time,
+                   result.stats.steps,
+                   result.stats.rhs_evaluations,
                    record.seed};
   runs_.Append(&row, 1);
   wall_time_.Append(&result.wall_time, 1);
@@ -357,7 +373,20 @@ void ResultsWriter::WriteRun(const RunRecord& record) {
     item_metrics_.Append(item_rows.data(), result.metrics.items.size());
   }
 
-  // Row `index` of every signal dataset, its first `samples` columns.
+  // Row `index` of every signal dataset: encoded chunks as they are, or the
+  // first `samples` columns through HDF5's own filters.
+  if (!record.encoded.empty()) {
+    AQUASIM_DEMAND(record.encoded.size() == signals_.size());
+    for (std::size_t c = 0; c < signals_.size(); ++c) {
+      for (const EncodedChunk& chunk : record.encoded[c]) {
+        const hsize_t offset[2] = {record.index, chunk.first_sample};
+        CheckH5(H5Dwrite_chunk(signals_[c].get(), H5P_DEFAULT, 0, offset, chunk.bytes.size(),
+                               chunk.bytes.data()),
+                final_path_, "signal chunk write");
+      }
+    }
+    return;
+  }
   if (result.samples == 0) return;
   const hsize_t start[2] = {record.index, 0};
   const hsize_t count[2] = {1, result.samples};

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "config/sweep.h"
+#include "io/chunk_encoder.h"
 #include "io/hdf5_handle.h"
 #include "sim/metrics.h"
 #include "sim/simulator.h"
@@ -38,6 +39,9 @@ struct RunRecord {
   std::uint64_t seed = 0;
   std::vector<std::string> swept_values;  // one per header.swept_keys
   sim::RunResult result;
+  // Filled by ResultsWriter::Encode (on a worker thread): each signal's
+  // chunks, compressed; the raw result.columns are then released.
+  std::vector<std::vector<EncodedChunk>> encoded;
 };
 
 // A 1-D extendible table of fixed-size rows.
@@ -64,6 +68,9 @@ class ResultsWriter {
   ResultsWriter& operator=(const ResultsWriter&) = delete;
   ~ResultsWriter();
 
+  // Compresses a run's signals for WriteRun; thread-safe (reads only the
+  // writer's fixed settings), so workers call it in parallel.
+  void Encode(RunRecord& record) const;
   void WriteRun(const RunRecord& record);
   // Closes the file and moves it to the final path.
   void Commit();
@@ -79,6 +86,8 @@ class ResultsWriter {
   std::string temp_path_;
   bool committed_ = false;
   std::size_t max_samples_ = 0;
+  std::size_t chunk_samples_ = 0;
+  int compression_ = 0;
   std::vector<config::SweptKey> swept_keys_;
   std::size_t run_metric_count_ = 0;
   std::size_t item_metric_count_ = 0;

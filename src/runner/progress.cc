@@ -48,13 +48,13 @@ void Progress::Print(bool final) {
   const double rate = elapsed > 0.0 ? static_cast<double>(done_) / elapsed : 0.0;
   const double eta = rate > 0.0 ? static_cast<double>(total_ - done_) / rate : -1.0;
   char line[256];
-  std::snprintf(line, sizeof(line), "%s: %llu/%llu runs (%.0f%%), %.1f runs/s, %s %s, %llu failed",
-                label_.c_str(), static_cast<unsigned long long>(done_),
-                static_cast<unsigned long long>(total_),
-                total_ > 0 ? 100.0 * static_cast<double>(done_) / static_cast<double>(total_)
-                           : 100.0,
-                rate, final ? "took" : "ETA", Duration(final ? elapsed : eta).c_str(),
-                static_cast<unsigned long long>(failed_));
+  std::snprintf(
+      line, sizeof(line), "%s: %llu/%llu runs (%.0f%%), %.1f runs/s, %s %s, %llu failed",
+      label_.c_str(), static_cast<unsigned long long>(done_),
+      static_cast<unsigned long long>(total_),
+      total_ > 0 ? 100.0 * static_cast<double>(done_) / static_cast<double>(total_) : 100.0, rate,
+      final ? "took" : "ETA", Duration(final ? elapsed : eta).c_str(),
+      static_cast<unsigned long long>(failed_));
   if (terminal_) {
     std::fprintf(stderr, "\r\033[K%s%s", line, final ? "\n" : "");
   } else {

@@ -15,7 +15,8 @@ namespace aquasim::runner {
 
 SweepCounts RunSweep(const config::Experiment& experiment,
                      const std::vector<std::uint64_t>& indices, int jobs,
-                     const std::function<void(io::RunRecord&&)>& write) {
+                     const std::function<void(io::RunRecord&&)>& write,
+                     const std::function<void(io::RunRecord&)>& prepare) {
   const std::size_t total = indices.size();
   const std::size_t workers =
       std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(jobs), total));
@@ -47,6 +48,7 @@ SweepCounts RunSweep(const config::Experiment& experiment,
         record.seed = run.seed;
         record.swept_values = run.swept_values;
         record.result = RunExperiment(run.config);
+        if (prepare) prepare(record);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(mutex);
         if (!error) error = std::current_exception();

@@ -21,10 +21,12 @@ struct SweepCounts {
   std::uint64_t incomplete = 0;
 };
 
-// Runs `indices` (in this order) with `jobs` threads; `write` receives each
-// finished run, in the same order, on the calling thread.
+// Runs `indices` (in this order) with `jobs` threads; `prepare` (if given)
+// finishes each record on its worker thread (e.g. compresses it); `write`
+// receives each finished run, in the same order, on the calling thread.
 SweepCounts RunSweep(const config::Experiment& experiment,
                      const std::vector<std::uint64_t>& indices, int jobs,
-                     const std::function<void(io::RunRecord&&)>& write);
+                     const std::function<void(io::RunRecord&&)>& write,
+                     const std::function<void(io::RunRecord&)>& prepare = {});
 
 }  // namespace aquasim::runner

@@ -50,6 +50,7 @@ RunResult Simulate(HybridModel& model, integrators::Integrator& integrator,
   Eigen::VectorXd x = model.InitialState();
   const std::unique_ptr<MetricsObserver> metrics = model.MakeMetricsObserver(settings.metrics);
 
+  long long until_sample = 0;  // ticks to the next sample (no division per tick)
   for (long long k = 0;; ++k) {
     // Times from the tick index, never accumulated.
     const double t = static_cast<double>(k) * period;
@@ -61,7 +62,8 @@ RunResult Simulate(HybridModel& model, integrators::Integrator& integrator,
     model.Outputs(t, x, outputs.data());
     metrics->OnTick(t, outputs.data(), result.events.data() + events_before,
                     result.events.size() - events_before);
-    if (k % settings.sample_every == 0) {
+    if (until_sample-- == 0) {
+      until_sample = settings.sample_every - 1;
       for (std::size_t c = 0; c < channels.size(); ++c) {
         result.columns[c].push_back(outputs[static_cast<std::size_t>(channels[c])]);
       }

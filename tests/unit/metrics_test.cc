@@ -1,7 +1,5 @@
 // Run metrics recomputed independently from the per-tick signals, and the
 // open-loop rise times against the first-order closed form.
-#include "models/joint_actuator/joint_actuator_metrics.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +8,7 @@
 #include "integrators/explicit_euler.h"
 #include "models/joint_actuator/brush_drop.h"
 #include "models/joint_actuator/joint_actuator.h"
+#include "models/joint_actuator/joint_actuator_metrics.h"
 #include "sim/simulator.h"
 
 namespace aquasim::joint_actuator {
@@ -82,9 +81,9 @@ TEST(JointActuatorMetrics, MoveMetricsAgreeWithTheSignalsAndEvents) {
     const double size = units::RevToRad(command.moves_rev[i]);
     target += size;
     const std::size_t begin = static_cast<std::size_t>(std::llround(row[kStart] / dt));
-    const std::size_t end = i + 1 < 6 ? static_cast<std::size_t>(std::llround(
-                                            r.metrics.items[i + 1][kStart] / dt))
-                                      : r.samples - 1;
+    const std::size_t end =
+        i + 1 < 6 ? static_cast<std::size_t>(std::llround(r.metrics.items[i + 1][kStart] / dt))
+                  : r.samples - 1;
     double overshoot = 0.0, last_outside = -1.0;
     int changes = 0, last_sign = 0;
     for (std::size_t k = begin; k <= end; ++k) {

@@ -65,8 +65,9 @@ TEST(Sweep, ZipPairsListsAndRefusesUnequalLengths) {
   ASSERT_EQ(e.RunCount(), 3u);
   EXPECT_EQ(Column(e, 1), (std::vector<std::string>{"0.1", "0.2", "0.3"}));
   try {
-    Load("sweep:\n  zip:\n    model.driver.velocity_gain: [3, 5, 7]\n"
-         "    model.driver.current_gain: [0.1, 0.2]\n");
+    Load(
+        "sweep:\n  zip:\n    model.driver.velocity_gain: [3, 5, 7]\n"
+        "    model.driver.current_gain: [0.1, 0.2]\n");
     FAIL();
   } catch (const InputError& err) {
     EXPECT_EQ(err.where().line, 7);
@@ -84,8 +85,8 @@ TEST(Sweep, CasesTimesGrid) {
       "  grid:\n    model.driver.velocity_gain: [3, 5, 7]\n");
   ASSERT_EQ(e.RunCount(), 6u);
   // Cases outermost; a case that does not set a key leaves it resolved.
-  EXPECT_EQ(Column(e, 1), (std::vector<std::string>{"physical", "physical", "physical",
-                                                    "listing", "listing", "listing"}));
+  EXPECT_EQ(Column(e, 1), (std::vector<std::string>{"physical", "physical", "physical", "listing",
+                                                    "listing", "listing"}));
   EXPECT_EQ(Column(e, 2), (std::vector<std::string>{"3", "5", "7", "3", "5", "7"}));
   EXPECT_FALSE(e.sweep().keys()[1].numeric);
   EXPECT_TRUE(e.sweep().keys()[2].numeric);
@@ -136,8 +137,8 @@ TEST(Sweep, BadSpecsAreLocated) {
       {"sweep:\n  grid: {}\n", 5, "sweep.grid", "empty grid"},
       {"sweep:\n  grid:\n    model.driver.velocity_gain: []\n", 6,
        "sweep.grid.model.driver.velocity_gain", "empty list"},
-      {"sweep:\n  grid:\n    model.driver.velocty_gain: [3, 5]\n", 6,
-       "model.driver.velocty_gain", "did you mean 'velocity_gain'?"},
+      {"sweep:\n  grid:\n    model.driver.velocty_gain: [3, 5]\n", 6, "model.driver.velocty_gain",
+       "did you mean 'velocity_gain'?"},
       {"sweep:\n  grid:\n    model.driver.velocity_gain: [3, -5]\n", 6,
        "model.driver.velocity_gain", "out of range"},
       {"sweep:\n  grid:\n    model.driver.velocity_gain: {linspace: [1, 2]}\n", 6,

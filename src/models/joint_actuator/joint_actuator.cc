@@ -38,8 +38,7 @@ std::vector<std::string> JointActuator::StateNames() const {
 }
 
 double JointActuator::Current(double motor_speed) const {
-  return ArmatureCurrent(params_.motor, AppliedVoltage(params_.motor, source_voltage_),
-                         motor_speed);
+  return ArmatureCurrent(params_.motor, applied_voltage_, motor_speed);
 }
 
 double JointActuator::DrivingTorque(double motor_speed) const {
@@ -59,19 +58,29 @@ void JointActuator::AfterFixedStep(const Eigen::VectorXd& before, Eigen::VectorX
                                  DrivingTorque(before[kMotorSpeed]));
 }
 
+void JointActuator::Hold(double source_voltage, double demand) {
+  driver_demand_ = demand;
+  // V_a depends on V_s only, and V_s is held until the next tick (and is
+  // often the same at the clip).
+  if (source_voltage != source_voltage_ || !applied_voltage_valid_) {
+    source_voltage_ = source_voltage;
+    applied_voltage_ = AppliedVoltage(params_.motor, source_voltage);
+    applied_voltage_valid_ = true;
+  }
+}
+
 sim::TickReport JointActuator::ControlTick(double t, const Eigen::VectorXd& x,
                                            std::vector<sim::Event>& events) {
   const double n = params_.gear.ratio;
   const ShaftState shaft{x[kMotorPosition] / n, x[kMotorSpeed] / n, x[kMotorSpeed]};
   const sim::TickReport report = sequencer_.Tick(t, shaft, counter_, events);
   if (sequencer_.open_loop()) {
-    source_voltage_ = driver_demand_ = sequencer_.open_loop_voltage();
+    Hold(sequencer_.open_loop_voltage(), sequencer_.open_loop_voltage());
     return report;
   }
   const DriverOutput drive = DriveVoltage(params_.driver, counter_.Count(shaft.joint_position),
                                           shaft.motor_speed, Current(shaft.motor_speed));
-  source_voltage_ = drive.source_voltage;
-  driver_demand_ = drive.demand;
+  Hold(drive.source_voltage, drive.demand);
   return report;
 }
 
@@ -95,7 +104,7 @@ void JointActuator::Outputs(double, const Eigen::VectorXd& x, double* y) const {
   y[5] = sequencer_.open_loop() ? 0.0 : counter_.Count(theta / n);
   y[6] = source_voltage_;
   y[7] = driver_demand_;
-  y[8] = AppliedVoltage(params_.motor, source_voltage_);
+  y[8] = applied_voltage_;
   y[9] = current;
   y[10] = DevelopedTorque(params_.motor, current);
 }

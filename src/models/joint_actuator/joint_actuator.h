@@ -68,8 +68,13 @@ class JointActuator final : public sim::HybridModel {
   Friction friction_;
   JointCommandSequencer sequencer_;
   PulseCounter counter_;
-  double source_voltage_ = 0.0;  // held V_s [V]
-  double driver_demand_ = 0.0;   // unclipped driver sum [V]
+  // Holds V_s (and the armature voltage it gives) until the next tick.
+  void Hold(double source_voltage, double demand);
+
+  double source_voltage_ = 0.0;   // held V_s [V]
+  double applied_voltage_ = 0.0;  // V_a for the held V_s [V]
+  bool applied_voltage_valid_ = false;
+  double driver_demand_ = 0.0;  // unclipped driver sum [V]
 };
 
 }  // namespace aquasim::joint_actuator

@@ -27,11 +27,11 @@ class JointActuatorMetrics final : public sim::MetricsObserver {
 
  private:
   struct Move {
-    double size = 0.0;    // Δ [rad]
-    double target = 0.0;  // joint position to reach [rad]
-    double start = 0.0;   // [s]
-    double completion = -1.0;  // duration to completion [s], -1 if not
-    double overshoot = 0.0;    // [rad]
+    double size = 0.0;           // Δ [rad]
+    double target = 0.0;         // joint position to reach [rad]
+    double start = 0.0;          // [s]
+    double completion = -1.0;    // duration to completion [s], -1 if not
+    double overshoot = 0.0;      // [rad]
     double last_outside = -1.0;  // last tick outside the band [s]
     bool outside_at_end = true;
     int sign_changes = 0;

@@ -1,0 +1,106 @@
+// Single-run cost of the thesis's Figure 6.5b run (Euler, 1 ms, 60 s): the
+// whole run as `aquasim run` does it (simulation, metrics, recording every
+// signal at 10 ms), the same without recording, and writing the run into a
+// results file at several compression levels.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "config/experiment_loader.h"
+#include "integrators/explicit_euler.h"
+#include "io/results_writer.h"
+#include "models/joint_actuator/joint_actuator.h"
+#include "runner/run_experiment.h"
+
+namespace {
+
+using namespace aquasim;
+
+const config::ExperimentConfig& Fig65b() {
+  static const config::Experiment experiment = config::Experiment::Load(
+      std::string(AQUASIM_SOURCE_DIR) + "/experiments/thesis/fig6_5b.yaml");
+  return experiment.first();
+}
+
+void CountSteps(benchmark::State& state, std::uint64_t steps) {
+  state.counters["steps/s"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+  state.counters["wall s per sim s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) / 60.0,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+// The run as the runner does it: 11 signals every 10 ms, metrics every tick.
+void BM_Fig65bRun(benchmark::State& state) {
+  const config::ExperimentConfig& config = Fig65b();
+  std::uint64_t steps = 0;
+  for (auto _ : state) {
+    const sim::RunResult result = runner::RunExperiment(config);
+    steps += result.stats.steps;
+    benchmark::DoNotOptimize(result.columns.data());
+  }
+  CountSteps(state, steps);
+}
+BENCHMARK(BM_Fig65bRun)->Unit(benchmark::kMillisecond);
+
+// The same run recording nothing (metrics still measured).
+void BM_Fig65bRunWithoutRecording(benchmark::State& state) {
+  const config::ExperimentConfig& config = Fig65b();
+  const auto& params = std::get<config::JointActuatorModel>(config.model);
+  sim::SimulationSettings settings;
+  settings.ticks = config::StopTicks(config);
+  settings.sample_every = config::TicksPerSample(config);
+  std::uint64_t steps = 0;
+  for (auto _ : state) {
+    joint_actuator::JointActuator model(params, config.command);
+    integrators::ExplicitEuler euler(1);
+    const sim::RunResult result = sim::Simulate(model, euler, settings, {});
+    steps += result.stats.steps;
+    benchmark::DoNotOptimize(result.metrics.run.data());
+  }
+  CountSteps(state, steps);
+}
+BENCHMARK(BM_Fig65bRunWithoutRecording)->Unit(benchmark::kMillisecond);
+
+// Storing one run (11 signals × 6001 samples) at compression level range(0).
+void BM_WriteRun(benchmark::State& state) {
+  const config::ExperimentConfig& config = Fig65b();
+  const sim::RunResult result = runner::RunExperiment(config);
+  const std::size_t runs = 64;
+  io::ResultsHeader header;
+  header.channels = runner::RecordedChannels(config);
+  header.metrics = runner::MetricsLayoutOf(config);
+  header.run_count = runs;
+  header.max_samples = result.samples;
+  header.sample_period = config.output.sample_period;
+  header.compression = static_cast<int>(state.range(0));
+  const std::string path = (std::filesystem::temp_directory_path() / "aquasim_bench.h5").string();
+  std::uint64_t bytes = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    io::ResultsWriter writer(path, header);
+    io::RunRecord record;
+    record.result = result;
+    state.ResumeTiming();
+    for (std::size_t i = 0; i < runs; ++i) {
+      record.index = i;
+      writer.WriteRun(record);
+    }
+    writer.Commit();
+    state.PauseTiming();
+    bytes += std::filesystem::file_size(path);
+    state.ResumeTiming();
+  }
+  std::remove(path.c_str());
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * runs));
+  state.counters["file bytes/run"] =
+      static_cast<double>(bytes) / static_cast<double>(state.iterations() * runs);
+  state.counters["raw bytes/run"] =
+      static_cast<double>(result.samples * result.columns.size() * sizeof(double));
+}
+BENCHMARK(BM_WriteRun)->Arg(0)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,108 @@
+// The worker-side chunk encoder produces exactly the bytes HDF5's own
+// shuffle + deflate filters store, and chunks written directly read back as
+// the original values (NaN-padded).
+#include "io/chunk_encoder.h"
+
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+
+namespace aquasim::io {
+namespace {
+
+std::vector<double> Samples(std::size_t n) {
+  std::vector<double> v(n);
+  for (std::size_t i = 0; i < n; ++i) v[i] = std::sin(0.01 * static_cast<double>(i)) * 1e3;
+  return v;
+}
+
+hid_t CreateDataset(hid_t file, const char* name, hsize_t chunk, int level) {
+  const hsize_t dims[2] = {2, chunk};
+  const hid_t space = H5Screate_simple(2, dims, nullptr);
+  const hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+  const hsize_t chunks[2] = {1, chunk};
+  H5Pset_chunk(plist, 2, chunks);
+  const double fill = std::numeric_limits<double>::quiet_NaN();
+  H5Pset_fill_value(plist, H5T_NATIVE_DOUBLE, &fill);
+  H5Pset_shuffle(plist);
+  H5Pset_deflate(plist, static_cast<unsigned>(level));
+  const hid_t dataset =
+      H5Dcreate2(file, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, plist, H5P_DEFAULT);
+  H5Pclose(plist);
+  H5Sclose(space);
+  return dataset;
+}
+
+TEST(ChunkEncoder, MatchesHdf5sOwnFiltersByteForByte) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "aquasim_chunk_test.h5").string();
+  const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  const std::size_t chunk = 1000;
+  const std::vector<double> full = Samples(chunk);
+  const std::vector<double> partial = Samples(640);  // a run that ends early
+  for (const int level : {1, 4, 9}) {
+    const std::string name = "level" + std::to_string(level);
+    const hid_t by_hdf5 = CreateDataset(file, (name + "_hdf5").c_str(), chunk, level);
+    const hid_t direct = CreateDataset(file, (name + "_direct").c_str(), chunk, level);
+    const ChunkEncoder encoder(chunk, level);
+    for (hsize_t row = 0; row < 2; ++row) {
+      const std::vector<double>& values = row == 0 ? full : partial;
+      // HDF5 filters a NaN-padded row...
+      std::vector<double> padded(chunk, std::numeric_limits<double>::quiet_NaN());
+      std::copy(values.begin(), values.end(), padded.begin());
+      const hsize_t start[2] = {row, 0}, count[2] = {1, chunk};
+      const hid_t file_space = H5Dget_space(by_hdf5);
+      H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, count, nullptr);
+      const hid_t memory_space = H5Screate_simple(2, count, nullptr);
+      ASSERT_GE(H5Dwrite(by_hdf5, H5T_NATIVE_DOUBLE, memory_space, file_space, H5P_DEFAULT,
+                         padded.data()),
+                0);
+      H5Sclose(memory_space);
+      H5Sclose(file_space);
+      // ...and the encoder's chunk goes in as it is.
+      const std::vector<EncodedChunk> encoded = encoder.Encode(values);
+      ASSERT_EQ(encoded.size(), 1u);
+      ASSERT_GE(H5Dwrite_chunk(direct, H5P_DEFAULT, 0, start, encoded[0].bytes.size(),
+                               encoded[0].bytes.data()),
+                0);
+      // The stored bytes are the same.
+      hsize_t stored_size = 0;
+      ASSERT_GE(H5Dget_chunk_storage_size(by_hdf5, start, &stored_size), 0);
+      std::vector<unsigned char> stored(stored_size);
+      std::uint32_t filters = 0;
+      ASSERT_GE(H5Dread_chunk(by_hdf5, H5P_DEFAULT, start, &filters, stored.data()), 0);
+      EXPECT_EQ(stored, encoded[0].bytes) << "level " << level << " row " << row;
+    }
+    // The directly written chunks read back as the values, NaN past the end.
+    std::vector<double> back(2 * chunk);
+    ASSERT_GE(H5Dread(direct, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, back.data()), 0);
+    for (std::size_t i = 0; i < chunk; ++i) {
+      ASSERT_EQ(back[i], full[i]);
+      if (i < partial.size()) {
+        ASSERT_EQ(back[chunk + i], partial[i]);
+      } else {
+        ASSERT_TRUE(std::isnan(back[chunk + i]));
+      }
+    }
+    H5Dclose(by_hdf5);
+    H5Dclose(direct);
+  }
+  H5Fclose(file);
+  std::remove(path.c_str());
+}
+
+TEST(ChunkEncoder, SplitsLongRowsIntoChunks) {
+  const ChunkEncoder encoder(100, 1);
+  const auto chunks = encoder.Encode(Samples(250));
+  ASSERT_EQ(chunks.size(), 3u);
+  EXPECT_EQ(chunks[1].first_sample, 100u);
+  EXPECT_EQ(chunks[2].first_sample, 200u);
+  EXPECT_TRUE(encoder.Encode({}).empty());
+}
+
+}  // namespace
+}  // namespace aquasim::io
