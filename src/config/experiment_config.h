@@ -47,7 +47,7 @@ struct StopConfig {
 struct OutputConfig {
   double sample_period = 0.01;
   std::vector<std::string> signals;
-  int compression = 4;
+  int compression = 1;
 
   template <class A>
   void Visit(A& a) {

@@ -2,6 +2,7 @@
 #include "config/experiment_loader.h"
 
 #include <algorithm>
+#include <optional>
 #include <cerrno>
 #include <cmath>
 #include <filesystem>
@@ -112,33 +113,6 @@ std::size_t SampleCount(const ExperimentConfig& config) {
   return static_cast<std::size_t>(StopTicks(config) / TicksPerSample(config)) + 1;
 }
 
-namespace {
-
-// Text of a scalar or small structure, for the run table.
-std::string ValueText(const YAML::Node& node) {
-  if (node.IsScalar()) return node.Scalar();
-  YAML::Emitter out;
-  out << YAML::Flow << node;
-  return out.c_str();
-}
-
-// The value at a dotted key path of `root`, or an invalid node.
-YAML::Node Find(YAML::Node root, const std::string& path) {
-  YAML::Node node = root;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t dot = path.find('.', start);
-    const std::string key = path.substr(start, dot == std::string::npos ? dot : dot - start);
-    if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-    node.reset(node[key]);  // rebinds; `=` would overwrite the mapping
-    if (!node.IsDefined()) return node;
-    if (dot == std::string::npos) return node;
-    start = dot + 1;
-  }
-}
-
-}  // namespace
-
 Experiment::Experiment(const std::string& path, const TextSource& source,
                        const LoadOptions& options)
     : sets_(options.sets) {
@@ -175,6 +149,18 @@ Experiment::Experiment(const std::string& path, const TextSource& source,
       }
     }
   }
+  // The base alone (a sweep may supply keys it lacks: then there is none).
+  try {
+    YAML::Node root = Reassemble().root;
+    root.remove("sweep");
+    ExperimentConfig config;
+    YamlReader reader(document_.provenance, root);
+    reader.ReadRoot(config);
+    CheckExperiment(config, reader);
+    base_config_ = std::move(config);
+  } catch (const InputError&) {
+    base_config_.reset();
+  }
   // Every run is checked now, so that bad input never starts a sweep.
   for (std::uint64_t i = 0; i < RunCount(); ++i) {
     LoadedRun run = LoadRun(i);
@@ -195,25 +181,19 @@ ExperimentDocument Experiment::Reassemble() const {
       sets_);
 }
 
-LoadedRun Experiment::LoadRun(std::uint64_t index) const {
-  ExperimentDocument document = Reassemble();
-  YAML::Node root = document.root;
-  root.remove("sweep");
+std::vector<Override> Experiment::OwnOverrides(std::uint64_t index) const {
   // The sweep's value nodes are shared by all threads: each run takes copies
   // (under a lock: some const reads of yaml-cpp nodes update caches).
   std::vector<Override> overrides = sweep_.Run(index);
-  {
-    static std::mutex clone_mutex;
-    const std::lock_guard<std::mutex> lock(clone_mutex);
-    for (Override& o : overrides) o.value.reset(YAML::Clone(o.value));
-  }
-  for (const Override& o : overrides) {
-    SetPath(root, o.path, o.value, o.where, document.provenance);
-  }
+  static std::mutex clone_mutex;
+  const std::lock_guard<std::mutex> lock(clone_mutex);
+  for (Override& o : overrides) o.value.reset(YAML::Clone(o.value));
+  return overrides;
+}
 
+LoadedRun Experiment::Finish(ExperimentConfig config, const YamlReader& reader) const {
   LoadedRun run;
-  YamlReader reader(document.provenance, root);
-  reader.ReadRoot(run.config);
+  run.config = std::move(config);
   CheckExperiment(run.config, reader);
   if (run.config.name.empty()) {
     run.config.name = std::filesystem::path(source_path()).stem().string();
@@ -221,18 +201,63 @@ LoadedRun Experiment::LoadRun(std::uint64_t index) const {
   run.resolved_text = YamlWriter::Write(run.config);
   run.id = HexId(Fnv1a64(run.resolved_text));
   run.seed = Fnv1a64(run.id);
-  // Swept keys' values as resolved (defaults included), else as written.
+  // Swept keys' values as resolved (defaults included); a key that is a
+  // whole section shows its resolved keys.
   const std::map<std::string, std::string> resolved = FlatValues::Collect(run.config);
   for (const SweptKey& key : sweep_.keys()) {
     const auto it = resolved.find(key.path);
     if (it != resolved.end()) {
       run.swept_values.push_back(it->second);
-    } else {
-      const YAML::Node value = Find(root, key.path);
-      run.swept_values.push_back(value.IsDefined() ? ValueText(value) : "");
+      continue;
     }
+    std::string text;
+    const std::string prefix = key.path + ".";
+    for (auto leaf = resolved.lower_bound(prefix);
+         leaf != resolved.end() && leaf->first.rfind(prefix, 0) == 0; ++leaf) {
+      text += (text.empty() ? "" : ", ") + leaf->first.substr(prefix.size()) + ": " + leaf->second;
+    }
+    run.swept_values.push_back("{" + text + "}");
   }
   return run;
+}
+
+LoadedRun Experiment::LoadRunFromDocument(std::uint64_t index) const {
+  ExperimentDocument document = Reassemble();
+  YAML::Node root = document.root;
+  root.remove("sweep");
+  for (const Override& o : OwnOverrides(index)) {
+    SetPath(root, o.path, o.value, o.where, document.provenance);
+  }
+  ExperimentConfig config;
+  YamlReader reader(document.provenance, root);
+  reader.ReadRoot(config);
+  return Finish(std::move(config), reader);
+}
+
+LoadedRun Experiment::LoadRun(std::uint64_t index) const {
+  // A run that only sets values is the base configuration patched with them
+  // (no YAML parsing); one that switches a `type` or sets a whole mapping
+  // is read from its document.
+  const std::vector<Override> overrides = OwnOverrides(index);
+  const bool patchable =
+      base_config_ && std::none_of(overrides.begin(), overrides.end(), [](const Override& o) {
+        return o.value.IsMap() || o.path == "type" || o.path.ends_with(".type") ||
+               o.path.find(".type.") != std::string::npos || o.path == "extends";
+      });
+  if (patchable) {
+    try {
+      YAML::Node patch(YAML::NodeType::Map);
+      Provenance provenance(source_path());
+      for (const Override& o : overrides) SetPath(patch, o.path, o.value, o.where, provenance);
+      ExperimentConfig config = *base_config_;
+      YamlReader reader(provenance, patch, /*patch=*/true);
+      reader.ReadRoot(config);
+      return Finish(std::move(config), reader);
+    } catch (const InputError&) {
+      // Reported from the whole document, where every key has its location.
+    }
+  }
+  return LoadRunFromDocument(index);
 }
 
 Experiment Experiment::Load(const std::string& path, const LoadOptions& options) {

@@ -8,12 +8,14 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "config/document.h"
 #include "config/experiment_config.h"
 #include "config/sweep.h"
+#include "config/yaml_reader.h"
 
 namespace aquasim::config {
 
@@ -38,8 +40,12 @@ class Experiment {
                              const LoadOptions& options = {});
 
   std::uint64_t RunCount() const { return sweep_.RunCount(); }
-  // Run `index` resolved (thread-safe: the experiment is only read).
+  // Run `index` resolved (thread-safe: the experiment is only read). Runs
+  // whose overrides only set values are read as a patch over the base
+  // configuration; others (and any error) go through the whole document.
   LoadedRun LoadRun(std::uint64_t index) const;
+  // Run `index` read from its whole document (the reference LoadRun agrees with).
+  LoadedRun LoadRunFromDocument(std::uint64_t index) const;
 
   const std::string& name() const { return name_; }
   const std::string& source_path() const { return document_.files.front(); }
@@ -58,11 +64,17 @@ class Experiment {
   Experiment(const std::string& path, const TextSource& source, const LoadOptions& options);
   // The document again, parsed from the texts read at load.
   ExperimentDocument Reassemble() const;
+  // The sweep's overrides of run `index`, with values this thread owns.
+  std::vector<Override> OwnOverrides(std::uint64_t index) const;
+  // Everything after reading: cross-key checks, name, text, id, swept values.
+  LoadedRun Finish(ExperimentConfig config, const YamlReader& reader) const;
 
   std::map<std::string, std::string> texts_;  // every file read, by path
   std::vector<std::string> sets_;
   ExperimentDocument document_;
   Sweep sweep_;
+  // The document without its sweep, read, when it is complete on its own.
+  std::optional<ExperimentConfig> base_config_;
   std::string name_;
   std::string merged_text_;
   LoadedRun first_;

@@ -73,8 +73,8 @@ std::string ClosestMatch(std::string_view word, const std::vector<std::string>& 
   return best_distance <= allowed ? best : "";
 }
 
-YamlReader::YamlReader(Provenance provenance, YAML::Node root)
-    : provenance_(std::move(provenance)) {
+YamlReader::YamlReader(Provenance provenance, YAML::Node root, bool patch)
+    : provenance_(std::move(provenance)), patch_(patch) {
   const SourceLocation where{provenance_.main_file(), 1, 1};
   if (!root.IsDefined() || root.IsNull()) {
     throw InputError(where, "", "the experiment file is empty");
@@ -169,7 +169,7 @@ YAML::Node YamlReader::Lookup(std::string_view name, bool required) {
       }
     }
   }
-  if (required) {
+  if (required && !patch_) {
     throw InputError(context.where, PathOf(name),
                      "missing required key '" + std::string(name) + "'");
   }
@@ -305,6 +305,7 @@ bool YamlReader::BeginSection(std::string_view name, const FieldDoc& doc) {
   if (node.IsDefined() && !node.IsMap()) {
     Fail(node, path, "expected a mapping of keys, got " + Describe(node));
   }
+  if (patch_ && !node.IsDefined()) return false;
   // An absent section is read as an empty one, so that its required keys
   // are still reported (at the enclosing section).
   const SourceLocation where = node.IsDefined() ? Where(node, path) : stack_.back().where;
@@ -325,8 +326,8 @@ bool YamlReader::BeginVariant(std::string_view name, const FieldDoc& doc,
              Describe(node));
   }
   PushContext(node, path, Where(node, path));
-  const YAML::Node type = Lookup("type", true);
-  selected = ReadKeyword(type, path + ".type", types);
+  const YAML::Node type = Lookup("type", !patch_);
+  if (type.IsDefined()) selected = ReadKeyword(type, path + ".type", types);
   return true;
 }
 

@@ -23,7 +23,10 @@ namespace aquasim::config {
 class YamlReader final : public Archive {
  public:
   // `provenance` names the file (and the sweep entry) each key came from.
-  YamlReader(Provenance provenance, YAML::Node root);
+  // A `patch` reader fills only the keys present in `root` into structs that
+  // already hold a complete configuration: absent sections and a variant's
+  // absent `type` keep what the struct holds, and nothing is required.
+  YamlReader(Provenance provenance, YAML::Node root, bool patch = false);
 
   // Reads the whole document into `root`, then rejects unknown root keys.
   template <class T>
@@ -82,6 +85,7 @@ class YamlReader final : public Archive {
   void FinishContext();
 
   Provenance provenance_;
+  bool patch_ = false;
   std::vector<Context> stack_;
   std::map<std::string, SourceLocation> locations_;
 };

@@ -29,7 +29,7 @@ struct ResultsHeader {
   std::size_t run_count = 1;
   std::size_t max_samples = 0;
   double sample_period = 0.0;  // [s]
-  int compression = 4;
+  int compression = 1;
 };
 
 // One finished run, as the writer stores it.

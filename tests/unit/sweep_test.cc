@@ -124,6 +124,27 @@ TEST(Sweep, RunIdsAreStableWhenTheGridGrows) {
   EXPECT_NE(small.LoadRun(0).seed, small.LoadRun(1).seed);
 }
 
+TEST(Sweep, PatchedRunsEqualRunsReadFromTheirDocument) {
+  const std::vector<std::string> sweeps{
+      "sweep:\n  grid:\n    model.driver.velocity_gain: [3, 5]\n"
+      "    command.moves_rev: [[0.25], [0.5, -1]]\n",
+      "sweep:\n  cases:\n    - {model.driver.current_gain: 0}\n"
+      "    - {command: {type: repeat_move, move_rev: 0.1, repeat: 2}}\n"
+      "    - {command: {type: open_loop, source_voltage: 10}}\n",
+      "sweep:\n  random: {count: 5, seed: 3, parameters: {model.load.inertia: [1, 9]}}\n",
+  };
+  for (const std::string& sweep : sweeps) {
+    const Experiment e = Load(sweep);
+    for (std::uint64_t i = 0; i < e.RunCount(); ++i) {
+      const LoadedRun patched = e.LoadRun(i);
+      const LoadedRun whole = e.LoadRunFromDocument(i);
+      EXPECT_EQ(patched.resolved_text, whole.resolved_text) << sweep << " run " << i;
+      EXPECT_EQ(patched.swept_values, whole.swept_values) << sweep << " run " << i;
+      EXPECT_EQ(patched.id, whole.id);
+    }
+  }
+}
+
 struct BadSweep {
   std::string spec;
   int line;

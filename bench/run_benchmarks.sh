@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Runs aquasim's benchmarks and prints the numbers recorded in
+# docs/performance.md: single-run cost (Google Benchmark), sweep throughput of
+# a 1 000-run gain grid at -j 1 and -j 2 (runs/s, parallel efficiency, bytes
+# written, MB/s), and peak RSS at 100 and 10 000 runs.
+# Usage: bench/run_benchmarks.sh [BUILD_DIR]   (default: build)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+aquasim=$build/src/aquasim
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+
+echo "== machine"
+echo "$(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+echo
+echo "== single run (Figure 6.5b, Euler 1 ms, 60 s simulated)"
+"$build/bench/aquasim_bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+  --benchmark_min_time=0.5 2>/dev/null | grep -E 'median|Benchmark'
+echo
+measure() {  # measure LABEL ARGS...: wall s, peak RSS kB
+  local label=$1; shift
+  /usr/bin/time -f "%e %M" -o "$out/time" "$aquasim" "$@" -q
+  read -r wall rss < "$out/time"
+  echo "$label $wall $rss"
+}
+echo "== sweep throughput: 1000-run gain grid"
+for jobs in 1 2; do
+  read -r _ wall rss < <(measure j$jobs run bench/gain_grid.yaml -o "$out/grid.h5" -j $jobs)
+  bytes=$(stat -c %s "$out/grid.h5")
+  echo "-j $jobs: wall $wall s, $(awk "BEGIN{printf \"%.1f\", 1000/$wall}") runs/s," \
+       "file $bytes bytes ($(awk "BEGIN{printf \"%.1f\", $bytes/1e6/$wall}") MB/s), peak RSS $rss kB"
+  eval "wall_$jobs=$wall"
+done
+echo "parallel efficiency at 2 threads: $(awk "BEGIN{printf \"%.0f\", 100*$wall_1/(2*$wall_2)}") %"
+raw=$((1000 * 11 * 6001 * 8))
+echo "raw signal bytes: $raw (compression ratio $(awk "BEGIN{printf \"%.2f\", $raw/$bytes}"))"
+echo
+echo "== peak memory against the number of runs (one signal, 0.1 s)"
+for n in 10 100; do
+  read -r _ wall rss < <(measure n$n run bench/memory_grid.yaml -o "$out/mem.h5" -j 2 \
+    --set "sweep.grid.model.driver.error_gain={linspace: [100, 250, $n]}" \
+    --set "sweep.grid.model.driver.velocity_gain={linspace: [2, 12, $n]}")
+  echo "$((n * n)) runs: wall $wall s, peak RSS $rss kB, file $(stat -c %s "$out/mem.h5") bytes"
+done
