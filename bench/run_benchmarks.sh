@@ -38,8 +38,13 @@ echo "raw signal bytes: $raw (compression ratio $(awk "BEGIN{printf \"%.2f\", $r
 echo
 echo "== peak memory against the number of runs (one signal, 0.1 s)"
 for n in 10 100; do
-  read -r _ wall rss < <(measure n$n run bench/memory_grid.yaml -o "$out/mem.h5" -j 2 \
-    --set "sweep.grid.model.driver.error_gain={linspace: [100, 250, $n]}" \
-    --set "sweep.grid.model.driver.velocity_gain={linspace: [2, 12, $n]}")
+  cat > "$out/mem_$n.yaml" <<YAML
+extends: $PWD/bench/memory_grid.yaml
+sweep:
+  grid:
+    model.driver.error_gain: {linspace: [100, 250, $n]}
+    model.driver.velocity_gain: {linspace: [2, 12, $n]}
+YAML
+  read -r _ wall rss < <(measure n$n run "$out/mem_$n.yaml" -o "$out/mem.h5" -j 2)
   echo "$((n * n)) runs: wall $wall s, peak RSS $rss kB, file $(stat -c %s "$out/mem.h5") bytes"
 done

@@ -46,7 +46,7 @@ BENCHMARK(BM_Fig65bRun)->Unit(benchmark::kMillisecond);
 
 // The same run recording nothing (metrics still measured).
 void BM_Fig65bRunWithoutRecording(benchmark::State& state) {
-  const config::ExperimentConfig& config = Fig65b();
+  const config::ExperimentConfig config = Fig65b();  // each thread its own copy
   const auto& params = std::get<config::JointActuatorModel>(config.model);
   sim::SimulationSettings settings;
   settings.ticks = config::StopTicks(config);
@@ -61,7 +61,7 @@ void BM_Fig65bRunWithoutRecording(benchmark::State& state) {
   }
   CountSteps(state, steps);
 }
-BENCHMARK(BM_Fig65bRunWithoutRecording)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fig65bRunWithoutRecording)->Unit(benchmark::kMillisecond)->Threads(1)->Threads(2)->UseRealTime();
 
 // Storing one run (11 signals × 6001 samples) at compression level range(0).
 void BM_WriteRun(benchmark::State& state) {
