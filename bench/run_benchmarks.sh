@@ -15,8 +15,14 @@ echo "== machine"
 echo "$(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
 echo
 echo "== single run (Figure 6.5b, Euler 1 ms, 60 s simulated)"
-"$build/bench/aquasim_bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
-  --benchmark_min_time=0.5 2>/dev/null | grep -E 'median|Benchmark'
+# This VM's speed drifts: 10 repetitions, reporting the median and the minimum.
+"$build/bench/aquasim_bench" --benchmark_repetitions=10 --benchmark_report_aggregates_only=true \
+  --benchmark_min_time=0.3 --benchmark_enable_random_interleaving=true \
+  --benchmark_filter='Fig65b' 2>/dev/null | grep -E 'median|Benchmark'
+"$build/bench/aquasim_bench" --benchmark_repetitions=10 --benchmark_min_time=0.3 \
+  --benchmark_filter='Fig65b' 2>/dev/null | grep -E '^BM_' | grep -v -E 'mean|median|stddev|cv' |
+  awk '{name=$1; t=$2; if (!(name in min) || t < min[name]) min[name]=t} END {for (n in min) print n, "minimum", min[n], "ms"}'
+"$build/bench/aquasim_bench" --benchmark_filter='WriteRun' 2>/dev/null | grep -E '^BM_' 
 echo
 measure() {  # measure LABEL ARGS...: wall s, peak RSS kB
   local label=$1; shift

@@ -26,8 +26,9 @@ const config::ExperimentConfig& Fig65b() {
 void CountSteps(benchmark::State& state, std::uint64_t steps) {
   state.counters["steps/s"] =
       benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+  // Simulated seconds per wall second, inverted: wall seconds per simulated second.
   state.counters["wall s per sim s"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) / 60.0,
+      benchmark::Counter(60.0 * static_cast<double>(state.iterations()),
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 

@@ -12,6 +12,13 @@ inline double ArmatureCurrent(const MotorParams& motor, double applied_voltage,
   return (applied_voltage - motor.back_emf_constant * motor_speed) / motor.armature_resistance;
 }
 
+// The same with the armature conductance 1/R_a given (the hot loop's form:
+// a multiplication instead of a division per evaluation).
+inline double ArmatureCurrent(double conductance, const MotorParams& motor,
+                              double applied_voltage, double motor_speed) {
+  return (applied_voltage - motor.back_emf_constant * motor_speed) * conductance;
+}
+
 // Developed torque [N·m] for armature current [A].
 inline double DevelopedTorque(const MotorParams& motor, double current) {
   return motor.torque_constant * current;

@@ -29,7 +29,10 @@ JointActuator::JointActuator(const JointActuatorParams& params, const JointComma
     : params_(params),
       reflected_(ReflectToMotor(params.motor, params.gear, params.load)),
       friction_{reflected_.coulomb_friction, reflected_.viscous_friction},
-      sequencer_(command, params.control_period) {}
+      sequencer_(command, params.control_period),
+      inverse_ratio_(1.0 / params.gear.ratio),
+      inverse_inertia_(1.0 / reflected_.inertia),
+      conductance_(1.0 / params.motor.armature_resistance) {}
 
 Eigen::VectorXd JointActuator::InitialState() const { return Eigen::VectorXd::Zero(2); }
 
@@ -38,7 +41,7 @@ std::vector<std::string> JointActuator::StateNames() const {
 }
 
 double JointActuator::Current(double motor_speed) const {
-  return ArmatureCurrent(params_.motor, applied_voltage_, motor_speed);
+  return ArmatureCurrent(conductance_, params_.motor, applied_voltage_, motor_speed);
 }
 
 double JointActuator::DrivingTorque(double motor_speed) const {
@@ -50,7 +53,7 @@ void JointActuator::Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorX
   const double torque = DrivingTorque(speed);
   const double loss = FrictionLoss(friction_, speed, torque);
   xdot[kMotorPosition] = speed;
-  xdot[kMotorSpeed] = (torque - loss) / reflected_.inertia;
+  xdot[kMotorSpeed] = (torque - loss) * inverse_inertia_;
 }
 
 void JointActuator::AfterFixedStep(const Eigen::VectorXd& before, Eigen::VectorXd& after) const {
@@ -71,8 +74,8 @@ void JointActuator::Hold(double source_voltage, double demand) {
 
 sim::TickReport JointActuator::ControlTick(double t, const Eigen::VectorXd& x,
                                            std::vector<sim::Event>& events) {
-  const double n = params_.gear.ratio;
-  const ShaftState shaft{x[kMotorPosition] / n, x[kMotorSpeed] / n, x[kMotorSpeed]};
+  const ShaftState shaft{x[kMotorPosition] * inverse_ratio_, x[kMotorSpeed] * inverse_ratio_,
+                         x[kMotorSpeed]};
   const sim::TickReport report = sequencer_.Tick(t, shaft, counter_, events);
   if (sequencer_.open_loop()) {
     Hold(sequencer_.open_loop_voltage(), sequencer_.open_loop_voltage());
@@ -92,16 +95,15 @@ std::unique_ptr<sim::MetricsObserver> JointActuator::MakeMetricsObserver(
 }
 
 void JointActuator::Outputs(double, const Eigen::VectorXd& x, double* y) const {
-  const double n = params_.gear.ratio;
   const double theta = x[kMotorPosition];
   const double omega = x[kMotorSpeed];
   const double current = Current(omega);
   y[0] = theta;
   y[1] = omega;
-  y[2] = theta / n;
-  y[3] = omega / n;
+  y[2] = theta * inverse_ratio_;
+  y[3] = omega * inverse_ratio_;
   y[4] = sequencer_.open_loop() ? 0.0 : counter_.Ordered();
-  y[5] = sequencer_.open_loop() ? 0.0 : counter_.Count(theta / n);
+  y[5] = sequencer_.open_loop() ? 0.0 : counter_.Count(theta * inverse_ratio_);
   y[6] = source_voltage_;
   y[7] = driver_demand_;
   y[8] = applied_voltage_;
