@@ -69,7 +69,8 @@ std::string UtcNow() {
 
 AppendableTable::AppendableTable(hid_t parent, const char* name, H5Handle memory_type,
                                  hsize_t chunk, const std::string& file)
-    : type_(std::move(memory_type)), file_(file) {
+    : type_(std::move(memory_type)), chunk_(chunk), file_(file) {
+  row_size_ = H5Tget_size(type_.get());
   const hsize_t dims[1] = {0};
   const hsize_t max_dims[1] = {H5S_UNLIMITED};
   const H5Handle space(H5Screate_simple(1, dims, max_dims), H5Sclose);
@@ -81,8 +82,27 @@ AppendableTable::AppendableTable(hid_t parent, const char* name, H5Handle memory
   CheckH5(dataset_.get(), file_, "table create");
 }
 
+const char* AppendableTable::Keep(const std::string& text) {
+  kept_.push_back(text);
+  return kept_.back().c_str();
+}
+
 void AppendableTable::Append(const void* rows, hsize_t count) {
+  const auto* bytes = static_cast<const unsigned char*>(rows);
+  pending_.insert(pending_.end(), bytes, bytes + count * row_size_);
+  pending_rows_ += count;
+  if (pending_rows_ >= chunk_) Flush();
+}
+
+void AppendableTable::Close() {
+  if (dataset_.valid()) Flush();
+  dataset_.Reset();
+}
+
+void AppendableTable::Flush() {
+  const hsize_t count = pending_rows_;
   if (count == 0) return;
+  const void* rows = pending_.data();
   const hsize_t new_size[1] = {rows_ + count};
   CheckH5(H5Dset_extent(dataset_.get(), new_size), file_, "table extend");
   const H5Handle file_space(H5Dget_space(dataset_.get()), H5Sclose);
@@ -94,6 +114,9 @@ void AppendableTable::Append(const void* rows, hsize_t count) {
                    rows),
           file_, "table write");
   rows_ += count;
+  pending_.clear();
+  pending_rows_ = 0;
+  kept_.clear();
 }
 
 ResultsWriter::ResultsWriter(std::string final_path, const ResultsHeader& header)
@@ -319,9 +342,9 @@ void ResultsWriter::WriteRun(const RunRecord& record) {
 
   // The run table, wall time and swept parameters.
   const RunRow row{record.index,
-                   record.id.c_str(),
+                   runs_.Keep(record.id),
                    sim::StatusName(result.status),
-                   result.message.c_str(),
+                   runs_.Keep(result.message),
                    result.samples,
                    result.end_time,
                    result.stats.steps,
@@ -339,7 +362,7 @@ void ResultsWriter::WriteRun(const RunRecord& record) {
         if (end == text.c_str()) value = std::numeric_limits<double>::quiet_NaN();
         std::memcpy(&buffer[8 * i], &value, 8);
       } else {
-        const char* text = record.swept_values[i].c_str();
+        const char* text = parameters_.Keep(record.swept_values[i]);
         std::memcpy(&buffer[8 * i], &text, sizeof(text));
       }
     }
@@ -350,7 +373,7 @@ void ResultsWriter::WriteRun(const RunRecord& record) {
   std::vector<EventRow> events;
   events.reserve(result.events.size());
   for (const sim::Event& event : result.events) {
-    events.push_back({record.index, event.time, event.kind.c_str(), event.index, event.value});
+    events.push_back({record.index, event.time, events_.Keep(event.kind), event.index, event.value});
   }
   events_.Append(events.data(), events.size());
   std::vector<double> metric_row(1 + run_metric_count_);

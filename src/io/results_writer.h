@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -44,20 +45,32 @@ struct RunRecord {
   std::vector<std::vector<EncodedChunk>> encoded;
 };
 
-// A 1-D extendible table of fixed-size rows.
+// A 1-D extendible table of fixed-size rows. Rows are buffered and stored
+// a chunk at a time (an HDF5 append costs about as much for one row as for
+// a thousand); text fields point into strings the table keeps until then.
 class AppendableTable {
  public:
   AppendableTable() = default;
   AppendableTable(hid_t parent, const char* name, H5Handle memory_type, hsize_t chunk,
                   const std::string& file);
+  // A copy of `text` that lives until the rows using it are stored.
+  const char* Keep(const std::string& text);
   void Append(const void* rows, hsize_t count);
+  // Stores the buffered rows.
+  void Flush();
   hid_t dataset() const { return dataset_.get(); }
-  void Close() { dataset_.Reset(); }
+  // Flushes and closes.
+  void Close();
 
  private:
   H5Handle dataset_;
   H5Handle type_;
+  std::size_t row_size_ = 0;
+  hsize_t chunk_ = 0;
   hsize_t rows_ = 0;
+  std::vector<unsigned char> pending_;
+  hsize_t pending_rows_ = 0;
+  std::deque<std::string> kept_;
   std::string file_;
 };
 
