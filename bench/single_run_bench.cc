@@ -62,7 +62,11 @@ void BM_Fig65bRunWithoutRecording(benchmark::State& state) {
   }
   CountSteps(state, steps);
 }
-BENCHMARK(BM_Fig65bRunWithoutRecording)->Unit(benchmark::kMillisecond)->Threads(1)->Threads(2)->UseRealTime();
+BENCHMARK(BM_Fig65bRunWithoutRecording)
+    ->Unit(benchmark::kMillisecond)
+    ->Threads(1)
+    ->Threads(2)
+    ->UseRealTime();
 
 // Storing one run (11 signals × 6001 samples) at compression level range(0).
 void BM_WriteRun(benchmark::State& state) {

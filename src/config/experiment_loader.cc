@@ -2,13 +2,13 @@
 #include "config/experiment_loader.h"
 
 #include <algorithm>
-#include <optional>
 #include <cerrno>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <system_error>
 

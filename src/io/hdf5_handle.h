@@ -50,6 +50,14 @@ inline hid_t CheckH5(hid_t status, const std::string& file, const char* what) {
   return status;
 }
 
+// A variable-length UTF-8 string type.
+inline H5Handle VariableString() {
+  H5Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type.get(), H5T_VARIABLE);
+  H5Tset_cset(type.get(), H5T_CSET_UTF8);
+  return type;
+}
+
 // Silences HDF5's automatic error stack printing for the process; errors
 // are reported through IoError instead.
 void SilenceHdf5Errors();

@@ -9,32 +9,6 @@
 namespace aquasim::io {
 namespace {
 
-struct RunRowIn {
-  std::uint64_t index;
-  char* id;
-  char* status;
-  char* message;
-  std::uint64_t samples;
-  double end_time;
-  std::uint64_t steps;
-  std::uint64_t rhs_evaluations;
-};
-
-struct EventRowIn {
-  std::uint64_t run;
-  double time;
-  char* kind;
-  std::int32_t index;
-  double value;
-};
-
-H5Handle VariableString() {
-  H5Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(type.get(), H5T_VARIABLE);
-  H5Tset_cset(type.get(), H5T_CSET_UTF8);
-  return type;
-}
-
 // A string attribute, or "" when absent.
 std::string StringAttribute(hid_t object, const char* name) {
   if (H5Aexists(object, name) <= 0) return "";
@@ -68,21 +42,6 @@ hsize_t Length(hid_t dataset) {
   hsize_t dims[2] = {0, 0};
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);
   return dims[0];
-}
-
-// Reads a whole 1-D compound table into rows of T, reclaiming its strings
-// after `convert` has copied them.
-template <class T, class Convert>
-void ReadTable(hid_t file, const char* name, hid_t type, const std::string& path, Convert convert) {
-  const H5Handle dataset(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose);
-  if (!dataset.valid()) throw IoError(path + ": missing table /" + name);
-  std::vector<T> rows(Length(dataset.get()));
-  if (rows.empty()) return;
-  CheckH5(H5Dread(dataset.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, rows.data()), path,
-          "table read");
-  for (const T& row : rows) convert(row);
-  const H5Handle space(H5Dget_space(dataset.get()), H5Sclose);
-  H5Dvlen_reclaim(type, space.get(), H5P_DEFAULT, rows.data());
 }
 
 // Every column of table `name` (absent: an empty table).
@@ -188,43 +147,48 @@ ResultsSummary ReadResultsSummary(const std::string& path) {
   summary.resolved_text = StringDataset(f, "experiment/resolved");
 
   // The run table and wall times.
-  const H5Handle string_type = VariableString();
-  const H5Handle run_type(H5Tcreate(H5T_COMPOUND, sizeof(RunRowIn)), H5Tclose);
-  H5Tinsert(run_type.get(), "index", HOFFSET(RunRowIn, index), H5T_NATIVE_UINT64);
-  H5Tinsert(run_type.get(), "id", HOFFSET(RunRowIn, id), string_type.get());
-  H5Tinsert(run_type.get(), "status", HOFFSET(RunRowIn, status), string_type.get());
-  H5Tinsert(run_type.get(), "message", HOFFSET(RunRowIn, message), string_type.get());
-  H5Tinsert(run_type.get(), "samples", HOFFSET(RunRowIn, samples), H5T_NATIVE_UINT64);
-  H5Tinsert(run_type.get(), "end_time", HOFFSET(RunRowIn, end_time), H5T_NATIVE_DOUBLE);
-  H5Tinsert(run_type.get(), "steps", HOFFSET(RunRowIn, steps), H5T_NATIVE_UINT64);
-  H5Tinsert(run_type.get(), "rhs_evaluations", HOFFSET(RunRowIn, rhs_evaluations),
-            H5T_NATIVE_UINT64);
-  ReadTable<RunRowIn>(f, "runs", run_type.get(), path, [&](const RunRowIn& r) {
-    summary.runs.push_back({r.index, r.id ? r.id : "", r.status ? r.status : "",
-                            r.message ? r.message : "", r.samples, r.end_time, r.steps,
-                            r.rhs_evaluations, 0.0});
-  });
+  const Table runs = ReadCompoundTable(f, "runs", path);
+  const auto numbers = [&](const Table& table, const char* name) -> const std::vector<double>& {
+    const TableColumn* column = table.Find(name);
+    if (column == nullptr || !column->numeric) {
+      throw IoError(path + ": /" + table.name + " has no column '" + name + "'");
+    }
+    return column->numbers;
+  };
+  const auto texts = [&](const Table& table, const char* name) -> const std::vector<std::string>& {
+    const TableColumn* column = table.Find(name);
+    if (column == nullptr || column->numeric) {
+      throw IoError(path + ": /" + table.name + " has no text column '" + name + "'");
+    }
+    return column->texts;
+  };
+  for (std::size_t r = 0; r < runs.rows; ++r) {
+    summary.runs.push_back(
+        {static_cast<std::uint64_t>(numbers(runs, "index")[r]), texts(runs, "id")[r],
+         texts(runs, "status")[r], texts(runs, "message")[r],
+         static_cast<std::uint64_t>(numbers(runs, "samples")[r]), numbers(runs, "end_time")[r],
+         static_cast<std::uint64_t>(numbers(runs, "steps")[r]),
+         static_cast<std::uint64_t>(numbers(runs, "rhs_evaluations")[r]), 0.0});
+  }
   {
     const H5Handle dataset(H5Dopen2(f, "timing/wall_time", H5P_DEFAULT), H5Dclose);
-    if (dataset.valid() && Length(dataset.get()) == summary.runs.size()) {
+    if (dataset.valid() && Length(dataset.get()) == summary.runs.size() && !summary.runs.empty()) {
       std::vector<double> wall(summary.runs.size());
-      if (!wall.empty() && H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
-                                   wall.data()) >= 0) {
+      if (H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, wall.data()) >=
+          0) {
         for (std::size_t i = 0; i < wall.size(); ++i) summary.runs[i].wall_time = wall[i];
       }
     }
   }
 
   // Events.
-  const H5Handle event_type(H5Tcreate(H5T_COMPOUND, sizeof(EventRowIn)), H5Tclose);
-  H5Tinsert(event_type.get(), "run", HOFFSET(EventRowIn, run), H5T_NATIVE_UINT64);
-  H5Tinsert(event_type.get(), "time", HOFFSET(EventRowIn, time), H5T_NATIVE_DOUBLE);
-  H5Tinsert(event_type.get(), "kind", HOFFSET(EventRowIn, kind), string_type.get());
-  H5Tinsert(event_type.get(), "index", HOFFSET(EventRowIn, index), H5T_NATIVE_INT32);
-  H5Tinsert(event_type.get(), "value", HOFFSET(EventRowIn, value), H5T_NATIVE_DOUBLE);
-  ReadTable<EventRowIn>(f, "events", event_type.get(), path, [&](const EventRowIn& e) {
-    summary.events.push_back({e.run, e.time, e.kind ? e.kind : "", e.index, e.value});
-  });
+  const Table events = ReadCompoundTable(f, "events", path);
+  for (std::size_t e = 0; e < events.rows; ++e) {
+    summary.events.push_back({static_cast<std::uint64_t>(numbers(events, "run")[e]),
+                              numbers(events, "time")[e], texts(events, "kind")[e],
+                              static_cast<int>(numbers(events, "index")[e]),
+                              numbers(events, "value")[e]});
+  }
 
   // Swept parameters and metrics.
   summary.parameters = ReadCompoundTable(f, "parameters", path);

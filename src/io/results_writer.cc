@@ -41,13 +41,6 @@ struct EventRow {
   double value;
 };
 
-H5Handle VariableString() {
-  H5Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(type.get(), H5T_VARIABLE);
-  H5Tset_cset(type.get(), H5T_CSET_UTF8);
-  return type;
-}
-
 // Property list that keeps creation times out of object headers, so that
 // identical experiments give identical files apart from the root attributes.
 H5Handle NoTimesPlist(hid_t plist_class) {
@@ -373,7 +366,8 @@ void ResultsWriter::WriteRun(const RunRecord& record) {
   std::vector<EventRow> events;
   events.reserve(result.events.size());
   for (const sim::Event& event : result.events) {
-    events.push_back({record.index, event.time, events_.Keep(event.kind), event.index, event.value});
+    events.push_back(
+        {record.index, event.time, events_.Keep(event.kind), event.index, event.value});
   }
   events_.Append(events.data(), events.size());
   std::vector<double> metric_row(1 + run_metric_count_);

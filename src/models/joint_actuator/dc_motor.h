@@ -14,8 +14,8 @@ inline double ArmatureCurrent(const MotorParams& motor, double applied_voltage,
 
 // The same with the armature conductance 1/R_a given (the hot loop's form:
 // a multiplication instead of a division per evaluation).
-inline double ArmatureCurrent(double conductance, const MotorParams& motor,
-                              double applied_voltage, double motor_speed) {
+inline double ArmatureCurrent(double conductance, const MotorParams& motor, double applied_voltage,
+                              double motor_speed) {
   return (applied_voltage - motor.back_emf_constant * motor_speed) * conductance;
 }
 

@@ -75,9 +75,9 @@ class JointActuator final : public sim::HybridModel {
   double applied_voltage_ = 0.0;  // V_a for the held V_s [V]
   bool applied_voltage_valid_ = false;
   // Inverted once: the hot loop multiplies.
-  double inverse_ratio_;    // 1/n
-  double inverse_inertia_;  // 1/J at the motor [1/(kg·m²)]
-  double conductance_;      // 1/R_a [1/Ω]
+  double inverse_ratio_;        // 1/n
+  double inverse_inertia_;      // 1/J at the motor [1/(kg·m²)]
+  double conductance_;          // 1/R_a [1/Ω]
   double driver_demand_ = 0.0;  // unclipped driver sum [V]
 };
 
