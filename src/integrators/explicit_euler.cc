@@ -11,9 +11,10 @@ void ExplicitEuler::Advance(const ContinuousSystem& system, double t0, double t1
     xdot_.resize(n);
     before_.resize(n);
   }
-  double* state = x.data();
-  const double* rate = xdot_.data();
-  double* before = before_.data();
+  // Distinct buffers (restrict): no aliasing checks in the hot loop.
+  double* __restrict state = x.data();
+  const double* __restrict rate = xdot_.data();
+  double* __restrict before = before_.data();
   for (int i = 0; i < substeps_; ++i) {
     // Substep times from the interval start, not by accumulation.
     const double t = t0 + i * h;
