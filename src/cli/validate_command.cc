@@ -6,30 +6,49 @@
 #include "config/experiment_loader.h"
 
 namespace aquasim::cli {
+namespace {
+
+struct ValidateOptions {
+  std::vector<std::string> files;
+  std::vector<std::string> sets;
+  bool allow_large = false;
+};
+
+int Validate(const ValidateOptions& options) {
+  config::LoadOptions load;
+  load.sets = options.sets;
+  load.allow_large = options.allow_large;
+  int exit_code = kExitOk;
+  for (const std::string& file : options.files) {
+    try {
+      const config::Experiment experiment = config::Experiment::Load(file, load);
+      std::cout << file << ": ok (" << experiment.name() << ", " << experiment.RunCount()
+                << (experiment.RunCount() == 1 ? " run" : " runs") << ")\n";
+    } catch (const InputError& e) {
+      std::cerr << "aquasim: error: " << e.what() << "\n";
+      exit_code = kExitBadInput;
+    }
+  }
+  return exit_code;
+}
+
+}  // namespace
 
 void AddValidateCommand(CLI::App& app, int& exit_code) {
-  auto files = std::make_shared<std::vector<std::string>>();
-  CLI::App* validate =
-      app.add_subcommand("validate",
-                         "Check experiment files without running them: YAML syntax, unknown or\n"
-                         "missing keys, types, ranges and the model's own parameter checks.\n"
-                         "Each error names file:line:column and the key.\n\n"
-                         "  aquasim validate experiments/thesis/*.yaml\n\n"
-                         "Exit codes: 0 every file is valid, 2 at least one is not.");
-  validate->add_option("experiments", *files, "experiment files (YAML)")->required();
-  validate->callback([files, &exit_code] {
-    exit_code = kExitOk;
-    for (const std::string& file : *files) {
-      try {
-        const config::Experiment experiment = config::Experiment::Load(file);
-        std::cout << file << ": ok (" << experiment.name() << ", " << experiment.RunCount()
-                  << (experiment.RunCount() == 1 ? " run" : " runs") << ")\n";
-      } catch (const InputError& e) {
-        std::cerr << "aquasim: error: " << e.what() << "\n";
-        exit_code = kExitBadInput;
-      }
-    }
-  });
+  auto options = std::make_shared<ValidateOptions>();
+  CLI::App* validate = app.add_subcommand(
+      "validate",
+      "Check experiment files without running them: YAML syntax, extends chains,\n"
+      "unknown or missing keys, types, ranges, the model's own parameter checks\n"
+      "and every run of a sweep. Each error names file:line:column and the key.\n\n"
+      "  aquasim validate experiments/thesis/*.yaml\n"
+      "  aquasim validate study.yaml --set model.driver.error_gain=120\n\n"
+      "Exit codes: 0 every file is valid, 2 at least one is not.");
+  validate->add_option("experiments", options->files, "experiment files (YAML)")->required();
+  validate->add_option("--set", options->sets, "override a key: key.path=value, repeatable");
+  validate->add_flag("--allow-large", options->allow_large,
+                     "allow sweeps of more than 1000000 runs");
+  validate->callback([options, &exit_code] { exit_code = Validate(*options); });
 }
 
 }  // namespace aquasim::cli
