@@ -15,8 +15,10 @@ DEMO_NAME := $(basename $(notdir $(DEMO)))
 # four-trace view, one panel per run) and figures/NAME_metrics.png.
 THESIS_EXPERIMENTS := $(wildcard experiments/thesis/*.yaml)
 THESIS_NAMES := $(basename $(notdir $(THESIS_EXPERIMENTS)))
+JOINT_NAMES := $(filter-out droptest_%,$(THESIS_NAMES))
+DROPTEST_NAMES := $(filter droptest_%,$(THESIS_NAMES))
 THESIS_FIGURES := $(foreach n,$(THESIS_NAMES),figures/$(n).png) \
-                  $(foreach n,$(filter-out fig6_1_no_load,$(THESIS_NAMES)),figures/$(n)_metrics.png)
+                  $(foreach n,$(filter-out fig6_1_no_load,$(JOINT_NAMES)),figures/$(n)_metrics.png)
 PYTHON = $$(scripts/find-python.sh)
 # Threads per experiment; with `make -j N figures` set e.g. AQUASIM_JOBS=1.
 AQUASIM_JOBS ?= 0
@@ -63,7 +65,12 @@ figures/%_metrics.png: results/%.h5 analysis/plot_metrics.py analysis/aquasim_re
 	@mkdir -p figures
 	$(PYTHON) analysis/plot_metrics.py $< -o $@ >/dev/null
 
-figures/%.png: results/%.h5 analysis/plot_joint_response.py analysis/aquasim_results.py
+# Hexapod drop tests (droptest_*) get their own time plots.
+$(foreach n,$(DROPTEST_NAMES),figures/$(n).png): figures/%.png: results/%.h5 analysis/plot_droptest.py analysis/aquasim_results.py
+	@mkdir -p figures
+	$(PYTHON) analysis/plot_droptest.py $< -o $@ >/dev/null
+
+$(foreach n,$(JOINT_NAMES),figures/$(n).png): figures/%.png: results/%.h5 analysis/plot_joint_response.py analysis/aquasim_results.py
 	@mkdir -p figures
 	$(PYTHON) analysis/plot_joint_response.py $< -o $@ --thesis-scales >/dev/null
 

@@ -15,6 +15,10 @@ add_library(aquasim_core STATIC
   io/chunk_encoder.cc
   io/results_reader.cc
   io/results_writer.cc
+  models/hexapod/hexapod.cc
+  models/hexapod/hexapod_metrics.cc
+  models/hexapod/hexapod_params.cc
+  models/hexapod/leg_kinematics.cc
   models/joint_actuator/joint_actuator.cc
   models/joint_actuator/joint_actuator_metrics.cc
   models/joint_actuator/joint_actuator_params.cc

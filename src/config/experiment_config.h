@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "integrators/explicit_euler.h"
+#include "models/hexapod/hexapod_params.h"
 #include "models/joint_actuator/joint_actuator_params.h"
 #include "models/joint_actuator/joint_commands.h"
 
@@ -21,7 +22,14 @@ struct JointActuatorModel : joint_actuator::JointActuatorParams {
       "Appendix A; MODEL.md section 1)";
 };
 
-using ModelConfig = std::variant<JointActuatorModel>;
+struct HexapodModel : hexapod::HexapodParams {
+  static constexpr const char* kType = "hexapod";
+  static constexpr const char* kDoc =
+      "the Aquarobot hexapod dropped onto flat ground (Chapter V, Appendix D; MODEL.md "
+      "section 2)";
+};
+
+using ModelConfig = std::variant<JointActuatorModel, HexapodModel>;
 using IntegratorConfig = std::variant<integrators::EulerConfig>;
 
 struct StopConfig {
@@ -69,6 +77,7 @@ struct OutputConfig {
 // Settings of the per-run metrics.
 struct MetricsConfig {
   double settling_band = 0.02;
+  double height_tolerance = 0.001;
 
   template <class A>
   void Visit(A& a) {
@@ -78,6 +87,10 @@ struct MetricsConfig {
               .min = 0.0,
               .max = 1.0,
               .min_exclusive = true});
+    a.Number("height_tolerance", height_tolerance,
+             {.doc = "hexapod: settled once the body's height stays within this of its final "
+                     "value",
+              .unit = "m", .min = 0.0, .max = 10.0, .min_exclusive = true});
   }
 };
 
@@ -99,7 +112,8 @@ struct ExperimentConfig {
     a.Text("name", name, {.doc = "experiment name (default: the file name without .yaml)"});
     a.Text("description", description, {.doc = "free text"});
     a.Variant("model", model, {.doc = "the model and its parameters", .required = true});
-    a.Variant("command", command, {.doc = "what drives the model", .required = true});
+    a.Variant("command", command,
+              {.doc = "what drives the joint actuator (required for it; the hexapod takes none)"});
     a.Variant("integrator", integrator,
               {.doc = "the integrator (default: Euler, 1 step per control "
                       "period)"});

@@ -17,6 +17,7 @@
 #include "config/number_format.h"
 #include "config/yaml_reader.h"
 #include "config/yaml_writer.h"
+#include "models/hexapod/hexapod.h"
 #include "models/joint_actuator/joint_actuator.h"
 
 namespace aquasim::config {
@@ -33,11 +34,12 @@ long long WholeRatio(double numerator, double denominator) {
   return static_cast<long long>(nearest);
 }
 
-std::vector<std::string> ChannelNames(const ExperimentConfig&) {
+std::vector<std::string> ChannelNames(const ExperimentConfig& config) {
   std::vector<std::string> names;
-  for (const auto& channel : joint_actuator::JointActuator::OutputChannels()) {
-    names.push_back(channel.name);
-  }
+  const auto& channels = std::holds_alternative<HexapodModel>(config.model)
+                             ? hexapod::Hexapod::OutputChannels()
+                             : joint_actuator::JointActuator::OutputChannels();
+  for (const auto& channel : channels) names.push_back(channel.name);
   return names;
 }
 
@@ -65,9 +67,18 @@ void CheckExperiment(const ExperimentConfig& config, const YamlReader& reader) {
                                      " s is not a whole number of control periods (" +
                                      FormatNumber(period) + " s)");
   }
+  // The joint actuator needs a command; the hexapod takes none.
+  const bool hexapod = std::holds_alternative<HexapodModel>(config.model);
+  const bool has_command = reader.Locate("command").line > 0;
+  if (!hexapod && !has_command) fail("command", "missing required key 'command'");
+  if (hexapod && has_command) {
+    fail("command", "the hexapod drop test takes no command; remove this section");
+  }
   if (config.stop.at_completion &&
-      std::holds_alternative<joint_actuator::OpenLoopCommand>(config.command)) {
-    fail("stop.at_completion", "an open_loop command never completes; remove at_completion");
+      (hexapod || std::holds_alternative<joint_actuator::OpenLoopCommand>(config.command))) {
+    fail("stop.at_completion", hexapod
+                                   ? "a drop test never completes; remove at_completion"
+                                   : "an open_loop command never completes; remove at_completion");
   }
 
   // Recorded signals exist, and the recording fits in memory.
@@ -98,7 +109,8 @@ void CheckExperiment(const ExperimentConfig& config, const YamlReader& reader) {
 }  // namespace
 
 double ControlPeriod(const ExperimentConfig& config) {
-  return std::visit([](const auto& model) { return model.control_period; }, config.model);
+  if (const auto* hexapod = std::get_if<HexapodModel>(&config.model)) return hexapod->update_period;
+  return std::get<JointActuatorModel>(config.model).control_period;
 }
 
 long long StopTicks(const ExperimentConfig& config) {

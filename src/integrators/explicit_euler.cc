@@ -18,6 +18,7 @@ void ExplicitEuler::Advance(const ContinuousSystem& system, double t0, double t1
   for (int i = 0; i < substeps_; ++i) {
     // Substep times from the interval start, not by accumulation.
     const double t = t0 + i * h;
+    if (system.FixedStep(t, h, x)) continue;
     system.Derivatives(t, x, xdot_);
     // x ← x + h·ẋ on raw storage: the states are few, the loop is hot.
     for (Eigen::Index j = 0; j < n; ++j) {

@@ -5,6 +5,8 @@
 
 #include "config/experiment_loader.h"
 #include "integrators/explicit_euler.h"
+#include "models/hexapod/hexapod.h"
+#include "models/hexapod/hexapod_metrics.h"
 #include "models/joint_actuator/joint_actuator.h"
 #include "models/joint_actuator/joint_actuator_metrics.h"
 
@@ -12,6 +14,9 @@ namespace aquasim::runner {
 namespace {
 
 std::unique_ptr<sim::HybridModel> BuildModel(const config::ExperimentConfig& config) {
+  if (const auto* hexapod = std::get_if<config::HexapodModel>(&config.model)) {
+    return std::make_unique<hexapod::Hexapod>(*hexapod);
+  }
   const auto& params = std::get<config::JointActuatorModel>(config.model);
   return std::make_unique<joint_actuator::JointActuator>(params, config.command);
 }
@@ -34,7 +39,10 @@ std::vector<int> ChannelSelection(const config::ExperimentConfig& config,
   return selection;
 }
 
-const std::vector<sim::Channel>& ModelChannels(const config::ExperimentConfig&) {
+const std::vector<sim::Channel>& ModelChannels(const config::ExperimentConfig& config) {
+  if (std::holds_alternative<config::HexapodModel>(config.model)) {
+    return hexapod::Hexapod::OutputChannels();
+  }
   return joint_actuator::JointActuator::OutputChannels();
 }
 
@@ -49,7 +57,10 @@ std::vector<sim::Channel> RecordedChannels(const config::ExperimentConfig& confi
   return recorded;
 }
 
-const sim::MetricsLayout& MetricsLayoutOf(const config::ExperimentConfig&) {
+const sim::MetricsLayout& MetricsLayoutOf(const config::ExperimentConfig& config) {
+  if (std::holds_alternative<config::HexapodModel>(config.model)) {
+    return hexapod::HexapodMetrics::Layout();
+  }
   return joint_actuator::JointActuatorMetrics::Layout();
 }
 
@@ -61,6 +72,7 @@ sim::RunResult RunExperiment(const config::ExperimentConfig& config) {
   settings.sample_every = config::TicksPerSample(config);
   settings.stop_at_completion = config.stop.at_completion;
   settings.metrics.settling_band = config.metrics.settling_band;
+  settings.metrics.settling_tolerance = config.metrics.height_tolerance;
   return sim::Simulate(*model, *integrator, settings, ChannelSelection(config, model->Channels()));
 }
 

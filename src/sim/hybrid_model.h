@@ -19,7 +19,8 @@ class MetricsObserver;
 
 // How metrics are measured (from the experiment's `metrics` section).
 struct MetricsSettings {
-  double settling_band = 0.02;  // fraction of a move's size
+  double settling_band = 0.02;        // fraction of a move's size
+  double settling_tolerance = 0.001;  // [m] hexapod height band
 };
 
 // A recorded output signal. Units are SI.

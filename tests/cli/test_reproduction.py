@@ -1,6 +1,6 @@
 """docs/reproduction.md's tables are the numbers the current code gives:
 run every thesis experiment, regenerate the tables, compare."""
-import glob
+import re
 import os
 import subprocess
 import unittest
@@ -14,10 +14,11 @@ DOC = os.path.join(SOURCE_DIR, "docs", "reproduction.md")
 class Reproduction(unittest.TestCase):
     def test_document_tables_match_the_current_results(self):
         directory = temp_dir(self)
-        files = sorted(glob.glob(experiment("thesis", "*.yaml")))
-        self.assertGreaterEqual(len(files), 7)
-        for path in files:
-            name = os.path.splitext(os.path.basename(path))[0]
+        with open(DOC) as f:
+            names = re.findall(r"<!-- generated: (\w+) -->", f.read())
+        self.assertGreaterEqual(len(names), 7)
+        for name in names:
+            path = experiment("thesis", f"{name}.yaml")
             result = aquasim("run", path, "-o", os.path.join(directory, f"{name}.h5"), "-q")
             self.assertEqual(result.returncode, 0, f"{name}: {result.stderr}")
         check = subprocess.run([PYTHON, SCRIPT, "--results", directory, "--check", DOC],

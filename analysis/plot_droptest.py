@@ -1,0 +1,73 @@
+#!/usr/bin/env python3
+"""Time plots of hexapod drop tests: body height, roll and pitch, and each
+leg's vertical ground force with its contact, for every run in the file.
+
+    plot_droptest.py results.h5 -o figure.png
+"""
+import argparse
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from aquasim_results import (ResultsError, fail, open_results, runs, signal,  # noqa: E402
+                             swept_parameters, text)
+
+DEG = 180 / math.pi
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("results", help="aquasim results file (HDF5) of a hexapod experiment")
+    parser.add_argument("-o", "--output", required=True, help="figure file")
+    args = parser.parse_args()
+    try:
+        f = open_results(args.results)
+    except ResultsError as e:
+        fail(str(e))
+    with f:
+        all_runs = list(runs(f))
+        parameters = swept_parameters(f)
+        fig, axes = plt.subplots(len(all_runs), 3, figsize=(14, 3.2 * len(all_runs)), squeeze=False)
+        try:
+            for k, (index, run_id, status, message) in enumerate(all_runs):
+                n = int(f["runs"]["samples"][index])
+                t = np.asarray(f["time"][:n])
+                height, _ = signal(f, "height", index, "m")
+                roll, _ = signal(f, "roll", index, "rad")
+                pitch, _ = signal(f, "pitch", index, "rad")
+                swept = ", ".join(f"{key.split('.')[-1]} = {v[index]:g}" for key, v in parameters)
+                title = f"{swept + ' - ' if swept else ''}run {index}: {status}" + (f" ({message})" if message else "")
+                axes[k][0].plot(t, height, color="tab:blue")
+                axes[k][0].set_ylabel("body height [m]")
+                axes[k][0].set_title(title, fontsize=8)
+                axes[k][1].plot(t, roll * DEG, label="roll")
+                axes[k][1].plot(t, pitch * DEG, label="pitch")
+                axes[k][1].set_ylabel("attitude [deg]")
+                axes[k][1].legend(fontsize=7)
+                for leg in range(1, 7):
+                    fz, _ = signal(f, f"leg{leg}_force_z", index, "N")
+                    contact, _ = signal(f, f"leg{leg}_contact", index, "1")
+                    axes[k][2].plot(t, -fz, lw=1, label=f"leg {leg}")
+                    axes[k][2].fill_between(t, 0, np.where(contact > 0.5, -5 * leg, 0), alpha=0.15, step="post")
+                axes[k][2].set_ylabel("upward ground force [N]")
+                axes[k][2].legend(fontsize=6, ncol=3)
+                for ax in axes[k]:
+                    ax.set_xlabel("time [s]")
+                    ax.grid(True, ls=":", lw=0.5)
+        except ResultsError as e:
+            fail(f"{args.results}: {e}")
+        fig.suptitle(text(f["experiment"].attrs["name"]))
+        fig.tight_layout()
+        fig.savefig(args.output, dpi=110)
+    print(args.output)
+
+
+if __name__ == "__main__":
+    main()

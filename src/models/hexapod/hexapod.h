@@ -1,0 +1,86 @@
+// The Aquarobot hexapod with spring-damper joints, dropped onto flat ground
+// (Chapter V, Appendix D; MODEL.md §2), as a hybrid model.
+//
+// State (18): world position p of the body's centre (z down) [m], attitude
+// R (body→world, row-major, 9), body-frame velocity v [m/s] and rates ω
+// [rad/s]. Mode: each foot free or pinned at a world point on the ground.
+// Dynamics (eqs 2.1-2.6): v̇ = −ω×v + F/m + g·Rᵀe3, ω̇ from Euler's equations
+// with the cylinder's principal inertias, ṗ = R v, Ṙ = R[ω]×. F, M: the sum
+// of the pinned legs' ground forces f = −(Jᵀ)⁻¹τ and their moments r×f, with
+// τ = −K(θ − θ0) − D θ̇, θ̇ = J⁻¹·(−(v + ω×r)), θ from the inverse kinematics
+// of the pinned foot. Forces are computed once per update period and held
+// (the listing's update order).
+// Mode changes at each update: a free foot (at the default angles) whose
+// world z is > 0 touches down, pinned at its world (x, y) on z = 0; a pinned
+// foot whose world-vertical ground force is > 0 (pulling down) is released.
+// Fixed step (`update_aquarobot`): accelerations from the held forces, then
+// velocities, then the pose with the new velocities, H ← H·T(dt·ω, dt·v).
+// Failures: a pinned foot out of the leg's reach, a singular Jacobian.
+//
+// Outputs (SI): body x, y, z, height (−z), roll, pitch, yaw, u, v, w, p, q, r,
+// and per leg n = 1..6: legN_contact (1/0), legN_foot_x/y/z (world),
+// legN_force_x/y/z (world ground force on the body through the leg),
+// legN_theta1..3, legN_torque1..3.
+#pragma once
+
+#include <Eigen/Dense>
+#include <array>
+#include <vector>
+
+#include "models/hexapod/hexapod_params.h"
+#include "models/hexapod/leg_kinematics.h"
+#include "sim/hybrid_model.h"
+
+namespace aquasim::hexapod {
+
+class Hexapod final : public sim::HybridModel {
+ public:
+  static constexpr int kLegs = 6;
+  explicit Hexapod(const HexapodParams& params);
+
+  static const std::vector<sim::Channel>& OutputChannels();
+
+  int StateSize() const override { return 18; }
+  Eigen::VectorXd InitialState() const override;
+  std::vector<std::string> StateNames() const override;
+  double ControlPeriod() const override { return params_.update_period; }
+  bool HasCompletion() const override { return false; }
+  void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override;
+  bool FixedStep(double t, double h, Eigen::VectorXd& x) const override;
+  sim::TickReport ControlTick(double t, const Eigen::VectorXd& x,
+                              std::vector<sim::Event>& events) override;
+  const std::vector<sim::Channel>& Channels() const override { return OutputChannels(); }
+  void Outputs(double t, const Eigen::VectorXd& x, double* y) const override;
+  std::string Progress() const override { return "drop test"; }
+  std::unique_ptr<sim::MetricsObserver> MakeMetricsObserver(
+      const sim::MetricsSettings& settings) const override;
+
+  // Energy [J]: kinetic, potential (height above the ground), springs.
+  double Energy(const Eigen::VectorXd& x) const;
+  const Eigen::Vector3d& force() const { return force_; }
+  const HexapodParams& params() const { return params_; }
+  // The stance body z at which the level feet just touch (−0.8002 m).
+  double TouchingBodyZ() const;
+
+ private:
+  struct Leg {
+    LegGeometry geometry;
+    bool pinned = false;
+    Eigen::Vector3d pin = Eigen::Vector3d::Zero();     // world, on the ground
+    Eigen::Vector3d foot = Eigen::Vector3d::Zero();    // world
+    Eigen::Vector3d theta = Eigen::Vector3d::Zero();   // joint angles
+    Eigen::Vector3d torque = Eigen::Vector3d::Zero();  // joint torques
+    Eigen::Vector3d force_world = Eigen::Vector3d::Zero();
+  };
+  Eigen::Vector3d Acceleration(const Eigen::VectorXd& x, Eigen::Vector3d& angular) const;
+
+  HexapodParams params_;
+  SpringDamperJoints joints_;
+  Eigen::Vector3d default_angles_;
+  Eigen::Vector3d inertia_;  // principal (Ixx, Iyy, Izz)
+  std::array<Leg, kLegs> legs_;
+  Eigen::Vector3d force_ = Eigen::Vector3d::Zero();   // held F, body frame
+  Eigen::Vector3d moment_ = Eigen::Vector3d::Zero();  // held M, body frame
+};
+
+}  // namespace aquasim::hexapod

@@ -1,0 +1,46 @@
+// Metrics of a drop test, measured at every update: first touchdown time,
+// peak total and per-leg vertical ground force, lowest and final height, sag
+// below the drop-free stance, settling time (height within ±tolerance of its
+// final value), final roll and pitch, roll decay (largest |roll| in the last
+// quarter of the run over the largest after the first touchdown), contact
+// changes and energy dissipated; per leg: peak vertical force, touchdowns.
+#pragma once
+
+#include <vector>
+
+#include "models/hexapod/hexapod_params.h"
+#include "sim/metrics.h"
+
+namespace aquasim::hexapod {
+
+class Hexapod;
+
+class HexapodMetrics final : public sim::MetricsObserver {
+ public:
+  HexapodMetrics(const Hexapod& model, double height_tolerance);
+  static const sim::MetricsLayout& Layout();
+  void OnTick(double t, const double* outputs, const sim::Event* events,
+              std::size_t event_count) override;
+  sim::RunMetrics Finish() override;
+
+ private:
+  double Energy(const double* y) const;
+
+  HexapodParams params_;
+  double stance_height_;
+  double tolerance_;
+  double first_touchdown_ = -1.0;
+  double peak_force_ = 0.0;
+  double lowest_height_ = 1e300;
+  int contact_changes_ = 0;
+  double initial_energy_ = 0.0;
+  double last_energy_ = 0.0;
+  bool first_ = true;
+  std::vector<double> times_, heights_, rolls_;  // per update, for the final-value metrics
+  double final_pitch_ = 0.0;
+  std::vector<double> leg_peak_;
+  std::vector<int> leg_touchdowns_;
+  std::vector<double> leg_contact_;
+};
+
+}  // namespace aquasim::hexapod

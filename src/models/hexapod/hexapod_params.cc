@@ -1,0 +1,15 @@
+// Cross-field checks of the hexapod parameters.
+#include "models/hexapod/hexapod_params.h"
+
+#include "common/errors.h"
+
+namespace aquasim::hexapod {
+
+void HexapodParams::Validate() const {
+  const double lowest_reach = std::abs(legs.l2 - legs.l3);
+  if (lowest_reach < 1e-9) {
+    throw InvalidParameter("legs.l3", "l2 and l3 must differ (the knee would be singular)");
+  }
+}
+
+}  // namespace aquasim::hexapod
