@@ -11,6 +11,7 @@ add_executable(aquasim_unit_tests
   unit/chunk_encoder_test.cc
   unit/document_test.cc
   unit/friction_test.cc
+  unit/hexapod_test.cc
   unit/joint_actuator_test.cc
   unit/joint_command_test.cc
   unit/metrics_test.cc

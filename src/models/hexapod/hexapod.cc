@@ -142,6 +142,14 @@ sim::TickReport Hexapod::ControlTick(double t, const Eigen::VectorXd& x,
   sim::TickReport report;
   const Matrix3d r = AttitudeOf(x);
   const Vector3d p = x.segment<3>(0), v = x.segment<3>(12), w = x.segment<3>(15);
+  // Only the feet touch the ground in this model (Chapter V.A): a body
+  // centre below it means the drop has no physical meaning any more.
+  if (p[2] > 0.0) {
+    char buffer[96];
+    std::snprintf(buffer, sizeof(buffer), "the body centre went %.3g m below the ground", p[2]);
+    report.failure = buffer;
+    return report;
+  }
   force_.setZero();
   moment_.setZero();
   for (int n = 0; n < kLegs; ++n) {

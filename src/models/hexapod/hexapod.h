@@ -15,7 +15,8 @@
 // foot whose world-vertical ground force is > 0 (pulling down) is released.
 // Fixed step (`update_aquarobot`): accelerations from the held forces, then
 // velocities, then the pose with the new velocities, H ← H·T(dt·ω, dt·v).
-// Failures: a pinned foot out of the leg's reach, a singular Jacobian.
+// Failures: a pinned foot out of the leg's reach, a singular Jacobian, the
+// body centre below the ground (only feet touch it in this model).
 //
 // Outputs (SI): body x, y, z, height (−z), roll, pitch, yaw, u, v, w, p, q, r,
 // and per leg n = 1..6: legN_contact (1/0), legN_foot_x/y/z (world),

@@ -1,0 +1,243 @@
+// The hexapod against independent truths: IK∘FK identity, the Jacobian
+// against finite differences, force balance at rest, symmetry of a level
+// drop, free-fall touchdown time, energy with and without damping, the
+// ω × r ablation's limit cycle, and clean failures.
+#include "models/hexapod/hexapod.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "integrators/explicit_euler.h"
+#include "models/hexapod/leg_kinematics.h"
+#include "sim/simulator.h"
+
+namespace aquasim::hexapod {
+namespace {
+
+constexpr double kDeg = units::kRadPerDeg;
+
+LegGeometry Leg(int n) { return {n * units::kPi / 3.0, 0.375, 0.20, 0.52, 1.02}; }
+
+TEST(LegKinematics, InverseUndoesForwardOverTheReachableRange) {
+  int checked = 0;
+  for (int n = 0; n < 6; ++n) {
+    for (double t1 = -60; t1 <= 60; t1 += 15) {
+      for (double t2 = -20; t2 <= 70; t2 += 10) {
+        for (double t3 = -150; t3 <= -40; t3 += 10) {
+          const Eigen::Vector3d theta(t1 * kDeg, t2 * kDeg, t3 * kDeg);
+          const Eigen::Vector3d foot = ForwardKinematics(Leg(n), theta);
+          std::string why;
+          const auto back = InverseKinematics(Leg(n), foot, &why);
+          ASSERT_TRUE(back.has_value()) << why;
+          ASSERT_LT((*back - theta).norm(), 1e-9) << "leg " << n << " " << theta.transpose() / kDeg;
+          ASSERT_LT((ForwardKinematics(Leg(n), *back) - foot).norm(), 1e-12);
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(checked, 6 * 9 * 10 * 12);
+}
+
+TEST(LegKinematics, DefaultStanceHasTheFeet0_8002mBelowTheBody) {
+  const Eigen::Vector3d theta(0, 25 * kDeg, -115 * kDeg);
+  const Eigen::Vector3d foot = ForwardKinematics(Leg(0), theta);
+  EXPECT_NEAR(foot[2], 1.02 - 0.52 * std::sin(25 * kDeg), 1e-15);
+  EXPECT_NEAR(foot[0], 0.375 + 0.20 + 0.52 * std::cos(25 * kDeg), 1e-15);
+}
+
+TEST(LegKinematics, UnreachableFootIsReportedNotNaN) {
+  std::string why;
+  EXPECT_FALSE(InverseKinematics(Leg(0), Eigen::Vector3d(0.575, 0, 1.6), &why).has_value());
+  EXPECT_NE(why.find("out of reach"), std::string::npos);
+  EXPECT_FALSE(InverseKinematics(Leg(0), Eigen::Vector3d(0.6, 0, 0.05), &why).has_value());
+}
+
+TEST(LegKinematics, JacobianMatchesFiniteDifferences) {
+  for (int n = 0; n < 6; ++n) {
+    for (const Eigen::Vector3d& deg : {Eigen::Vector3d(0, 25, -115), Eigen::Vector3d(30, 10, -80),
+                                       Eigen::Vector3d(-45, 60, -140)}) {
+      const Eigen::Vector3d theta = deg * kDeg;
+      const Eigen::Matrix3d j = Jacobian(Leg(n), theta);
+      const double h = 1e-6;
+      for (int c = 0; c < 3; ++c) {
+        Eigen::Vector3d up = theta, down = theta;
+        up[c] += h;
+        down[c] -= h;
+        const Eigen::Vector3d fd =
+            (ForwardKinematics(Leg(n), up) - ForwardKinematics(Leg(n), down)) / (2 * h);
+        // Central differences: error O(h²·|FK'''|) ≈ 1e-12, rounding ≈ 1e-10.
+        EXPECT_LT((j.col(c) - fd).norm(), 1e-8) << "leg " << n << " column " << c;
+      }
+    }
+  }
+}
+
+struct Drop {
+  sim::RunResult result;
+  std::vector<double> energy;  // per update
+};
+
+Drop RunDrop(const HexapodParams& p, double stop_time) {
+  Hexapod model(p);
+  integrators::ExplicitEuler euler(1);
+  sim::SimulationSettings settings;
+  settings.ticks = std::llround(stop_time / p.update_period);
+  settings.sample_every = 1;
+  std::vector<int> all(Hexapod::OutputChannels().size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  Drop drop;
+  drop.result = sim::Simulate(model, euler, settings, all);
+  return drop;
+}
+
+HexapodParams Params(double drop, double k, double d, double dt = 0.001) {
+  HexapodParams p;
+  p.joints = SpringDamperJoints{k, d, true};
+  p.initial.drop_height = drop;
+  p.update_period = dt;
+  return p;
+}
+
+int Channel(const std::string& name) {
+  const auto& c = Hexapod::OutputChannels();
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (c[i].name == name) return static_cast<int>(i);
+  }
+  ADD_FAILURE() << name;
+  return 0;
+}
+
+TEST(Hexapod, AtRestTheFeetCarryTheWeightEquallyAndTheDropStaysLevel) {
+  const HexapodParams p = Params(0.1, 500, 50);
+  const Drop drop = RunDrop(p, 40.0);
+  const auto& r = drop.result;
+  ASSERT_EQ(r.status, sim::RunStatus::kOk) << r.message;
+  const std::size_t last = r.samples - 1;
+  const double weight = p.body.mass * p.gravity;
+  double total = 0.0;
+  for (int n = 1; n <= 6; ++n) {
+    const double up = -r.columns[Channel("leg" + std::to_string(n) + "_force_z")][last];
+    total += up;
+    // Every leg carries a sixth (level drop, symmetric legs).
+    EXPECT_NEAR(up / (weight / 6), 1.0, 1e-9) << "leg " << n;
+  }
+  EXPECT_NEAR(total / weight, 1.0, 1e-9);
+  // Level and centred throughout.
+  for (const char* name : {"roll", "pitch", "body_x", "body_y"}) {
+    for (std::size_t k = 0; k < r.samples; ++k) {
+      ASSERT_LE(std::abs(r.columns[Channel(name)][k]), 1e-9) << name << " at sample " << k;
+    }
+  }
+}
+
+TEST(Hexapod, FirstTouchdownComesAfterAFreeFall) {
+  for (const double h : {0.05, 0.2, 0.8}) {
+    const HexapodParams p = Params(h, 500, 50);
+    const Drop drop = RunDrop(p, 2.0);
+    double touchdown = -1;
+    for (const auto& e : drop.result.events) {
+      if (e.kind == "touchdown") {
+        touchdown = e.time;
+        break;
+      }
+    }
+    // The semi-implicit fall runs ahead of the exact one by half a step of
+    // velocity (z_n = g·h²·n(n+1)/2), and touchdown is detected at an
+    // update: within one step of √(2h/g).
+    const double exact = std::sqrt(2 * h / p.gravity);
+    EXPECT_NEAR(touchdown, exact, p.update_period) << "drop " << h;
+  }
+}
+
+// Total energy (kinetic, potential, springs) from the recorded signals.
+std::vector<double> EnergyOf(const sim::RunResult& r, const HexapodParams& p) {
+  const double m = p.body.mass, ixx = p.Ixx(), izz = p.Izz();
+  const double k = std::get<SpringDamperJoints>(p.joints).stiffness;
+  const double theta0[3] = {0, 25 * kDeg, -115 * kDeg};
+  std::vector<double> energy(r.samples);
+  for (std::size_t s = 0; s < r.samples; ++s) {
+    const auto at = [&](const std::string& name) { return r.columns[Channel(name)][s]; };
+    double e = 0.5 * m * (at("u") * at("u") + at("v") * at("v") + at("w") * at("w")) +
+               0.5 * (ixx * at("p") * at("p") + ixx * at("q") * at("q") + izz * at("r") * at("r")) +
+               m * p.gravity * at("height");
+    for (int n = 1; n <= 6; ++n) {
+      const std::string leg = "leg" + std::to_string(n);
+      if (at(leg + "_contact") < 0.5) continue;
+      for (int j = 1; j <= 3; ++j) {
+        const double d = at(leg + "_theta" + std::to_string(j)) - theta0[j - 1];
+        e += 0.5 * k * d * d;
+      }
+    }
+    energy[s] = e;
+  }
+  return energy;
+}
+
+TEST(Hexapod, WithoutDampingTheEnergyErrorStaysBoundedOver100s) {
+  const HexapodParams p = Params(0.0, 500, 0);
+  const Drop drop = RunDrop(p, 100.0);
+  ASSERT_EQ(drop.result.status, sim::RunStatus::kOk) << drop.result.message;
+  const std::vector<double> e = EnergyOf(drop.result, p);
+  double early = 0, late = 0;
+  for (std::size_t s = 0; s < e.size(); ++s) {
+    (s < e.size() / 2 ? early : late) =
+        std::max(s < e.size() / 2 ? early : late, std::abs(e[s] - e[0]));
+  }
+  // The semi-implicit scheme's error oscillates with the motion: bounded
+  // (well below the 600 J of potential energy exchanged) and not drifting.
+  EXPECT_LT(early, 60.0);
+  EXPECT_LT(late, 1.5 * early);
+}
+
+TEST(Hexapod, WithDampingTheEnergyNeverRisesAfterTouchdown) {
+  const HexapodParams p = Params(0.1, 500, 50);
+  const Drop drop = RunDrop(p, 10.0);
+  ASSERT_EQ(drop.result.status, sim::RunStatus::kOk);
+  const std::vector<double> e = EnergyOf(drop.result, p);
+  const std::size_t touchdown =
+      static_cast<std::size_t>(std::sqrt(2 * 0.1 / p.gravity) / p.update_period) + 2;
+  double worst_rise = 0.0;
+  for (std::size_t s = touchdown + 1; s < e.size(); ++s)
+    worst_rise = std::max(worst_rise, e[s] - e[s - 1]);
+  // The scheme's own per-step energy error at h = 1 ms is of order
+  // h·(force·velocity): under 0.5 J here; dissipation is about 100 J/s.
+  EXPECT_LT(worst_rise, 0.5);
+  EXPECT_LT(e.back(), e[touchdown] - 100.0);
+}
+
+TEST(Hexapod, TiltedDropsRollDecaysButNotWithoutTheOmegaCrossRTerm) {
+  HexapodParams p = Params(0.05, 500, 50);
+  p.initial.roll_deg = 5;
+  const Drop with = RunDrop(p, 20.0);
+  std::get<SpringDamperJoints>(p.joints).omega_cross_r = false;
+  const Drop without = RunDrop(p, 20.0);
+  ASSERT_EQ(with.result.status, sim::RunStatus::kOk);
+  ASSERT_EQ(without.result.status, sim::RunStatus::kOk);
+  const double decay_with = with.result.metrics.run[8];
+  const double decay_without = without.result.metrics.run[8];
+  EXPECT_LT(decay_with, 0.1);     // rocking dies out
+  EXPECT_GT(decay_without, 0.5);  // the thesis's limit cycle (Chapter VII.A)
+}
+
+TEST(Hexapod, ImpossibleDropsFailCleanly) {
+  // A spring too weak to stand: the legs fold until the body is on the ground.
+  const Drop weak = RunDrop(Params(0.0, 20, 50), 20.0);
+  EXPECT_EQ(weak.result.status, sim::RunStatus::kFailed);
+  EXPECT_NE(weak.result.message.find("below the ground"), std::string::npos) << weak.result.message;
+  EXPECT_LT(weak.result.end_time, 20.0);
+  // Dropped on its side: the body ends up below the ground.
+  HexapodParams side = Params(0.0, 500, 50);
+  side.initial.roll_deg = 80;
+  const Drop tipped = RunDrop(side, 20.0);
+  EXPECT_EQ(tipped.result.status, sim::RunStatus::kFailed);
+  EXPECT_NE(tipped.result.message.find("below the ground"), std::string::npos)
+      << tipped.result.message;
+  for (const auto& column : tipped.result.columns) {
+    for (const double value : column) ASSERT_TRUE(std::isfinite(value));
+  }
+}
+
+}  // namespace
+}  // namespace aquasim::hexapod
