@@ -9,7 +9,7 @@ DEMO    ?= experiments/thesis/fig6_5b.yaml
 DEMO_NAME := $(basename $(notdir $(DEMO)))
 
 .PHONY: all demo test build configure bootstrap schema format clean figures thesis-figures \
-        reproduction
+        reproduction studies study-figures
 
 # Every thesis experiment -> results/NAME.h5 -> figures/NAME.png (the
 # four-trace view, one panel per run) and figures/NAME_metrics.png.
@@ -75,6 +75,32 @@ $(foreach n,$(JOINT_NAMES),figures/$(n).png): figures/%.png: results/%.h5 analys
 	$(PYTHON) analysis/plot_joint_response.py $< -o $@ --thesis-scales >/dev/null
 
 -include $(wildcard results/*.d)
+
+# The drop-test studies: experiments/studies/*.yaml -> results/studies/ ->
+# figures/studies/NAME.png (study plots) and NAME_runs.png (time plots).
+STUDY_NAMES := $(basename $(notdir $(wildcard experiments/studies/*.yaml)))
+STUDY_FIGURES := $(foreach n,$(STUDY_NAMES),figures/studies/$(n)_runs.png) \
+                 $(foreach n,$(filter-out omega_cross_r,$(STUDY_NAMES)),figures/studies/$(n).png)
+
+studies: build
+	@$(MAKE) --no-print-directory study-figures
+
+study-figures: $(STUDY_FIGURES)
+
+.PRECIOUS: results/studies/%.h5
+results/studies/%.h5: experiments/studies/%.yaml $(AQUASIM)
+	@mkdir -p results/studies
+	$(AQUASIM) run $< -o $@ --depfile results/studies/$*.d --quiet $(if $(filter-out 0,$(AQUASIM_JOBS)),-j $(AQUASIM_JOBS)) || [ $$? -eq 1 ]
+
+figures/studies/%_runs.png: results/studies/%.h5 analysis/plot_droptest.py analysis/aquasim_results.py
+	@mkdir -p figures/studies
+	$(PYTHON) analysis/plot_droptest.py $< -o $@ >/dev/null
+
+figures/studies/%.png: results/studies/%.h5 analysis/plot_drop_study.py analysis/aquasim_results.py
+	@mkdir -p figures/studies
+	$(PYTHON) analysis/plot_drop_study.py $< -o $@ >/dev/null
+
+-include $(wildcard results/studies/*.d)
 
 # Rewrites the generated tables of docs/reproduction.md from fresh results.
 reproduction: figures

@@ -26,6 +26,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("results", help="aquasim results file (HDF5) of a hexapod experiment")
     parser.add_argument("-o", "--output", required=True, help="figure file")
+    parser.add_argument("--max-runs", type=int, default=12,
+                        help="draw at most this many runs, spread over the file (default 12)")
     args = parser.parse_args()
     try:
         f = open_results(args.results)
@@ -33,6 +35,9 @@ def main():
         fail(str(e))
     with f:
         all_runs = list(runs(f))
+        if len(all_runs) > args.max_runs:  # an even spread, first and last included
+            picks = np.unique(np.linspace(0, len(all_runs) - 1, args.max_runs).round().astype(int))
+            all_runs = [all_runs[i] for i in picks]
         parameters = swept_parameters(f)
         fig, axes = plt.subplots(len(all_runs), 3, figsize=(14, 3.2 * len(all_runs)), squeeze=False)
         try:

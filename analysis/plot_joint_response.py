@@ -75,6 +75,8 @@ def main():
     parser.add_argument("--thesis-scales", action="store_true",
                         help="wrap positions and fix speed axes as the thesis's display")
     parser.add_argument("--title", help="figure title (default: the experiment name)")
+    parser.add_argument("--max-runs", type=int, default=12,
+                        help="draw at most this many runs, spread over the file (default 12)")
     args = parser.parse_args()
 
     try:
@@ -85,6 +87,9 @@ def main():
         all_runs = list(runs(f))
         if not all_runs:
             fail(f"{args.results}: no runs")
+        if len(all_runs) > args.max_runs:  # an even spread, first and last included
+            picks = np.unique(np.linspace(0, len(all_runs) - 1, args.max_runs).round().astype(int))
+            all_runs = [all_runs[i] for i in picks]
         fig, axes = plt.subplots(2 * len(all_runs), 1, sharex=True,
                                  figsize=(8, 4.2 * len(all_runs)), squeeze=False)
         parameters = swept_parameters(f)

@@ -77,6 +77,25 @@ def study_table(f):
     return "\n".join(lines) + "\n"
 
 
+def drop_table(f):
+    """A drop test: status and the landing metrics."""
+    metrics, _ = table(f, "metrics")
+    runs = f["runs"][:]
+    header = ["status", "reason", "first touchdown [s]", "lowest height [m]", "final height [m]",
+              "sag [m]", "settling [s]", "final roll [deg]", "contact changes"]
+    lines = ["| " + " | ".join(header) + " |", "|" + " --- |" * len(header)]
+    for run in range(len(runs)):
+        message = text(runs["message"][run]) or "-"
+        values = [text(runs["status"][run]), message,
+                  f"{metrics['first_touchdown_time'][run]:.3f}",
+                  f"{metrics['lowest_height'][run]:.4f}", f"{metrics['final_height'][run]:.4f}",
+                  f"{metrics['sag'][run]:.4f}", f"{metrics['settling_time'][run]:.2f}",
+                  f"{math.degrees(metrics['final_roll'][run]):.2f}",
+                  f"{int(metrics['contact_changes'][run])}"]
+        lines.append("| " + " | ".join(values) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def generate(results, name):
     path = os.path.join(results, f"{name}.h5")
     try:
@@ -84,7 +103,11 @@ def generate(results, name):
     except ResultsError as e:
         fail(str(e))
     with f:
-        return no_load_table(f) if name == "fig6_1_no_load" else study_table(f)
+        if name == "fig6_1_no_load":
+            return no_load_table(f)
+        if name.startswith("droptest"):
+            return drop_table(f)
+        return study_table(f)
 
 
 def main():

@@ -54,3 +54,12 @@ YAML
   read -r _ wall rss < <(measure n$n run "$out/mem_$n.yaml" -o "$out/mem.h5" -j 2)
   echo "$((n * n)) runs: wall $wall s, peak RSS $rss kB, file $(stat -c %s "$out/mem.h5") bytes"
 done
+
+echo
+echo "== hexapod drop test (single thread) and a 1000-run drop-height study"
+"$build/bench/aquasim_bench" --benchmark_filter='DropTest' --benchmark_repetitions=5 \
+  --benchmark_report_aggregates_only=true 2>/dev/null | grep -E 'median'
+for jobs in 1 2; do
+  read -r _ wall rss < <(measure dh$jobs run bench/drop_height_1000.yaml -o "$out/dh.h5" -j $jobs)
+  echo "-j $jobs: wall $wall s, $(awk "BEGIN{printf \"%.0f\", 1000/$wall}") runs/s, peak RSS $rss kB, file $(stat -c %s "$out/dh.h5") bytes"
+done

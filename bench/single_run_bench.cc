@@ -106,6 +106,31 @@ void BM_WriteRun(benchmark::State& state) {
 }
 BENCHMARK(BM_WriteRun)->Arg(0)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond);
 
+// The hexapod drop test (C++ droptest springs K 500, D 50, level, 20 s
+// simulated) at an update step of range(0) µs, every signal every 50 ms.
+void BM_DropTest(benchmark::State& state) {
+  const double dt = static_cast<double>(state.range(0)) * 1e-6;
+  config::LoadOptions options;
+  options.sets = {"model.update_period=" + std::to_string(dt), "output.sample_period=0.05"};
+  static const std::string path =
+      std::string(AQUASIM_SOURCE_DIR) + "/experiments/studies/base/droptest.yaml";
+  const config::Experiment experiment = config::Experiment::Load(path, options);
+  config::ExperimentConfig config = experiment.first();
+  config.stop.time = 20.0;
+  std::uint64_t steps = 0;
+  double simulated = 0.0;  // a run that fails stops early
+  for (auto _ : state) {
+    const sim::RunResult result = runner::RunExperiment(config);
+    steps += result.stats.steps;
+    simulated += result.end_time;
+    benchmark::DoNotOptimize(result.columns.data());
+  }
+  state.counters["steps/s"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+  state.counters["sim s per wall s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_DropTest)->Arg(1000)->Arg(10000)->Arg(50000)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

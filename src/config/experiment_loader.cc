@@ -55,6 +55,13 @@ void CheckExperiment(const ExperimentConfig& config, const YamlReader& reader) {
     fail("model." + e.key_path(), e.what());
   }
 
+  // The joint actuator needs a command; the hexapod takes none.
+  const bool hexapod = std::holds_alternative<HexapodModel>(config.model);
+  const bool has_command = reader.Locate("command").line > 0;
+  if (!hexapod && !has_command) fail("command", "missing required key 'command'");
+  if (hexapod && has_command) {
+    fail("command", "the hexapod drop test takes no command; remove this section");
+  }
   // Stop time and sampling on the control grid.
   const double period = ControlPeriod(config);
   if (WholeRatio(config.stop.time, period) < 0) {
@@ -66,13 +73,6 @@ void CheckExperiment(const ExperimentConfig& config, const YamlReader& reader) {
     fail("output.sample_period", "sample period " + FormatNumber(config.output.sample_period) +
                                      " s is not a whole number of control periods (" +
                                      FormatNumber(period) + " s)");
-  }
-  // The joint actuator needs a command; the hexapod takes none.
-  const bool hexapod = std::holds_alternative<HexapodModel>(config.model);
-  const bool has_command = reader.Locate("command").line > 0;
-  if (!hexapod && !has_command) fail("command", "missing required key 'command'");
-  if (hexapod && has_command) {
-    fail("command", "the hexapod drop test takes no command; remove this section");
   }
   if (config.stop.at_completion &&
       (hexapod || std::holds_alternative<joint_actuator::OpenLoopCommand>(config.command))) {

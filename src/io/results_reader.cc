@@ -193,7 +193,13 @@ ResultsSummary ReadResultsSummary(const std::string& path) {
   // Swept parameters and metrics.
   summary.parameters = ReadCompoundTable(f, "parameters", path);
   summary.metrics = ReadCompoundTable(f, "metrics", path);
-  summary.item_metrics = ReadCompoundTable(f, "move_metrics", path);
+  // The per-item table the metrics name (move_metrics, leg_metrics, ...).
+  std::string item_table;
+  if (H5Lexists(f, "metrics", H5P_DEFAULT) > 0) {
+    const H5Handle metrics(H5Dopen2(f, "metrics", H5P_DEFAULT), H5Dclose);
+    item_table = StringAttribute(metrics.get(), "item_table");
+  }
+  if (!item_table.empty()) summary.item_metrics = ReadCompoundTable(f, item_table.c_str(), path);
 
   // Signals with their units.
   {

@@ -276,6 +276,7 @@ void ResultsWriter::CreateTables(const ResultsHeader& header) {
   metrics_ = AppendableTable(file, "metrics", metric_type(1, "run", nullptr, header.metrics.run),
                              256, final_path_);
   label_units(metrics_.dataset(), header.metrics.run);
+  WriteStringAttribute(metrics_.dataset(), "item_table", header.metrics.item_table);
   if (!header.metrics.item_table.empty()) {
     item_metrics_ = AppendableTable(
         file, header.metrics.item_table.c_str(),

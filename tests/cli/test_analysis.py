@@ -9,6 +9,35 @@ import h5py
 from aquasim_test_support import PYTHON, SOURCE_DIR, aquasim, experiment, temp_dir
 
 PLOT = os.path.join(SOURCE_DIR, "analysis", "plot_joint_response.py")
+ANALYSIS = os.path.join(SOURCE_DIR, "analysis")
+
+
+def draw(script, results, figure):
+    return subprocess.run([PYTHON, os.path.join(ANALYSIS, script), results, "-o", figure],
+                          capture_output=True, text=True, timeout=300)
+
+
+class StudyPlots(unittest.TestCase):
+    def check_png(self, path):
+        with open(path, "rb") as f:
+            self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+
+    def test_metrics_and_drop_plots(self):
+        directory = temp_dir(self)
+        cases = [("thesis", "fig6_3", "plot_metrics.py"),
+                 ("studies", "drop_height", "plot_drop_study.py"),
+                 ("studies", "stiffness_damping", "plot_drop_study.py"),
+                 ("studies", "omega_cross_r", "plot_droptest.py")]
+        for folder, name, script in cases:
+            with self.subTest(name=name):
+                results = os.path.join(directory, f"{name}.h5")
+                run = aquasim("run", experiment(folder, f"{name}.yaml"), "-o", results, "-q")
+                self.assertIn(run.returncode, (0, 1), run.stderr)
+                figure = os.path.join(directory, f"{name}.png")
+                result = draw(script, results, figure)
+                self.assertEqual(result.returncode, 0, result.stderr)
+                self.check_png(figure)
+
 
 
 class PlotJointResponse(unittest.TestCase):

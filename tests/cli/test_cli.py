@@ -222,6 +222,15 @@ class BadInput(unittest.TestCase):
 
 
 class CommandLine(unittest.TestCase):
+    def test_joint_actuator_needs_a_command(self):
+        directory = temp_dir(self)
+        path = os.path.join(directory, "bad.yaml")
+        with open(path, "w") as f:
+            f.write("model: {type: joint_actuator}\nstop: {time: 1}\n")
+        result = aquasim("run", path, "-o", os.path.join(directory, "x.h5"))
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("missing required key 'command'", result.stderr)
+
     def test_bad_usage_exits_2(self):
         good = experiment("thesis", "fig6_5b.yaml")
         for args in ([], ["frobnicate"], ["run", good], ["run", good, "-o"],
@@ -276,3 +285,40 @@ class CommandLine(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class Hexapod(unittest.TestCase):
+    def test_drop_test_results(self):
+        directory = temp_dir(self)
+        out = os.path.join(directory, "lisp.h5")
+        result = aquasim("run", experiment("thesis", "droptest_lisp.yaml"), "-o", out)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with h5py.File(out, "r") as f:
+            self.assertEqual(f["signals/height"].attrs["unit"], "m")
+            self.assertEqual(f["signals/roll"].attrs["unit"], "rad")
+            self.assertEqual(f["signals/leg3_force_z"].attrs["unit"], "N")
+            self.assertEqual(f["signals/leg6_torque2"].attrs["unit"], "N*m")
+            self.assertEqual(len(f["signals"]), 13 + 6 * 13)
+            kinds = {k.decode() for k in f["events"]["kind"]}
+            self.assertIn("touchdown", kinds)
+            legs = f["leg_metrics"][:]
+            self.assertEqual(len(legs), 6)
+            metrics = f["metrics"][0]
+            # Dropped from 0.5498 m: touchdown of the lowest foot, rolled 9°,
+            # comes before the level free-fall time √(2h/g) = 0.335 s.
+            self.assertLess(metrics["first_touchdown_time"], math.sqrt(2 * 0.5498 / 9.8) + 0.01)
+            self.assertGreater(metrics["sag"], 0)
+        info = aquasim("info", out)
+        self.assertIn("leg_metrics", info.stdout)
+        self.assertIn("touchdown", info.stdout)
+
+    def test_hexapod_takes_no_command(self):
+        directory = temp_dir(self)
+        path = os.path.join(directory, "bad.yaml")
+        with open(path, "w") as f:
+            f.write("model: {type: hexapod}\ncommand: {type: open_loop, source_voltage: 1}\n"
+                    "stop: {time: 1}\n")
+        result = aquasim("validate", path)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn(f"{path}:2:", result.stderr)
+        self.assertIn("takes no command", result.stderr)

@@ -144,7 +144,7 @@ struct HexapodParams {
   JointModel joints;
   InitialPose initial;
   double gravity = 9.80;        // [m/s²]
-  double update_period = 0.05;  // the listing's dynamic update step [s]
+  double update_period = 0.01;  // the listing's dynamic update step [s] (Lisp's)
 
   template <class A>
   void Visit(A& a) {
@@ -156,7 +156,8 @@ struct HexapodParams {
              {.doc = "gravitational acceleration", .unit = "m/s^2", .min = 0.0, .max = 1e3});
     a.Number("update_period", update_period,
              {.doc = "dynamic update step of the listing's update_aquarobot (C++ 50 ms, "
-                     "Lisp 10 ms); contacts and leg forces are updated once per step",
+                     "Lisp 10 ms, the default); contacts and leg forces are updated once per "
+                     "step",
               .unit = "s",
               .min = 1e-6,
               .max = 1.0});

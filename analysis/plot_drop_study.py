@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""Study plots of hexapod drop tests: with one swept parameter, sag, peak
+vertical force, settling time and lowest height against it; with two, heat
+maps of settling time and sag over the pair (e.g. K x D). Failed runs are
+marked.
+
+    plot_drop_study.py results.h5 -o study.png
+"""
+import argparse
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from aquasim_results import ResultsError, fail, open_results, swept_parameters, table, text  # noqa: E402
+
+LINES = [("sag", "final sag below the stance"), ("peak_vertical_force", "peak vertical force"),
+         ("settling_time", "settling time"), ("lowest_height", "lowest body height")]
+MAPS = [("settling_time", "settling time"), ("sag", "final sag")]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("results", help="aquasim results file of a hexapod sweep")
+    parser.add_argument("-o", "--output", required=True, help="figure file")
+    args = parser.parse_args()
+    try:
+        f = open_results(args.results)
+    except ResultsError as e:
+        fail(str(e))
+    with f:
+        metrics, units = table(f, "metrics")
+        if "sag" not in metrics:
+            fail(f"{args.results}: not a hexapod drop test")
+        parameters = swept_parameters(f)
+        ok = np.array([text(s) == "ok" for s in f["runs"]["status"]])
+        name = text(f["experiment"].attrs["name"])
+    if not parameters:
+        fail(f"{args.results}: no numeric swept parameter to plot against")
+
+    if len(parameters) >= 2:
+        (kx, x), (ky, y) = parameters[:2]
+        xs, ys = np.unique(x), np.unique(y)
+        fig, axes = plt.subplots(1, len(MAPS), figsize=(6 * len(MAPS), 4.6))
+        for ax, (metric, title) in zip(axes, MAPS):
+            grid = np.full((len(ys), len(xs)), np.nan)
+            for i in range(len(x)):
+                if ok[i]:
+                    grid[np.searchsorted(ys, y[i]), np.searchsorted(xs, x[i])] = metrics[metric][i]
+            image = ax.pcolormesh(xs, ys, grid, shading="nearest", cmap="viridis")
+            fig.colorbar(image, ax=ax, label=f"{metric} [{units.get(metric, '')}]")
+            for i in np.flatnonzero(~ok):
+                ax.plot(x[i], y[i], "rx")
+            ax.set_xlabel(kx.split(".")[-1])
+            ax.set_ylabel(ky.split(".")[-1])
+            ax.set_title(f"{title} (x: failed run)", fontsize=9)
+    else:
+        key, x = parameters[0]
+        order = np.argsort(x)
+        fig, axes = plt.subplots(1, len(LINES), figsize=(4.2 * len(LINES), 3.6))
+        for ax, (metric, title) in zip(axes, LINES):
+            y = metrics[metric]
+            ax.plot(x[order], y[order], "o-")
+            if (~ok).any():
+                ax.plot(x[~ok], np.nan_to_num(y[~ok]), "rx", label="failed run")
+                ax.legend(fontsize=7)
+            ax.set_xlabel(key.split(".")[-1])
+            ax.set_ylabel(f"{metric} [{units.get(metric, '')}]")
+            ax.set_title(title, fontsize=9)
+            ax.grid(True, ls=":", lw=0.5)
+    fig.suptitle(name)
+    fig.tight_layout()
+    fig.savefig(args.output, dpi=110)
+    print(args.output)
+
+
+if __name__ == "__main__":
+    main()
