@@ -78,3 +78,32 @@ def swept_parameters(f):
         return []
     data = f["parameters"][:]
     return [(field, data[field]) for field in data.dtype.names if data[field].dtype.kind == "f"]
+
+
+def script_arguments(doc, results_help="aquasim results file (HDF5)", max_runs=False):
+    """The command line every figure script takes: RESULTS -o FIGURE
+    [--max-runs N]. Returns (args, open results file); exits 1 on a file that
+    is not aquasim results."""
+    import argparse
+    parser = argparse.ArgumentParser(description=doc.split("\n\n")[0])
+    parser.add_argument("results", help=results_help)
+    parser.add_argument("-o", "--output", required=True, help="figure file (.png, .pdf, .svg)")
+    if max_runs:
+        parser.add_argument("--max-runs", type=int, default=12,
+                            help="draw at most this many runs, spread over the file (default 12)")
+    return parser
+
+
+def open_or_fail(path):
+    try:
+        return open_results(path)
+    except ResultsError as e:
+        fail(str(e))
+
+
+def spread(items, most):
+    """At most `most` of `items`, evenly spread, first and last included."""
+    if len(items) <= most:
+        return items
+    picks = np.unique(np.linspace(0, len(items) - 1, most).round().astype(int))
+    return [items[i] for i in picks]

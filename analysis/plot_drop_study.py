@@ -6,7 +6,6 @@ marked.
 
     plot_drop_study.py results.h5 -o study.png
 """
-import argparse
 import os
 import sys
 
@@ -17,7 +16,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from aquasim_results import ResultsError, fail, open_results, swept_parameters, table, text  # noqa: E402
+from aquasim_results import (fail, open_or_fail, script_arguments, swept_parameters,  # noqa: E402
+                             table, text)
 
 LINES = [("sag", "final sag below the stance"), ("peak_vertical_force", "peak vertical force"),
          ("settling_time", "settling time"), ("lowest_height", "lowest body height")]
@@ -25,15 +25,8 @@ MAPS = [("settling_time", "settling time"), ("sag", "final sag")]
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("results", help="aquasim results file of a hexapod sweep")
-    parser.add_argument("-o", "--output", required=True, help="figure file")
-    args = parser.parse_args()
-    try:
-        f = open_results(args.results)
-    except ResultsError as e:
-        fail(str(e))
-    with f:
+    args = script_arguments(__doc__, "aquasim results file of a hexapod sweep").parse_args()
+    with open_or_fail(args.results) as f:
         metrics, units = table(f, "metrics")
         if "sag" not in metrics:
             fail(f"{args.results}: not a hexapod drop test")

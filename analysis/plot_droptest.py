@@ -4,7 +4,6 @@ leg's vertical ground force with its contact, for every run in the file.
 
     plot_droptest.py results.h5 -o figure.png
 """
-import argparse
 import math
 import os
 import sys
@@ -16,28 +15,17 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from aquasim_results import (ResultsError, fail, open_results, runs, signal,  # noqa: E402
-                             swept_parameters, text)
+from aquasim_results import (ResultsError, fail, open_or_fail, runs,  # noqa: E402
+                             script_arguments, signal, spread, swept_parameters, text)
 
 DEG = 180 / math.pi
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("results", help="aquasim results file (HDF5) of a hexapod experiment")
-    parser.add_argument("-o", "--output", required=True, help="figure file")
-    parser.add_argument("--max-runs", type=int, default=12,
-                        help="draw at most this many runs, spread over the file (default 12)")
-    args = parser.parse_args()
-    try:
-        f = open_results(args.results)
-    except ResultsError as e:
-        fail(str(e))
-    with f:
-        all_runs = list(runs(f))
-        if len(all_runs) > args.max_runs:  # an even spread, first and last included
-            picks = np.unique(np.linspace(0, len(all_runs) - 1, args.max_runs).round().astype(int))
-            all_runs = [all_runs[i] for i in picks]
+    args = script_arguments(__doc__, "aquasim results file of a hexapod experiment",
+                            max_runs=True).parse_args()
+    with open_or_fail(args.results) as f:
+        all_runs = spread(list(runs(f)), args.max_runs)
         parameters = swept_parameters(f)
         fig, axes = plt.subplots(len(all_runs), 3, figsize=(14, 3.2 * len(all_runs)), squeeze=False)
         try:

@@ -10,7 +10,6 @@ speed axes at +-4000 / +-40 RPM.
 
     plot_joint_response.py results.h5 -o figure.png
 """
-import argparse
 import math
 import os
 import sys
@@ -22,8 +21,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from aquasim_results import (ResultsError, fail, open_results, runs, signal,  # noqa: E402
-                             swept_parameters, text)
+from aquasim_results import (ResultsError, fail, open_or_fail, runs,  # noqa: E402
+                             script_arguments, signal, spread, swept_parameters, text)
 
 RAD_PER_REV = 2 * math.pi
 RAD_S_PER_RPM = math.pi / 30
@@ -69,27 +68,16 @@ def draw_run(axes, f, run, label, thesis_scales):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("results", help="aquasim results file (HDF5)")
-    parser.add_argument("-o", "--output", required=True, help="figure file (.png, .pdf, .svg)")
+    parser = script_arguments(__doc__, max_runs=True)
     parser.add_argument("--thesis-scales", action="store_true",
                         help="wrap positions and fix speed axes as the thesis's display")
     parser.add_argument("--title", help="figure title (default: the experiment name)")
-    parser.add_argument("--max-runs", type=int, default=12,
-                        help="draw at most this many runs, spread over the file (default 12)")
     args = parser.parse_args()
-
-    try:
-        f = open_results(args.results)
-    except ResultsError as e:
-        fail(str(e))
-    with f:
+    with open_or_fail(args.results) as f:
         all_runs = list(runs(f))
         if not all_runs:
             fail(f"{args.results}: no runs")
-        if len(all_runs) > args.max_runs:  # an even spread, first and last included
-            picks = np.unique(np.linspace(0, len(all_runs) - 1, args.max_runs).round().astype(int))
-            all_runs = [all_runs[i] for i in picks]
+        all_runs = spread(all_runs, args.max_runs)
         fig, axes = plt.subplots(2 * len(all_runs), 1, sharex=True,
                                  figsize=(8, 4.2 * len(all_runs)), squeeze=False)
         parameters = swept_parameters(f)

@@ -8,7 +8,6 @@ parameter, one line per move. For a single run: the per-move metrics as bars.
 
     plot_metrics.py results.h5 -o summary.png
 """
-import argparse
 import os
 import sys
 
@@ -19,8 +18,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from aquasim_results import (ResultsError, fail, open_results, swept_parameters,  # noqa: E402
-                             table, text)
+from aquasim_results import (fail, open_or_fail, script_arguments,  # noqa: E402
+                             swept_parameters, table, text)
 
 RUN_METRICS = [("sequence_time", "time to finish the moves"), ("clipped_fraction", "driver clipped"),
                ("peak_current", "peak |I_a|"), ("rms_error", "RMS position error")]
@@ -34,15 +33,8 @@ def label(name, units):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("results", help="aquasim results file (HDF5)")
-    parser.add_argument("-o", "--output", required=True, help="figure file")
-    args = parser.parse_args()
-    try:
-        f = open_results(args.results)
-    except ResultsError as e:
-        fail(str(e))
-    with f:
+    args = script_arguments(__doc__).parse_args()
+    with open_or_fail(args.results) as f:
         run_metrics, run_units = table(f, "metrics")
         moves, move_units = table(f, "move_metrics")
         if not moves:
