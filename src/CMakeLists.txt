@@ -11,6 +11,7 @@ add_library(aquasim_core STATIC
   config/sweep.cc
   config/yaml_reader.cc
   config/yaml_writer.cc
+  integrators/cvode_integrator.cc
   integrators/explicit_euler.cc
   io/chunk_encoder.cc
   io/results_reader.cc

@@ -12,12 +12,14 @@ add_executable(aquasim_unit_tests
   unit/document_test.cc
   unit/friction_test.cc
   unit/hexapod_test.cc
+  unit/integrator_conformance_test.cc
   unit/joint_actuator_test.cc
   unit/joint_command_test.cc
   unit/metrics_test.cc
   unit/sweep_runner_test.cc
   unit/sweep_test.cc
   unit/yaml_reader_test.cc
+  unit/euler_cvode_test.cc
   unit/experiment_loader_test.cc
 )
 target_link_libraries(aquasim_unit_tests PRIVATE aquasim_core GTest::gtest_main)

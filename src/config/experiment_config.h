@@ -8,6 +8,7 @@
 #include <variant>
 #include <vector>
 
+#include "integrators/cvode_integrator.h"
 #include "integrators/explicit_euler.h"
 #include "models/hexapod/hexapod_params.h"
 #include "models/joint_actuator/joint_actuator_params.h"
@@ -30,7 +31,7 @@ struct HexapodModel : hexapod::HexapodParams {
 };
 
 using ModelConfig = std::variant<JointActuatorModel, HexapodModel>;
-using IntegratorConfig = std::variant<integrators::EulerConfig>;
+using IntegratorConfig = std::variant<integrators::EulerConfig, integrators::CvodeConfig>;
 
 struct StopConfig {
   double time = 0.0;
@@ -90,7 +91,10 @@ struct MetricsConfig {
     a.Number("height_tolerance", height_tolerance,
              {.doc = "hexapod: settled once the body's height stays within this of its final "
                      "value",
-              .unit = "m", .min = 0.0, .max = 10.0, .min_exclusive = true});
+              .unit = "m",
+              .min = 0.0,
+              .max = 10.0,
+              .min_exclusive = true});
   }
 };
 

@@ -21,9 +21,25 @@ class ContinuousSystem {
     (void)x;
     return false;
   }
+  // Guards for variable-step integrators: functions whose sign change is an
+  // event (the joint actuator's ω = 0 for stick/slip). At a located root,
+  // OnGuard switches the mode (it may change x) and returns whether anything
+  // changed, so the integrator restarts there.
+  virtual int GuardCount() const { return 0; }
+  virtual void Guards(double t, const Eigen::VectorXd& x, double* g) const {
+    (void)t;
+    (void)x;
+    (void)g;
+  }
+  virtual bool OnGuard(int guard, double t, Eigen::VectorXd& x) {
+    (void)guard;
+    (void)t;
+    (void)x;
+    return false;
+  }
   // Guard handling after one fixed explicit step from `before` to `after`,
   // the way the thesis listings apply it (e.g. the stick rule).
-  virtual void AfterFixedStep(const Eigen::VectorXd& before, Eigen::VectorXd& after) const {
+  virtual void AfterFixedStep(const Eigen::VectorXd& before, Eigen::VectorXd& after) {
     (void)before;
     (void)after;
   }

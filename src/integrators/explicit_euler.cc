@@ -3,8 +3,8 @@
 
 namespace aquasim::integrators {
 
-void ExplicitEuler::Advance(const ContinuousSystem& system, double t0, double t1,
-                            Eigen::VectorXd& x, IntegratorStats& stats) {
+void ExplicitEuler::Advance(ContinuousSystem& system, double t0, double t1, Eigen::VectorXd& x,
+                            IntegratorStats& stats) {
   const double h = (t1 - t0) / substeps_;
   const Eigen::Index n = x.size();
   if (xdot_.size() != n) {

@@ -28,7 +28,7 @@ struct EulerConfig {
 class ExplicitEuler final : public Integrator {
  public:
   explicit ExplicitEuler(int substeps) : substeps_(substeps) {}
-  void Advance(const ContinuousSystem& system, double t0, double t1, Eigen::VectorXd& x,
+  void Advance(ContinuousSystem& system, double t0, double t1, Eigen::VectorXd& x,
                IntegratorStats& stats) override;
 
  private:

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 
 #include "integrators/continuous_system.h"
@@ -13,12 +14,23 @@ namespace aquasim::integrators {
 struct IntegratorStats {
   std::uint64_t steps = 0;
   std::uint64_t rhs_evaluations = 0;
+  std::uint64_t jacobian_evaluations = 0;
+  std::uint64_t error_test_failures = 0;
+  std::uint64_t nonlinear_failures = 0;
+  std::uint64_t root_events = 0;
+  std::uint64_t restarts = 0;
+};
+
+// The integrator could not continue; the message names the solver's flag.
+class IntegrationFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 class Integrator {
  public:
   virtual ~Integrator() = default;
-  virtual void Advance(const ContinuousSystem& system, double t0, double t1, Eigen::VectorXd& x,
+  virtual void Advance(ContinuousSystem& system, double t0, double t1, Eigen::VectorXd& x,
                        IntegratorStats& stats) = 0;
 };
 

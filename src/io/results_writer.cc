@@ -29,6 +29,11 @@ struct RunRow {
   double end_time;
   std::uint64_t steps;
   std::uint64_t rhs_evaluations;
+  std::uint64_t jacobian_evaluations;
+  std::uint64_t error_test_failures;
+  std::uint64_t nonlinear_failures;
+  std::uint64_t root_events;
+  std::uint64_t restarts;
   std::uint64_t seed;
 };
 
@@ -229,6 +234,14 @@ void ResultsWriter::CreateTables(const ResultsHeader& header) {
   H5Tinsert(run_type.get(), "end_time", HOFFSET(RunRow, end_time), H5T_NATIVE_DOUBLE);
   H5Tinsert(run_type.get(), "steps", HOFFSET(RunRow, steps), H5T_NATIVE_UINT64);
   H5Tinsert(run_type.get(), "rhs_evaluations", HOFFSET(RunRow, rhs_evaluations), H5T_NATIVE_UINT64);
+  H5Tinsert(run_type.get(), "jacobian_evaluations", HOFFSET(RunRow, jacobian_evaluations),
+            H5T_NATIVE_UINT64);
+  H5Tinsert(run_type.get(), "error_test_failures", HOFFSET(RunRow, error_test_failures),
+            H5T_NATIVE_UINT64);
+  H5Tinsert(run_type.get(), "nonlinear_failures", HOFFSET(RunRow, nonlinear_failures),
+            H5T_NATIVE_UINT64);
+  H5Tinsert(run_type.get(), "root_events", HOFFSET(RunRow, root_events), H5T_NATIVE_UINT64);
+  H5Tinsert(run_type.get(), "restarts", HOFFSET(RunRow, restarts), H5T_NATIVE_UINT64);
   H5Tinsert(run_type.get(), "seed", HOFFSET(RunRow, seed), H5T_NATIVE_UINT64);
   runs_ = AppendableTable(file, "runs", std::move(run_type), 256, final_path_);
 
@@ -335,14 +348,20 @@ void ResultsWriter::WriteRun(const RunRecord& record) {
   AQUASIM_DEMAND(result.metrics.run.size() == run_metric_count_);
 
   // The run table, wall time and swept parameters.
+  const integrators::IntegratorStats& stats = result.stats;
   const RunRow row{record.index,
                    runs_.Keep(record.id),
                    sim::StatusName(result.status),
                    runs_.Keep(result.message),
                    result.samples,
                    result.end_time,
-                   result.stats.steps,
-                   result.stats.rhs_evaluations,
+                   stats.steps,
+                   stats.rhs_evaluations,
+                   stats.jacobian_evaluations,
+                   stats.error_test_failures,
+                   stats.nonlinear_failures,
+                   stats.root_events,
+                   stats.restarts,
                    record.seed};
   runs_.Append(&row, 1);
   wall_time_.Append(&result.wall_time, 1);

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "config/experiment_loader.h"
+#include "integrators/cvode_integrator.h"
 #include "integrators/explicit_euler.h"
 #include "models/hexapod/hexapod.h"
 #include "models/hexapod/hexapod_metrics.h"
@@ -22,6 +23,9 @@ std::unique_ptr<sim::HybridModel> BuildModel(const config::ExperimentConfig& con
 }
 
 std::unique_ptr<integrators::Integrator> BuildIntegrator(const config::ExperimentConfig& config) {
+  if (const auto* cvode = std::get_if<integrators::CvodeConfig>(&config.integrator)) {
+    return std::make_unique<integrators::CvodeIntegrator>(*cvode);
+  }
   const auto& euler = std::get<integrators::EulerConfig>(config.integrator);
   return std::make_unique<integrators::ExplicitEuler>(euler.substeps);
 }

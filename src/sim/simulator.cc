@@ -88,7 +88,13 @@ RunResult Simulate(HybridModel& model, integrators::Integrator& integrator,
     }
 
     // Integrate to the next tick.
-    integrator.Advance(model, t, t + period, x, result.stats);
+    try {
+      integrator.Advance(model, t, t + period, x, result.stats);
+    } catch (const integrators::IntegrationFailure& e) {
+      result.status = RunStatus::kFailed;
+      result.message = e.what();
+      break;
+    }
     if (!x.allFinite()) {
       result.status = RunStatus::kFailed;
       result.end_time = t + period;

@@ -140,7 +140,7 @@ TEST(JointActuator, CoastingShaftSticksAtZeroWithoutChatter) {
 // rule, the same as Euler's), as an independent account of the energy.
 class EnergyMeter final : public integrators::ContinuousSystem {
  public:
-  EnergyMeter(const JointActuator& model, const JointActuatorParams& p, double h)
+  EnergyMeter(JointActuator& model, const JointActuatorParams& p, double h)
       : model_(model), p_(p), h_(h), reflected_(ReflectToMotor(p.motor, p.gear, p.load)) {}
   int StateSize() const override { return 2; }
   void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override {
@@ -157,13 +157,13 @@ class EnergyMeter final : public integrators::ContinuousSystem {
     // Euler's own energy error per step is ½J(h·ω̇)².
     euler_bound += 0.5 * reflected_.inertia * (h_ * xdot[1]) * (h_ * xdot[1]);
   }
-  void AfterFixedStep(const Eigen::VectorXd& before, Eigen::VectorXd& after) const override {
+  void AfterFixedStep(const Eigen::VectorXd& before, Eigen::VectorXd& after) override {
     model_.AfterFixedStep(before, after);
   }
   mutable double electrical_in = 0, resistive = 0, mechanical = 0, frictional = 0, euler_bound = 0;
 
  private:
-  const JointActuator& model_;
+  JointActuator& model_;
   const JointActuatorParams& p_;
   double h_;
   ReflectedLoad reflected_;

@@ -23,6 +23,16 @@ inline double FrictionLoss(const Friction& f, double speed, double torque) {
   return std::copysign(f.coulomb, torque);
 }
 
+// The same with the direction of motion given by the mode instead of by
+// sgn(speed): +1 or −1 moving (the Coulomb term keeps its sign until the
+// mode changes, so a variable-step integrator sees a smooth right-hand side
+// up to the ω = 0 guard), 0 at rest. Equal to FrictionLoss whenever the mode
+// is sgn(speed).
+inline double FrictionLossInMode(const Friction& f, double speed, double torque, int direction) {
+  if (direction != 0) return f.viscous * speed + f.coulomb * direction;
+  return FrictionLoss(f, 0.0, torque);
+}
+
 // Speed after a fixed step from `speed_before` to `speed_after` under the
 // driving torque `torque` held over the step: zero if the step crossed or
 // reached zero and friction can hold the shaft (stick).

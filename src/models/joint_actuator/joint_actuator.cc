@@ -1,6 +1,8 @@
 // Joint actuator hybrid model (see joint_actuator.h).
 #include "models/joint_actuator/joint_actuator.h"
 
+#include <cmath>
+
 #include "models/joint_actuator/brush_drop.h"
 #include "models/joint_actuator/dc_motor.h"
 #include "models/joint_actuator/joint_actuator_metrics.h"
@@ -51,14 +53,24 @@ double JointActuator::DrivingTorque(double motor_speed) const {
 void JointActuator::Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const {
   const double speed = x[kMotorSpeed];
   const double torque = DrivingTorque(speed);
-  const double loss = FrictionLoss(friction_, speed, torque);
+  const double loss = FrictionLossInMode(friction_, speed, torque, direction_);
   xdot[kMotorPosition] = speed;
   xdot[kMotorSpeed] = (torque - loss) * inverse_inertia_;
 }
 
-void JointActuator::AfterFixedStep(const Eigen::VectorXd& before, Eigen::VectorXd& after) const {
+int JointActuator::DirectionAt(double speed) const {
+  if (speed > 0.0) return 1;
+  if (speed < 0.0) return -1;
+  // At rest: it breaks away only if the torque overcomes Coulomb friction.
+  const double torque = DrivingTorque(0.0);
+  if (std::abs(torque) <= friction_.coulomb) return 0;
+  return torque > 0.0 ? 1 : -1;
+}
+
+void JointActuator::AfterFixedStep(const Eigen::VectorXd& before, Eigen::VectorXd& after) {
   after[kMotorSpeed] = StickRule(friction_, before[kMotorSpeed], after[kMotorSpeed],
                                  DrivingTorque(before[kMotorSpeed]));
+  direction_ = DirectionAt(after[kMotorSpeed]);
 }
 
 void JointActuator::Hold(double source_voltage, double demand) {
@@ -72,6 +84,21 @@ void JointActuator::Hold(double source_voltage, double demand) {
   }
 }
 
+void JointActuator::Guards(double, const Eigen::VectorXd& x, double* g) const {
+  // Moving: the speed's sign change; at rest there is nothing to cross (a
+  // break-away can only follow a new V_s, at a tick).
+  g[0] = direction_ != 0 ? x[kMotorSpeed] : 1.0;
+}
+
+bool JointActuator::OnGuard(int, double, Eigen::VectorXd& x) {
+  // The shaft reached ω = 0: at rest from now on (the mode's Coulomb term
+  // would push it back), moving again only if the torque overcomes friction
+  // (a reversal).
+  x[kMotorSpeed] = 0.0;
+  direction_ = DirectionAt(0.0);
+  return true;
+}
+
 sim::TickReport JointActuator::ControlTick(double t, const Eigen::VectorXd& x,
                                            std::vector<sim::Event>& events) {
   const ShaftState shaft{x[kMotorPosition] * inverse_ratio_, x[kMotorSpeed] * inverse_ratio_,
@@ -79,11 +106,13 @@ sim::TickReport JointActuator::ControlTick(double t, const Eigen::VectorXd& x,
   const sim::TickReport report = sequencer_.Tick(t, shaft, counter_, events);
   if (sequencer_.open_loop()) {
     Hold(sequencer_.open_loop_voltage(), sequencer_.open_loop_voltage());
+    direction_ = DirectionAt(x[kMotorSpeed]);
     return report;
   }
   const DriverOutput drive = DriveVoltage(params_.driver, counter_.Count(shaft.joint_position),
                                           shaft.motor_speed, Current(shaft.motor_speed));
   Hold(drive.source_voltage, drive.demand);
+  direction_ = DirectionAt(shaft.motor_speed);
   return report;
 }
 

@@ -46,7 +46,12 @@ class JointActuator final : public sim::HybridModel {
   double ControlPeriod() const override { return params_.control_period; }
   bool HasCompletion() const override { return !sequencer_.open_loop(); }
   void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override;
-  void AfterFixedStep(const Eigen::VectorXd& before, Eigen::VectorXd& after) const override;
+  void AfterFixedStep(const Eigen::VectorXd& before, Eigen::VectorXd& after) override;
+  // Variable-step integrators: ω = 0 is a guard; at it the shaft sticks if
+  // friction can hold it (|τ| ≤ Fc), else it reverses.
+  int GuardCount() const override { return 1; }
+  void Guards(double t, const Eigen::VectorXd& x, double* g) const override;
+  bool OnGuard(int guard, double t, Eigen::VectorXd& x) override;
   sim::TickReport ControlTick(double t, const Eigen::VectorXd& x,
                               std::vector<sim::Event>& events) override;
   const std::vector<sim::Channel>& Channels() const override { return OutputChannels(); }
@@ -73,6 +78,10 @@ class JointActuator final : public sim::HybridModel {
 
   double source_voltage_ = 0.0;   // held V_s [V]
   double applied_voltage_ = 0.0;  // V_a for the held V_s [V]
+  // Mode: direction of motion (+1, −1) or 0 at rest (stick).
+  int direction_ = 0;
+  // The direction of motion a shaft at `speed` under the held V_s takes.
+  int DirectionAt(double speed) const;
   bool applied_voltage_valid_ = false;
   // Inverted once: the hot loop multiplies.
   double inverse_ratio_;        // 1/n

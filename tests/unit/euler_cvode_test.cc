@@ -1,0 +1,84 @@
+// Euler against CVODE on the joint actuator: Euler converges to the CVODE
+// solution at first order as the step shrinks, and the two agree on the
+// thesis experiment's metrics.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "integrators/cvode_integrator.h"
+#include "integrators/explicit_euler.h"
+#include "models/joint_actuator/joint_actuator.h"
+#include "sim/simulator.h"
+
+namespace aquasim::joint_actuator {
+namespace {
+
+sim::RunResult RunWith(const JointActuatorParams& p, const JointCommand& command, double stop,
+                       integrators::Integrator& integrator) {
+  JointActuator model(p, command);
+  sim::SimulationSettings settings;
+  settings.ticks = std::llround(stop / p.control_period);
+  settings.sample_every = 1;
+  return sim::Simulate(model, integrator, settings, {1});  // motor speed
+}
+
+integrators::CvodeConfig Tight() {
+  integrators::CvodeConfig c;
+  c.rtol = 1e-11;
+  c.atol = 1e-12;
+  return c;
+}
+
+TEST(EulerAgainstCvode, OpenLoopRiseConvergesAtFirstOrder) {
+  JointActuatorParams p;
+  p.load = LoadParams{0.0, 0.0, 0.0};
+  const OpenLoopCommand command{75.0};
+  integrators::CvodeIntegrator reference_integrator(Tight());
+  const sim::RunResult reference = RunWith(p, command, 0.5, reference_integrator);
+  ASSERT_EQ(reference.status, sim::RunStatus::kOk) << reference.message;
+  // Largest difference over the rise, for Euler at dt = 1, 1/2, 1/4, 1/8 ms.
+  std::vector<double> log_h, log_error;
+  for (const int substeps : {1, 2, 4, 8}) {
+    integrators::ExplicitEuler euler(substeps);
+    const sim::RunResult r = RunWith(p, command, 0.5, euler);
+    double worst = 0.0;
+    for (std::size_t k = 0; k < r.samples; ++k) {
+      worst = std::max(worst, std::abs(r.columns[0][k] - reference.columns[0][k]));
+    }
+    log_h.push_back(std::log(p.control_period / substeps));
+    log_error.push_back(std::log(worst));
+  }
+  // Least-squares slope of log error against log step.
+  const double n = 4;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (int i = 0; i < 4; ++i) {
+    sx += log_h[i];
+    sy += log_error[i];
+    sxx += log_h[i] * log_h[i];
+    sxy += log_h[i] * log_error[i];
+  }
+  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  EXPECT_NEAR(slope, 1.0, 0.05);
+}
+
+TEST(EulerAgainstCvode, AgreeOnTheMoveListMetrics) {
+  JointActuatorParams p;
+  p.gear.viscous_reflection = ViscousReflection::kListing;
+  const MoveListCommand command;
+  integrators::ExplicitEuler euler(1);  // the thesis's scheme
+  integrators::CvodeIntegrator cvode(Tight());
+  const sim::RunResult a = RunWith(p, command, 60.0, euler);
+  const sim::RunResult b = RunWith(p, command, 60.0, cvode);
+  ASSERT_EQ(a.status, sim::RunStatus::kOk) << a.message;
+  ASSERT_EQ(b.status, sim::RunStatus::kOk) << b.message;
+  // The sequence ends within a few control periods of each other (Euler's
+  // error at 1 ms shifts the completion test by a tick or so per move).
+  EXPECT_NEAR(a.metrics.run[0], b.metrics.run[0], 0.02);
+  for (std::size_t i = 0; i < a.metrics.items.size(); ++i) {
+    EXPECT_NEAR(a.metrics.items[i][2], b.metrics.items[i][2], 0.01) << "completion of move " << i;
+  }
+  EXPECT_GT(b.stats.root_events, 0u);  // the shaft stuck at rest at least once
+}
+
+}  // namespace
+}  // namespace aquasim::joint_actuator

@@ -1,0 +1,145 @@
+// One conformance suite for every integrator (Drake's generic integrator
+// test): exponential decay and a harmonic oscillator against their closed
+// forms, each integrator to the accuracy its order or tolerance promises,
+// over many control intervals; and for integrators with root finding, a
+// free fall whose ground contact must be located to 1e-9 s.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "integrators/cvode_integrator.h"
+#include "integrators/explicit_euler.h"
+
+namespace aquasim::integrators {
+namespace {
+
+class Decay final : public ContinuousSystem {
+ public:
+  int StateSize() const override { return 1; }
+  void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override {
+    xdot[0] = -2.0 * x[0];
+  }
+};
+
+class Oscillator final : public ContinuousSystem {
+ public:
+  int StateSize() const override { return 2; }
+  void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override {
+    xdot[0] = x[1];
+    xdot[1] = -4.0 * x[0];  // ω = 2 rad/s
+  }
+};
+
+// A ball falling from h: z up, v; the ground z = 0 is a guard.
+class FallingBall final : public ContinuousSystem {
+ public:
+  int StateSize() const override { return 2; }
+  void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override {
+    xdot[0] = landed ? 0.0 : x[1];
+    xdot[1] = landed ? 0.0 : -9.8;
+  }
+  int GuardCount() const override { return 1; }
+  void Guards(double, const Eigen::VectorXd& x, double* g) const override {
+    g[0] = landed ? 1.0 : x[0];
+  }
+  bool OnGuard(int, double t, Eigen::VectorXd& x) override {
+    contact_time = t;
+    landed = true;  // a perfectly plastic ground: it lands and stays
+    x[0] = 0.0;
+    x[1] = 0.0;
+    return true;
+  }
+  double contact_time = -1.0;
+  bool landed = false;
+};
+
+struct EulerFine {
+  static std::unique_ptr<Integrator> Make() { return std::make_unique<ExplicitEuler>(1000); }
+  static constexpr double kTolerance = 2e-3;  // first order, h = 1e-5 s over 1 s
+  static constexpr bool kLocatesRoots = false;
+};
+struct CvodeBdf {
+  static std::unique_ptr<Integrator> Make() {
+    CvodeConfig c;
+    c.rtol = 1e-10;
+    c.atol = 1e-12;
+    return std::make_unique<CvodeIntegrator>(c);
+  }
+  static constexpr double kTolerance = 1e-7;  // rtol 1e-10, error growth over 100 intervals
+  static constexpr bool kLocatesRoots = true;
+};
+struct CvodeAdams {
+  static std::unique_ptr<Integrator> Make() {
+    CvodeConfig c;
+    c.method = CvodeConfig::Method::kAdams;
+    c.rtol = 1e-10;
+    c.atol = 1e-12;
+    return std::make_unique<CvodeIntegrator>(c);
+  }
+  static constexpr double kTolerance = 1e-7;
+  static constexpr bool kLocatesRoots = true;
+};
+
+template <class T>
+class IntegratorConformance : public ::testing::Test {};
+using Integrators = ::testing::Types<EulerFine, CvodeBdf, CvodeAdams>;
+TYPED_TEST_SUITE(IntegratorConformance, Integrators);
+
+// Integrates over 100 control intervals of 10 ms.
+template <class T>
+Eigen::VectorXd Integrate(ContinuousSystem& system, Eigen::VectorXd x, IntegratorStats& stats) {
+  auto integrator = T::Make();
+  for (int k = 0; k < 100; ++k) integrator->Advance(system, 0.01 * k, 0.01 * (k + 1), x, stats);
+  return x;
+}
+
+TYPED_TEST(IntegratorConformance, ExponentialDecay) {
+  Decay decay;
+  IntegratorStats stats;
+  const Eigen::VectorXd x = Integrate<TypeParam>(decay, Eigen::VectorXd::Ones(1), stats);
+  EXPECT_NEAR(x[0] / std::exp(-2.0), 1.0, TypeParam::kTolerance);
+  EXPECT_GT(stats.steps, 0u);
+  EXPECT_GE(stats.rhs_evaluations, stats.steps);
+}
+
+TYPED_TEST(IntegratorConformance, HarmonicOscillator) {
+  Oscillator oscillator;
+  IntegratorStats stats;
+  Eigen::VectorXd x0(2);
+  x0 << 1.0, 0.0;
+  const Eigen::VectorXd x = Integrate<TypeParam>(oscillator, x0, stats);
+  EXPECT_NEAR(x[0], std::cos(2.0), TypeParam::kTolerance);
+  EXPECT_NEAR(x[1], -2.0 * std::sin(2.0), 2 * TypeParam::kTolerance);
+}
+
+TYPED_TEST(IntegratorConformance, FreeFallContactIsLocated) {
+  if (!TypeParam::kLocatesRoots) GTEST_SKIP() << "fixed-step: guards are the model's own rules";
+  FallingBall ball;
+  IntegratorStats stats;
+  Eigen::VectorXd x0(2);
+  x0 << 0.5, 0.0;
+  const Eigen::VectorXd x = Integrate<TypeParam>(ball, x0, stats);
+  EXPECT_NEAR(ball.contact_time, std::sqrt(2 * 0.5 / 9.8), 1e-9);
+  EXPECT_EQ(stats.root_events, 1u);
+  EXPECT_NEAR(x[0], 0.0, 1e-9);
+}
+
+TEST(CvodeIntegrator, FailureNamesTheFlag) {
+  Decay decay;
+  CvodeConfig c;
+  c.max_steps = 1;
+  c.rtol = 1e-12;
+  CvodeIntegrator cvode(c);
+  Eigen::VectorXd x = Eigen::VectorXd::Ones(1);
+  IntegratorStats stats;
+  try {
+    cvode.Advance(decay, 0.0, 10.0, x, stats);
+    FAIL() << "no failure";
+  } catch (const IntegrationFailure& e) {
+    EXPECT_NE(std::string(e.what()).find("CV_TOO_MUCH_WORK"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace aquasim::integrators
