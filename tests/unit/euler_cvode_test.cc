@@ -61,6 +61,33 @@ TEST(EulerAgainstCvode, OpenLoopRiseConvergesAtFirstOrder) {
   EXPECT_NEAR(slope, 1.0, 0.05);
 }
 
+TEST(EulerAgainstCvode, CvodeConvergesAsTolerancesTighten) {
+  JointActuatorParams p;
+  p.load = LoadParams{0.0, 0.0, 0.0};
+  const OpenLoopCommand command{75.0};
+  integrators::CvodeIntegrator reference_integrator(Tight());
+  const sim::RunResult reference = RunWith(p, command, 0.5, reference_integrator);
+  double previous = 1e300;
+  for (const double rtol : {1e-4, 1e-6, 1e-8}) {
+    integrators::CvodeConfig c;
+    c.rtol = rtol;
+    c.atol = rtol * 1e-3;
+    integrators::CvodeIntegrator cvode(c);
+    const sim::RunResult r = RunWith(p, command, 0.5, cvode);
+    double worst = 0.0;
+    for (std::size_t k = 0; k < r.samples; ++k) {
+      worst = std::max(worst, std::abs(r.columns[0][k] - reference.columns[0][k]));
+    }
+    // The error follows the tolerance, smaller at every tightening. Each of
+    // the 500 control intervals restarts the solver (the held V_s changes) and
+    // may add about rtol of relative error: the bound is 1000·rtol of the
+    // ~272 rad/s speed (measured: 3.6e-4, 5.8e-5, 1.4e-6 relative).
+    EXPECT_LT(worst, 1000 * rtol * 272.0) << "rtol " << rtol;
+    EXPECT_LT(worst, previous) << "rtol " << rtol;
+    previous = worst;
+  }
+}
+
 TEST(EulerAgainstCvode, AgreeOnTheMoveListMetrics) {
   JointActuatorParams p;
   p.gear.viscous_reflection = ViscousReflection::kListing;
