@@ -50,7 +50,14 @@ void Survey(const YAML::Node& node, const std::string& path, const std::string& 
   }
 }
 
-// Mappings merge key by key; anything else in `over` replaces `base`. The
+// Whether `over` selects another alternative than `base` (a different `type`).
+bool SwitchesType(const YAML::Node& base, const YAML::Node& over) {
+  const YAML::Node a = base["type"], b = over["type"];
+  return a && b && a.IsScalar() && b.IsScalar() && a.Scalar() != b.Scalar();
+}
+
+// Mappings merge key by key, except that a mapping choosing another `type`
+// replaces the base's whole; anything else in `over` replaces `base`. The
 // parsed key nodes are inserted themselves, keeping their line and column.
 void DeepMerge(YAML::Node base, const YAML::Node& over) {
   for (const auto& entry : over) {
@@ -59,7 +66,8 @@ void DeepMerge(YAML::Node base, const YAML::Node& over) {
     for (const auto& base_entry : base) {
       if (base_entry.first.Scalar() == key) existing.reset(base_entry.second);
     }
-    if (existing.IsDefined() && existing.IsMap() && entry.second.IsMap()) {
+    if (existing.IsDefined() && existing.IsMap() && entry.second.IsMap() &&
+        !SwitchesType(existing, entry.second)) {
       DeepMerge(existing, entry.second);
     } else {
       if (existing.IsDefined()) base.remove(key);

@@ -15,7 +15,8 @@ SCHEMA_PATH = os.path.join(SOURCE_DIR, "schemas", "experiment.schema.json")
 
 def load_merged(path):
     """The experiment with its `extends` chain merged under it, as documented:
-    mappings merge key by key, any other value replaces."""
+    mappings merge key by key unless they select another `type` (then they
+    replace the base's), any other value replaces."""
     with open(path) as f:
         document = yaml.safe_load(f)
     base_name = document.pop("extends", None)
@@ -25,7 +26,11 @@ def load_merged(path):
 
     def merge(under, over):
         for key, value in over.items():
-            if isinstance(value, dict) and isinstance(under.get(key), dict):
+            base_value = under.get(key)
+            switches = (isinstance(value, dict) and isinstance(base_value, dict)
+                        and "type" in value and "type" in base_value
+                        and value["type"] != base_value["type"])
+            if isinstance(value, dict) and isinstance(base_value, dict) and not switches:
                 merge(under[key], value)
             else:
                 under[key] = value

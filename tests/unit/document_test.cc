@@ -32,6 +32,12 @@ TEST(Extends, DeepMergesTheChildOverItsBase) {
   EXPECT_EQ(experiment.name(), "child");
 }
 
+TEST(Extends, AnotherTypeReplacesTheBaseMapping) {
+  const Experiment experiment = Experiment::Load(kData + "switch_type.yaml");
+  const auto& command = std::get<joint_actuator::OpenLoopCommand>(experiment.first().command);
+  EXPECT_EQ(command.source_voltage, 10.0);
+}
+
 TEST(Extends, ErrorsInTheBaseNameTheBaseFile) {
   const InputError e = ErrorOf([] { Experiment::Load(kData + "bad_in_base.yaml"); });
   EXPECT_EQ(e.where().file, kData + "bad_base.yaml");

@@ -1,0 +1,9 @@
+# error_gain.yaml integrated with CVODE (BDF, rtol 1e-8) instead of the thesis's
+# Euler, to check that no Chapter VI claim is an artefact of the integrator
+# (docs/reproduction.md).
+extends: error_gain.yaml
+name: error_gain_cvode
+integrator:
+  type: cvode
+  rtol: 1.0e-8
+  atol: 1.0e-10
