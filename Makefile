@@ -78,9 +78,10 @@ $(foreach n,$(JOINT_NAMES),figures/$(n).png): figures/%.png: results/%.h5 analys
 
 # The drop-test studies: experiments/studies/*.yaml -> results/studies/ ->
 # figures/studies/NAME.png (study plots) and NAME_runs.png (time plots).
-STUDY_NAMES := $(basename $(notdir $(wildcard experiments/studies/*.yaml)))
-STUDY_FIGURES := $(foreach n,$(STUDY_NAMES),figures/studies/$(n)_runs.png) \
-                 $(foreach n,$(filter-out omega_cross_r,$(STUDY_NAMES)),figures/studies/$(n).png)
+DROP_STUDIES := $(filter-out integrators,$(basename $(notdir $(wildcard experiments/studies/*.yaml))))
+STUDY_FIGURES := $(foreach n,$(DROP_STUDIES),figures/studies/$(n)_runs.png) \
+                 $(foreach n,$(filter-out omega_cross_r,$(DROP_STUDIES)),figures/studies/$(n).png) \
+                 figures/studies/integrators.png
 
 studies: build
 	@$(MAKE) --no-print-directory study-figures
@@ -96,7 +97,11 @@ figures/studies/%_runs.png: results/studies/%.h5 analysis/plot_droptest.py analy
 	@mkdir -p figures/studies
 	$(PYTHON) analysis/plot_droptest.py $< -o $@ >/dev/null
 
-figures/studies/%.png: results/studies/%.h5 analysis/plot_drop_study.py analysis/aquasim_results.py
+figures/studies/integrators.png: results/studies/integrators.h5 analysis/plot_work_precision.py analysis/aquasim_results.py
+	@mkdir -p figures/studies
+	$(PYTHON) analysis/plot_work_precision.py $< -o $@ >/dev/null
+
+$(foreach n,$(DROP_STUDIES),figures/studies/$(n).png): figures/studies/%.png: results/studies/%.h5 analysis/plot_drop_study.py analysis/aquasim_results.py
 	@mkdir -p figures/studies
 	$(PYTHON) analysis/plot_drop_study.py $< -o $@ >/dev/null
 

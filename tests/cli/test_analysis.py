@@ -27,7 +27,8 @@ class StudyPlots(unittest.TestCase):
         cases = [("thesis", "fig6_3", "plot_metrics.py"),
                  ("studies", "drop_height", "plot_drop_study.py"),
                  ("studies", "stiffness_damping", "plot_drop_study.py"),
-                 ("studies", "omega_cross_r", "plot_droptest.py")]
+                 ("studies", "omega_cross_r", "plot_droptest.py"),
+                 ("studies", "integrators", "plot_work_precision.py")]
         for folder, name, script in cases:
             with self.subTest(name=name):
                 results = os.path.join(directory, f"{name}.h5")

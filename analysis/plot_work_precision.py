@@ -1,0 +1,73 @@
+#!/usr/bin/env python3
+"""Work-precision diagram of an integrator study (experiments/studies/
+integrators.yaml): each run's largest deviation of a signal from the
+reference run (the last case, the tightest CVODE run) against its wall time
+and its right-hand-side evaluations, Euler and CVODE as separate series.
+
+    plot_work_precision.py results.h5 -o work_precision.png [--signal joint_position]
+"""
+import os
+import re
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from aquasim_results import fail, open_or_fail, script_arguments, signal, text  # noqa: E402
+
+
+def label(setting):
+    """'{substeps: 2, type: euler}' -> ('euler', 'dt = T_c/2')."""
+    kind = re.search(r"type: (\w+)", setting)
+    kind = kind.group(1) if kind else "?"
+    if kind == "euler":
+        return kind, "k=" + re.search(r"substeps: (\d+)", setting).group(1)
+    rtol = re.search(r"rtol: ([\d.e+-]+)", setting)
+    return kind, "rtol " + (rtol.group(1) if rtol else "?")
+
+
+def main():
+    parser = script_arguments(__doc__)
+    parser.add_argument("--signal", default="joint_position", help="signal compared")
+    args = parser.parse_args()
+    with open_or_fail(args.results) as f:
+        if "parameters" not in f or "integrator" not in f["parameters"].dtype.names:
+            fail(f"{args.results}: not an integrator study (no swept 'integrator')")
+        settings = [text(v) for v in f["parameters"]["integrator"]]
+        wall = f["timing/wall_time"][:]
+        rhs = f["runs"]["rhs_evaluations"][:]
+        reference, unit = signal(f, args.signal, len(settings) - 1)
+        errors = []
+        for run in range(len(settings) - 1):
+            values, _ = signal(f, args.signal, run)
+            n = min(len(values), len(reference))
+            errors.append(np.max(np.abs(values[:n] - reference[:n])))
+        name = text(f["experiment"].attrs["name"])
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    for kind, marker in (("euler", "o-"), ("cvode", "s-")):
+        rows = [i for i in range(len(errors)) if label(settings[i])[0] == kind]
+        if not rows:
+            continue
+        for ax, cost in zip(axes, (wall, rhs)):
+            ax.loglog([cost[i] for i in rows], [max(errors[i], 1e-16) for i in rows], marker,
+                      label=kind)
+            for i in rows:
+                ax.annotate(label(settings[i])[1], (cost[i], max(errors[i], 1e-16)), fontsize=7)
+    axes[0].set_xlabel("wall time per run [s]")
+    axes[1].set_xlabel("right-hand-side evaluations")
+    for ax in axes:
+        ax.set_ylabel(f"max |{args.signal} - reference| [{unit}]")
+        ax.grid(True, which="both", ls=":", lw=0.5)
+        ax.legend()
+    fig.suptitle(f"{name}: work-precision (reference: {label(settings[-1])[1]})")
+    fig.tight_layout()
+    fig.savefig(args.output, dpi=110)
+    print(args.output)
+
+
+if __name__ == "__main__":
+    main()
