@@ -5,6 +5,7 @@ add_library(aquasim_core STATIC
   config/experiment_loader.cc
   config/json.cc
   config/markdown_writer.cc
+  config/model_traits.cc
   config/number_format.cc
   config/provenance.cc
   config/schema_writer.cc

@@ -4,6 +4,7 @@
 // and the key reference in docs/experiment-format.md all derive.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
@@ -13,14 +14,22 @@
 #include "models/hexapod/hexapod_params.h"
 #include "models/joint_actuator/joint_actuator_params.h"
 #include "models/joint_actuator/joint_commands.h"
+#include "sim/hybrid_model.h"
+#include "sim/metrics.h"
 
 namespace aquasim::config {
 
+// Each model alternative also says what it records, what it measures, its
+// tick, and builds its simulation model (config/model_traits.cc).
 struct JointActuatorModel : joint_actuator::JointActuatorParams {
   static constexpr const char* kType = "joint_actuator";
   static constexpr const char* kDoc =
       "the thesis's DC-servo joint actuator on the bench (Chapter IV, "
       "Appendix A; MODEL.md section 1)";
+  static const std::vector<sim::Channel>& Channels();
+  static const sim::MetricsLayout& Metrics();
+  double Period() const { return control_period; }
+  std::unique_ptr<sim::HybridModel> Build(const joint_actuator::JointCommand& command) const;
 };
 
 struct HexapodModel : hexapod::HexapodParams {
@@ -28,6 +37,10 @@ struct HexapodModel : hexapod::HexapodParams {
   static constexpr const char* kDoc =
       "the Aquarobot hexapod dropped onto flat ground (Chapter V, Appendix D; MODEL.md "
       "section 2)";
+  static const std::vector<sim::Channel>& Channels();
+  static const sim::MetricsLayout& Metrics();
+  double Period() const { return update_period; }
+  std::unique_ptr<sim::HybridModel> Build(const joint_actuator::JointCommand& command) const;
 };
 
 using ModelConfig = std::variant<JointActuatorModel, HexapodModel>;

@@ -17,8 +17,6 @@
 #include "config/number_format.h"
 #include "config/yaml_reader.h"
 #include "config/yaml_writer.h"
-#include "models/hexapod/hexapod.h"
-#include "models/joint_actuator/joint_actuator.h"
 
 namespace aquasim::config {
 namespace {
@@ -36,9 +34,9 @@ long long WholeRatio(double numerator, double denominator) {
 
 std::vector<std::string> ChannelNames(const ExperimentConfig& config) {
   std::vector<std::string> names;
-  const auto& channels = std::holds_alternative<HexapodModel>(config.model)
-                             ? hexapod::Hexapod::OutputChannels()
-                             : joint_actuator::JointActuator::OutputChannels();
+  const auto& channels = std::visit(
+      [](const auto& model) -> const std::vector<sim::Channel>& { return model.Channels(); },
+      config.model);
   for (const auto& channel : channels) names.push_back(channel.name);
   return names;
 }
@@ -109,8 +107,7 @@ void CheckExperiment(const ExperimentConfig& config, const YamlReader& reader) {
 }  // namespace
 
 double ControlPeriod(const ExperimentConfig& config) {
-  if (const auto* hexapod = std::get_if<HexapodModel>(&config.model)) return hexapod->update_period;
-  return std::get<JointActuatorModel>(config.model).control_period;
+  return std::visit([](const auto& model) { return model.Period(); }, config.model);
 }
 
 long long StopTicks(const ExperimentConfig& config) {

@@ -6,20 +6,12 @@
 #include "config/experiment_loader.h"
 #include "integrators/cvode_integrator.h"
 #include "integrators/explicit_euler.h"
-#include "models/hexapod/hexapod.h"
-#include "models/hexapod/hexapod_metrics.h"
-#include "models/joint_actuator/joint_actuator.h"
-#include "models/joint_actuator/joint_actuator_metrics.h"
 
 namespace aquasim::runner {
 namespace {
 
 std::unique_ptr<sim::HybridModel> BuildModel(const config::ExperimentConfig& config) {
-  if (const auto* hexapod = std::get_if<config::HexapodModel>(&config.model)) {
-    return std::make_unique<hexapod::Hexapod>(*hexapod);
-  }
-  const auto& params = std::get<config::JointActuatorModel>(config.model);
-  return std::make_unique<joint_actuator::JointActuator>(params, config.command);
+  return std::visit([&](const auto& model) { return model.Build(config.command); }, config.model);
 }
 
 std::unique_ptr<integrators::Integrator> BuildIntegrator(const config::ExperimentConfig& config) {
@@ -44,10 +36,9 @@ std::vector<int> ChannelSelection(const config::ExperimentConfig& config,
 }
 
 const std::vector<sim::Channel>& ModelChannels(const config::ExperimentConfig& config) {
-  if (std::holds_alternative<config::HexapodModel>(config.model)) {
-    return hexapod::Hexapod::OutputChannels();
-  }
-  return joint_actuator::JointActuator::OutputChannels();
+  return std::visit(
+      [](const auto& model) -> const std::vector<sim::Channel>& { return model.Channels(); },
+      config.model);
 }
 
 }  // namespace
@@ -62,10 +53,8 @@ std::vector<sim::Channel> RecordedChannels(const config::ExperimentConfig& confi
 }
 
 const sim::MetricsLayout& MetricsLayoutOf(const config::ExperimentConfig& config) {
-  if (std::holds_alternative<config::HexapodModel>(config.model)) {
-    return hexapod::HexapodMetrics::Layout();
-  }
-  return joint_actuator::JointActuatorMetrics::Layout();
+  return std::visit([](const auto& model) -> const sim::MetricsLayout& { return model.Metrics(); },
+                    config.model);
 }
 
 sim::RunResult RunExperiment(const config::ExperimentConfig& config) {
