@@ -61,6 +61,9 @@ class HybridModel : public integrators::ContinuousSystem {
   virtual void Outputs(double t, const Eigen::VectorXd& x, double* y) const = 0;
   // Where the command stands, for an incomplete run's message.
   virtual std::string Progress() const = 0;
+  // Projects the state back onto its manifold after each control interval
+  // (the hexapod's attitude back to a rotation); identity by default.
+  virtual void Project(Eigen::VectorXd& x) const { (void)x; }
   // The observer that measures this run's metrics.
   virtual std::unique_ptr<MetricsObserver> MakeMetricsObserver(
       const MetricsSettings& settings) const = 0;

@@ -95,6 +95,7 @@ RunResult Simulate(HybridModel& model, integrators::Integrator& integrator,
       result.message = e.what();
       break;
     }
+    model.Project(x);
     if (!x.allFinite()) {
       result.status = RunStatus::kFailed;
       result.end_time = t + period;

@@ -8,8 +8,10 @@
 
 #include <cmath>
 
+#include "integrators/cvode_integrator.h"
 #include "integrators/explicit_euler.h"
 #include "models/hexapod/leg_kinematics.h"
+#include "models/hexapod/rotation.h"
 #include "sim/simulator.h"
 
 namespace aquasim::hexapod {
@@ -219,6 +221,41 @@ TEST(Hexapod, TiltedDropsRollDecaysButNotWithoutTheOmegaCrossRTerm) {
   const double decay_without = without.result.metrics.run[8];
   EXPECT_LT(decay_with, 0.1);     // rocking dies out
   EXPECT_GT(decay_without, 0.5);  // the thesis's limit cycle (Chapter VII.A)
+}
+
+TEST(Hexapod, CvodeAgreesWithEulerOnATiltedDrop) {
+  HexapodParams p = Params(0.05, 500, 50, 0.01);
+  p.initial.roll_deg = 9;
+  Hexapod model(p);
+  integrators::CvodeConfig c;
+  c.rtol = 1e-8;
+  c.atol = 1e-10;
+  integrators::CvodeIntegrator cvode(c);
+  sim::SimulationSettings settings;
+  settings.ticks = 1000;  // 10 s
+  settings.sample_every = 100;
+  const sim::RunResult r =
+      sim::Simulate(model, cvode, settings, {Channel("height"), Channel("roll")});
+  ASSERT_EQ(r.status, sim::RunStatus::kOk) << r.message;
+  // Euler's semi-implicit update at the same 10 ms: the same stance.
+  const Drop euler = RunDrop(p, 10.0);
+  EXPECT_NEAR(r.columns[0].back(), euler.result.columns[Channel("height")].back(), 5e-3);
+  EXPECT_NEAR(r.columns[1].back(), euler.result.columns[Channel("roll")].back(), 0.05);
+  EXPECT_GT(r.stats.steps, settings.ticks);
+}
+
+TEST(Hexapod, ProjectionRestoresARotation) {
+  const Hexapod model(Params(0.0, 500, 50));
+  Eigen::VectorXd x = model.InitialState();
+  // A drifted attitude: a rotation plus a small non-orthogonal error.
+  const Eigen::Matrix3d r = RotationZYX(0.3, -0.2, 0.5);
+  for (int i = 0; i < 9; ++i) x[3 + i] = r(i / 3, i % 3) + 1e-6 * std::sin(i + 1.0);
+  model.Project(x);
+  Eigen::Matrix3d projected;
+  for (int i = 0; i < 9; ++i) projected(i / 3, i % 3) = x[3 + i];
+  EXPECT_LT((projected.transpose() * projected - Eigen::Matrix3d::Identity()).norm(), 1e-15);
+  EXPECT_NEAR(projected.determinant(), 1.0, 1e-15);
+  EXPECT_LT((projected - r).norm(), 1e-5);
 }
 
 TEST(Hexapod, ImpossibleDropsFailCleanly) {

@@ -123,6 +123,16 @@ void Hexapod::Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdo
   xdot.segment<3>(15) = angular;
 }
 
+void Hexapod::Project(Eigen::VectorXd& x) const {
+  Matrix3d r = AttitudeOf(x);
+  Vector3d c0 = r.col(0).normalized();
+  Vector3d c1 = (r.col(1) - c0.dot(r.col(1)) * c0).normalized();
+  r.col(0) = c0;
+  r.col(1) = c1;
+  r.col(2) = c0.cross(c1);
+  SetAttitude(x, r);
+}
+
 bool Hexapod::FixedStep(double, double h, Eigen::VectorXd& x) const {
   // update_acceleration and update_velocity: from the held forces.
   Vector3d angular;

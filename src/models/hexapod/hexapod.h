@@ -48,6 +48,9 @@ class Hexapod final : public sim::HybridModel {
   bool HasCompletion() const override { return false; }
   void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override;
   bool FixedStep(double t, double h, Eigen::VectorXd& x) const override;
+  // The attitude back to the nearest rotation (Gram-Schmidt on its columns):
+  // a variable-step integrator's R drifts from orthonormal.
+  void Project(Eigen::VectorXd& x) const override;
   sim::TickReport ControlTick(double t, const Eigen::VectorXd& x,
                               std::vector<sim::Event>& events) override;
   const std::vector<sim::Channel>& Channels() const override { return OutputChannels(); }
