@@ -37,7 +37,7 @@ if(NOT find_python_rc EQUAL 0)
 endif()
 message(STATUS "Python for analysis and CLI tests: ${AQUASIM_PYTHON}")
 
-foreach(suite cli sweep schema analysis reproduction)
+foreach(suite cli sweep bad_inputs schema analysis reproduction)
   add_test(NAME cli.${suite}
            COMMAND ${AQUASIM_PYTHON} -m unittest -v test_${suite}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cli)

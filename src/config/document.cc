@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -76,7 +77,54 @@ void DeepMerge(YAML::Node base, const YAML::Node& over) {
   }
 }
 
+// Largest experiment file read [bytes]: a bigger one is a mistake, not an
+// experiment, and would cost the YAML parser minutes.
+constexpr std::uintmax_t kMaxFileBytes = 10u << 20;
+
+// Rejects text that YAML could not read sensibly: invalid UTF-8, tabs in
+// indentation. The location is the offending byte's line and column.
+void CheckText(const std::string& text, const std::string& label) {
+  int line = 1, column = 1;
+  bool indentation = true;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    // UTF-8: the sequence length from the lead byte, then continuation bytes.
+    std::size_t length = c < 0x80           ? 1
+                         : (c >> 5) == 0x6  ? 2
+                         : (c >> 4) == 0xE  ? 3
+                         : (c >> 3) == 0x1E ? 4
+                                            : 0;
+    bool valid = length > 0 && i + length <= text.size();
+    for (std::size_t k = 1; valid && k < length; ++k) {
+      valid = (static_cast<unsigned char>(text[i + k]) >> 6) == 0x2;
+    }
+    if (!valid) {
+      throw InputError(
+          SourceLocation{label, line, column},
+          "", "the file is not valid UTF-8 text (byte 0x" + [&] {
+            char hex[3];
+            std::snprintf(hex, sizeof(hex), "%02x", c);
+            return std::string(hex);
+          }() + ")");
+    }
+    if (c == '\t' && indentation) {
+      throw InputError(SourceLocation{label, line, column}, "",
+                       "a tab in the indentation: YAML indents with spaces only");
+    }
+    if (c == '\n') {
+      ++line;
+      column = 1;
+      indentation = true;
+    } else {
+      if (c != ' ' && c != '\t') indentation = false;
+      ++column;
+    }
+    i += length;
+  }
+}
+
 YAML::Node Parse(const std::string& text, const std::string& label) {
+  CheckText(text, label);
   try {
     return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
@@ -92,6 +140,14 @@ std::string ReadTextFile(const std::string& path, const SourceLocation& asked_fr
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) {
     throw InputError(asked_from, key, Concat({"'", path, "' is a directory, not a file"}));
+  }
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (!error && size > kMaxFileBytes) {
+    const SourceLocation where = asked_from.line > 0 ? asked_from : SourceLocation{path, 1, 1};
+    throw InputError(where, key,
+                     Concat({"'", path, "' is ", std::to_string(size >> 20),
+                             " MiB; experiment files are limited to ",
+                             std::to_string(kMaxFileBytes >> 20), " MiB"}));
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -173,6 +229,7 @@ void SetPath(YAML::Node root, const std::string& path, const YAML::Node& value,
     if (!next.IsDefined() || next.IsNull()) {
       node[key] = YAML::Node(YAML::NodeType::Map);
       next.reset(node[key]);
+      provenance.SetOverride(walked, where);  // a key this override created
     } else if (!next.IsMap()) {
       throw InputError(
           where, path,

@@ -56,7 +56,10 @@ void CheckExperiment(const ExperimentConfig& config, const YamlReader& reader) {
   // The joint actuator needs a command; the hexapod takes none.
   const bool hexapod = std::holds_alternative<HexapodModel>(config.model);
   const bool has_command = reader.Locate("command").line > 0;
-  if (!hexapod && !has_command) fail("command", "missing required key 'command'");
+  if (!hexapod && !has_command) {
+    throw InputError(reader.Locate("model.type"), "command",
+                     "missing required key 'command' (the joint actuator needs one)");
+  }
   if (hexapod && has_command) {
     fail("command", "the hexapod drop test takes no command; remove this section");
   }

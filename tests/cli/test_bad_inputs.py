@@ -1,0 +1,86 @@
+"""The bad-input corpus (tests/data/bad/, expectations in expected.tsv): every
+file gives its message with file:line:column and its exit code (2 for bad
+input, 1 for runs that fail), writes no file and leaves an existing output
+untouched. Also a 100 MiB file, bad --set values and bad command lines."""
+import os
+import shutil
+import unittest
+
+from aquasim_test_support import SOURCE_DIR, aquasim, temp_dir
+
+CORPUS = os.path.join(SOURCE_DIR, "tests", "data", "bad")
+
+
+def expectations():
+    with open(os.path.join(CORPUS, "expected.tsv")) as f:
+        for line in f:
+            if line.strip() and not line.startswith("#"):
+                name, code, where, fragment = line.rstrip("\n").split("\t")
+                yield name, int(code), where, fragment
+
+
+class BadInputCorpus(unittest.TestCase):
+    def test_corpus_is_complete(self):
+        listed = {name for name, *_ in expectations()}
+        files = {f[:-5] for f in os.listdir(CORPUS) if f.endswith(".yaml")}
+        self.assertEqual(listed, files)
+        self.assertGreaterEqual(len(files), 45)
+
+    def test_every_file(self):
+        for name, code, where, fragment in expectations():
+            with self.subTest(name=name):
+                directory = temp_dir(self)
+                source = os.path.join(directory, f"{name}.yaml")
+                shutil.copy(os.path.join(CORPUS, f"{name}.yaml"), source)
+                out = os.path.join(directory, "out.h5")
+                with open(out, "wb") as f:
+                    f.write(b"previous results")
+                result = aquasim("run", source, "-o", out, "-q")
+                self.assertEqual(result.returncode, code, result.stderr)
+                self.assertIn(fragment, result.stderr)
+                if code == 2:
+                    self.assertIn(f"{source}:{where}: ", result.stderr)
+                    with open(out, "rb") as f:
+                        self.assertEqual(f.read(), b"previous results")  # not clobbered
+                    self.assertEqual(sorted(os.listdir(directory)), sorted([f"{name}.yaml", "out.h5"]))
+                    self.assertEqual(aquasim("validate", source).returncode, 2)
+
+    def test_a_100_mib_file_is_refused_quickly(self):
+        directory = temp_dir(self)
+        path = os.path.join(directory, "huge.yaml")
+        with open(path, "w") as f:
+            f.write("model: {type: joint_actuator}\n#" + "x" * (100 << 20) + "\n")
+        result = aquasim("validate", path)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn(f"{path}:1:1: ", result.stderr)
+        self.assertIn("limited to 10 MiB", result.stderr)
+
+    def test_bad_set_values(self):
+        good = os.path.join(SOURCE_DIR, "experiments", "thesis", "fig6_5b.yaml")
+        for argument, fragment in (("model.driver.error_gain=-1", "out of range"),
+                                   ("model.driver.error_gain", "expected key.path=value"),
+                                   ("model.drivr.error_gain=1", "did you mean 'driver'?"),
+                                   ("stop.time=[1", "not valid YAML"),
+                                   ("integrator.type=rk4", "unknown value 'rk4'")):
+            with self.subTest(argument=argument):
+                directory = temp_dir(self)
+                result = aquasim("run", good, "-o", os.path.join(directory, "x.h5"),
+                                 "--set", argument)
+                self.assertEqual(result.returncode, 2, result.stderr)
+                self.assertIn(f"--set {argument}", result.stderr)
+                self.assertIn(fragment, result.stderr)
+                self.assertEqual(os.listdir(directory), [])
+
+    def test_bad_command_lines(self):
+        good = os.path.join(SOURCE_DIR, "experiments", "thesis", "fig6_5b.yaml")
+        for args in (["run", good, "-o", "x.h5", "-j", "0"], ["run", good, "-o", "x.h5", "-j", "x"],
+                     ["plan"], ["info"], ["schema", "--format", "xml"], ["run", "--set"]):
+            with self.subTest(args=args):
+                directory = temp_dir(self)
+                result = aquasim(*args, cwd=directory)
+                self.assertEqual(result.returncode, 2, result.stderr)
+                self.assertEqual(os.listdir(directory), [])
+
+
+if __name__ == "__main__":
+    unittest.main()

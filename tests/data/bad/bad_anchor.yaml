@@ -1,0 +1,2 @@
+model: *nothing
+stop: {time: 4}

@@ -1,0 +1,3 @@
+model: {type: hexapod}
+command: {type: move_list}
+stop: {time: 4}

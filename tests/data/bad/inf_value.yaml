@@ -1,0 +1,3 @@
+model: {type: joint_actuator, driver: {error_gain: .inf}}
+command: {type: move_list}
+stop: {time: 4}

@@ -1,0 +1,2 @@
+command: {type: move_list}
+stop: {time: 4}

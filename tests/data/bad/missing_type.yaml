@@ -1,0 +1,3 @@
+model: {driver: {}}
+command: {type: move_list}
+stop: {time: 4}

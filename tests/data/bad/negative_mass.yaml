@@ -1,0 +1,2 @@
+model: {type: hexapod, body: {mass: -500}}
+stop: {time: 1}

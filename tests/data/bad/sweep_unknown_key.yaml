@@ -1,0 +1,6 @@
+model: {type: joint_actuator}
+command: {type: move_list, moves_rev: [0.25]}
+stop: {time: 4}
+sweep:
+  grid:
+    model.driver.eror_gain: [1, 2]

@@ -1,0 +1,4 @@
+model:
+  type: joint_actuator
+   driver: {}
+stop: {time: 1}

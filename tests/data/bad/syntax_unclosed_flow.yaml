@@ -1,0 +1,2 @@
+model: {type: joint_actuator
+stop: {time: 1}

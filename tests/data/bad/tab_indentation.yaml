@@ -1,0 +1,3 @@
+model:
+	type: joint_actuator
+stop: {time: 1}

@@ -1,0 +1,3 @@
+model: {type: joint_actuator}
+command: {type: move}
+stop: {time: 4}

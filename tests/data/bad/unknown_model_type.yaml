@@ -1,0 +1,3 @@
+model: {type: joint}
+command: {type: move_list}
+stop: {time: 4}
