@@ -8,7 +8,7 @@ AQUASIM := $(BUILD)/src/aquasim
 DEMO    ?= experiments/thesis/fig6_5b.yaml
 DEMO_NAME := $(basename $(notdir $(DEMO)))
 
-.PHONY: all demo test build configure bootstrap schema format clean figures thesis-figures \
+.PHONY: all demo test check sanitizers build configure bootstrap schema format clean figures thesis-figures \
         reproduction studies study-figures
 
 # Every thesis experiment -> results/NAME.h5 -> figures/NAME.png (the
@@ -42,8 +42,22 @@ demo: build
 	@echo "results: results/$(DEMO_NAME).h5   (aquasim info results/$(DEMO_NAME).h5)"
 	@echo "figure:  figures/$(DEMO_NAME).png"
 
-test: build
+# The whole suite twice: the Release build, then an AddressSanitizer +
+# UndefinedBehaviorSanitizer build (build-asan/, leak checks on). `make check`
+# runs only the first, for quick iteration.
+test: check sanitizers
+
+check: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+ASAN_BUILD ?= build-asan
+SANITIZE := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+sanitizers: bootstrap
+	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAQUASIM_BUILD_BENCHMARKS=OFF \
+	  -DCMAKE_CXX_FLAGS="$(SANITIZE)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE)" >/dev/null
+	@cmake --build $(ASAN_BUILD) -j $(JOBS)
+	@cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS)
 
 # `make figures` builds the program first, then (in a sub-make that sees the
 # fresh binary) only what is out of date: touching one experiment, or a base
@@ -120,4 +134,4 @@ format:
 	@clang-format -i $$(git ls-files 'src/*.h' 'src/*.cc' 'tests/*.cc' 'tests/*.h')
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD)

@@ -47,7 +47,8 @@ TEST(Sweep, LinspaceAndLogspaceHitTheirEndPoints) {
   ASSERT_EQ(e.RunCount(), 12u);
   std::set<double> gains, inertias;
   for (std::uint64_t i = 0; i < e.RunCount(); ++i) {
-    const auto& m = std::get<JointActuatorModel>(e.LoadRun(i).config.model);
+    const LoadedRun run = e.LoadRun(i);
+    const auto& m = std::get<JointActuatorModel>(run.config.model);
     gains.insert(m.driver.error_gain);
     inertias.insert(m.load.inertia);
   }
