@@ -263,7 +263,20 @@ class CommandLine(unittest.TestCase):
         with h5py.File(future, "w") as f:
             f.attrs["format"] = "aquasim-results"
             f.attrs["layout_version"] = 99
-        for path, fragment in ((text_file, "not an HDF5 file"),
+        # A real results file cut in half, as a killed copy would leave it.
+        whole = os.path.join(directory, "whole.h5")
+        good = os.path.join(directory, "good.yaml")
+        with open(good, "w") as f:
+            f.write("model: {type: joint_actuator}\ncommand: {type: move_list, moves_rev: [0.25]}\n"
+                    "stop: {time: 4}\n")
+        self.assertEqual(aquasim("run", good, "-o", whole, "-q").returncode, 0)
+        truncated = os.path.join(directory, "truncated.h5")
+        with open(whole, "rb") as f:
+            data = f.read()
+        with open(truncated, "wb") as f:
+            f.write(data[: len(data) // 2])
+        for path, fragment in ((truncated, "cannot open (corrupted?)"),
+                               (text_file, "not an HDF5 file"),
                                (foreign, "not an aquasim results file"),
                                (future, "layout version 99"),
                                (os.path.join(directory, "absent.h5"), "no such results file")):
