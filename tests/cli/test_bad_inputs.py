@@ -24,7 +24,7 @@ class BadInputCorpus(unittest.TestCase):
         listed = {name for name, *_ in expectations()}
         files = {f[:-5] for f in os.listdir(CORPUS) if f.endswith(".yaml")}
         self.assertEqual(listed, files)
-        self.assertGreaterEqual(len(files), 45)
+        self.assertGreaterEqual(len(files), 50)
 
     def test_every_file(self):
         for name, code, where, fragment in expectations():
