@@ -8,7 +8,7 @@ AQUASIM := $(BUILD)/src/aquasim
 DEMO    ?= experiments/thesis/fig6_5b.yaml
 DEMO_NAME := $(basename $(notdir $(DEMO)))
 
-.PHONY: all demo test check sanitizers build configure bootstrap schema format clean figures thesis-figures \
+.PHONY: all demo test check sanitizers tsan build configure bootstrap schema format clean figures thesis-figures \
         reproduction studies study-figures
 
 # Every thesis experiment -> results/NAME.h5 -> figures/NAME.png (the
@@ -133,5 +133,16 @@ schema: build
 format:
 	@clang-format -i $$(git ls-files 'src/*.h' 'src/*.cc' 'tests/*.cc' 'tests/*.h')
 
+# ThreadSanitizer on the parallel runner: its unit test and a 2-thread sweep
+# through the program (not part of `make test`: another 4-minute build).
+TSAN_BUILD ?= build-tsan
+tsan: bootstrap
+	@cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAQUASIM_BUILD_BENCHMARKS=OFF \
+	  -DCMAKE_CXX_FLAGS=-fsanitize=thread -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread >/dev/null
+	@cmake --build $(TSAN_BUILD) -j $(JOBS) --target aquasim aquasim_unit_tests
+	TSAN_OPTIONS=halt_on_error=1 $(TSAN_BUILD)/tests/aquasim_unit_tests --gtest_filter='RunSweep.*'
+	@tmp=$$(mktemp -d) && TSAN_OPTIONS=halt_on_error=1 $(TSAN_BUILD)/src/aquasim run \
+	  experiments/thesis/fig6_3.yaml -o $$tmp/tsan.h5 -j 2 -q && rm -rf $$tmp && echo "tsan: no reports"
+
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD)
