@@ -13,6 +13,7 @@ endif()
 option(AQUASIM_WERROR "Treat compiler warnings as errors" OFF)
 option(AQUASIM_BUILD_TESTS "Build the test suite" ON)
 option(AQUASIM_BUILD_BENCHMARKS "Build the benchmarks (bench/)" ON)
+option(AQUASIM_BUILD_FUZZERS "Build the libFuzzer targets (fuzz/, clang only)" OFF)
 
 include(cmake/RequireDebianPackage.cmake)
 aquasim_require_package(Eigen3 libeigen3-dev CONFIG)
@@ -40,6 +41,13 @@ add_custom_target(aquasim_version
   COMMENT "Recording aquasim version and git revision")
 
 add_subdirectory(src)
+
+if(AQUASIM_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "AQUASIM_BUILD_FUZZERS needs clang (apt-get install clang libclang-rt-14-dev)")
+  endif()
+  add_subdirectory(fuzz)
+endif()
 
 if(AQUASIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -8,7 +8,7 @@ AQUASIM := $(BUILD)/src/aquasim
 DEMO    ?= experiments/thesis/fig6_5b.yaml
 DEMO_NAME := $(basename $(notdir $(DEMO)))
 
-.PHONY: all demo test check sanitizers tsan build configure bootstrap schema format clean figures thesis-figures \
+.PHONY: all demo test check sanitizers tsan fuzz build configure bootstrap schema format clean figures thesis-figures \
         reproduction studies study-figures
 
 # Every thesis experiment -> results/NAME.h5 -> figures/NAME.png (the
@@ -144,5 +144,22 @@ tsan: bootstrap
 	@tmp=$$(mktemp -d) && TSAN_OPTIONS=halt_on_error=1 $(TSAN_BUILD)/src/aquasim run \
 	  experiments/thesis/fig6_3.yaml -o $$tmp/tsan.h5 -j 2 -q && rm -rf $$tmp && echo "tsan: no reports"
 
+# libFuzzer on the experiment loader and sweep expansion for FUZZ_SECONDS
+# (clang; seeds: every experiment and bad input). A crash stops with exit 1
+# and leaves the reproducer in $(FUZZ_BUILD)/.
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_FLAGS := -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+fuzz:
+	@AQUASIM_EXTRA_PACKAGES="clang libclang-rt-14-dev" scripts/bootstrap.sh
+	@CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DAQUASIM_BUILD_TESTS=OFF -DAQUASIM_BUILD_BENCHMARKS=OFF -DAQUASIM_BUILD_FUZZERS=ON \
+	  -DCMAKE_CXX_FLAGS="$(FUZZ_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
+	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target aquasim_fuzz_experiment
+	@rm -rf $(FUZZ_BUILD)/corpus && mkdir -p $(FUZZ_BUILD)/corpus && \
+	  cp $$(find experiments tests/data/bad -name '*.yaml') $(FUZZ_BUILD)/corpus/
+	cd $(FUZZ_BUILD) && ./fuzz/aquasim_fuzz_experiment -max_total_time=$(FUZZ_SECONDS) \
+	  -max_len=4096 -timeout=30 -rss_limit_mb=4096 corpus
+
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD) $(FUZZ_BUILD)

@@ -11,6 +11,12 @@ packages=(
   python3 python3-h5py python3-numpy python3-matplotlib python3-jsonschema python3-yaml
 )
 
+# Extra packages for optional targets (make fuzz: clang and its runtime).
+if [ -n "${AQUASIM_EXTRA_PACKAGES:-}" ]; then
+  read -r -a extra <<< "$AQUASIM_EXTRA_PACKAGES"
+  packages+=("${extra[@]}")
+fi
+
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
