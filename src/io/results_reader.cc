@@ -4,45 +4,17 @@
 #include <filesystem>
 
 #include "io/hdf5_handle.h"
+#include "io/results_file.h"
 #include "io/results_layout.h"
 
 namespace aquasim::io {
 namespace {
 
-// A string attribute, or "" when absent.
 std::string StringAttribute(hid_t object, const char* name) {
-  if (H5Aexists(object, name) <= 0) return "";
-  const H5Handle attribute(H5Aopen(object, name, H5P_DEFAULT), H5Aclose);
-  const H5Handle type = VariableString();
-  char* value = nullptr;
-  if (H5Aread(attribute.get(), type.get(), &value) < 0 || value == nullptr) {
-    return "";
-  }
-  std::string text(value);
-  H5free_memory(value);
-  return text;
+  return ReadStringAttribute(object, name);
 }
 
-std::string StringDataset(hid_t file, const char* name) {
-  const H5Handle dataset(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose);
-  if (!dataset.valid()) return "";
-  const H5Handle type = VariableString();
-  char* value = nullptr;
-  if (H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &value) < 0 ||
-      value == nullptr) {
-    return "";
-  }
-  std::string text(value);
-  H5free_memory(value);
-  return text;
-}
-
-hsize_t Length(hid_t dataset) {
-  const H5Handle space(H5Dget_space(dataset), H5Sclose);
-  hsize_t dims[2] = {0, 0};
-  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
-  return dims[0];
-}
+hsize_t Length(hid_t dataset) { return DatasetLength(dataset); }
 
 // Every column of table `name` (absent: an empty table).
 Table ReadCompoundTable(hid_t file, const char* name, const std::string& path) {
@@ -107,44 +79,20 @@ const TableColumn* Table::Find(const std::string& column) const {
 void SilenceHdf5Errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
 ResultsSummary ReadResultsSummary(const std::string& path) {
-  SilenceHdf5Errors();
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) {
-    throw IoError(path + ": no such results file");
-  }
-  if (H5Fis_hdf5(path.c_str()) <= 0) {
-    throw IoError(path + ": not an HDF5 file (or truncated)");
-  }
-  const H5Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-  if (!file.valid()) throw IoError(path + ": cannot open (corrupted?)");
-  const hid_t f = file.get();
-
-  // Identity and layout version.
-  if (StringAttribute(f, "format") != kFormatName) {
-    throw IoError(path + ": an HDF5 file, but not an aquasim results file");
-  }
+  OpenResults results = OpenResultsFile(path);
+  const hid_t f = results.file.get();
+  const ResultsIdentity& id = results.identity;
   ResultsSummary summary;
-  {
-    const H5Handle attribute(H5Aopen(f, "layout_version", H5P_DEFAULT), H5Aclose);
-    CheckH5(H5Aread(CheckH5(attribute.get(), path, "layout_version open"), H5T_NATIVE_INT,
-                    &summary.layout_version),
-            path, "layout_version read");
-  }
-  if (summary.layout_version != kLayoutVersion) {
-    throw IoError(path + ": results layout version " + std::to_string(summary.layout_version) +
-                  ", this aquasim reads version " + std::to_string(kLayoutVersion));
-  }
-  summary.program_version = StringAttribute(f, "program_version");
-  summary.git_revision = StringAttribute(f, "git_revision");
-  summary.command_line = StringAttribute(f, "command_line");
-  summary.created_utc = StringAttribute(f, "created_utc");
-  {
-    const H5Handle group(H5Gopen2(f, "experiment", H5P_DEFAULT), H5Gclose);
-    CheckH5(group.get(), path, "/experiment open");
-    summary.experiment_name = StringAttribute(group.get(), "name");
-    summary.source_path = StringAttribute(group.get(), "source_path");
-  }
-  summary.resolved_text = StringDataset(f, "experiment/resolved");
+  summary.layout_version = id.layout_version;
+  summary.program_version = id.program_version;
+  summary.git_revision = id.git_revision;
+  summary.command_line = id.command_line;
+  summary.created_utc = id.created_utc;
+  summary.experiment_name = id.experiment_name;
+  summary.source_path = id.source_path;
+  summary.resolved_text = id.resolved_text;
+  summary.total_runs = id.total_runs;
+  summary.shard = id.shard;
 
   // The run table and wall times.
   const Table runs = ReadCompoundTable(f, "runs", path);

@@ -60,6 +60,8 @@ struct ResultsSummary {
   std::string experiment_name;
   std::string source_path;
   std::string resolved_text;
+  std::uint64_t total_runs = 0;
+  std::string shard;
   std::vector<RunSummary> runs;
   std::vector<SignalSummary> signals;
   std::vector<EventSummary> events;

@@ -275,7 +275,7 @@ class CommandLine(unittest.TestCase):
             data = f.read()
         with open(truncated, "wb") as f:
             f.write(data[: len(data) // 2])
-        for path, fragment in ((truncated, "cannot open (corrupted?)"),
+        for path, fragment in ((truncated, "cannot be opened as HDF5 (truncated or corrupted)"),
                                (text_file, "not an HDF5 file"),
                                (foreign, "not an aquasim results file"),
                                (future, "layout version 99"),
@@ -286,7 +286,7 @@ class CommandLine(unittest.TestCase):
                 self.assertIn(fragment, result.stderr)
 
     def test_every_subcommand_has_teaching_help(self):
-        for sub in ("run", "validate", "schema", "info"):
+        for sub in ("run", "validate", "schema", "info", "merge", "plan"):
             with self.subTest(sub=sub):
                 result = aquasim(sub, "--help")
                 self.assertEqual(result.returncode, 0)

@@ -1,0 +1,155 @@
+// Results file identity checks (see results_file.h).
+#include "io/results_file.h"
+
+#include <filesystem>
+
+#include "io/results_layout.h"
+
+namespace aquasim::io {
+
+std::string ReadStringAttribute(hid_t object, const char* name) {
+  if (H5Aexists(object, name) <= 0) return "";
+  const H5Handle attribute(H5Aopen(object, name, H5P_DEFAULT), H5Aclose);
+  const H5Handle stored(H5Aget_type(attribute.get()), H5Tclose);
+  if (H5Tget_class(stored.get()) != H5T_STRING || H5Tis_variable_str(stored.get()) <= 0) {
+    return "";
+  }
+  const H5Handle type = VariableString();
+  char* value = nullptr;
+  if (H5Aread(attribute.get(), type.get(), &value) < 0 || value == nullptr) return "";
+  std::string text(value);
+  H5free_memory(value);
+  return text;
+}
+
+std::string ReadStringDataset(hid_t parent, const char* name) {
+  if (H5Lexists(parent, name, H5P_DEFAULT) <= 0) return "";
+  const H5Handle dataset(H5Dopen2(parent, name, H5P_DEFAULT), H5Dclose);
+  if (!dataset.valid()) return "";
+  const H5Handle type = VariableString();
+  char* value = nullptr;
+  if (H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &value) < 0 ||
+      value == nullptr) {
+    return "";
+  }
+  std::string text(value);
+  H5free_memory(value);
+  return text;
+}
+
+hsize_t DatasetLength(hid_t dataset) {
+  const H5Handle space(H5Dget_space(dataset), H5Sclose);
+  if (H5Sget_simple_extent_ndims(space.get()) < 1) return 0;
+  hsize_t dims[2] = {0, 0};
+  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  return dims[0];
+}
+
+OpenResults OpenResultsFile(const std::string& path) {
+  SilenceHdf5Errors();
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) throw IoError(path + ": no such results file");
+  if (!std::filesystem::is_regular_file(path, error)) {
+    throw IoError(path + ": not a results file (not a regular file)");
+  }
+  if (H5Fis_hdf5(path.c_str()) <= 0) {
+    throw IoError(path + ": not an HDF5 file, or truncated (no HDF5 signature)");
+  }
+  OpenResults results;
+  results.file = H5Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!results.file.valid()) {
+    throw IoError(path + ": cannot be opened as HDF5 (truncated or corrupted)");
+  }
+  const hid_t f = results.file.get();
+  ResultsIdentity& id = results.identity;
+  if (ReadStringAttribute(f, "format") != kFormatName) {
+    throw IoError(path + ": an HDF5 file, but not an aquasim results file (no format=\"" +
+                  kFormatName + "\" attribute)");
+  }
+  if (H5Aexists(f, "layout_version") <= 0) {
+    throw IoError(path + ": an aquasim results file without a layout_version (corrupted)");
+  }
+  {
+    const H5Handle attribute(H5Aopen(f, "layout_version", H5P_DEFAULT), H5Aclose);
+    CheckH5(H5Aread(CheckH5(attribute.get(), path, "layout_version open"), H5T_NATIVE_INT,
+                    &id.layout_version),
+            path, "layout_version read");
+  }
+  if (id.layout_version > kLayoutVersion) {
+    throw IoError(path + ": results layout version " + std::to_string(id.layout_version) +
+                  " was written by a newer aquasim (" + ReadStringAttribute(f, "program_version") +
+                  "); this aquasim reads layout " + std::to_string(kLayoutVersion) +
+                  ": upgrade aquasim to read it");
+  }
+  if (id.layout_version < 1) {
+    throw IoError(path + ": results layout version " + std::to_string(id.layout_version) +
+                  " is not a layout aquasim ever wrote (corrupted?)");
+  }
+  id.program_version = ReadStringAttribute(f, "program_version");
+  id.git_revision = ReadStringAttribute(f, "git_revision");
+  id.command_line = ReadStringAttribute(f, "command_line");
+  id.created_utc = ReadStringAttribute(f, "created_utc");
+  id.shard = ReadStringAttribute(f, "shard");
+  if (H5Aexists(f, "total_runs") > 0) {
+    const H5Handle attribute(H5Aopen(f, "total_runs", H5P_DEFAULT), H5Aclose);
+    unsigned long long total = 0;
+    CheckH5(H5Aread(attribute.get(), H5T_NATIVE_ULLONG, &total), path, "total_runs read");
+    id.total_runs = total;
+  }
+  if (H5Lexists(f, "experiment", H5P_DEFAULT) <= 0) {
+    throw IoError(path + ": an aquasim results file without /experiment (corrupted)");
+  }
+  const H5Handle group(H5Gopen2(f, "experiment", H5P_DEFAULT), H5Gclose);
+  CheckH5(group.get(), path, "/experiment open");
+  id.experiment_name = ReadStringAttribute(group.get(), "name");
+  id.source_path = ReadStringAttribute(group.get(), "source_path");
+  id.source_text = ReadStringDataset(group.get(), "source");
+  id.merged_text = ReadStringDataset(group.get(), "merged");
+  id.resolved_text = ReadStringDataset(group.get(), "resolved");
+  for (const char* required : {"runs", "metrics", "events", "time", "signals", "timing"}) {
+    if (H5Lexists(f, required, H5P_DEFAULT) <= 0) {
+      throw IoError(path + ": an aquasim results file without /" + required + " (corrupted)");
+    }
+  }
+  return results;
+}
+
+std::vector<std::uint64_t> ReadRunIndices(hid_t file, const std::string& path) {
+  const H5Handle dataset(H5Dopen2(file, "runs", H5P_DEFAULT), H5Dclose);
+  CheckH5(dataset.get(), path, "/runs open");
+  const hsize_t rows = DatasetLength(dataset.get());
+  const H5Handle memory(H5Tcreate(H5T_COMPOUND, sizeof(std::uint64_t)), H5Tclose);
+  H5Tinsert(memory.get(), "index", 0, H5T_NATIVE_UINT64);
+  std::vector<std::uint64_t> indices(rows);
+  if (rows > 0) {
+    if (H5Dread(dataset.get(), memory.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, indices.data()) < 0) {
+      throw IoError(path + ": /runs cannot be read (corrupted)");
+    }
+  }
+  return indices;
+}
+
+StatusCounts ReadStatusCounts(hid_t file, const std::string& path) {
+  const H5Handle dataset(H5Dopen2(file, "runs", H5P_DEFAULT), H5Dclose);
+  CheckH5(dataset.get(), path, "/runs open");
+  const hsize_t rows = DatasetLength(dataset.get());
+  const H5Handle text = VariableString();
+  const H5Handle memory(H5Tcreate(H5T_COMPOUND, sizeof(char*)), H5Tclose);
+  H5Tinsert(memory.get(), "status", 0, text.get());
+  std::vector<char*> values(rows, nullptr);
+  if (rows > 0 &&
+      H5Dread(dataset.get(), memory.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0) {
+    throw IoError(path + ": /runs cannot be read (corrupted)");
+  }
+  StatusCounts counts;
+  for (char* value : values) {
+    const std::string status = value != nullptr ? value : "";
+    if (status == "ok") ++counts.ok;
+    if (status == "failed") ++counts.failed;
+    if (status == "incomplete") ++counts.incomplete;
+    H5free_memory(value);
+  }
+  return counts;
+}
+
+}  // namespace aquasim::io

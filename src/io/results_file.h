@@ -1,0 +1,57 @@
+// Opens an existing results file and checks what it is before anything reads
+// it (`info`, `merge`, `run --resume`): a missing, truncated or corrupted
+// file, an HDF5 file that aquasim did not write, and a file of a layout
+// version this program does not read are refused with an IoError saying
+// which. Also reads the identity that decides whether two files can be
+// merged (same experiment, same program) and which runs a file holds.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "io/hdf5_handle.h"
+
+namespace aquasim::io {
+
+struct ResultsIdentity {
+  int layout_version = 0;
+  std::string program_version;
+  std::string git_revision;
+  std::string command_line;
+  std::string created_utc;
+  std::uint64_t total_runs = 0;  // runs of the whole sweep
+  std::string shard;             // "K/N", or empty
+  std::string experiment_name;
+  std::string source_path;
+  std::string source_text;
+  std::string merged_text;
+  std::string resolved_text;
+};
+
+// An open results file with its identity checked.
+struct OpenResults {
+  H5Handle file;
+  ResultsIdentity identity;
+};
+
+OpenResults OpenResultsFile(const std::string& path);
+
+// A string attribute or scalar string dataset, or "" when absent.
+std::string ReadStringAttribute(hid_t object, const char* name);
+std::string ReadStringDataset(hid_t parent, const char* name);
+// First dimension of a dataset.
+hsize_t DatasetLength(hid_t dataset);
+
+// The run indices (/runs/index) a file holds, in its row order.
+std::vector<std::uint64_t> ReadRunIndices(hid_t file, const std::string& path);
+
+// How many runs of a file have each status.
+struct StatusCounts {
+  std::uint64_t ok = 0;
+  std::uint64_t failed = 0;
+  std::uint64_t incomplete = 0;
+};
+StatusCounts ReadStatusCounts(hid_t file, const std::string& path);
+
+}  // namespace aquasim::io
