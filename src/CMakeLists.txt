@@ -15,6 +15,8 @@ add_library(aquasim_core STATIC
   integrators/cvode_integrator.cc
   integrators/explicit_euler.cc
   io/chunk_encoder.cc
+  io/results_file.cc
+  io/results_merge.cc
   io/results_reader.cc
   io/results_writer.cc
   models/hexapod/hexapod.cc
@@ -25,8 +27,12 @@ add_library(aquasim_core STATIC
   models/joint_actuator/joint_actuator_metrics.cc
   models/joint_actuator/joint_actuator_params.cc
   models/joint_actuator/joint_command_sequencer.cc
+  runner/interrupt.cc
   runner/progress.cc
+  runner/results_header.cc
   runner/run_experiment.cc
+  runner/run_journal.cc
+  runner/shard.cc
   runner/sweep_runner.cc
   sim/simulator.cc
   ${AQUASIM_GENERATED_DIR}/build_info.cc
@@ -46,5 +52,6 @@ add_executable(aquasim
   cli/validate_command.cc
   cli/schema_command.cc
   cli/info_command.cc
+  cli/merge_command.cc
 )
 target_link_libraries(aquasim PRIVATE aquasim_core CLI11::CLI11)

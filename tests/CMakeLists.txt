@@ -16,6 +16,7 @@ add_executable(aquasim_unit_tests
   unit/joint_actuator_test.cc
   unit/joint_command_test.cc
   unit/metrics_test.cc
+  unit/shard_test.cc
   unit/sweep_runner_test.cc
   unit/sweep_test.cc
   unit/yaml_reader_test.cc
@@ -37,7 +38,7 @@ if(NOT find_python_rc EQUAL 0)
 endif()
 message(STATUS "Python for analysis and CLI tests: ${AQUASIM_PYTHON}")
 
-foreach(suite cli sweep bad_inputs schema analysis reproduction)
+foreach(suite cli sweep bad_inputs schema analysis reproduction scale_out)
   add_test(NAME cli.${suite}
            COMMAND ${AQUASIM_PYTHON} -m unittest -v test_${suite}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cli)

@@ -88,7 +88,12 @@ void PrintSummary(const io::ResultsSummary& s, const std::string& path, bool sho
     std::printf("%s%d %s", first ? "" : ", ", count, status.c_str());
     first = false;
   }
-  std::printf(")\n");
+  std::printf(")");
+  if (!s.shard.empty()) {
+    std::printf(", shard %s of a %llu-run sweep", s.shard.c_str(),
+                static_cast<unsigned long long>(s.total_runs));
+  }
+  std::printf("\n");
   std::printf("  %6s  %-16s  %-10s  %8s  %10s  %10s  %9s  %s\n", "index", "id", "status", "samples",
               "end [s]", "steps", "wall [s]", "message");
   for (const auto& run : s.runs) {

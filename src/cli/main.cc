@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
   aquasim::cli::AddValidateCommand(app, exit_code);
   aquasim::cli::AddSchemaCommand(app, exit_code);
   aquasim::cli::AddInfoCommand(app, exit_code);
+  aquasim::cli::AddMergeCommand(app, exit_code, command_line);
 
   try {
     app.parse(argc, argv);

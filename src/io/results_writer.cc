@@ -92,6 +92,22 @@ void AppendableTable::Append(const void* rows, hsize_t count) {
   if (pending_rows_ >= chunk_) Flush();
 }
 
+void AppendableTable::AppendAs(hid_t memory_type, const void* rows, hsize_t count) {
+  Flush();
+  if (count == 0) return;
+  const hsize_t new_size[1] = {rows_ + count};
+  CheckH5(H5Dset_extent(dataset_.get(), new_size), file_, "table extend");
+  const H5Handle file_space(H5Dget_space(dataset_.get()), H5Sclose);
+  const hsize_t start[1] = {rows_};
+  const hsize_t counts[1] = {count};
+  H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, counts, nullptr);
+  const H5Handle memory_space(H5Screate_simple(1, counts, nullptr), H5Sclose);
+  CheckH5(H5Dwrite(dataset_.get(), memory_type, memory_space.get(), file_space.get(), H5P_DEFAULT,
+                   rows),
+          file_, "table write");
+  rows_ += count;
+}
+
 void AppendableTable::Close() {
   if (dataset_.valid()) Flush();
   dataset_.Reset();
@@ -117,11 +133,29 @@ void AppendableTable::Flush() {
   kept_.clear();
 }
 
+std::size_t ChunkSamples(std::size_t max_samples) {
+  return std::min<std::size_t>(std::max<std::size_t>(max_samples, 1), 1u << 16);
+}
+
+RunEncoder::RunEncoder(const ResultsHeader& header)
+    : chunk_samples_(ChunkSamples(header.max_samples)), compression_(header.compression) {}
+
+void RunEncoder::Encode(RunRecord& record) const {
+  // The chunk bytes are the file's (little-endian doubles): on other hosts,
+  // and without compression, HDF5 converts and stores them itself.
+  if (compression_ == 0 || std::endian::native != std::endian::little) return;
+  const ChunkEncoder encoder(chunk_samples_, compression_);
+  record.encoded.clear();
+  for (std::vector<double>& column : record.result.columns) {
+    record.encoded.push_back(encoder.Encode(column));
+    std::vector<double>().swap(column);
+  }
+}
+
 ResultsWriter::ResultsWriter(std::string final_path, const ResultsHeader& header)
     : final_path_(std::move(final_path)),
       max_samples_(header.max_samples),
-      chunk_samples_(std::min<std::size_t>(std::max<std::size_t>(header.max_samples, 1), 1u << 16)),
-      compression_(header.compression),
+      run_count_(header.run_count),
       swept_keys_(header.swept_keys),
       run_metric_count_(header.metrics.run.size()),
       item_metric_count_(header.metrics.item.size()) {
@@ -191,6 +225,17 @@ void ResultsWriter::WriteHeader(const ResultsHeader& header) {
   WriteStringAttribute(file, "git_revision", GitRevision());
   WriteStringAttribute(file, "command_line", header.command_line);
   WriteStringAttribute(file, "created_utc", UtcNow());
+  {
+    const H5Handle scalar(H5Screate(H5S_SCALAR), H5Sclose);
+    H5Handle attribute(
+        H5Acreate2(file, "total_runs", H5T_STD_U64LE, scalar.get(), H5P_DEFAULT, H5P_DEFAULT),
+        H5Aclose);
+    const std::uint64_t total = header.total_runs;
+    CheckH5(H5Awrite(CheckH5(attribute.get(), final_path_, "attribute create"), H5T_NATIVE_UINT64,
+                     &total),
+            final_path_, "attribute write");
+  }
+  if (!header.shard.empty()) WriteStringAttribute(file, "shard", header.shard);
 
   // The experiment as given, merged, and resolved.
   const H5Handle group_plist = NoTimesPlist(H5P_GROUP_CREATE);
@@ -307,7 +352,7 @@ void ResultsWriter::CreateSignals(const ResultsHeader& header) {
   CheckH5(signals.get(), final_path_, "group create");
   const hsize_t dims[2] = {static_cast<hsize_t>(header.run_count),
                            static_cast<hsize_t>(header.max_samples)};
-  const hsize_t chunk[2] = {1, static_cast<hsize_t>(chunk_samples_)};
+  const hsize_t chunk[2] = {1, static_cast<hsize_t>(ChunkSamples(header.max_samples))};
   const H5Handle space(H5Screate_simple(2, dims, nullptr), H5Sclose);
   const H5Handle plist = NoTimesPlist(H5P_DATASET_CREATE);
   H5Pset_chunk(plist.get(), 2, chunk);
@@ -325,19 +370,41 @@ void ResultsWriter::CreateSignals(const ResultsHeader& header) {
     WriteStringAttribute(dataset.get(), "unit", channel.unit);
     WriteStringAttribute(dataset.get(), "description", channel.description);
     signals_.push_back(std::move(dataset));
+    signal_names_.push_back(channel.name);
   }
 }
 
-void ResultsWriter::Encode(RunRecord& record) const {
-  // The chunk bytes are the file's (little-endian doubles): on other hosts,
-  // and without compression, HDF5 converts and stores them itself.
-  if (compression_ == 0 || std::endian::native != std::endian::little) return;
-  const ChunkEncoder encoder(chunk_samples_, compression_);
-  record.encoded.clear();
-  for (std::vector<double>& column : record.result.columns) {
-    record.encoded.push_back(encoder.Encode(column));
-    std::vector<double>().swap(column);
+AppendableTable& ResultsWriter::TableOf(ResultsTable table) {
+  switch (table) {
+    case ResultsTable::kRuns:
+      return runs_;
+    case ResultsTable::kEvents:
+      return events_;
+    case ResultsTable::kWallTime:
+      return wall_time_;
+    case ResultsTable::kParameters:
+      return parameters_;
+    case ResultsTable::kMetrics:
+      return metrics_;
+    case ResultsTable::kItemMetrics:
+      return item_metrics_;
   }
+  AQUASIM_DEMAND(false);
+  return runs_;
+}
+
+void ResultsWriter::AppendRows(ResultsTable table, hid_t memory_type, const void* rows,
+                               hsize_t count) {
+  TableOf(table).AppendAs(memory_type, rows, count);
+}
+
+void ResultsWriter::WriteSignalChunk(std::size_t signal, hsize_t row, hsize_t first_sample,
+                                     std::uint32_t filter_mask, const void* bytes,
+                                     std::size_t size) {
+  AQUASIM_DEMAND(signal < signals_.size() && row < run_count_);
+  const hsize_t offset[2] = {row, first_sample};
+  CheckH5(H5Dwrite_chunk(signals_[signal].get(), H5P_DEFAULT, filter_mask, offset, size, bytes),
+          final_path_, "signal chunk write");
 }
 
 void ResultsWriter::WriteRun(const RunRecord& record) {
@@ -346,6 +413,8 @@ void ResultsWriter::WriteRun(const RunRecord& record) {
   AQUASIM_DEMAND(result.samples <= max_samples_);
   AQUASIM_DEMAND(record.swept_values.size() == swept_keys_.size());
   AQUASIM_DEMAND(result.metrics.run.size() == run_metric_count_);
+  AQUASIM_DEMAND(rows_written_ < run_count_);
+  const hsize_t file_row = rows_written_++;
 
   // The run table, wall time and swept parameters.
   const integrators::IntegratorStats& stats = result.stats;
@@ -416,7 +485,7 @@ void ResultsWriter::WriteRun(const RunRecord& record) {
     AQUASIM_DEMAND(record.encoded.size() == signals_.size());
     for (std::size_t c = 0; c < signals_.size(); ++c) {
       for (const EncodedChunk& chunk : record.encoded[c]) {
-        const hsize_t offset[2] = {record.index, chunk.first_sample};
+        const hsize_t offset[2] = {file_row, chunk.first_sample};
         CheckH5(H5Dwrite_chunk(signals_[c].get(), H5P_DEFAULT, 0, offset, chunk.bytes.size(),
                                chunk.bytes.data()),
                 final_path_, "signal chunk write");
@@ -425,7 +494,7 @@ void ResultsWriter::WriteRun(const RunRecord& record) {
     return;
   }
   if (result.samples == 0) return;
-  const hsize_t start[2] = {record.index, 0};
+  const hsize_t start[2] = {file_row, 0};
   const hsize_t count[2] = {1, result.samples};
   const H5Handle memory_space(H5Screate_simple(2, count, nullptr), H5Sclose);
   for (std::size_t c = 0; c < signals_.size(); ++c) {
@@ -438,6 +507,13 @@ void ResultsWriter::WriteRun(const RunRecord& record) {
 }
 
 void ResultsWriter::Commit() {
+  // A file cut short (an interrupted batch) keeps only the rows it has.
+  if (rows_written_ < run_count_) {
+    const hsize_t dims[2] = {rows_written_, max_samples_};
+    for (const H5Handle& signal : signals_) {
+      CheckH5(H5Dset_extent(signal.get(), dims), final_path_, "signal resize");
+    }
+  }
   // Close everything so the file is complete on disk before it is renamed.
   signals_.clear();
   for (AppendableTable* table :

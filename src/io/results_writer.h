@@ -27,7 +27,9 @@ struct ResultsHeader {
   std::vector<sim::Channel> channels;
   std::vector<config::SweptKey> swept_keys;
   sim::MetricsLayout metrics;
-  std::size_t run_count = 1;
+  std::size_t run_count = 1;     // runs in this file
+  std::uint64_t total_runs = 1;  // runs of the whole sweep
+  std::string shard;             // "K/N" for a shard's file, else empty
   std::size_t max_samples = 0;
   double sample_period = 0.0;  // [s]
   int compression = 1;
@@ -40,10 +42,28 @@ struct RunRecord {
   std::uint64_t seed = 0;
   std::vector<std::string> swept_values;  // one per header.swept_keys
   sim::RunResult result;
-  // Filled by ResultsWriter::Encode (on a worker thread): each signal's
+  // Filled by RunEncoder::Encode (on a worker thread): each signal's
   // chunks, compressed; the raw result.columns are then released.
   std::vector<std::vector<EncodedChunk>> encoded;
 };
+
+// Samples per stored chunk of a signal row.
+std::size_t ChunkSamples(std::size_t max_samples);
+
+// Compresses a run's signals into the chunks the writer stores as they are.
+// Depends only on the header's fixed settings, so worker threads share one.
+class RunEncoder {
+ public:
+  explicit RunEncoder(const ResultsHeader& header);
+  void Encode(RunRecord& record) const;
+
+ private:
+  std::size_t chunk_samples_;
+  int compression_;
+};
+
+// The tables of a results file, for copying rows between files (merge).
+enum class ResultsTable { kRuns, kEvents, kWallTime, kParameters, kMetrics, kItemMetrics };
 
 // A 1-D extendible table of fixed-size rows. Rows are buffered and stored
 // a chunk at a time (an HDF5 append costs about as much for one row as for
@@ -58,6 +78,8 @@ class AppendableTable {
   void Append(const void* rows, hsize_t count);
   // Stores the buffered rows.
   void Flush();
+  // Stores `count` rows given in `memory_type` (converted by HDF5) now.
+  void AppendAs(hid_t memory_type, const void* rows, hsize_t count);
   hid_t dataset() const { return dataset_.get(); }
   // Flushes and closes.
   void Close();
@@ -81,12 +103,23 @@ class ResultsWriter {
   ResultsWriter& operator=(const ResultsWriter&) = delete;
   ~ResultsWriter();
 
-  // Compresses a run's signals for WriteRun; thread-safe (reads only the
-  // writer's fixed settings), so workers call it in parallel.
-  void Encode(RunRecord& record) const;
+  // Appends a run (the next row of the file).
   void WriteRun(const RunRecord& record);
-  // Closes the file and moves it to the final path.
+  // Closes the file and moves it to the final path. A file that received
+  // fewer runs than the header announced is cut to the runs it has.
   void Commit();
+
+  // Row-level copying from another results file of the same experiment
+  // (merge): `count` rows of `table` in `memory_type`, stored as they are;
+  // one stored chunk of signal `signal` at the file's row `row`; and the
+  // number of runs so copied.
+  void AppendRows(ResultsTable table, hid_t memory_type, const void* rows, hsize_t count);
+  void WriteSignalChunk(std::size_t signal, hsize_t row, hsize_t first_sample,
+                        std::uint32_t filter_mask, const void* bytes, std::size_t size);
+  void AddCopiedRuns(std::size_t count) { rows_written_ += count; }
+  std::size_t rows_written() const { return rows_written_; }
+  // The signal datasets' names, in the file's order.
+  const std::vector<std::string>& signal_names() const { return signal_names_; }
 
  private:
   void WriteHeader(const ResultsHeader& header);
@@ -94,13 +127,14 @@ class ResultsWriter {
   void WriteStringDataset(hid_t parent, const char* key, const std::string& value);
   void CreateTables(const ResultsHeader& header);
   void CreateSignals(const ResultsHeader& header);
+  AppendableTable& TableOf(ResultsTable table);
 
   std::string final_path_;
   std::string temp_path_;
   bool committed_ = false;
   std::size_t max_samples_ = 0;
-  std::size_t chunk_samples_ = 0;
-  int compression_ = 0;
+  std::size_t run_count_ = 0;
+  std::size_t rows_written_ = 0;
   std::vector<config::SweptKey> swept_keys_;
   std::size_t run_metric_count_ = 0;
   std::size_t item_metric_count_ = 0;
@@ -113,6 +147,7 @@ class ResultsWriter {
   AppendableTable metrics_;
   AppendableTable item_metrics_;
   std::vector<H5Handle> signals_;
+  std::vector<std::string> signal_names_;
 };
 
 }  // namespace aquasim::io

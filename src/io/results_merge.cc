@@ -1,0 +1,246 @@
+// Results merge (see results_merge.h).
+#include "io/results_merge.h"
+
+#include <algorithm>
+#include <map>
+
+#include "common/errors.h"
+
+namespace aquasim::io {
+namespace {
+
+// Rows read and written per block when copying a table.
+constexpr hsize_t kBlockRows = 4096;
+
+InputError PartError(const std::string& path, const std::string& message) {
+  return InputError(SourceLocation{path, 0, 0}, "", message);
+}
+
+// What must be equal for two files to be parts of one sweep.
+void CheckSameSweep(const ResultsPart& reference, const ResultsPart& part) {
+  const ResultsIdentity& a = reference.identity;
+  const ResultsIdentity& b = part.identity;
+  const auto differs = [&](const std::string& what) {
+    return PartError(part.path, "cannot be merged with " + reference.path + ": " + what);
+  };
+  if (a.program_version != b.program_version || a.git_revision != b.git_revision) {
+    throw differs("written by aquasim " + b.program_version + " (" + b.git_revision +
+                  "), the other by " + a.program_version + " (" + a.git_revision + ")");
+  }
+  if (a.layout_version != b.layout_version) throw differs("a different results layout");
+  if (a.merged_text != b.merged_text || a.resolved_text != b.resolved_text) {
+    throw differs("it comes from a different experiment (or other --set values)");
+  }
+  if (a.total_runs != b.total_runs) {
+    throw differs("its sweep has " + std::to_string(b.total_runs) + " runs, the other's " +
+                  std::to_string(a.total_runs));
+  }
+}
+
+// The file-side compound (or atomic) type of a table, as native memory.
+H5Handle NativeType(hid_t dataset) {
+  const H5Handle stored(H5Dget_type(dataset), H5Tclose);
+  return H5Handle(H5Tget_native_type(stored.get(), H5T_DIR_DEFAULT), H5Tclose);
+}
+
+void CopyTable(hid_t input, const char* name, const std::string& path, ResultsTable table,
+               ResultsWriter& writer) {
+  if (H5Lexists(input, name, H5P_DEFAULT) <= 0) return;
+  const H5Handle dataset(H5Dopen2(input, name, H5P_DEFAULT), H5Dclose);
+  CheckH5(dataset.get(), path, "table open");
+  const H5Handle memory = NativeType(dataset.get());
+  const std::size_t row_size = H5Tget_size(memory.get());
+  const hsize_t rows = DatasetLength(dataset.get());
+  std::vector<unsigned char> buffer;
+  const H5Handle file_space(H5Dget_space(dataset.get()), H5Sclose);
+  for (hsize_t first = 0; first < rows; first += kBlockRows) {
+    const hsize_t count = std::min(kBlockRows, rows - first);
+    buffer.assign(count * row_size, 0);
+    H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, &first, nullptr, &count, nullptr);
+    const H5Handle memory_space(H5Screate_simple(1, &count, nullptr), H5Sclose);
+    if (H5Dread(dataset.get(), memory.get(), memory_space.get(), file_space.get(), H5P_DEFAULT,
+                buffer.data()) < 0) {
+      throw IoError(path + ": /" + name + " cannot be read (corrupted)");
+    }
+    writer.AppendRows(table, memory.get(), buffer.data(), count);
+    H5Dvlen_reclaim(memory.get(), memory_space.get(), H5P_DEFAULT, buffer.data());
+  }
+}
+
+}  // namespace
+
+std::string DescribeRanges(const std::vector<std::uint64_t>& sorted, std::size_t limit) {
+  std::string text;
+  std::size_t ranges = 0;
+  for (std::size_t i = 0; i < sorted.size();) {
+    std::size_t j = i;
+    while (j + 1 < sorted.size() && sorted[j + 1] == sorted[j] + 1) ++j;
+    if (ranges == limit) return text + ", ...";
+    if (ranges > 0) text += ", ";
+    text += std::to_string(sorted[i]);
+    if (j > i) text.append("-").append(std::to_string(sorted[j]));
+    ++ranges;
+    i = j + 1;
+  }
+  return text;
+}
+
+ResultsPart ReadResultsPart(const std::string& path) {
+  OpenResults results = OpenResultsFile(path);
+  ResultsPart part;
+  part.path = path;
+  part.identity = results.identity;
+  part.indices = ReadRunIndices(results.file.get(), path);
+  part.statuses = ReadStatusCounts(results.file.get(), path);
+  if (!std::is_sorted(part.indices.begin(), part.indices.end()) ||
+      std::adjacent_find(part.indices.begin(), part.indices.end()) != part.indices.end()) {
+    throw IoError(path + ": its runs are not in ascending order (corrupted)");
+  }
+  return part;
+}
+
+std::vector<ResultsPart> PlanMerge(std::vector<ResultsPart> parts, std::uint64_t first,
+                                   std::uint64_t end, bool allow_missing) {
+  if (parts.empty())
+    throw InputError(SourceLocation{"cannot merge", 0, 0}, "", "no results files given");
+  for (const ResultsPart& part : parts) CheckSameSweep(parts.front(), part);
+
+  // Every index of the range exactly once.
+  std::map<std::uint64_t, std::vector<std::string>> duplicated;
+  std::vector<std::pair<std::uint64_t, const ResultsPart*>> all;
+  for (const ResultsPart& part : parts) {
+    for (const std::uint64_t index : part.indices) {
+      if (index < first || index >= end) {
+        throw PartError(part.path, "holds run " + std::to_string(index) + ", outside runs " +
+                                       std::to_string(first) + "-" + std::to_string(end - 1) +
+                                       " of this merge");
+      }
+      all.emplace_back(index, &part);
+    }
+  }
+  std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::uint64_t> missing;
+  std::vector<std::uint64_t> twice;
+  std::uint64_t expected = first;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    for (; expected < all[i].first; ++expected) missing.push_back(expected);
+    if (i > 0 && all[i].first == all[i - 1].first) {
+      if (twice.empty() || twice.back() != all[i].first) twice.push_back(all[i].first);
+      auto& files = duplicated[all[i].first];
+      if (files.empty()) files.push_back(all[i - 1].second->path);
+      files.push_back(all[i].second->path);
+    }
+    expected = all[i].first + 1;
+  }
+  for (; expected < end; ++expected) missing.push_back(expected);
+  if (!twice.empty()) {
+    const auto& files = duplicated.begin()->second;
+    std::string where;
+    for (const auto& file : files) where += (where.empty() ? "" : ", ") + file;
+    throw InputError(SourceLocation{"cannot merge", 0, 0}, "",
+                     std::to_string(twice.size()) + " run" + (twice.size() == 1 ? " is" : "s are") +
+                         " in more than one file: runs " + DescribeRanges(twice) + " (run " +
+                         std::to_string(twice.front()) + " is in " + where + ")");
+  }
+  if (!missing.empty() && !allow_missing) {
+    throw InputError(SourceLocation{"cannot merge", 0, 0}, "",
+                     std::to_string(missing.size()) + " of " + std::to_string(end - first) +
+                         " runs are missing: runs " + DescribeRanges(missing) +
+                         " (is a shard's file absent or incomplete?)");
+  }
+
+  // Parts in run order; their runs must not interleave.
+  std::sort(parts.begin(), parts.end(), [](const ResultsPart& a, const ResultsPart& b) {
+    const std::uint64_t fa = a.indices.empty() ? 0 : a.indices.front();
+    const std::uint64_t fb = b.indices.empty() ? 0 : b.indices.front();
+    return fa < fb;
+  });
+  std::vector<ResultsPart> ordered;
+  for (ResultsPart& part : parts) {
+    if (part.indices.empty()) continue;
+    if (!ordered.empty() && ordered.back().indices.back() > part.indices.front()) {
+      throw PartError(part.path, "its runs interleave with those of " + ordered.back().path +
+                                     " (merge takes files that each hold a contiguous share)");
+    }
+    ordered.push_back(std::move(part));
+  }
+  return ordered;
+}
+
+bool CopyRuns(const ResultsPart& part, ResultsWriter& writer, const std::function<bool()>& stop) {
+  OpenResults results = OpenResultsFile(part.path);
+  const hid_t f = results.file.get();
+  const std::string& path = part.path;
+  const std::size_t runs = part.indices.size();
+  const std::size_t first_row = writer.rows_written();
+
+  // The signals, chunk by chunk, as stored.
+  const H5Handle signals(H5Gopen2(f, "signals", H5P_DEFAULT), H5Gclose);
+  CheckH5(signals.get(), path, "/signals open");
+  std::vector<H5Handle> inputs;
+  hsize_t samples = 0;
+  hsize_t chunk_samples = 1;
+  for (const std::string& name : writer.signal_names()) {
+    if (H5Lexists(signals.get(), name.c_str(), H5P_DEFAULT) <= 0) {
+      throw IoError(path + ": has no signal '" + name + "' (not from this experiment?)");
+    }
+    H5Handle dataset(H5Dopen2(signals.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
+    const H5Handle space(H5Dget_space(dataset.get()), H5Sclose);
+    hsize_t dims[2] = {0, 0};
+    if (H5Sget_simple_extent_ndims(space.get()) != 2) {
+      throw IoError(path + ": /signals/" + name + " is not a [run, sample] dataset");
+    }
+    H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+    if (dims[0] != runs) {
+      throw IoError(path + ": /signals/" + name + " has " + std::to_string(dims[0]) + " rows for " +
+                    std::to_string(runs) + " runs (corrupted)");
+    }
+    samples = dims[1];
+    const H5Handle plist(H5Dget_create_plist(dataset.get()), H5Pclose);
+    hsize_t chunk[2] = {1, 1};
+    if (H5Pget_layout(plist.get()) != H5D_CHUNKED || H5Pget_chunk(plist.get(), 2, chunk) != 2) {
+      throw IoError(path + ": /signals/" + name + " is not chunked by run");
+    }
+    chunk_samples = chunk[1];
+    inputs.push_back(std::move(dataset));
+  }
+  std::vector<unsigned char> bytes;
+  for (std::size_t row = 0; row < runs; ++row) {
+    if (stop && row % 64 == 0 && stop()) return false;
+    for (std::size_t s = 0; s < inputs.size(); ++s) {
+      for (hsize_t sample = 0; sample < samples; sample += chunk_samples) {
+        const hsize_t offset[2] = {row, sample};
+        unsigned filter_mask = 0;
+        haddr_t address = HADDR_UNDEF;
+        hsize_t size = 0;
+        CheckH5(H5Dget_chunk_info_by_coord(inputs[s].get(), offset, &filter_mask, &address, &size),
+                path, "chunk lookup");
+        if (address == HADDR_UNDEF || size == 0) continue;  // never written: NaN fill
+        bytes.resize(size);
+        std::uint32_t mask = 0;
+        if (H5Dread_chunk(inputs[s].get(), H5P_DEFAULT, offset, &mask, bytes.data()) < 0) {
+          throw IoError(path + ": a chunk of /signals/" + writer.signal_names()[s] +
+                        " cannot be read (corrupted)");
+        }
+        writer.WriteSignalChunk(s, first_row + row, sample, mask, bytes.data(), bytes.size());
+      }
+    }
+  }
+
+  // The tables, which hold the global run index in every row.
+  const std::string item_table = [&] {
+    const H5Handle metrics(H5Dopen2(f, "metrics", H5P_DEFAULT), H5Dclose);
+    return ReadStringAttribute(metrics.get(), "item_table");
+  }();
+  CopyTable(f, "runs", path, ResultsTable::kRuns, writer);
+  CopyTable(f, "events", path, ResultsTable::kEvents, writer);
+  CopyTable(f, "timing/wall_time", path, ResultsTable::kWallTime, writer);
+  CopyTable(f, "parameters", path, ResultsTable::kParameters, writer);
+  CopyTable(f, "metrics", path, ResultsTable::kMetrics, writer);
+  if (!item_table.empty())
+    CopyTable(f, item_table.c_str(), path, ResultsTable::kItemMetrics, writer);
+  writer.AddCopiedRuns(runs);
+  return true;
+}
+
+}  // namespace aquasim::io
