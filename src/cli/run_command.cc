@@ -1,16 +1,27 @@
 // `aquasim run`: load an experiment, run its sweep on all cores, write the
 // results file (and, on request, a Make dependency file).
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
+#include <memory>
 #include <thread>
 
 #include "cli/commands.h"
 #include "common/errors.h"
 #include "config/experiment_loader.h"
+#include "io/results_merge.h"
 #include "io/results_writer.h"
+#include "runner/interrupt.h"
 #include "runner/progress.h"
-#include "runner/run_experiment.h"
+#include "runner/results_header.h"
+#include "runner/run_journal.h"
+#include "runner/shard.h"
 #include "runner/sweep_runner.h"
 
 namespace aquasim::cli {
@@ -24,6 +35,10 @@ struct RunOptions {
   bool allow_large = false;
   std::string depfile;
   bool quiet = false;
+  std::string shard;
+  bool resume = false;
+  bool no_checkpoint = false;
+  std::uint64_t checkpoint_every = 0;
 };
 
 // Make escapes spaces in prerequisites with a backslash.
@@ -57,6 +72,233 @@ void WriteDepfile(const std::string& depfile, const std::string& output,
   }
 }
 
+// What a run did, for the summary line and the exit code.
+struct RunOutcome {
+  std::uint64_t runs = 0;
+  std::uint64_t ok = 0;
+  std::uint64_t failed = 0;
+  std::uint64_t incomplete = 0;
+  bool interrupted = false;
+  std::uint64_t kept = 0;  // runs kept for --resume after an interrupt
+};
+
+// Everything one invocation shares: the experiment, its header, the
+// encoder the workers use, and how failures are reported.
+struct RunContext {
+  const RunOptions& options;
+  const config::Experiment& experiment;
+  io::ResultsHeader header;
+  runner::RunRange range;
+  int jobs = 1;
+};
+
+bool StopRequested() { return runner::InterruptGuard::Received() != 0; }
+
+void ReportRun(const RunContext& context, const io::RunRecord& record, bool single) {
+  const bool ok = record.result.status == sim::RunStatus::kOk;
+  if (ok && (!single || context.options.quiet)) return;
+  std::cerr << context.experiment.name() << ": run " << record.index << " (" << record.id << ") "
+            << sim::StatusName(record.result.status);
+  if (!record.result.message.empty()) std::cerr << ": " << record.result.message;
+  std::cerr << "\n";
+}
+
+// Runs `indices` and hands each finished run to `store` (in index order).
+runner::SweepCounts RunIndices(const RunContext& context, const std::vector<std::uint64_t>& indices,
+                               const std::function<void(io::RunRecord&&)>& store) {
+  const io::RunEncoder encoder(context.header);
+  runner::Progress progress(context.experiment.name(), indices.size(), context.options.quiet);
+  const bool single = context.range.size() == 1;
+  const runner::SweepCounts counts = runner::RunSweep(
+      context.experiment, indices, context.jobs,
+      [&](io::RunRecord&& record) {
+        ReportRun(context, record, single);
+        const bool ok = record.result.status == sim::RunStatus::kOk;
+        store(std::move(record));
+        if (!single) progress.RunDone(!ok);
+      },
+      [&encoder](io::RunRecord& record) { encoder.Encode(record); }, StopRequested);
+  if (!single) progress.Finish();
+  return counts;
+}
+
+// --no-checkpoint: straight into the output's temporary file.
+RunOutcome RunDirect(const RunContext& context, const std::vector<std::uint64_t>& indices) {
+  io::ResultsWriter writer(context.options.output, context.header);
+  const runner::SweepCounts counts =
+      RunIndices(context, indices, [&](io::RunRecord&& record) { writer.WriteRun(record); });
+  RunOutcome outcome{counts.runs, counts.ok, counts.failed, counts.incomplete, counts.stopped, 0};
+  if (!counts.stopped) writer.Commit();
+  return outcome;
+}
+
+// Checkpointed: batches into the journal, then the output from them.
+RunOutcome RunCheckpointed(const RunContext& context) {
+  const RunOptions& options = context.options;
+  const runner::RunRange range = context.range;
+  runner::RunJournal journal(options.output,
+                             runner::JournalManifest(context.experiment.merged_text(),
+                                                     context.header.shard, range.first, range.end),
+                             options.resume, std::cerr);
+
+  // The runs no batch holds yet.
+  std::vector<std::uint64_t> done;
+  for (const auto& part : journal.parts()) {
+    done.insert(done.end(), part.indices.begin(), part.indices.end());
+  }
+  std::sort(done.begin(), done.end());
+  std::vector<std::uint64_t> remaining;
+  remaining.reserve(range.size() - std::min<std::uint64_t>(range.size(), done.size()));
+  for (std::uint64_t i = range.first, d = 0; i < range.end; ++i) {
+    while (d < done.size() && done[d] < i) ++d;
+    if (d < done.size() && done[d] == i) continue;
+    remaining.push_back(i);
+  }
+  if (options.resume && !options.quiet && !done.empty()) {
+    std::cerr << context.experiment.name() << ": resuming: " << done.size() << " of "
+              << range.size() << " runs kept from " << journal.directory() << ", "
+              << remaining.size() << " to run\n";
+  }
+
+  // Batches of consecutive runs; their size adapts so that one takes a few
+  // seconds (a kill loses at most the batch in progress) unless fixed.
+  std::uint64_t batch_size = options.checkpoint_every > 0 ? options.checkpoint_every : 16;
+  std::unique_ptr<io::ResultsWriter> batch;
+  std::string batch_path;
+  std::size_t batch_runs = 0;
+  std::size_t position = 0;
+  auto batch_started = std::chrono::steady_clock::now();
+  const auto commit = [&] {
+    batch->Commit();
+    batch.reset();
+    journal.Add(batch_path);
+    if (options.checkpoint_every == 0) {
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - batch_started).count();
+      if (seconds < 2.0 && batch_size < 65536) batch_size *= 2;
+      if (seconds > 20.0 && batch_size > 1) batch_size /= 2;
+    }
+  };
+  const runner::SweepCounts counts = RunIndices(context, remaining, [&](io::RunRecord&& record) {
+    if (!batch) {
+      // At most batch_size runs, and only consecutive indices.
+      std::size_t end = position + 1;
+      while (end < remaining.size() && end - position < batch_size &&
+             remaining[end] == remaining[end - 1] + 1) {
+        ++end;
+      }
+      io::ResultsHeader header = context.header;
+      header.run_count = end - position;
+      batch_path = journal.BatchPath(record.index);
+      batch = std::make_unique<io::ResultsWriter>(batch_path, header);
+      batch_runs = header.run_count;
+      batch_started = std::chrono::steady_clock::now();
+    }
+    batch->WriteRun(record);
+    ++position;
+    if (batch->rows_written() == batch_runs) commit();
+  });
+  if (batch) commit();  // cut short by a stop
+
+  RunOutcome outcome;
+  for (const auto& part : journal.parts()) {
+    outcome.runs += part.indices.size();
+    outcome.ok += part.statuses.ok;
+    outcome.failed += part.statuses.failed;
+    outcome.incomplete += part.statuses.incomplete;
+  }
+  if (counts.stopped) {
+    outcome.interrupted = true;
+    outcome.kept = journal.completed_runs();
+    return outcome;
+  }
+
+  // The output: the one batch renamed, or the batches merged.
+  // (A shard with no runs, more shards than runs, is an empty file.)
+  const std::vector<io::ResultsPart> parts =
+      range.size() == 0 ? std::vector<io::ResultsPart>{}
+                        : io::PlanMerge(journal.parts(), range.first, range.end);
+  if (parts.size() == 1 && parts.front().indices.size() == range.size()) {
+    if (std::rename(parts.front().path.c_str(), options.output.c_str()) != 0) {
+      throw IoError("cannot move the results to '" + options.output + "': " + std::strerror(errno));
+    }
+  } else {
+    io::ResultsWriter writer(options.output, context.header);
+    for (const io::ResultsPart& part : parts) {
+      if (!io::CopyRuns(part, writer, StopRequested)) {
+        outcome.interrupted = true;
+        outcome.kept = journal.completed_runs();
+        return outcome;
+      }
+    }
+    writer.Commit();
+  }
+  journal.Remove();
+  return outcome;
+}
+
+int Run(const RunOptions& options, const std::string& command_line) {
+  // Everything about the input is checked, every run of the sweep included,
+  // before any file is created.
+  config::LoadOptions load;
+  load.sets = options.sets;
+  load.allow_large = options.allow_large;
+  const config::Experiment experiment = config::Experiment::Load(options.experiment, load);
+  const runner::Shard shard =
+      options.shard.empty() ? runner::Shard{} : runner::ParseShard(options.shard);
+  if (options.resume && options.no_checkpoint) {
+    throw InputError(SourceLocation{"--resume", 0, 0}, "",
+                     "--resume needs the checkpoints that --no-checkpoint turns off");
+  }
+  CheckWritable(options.output);
+  if (!options.depfile.empty()) CheckWritable(options.depfile);
+
+  RunContext context{options, experiment, runner::MakeResultsHeader(experiment, command_line),
+                     runner::ShardRange(experiment.RunCount(), shard), 1};
+  context.header.run_count = context.range.size();
+  if (!shard.whole()) context.header.shard = shard.Text();
+  context.jobs = options.jobs > 0
+                     ? options.jobs
+                     : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+
+  const runner::InterruptGuard interrupts;
+  RunOutcome outcome;
+  if (options.no_checkpoint) {
+    std::vector<std::uint64_t> indices;
+    for (std::uint64_t i = context.range.first; i < context.range.end; ++i) indices.push_back(i);
+    outcome = RunDirect(context, indices);
+  } else {
+    outcome = RunCheckpointed(context);
+  }
+  if (outcome.interrupted) {
+    const int signal = runner::InterruptGuard::Received();
+    std::cerr << experiment.name() << ": stopped by " << (signal == SIGTERM ? "SIGTERM" : "SIGINT");
+    if (options.no_checkpoint) {
+      std::cerr << "; nothing kept (--no-checkpoint), " << options.output << " untouched\n";
+    } else {
+      std::cerr << "; " << outcome.kept << " of " << context.range.size() << " runs kept in "
+                << options.output << ".partial; run again with --resume to finish\n";
+    }
+    return runner::InterruptGuard::ExitCode();
+  }
+  if (!options.depfile.empty()) WriteDepfile(options.depfile, options.output, experiment.files());
+
+  if (!options.quiet) {
+    std::cerr << experiment.name() << ": " << outcome.runs << " run"
+              << (outcome.runs == 1 ? "" : "s") << ", " << outcome.ok << " ok, " << outcome.failed
+              << " failed, " << outcome.incomplete << " incomplete -> " << options.output;
+    if (!shard.whole()) {
+      std::cerr << " (shard " << shard.Text() << ": runs " << context.range.first << "-"
+                << (context.range.end == 0 ? 0 : context.range.end - 1) << " of "
+                << experiment.RunCount() << ")";
+    }
+    std::cerr << "\n";
+  }
+  return outcome.ok == outcome.runs ? kExitOk : kExitRunsFailed;
+}
+
+}  // namespace
+
 void CheckWritable(const std::string& path) {
   const std::filesystem::path output(path);
   const std::filesystem::path directory =
@@ -71,68 +313,6 @@ void CheckWritable(const std::string& path) {
   }
 }
 
-int Run(const RunOptions& options, const std::string& command_line) {
-  // Everything about the input is checked, every run of the sweep included,
-  // before any file is created.
-  config::LoadOptions load;
-  load.sets = options.sets;
-  load.allow_large = options.allow_large;
-  const config::Experiment experiment = config::Experiment::Load(options.experiment, load);
-  CheckWritable(options.output);
-  if (!options.depfile.empty()) CheckWritable(options.depfile);
-
-  const config::ExperimentConfig& first = experiment.first();
-  io::ResultsHeader header;
-  header.experiment_name = experiment.name();
-  header.source_path = experiment.source_path();
-  header.source_text = experiment.source_text();
-  header.merged_text = experiment.merged_text();
-  header.resolved_text = experiment.LoadRun(0).resolved_text;
-  header.command_line = command_line;
-  header.channels = runner::RecordedChannels(first);
-  header.swept_keys = experiment.sweep().keys();
-  header.metrics = runner::MetricsLayoutOf(first);
-  header.run_count = experiment.RunCount();
-  header.max_samples = experiment.max_samples();
-  header.sample_period = first.output.sample_period;
-  header.compression = first.output.compression;
-  io::ResultsWriter writer(options.output, header);
-
-  std::vector<std::uint64_t> indices(experiment.RunCount());
-  for (std::uint64_t i = 0; i < indices.size(); ++i) indices[i] = i;
-  const int jobs = options.jobs > 0
-                       ? options.jobs
-                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  runner::Progress progress(experiment.name(), indices.size(), options.quiet);
-  const bool single = indices.size() == 1;
-  const runner::SweepCounts counts = runner::RunSweep(
-      experiment, indices, jobs,
-      [&](io::RunRecord&& record) {
-        const bool ok = record.result.status == sim::RunStatus::kOk;
-        if (!ok || (single && !options.quiet)) {
-          std::cerr << experiment.name() << ": run " << record.index << " (" << record.id << ") "
-                    << sim::StatusName(record.result.status);
-          if (!record.result.message.empty()) std::cerr << ": " << record.result.message;
-          std::cerr << "\n";
-        }
-        writer.WriteRun(record);
-        if (!single) progress.RunDone(!ok);
-      },
-      [&writer](io::RunRecord& record) { writer.Encode(record); });
-  writer.Commit();
-  if (!options.depfile.empty()) WriteDepfile(options.depfile, options.output, experiment.files());
-
-  if (!single) progress.Finish();
-  if (!options.quiet) {
-    std::cerr << experiment.name() << ": " << counts.runs << " run" << (single ? "" : "s") << ", "
-              << counts.ok << " ok, " << counts.failed << " failed, " << counts.incomplete
-              << " incomplete -> " << options.output << "\n";
-  }
-  return counts.ok == counts.runs ? kExitOk : kExitRunsFailed;
-}
-
-}  // namespace
-
 void AddRunCommand(CLI::App& app, int& exit_code, const std::string& command_line) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* run = app.add_subcommand(
@@ -141,14 +321,21 @@ void AddRunCommand(CLI::App& app, int& exit_code, const std::string& command_lin
       "The experiment file, its extends chain, the --set overrides and every run of\n"
       "the sweep are checked first; on any error nothing is written and the exit\n"
       "code is 2. Runs go to all cores (-j); the file is the same whatever -j is.\n"
-      "Results go to a temporary file next to OUTPUT that is renamed over OUTPUT\n"
-      "only when complete.\n\n"
+      "Finished runs are checkpointed in batches under OUTPUT.partial/; OUTPUT\n"
+      "appears (renamed into place) only when complete, so a kill at any moment\n"
+      "leaves OUTPUT as it was. After a kill, --resume runs only the missing\n"
+      "runs and gives the same file. SIGINT/SIGTERM finish the runs in flight,\n"
+      "keep the checkpoints and exit 130/143.\n\n"
+      "--shard K/N runs the K-th of N contiguous blocks of the sweep (for job\n"
+      "arrays); `aquasim merge` joins the shards' files into the unsharded file.\n\n"
       "  aquasim run experiments/thesis/fig6_5b.yaml -o fig6_5b.h5\n"
       "  aquasim run experiments/thesis/fig6_3.yaml -o fig6_3.h5 -j 2\n"
       "  aquasim run fig.yaml -o out.h5 --set model.driver.error_gain=120\n"
-      "  aquasim run fig.yaml -o results/fig.h5 --depfile results/fig.d   # for Make\n\n"
+      "  aquasim run fig.yaml -o results/fig.h5 --depfile results/fig.d   # for Make\n"
+      "  aquasim run study.yaml -o part-3.h5 --shard 3/8 --resume\n\n"
       "Exit codes: 0 every run ok, 1 some run failed or did not complete (the file\n"
-      "is written; `aquasim info OUTPUT` says why), 2 bad input, 3 I/O error.");
+      "is written; `aquasim info OUTPUT` says why), 2 bad input, 3 I/O error,\n"
+      "130/143 stopped by SIGINT/SIGTERM (checkpoints kept).");
   run->add_option("experiment", options->experiment, "experiment file (YAML)")->required();
   run->add_option("-o,--output", options->output, "results file to write (HDF5)")->required();
   run->add_option("-j,--jobs", options->jobs, "worker threads (default: all cores)")
@@ -159,6 +346,15 @@ void AddRunCommand(CLI::App& app, int& exit_code, const std::string& command_lin
   run->add_option("--depfile", options->depfile,
                   "write a Make dependency line: OUTPUT depends on every file read");
   run->add_flag("-q,--quiet", options->quiet, "print only failures");
+  run->add_option("--shard", options->shard,
+                  "run only shard K of N (K/N, 1-based): a contiguous block of the runs");
+  run->add_flag("--resume", options->resume,
+                "keep the checkpoints of an interrupted run of this OUTPUT and run the rest");
+  run->add_option("--checkpoint-every", options->checkpoint_every,
+                  "runs per checkpoint batch (default: adapts so a batch takes a few seconds)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 30));
+  run->add_flag("--no-checkpoint", options->no_checkpoint,
+                "write OUTPUT directly, without checkpoints (a kill loses the whole run)");
   run->callback([options, &exit_code, command_line] { exit_code = Run(*options, command_line); });
 }
 

@@ -2,7 +2,7 @@
 #include "runner/sweep_runner.h"
 
 #include <algorithm>
-#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <map>
@@ -16,7 +16,8 @@ namespace aquasim::runner {
 SweepCounts RunSweep(const config::Experiment& experiment,
                      const std::vector<std::uint64_t>& indices, int jobs,
                      const std::function<void(io::RunRecord&&)>& write,
-                     const std::function<void(io::RunRecord&)>& prepare) {
+                     const std::function<void(io::RunRecord&)>& prepare,
+                     const std::function<bool()>& stop) {
   const std::size_t total = indices.size();
   const std::size_t workers =
       std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(jobs), total));
@@ -28,15 +29,22 @@ SweepCounts RunSweep(const config::Experiment& experiment,
   std::condition_variable advanced;  // the writer moved on
   std::map<std::size_t, io::RunRecord> finished;
   std::size_t next_to_write = 0;
-  std::atomic<std::size_t> next_to_start{0};
+  std::size_t next_to_start = 0;  // runs started; frozen once `stopping`
+  bool stopping = false;
   std::exception_ptr error;
+  // Under `mutex`: has a stop been asked for?
+  const auto stop_asked = [&] {
+    if (!stopping && stop && stop()) stopping = true;
+    return stopping;
+  };
 
   const auto work = [&] {
     while (true) {
-      const std::size_t position = next_to_start.fetch_add(1);
-      if (position >= total) return;
+      std::size_t position = 0;
       {
         std::unique_lock<std::mutex> lock(mutex);
+        if (stop_asked() || error || next_to_start >= total) return;
+        position = next_to_start++;
         advanced.wait(lock, [&] { return position < next_to_write + window || error; });
         if (error) return;
       }
@@ -71,8 +79,16 @@ SweepCounts RunSweep(const config::Experiment& experiment,
       io::RunRecord record;
       {
         std::unique_lock<std::mutex> lock(mutex);
-        ready.wait(lock, [&] { return finished.count(next_to_write) > 0 || error; });
+        // Ends when every run started is written after a stop.
+        const auto done = [&] { return stop_asked() && next_to_write == next_to_start; };
+        while (finished.count(next_to_write) == 0 && !error && !done()) {
+          ready.wait_for(lock, std::chrono::milliseconds(100));
+        }
         if (error) break;
+        if (finished.count(next_to_write) == 0) {
+          counts.stopped = true;
+          break;
+        }
         auto node = finished.extract(next_to_write);
         record = std::move(node.mapped());
       }

@@ -19,14 +19,19 @@ struct SweepCounts {
   std::uint64_t ok = 0;
   std::uint64_t failed = 0;
   std::uint64_t incomplete = 0;
+  bool stopped = false;  // `stop` asked to end early; runs started were finished
 };
 
 // Runs `indices` (in this order) with `jobs` threads; `prepare` (if given)
 // finishes each record on its worker thread (e.g. compresses it); `write`
 // receives each finished run, in the same order, on the calling thread.
+// `stop` (if given) is polled (at least every 100 ms): once it returns true
+// no further run starts, the runs already started are finished and
+// written, and RunSweep returns with `stopped` set.
 SweepCounts RunSweep(const config::Experiment& experiment,
                      const std::vector<std::uint64_t>& indices, int jobs,
                      const std::function<void(io::RunRecord&&)>& write,
-                     const std::function<void(io::RunRecord&)>& prepare = {});
+                     const std::function<void(io::RunRecord&)>& prepare = {},
+                     const std::function<bool()>& stop = {});
 
 }  // namespace aquasim::runner

@@ -7,7 +7,7 @@ import unittest
 import h5py
 import numpy as np
 
-from aquasim_test_support import aquasim, experiment, temp_dir
+from aquasim_test_support import aquasim, datasets, experiment, temp_dir
 
 UNSTABLE = """\
 model: {type: joint_actuator}
@@ -22,30 +22,6 @@ sweep:
     - {model.motor.inertia: 1.0e-9, model.load.inertia: 0, model.load.viscous_friction: 0,
        model.load.coulomb_friction: 0}
 """
-
-
-def datasets(path):
-    """Every dataset's bytes and every attribute, but the ones that record
-    when, how long and by which command line the file was made."""
-    content = {}
-    with h5py.File(path, "r") as f:
-        def visit(name, obj):
-            if isinstance(obj, h5py.Dataset) and not name.startswith("timing"):
-                value = obj[()]
-                if obj.dtype.names:  # a table: numbers by their bytes, text by value
-                    content[name] = [value[field].tobytes() if value[field].dtype.kind != "O"
-                                     else list(value[field]) for field in obj.dtype.names]
-                elif obj.shape == ():
-                    content[name] = bytes(value)
-                else:
-                    content[name] = value.tobytes()
-                for key, value in obj.attrs.items():
-                    content[f"{name}@{key}"] = str(value)
-        f.visititems(visit)
-        for key, value in f.attrs.items():
-            if key not in ("created_utc", "command_line"):
-                content[f"/@{key}"] = str(value)
-    return content
 
 
 class Sweeps(unittest.TestCase):

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstring>
 
 namespace aquasim::runner {
@@ -59,6 +60,40 @@ TEST(RunSweep, ParallelRunsAreBitIdenticalAndInOrder) {
     EXPECT_EQ(r.result.status, unstable ? sim::RunStatus::kFailed : sim::RunStatus::kOk)
         << r.swept_values[0] << " " << r.swept_values[1] << ": " << r.result.message;
   }
+}
+
+TEST(RunSweep, AStopEndsItAfterTheRunsStartedWithAnInOrderPrefix) {
+  const config::Experiment e = config::Experiment::LoadText(kSweep, "sweep.yaml");
+  std::vector<std::uint64_t> indices(e.RunCount());
+  for (std::uint64_t i = 0; i < indices.size(); ++i) indices[i] = i;
+  for (const int jobs : {1, 2, 4}) {
+    std::vector<std::uint64_t> written;
+    std::atomic<std::size_t> count{0};  // read by the workers' stop polls
+    const SweepCounts counts = RunSweep(
+        e, indices, jobs,
+        [&](io::RunRecord&& r) {
+          written.push_back(r.index);
+          ++count;
+        },
+        {}, [&] { return count.load() >= 3; });
+    // Every run started is finished and written, in order.
+    EXPECT_EQ(counts.runs, written.size());
+    ASSERT_GE(written.size(), 3u);
+    for (std::size_t i = 0; i < written.size(); ++i) EXPECT_EQ(written[i], i);
+    // The runs started ahead of the writer are bounded by its window
+    // (4·threads + 4): with one or two threads some runs never start.
+    if (jobs <= 2) {
+      EXPECT_TRUE(counts.stopped);
+      EXPECT_LT(written.size(), indices.size());
+    }
+    EXPECT_EQ(counts.stopped, written.size() < indices.size());
+  }
+  // A stop asked before anything starts runs nothing.
+  std::size_t calls = 0;
+  const SweepCounts none = RunSweep(
+      e, indices, 2, [&](io::RunRecord&&) { ++calls; }, {}, [] { return true; });
+  EXPECT_TRUE(none.stopped);
+  EXPECT_EQ(calls, 0u);
 }
 
 }  // namespace

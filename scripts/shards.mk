@@ -1,0 +1,28 @@
+# Runs one experiment as N shards with make's job server, then merges them:
+#
+#   make -f scripts/shards.mk EXPERIMENT=experiments/studies/tilt.yaml \
+#        OUT=results/tilt.h5 SHARDS=8 -j 8
+#
+# Each shard is its own target (results/tilt.h5.shards/shard-K-of-N.h5),
+# so an interrupted make resumes at the shards still missing; a shard whose
+# runs partly failed (exit 1) still counts as made, its failures are in
+# the merged file.
+AQUASIM ?= build/src/aquasim
+SHARDS ?= 4
+ifndef EXPERIMENT
+$(error set EXPERIMENT=path/to/experiment.yaml)
+endif
+ifndef OUT
+$(error set OUT=path/to/results.h5)
+endif
+SHARD_DIR := $(OUT).shards
+SHARD_FILES := $(foreach k,$(shell seq 1 $(SHARDS)),$(SHARD_DIR)/shard-$(k)-of-$(SHARDS).h5)
+
+$(OUT): $(SHARD_FILES)
+	$(AQUASIM) merge $^ -o $@ -q
+
+$(SHARD_DIR)/shard-%-of-$(SHARDS).h5: $(EXPERIMENT) | $(SHARD_DIR)
+	$(AQUASIM) run $(EXPERIMENT) -o $@ --shard $*/$(SHARDS) -j 1 --resume -q || test $$? -eq 1
+
+$(SHARD_DIR):
+	mkdir -p $@

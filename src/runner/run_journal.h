@@ -1,0 +1,58 @@
+// The checkpoint journal of `aquasim run`: OUTPUT.partial/ holds a manifest
+// (which program, experiment and shard it belongs to) and the batch files
+// completed so far, each a complete results file of consecutive runs
+// written to a temporary name and renamed, so a SIGKILL at any moment
+// loses at most the batch in progress. `run --resume` reopens the journal,
+// keeps its batches and runs only the rest; the finished output is the
+// merge of the batches (results_merge.h), after which the journal goes.
+// An exclusive lock keeps two processes from writing one output.
+#pragma once
+
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "io/results_merge.h"
+
+namespace aquasim::runner {
+
+class RunJournal {
+ public:
+  // Opens (creating) the journal of `output`. An existing journal is kept
+  // only with `resume`, and only if its manifest equals `manifest`;
+  // otherwise it is an InputError saying what to do. Batches that cannot
+  // be read are discarded with a note on `notes`.
+  RunJournal(const std::string& output, const std::string& manifest, bool resume,
+             std::ostream& notes);
+  RunJournal(const RunJournal&) = delete;
+  RunJournal& operator=(const RunJournal&) = delete;
+  ~RunJournal();
+
+  const std::string& directory() const { return directory_; }
+  // The completed batches, in the order found or added.
+  const std::vector<io::ResultsPart>& parts() const { return parts_; }
+  std::uint64_t completed_runs() const;
+  // Where the batch starting at run `first_index` goes.
+  std::string BatchPath(std::uint64_t first_index) const;
+  // Records a batch just committed at `path`.
+  void Add(const std::string& path);
+  // Deletes the journal (the output is complete).
+  void Remove();
+
+ private:
+  std::string directory_;
+  int lock_fd_ = -1;
+  std::vector<io::ResultsPart> parts_;
+};
+
+// The manifest text of a run: program, experiment (a hash of its merged
+// text) and the runs it covers.
+std::string JournalManifest(const std::string& merged_text, const std::string& shard,
+                            std::uint64_t first, std::uint64_t end);
+
+// Removes temporary files left next to `output` by aquasim processes that
+// were killed (".NAME.tmp-PID" whose PID is gone).
+void RemoveStaleTemporaries(const std::string& output);
+
+}  // namespace aquasim::runner

@@ -1,0 +1,354 @@
+"""End-to-end tests of scale-out and crash safety: --shard K/N and merge
+(bit-identical to an unsharded run for N = 1, 2, 3, 7; missing, duplicated
+and foreign parts refused), the Slurm array scripts and the Makefile
+pattern run as local processes, SIGKILL at 20 random moments (the output
+untouched or complete, --resume finishing bit-identical), SIGINT/SIGTERM
+(130/143, checkpoints kept) and the lock against two writers."""
+import hashlib
+import os
+import random
+import shutil
+import signal
+import subprocess
+import sys
+import time
+import unittest
+
+import h5py
+
+from aquasim_test_support import AQUASIM, SOURCE_DIR, aquasim, datasets, temp_dir
+
+DATA = os.path.join(SOURCE_DIR, "tests", "data", "scale")
+GAIN_SWEEP = os.path.join(DATA, "gain_sweep.yaml")  # 24 runs, fast
+KILL_SWEEP = os.path.join(DATA, "kill_sweep.yaml")  # 800 runs, ~1 s at -j 2
+# Under the sanitizers (make sanitizers) everything is several times slower:
+# fewer kill moments there; the Release pass runs all 20.
+KILL_MOMENTS = 5 if os.environ.get("AQUASIM_QUICK_TESTS") else 20
+
+
+def sha256(path):
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
+def leftovers(directory, name):
+    """Files aquasim may leave next to `name`: temporaries and checkpoints."""
+    return sorted(entry for entry in os.listdir(directory)
+                  if entry != name and name in entry)
+
+
+class Shards(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.directory = temp_dir(cls)
+        cls.whole = os.path.join(cls.directory, "whole.h5")
+        run = aquasim("run", GAIN_SWEEP, "-o", cls.whole, "-q")
+        assert run.returncode == 0, run.stderr
+        cls.reference = datasets(cls.whole)
+
+    @classmethod
+    def addClassCleanup(cls, function, *args):  # temp_dir() calls addCleanup
+        super().addClassCleanup(function, *args)
+
+    addCleanup = addClassCleanup
+
+    def shard_files(self, n, directory):
+        files = []
+        for k in range(1, n + 1):
+            path = os.path.join(directory, f"part-{k}.h5")
+            run = aquasim("run", GAIN_SWEEP, "-o", path, "--shard", f"{k}/{n}", "-q", "-j", "1")
+            self.assertEqual(run.returncode, 0, run.stderr)
+            files.append(path)
+        return files
+
+    def test_merged_shards_are_bit_identical_to_an_unsharded_run(self):
+        for n in (1, 2, 3, 7):
+            with self.subTest(shards=n):
+                directory = os.path.join(self.directory, f"n{n}")
+                os.makedirs(directory)
+                files = self.shard_files(n, directory)
+                # Shards hold contiguous, count-balanced blocks with their
+                # global indices.
+                sizes = []
+                expected = 0
+                for path in files:
+                    with h5py.File(path, "r") as f:
+                        index = list(f["runs"]["index"])
+                        self.assertEqual(index, list(range(expected, expected + len(index))))
+                        expected += len(index)
+                        sizes.append(len(index))
+                        self.assertEqual(int(f.attrs["total_runs"]), 24)
+                        if n > 1:
+                            self.assertIn("shard", f.attrs)
+                self.assertEqual(expected, 24)
+                self.assertLessEqual(max(sizes) - min(sizes), 1)
+                merged = os.path.join(directory, "merged.h5")
+                # Given in any order.
+                run = aquasim("merge", *reversed(files), "-o", merged)
+                self.assertEqual(run.returncode, 0, run.stderr)
+                self.assertIn("24 runs (24 ok", run.stderr)
+                self.assertEqual(datasets(merged), self.reference)
+
+    def test_more_shards_than_runs_gives_empty_shards_that_merge(self):
+        directory = os.path.join(self.directory, "many")
+        os.makedirs(directory)
+        files = self.shard_files(30, directory)
+        with h5py.File(files[0], "r") as f:
+            self.assertEqual(len(f["runs"]), 0)
+        merged = os.path.join(directory, "merged.h5")
+        self.assertEqual(aquasim("merge", *files, "-o", merged, "-q").returncode, 0)
+        self.assertEqual(datasets(merged), self.reference)
+
+    def test_merge_names_missing_and_duplicated_runs_and_writes_nothing(self):
+        directory = os.path.join(self.directory, "bad")
+        os.makedirs(directory)
+        files = self.shard_files(3, directory)
+        out = os.path.join(directory, "out.h5")
+        missing = aquasim("merge", files[0], files[2], "-o", out)
+        self.assertEqual(missing.returncode, 2)
+        self.assertIn("8 of 24 runs are missing: runs 8-15", missing.stderr)
+        duplicated = aquasim("merge", *files, files[1], "-o", out)
+        self.assertEqual(duplicated.returncode, 2)
+        self.assertIn("8 runs are in more than one file: runs 8-15", duplicated.stderr)
+        self.assertIn(files[1], duplicated.stderr)
+        self.assertFalse(os.path.exists(out))
+        self.assertEqual(leftovers(directory, "out.h5"), [])
+
+    def test_merge_refuses_parts_of_another_experiment(self):
+        directory = os.path.join(self.directory, "other")
+        os.makedirs(directory)
+        first = os.path.join(directory, "a.h5")
+        second = os.path.join(directory, "b.h5")
+        self.assertEqual(aquasim("run", GAIN_SWEEP, "-o", first, "--shard", "1/2", "-q").returncode, 0)
+        self.assertEqual(aquasim("run", GAIN_SWEEP, "-o", second, "--shard", "2/2", "-q",
+                                 "--set", "model.driver.current_gain=0.4").returncode, 0)
+        run = aquasim("merge", first, second, "-o", os.path.join(directory, "out.h5"))
+        self.assertEqual(run.returncode, 2)
+        self.assertIn("different experiment", run.stderr)
+
+    def test_merge_refuses_unreadable_foreign_and_newer_files(self):
+        directory = os.path.join(self.directory, "foreign")
+        os.makedirs(directory)
+        out = os.path.join(directory, "out.h5")
+        foreign = os.path.join(directory, "foreign.h5")
+        with h5py.File(foreign, "w") as f:
+            f["x"] = [1, 2, 3]
+        newer = os.path.join(directory, "newer.h5")
+        shutil.copy(self.whole, newer)
+        with h5py.File(newer, "r+") as f:
+            f.attrs["layout_version"] = 99
+        truncated = os.path.join(directory, "truncated.h5")
+        with open(self.whole, "rb") as f:
+            data = f.read()
+        with open(truncated, "wb") as f:
+            f.write(data[: len(data) // 2])
+        text = os.path.join(directory, "text.h5")
+        with open(text, "w") as f:
+            f.write("not hdf5\n")
+        cases = {
+            foreign: "not an aquasim results file",
+            newer: "layout version 99 was written by a newer aquasim",
+            truncated: "truncated",
+            text: "not an HDF5 file",
+            os.path.join(directory, "absent.h5"): "no such results file",
+        }
+        for path, message in cases.items():
+            with self.subTest(path=os.path.basename(path)):
+                run = aquasim("merge", self.whole, path, "-o", out)
+                self.assertEqual(run.returncode, 3, run.stderr)
+                self.assertIn(message, run.stderr)
+                self.assertIn(path, run.stderr)
+                self.assertFalse(os.path.exists(out))
+
+    def test_bad_shard_arguments(self):
+        out = os.path.join(self.directory, "never.h5")
+        for shard in ("0/3", "4/3", "1/0", "a/b", "3", "-1/2", "1/2/3"):
+            with self.subTest(shard=shard):
+                run = aquasim("run", GAIN_SWEEP, "-o", out, "--shard", shard)
+                self.assertEqual(run.returncode, 2)
+                self.assertIn(f"'{shard}' is not a shard", run.stderr)
+                self.assertFalse(os.path.exists(out))
+
+    def test_slurm_array_and_merge_jobs_as_local_processes(self):
+        directory = os.path.join(self.directory, "slurm")
+        os.makedirs(directory)
+        # A stand-in sbatch: runs an array's tasks concurrently as separate
+        # processes with Slurm's variables, other jobs directly; logs the
+        # dependency it was given.
+        fake = os.path.join(directory, "sbatch")
+        log = os.path.join(directory, "sbatch.log")
+        with open(fake, "w") as f:
+            f.write(f"""#!/bin/bash
+array=""; dependency=""
+while [[ $1 == --* ]]; do
+  case $1 in
+    --array=*) array=${{1#--array=}} ;;
+    --dependency=*) dependency=${{1#--dependency=}} ;;
+  esac
+  shift
+done
+script=$1; shift
+echo "dependency=$dependency array=$array" >> {log}
+if [[ -n $array ]]; then
+  first=${{array%-*}}; last=${{array#*-}}; pids=()
+  for ((task = first; task <= last; task++)); do
+    SLURM_ARRAY_TASK_ID=$task SLURM_ARRAY_TASK_MIN=$first SLURM_ARRAY_TASK_MAX=$last \\
+      SLURM_ARRAY_TASK_COUNT=$((last - first + 1)) SLURM_CPUS_PER_TASK=1 bash "$script" "$@" &
+    pids+=($!)
+  done
+  for pid in "${{pids[@]}}"; do wait "$pid" || true; done
+  echo 4242
+else
+  bash "$script" "$@" >&2
+  echo 4243
+fi
+""")
+        os.chmod(fake, 0o755)
+        shards = os.path.join(directory, "shards")
+        merged = os.path.join(directory, "merged.h5")
+        environment = dict(os.environ, PATH=directory + os.pathsep + os.environ["PATH"],
+                           AQUASIM=AQUASIM)
+        run = subprocess.run(
+            [os.path.join(SOURCE_DIR, "scripts", "slurm", "submit.sh"), GAIN_SWEEP, "5", shards,
+             merged], capture_output=True, text=True, env=environment, timeout=300)
+        self.assertEqual(run.returncode, 0, run.stderr)
+        self.assertIn("job 4242 (5 tasks)", run.stdout)
+        with open(log) as f:
+            self.assertEqual(f.read().split("\n")[:2],
+                             ["dependency= array=1-5", "dependency=afterany:4242 array="])
+        self.assertEqual(sorted(os.listdir(shards)),
+                         sorted(f"shard-{k}-of-5.h5" for k in range(1, 6)))
+        self.assertEqual(datasets(merged), self.reference)
+        # A task outside the array range is refused.
+        task = subprocess.run(
+            [os.path.join(SOURCE_DIR, "scripts", "slurm", "aquasim-shard.sbatch"), GAIN_SWEEP,
+             shards], capture_output=True, text=True, timeout=60,
+            env=dict(environment, SLURM_ARRAY_TASK_ID="9", SLURM_ARRAY_TASK_COUNT="5",
+                     SLURM_ARRAY_TASK_MIN="1"))
+        self.assertEqual(task.returncode, 2)
+
+    def test_makefile_pattern_rule_with_parallel_make(self):
+        directory = os.path.join(self.directory, "make")
+        os.makedirs(directory)
+        out = os.path.join(directory, "study.h5")
+        command = ["make", "-s", "-f", os.path.join(SOURCE_DIR, "scripts", "shards.mk"), "-j", "3",
+                   f"AQUASIM={AQUASIM}", f"EXPERIMENT={GAIN_SWEEP}", f"OUT={out}", "SHARDS=4"]
+        run = subprocess.run(command, capture_output=True, text=True, timeout=300)
+        self.assertEqual(run.returncode, 0, run.stderr)
+        self.assertEqual(datasets(out), self.reference)
+        # Nothing to do the second time.
+        again = subprocess.run(command + ["--question"], capture_output=True, text=True)
+        self.assertEqual(again.returncode, 0, again.stderr)
+
+
+class CrashSafety(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.directory = temp_dir(cls)
+        cls.complete = os.path.join(cls.directory, "complete.h5")
+        started = time.monotonic()
+        run = aquasim("run", KILL_SWEEP, "-o", cls.complete, "-q", "-j", "2", "--no-checkpoint")
+        cls.duration = time.monotonic() - started
+        assert run.returncode == 0, run.stderr
+        cls.reference = datasets(cls.complete)
+        # Something else already at the target: a previous complete file.
+        cls.previous = os.path.join(cls.directory, "previous.h5")
+        assert aquasim("run", GAIN_SWEEP, "-o", cls.previous, "-q").returncode == 0
+
+    addCleanup = classmethod(lambda cls, function, *args: cls.addClassCleanup(function, *args))
+
+    def start(self, out, *extra):
+        return subprocess.Popen([AQUASIM, "run", KILL_SWEEP, "-o", out, "-q", "-j", "2",
+                                 "--checkpoint-every", "40", *extra],
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+    def resume(self, out):
+        run = aquasim("run", KILL_SWEEP, "-o", out, "-q", "-j", "2", "--resume",
+                      "--checkpoint-every", "40")
+        self.assertEqual(run.returncode, 0, run.stderr)
+        self.assertEqual(datasets(out), self.reference)
+        self.assertEqual(leftovers(os.path.dirname(out), os.path.basename(out)), [])
+
+    def test_sigkill_at_random_moments_leaves_the_output_whole_and_resume_completes(self):
+        moments = random.Random(20261214)
+        previous_hash = sha256(self.previous)
+        outcomes = {"untouched": 0, "complete": 0}
+        for trial in range(KILL_MOMENTS):
+            # Up to 30 % past the uncheckpointed run's length, so some kills
+            # come during or after the final merge.
+            delay = moments.uniform(0.0, 1.3 * self.duration)
+            with self.subTest(trial=trial, delay=round(delay, 3)):
+                directory = os.path.join(self.directory, f"kill{trial}")
+                os.makedirs(directory)
+                out = os.path.join(directory, "out.h5")
+                shutil.copy(self.previous, out)
+                process = self.start(out)
+                time.sleep(delay)
+                process.send_signal(signal.SIGKILL)
+                process.communicate()
+                # Untouched (the previous file, byte for byte) or complete.
+                if sha256(out) == previous_hash:
+                    outcomes["untouched"] += 1
+                else:
+                    self.assertEqual(datasets(out), self.reference)
+                    outcomes["complete"] += 1
+                self.resume(out)
+        print(f"\n{KILL_MOMENTS} kills over {self.duration:.2f} s: {outcomes}", file=sys.stderr)
+
+    def test_sigint_and_sigterm_stop_gracefully_and_keep_the_runs(self):
+        for name, number, code in (("SIGINT", signal.SIGINT, 130),
+                                   ("SIGTERM", signal.SIGTERM, 143)):
+            with self.subTest(signal=name):
+                directory = os.path.join(self.directory, name)
+                os.makedirs(directory)
+                out = os.path.join(directory, "out.h5")
+                process = self.start(out)
+                time.sleep(0.4 * self.duration)
+                process.send_signal(number)
+                _, stderr = process.communicate(timeout=120)
+                self.assertEqual(process.returncode, code, stderr)
+                self.assertIn(f"stopped by {name}", stderr)
+                self.assertIn("run again with --resume", stderr)
+                self.assertFalse(os.path.exists(out))
+                self.assertTrue(os.path.isdir(out + ".partial"))
+                # Without --resume the checkpoints are not thrown away.
+                again = aquasim("run", KILL_SWEEP, "-o", out, "-q")
+                self.assertEqual(again.returncode, 2)
+                self.assertIn("pass --resume", again.stderr)
+                self.resume(out)
+
+    def test_resume_refuses_checkpoints_of_another_experiment(self):
+        directory = os.path.join(self.directory, "changed")
+        os.makedirs(directory)
+        out = os.path.join(directory, "out.h5")
+        process = self.start(out)
+        time.sleep(0.4 * self.duration)
+        process.send_signal(signal.SIGTERM)
+        process.communicate(timeout=120)
+        run = aquasim("run", KILL_SWEEP, "-o", out, "--resume",
+                      "--set", "model.driver.current_gain=0.4")
+        self.assertEqual(run.returncode, 2)
+        self.assertIn("cannot resume", run.stderr)
+        self.assertFalse(os.path.exists(out))
+
+    def test_a_second_writer_of_the_same_output_is_refused(self):
+        directory = os.path.join(self.directory, "lock")
+        os.makedirs(directory)
+        out = os.path.join(directory, "out.h5")
+        process = self.start(out)
+        try:
+            manifest = os.path.join(out + ".partial", "manifest")
+            deadline = time.monotonic() + 30
+            while not os.path.exists(manifest) and time.monotonic() < deadline:
+                time.sleep(0.01)
+            second = aquasim("run", KILL_SWEEP, "-o", out, "--resume")
+            self.assertEqual(second.returncode, 3)
+            self.assertIn("another aquasim is writing", second.stderr)
+        finally:
+            process.communicate(timeout=120)
+        self.assertEqual(process.returncode, 0)
+        self.assertEqual(datasets(out), self.reference)
+
+
+if __name__ == "__main__":
+    unittest.main()
