@@ -41,7 +41,9 @@ std::vector<std::string> ChannelNames(const ExperimentConfig& config) {
   return names;
 }
 
-void CheckExperiment(const ExperimentConfig& config, const YamlReader& reader) {
+// `command_in_base`: a patch reader's runs keep the base's command section.
+void CheckExperiment(const ExperimentConfig& config, const YamlReader& reader,
+                     bool command_in_base = false) {
   const auto fail = [&](const std::string& path, const std::string& message) {
     throw InputError(reader.Locate(path), path, message);
   };
@@ -55,7 +57,7 @@ void CheckExperiment(const ExperimentConfig& config, const YamlReader& reader) {
 
   // The joint actuator needs a command; the hexapod takes none.
   const bool hexapod = std::holds_alternative<HexapodModel>(config.model);
-  const bool has_command = reader.Locate("command").line > 0;
+  const bool has_command = command_in_base || reader.Locate("command").line > 0;
   if (!hexapod && !has_command) {
     throw InputError(reader.Locate("model.type"), "command",
                      "missing required key 'command' (the joint actuator needs one)");
@@ -169,6 +171,7 @@ Experiment::Experiment(const std::string& path, const TextSource& source,
     YamlReader reader(document_.provenance, root);
     reader.ReadRoot(config);
     CheckExperiment(config, reader);
+    base_has_command_ = reader.Locate("command").line > 0;
     base_config_ = std::move(config);
   } catch (const InputError&) {
     base_config_.reset();
@@ -203,10 +206,11 @@ std::vector<Override> Experiment::OwnOverrides(std::uint64_t index) const {
   return overrides;
 }
 
-LoadedRun Experiment::Finish(ExperimentConfig config, const YamlReader& reader) const {
+LoadedRun Experiment::Finish(ExperimentConfig config, const YamlReader& reader,
+                             bool patched) const {
   LoadedRun run;
   run.config = std::move(config);
-  CheckExperiment(run.config, reader);
+  CheckExperiment(run.config, reader, patched && base_has_command_);
   if (run.config.name.empty()) {
     run.config.name = std::filesystem::path(source_path()).stem().string();
   }
@@ -243,7 +247,7 @@ LoadedRun Experiment::LoadRunFromDocument(std::uint64_t index) const {
   ExperimentConfig config;
   YamlReader reader(document.provenance, root);
   reader.ReadRoot(config);
-  return Finish(std::move(config), reader);
+  return Finish(std::move(config), reader, /*patched=*/false);
 }
 
 LoadedRun Experiment::LoadRun(std::uint64_t index) const {
@@ -264,7 +268,9 @@ LoadedRun Experiment::LoadRun(std::uint64_t index) const {
       ExperimentConfig config = *base_config_;
       YamlReader reader(provenance, patch, /*patch=*/true);
       reader.ReadRoot(config);
-      return Finish(std::move(config), reader);
+      LoadedRun run = Finish(std::move(config), reader, /*patched=*/true);
+      run.read_as_patch = true;
+      return run;
     } catch (const InputError&) {
       // Reported from the whole document, where every key has its location.
     }

@@ -31,6 +31,7 @@ struct LoadedRun {
   std::string id;                         // 16 hex digits, a hash of resolved_text
   std::uint64_t seed = 0;                 // for any randomness inside the run, from the id
   std::vector<std::string> swept_values;  // text of each swept key's value
+  bool read_as_patch = false;             // the fast path of LoadRun was taken
 };
 
 class Experiment {
@@ -67,7 +68,7 @@ class Experiment {
   // The sweep's overrides of run `index`, with values this thread owns.
   std::vector<Override> OwnOverrides(std::uint64_t index) const;
   // Everything after reading: cross-key checks, name, text, id, swept values.
-  LoadedRun Finish(ExperimentConfig config, const YamlReader& reader) const;
+  LoadedRun Finish(ExperimentConfig config, const YamlReader& reader, bool patched) const;
 
   std::map<std::string, std::string> texts_;  // every file read, by path
   std::vector<std::string> sets_;
@@ -75,6 +76,7 @@ class Experiment {
   Sweep sweep_;
   // The document without its sweep, read, when it is complete on its own.
   std::optional<ExperimentConfig> base_config_;
+  bool base_has_command_ = false;
   std::string name_;
   std::string merged_text_;
   LoadedRun first_;

@@ -1,11 +1,13 @@
 // Writes the resolved configuration (every key, defaults filled in) as YAML
-// from the Visit declaration. The text is stored in results files and reads
-// back into the same configuration.
+// from the Visit declaration. The text is stored in results files, hashed
+// into run ids, and reads back into the same configuration. It is the text
+// yaml-cpp's emitter gives (block maps indented by two, flow lists, text
+// double-quoted), built directly: the emitter's per-scalar checks cost
+// ~100 µs a run, more than a short simulation (tests compare the two).
 #pragma once
 
-#include <yaml-cpp/yaml.h>
-
 #include <string>
+#include <vector>
 
 #include "config/archive.h"
 
@@ -16,11 +18,9 @@ class YamlWriter final : public Archive {
   template <class T>
   static std::string Write(const T& root) {
     YamlWriter writer;
-    writer.out_ << YAML::BeginMap;
     T copy = root;
     copy.Visit(writer);
-    writer.out_ << YAML::EndMap;
-    return std::string(writer.out_.c_str()) + "\n";
+    return writer.out_ + "\n";
   }
 
   void Number(std::string_view name, double& value, const NumberSpec& spec) override;
@@ -44,7 +44,14 @@ class YamlWriter final : public Archive {
   void EndVariant() override;
 
  private:
-  YAML::Emitter out_;
+  // A new line at the current depth, "name:" on it.
+  void Key(std::string_view name);
+  void Entry(std::string_view name, std::string_view plain_value);
+  void Open(std::string_view name);
+  void Close();
+
+  std::string out_;
+  std::vector<bool> empty_;  // per open section: nothing written in it yet
 };
 
 }  // namespace aquasim::config

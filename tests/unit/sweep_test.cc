@@ -144,6 +144,16 @@ TEST(Sweep, PatchedRunsEqualRunsReadFromTheirDocument) {
       EXPECT_EQ(patched.id, whole.id);
     }
   }
+  // Runs that only set values take the fast (patch) path; the whole
+  // document is read only for runs that switch a type or set a mapping.
+  const Experiment values = Load(sweeps[0]);
+  for (std::uint64_t i = 0; i < values.RunCount(); ++i) {
+    EXPECT_TRUE(values.LoadRun(i).read_as_patch) << "run " << i;
+  }
+  const Experiment cases = Load(sweeps[1]);
+  EXPECT_TRUE(cases.LoadRun(0).read_as_patch);
+  EXPECT_FALSE(cases.LoadRun(1).read_as_patch);
+  EXPECT_FALSE(cases.LoadRun(2).read_as_patch);
 }
 
 struct BadSweep {
