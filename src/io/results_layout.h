@@ -1,7 +1,12 @@
 // The results-file layout (version 1), shared by writer and reader.
 //
 //   /                 attrs format="aquasim-results", layout_version=1,
-//                     program_version, git_revision, command_line, created_utc
+//                     program_version, git_revision, command_line, created_utc,
+//                     total_runs (of the sweep), shard ("K/N" in a shard's file)
+//
+// A file may hold a part of a sweep (a shard, a checkpoint batch): row k of
+// every table and signal is then the file's k-th run, /runs/index its index
+// in the sweep.
 //   /experiment       attrs name, source_path
 //   /experiment/source    the experiment file's text as given
 //   /experiment/resolved  every key with its value (YAML)

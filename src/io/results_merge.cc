@@ -210,12 +210,11 @@ bool CopyRuns(const ResultsPart& part, ResultsWriter& writer, const std::functio
     for (std::size_t s = 0; s < inputs.size(); ++s) {
       for (hsize_t sample = 0; sample < samples; sample += chunk_samples) {
         const hsize_t offset[2] = {row, sample};
-        unsigned filter_mask = 0;
-        haddr_t address = HADDR_UNDEF;
+        // (H5Dget_chunk_storage_size is a direct index lookup; 1.10's
+        // H5Dget_chunk_info_by_coord scans every chunk.)
         hsize_t size = 0;
-        CheckH5(H5Dget_chunk_info_by_coord(inputs[s].get(), offset, &filter_mask, &address, &size),
-                path, "chunk lookup");
-        if (address == HADDR_UNDEF || size == 0) continue;  // never written: NaN fill
+        CheckH5(H5Dget_chunk_storage_size(inputs[s].get(), offset, &size), path, "chunk lookup");
+        if (size == 0) continue;  // never written: NaN fill
         bytes.resize(size);
         std::uint32_t mask = 0;
         if (H5Dread_chunk(inputs[s].get(), H5P_DEFAULT, offset, &mask, bytes.data()) < 0) {

@@ -54,6 +54,26 @@ H5Handle NoTimesPlist(hid_t plist_class) {
   return plist;
 }
 
+// File access with HDF5's metadata cache bounded to 4 MiB (its default
+// grows to 32 MiB as the chunk index of a large sweep grows), so memory does
+// not grow with the number of runs.
+H5Handle BoundedCacheAccess() {
+  H5Handle plist(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5AC_cache_config_t config;
+  config.version = H5AC__CURR_CACHE_CONFIG_VERSION;
+  H5Pget_mdc_config(plist.get(), &config);
+  config.set_initial_size = true;
+  config.initial_size = 1 << 20;
+  config.min_size = 1 << 20;
+  config.max_size = 4 << 20;
+  H5Pset_mdc_config(plist.get(), &config);
+  // The HDF5 1.10 file format: fixed-size signal datasets get a fixed-array
+  // chunk index (direct lookup) instead of a version-1 B-tree, whose
+  // insertions and lookups dominated merging 10^4-10^5 runs.
+  H5Pset_libver_bounds(plist.get(), H5F_LIBVER_V110, H5F_LIBVER_LATEST);
+  return plist;
+}
+
 std::string UtcNow() {
   const std::time_t now = std::time(nullptr);
   std::tm utc{};
@@ -166,8 +186,9 @@ ResultsWriter::ResultsWriter(std::string final_path, const ResultsHeader& header
   temp_name.append(target.filename().string());
   temp_name.append(".tmp-").append(std::to_string(::getpid()));
   temp_path_ = (target.parent_path() / temp_name).string();
-  file_ =
-      H5Handle(H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+  file_ = H5Handle(
+      H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, BoundedCacheAccess().get()),
+      H5Fclose);
   if (!file_.valid()) {
     throw IoError("cannot create '" + temp_path_ + "' next to the output '" + final_path_ +
                   "' (is the directory writable?)");

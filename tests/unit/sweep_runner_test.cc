@@ -63,7 +63,15 @@ TEST(RunSweep, ParallelRunsAreBitIdenticalAndInOrder) {
 }
 
 TEST(RunSweep, AStopEndsItAfterTheRunsStartedWithAnInOrderPrefix) {
-  const config::Experiment e = config::Experiment::LoadText(kSweep, "sweep.yaml");
+  // 60 runs: more than the writer's window (4 threads + 4) lets start ahead.
+  const std::string sweep =
+      "model: {type: joint_actuator}\n"
+      "command: {type: move_list, moves_rev: [0.05], move_timeout: 5}\n"
+      "stop: {time: 1}\n"
+      "sweep:\n"
+      "  grid:\n"
+      "    model.driver.error_gain: {linspace: [100, 250, 60]}\n";
+  const config::Experiment e = config::Experiment::LoadText(sweep, "sweep.yaml");
   std::vector<std::uint64_t> indices(e.RunCount());
   for (std::uint64_t i = 0; i < indices.size(); ++i) indices[i] = i;
   for (const int jobs : {1, 2, 4}) {
@@ -76,17 +84,13 @@ TEST(RunSweep, AStopEndsItAfterTheRunsStartedWithAnInOrderPrefix) {
           ++count;
         },
         {}, [&] { return count.load() >= 3; });
-    // Every run started is finished and written, in order.
+    // Every run started is finished and written, in order; no more start
+    // after the stop than the window and the threads allow.
+    EXPECT_TRUE(counts.stopped) << jobs << " threads";
     EXPECT_EQ(counts.runs, written.size());
     ASSERT_GE(written.size(), 3u);
+    EXPECT_LE(written.size(), 3u + (4u * jobs + 4u) + jobs);
     for (std::size_t i = 0; i < written.size(); ++i) EXPECT_EQ(written[i], i);
-    // The runs started ahead of the writer are bounded by its window
-    // (4·threads + 4): with one or two threads some runs never start.
-    if (jobs <= 2) {
-      EXPECT_TRUE(counts.stopped);
-      EXPECT_LT(written.size(), indices.size());
-    }
-    EXPECT_EQ(counts.stopped, written.size() < indices.size());
   }
   // A stop asked before anything starts runs nothing.
   std::size_t calls = 0;

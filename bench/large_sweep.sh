@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Large sweeps (issue: scale out): for 10^3, 10^4 and 10^5 short runs of
+# bench/large_sweep.yaml at -j 2, prints the time to expand and check the
+# sweep (`validate`) and to plan it (`plan`), the run's wall time and peak
+# RSS, and the file's size against its raw data (the signal samples the
+# runs recorded, 8 bytes each) with compression on (level 1, the default)
+# and off. Numbers go to docs/performance.md.
+# Usage: bench/large_sweep.sh [BUILD_DIR] [COUNTS...]   (default: build 1000 10000 100000)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+shift || true
+counts=("$@")
+[[ ${#counts[@]} -gt 0 ]] || counts=(1000 10000 100000)
+aquasim=$build/src/aquasim
+python=$(scripts/find-python.sh)
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+
+timed() {  # timed FILE CMD...: wall seconds and peak RSS kB into FILE
+  local file=$1; shift
+  /usr/bin/time -f "%e %M" -o "$file" "$@" >/dev/null 2>&1 || [[ $? -eq 1 ]]
+}
+echo "runs | validate s | plan s | run -j2 s | runs/s | peak RSS MB | file MB | raw MB | raw/file | file/raw (compression 0)"
+for n in "${counts[@]}"; do
+  cat > "$out/sweep.yaml" <<YAML
+extends: $PWD/bench/large_sweep.yaml
+sweep:
+  grid:
+    model.driver.error_gain: {linspace: [100, 250, 10]}
+    model.driver.velocity_gain: {linspace: [2, 12, $((n / 10))]}
+YAML
+  timed "$out/validate" "$aquasim" validate "$out/sweep.yaml"
+  timed "$out/plan" "$aquasim" plan "$out/sweep.yaml"
+  timed "$out/run" "$aquasim" run "$out/sweep.yaml" -o "$out/on.h5" -j 2 -q
+  timed "$out/run0" "$aquasim" run "$out/sweep.yaml" -o "$out/off.h5" -j 2 -q \
+    --set output.compression=0
+  read -r validate _ < "$out/validate"
+  read -r plan _ < "$out/plan"
+  read -r wall rss < "$out/run"
+  "$python" - "$out/on.h5" "$out/off.h5" "$n" "$validate" "$plan" "$wall" "$rss" <<'PY'
+import os, sys
+import h5py
+on, off, n, validate, plan, wall, rss = sys.argv[1:]
+with h5py.File(on, "r") as f:
+    raw = int(f["runs"]["samples"].sum()) * len(f["signals"]) * 8
+size_on, size_off = os.path.getsize(on), os.path.getsize(off)
+print(f"{int(n)} | {float(validate):.2f} | {float(plan):.2f} | {float(wall):.2f} | "
+      f"{int(n) / float(wall):.0f} | {int(rss) / 1024:.1f} | {size_on / 1e6:.1f} | {raw / 1e6:.1f} | "
+      f"{raw / size_on:.2f} | {size_off / raw:.3f}")
+PY
+  rm -f "$out"/*.h5
+done
