@@ -17,6 +17,7 @@ add_executable(aquasim_unit_tests
   unit/joint_command_test.cc
   unit/metrics_test.cc
   unit/shard_test.cc
+  unit/simulator_test.cc
   unit/sweep_runner_test.cc
   unit/sweep_test.cc
   unit/yaml_reader_test.cc

@@ -58,8 +58,9 @@ inline H5Handle VariableString() {
   return type;
 }
 
-// Silences HDF5's automatic error stack printing for the process; errors
-// are reported through IoError instead.
+// Process-wide HDF5 settings, before any file is opened: automatic error
+// stack printing off (errors are reported through IoError instead) and the
+// library's free lists bounded.
 void SilenceHdf5Errors();
 
 }  // namespace aquasim::io

@@ -64,6 +64,18 @@ class HybridModel : public integrators::ContinuousSystem {
   // Projects the state back onto its manifold after each control interval
   // (the hexapod's attitude back to a rotation); identity by default.
   virtual void Project(Eigen::VectorXd& x) const { (void)x; }
+  // Divergence guard: the total mechanical energy [J] of state `x`, and a
+  // bound (from the initial state) far above anything the physical system
+  // can reach; a run whose energy passes it has diverged numerically and is
+  // ended as failed at that step. No bound (nullopt): no guard.
+  virtual std::optional<double> EnergyBound(const Eigen::VectorXd& initial) const {
+    (void)initial;
+    return std::nullopt;
+  }
+  virtual double Energy(const Eigen::VectorXd& x) const {
+    (void)x;
+    return 0.0;
+  }
   // The observer that measures this run's metrics.
   virtual std::unique_ptr<MetricsObserver> MakeMetricsObserver(
       const MetricsSettings& settings) const = 0;

@@ -8,14 +8,17 @@
 namespace aquasim::sim {
 namespace {
 
-// A message naming the first non-finite state component.
-std::string NonFiniteMessage(const HybridModel& model, const Eigen::VectorXd& x, double t) {
+// A message naming the first non-finite state component, the step in which
+// it went bad and the last good state's time.
+std::string NonFiniteMessage(const HybridModel& model, const Eigen::VectorXd& x, double good,
+                             double bad) {
   const std::vector<std::string> names = model.StateNames();
   for (int i = 0; i < x.size(); ++i) {
     if (!std::isfinite(x[i])) {
-      char buffer[160];
-      std::snprintf(buffer, sizeof(buffer), "state %s became non-finite (%g) at t = %.6g s",
-                    names[static_cast<std::size_t>(i)].c_str(), x[i], t);
+      char buffer[200];
+      std::snprintf(buffer, sizeof(buffer),
+                    "state %s became non-finite (%g) at t = %.6g s (last good state at t = %.6g s)",
+                    names[static_cast<std::size_t>(i)].c_str(), x[i], bad, good);
       return buffer;
     }
   }
@@ -48,6 +51,7 @@ RunResult Simulate(HybridModel& model, integrators::Integrator& integrator,
   std::vector<double> outputs(model.Channels().size());
   const double period = model.ControlPeriod();
   Eigen::VectorXd x = model.InitialState();
+  const std::optional<double> energy_bound = model.EnergyBound(x);
   const std::unique_ptr<MetricsObserver> metrics = model.MakeMetricsObserver(settings.metrics);
 
   long long until_sample = 0;  // ticks to the next sample (no division per tick)
@@ -99,8 +103,22 @@ RunResult Simulate(HybridModel& model, integrators::Integrator& integrator,
     if (!x.allFinite()) {
       result.status = RunStatus::kFailed;
       result.end_time = t + period;
-      result.message = NonFiniteMessage(model, x, t + period);
+      result.message = NonFiniteMessage(model, x, t, t + period);
       break;
+    }
+    if (energy_bound) {
+      const double energy = model.Energy(x);
+      if (energy > *energy_bound) {
+        result.status = RunStatus::kFailed;
+        result.end_time = t + period;
+        char buffer[256];
+        std::snprintf(buffer, sizeof(buffer),
+                      "diverged: energy %.4g J at t = %.6g s is above the physical bound %.4g J "
+                      "(last good state at t = %.6g s; a smaller step or tighter tolerances?)",
+                      energy, t + period, *energy_bound, t);
+        result.message = buffer;
+        break;
+      }
     }
   }
   result.metrics = metrics->Finish();

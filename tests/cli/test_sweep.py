@@ -57,8 +57,11 @@ class Sweeps(unittest.TestCase):
             runs = f["runs"][:]
             self.assertEqual([s.decode() for s in runs["status"]], ["ok", "failed", "ok", "failed"])
             self.assertIn(b"not complete 5 s after it started", runs["message"][1])
-            self.assertIn(b"non-finite", runs["message"][3])
-            self.assertIn(b"motor_speed", runs["message"][3])
+            # The near-massless rotor diverges in its first Euler step: caught
+            # there by the energy bound, with the last good time.
+            self.assertIn(b"diverged: energy", runs["message"][3])
+            self.assertIn(b"last good state at t = 0 s", runs["message"][3])
+            self.assertAlmostEqual(float(runs["end_time"][3]), 0.001)
             # Failed runs keep their samples up to the failure; metrics of
             # what did not happen are NaN.
             self.assertGreater(int(runs["samples"][3]), 0)

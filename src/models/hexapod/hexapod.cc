@@ -255,6 +255,10 @@ double Hexapod::Energy(const Eigen::VectorXd& x) const {
   return energy;
 }
 
+std::optional<double> Hexapod::EnergyBound(const Eigen::VectorXd& initial) const {
+  return Energy(initial) + 10.0 * params_.body.mass * params_.gravity;
+}
+
 std::unique_ptr<sim::MetricsObserver> Hexapod::MakeMetricsObserver(
     const sim::MetricsSettings& settings) const {
   return std::make_unique<HexapodMetrics>(*this, settings.settling_tolerance);

@@ -60,7 +60,11 @@ class Hexapod final : public sim::HybridModel {
       const sim::MetricsSettings& settings) const override;
 
   // Energy [J]: kinetic, potential (height above the ground), springs.
-  double Energy(const Eigen::VectorXd& x) const;
+  double Energy(const Eigen::VectorXd& x) const override;
+  // The robot is passive after release (springs store, dampers dissipate):
+  // its energy cannot rise above the initial one. Bound: the initial energy
+  // plus that of a further 10 m drop.
+  std::optional<double> EnergyBound(const Eigen::VectorXd& initial) const override;
   const Eigen::Vector3d& force() const { return force_; }
   const HexapodParams& params() const { return params_; }
   // The stance body z at which the level feet just touch (−0.8002 m).

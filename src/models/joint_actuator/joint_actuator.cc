@@ -1,6 +1,7 @@
 // Joint actuator hybrid model (see joint_actuator.h).
 #include "models/joint_actuator/joint_actuator.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "models/joint_actuator/brush_drop.h"
@@ -34,7 +35,22 @@ JointActuator::JointActuator(const JointActuatorParams& params, const JointComma
       sequencer_(command, params.control_period),
       inverse_ratio_(1.0 / params.gear.ratio),
       inverse_inertia_(1.0 / reflected_.inertia),
-      conductance_(1.0 / params.motor.armature_resistance) {}
+      conductance_(1.0 / params.motor.armature_resistance),
+      largest_source_voltage_(params.driver.voltage_limit) {
+  if (const auto* open_loop = std::get_if<OpenLoopCommand>(&command)) {
+    largest_source_voltage_ =
+        std::max(largest_source_voltage_, std::abs(open_loop->source_voltage));
+  }
+}
+
+double JointActuator::Energy(const Eigen::VectorXd& x) const {
+  return 0.5 * reflected_.inertia * x[kMotorSpeed] * x[kMotorSpeed];
+}
+
+std::optional<double> JointActuator::EnergyBound(const Eigen::VectorXd&) const {
+  const double no_load_speed = largest_source_voltage_ / params_.motor.back_emf_constant;
+  return 0.5 * reflected_.inertia * (10.0 * no_load_speed) * (10.0 * no_load_speed);
+}
 
 Eigen::VectorXd JointActuator::InitialState() const { return Eigen::VectorXd::Zero(2); }
 

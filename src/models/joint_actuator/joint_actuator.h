@@ -56,6 +56,11 @@ class JointActuator final : public sim::HybridModel {
                               std::vector<sim::Event>& events) override;
   const std::vector<sim::Channel>& Channels() const override { return OutputChannels(); }
   void Outputs(double t, const Eigen::VectorXd& x, double* y) const override;
+  // Kinetic energy ½·J·ω_m² of rotor and reflected load; the bound is that
+  // at ten times the no-load speed of the largest source voltage (driver
+  // clip, or the open-loop voltage), which no real motion reaches.
+  double Energy(const Eigen::VectorXd& x) const override;
+  std::optional<double> EnergyBound(const Eigen::VectorXd& initial) const override;
   std::string Progress() const override { return sequencer_.Progress(); }
   std::unique_ptr<sim::MetricsObserver> MakeMetricsObserver(
       const sim::MetricsSettings& settings) const override;
@@ -84,10 +89,11 @@ class JointActuator final : public sim::HybridModel {
   int DirectionAt(double speed) const;
   bool applied_voltage_valid_ = false;
   // Inverted once: the hot loop multiplies.
-  double inverse_ratio_;        // 1/n
-  double inverse_inertia_;      // 1/J at the motor [1/(kg·m²)]
-  double conductance_;          // 1/R_a [1/Ω]
-  double driver_demand_ = 0.0;  // unclipped driver sum [V]
+  double inverse_ratio_;           // 1/n
+  double inverse_inertia_;         // 1/J at the motor [1/(kg·m²)]
+  double conductance_;             // 1/R_a [1/Ω]
+  double largest_source_voltage_;  // [V]
+  double driver_demand_ = 0.0;     // unclipped driver sum [V]
 };
 
 }  // namespace aquasim::joint_actuator
