@@ -21,32 +21,30 @@ timed() {  # timed FILE CMD...: wall seconds and peak RSS kB into FILE
   local file=$1; shift
   /usr/bin/time -f "%e %M" -o "$file" "$@" >/dev/null 2>&1 || [[ $? -eq 1 ]]
 }
-echo "runs | validate s | plan s | run -j2 s | runs/s | peak RSS MB | file MB | raw MB | raw/file | file/raw (compression 0)"
+echo "runs | validate s | plan s | run -j2 s | runs/s | peak RSS MB | --no-checkpoint s, MB | file MB | raw MB | raw/file | file/raw (compression 0)"
 for n in "${counts[@]}"; do
-  cat > "$out/sweep.yaml" <<YAML
-extends: $PWD/bench/large_sweep.yaml
-sweep:
-  grid:
-    model.driver.error_gain: {linspace: [100, 250, 10]}
-    model.driver.velocity_gain: {linspace: [2, 12, $((n / 10))]}
-YAML
-  timed "$out/validate" "$aquasim" validate "$out/sweep.yaml"
-  timed "$out/plan" "$aquasim" plan "$out/sweep.yaml"
-  timed "$out/run" "$aquasim" run "$out/sweep.yaml" -o "$out/on.h5" -j 2 -q
-  timed "$out/run0" "$aquasim" run "$out/sweep.yaml" -o "$out/off.h5" -j 2 -q \
+  sweep=(bench/large_sweep.yaml --set "sweep.random.count=$n")
+  timed "$out/validate" "$aquasim" validate "${sweep[@]}"
+  timed "$out/plan" "$aquasim" plan "${sweep[@]}"
+  timed "$out/run" "$aquasim" run "${sweep[@]}" -o "$out/on.h5" -j 2 -q
+  timed "$out/nockpt" "$aquasim" run "${sweep[@]}" -o "$out/direct.h5" -j 2 -q --no-checkpoint
+  timed "$out/run0" "$aquasim" run "${sweep[@]}" -o "$out/off.h5" -j 2 -q \
     --set output.compression=0
   read -r validate _ < "$out/validate"
   read -r plan _ < "$out/plan"
   read -r wall rss < "$out/run"
-  "$python" - "$out/on.h5" "$out/off.h5" "$n" "$validate" "$plan" "$wall" "$rss" <<'PY'
+  read -r direct_wall direct_rss < "$out/nockpt"
+  "$python" - "$out/on.h5" "$out/off.h5" "$n" "$validate" "$plan" "$wall" "$rss" \
+    "$direct_wall" "$direct_rss" <<'PY'
 import os, sys
 import h5py
-on, off, n, validate, plan, wall, rss = sys.argv[1:]
+on, off, n, validate, plan, wall, rss, direct_wall, direct_rss = sys.argv[1:]
 with h5py.File(on, "r") as f:
     raw = int(f["runs"]["samples"].sum()) * len(f["signals"]) * 8
 size_on, size_off = os.path.getsize(on), os.path.getsize(off)
 print(f"{int(n)} | {float(validate):.2f} | {float(plan):.2f} | {float(wall):.2f} | "
-      f"{int(n) / float(wall):.0f} | {int(rss) / 1024:.1f} | {size_on / 1e6:.1f} | {raw / 1e6:.1f} | "
+      f"{int(n) / float(wall):.0f} | {int(rss) / 1024:.1f} | "
+      f"{float(direct_wall):.2f}, {int(direct_rss) / 1024:.1f} | {size_on / 1e6:.1f} | {raw / 1e6:.1f} | "
       f"{raw / size_on:.2f} | {size_off / raw:.3f}")
 PY
   rm -f "$out"/*.h5

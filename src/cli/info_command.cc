@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "common/errors.h"
+#include "io/results_file.h"
 #include "io/results_reader.h"
 
 namespace aquasim::cli {
@@ -138,20 +139,30 @@ void PrintSummary(const io::ResultsSummary& s, const std::string& path, bool sho
 void AddInfoCommand(CLI::App& app, int& exit_code) {
   auto files = std::make_shared<std::vector<std::string>>();
   auto show_experiment = std::make_shared<bool>(false);
+  auto verify = std::make_shared<bool>(false);
   CLI::App* info = app.add_subcommand(
       "info",
       "Print the summary of results files: provenance, the run table with\n"
       "status and solver step counts, the signals with their units, events.\n\n"
       "  aquasim info fig6_5b.h5\n"
-      "  aquasim info --experiment fig6_5b.h5   # also the resolved experiment\n\n"
-      "Exit codes: 0 ok, 3 a file is missing, unreadable or not an aquasim\n"
-      "results file.");
+      "  aquasim info --experiment fig6_5b.h5   # also the resolved experiment\n"
+      "  aquasim info --verify study.h5         # also read every chunk (checksums)\n\n"
+      "Exit codes: 0 ok, 3 a file is missing, truncated, corrupted, not an\n"
+      "aquasim results file, or of a newer layout.");
   info->add_option("results", *files, "results files (HDF5)")->required();
   info->add_flag("-e,--experiment", *show_experiment, "also print the resolved experiment");
-  info->callback([files, show_experiment, &exit_code] {
+  info->add_flag("--verify", *verify,
+                 "read every signal chunk and table through its Fletcher-32 checksum");
+  info->callback([files, show_experiment, verify, &exit_code] {
     exit_code = kExitOk;
     for (const std::string& file : *files) {
       PrintSummary(io::ReadResultsSummary(file), file, *show_experiment);
+      if (*verify) {
+        const io::OpenResults results = io::OpenResultsFile(file);
+        const std::uint64_t chunks = io::VerifyResultsData(results.file.get(), file);
+        std::printf("  verified     %llu run rows and tables: every checksum matches\n",
+                    static_cast<unsigned long long>(chunks));
+      }
     }
   });
 }

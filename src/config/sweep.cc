@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "common/concat.h"
 #include "config/number_format.h"
@@ -24,6 +25,12 @@ class SplitMix64 {
   }
   // Uniform in [0, 1) with 53 random bits.
   double Uniform() { return static_cast<double>(Next() >> 11) * 0x1.0p-53; }
+  // Uniform in [0, 1) of draw `d` (0-based) from `seed`, without the draws
+  // before it: SplitMix64's state after d + 1 steps is seed + (d + 1)·γ.
+  static double UniformAt(std::uint64_t seed, std::uint64_t d) {
+    SplitMix64 generator(seed + d * 0x9e3779b97f4a7c15ull);
+    return generator.Uniform();
+  }
   // Uniform integer in [0, n).
   std::uint64_t Below(std::uint64_t n) {
     return static_cast<std::uint64_t>(Uniform() * static_cast<double>(n));
@@ -85,10 +92,16 @@ class SweepParser {
     }
   }
 
-  // The values a grid or zip key takes: a list, or {linspace|logspace: [a, b, n]}.
-  std::vector<Override> Values(const std::string& key, const YAML::Node& node,
-                               const std::string& path, bool& numeric) const {
-    std::vector<Override> values;
+  // The values a grid or zip key takes: a list (the document's nodes), or
+  // {linspace|logspace: [a, b, n]} (generated on demand).
+  struct KeyValues {
+    std::vector<Override> listed;               // a list, or
+    std::optional<Sweep::Generated> generated;  // a range
+    std::uint64_t size() const { return generated ? generated->size : listed.size(); }
+  };
+  KeyValues Values(const std::string& key, const YAML::Node& node, const std::string& path,
+                   bool& numeric) const {
+    KeyValues values;
     if (node.IsSequence()) {
       if (node.size() == 0) Fail(node, path, "empty list: a swept key needs at least one value");
       for (std::size_t i = 0; i < node.size(); ++i) {
@@ -97,7 +110,7 @@ class SweepParser {
             !YAML::convert<double>::decode(node[i], ignored)) {
           numeric = false;
         }
-        values.push_back({key, node[i], At(node[i])});
+        values.listed.push_back({key, node[i], At(node[i])});
       }
       return values;
     }
@@ -113,20 +126,18 @@ class SweepParser {
       if (!spec.IsSequence() || spec.size() != 3) {
         Fail(spec, spec_path, "expected [first, last, count]");
       }
-      const double first = Number(spec[0], spec_path + "[0]");
-      const double last = Number(spec[1], spec_path + "[1]");
-      const long long n = Count(spec[2], spec_path + "[2]", 10000000);
-      if (kind == "logspace" && (first <= 0.0 || last <= 0.0)) {
+      Sweep::Generated generated;
+      generated.kind = kind == "linspace" ? Sweep::Generated::Kind::kLinspace
+                                          : Sweep::Generated::Kind::kLogspace;
+      generated.path = key;
+      generated.where = At(spec);
+      generated.first = Number(spec[0], spec_path + "[0]");
+      generated.last = Number(spec[1], spec_path + "[1]");
+      generated.size = static_cast<std::uint64_t>(Count(spec[2], spec_path + "[2]", 10000000));
+      if (kind == "logspace" && (generated.first <= 0.0 || generated.last <= 0.0)) {
         Fail(spec, spec_path, "logspace needs first and last > 0");
       }
-      for (long long i = 0; i < n; ++i) {
-        const double f = n == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(n - 1);
-        double value = kind == "linspace"
-                           ? first + (last - first) * f
-                           : std::exp(std::log(first) + (std::log(last) - std::log(first)) * f);
-        if (i == n - 1) value = last;  // exact end point
-        values.push_back({key, YAML::Node(FormatNumber(value)), At(spec)});
-      }
+      values.generated = std::move(generated);
       return values;
     }
     Fail(node, path, "expected a list of values or {linspace: [first, last, count]}");
@@ -137,6 +148,24 @@ class SweepParser {
 };
 
 }  // namespace
+
+double Sweep::Generated::Value(std::uint64_t i) const {
+  switch (kind) {
+    case Kind::kLinspace:
+    case Kind::kLogspace: {
+      if (i == size - 1) return last;  // exact end point
+      const double f = size == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(size - 1);
+      return kind == Kind::kLinspace
+                 ? first + (last - first) * f
+                 : std::exp(std::log(first) + (std::log(last) - std::log(first)) * f);
+    }
+    case Kind::kUniform:
+      return first + (last - first) * SplitMix64::UniformAt(seed, first_draw + i);
+    case Kind::kStored:
+      return stored[static_cast<std::size_t>(i)];
+  }
+  return 0.0;
+}
 
 void Sweep::AddKey(const std::string& path, bool numeric, const SourceLocation& where) {
   for (auto& key : keys_) {
@@ -174,8 +203,9 @@ Sweep::Sweep(const YAML::Node& node, const std::string& file) {
                parse.At(entry.first));
         setting.push_back({key, entry.second, parse.At(entry.second)});
       }
-      axis.settings.push_back(std::move(setting));
+      axis.listed.push_back(std::move(setting));
     }
+    axis.size = axis.listed.size();
     axes_.push_back(std::move(axis));
   }
 
@@ -189,20 +219,25 @@ Sweep::Sweep(const YAML::Node& node, const std::string& file) {
     for (const auto& entry : zip) {
       const std::string key = entry.first.Scalar();
       bool numeric = true;
-      const auto values = parse.Values(key, entry.second, "sweep.zip." + key, numeric);
+      auto values = parse.Values(key, entry.second, "sweep.zip." + key, numeric);
       AddKey(key, numeric, parse.At(entry.first));
-      if (axis.settings.empty()) {
+      if (first_key.empty()) {
         length = values.size();
         first_key = key;
-        axis.settings.resize(length);
       } else if (values.size() != length) {
         parse.Fail(entry.second, "sweep.zip." + key,
                    Concat({"zip lists must have equal lengths: '", first_key, "' has ",
                            std::to_string(length), " values, '", key, "' has ",
                            std::to_string(values.size())}));
       }
-      for (std::size_t i = 0; i < values.size(); ++i) axis.settings[i].push_back(values[i]);
+      if (values.generated) {
+        axis.generated.push_back(std::move(*values.generated));
+        continue;
+      }
+      axis.listed.resize(length);
+      for (std::size_t i = 0; i < length; ++i) axis.listed[i].push_back(values.listed[i]);
     }
+    axis.size = length;
     axes_.push_back(std::move(axis));
   }
 
@@ -214,8 +249,12 @@ Sweep::Sweep(const YAML::Node& node, const std::string& file) {
       const std::string key = entry.first.Scalar();
       bool numeric = true;
       Axis axis;
-      for (auto& value : parse.Values(key, entry.second, "sweep.grid." + key, numeric)) {
-        axis.settings.push_back({std::move(value)});
+      auto values = parse.Values(key, entry.second, "sweep.grid." + key, numeric);
+      axis.size = values.size();
+      if (values.generated) {
+        axis.generated.push_back(std::move(*values.generated));
+      } else {
+        for (auto& value : values.listed) axis.listed.push_back({std::move(value)});
       }
       AddKey(key, numeric, parse.At(entry.first));
       axes_.push_back(std::move(axis));
@@ -247,8 +286,12 @@ Sweep::Sweep(const YAML::Node& node, const std::string& file) {
                  "expected a mapping {key.path: [low, high]}");
     }
     Axis axis;
-    axis.settings.resize(static_cast<std::size_t>(count));
+    axis.size = static_cast<std::uint64_t>(count);
+    // Each key takes the next `count` draws of one SplitMix64 sequence
+    // (Latin hypercube: count - 1 for its shuffle, then count), uniform
+    // ones computed from their position when a run needs them.
     SplitMix64 generator(seed);
+    std::uint64_t draws = 0;
     for (const auto& entry : parameters) {
       const std::string key = entry.first.Scalar();
       const std::string path = "sweep.random.parameters." + key;
@@ -258,30 +301,44 @@ Sweep::Sweep(const YAML::Node& node, const std::string& file) {
       const double low = parse.Number(entry.second[0], path + "[0]");
       const double high = parse.Number(entry.second[1], path + "[1]");
       if (!(low < high)) parse.Fail(entry.second, path, "expected low < high");
-      // Latin hypercube: one draw in each of `count` equal strata, shuffled.
-      std::vector<std::uint64_t> strata(static_cast<std::size_t>(count));
-      for (std::size_t i = 0; i < strata.size(); ++i) strata[i] = i;
-      if (method == "latin_hypercube") {
+      Generated generated;
+      generated.path = key;
+      generated.where = parse.At(entry.second);
+      generated.first = low;
+      generated.last = high;
+      generated.size = axis.size;
+      if (method == "uniform") {
+        generated.kind = Generated::Kind::kUniform;
+        generated.seed = seed;
+        generated.first_draw = draws;
+        draws += axis.size;
+      } else {
+        // Latin hypercube: one draw in each of `count` equal strata, shuffled.
+        SplitMix64 from(seed + draws * 0x9e3779b97f4a7c15ull);
+        std::vector<std::uint64_t> strata(static_cast<std::size_t>(count));
+        for (std::size_t i = 0; i < strata.size(); ++i) strata[i] = i;
         for (std::size_t i = strata.size(); i > 1; --i) {
-          std::swap(strata[i - 1], strata[generator.Below(i)]);
+          std::swap(strata[i - 1], strata[from.Below(i)]);
         }
+        generated.kind = Generated::Kind::kStored;
+        generated.stored.resize(strata.size());
+        for (std::size_t i = 0; i < strata.size(); ++i) {
+          const double u =
+              (static_cast<double>(strata[i]) + from.Uniform()) / static_cast<double>(count);
+          generated.stored[i] = low + (high - low) * u;
+        }
+        draws += 2 * axis.size - 1;
       }
-      for (std::size_t i = 0; i < strata.size(); ++i) {
-        const double u = method == "latin_hypercube"
-                             ? (static_cast<double>(strata[i]) + generator.Uniform()) /
-                                   static_cast<double>(count)
-                             : generator.Uniform();
-        axis.settings[i].push_back(
-            {key, YAML::Node(FormatNumber(low + (high - low) * u)), parse.At(entry.second)});
-      }
+      axis.generated.push_back(std::move(generated));
       AddKey(key, true, parse.At(entry.first));
     }
+    (void)generator;
     axes_.push_back(std::move(axis));
   }
 
   // The product's size, saturating rather than overflowing.
   double total = 1.0;
-  for (const Axis& axis : axes_) total *= static_cast<double>(axis.settings.size());
+  for (const Axis& axis : axes_) total *= static_cast<double>(axis.size);
   count_ = total > 1e18 ? static_cast<std::uint64_t>(1e18) : static_cast<std::uint64_t>(total);
 }
 
@@ -289,13 +346,19 @@ std::vector<Override> Sweep::Run(std::uint64_t index) const {
   // Mixed-radix digits of `index`, the last axis fastest.
   std::vector<std::size_t> digits(axes_.size());
   for (std::size_t a = axes_.size(); a-- > 0;) {
-    const std::uint64_t size = axes_[a].settings.size();
+    const std::uint64_t size = axes_[a].size;
     digits[a] = static_cast<std::size_t>(index % size);
     index /= size;
   }
   std::vector<Override> overrides;
   for (std::size_t a = 0; a < axes_.size(); ++a) {
-    for (const Override& o : axes_[a].settings[digits[a]]) overrides.push_back(o);
+    const Axis& axis = axes_[a];
+    if (!axis.listed.empty()) {
+      for (const Override& o : axis.listed[digits[a]]) overrides.push_back(o);
+    }
+    for (const Generated& g : axis.generated) {
+      overrides.push_back({g.path, YAML::Node(FormatNumber(g.Value(digits[a]))), g.where});
+    }
   }
   return overrides;
 }

@@ -2,8 +2,10 @@
 // (paired lists), cases (explicit override sets), ranges (linspace,
 // logspace) and seeded random draws (uniform or Latin hypercube), combined
 // as a product: cases × zip × grid × random, in that order of nesting (the
-// last grid key varies fastest). Runs are expanded on demand by index, so a
-// large sweep costs no memory up front.
+// last grid key varies fastest). Runs are expanded on demand by index:
+// listed values stay the document's nodes, generated ones (ranges, uniform
+// draws) are computed from their index, so a sweep's memory does not grow
+// with its number of runs (Latin hypercube draws keep 8 bytes a run a key).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -48,10 +50,28 @@ class Sweep {
   // JSON Schema of the sweep section (for the experiment schema).
   static Json Schema();
 
+  // A key whose values are generated: value(i) for i < size.
+  struct Generated {
+    enum class Kind { kLinspace, kLogspace, kUniform, kStored } kind = Kind::kLinspace;
+    std::string path;
+    SourceLocation where;
+    double first = 0.0;  // linspace/logspace ends; uniform [low, high)
+    double last = 0.0;
+    std::uint64_t size = 0;
+    std::uint64_t seed = 0;        // uniform: SplitMix64 seed
+    std::uint64_t first_draw = 0;  // uniform: index of this key's first draw
+    std::vector<double> stored;    // kStored: the values (Latin hypercube)
+    double Value(std::uint64_t i) const;
+  };
+
  private:
-  // One axis of the product: `size` settings, each a list of overrides.
+  // One axis of the product: `size` settings; setting i is listed[i] (the
+  // document's values, if the axis has listed keys) plus each generated key
+  // at i.
   struct Axis {
-    std::vector<std::vector<Override>> settings;
+    std::uint64_t size = 0;
+    std::vector<std::vector<Override>> listed;
+    std::vector<Generated> generated;
   };
   void AddKey(const std::string& path, bool numeric, const SourceLocation& where);
 

@@ -1,6 +1,8 @@
-// Shuffle + deflate of signal chunks (see chunk_encoder.h). The byte layout
-// is HDF5's: the shuffle filter (H5Zshuffle.c) groups byte k of every
-// element together; the deflate filter (H5Zdeflate.c) is zlib's compress2.
+// Shuffle + deflate + Fletcher-32 of signal chunks (see chunk_encoder.h). The
+// byte layout is HDF5's: the shuffle filter (H5Zshuffle.c) groups byte k of
+// every element together; the deflate filter (H5Zdeflate.c) is zlib's
+// compress2; the fletcher32 filter (H5Zfletcher32.c) appends the checksum
+// of the filtered bytes, little-endian.
 #include "io/chunk_encoder.h"
 
 #include <zlib.h>
@@ -11,6 +13,42 @@
 #include "common/errors.h"
 
 namespace aquasim::io {
+
+std::uint32_t Fletcher32(const unsigned char* data, std::size_t size) {
+  std::uint32_t sum1 = 0;
+  std::uint32_t sum2 = 0;
+  std::size_t words = size / 2;
+  while (words > 0) {
+    std::size_t block = words > 360 ? 360 : words;
+    words -= block;
+    do {
+      sum1 += (static_cast<std::uint32_t>(data[0]) << 8) | data[1];
+      data += 2;
+      sum2 += sum1;
+    } while (--block > 0);
+    sum1 = (sum1 & 0xffff) + (sum1 >> 16);
+    sum2 = (sum2 & 0xffff) + (sum2 >> 16);
+  }
+  if (size % 2 != 0) {
+    sum1 += static_cast<std::uint32_t>(*data) << 8;
+    sum2 += sum1;
+    sum1 = (sum1 & 0xffff) + (sum1 >> 16);
+    sum2 = (sum2 & 0xffff) + (sum2 >> 16);
+  }
+  sum1 = (sum1 & 0xffff) + (sum1 >> 16);
+  sum2 = (sum2 & 0xffff) + (sum2 >> 16);
+  return (sum2 << 16) | sum1;
+}
+
+bool VerifyFletcher32(const unsigned char* chunk, std::size_t size) {
+  if (size < 4) return false;
+  const std::uint32_t sum = Fletcher32(chunk, size - 4);
+  const unsigned char* stored = chunk + size - 4;
+  const std::uint32_t value =
+      static_cast<std::uint32_t>(stored[0]) | (static_cast<std::uint32_t>(stored[1]) << 8) |
+      (static_cast<std::uint32_t>(stored[2]) << 16) | (static_cast<std::uint32_t>(stored[3]) << 24);
+  return value == sum;
+}
 
 std::vector<EncodedChunk> ChunkEncoder::Encode(const std::vector<double>& samples) const {
   std::vector<EncodedChunk> chunks;
@@ -39,6 +77,10 @@ std::vector<EncodedChunk> ChunkEncoder::Encode(const std::vector<double>& sample
                                  static_cast<uLong>(shuffled.size()), level_);
     AQUASIM_DEMAND(status == Z_OK);
     encoded.bytes.resize(size);
+    const std::uint32_t checksum = Fletcher32(encoded.bytes.data(), size);
+    for (int b = 0; b < 4; ++b) {
+      encoded.bytes.push_back(static_cast<unsigned char>(checksum >> (8 * b)));
+    }
     chunks.push_back(std::move(encoded));
   }
   return chunks;

@@ -1,7 +1,8 @@
 // Encodes a run's signal rows into the results file's chunks exactly as
-// HDF5's shuffle + deflate filters would, so that the costly compression runs
-// on the worker threads and the single writer only stores finished chunks
-// (H5Dwrite_chunk). Readers see ordinary shuffle+deflate datasets.
+// HDF5's shuffle + deflate + Fletcher-32 filters would, so that the costly
+// compression runs on the worker threads and the single writer only stores
+// finished chunks (H5Dwrite_chunk). Readers see ordinary filtered datasets,
+// and HDF5 (or VerifyFletcher32) detects a corrupted chunk by its checksum.
 #pragma once
 
 #include <cstdint>
@@ -14,6 +15,13 @@ struct EncodedChunk {
   std::uint64_t first_sample = 0;
   std::vector<unsigned char> bytes;
 };
+
+// HDF5's Fletcher-32 (H5_checksum_fletcher32): 16-bit big-endian words,
+// sums reduced every 360 words, an odd last byte as the high half.
+std::uint32_t Fletcher32(const unsigned char* data, std::size_t size);
+// Whether a stored chunk (payload + 4-byte little-endian checksum, as the
+// fletcher32 filter writes it) is intact.
+bool VerifyFletcher32(const unsigned char* chunk, std::size_t size);
 
 class ChunkEncoder {
  public:

@@ -129,6 +129,53 @@ std::vector<std::uint64_t> ReadRunIndices(hid_t file, const std::string& path) {
   return indices;
 }
 
+std::uint64_t VerifyResultsData(hid_t file, const std::string& path) {
+  std::uint64_t chunks = 0;
+  // Tables: whole, through their checksums.
+  for (const char* table : {"runs", "events", "metrics", "parameters", "timing/wall_time"}) {
+    if (H5Lexists(file, table, H5P_DEFAULT) <= 0) continue;
+    const H5Handle dataset(H5Dopen2(file, table, H5P_DEFAULT), H5Dclose);
+    const H5Handle stored(H5Dget_type(dataset.get()), H5Tclose);
+    const H5Handle memory(H5Tget_native_type(stored.get(), H5T_DIR_DEFAULT), H5Tclose);
+    const H5Handle space(H5Dget_space(dataset.get()), H5Sclose);
+    std::vector<unsigned char> buffer(DatasetLength(dataset.get()) * H5Tget_size(memory.get()));
+    if (buffer.empty()) continue;
+    if (H5Dread(dataset.get(), memory.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()) < 0) {
+      throw IoError(path + ": /" + table + " is corrupted (checksum or decoding failed)");
+    }
+    H5Dvlen_reclaim(memory.get(), space.get(), H5P_DEFAULT, buffer.data());
+    ++chunks;
+  }
+  // Signals: run row by run row.
+  const H5Handle signals(H5Gopen2(file, "signals", H5P_DEFAULT), H5Gclose);
+  CheckH5(signals.get(), path, "/signals open");
+  H5G_info_t info;
+  H5Gget_info(signals.get(), &info);
+  for (hsize_t i = 0; i < info.nlinks; ++i) {
+    char name[256];
+    H5Lget_name_by_idx(signals.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof(name),
+                       H5P_DEFAULT);
+    const H5Handle dataset(H5Dopen2(signals.get(), name, H5P_DEFAULT), H5Dclose);
+    const H5Handle space(H5Dget_space(dataset.get()), H5Sclose);
+    hsize_t dims[2] = {0, 0};
+    H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+    std::vector<double> row(dims[1]);
+    const hsize_t count[2] = {1, dims[1]};
+    const H5Handle memory(H5Screate_simple(2, count, nullptr), H5Sclose);
+    for (hsize_t r = 0; r < dims[0] && dims[1] > 0; ++r) {
+      const hsize_t start[2] = {r, 0};
+      H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr);
+      if (H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, memory.get(), space.get(), H5P_DEFAULT,
+                  row.data()) < 0) {
+        throw IoError(path + ": /signals/" + name + " is corrupted at run row " +
+                      std::to_string(r) + " (checksum or decoding failed)");
+      }
+      ++chunks;
+    }
+  }
+  return chunks;
+}
+
 StatusCounts ReadStatusCounts(hid_t file, const std::string& path) {
   const H5Handle dataset(H5Dopen2(file, "runs", H5P_DEFAULT), H5Dclose);
   CheckH5(dataset.get(), path, "/runs open");

@@ -46,6 +46,12 @@ hsize_t DatasetLength(hid_t dataset);
 // The run indices (/runs/index) a file holds, in its row order.
 std::vector<std::uint64_t> ReadRunIndices(hid_t file, const std::string& path);
 
+// Reads every signal chunk and table row through HDF5's filters, so that a
+// corrupted chunk (its Fletcher-32 checksum, or a deflate stream that does
+// not decode) is found; throws IoError naming the dataset and run row.
+// Returns the number of chunks checked.
+std::uint64_t VerifyResultsData(hid_t file, const std::string& path);
+
 // How many runs of a file have each status.
 struct StatusCounts {
   std::uint64_t ok = 0;

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "common/errors.h"
+#include "io/chunk_encoder.h"
 
 namespace aquasim::io {
 namespace {
@@ -92,6 +93,12 @@ ResultsPart ReadResultsPart(const std::string& path) {
   part.identity = results.identity;
   part.indices = ReadRunIndices(results.file.get(), path);
   part.statuses = ReadStatusCounts(results.file.get(), path);
+  if (H5Aexists(results.file.get(), "total_runs") <= 0) {
+    throw IoError(path +
+                  ": written by an aquasim from before shards and merging (no total_runs "
+                  "attribute); `info` and the analysis scripts read it, but it cannot be "
+                  "merged or resumed: run the experiment again");
+  }
   if (!std::is_sorted(part.indices.begin(), part.indices.end()) ||
       std::adjacent_find(part.indices.begin(), part.indices.end()) != part.indices.end()) {
     throw IoError(path + ": its runs are not in ascending order (corrupted)");
@@ -178,6 +185,7 @@ bool CopyRuns(const ResultsPart& part, ResultsWriter& writer, const std::functio
   const H5Handle signals(H5Gopen2(f, "signals", H5P_DEFAULT), H5Gclose);
   CheckH5(signals.get(), path, "/signals open");
   std::vector<H5Handle> inputs;
+  std::vector<int> fletcher_filter;  // per signal: Fletcher-32's place, or -1
   hsize_t samples = 0;
   hsize_t chunk_samples = 1;
   for (const std::string& name : writer.signal_names()) {
@@ -202,6 +210,18 @@ bool CopyRuns(const ResultsPart& part, ResultsWriter& writer, const std::functio
       throw IoError(path + ": /signals/" + name + " is not chunked by run");
     }
     chunk_samples = chunk[1];
+    // Where Fletcher-32 sits in the pipeline (its bit in a chunk's mask).
+    int fletcher = -1;
+    for (int k = 0; k < H5Pget_nfilters(plist.get()); ++k) {
+      unsigned flags = 0;
+      std::size_t values = 0;
+      unsigned filter_config = 0;
+      if (H5Pget_filter2(plist.get(), static_cast<unsigned>(k), &flags, &values, nullptr, 0,
+                         nullptr, &filter_config) == H5Z_FILTER_FLETCHER32) {
+        fletcher = k;
+      }
+    }
+    fletcher_filter.push_back(fletcher);
     inputs.push_back(std::move(dataset));
   }
   std::vector<unsigned char> bytes;
@@ -220,6 +240,15 @@ bool CopyRuns(const ResultsPart& part, ResultsWriter& writer, const std::functio
         if (H5Dread_chunk(inputs[s].get(), H5P_DEFAULT, offset, &mask, bytes.data()) < 0) {
           throw IoError(path + ": a chunk of /signals/" + writer.signal_names()[s] +
                         " cannot be read (corrupted)");
+        }
+        // The last filter, Fletcher-32, covers the stored bytes: checked
+        // here, since the chunk is copied without passing the filters.
+        const int fletcher = fletcher_filter[s];
+        if (fletcher >= 0 && (mask & (1u << fletcher)) == 0 &&
+            !VerifyFletcher32(bytes.data(), bytes.size())) {
+          throw IoError(path + ": /signals/" + writer.signal_names()[s] +
+                        " is corrupted at run row " + std::to_string(row) +
+                        " (Fletcher-32 checksum mismatch)");
         }
         writer.WriteSignalChunk(s, first_row + row, sample, mask, bytes.data(), bytes.size());
       }

@@ -94,6 +94,7 @@ AppendableTable::AppendableTable(hid_t parent, const char* name, H5Handle memory
   const H5Handle space(H5Screate_simple(1, dims, max_dims), H5Sclose);
   const H5Handle plist = NoTimesPlist(H5P_DATASET_CREATE);
   H5Pset_chunk(plist.get(), 1, &chunk);
+  H5Pset_fletcher32(plist.get());
   dataset_ = H5Handle(
       H5Dcreate2(parent, name, type_.get(), space.get(), H5P_DEFAULT, plist.get(), H5P_DEFAULT),
       H5Dclose);
@@ -383,6 +384,7 @@ void ResultsWriter::CreateSignals(const ResultsHeader& header) {
     H5Pset_shuffle(plist.get());
     H5Pset_deflate(plist.get(), static_cast<unsigned>(header.compression));
   }
+  H5Pset_fletcher32(plist.get());  // last: the checksum of the stored bytes
   for (const sim::Channel& channel : header.channels) {
     H5Handle dataset(H5Dcreate2(signals.get(), channel.name.c_str(), H5T_IEEE_F64LE, space.get(),
                                 H5P_DEFAULT, plist.get(), H5P_DEFAULT),

@@ -37,6 +37,20 @@ def leftovers(directory, name):
                   if entry != name and name in entry)
 
 
+def corrupt_a_signal_chunk(source, target, signal="motor_speed", row=5):
+    """A copy of `source` with one byte flipped inside a stored signal chunk
+    (what a bad disk or a botched copy does); returns `target`."""
+    shutil.copy(source, target)
+    with h5py.File(target, "r") as f:
+        info = f["signals"][signal].id.get_chunk_info_by_coord((row, 0))
+    with open(target, "r+b") as f:
+        f.seek(info.byte_offset + info.size // 2)
+        byte = f.read(1)
+        f.seek(info.byte_offset + info.size // 2)
+        f.write(bytes([byte[0] ^ 0x20]))
+    return target
+
+
 class Shards(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -145,20 +159,36 @@ class Shards(unittest.TestCase):
         text = os.path.join(directory, "text.h5")
         with open(text, "w") as f:
             f.write("not hdf5\n")
+        corrupted = corrupt_a_signal_chunk(self.whole, os.path.join(directory, "corrupted.h5"))
+        older = os.path.join(directory, "older.h5")
+        shutil.copy(self.whole, older)
+        with h5py.File(older, "r+") as f:  # as written before shards existed
+            del f.attrs["total_runs"]
         cases = {
             foreign: "not an aquasim results file",
             newer: "layout version 99 was written by a newer aquasim",
             truncated: "truncated",
             text: "not an HDF5 file",
             os.path.join(directory, "absent.h5"): "no such results file",
+            corrupted: "is corrupted at run row 5 (Fletcher-32 checksum mismatch)",
+            older: "from before shards and merging",
         }
         for path, message in cases.items():
             with self.subTest(path=os.path.basename(path)):
-                run = aquasim("merge", self.whole, path, "-o", out)
+                run = aquasim("merge", path, "-o", out)
                 self.assertEqual(run.returncode, 3, run.stderr)
                 self.assertIn(message, run.stderr)
                 self.assertIn(path, run.stderr)
                 self.assertFalse(os.path.exists(out))
+        # The older file is still read by info; the corrupted one is found
+        # by info --verify, naming the dataset and row.
+        self.assertEqual(aquasim("info", older).returncode, 0)
+        verify = aquasim("info", "--verify", corrupted)
+        self.assertEqual(verify.returncode, 3)
+        self.assertIn("/signals/motor_speed is corrupted at run row 5", verify.stderr)
+        clean = aquasim("info", "--verify", self.whole)
+        self.assertEqual(clean.returncode, 0, clean.stderr)
+        self.assertIn("every checksum matches", clean.stdout)
 
     def test_bad_shard_arguments(self):
         out = os.path.join(self.directory, "never.h5")

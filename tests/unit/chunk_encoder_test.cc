@@ -1,6 +1,7 @@
 // The worker-side chunk encoder produces exactly the bytes HDF5's own
-// shuffle + deflate filters store, and chunks written directly read back as
-// the original values (NaN-padded).
+// shuffle + deflate + Fletcher-32 filters store, and chunks written directly
+// read back as the original values (NaN-padded); a flipped byte is caught by
+// the checksum, both by HDF5's reader and by VerifyFletcher32.
 #include "io/chunk_encoder.h"
 
 #include <gtest/gtest.h>
@@ -30,6 +31,7 @@ hid_t CreateDataset(hid_t file, const char* name, hsize_t chunk, int level) {
   H5Pset_fill_value(plist, H5T_NATIVE_DOUBLE, &fill);
   H5Pset_shuffle(plist);
   H5Pset_deflate(plist, static_cast<unsigned>(level));
+  H5Pset_fletcher32(plist);
   const hid_t dataset =
       H5Dcreate2(file, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, plist, H5P_DEFAULT);
   H5Pclose(plist);
@@ -93,6 +95,32 @@ TEST(ChunkEncoder, MatchesHdf5sOwnFiltersByteForByte) {
   }
   H5Fclose(file);
   std::remove(path.c_str());
+}
+
+TEST(ChunkEncoder, ACorruptedChunkFailsItsChecksum) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "aquasim_chunk_corrupt.h5").string();
+  const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  const std::size_t chunk = 500;
+  const hid_t dataset = CreateDataset(file, "signal", chunk, 1);
+  std::vector<EncodedChunk> encoded = ChunkEncoder(chunk, 1).Encode(Samples(chunk));
+  std::vector<unsigned char>& bytes = encoded[0].bytes;
+  EXPECT_TRUE(VerifyFletcher32(bytes.data(), bytes.size()));
+  bytes[bytes.size() / 2] ^= 0x10;  // one bit inside the compressed payload
+  EXPECT_FALSE(VerifyFletcher32(bytes.data(), bytes.size()));
+  const hsize_t start[2] = {0, 0};
+  ASSERT_GE(H5Dwrite_chunk(dataset, H5P_DEFAULT, 0, start, bytes.size(), bytes.data()), 0);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  std::vector<double> back(2 * chunk);
+  EXPECT_LT(H5Dread(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, back.data()), 0);
+  H5Dclose(dataset);
+  H5Fclose(file);
+  std::remove(path.c_str());
+  // An odd length by hand: words 0x6162, 0x6364, then 0x6500 for the odd
+  // 'e'; sum1 = 0x129C6 -> 0x29C7, sum2 = 0x14FEF -> 0x4FF0 (HDF5 reads
+  // big-endian words, unlike the little-endian textbook Fletcher-32).
+  const unsigned char abcde[] = {'a', 'b', 'c', 'd', 'e'};
+  EXPECT_EQ(Fletcher32(abcde, 5), 0x4FF029C7u);
 }
 
 TEST(ChunkEncoder, SplitsLongRowsIntoChunks) {
