@@ -88,7 +88,7 @@ struct RunContext {
   const RunOptions& options;
   const config::Experiment& experiment;
   io::ResultsHeader header;
-  runner::RunRange range;
+  RunRange range;
   int jobs = 1;
 };
 
@@ -104,7 +104,7 @@ void ReportRun(const RunContext& context, const io::RunRecord& record, bool sing
 }
 
 // Runs `indices` and hands each finished run to `store` (in index order).
-runner::SweepCounts RunIndices(const RunContext& context, const std::vector<std::uint64_t>& indices,
+runner::SweepCounts RunIndices(const RunContext& context, const RunRanges& indices,
                                const std::function<void(io::RunRecord&&)>& store) {
   const io::RunEncoder encoder(context.header);
   runner::Progress progress(context.experiment.name(), indices.size(), context.options.quiet);
@@ -123,7 +123,7 @@ runner::SweepCounts RunIndices(const RunContext& context, const std::vector<std:
 }
 
 // --no-checkpoint: straight into the output's temporary file.
-RunOutcome RunDirect(const RunContext& context, const std::vector<std::uint64_t>& indices) {
+RunOutcome RunDirect(const RunContext& context, const RunRanges& indices) {
   io::ResultsWriter writer(context.options.output, context.header);
   const runner::SweepCounts counts =
       RunIndices(context, indices, [&](io::RunRecord&& record) { writer.WriteRun(record); });
@@ -135,25 +135,26 @@ RunOutcome RunDirect(const RunContext& context, const std::vector<std::uint64_t>
 // Checkpointed: batches into the journal, then the output from them.
 RunOutcome RunCheckpointed(const RunContext& context) {
   const RunOptions& options = context.options;
-  const runner::RunRange range = context.range;
+  const RunRange range = context.range;
   runner::RunJournal journal(options.output,
                              runner::JournalManifest(context.experiment.merged_text(),
                                                      context.header.shard, range.first, range.end),
                              options.resume, std::cerr);
 
   // The runs no batch holds yet.
-  std::vector<std::uint64_t> done;
-  for (const auto& part : journal.parts()) {
-    done.insert(done.end(), part.indices.begin(), part.indices.end());
+  RunRanges done;
+  {
+    std::vector<RunRange> pieces;
+    for (const auto& part : journal.parts()) {
+      pieces.insert(pieces.end(), part.runs.ranges().begin(), part.runs.ranges().end());
+    }
+    std::sort(pieces.begin(), pieces.end(),
+              [](const RunRange& a, const RunRange& b) { return a.first < b.first; });
+    for (const RunRange& piece : pieces) {
+      done.Append(std::max(piece.first, done.empty() ? piece.first : done.back() + 1), piece.end);
+    }
   }
-  std::sort(done.begin(), done.end());
-  std::vector<std::uint64_t> remaining;
-  remaining.reserve(range.size() - std::min<std::uint64_t>(range.size(), done.size()));
-  for (std::uint64_t i = range.first, d = 0; i < range.end; ++i) {
-    while (d < done.size() && done[d] < i) ++d;
-    if (d < done.size() && done[d] == i) continue;
-    remaining.push_back(i);
-  }
+  const RunRanges remaining = done.ComplementWithin(range.first, range.end);
   if (options.resume && !options.quiet && !done.empty()) {
     std::cerr << context.experiment.name() << ": resuming: " << done.size() << " of "
               << range.size() << " runs kept from " << journal.directory() << ", "
@@ -166,7 +167,6 @@ RunOutcome RunCheckpointed(const RunContext& context) {
   std::unique_ptr<io::ResultsWriter> batch;
   std::string batch_path;
   std::size_t batch_runs = 0;
-  std::size_t position = 0;
   auto batch_started = std::chrono::steady_clock::now();
   const auto commit = [&] {
     batch->Commit();
@@ -182,27 +182,22 @@ RunOutcome RunCheckpointed(const RunContext& context) {
   const runner::SweepCounts counts = RunIndices(context, remaining, [&](io::RunRecord&& record) {
     if (!batch) {
       // At most batch_size runs, and only consecutive indices.
-      std::size_t end = position + 1;
-      while (end < remaining.size() && end - position < batch_size &&
-             remaining[end] == remaining[end - 1] + 1) {
-        ++end;
-      }
       io::ResultsHeader header = context.header;
-      header.run_count = end - position;
+      header.run_count = std::min<std::uint64_t>(
+          batch_size, remaining.EndOfRangeHolding(record.index) - record.index);
       batch_path = journal.BatchPath(record.index);
       batch = std::make_unique<io::ResultsWriter>(batch_path, header);
       batch_runs = header.run_count;
       batch_started = std::chrono::steady_clock::now();
     }
     batch->WriteRun(record);
-    ++position;
     if (batch->rows_written() == batch_runs) commit();
   });
   if (batch) commit();  // cut short by a stop
 
   RunOutcome outcome;
   for (const auto& part : journal.parts()) {
-    outcome.runs += part.indices.size();
+    outcome.runs += part.runs.size();
     outcome.ok += part.statuses.ok;
     outcome.failed += part.statuses.failed;
     outcome.incomplete += part.statuses.incomplete;
@@ -218,7 +213,7 @@ RunOutcome RunCheckpointed(const RunContext& context) {
   const std::vector<io::ResultsPart> parts =
       range.size() == 0 ? std::vector<io::ResultsPart>{}
                         : io::PlanMerge(journal.parts(), range.first, range.end);
-  if (parts.size() == 1 && parts.front().indices.size() == range.size()) {
+  if (parts.size() == 1 && parts.front().runs.size() == range.size()) {
     if (std::rename(parts.front().path.c_str(), options.output.c_str()) != 0) {
       throw IoError("cannot move the results to '" + options.output + "': " + std::strerror(errno));
     }
@@ -264,9 +259,7 @@ int Run(const RunOptions& options, const std::string& command_line) {
   const runner::InterruptGuard interrupts;
   RunOutcome outcome;
   if (options.no_checkpoint) {
-    std::vector<std::uint64_t> indices;
-    for (std::uint64_t i = context.range.first; i < context.range.end; ++i) indices.push_back(i);
-    outcome = RunDirect(context, indices);
+    outcome = RunDirect(context, RunRanges::Interval(context.range.first, context.range.end));
   } else {
     outcome = RunCheckpointed(context);
   }

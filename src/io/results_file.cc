@@ -37,6 +37,26 @@ std::string ReadStringDataset(hid_t parent, const char* name) {
   return text;
 }
 
+// File access with HDF5's metadata cache bounded to 4 MiB (its default
+// grows to 32 MiB as the chunk index of a large sweep grows), so memory does
+// not grow with the number of runs.
+H5Handle BoundedFileAccess() {
+  H5Handle plist(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5AC_cache_config_t config;
+  config.version = H5AC__CURR_CACHE_CONFIG_VERSION;
+  H5Pget_mdc_config(plist.get(), &config);
+  config.set_initial_size = true;
+  config.initial_size = 1 << 20;
+  config.min_size = 1 << 20;
+  config.max_size = 4 << 20;
+  H5Pset_mdc_config(plist.get(), &config);
+  // The HDF5 1.10 file format: fixed-size signal datasets get a fixed-array
+  // chunk index (direct lookup) instead of a version-1 B-tree, whose
+  // insertions and lookups dominated merging 10^4-10^5 runs.
+  H5Pset_libver_bounds(plist.get(), H5F_LIBVER_V110, H5F_LIBVER_LATEST);
+  return plist;
+}
+
 hsize_t DatasetLength(hid_t dataset) {
   const H5Handle space(H5Dget_space(dataset), H5Sclose);
   if (H5Sget_simple_extent_ndims(space.get()) < 1) return 0;
@@ -56,7 +76,8 @@ OpenResults OpenResultsFile(const std::string& path) {
     throw IoError(path + ": not an HDF5 file, or truncated (no HDF5 signature)");
   }
   OpenResults results;
-  results.file = H5Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  results.file =
+      H5Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, BoundedFileAccess().get()), H5Fclose);
   if (!results.file.valid()) {
     throw IoError(path + ": cannot be opened as HDF5 (truncated or corrupted)");
   }
@@ -114,19 +135,38 @@ OpenResults OpenResultsFile(const std::string& path) {
   return results;
 }
 
-std::vector<std::uint64_t> ReadRunIndices(hid_t file, const std::string& path) {
+RunRanges ReadRunRanges(hid_t file, const std::string& path) {
   const H5Handle dataset(H5Dopen2(file, "runs", H5P_DEFAULT), H5Dclose);
   CheckH5(dataset.get(), path, "/runs open");
   const hsize_t rows = DatasetLength(dataset.get());
   const H5Handle memory(H5Tcreate(H5T_COMPOUND, sizeof(std::uint64_t)), H5Tclose);
   H5Tinsert(memory.get(), "index", 0, H5T_NATIVE_UINT64);
-  std::vector<std::uint64_t> indices(rows);
-  if (rows > 0) {
-    if (H5Dread(dataset.get(), memory.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, indices.data()) < 0) {
+  const H5Handle file_space(H5Dget_space(dataset.get()), H5Sclose);
+  // In blocks, so that memory does not grow with the file's runs.
+  constexpr hsize_t kBlock = 65536;
+  std::vector<std::uint64_t> block;
+  RunRanges runs;
+  bool any = false;
+  std::uint64_t previous = 0;
+  for (hsize_t first = 0; first < rows; first += kBlock) {
+    const hsize_t count = std::min(kBlock, rows - first);
+    block.resize(count);
+    H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, &first, nullptr, &count, nullptr);
+    const H5Handle memory_space(H5Screate_simple(1, &count, nullptr), H5Sclose);
+    if (H5Dread(dataset.get(), memory.get(), memory_space.get(), file_space.get(), H5P_DEFAULT,
+                block.data()) < 0) {
       throw IoError(path + ": /runs cannot be read (corrupted)");
     }
+    for (const std::uint64_t index : block) {
+      if (any && index <= previous) {
+        throw IoError(path + ": its runs are not in ascending order (corrupted)");
+      }
+      runs.Append(index);
+      previous = index;
+      any = true;
+    }
   }
-  return indices;
+  return runs;
 }
 
 std::uint64_t VerifyResultsData(hid_t file, const std::string& path) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/run_ranges.h"
 #include "io/hdf5_handle.h"
 
 namespace aquasim::io {
@@ -37,14 +38,19 @@ struct OpenResults {
 
 OpenResults OpenResultsFile(const std::string& path);
 
+// File access properties of every results file aquasim opens or creates:
+// the HDF5 1.10 format and a bounded metadata cache.
+H5Handle BoundedFileAccess();
+
 // A string attribute or scalar string dataset, or "" when absent.
 std::string ReadStringAttribute(hid_t object, const char* name);
 std::string ReadStringDataset(hid_t parent, const char* name);
 // First dimension of a dataset.
 hsize_t DatasetLength(hid_t dataset);
 
-// The run indices (/runs/index) a file holds, in its row order.
-std::vector<std::uint64_t> ReadRunIndices(hid_t file, const std::string& path);
+// The run indices (/runs/index) a file holds; IoError unless they ascend
+// strictly (row order is index order in every file aquasim writes).
+RunRanges ReadRunRanges(hid_t file, const std::string& path);
 
 // Reads every signal chunk and table row through HDF5's filters, so that a
 // corrupted chunk (its Fletcher-32 checksum, or a deflate stream that does

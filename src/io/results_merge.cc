@@ -70,38 +70,18 @@ void CopyTable(hid_t input, const char* name, const std::string& path, ResultsTa
 
 }  // namespace
 
-std::string DescribeRanges(const std::vector<std::uint64_t>& sorted, std::size_t limit) {
-  std::string text;
-  std::size_t ranges = 0;
-  for (std::size_t i = 0; i < sorted.size();) {
-    std::size_t j = i;
-    while (j + 1 < sorted.size() && sorted[j + 1] == sorted[j] + 1) ++j;
-    if (ranges == limit) return text + ", ...";
-    if (ranges > 0) text += ", ";
-    text += std::to_string(sorted[i]);
-    if (j > i) text.append("-").append(std::to_string(sorted[j]));
-    ++ranges;
-    i = j + 1;
-  }
-  return text;
-}
-
 ResultsPart ReadResultsPart(const std::string& path) {
   OpenResults results = OpenResultsFile(path);
   ResultsPart part;
   part.path = path;
   part.identity = results.identity;
-  part.indices = ReadRunIndices(results.file.get(), path);
+  part.runs = ReadRunRanges(results.file.get(), path);
   part.statuses = ReadStatusCounts(results.file.get(), path);
   if (H5Aexists(results.file.get(), "total_runs") <= 0) {
     throw IoError(path +
                   ": written by an aquasim from before shards and merging (no total_runs "
                   "attribute); `info` and the analysis scripts read it, but it cannot be "
                   "merged or resumed: run the experiment again");
-  }
-  if (!std::is_sorted(part.indices.begin(), part.indices.end()) ||
-      std::adjacent_find(part.indices.begin(), part.indices.end()) != part.indices.end()) {
-    throw IoError(path + ": its runs are not in ascending order (corrupted)");
   }
   return part;
 }
@@ -112,60 +92,73 @@ std::vector<ResultsPart> PlanMerge(std::vector<ResultsPart> parts, std::uint64_t
     throw InputError(SourceLocation{"cannot merge", 0, 0}, "", "no results files given");
   for (const ResultsPart& part : parts) CheckSameSweep(parts.front(), part);
 
-  // Every index of the range exactly once.
-  std::map<std::uint64_t, std::vector<std::string>> duplicated;
-  std::vector<std::pair<std::uint64_t, const ResultsPart*>> all;
+  // Every index of the range exactly once: the parts' ranges, sorted,
+  // must tile [first, end).
+  struct Piece {
+    RunRange range;
+    const ResultsPart* part;
+  };
+  std::vector<Piece> pieces;
   for (const ResultsPart& part : parts) {
-    for (const std::uint64_t index : part.indices) {
-      if (index < first || index >= end) {
-        throw PartError(part.path, "holds run " + std::to_string(index) + ", outside runs " +
+    for (const RunRange& range : part.runs.ranges()) {
+      if (range.first < first || range.end > end) {
+        const std::uint64_t outside = range.first < first ? range.first : range.end - 1;
+        throw PartError(part.path, "holds run " + std::to_string(outside) + ", outside runs " +
                                        std::to_string(first) + "-" + std::to_string(end - 1) +
                                        " of this merge");
       }
-      all.emplace_back(index, &part);
+      pieces.push_back({range, &part});
     }
   }
-  std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<std::uint64_t> missing;
-  std::vector<std::uint64_t> twice;
-  std::uint64_t expected = first;
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    for (; expected < all[i].first; ++expected) missing.push_back(expected);
-    if (i > 0 && all[i].first == all[i - 1].first) {
-      if (twice.empty() || twice.back() != all[i].first) twice.push_back(all[i].first);
-      auto& files = duplicated[all[i].first];
-      if (files.empty()) files.push_back(all[i - 1].second->path);
-      files.push_back(all[i].second->path);
+  std::sort(pieces.begin(), pieces.end(),
+            [](const Piece& a, const Piece& b) { return a.range.first < b.range.first; });
+  RunRanges missing;
+  RunRanges twice;
+  std::string twice_where;
+  std::uint64_t covered = first;  // every run below is in some part
+  const ResultsPart* covering = nullptr;
+  for (const Piece& piece : pieces) {
+    if (piece.range.first > covered) missing.Append(covered, piece.range.first);
+    if (piece.range.first < covered) {
+      const std::uint64_t overlap_end = std::min(covered, piece.range.end);
+      if (twice.empty()) {
+        twice_where = "run " + std::to_string(piece.range.first) + " is in " + covering->path +
+                      ", " + piece.part->path;
+      }
+      // Overlaps arrive in ascending order of their starts but may nest.
+      const std::uint64_t from =
+          twice.empty() ? piece.range.first : std::max(piece.range.first, twice.back() + 1);
+      twice.Append(from, std::max(from, overlap_end));
     }
-    expected = all[i].first + 1;
+    if (piece.range.end > covered) {
+      covered = piece.range.end;
+      covering = piece.part;
+    }
   }
-  for (; expected < end; ++expected) missing.push_back(expected);
+  if (covered < end) missing.Append(covered, end);
   if (!twice.empty()) {
-    const auto& files = duplicated.begin()->second;
-    std::string where;
-    for (const auto& file : files) where += (where.empty() ? "" : ", ") + file;
     throw InputError(SourceLocation{"cannot merge", 0, 0}, "",
                      std::to_string(twice.size()) + " run" + (twice.size() == 1 ? " is" : "s are") +
-                         " in more than one file: runs " + DescribeRanges(twice) + " (run " +
-                         std::to_string(twice.front()) + " is in " + where + ")");
+                         " in more than one file: runs " + twice.Describe() + " (" + twice_where +
+                         ")");
   }
   if (!missing.empty() && !allow_missing) {
     throw InputError(SourceLocation{"cannot merge", 0, 0}, "",
                      std::to_string(missing.size()) + " of " + std::to_string(end - first) +
-                         " runs are missing: runs " + DescribeRanges(missing) +
+                         " runs are missing: runs " + missing.Describe() +
                          " (is a shard's file absent or incomplete?)");
   }
 
   // Parts in run order; their runs must not interleave.
   std::sort(parts.begin(), parts.end(), [](const ResultsPart& a, const ResultsPart& b) {
-    const std::uint64_t fa = a.indices.empty() ? 0 : a.indices.front();
-    const std::uint64_t fb = b.indices.empty() ? 0 : b.indices.front();
+    const std::uint64_t fa = a.runs.empty() ? 0 : a.runs.front();
+    const std::uint64_t fb = b.runs.empty() ? 0 : b.runs.front();
     return fa < fb;
   });
   std::vector<ResultsPart> ordered;
   for (ResultsPart& part : parts) {
-    if (part.indices.empty()) continue;
-    if (!ordered.empty() && ordered.back().indices.back() > part.indices.front()) {
+    if (part.runs.empty()) continue;
+    if (!ordered.empty() && ordered.back().runs.back() > part.runs.front()) {
       throw PartError(part.path, "its runs interleave with those of " + ordered.back().path +
                                      " (merge takes files that each hold a contiguous share)");
     }
@@ -178,7 +171,7 @@ bool CopyRuns(const ResultsPart& part, ResultsWriter& writer, const std::functio
   OpenResults results = OpenResultsFile(part.path);
   const hid_t f = results.file.get();
   const std::string& path = part.path;
-  const std::size_t runs = part.indices.size();
+  const std::size_t runs = part.runs.size();
   const std::size_t first_row = writer.rows_written();
 
   // The signals, chunk by chunk, as stored.

@@ -21,7 +21,7 @@ namespace aquasim::io {
 struct ResultsPart {
   std::string path;
   ResultsIdentity identity;
-  std::vector<std::uint64_t> indices;  // in row order (ascending)
+  RunRanges runs;  // the run indices it holds, in row order
   StatusCounts statuses;
 };
 
@@ -41,8 +41,5 @@ std::vector<ResultsPart> PlanMerge(std::vector<ResultsPart> parts, std::uint64_t
 // copy ends early and CopyRuns returns false.
 bool CopyRuns(const ResultsPart& part, ResultsWriter& writer,
               const std::function<bool()>& stop = {});
-
-// "3-5, 9, 12-40" for sorted indices (at most `limit` ranges, then "...").
-std::string DescribeRanges(const std::vector<std::uint64_t>& sorted, std::size_t limit = 8);
 
 }  // namespace aquasim::io

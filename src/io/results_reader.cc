@@ -81,7 +81,7 @@ void SilenceHdf5Errors() {
   // HDF5 keeps freed blocks on free lists for reuse, unbounded by default:
   // over a 10^5-run sweep they grew to most of the heap. Bounded (bytes):
   // regular, array and block lists, in total and per list.
-  H5set_free_list_limits(1 << 20, 1 << 18, 1 << 20, 1 << 18, 4 << 20, 1 << 20);
+  H5set_free_list_limits(1 << 18, 1 << 16, 1 << 18, 1 << 16, 1 << 20, 1 << 18);
 }
 
 ResultsSummary ReadResultsSummary(const std::string& path) {

@@ -14,6 +14,7 @@
 #include <limits>
 
 #include "common/build_info.h"
+#include "io/results_file.h"
 #include "io/results_layout.h"
 
 namespace aquasim::io {
@@ -54,23 +55,12 @@ H5Handle NoTimesPlist(hid_t plist_class) {
   return plist;
 }
 
-// File access with HDF5's metadata cache bounded to 4 MiB (its default
-// grows to 32 MiB as the chunk index of a large sweep grows), so memory does
-// not grow with the number of runs.
-H5Handle BoundedCacheAccess() {
-  H5Handle plist(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-  H5AC_cache_config_t config;
-  config.version = H5AC__CURR_CACHE_CONFIG_VERSION;
-  H5Pget_mdc_config(plist.get(), &config);
-  config.set_initial_size = true;
-  config.initial_size = 1 << 20;
-  config.min_size = 1 << 20;
-  config.max_size = 4 << 20;
-  H5Pset_mdc_config(plist.get(), &config);
-  // The HDF5 1.10 file format: fixed-size signal datasets get a fixed-array
-  // chunk index (direct lookup) instead of a version-1 B-tree, whose
-  // insertions and lookups dominated merging 10^4-10^5 runs.
-  H5Pset_libver_bounds(plist.get(), H5F_LIBVER_V110, H5F_LIBVER_LATEST);
+// Dataset access with a chunk cache of one chunk: tables are appended and
+// signal rows written a chunk at a time, never reread, so HDF5's default
+// cache (1 MiB a dataset) would only fill up with chunks already stored.
+H5Handle OneChunkCache(std::size_t chunk_bytes) {
+  H5Handle plist(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose);
+  H5Pset_chunk_cache(plist.get(), 11, chunk_bytes, 1.0);
   return plist;
 }
 
@@ -95,9 +85,9 @@ AppendableTable::AppendableTable(hid_t parent, const char* name, H5Handle memory
   const H5Handle plist = NoTimesPlist(H5P_DATASET_CREATE);
   H5Pset_chunk(plist.get(), 1, &chunk);
   H5Pset_fletcher32(plist.get());
-  dataset_ = H5Handle(
-      H5Dcreate2(parent, name, type_.get(), space.get(), H5P_DEFAULT, plist.get(), H5P_DEFAULT),
-      H5Dclose);
+  dataset_ = H5Handle(H5Dcreate2(parent, name, type_.get(), space.get(), H5P_DEFAULT, plist.get(),
+                                 OneChunkCache(row_size_ * chunk).get()),
+                      H5Dclose);
   CheckH5(dataset_.get(), file_, "table create");
 }
 
@@ -187,9 +177,9 @@ ResultsWriter::ResultsWriter(std::string final_path, const ResultsHeader& header
   temp_name.append(target.filename().string());
   temp_name.append(".tmp-").append(std::to_string(::getpid()));
   temp_path_ = (target.parent_path() / temp_name).string();
-  file_ = H5Handle(
-      H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, BoundedCacheAccess().get()),
-      H5Fclose);
+  file_ =
+      H5Handle(H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, BoundedFileAccess().get()),
+               H5Fclose);
   if (!file_.valid()) {
     throw IoError("cannot create '" + temp_path_ + "' next to the output '" + final_path_ +
                   "' (is the directory writable?)");
@@ -385,9 +375,10 @@ void ResultsWriter::CreateSignals(const ResultsHeader& header) {
     H5Pset_deflate(plist.get(), static_cast<unsigned>(header.compression));
   }
   H5Pset_fletcher32(plist.get());  // last: the checksum of the stored bytes
+  const H5Handle access = OneChunkCache(sizeof(double) * chunk[1]);
   for (const sim::Channel& channel : header.channels) {
     H5Handle dataset(H5Dcreate2(signals.get(), channel.name.c_str(), H5T_IEEE_F64LE, space.get(),
-                                H5P_DEFAULT, plist.get(), H5P_DEFAULT),
+                                H5P_DEFAULT, plist.get(), access.get()),
                      H5Dclose);
     CheckH5(dataset.get(), final_path_, "signal dataset create");
     WriteStringAttribute(dataset.get(), "unit", channel.unit);

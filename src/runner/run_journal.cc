@@ -158,7 +158,7 @@ RunJournal::~RunJournal() {
 
 std::uint64_t RunJournal::completed_runs() const {
   std::uint64_t runs = 0;
-  for (const auto& part : parts_) runs += part.indices.size();
+  for (const auto& part : parts_) runs += part.runs.size();
   return runs;
 }
 

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <string>
 
+#include "common/run_ranges.h"
+
 namespace aquasim::runner {
 
 inline constexpr std::uint64_t kMaxShards = 1000000000;
@@ -22,11 +24,6 @@ struct Shard {
 Shard ParseShard(const std::string& text, const std::string& option = "--shard");
 
 // The runs [first, end) of shard `shard` of `total` runs.
-struct RunRange {
-  std::uint64_t first = 0;
-  std::uint64_t end = 0;
-  std::uint64_t size() const { return end - first; }
-};
 RunRange ShardRange(std::uint64_t total, const Shard& shard);
 
 }  // namespace aquasim::runner

@@ -13,12 +13,11 @@
 
 namespace aquasim::runner {
 
-SweepCounts RunSweep(const config::Experiment& experiment,
-                     const std::vector<std::uint64_t>& indices, int jobs,
+SweepCounts RunSweep(const config::Experiment& experiment, const RunRanges& runs, int jobs,
                      const std::function<void(io::RunRecord&&)>& write,
                      const std::function<void(io::RunRecord&)>& prepare,
                      const std::function<bool()>& stop) {
-  const std::size_t total = indices.size();
+  const std::size_t total = runs.size();
   const std::size_t workers =
       std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(jobs), total));
   // Finished runs waiting for the writer: at most `window` positions ahead.
@@ -30,6 +29,9 @@ SweepCounts RunSweep(const config::Experiment& experiment,
   std::map<std::size_t, io::RunRecord> finished;
   std::size_t next_to_write = 0;
   std::size_t next_to_start = 0;  // runs started; frozen once `stopping`
+  // Where position next_to_start is in `runs`: range and offset.
+  std::size_t range = 0;
+  std::uint64_t offset = 0;
   bool stopping = false;
   std::exception_ptr error;
   // Under `mutex`: has a stop been asked for?
@@ -41,17 +43,23 @@ SweepCounts RunSweep(const config::Experiment& experiment,
   const auto work = [&] {
     while (true) {
       std::size_t position = 0;
+      std::uint64_t index = 0;
       {
         std::unique_lock<std::mutex> lock(mutex);
         if (stop_asked() || error || next_to_start >= total) return;
         position = next_to_start++;
+        index = runs.ranges()[range].first + offset;
+        if (++offset == runs.ranges()[range].size()) {
+          ++range;
+          offset = 0;
+        }
         advanced.wait(lock, [&] { return position < next_to_write + window || error; });
         if (error) return;
       }
       io::RunRecord record;
       try {
-        const config::LoadedRun run = experiment.LoadRun(indices[position]);
-        record.index = indices[position];
+        const config::LoadedRun run = experiment.LoadRun(index);
+        record.index = index;
         record.id = run.id;
         record.seed = run.seed;
         record.swept_values = run.swept_values;

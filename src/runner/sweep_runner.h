@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 
+#include "common/run_ranges.h"
 #include "config/experiment_loader.h"
 #include "io/results_writer.h"
 
@@ -22,14 +23,13 @@ struct SweepCounts {
   bool stopped = false;  // `stop` asked to end early; runs started were finished
 };
 
-// Runs `indices` (in this order) with `jobs` threads; `prepare` (if given)
+// Runs the runs of `runs` (ascending) with `jobs` threads; `prepare` (if given)
 // finishes each record on its worker thread (e.g. compresses it); `write`
 // receives each finished run, in the same order, on the calling thread.
 // `stop` (if given) is polled (at least every 100 ms): once it returns true
 // no further run starts, the runs already started are finished and
 // written, and RunSweep returns with `stopped` set.
-SweepCounts RunSweep(const config::Experiment& experiment,
-                     const std::vector<std::uint64_t>& indices, int jobs,
+SweepCounts RunSweep(const config::Experiment& experiment, const RunRanges& runs, int jobs,
                      const std::function<void(io::RunRecord&&)>& write,
                      const std::function<void(io::RunRecord&)>& prepare = {},
                      const std::function<bool()>& stop = {});

@@ -7,10 +7,12 @@
 #include <limits>
 
 #include "common/errors.h"
-#include "io/results_merge.h"
+#include "common/run_ranges.h"
 
 namespace aquasim::runner {
 namespace {
+
+using aquasim::RunRanges;
 
 TEST(Shard, BlocksCoverEveryRunOnceInOrderAndDifferByAtMostOne) {
   for (std::uint64_t total = 0; total <= 130; ++total) {
@@ -57,11 +59,36 @@ TEST(Shard, ParsesKOverN) {
   }
 }
 
-TEST(DescribeRanges, CompressesConsecutiveRuns) {
-  EXPECT_EQ(io::DescribeRanges({}), "");
-  EXPECT_EQ(io::DescribeRanges({4}), "4");
-  EXPECT_EQ(io::DescribeRanges({1, 2, 3, 7, 9, 10}), "1-3, 7, 9-10");
-  EXPECT_EQ(io::DescribeRanges({1, 3, 5, 7}, 2), "1, 3, ...");
+RunRanges Of(const std::vector<std::uint64_t>& indices) {
+  RunRanges set;
+  for (const std::uint64_t i : indices) set.Append(i);
+  return set;
+}
+
+TEST(RunRanges, KeepsConsecutiveRunsAsOneRange) {
+  const RunRanges set = Of({1, 2, 3, 7, 9, 10});
+  EXPECT_EQ(set.ranges().size(), 3u);
+  EXPECT_EQ(set.size(), 6u);
+  EXPECT_EQ(set.Describe(), "1-3, 7, 9-10");
+  EXPECT_EQ(Of({}).Describe(), "");
+  EXPECT_EQ(Of({4}).Describe(), "4");
+  EXPECT_EQ(Of({1, 3, 5, 7}).Describe(2), "1, 3, ...");
+  EXPECT_EQ(set.At(0), 1u);
+  EXPECT_EQ(set.At(3), 7u);
+  EXPECT_EQ(set.At(5), 10u);
+  EXPECT_EQ(set.EndOfRangeHolding(2), 4u);
+  EXPECT_EQ(set.EndOfRangeHolding(7), 8u);
+  EXPECT_EQ(set.EndOfRangeHolding(9), 11u);
+}
+
+TEST(RunRanges, ComplementWithinARange) {
+  const RunRanges set = Of({1, 2, 3, 7, 9, 10});
+  EXPECT_EQ(set.ComplementWithin(0, 12).Describe(), "0, 4-6, 8, 11");
+  EXPECT_EQ(set.ComplementWithin(2, 9).Describe(), "4-6, 8");
+  EXPECT_EQ(set.ComplementWithin(1, 4).size(), 0u);
+  EXPECT_EQ(RunRanges().ComplementWithin(5, 8).Describe(), "5-7");
+  // A million runs, one range.
+  EXPECT_EQ(RunRanges::Interval(0, 1000000).ranges().size(), 1u);
 }
 
 }  // namespace

@@ -20,8 +20,7 @@ const char* const kSweep =
     "    model.driver.current_gain: [0, 0.5, 6]\n";  // 6: unstable, times out
 
 std::vector<io::RunRecord> RunAll(const config::Experiment& e, int jobs) {
-  std::vector<std::uint64_t> indices(e.RunCount());
-  for (std::uint64_t i = 0; i < indices.size(); ++i) indices[i] = i;
+  const RunRanges indices = RunRanges::Interval(0, e.RunCount());
   std::vector<io::RunRecord> records;
   RunSweep(e, indices, jobs, [&](io::RunRecord&& r) { records.push_back(std::move(r)); });
   return records;
@@ -72,8 +71,7 @@ TEST(RunSweep, AStopEndsItAfterTheRunsStartedWithAnInOrderPrefix) {
       "  grid:\n"
       "    model.driver.error_gain: {linspace: [100, 250, 60]}\n";
   const config::Experiment e = config::Experiment::LoadText(sweep, "sweep.yaml");
-  std::vector<std::uint64_t> indices(e.RunCount());
-  for (std::uint64_t i = 0; i < indices.size(); ++i) indices[i] = i;
+  const RunRanges indices = RunRanges::Interval(0, e.RunCount());
   for (const int jobs : {1, 2, 4}) {
     std::vector<std::uint64_t> written;
     std::atomic<std::size_t> count{0};  // read by the workers' stop polls
