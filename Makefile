@@ -42,10 +42,13 @@ demo: build
 	@echo "results: results/$(DEMO_NAME).h5   (aquasim info results/$(DEMO_NAME).h5)"
 	@echo "figure:  figures/$(DEMO_NAME).png"
 
-# The whole suite twice: the Release build, then an AddressSanitizer +
-# UndefinedBehaviorSanitizer build (build-asan/, leak checks on). `make check`
-# runs only the first, for quick iteration.
-test: check sanitizers
+# CI (`.ci/run`): the whole suite in the Release build, again under
+# AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/, leak checks
+# on), the parallel runner under ThreadSanitizer (build-tsan/), and the
+# loader/sweep fuzzer for FUZZ_SECONDS (build-fuzz/, clang). Any failure,
+# sanitizer report or fuzzer crash fails it. `make check` runs only the
+# first, for quick iteration.
+test: check sanitizers tsan fuzz
 
 check: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
