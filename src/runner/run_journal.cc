@@ -138,7 +138,11 @@ RunJournal::RunJournal(const std::string& output, const std::string& manifest, b
     }
     for (const std::string& batch : batches) {
       try {
-        parts_.push_back(io::ReadResultsPart(batch));
+        // Every chunk is read through its checksum: a damaged batch is
+        // rerun, not merged.
+        io::ResultsPart part = io::ReadResultsPart(batch);
+        io::VerifyResultsData(io::OpenResultsFile(batch).file.get(), batch);
+        parts_.push_back(std::move(part));
       } catch (const IoError& e) {
         notes << "aquasim: note: discarding an unreadable checkpoint (" << e.what()
               << "); its runs are run again\n";

@@ -3,7 +3,8 @@
 // completed so far, each a complete results file of consecutive runs
 // written to a temporary name and renamed, so a SIGKILL at any moment
 // loses at most the batch in progress. `run --resume` reopens the journal,
-// keeps its batches and runs only the rest; the finished output is the
+// keeps its batches (each read through its checksums: a damaged one is
+// discarded and its runs run again) and runs only the rest; the finished output is the
 // merge of the batches (results_merge.h), after which the journal goes.
 // An exclusive lock keeps two processes from writing one output.
 #pragma once

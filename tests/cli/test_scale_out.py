@@ -347,6 +347,33 @@ class CrashSafety(unittest.TestCase):
                 self.assertIn("pass --resume", again.stderr)
                 self.resume(out)
 
+    def test_resume_reruns_the_runs_of_a_damaged_checkpoint(self):
+        directory = os.path.join(self.directory, "damaged")
+        os.makedirs(directory)
+        out = os.path.join(directory, "out.h5")
+        process = self.start(out)
+        time.sleep(0.5 * self.duration)
+        process.send_signal(signal.SIGTERM)
+        process.communicate(timeout=120)
+        partial = out + ".partial"
+        batches = sorted(name for name in os.listdir(partial) if name.startswith("runs-"))
+        self.assertGreaterEqual(len(batches), 2)
+        # One batch truncated (a disk that lost its tail), one corrupted.
+        first = os.path.join(partial, batches[0])
+        with open(first, "r+b") as f:
+            f.truncate(os.path.getsize(first) // 3)
+        second = os.path.join(partial, batches[1])
+        corrupt_a_signal_chunk(second, second + ".bad", row=0)
+        os.replace(second + ".bad", second)
+        run = aquasim("run", KILL_SWEEP, "-o", out, "-j", "2", "--resume", "--checkpoint-every",
+                      "40")
+        # Both are found (the truncated one when opened, the corrupted one
+        # by its checksum), discarded with a note, and their runs run again.
+        self.assertEqual(run.returncode, 0, run.stderr)
+        self.assertEqual(run.stderr.count("discarding an unreadable checkpoint"), 2, run.stderr)
+        self.assertIn("is corrupted at run row 0", run.stderr)
+        self.assertEqual(datasets(out), self.reference)
+
     def test_resume_refuses_checkpoints_of_another_experiment(self):
         directory = os.path.join(self.directory, "changed")
         os.makedirs(directory)
