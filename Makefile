@@ -8,7 +8,7 @@ AQUASIM := $(BUILD)/src/aquasim
 DEMO    ?= experiments/thesis/fig6_5b.yaml
 DEMO_NAME := $(basename $(notdir $(DEMO)))
 
-.PHONY: all demo test check sanitizers tsan fuzz build configure bootstrap schema format clean figures thesis-figures \
+.PHONY: all demo test check asan-build sanitizers tsan fuzz build configure bootstrap schema format clean figures thesis-figures \
         reproduction studies study-figures
 
 # Every thesis experiment -> results/NAME.h5 -> figures/NAME.png (the
@@ -43,9 +43,9 @@ demo: build
 	@echo "figure:  figures/$(DEMO_NAME).png"
 
 # CI (`.ci/run`): the whole suite in the Release build, again under
-# AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/, leak checks
+# AddressSanitizer + UndefinedBehaviorSanitizer (build-asan-clang/, leak checks
 # on), the parallel runner under ThreadSanitizer (build-tsan/), and the
-# loader/sweep fuzzer for FUZZ_SECONDS (build-fuzz/, clang). Any failure,
+# loader/sweep fuzzer for FUZZ_SECONDS (in the clang sanitizer build). Any failure,
 # sanitizer report or fuzzer crash fails it. `make check` runs only the
 # first, for quick iteration.
 test: check sanitizers tsan fuzz
@@ -53,12 +53,20 @@ test: check sanitizers tsan fuzz
 check: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-ASAN_BUILD ?= build-asan
+# AddressSanitizer + UndefinedBehaviorSanitizer, built with clang (-O1 -g1,
+# quick to build) so that the same build holds the libFuzzer target.
+ASAN_BUILD ?= build-asan-clang
+CLANG_PACKAGES := clang libclang-rt-14-dev
 SANITIZE := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
-sanitizers: bootstrap
-	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAQUASIM_BUILD_BENCHMARKS=OFF \
-	  -DCMAKE_CXX_FLAGS="$(SANITIZE)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE)" >/dev/null
+asan-build:
+	@AQUASIM_EXTRA_PACKAGES="$(CLANG_PACKAGES)" scripts/bootstrap.sh
+	@CC=clang CXX=clang++ cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DAQUASIM_BUILD_BENCHMARKS=OFF \
+	  -DAQUASIM_BUILD_FUZZERS=ON -DCMAKE_CXX_FLAGS="$(SANITIZE)" \
+	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE)" >/dev/null
 	@cmake --build $(ASAN_BUILD) -j $(JOBS)
+
+sanitizers: asan-build
 	@cd $(ASAN_BUILD) && AQUASIM_QUICK_TESTS=1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS)
 
@@ -138,31 +146,29 @@ format:
 
 # ThreadSanitizer on the parallel runner: its unit test and a 2-thread sweep
 # through the program (not part of `make test`: another 4-minute build).
+# ThreadSanitizer on the parallel runner: its unit tests (a target of their
+# own, so that only they are built) and a real 2-thread sweep through the
+# program, HDF5 writer, checkpoints and merge included.
 TSAN_BUILD ?= build-tsan
+TSAN := -fsanitize=thread
 tsan: bootstrap
-	@cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAQUASIM_BUILD_BENCHMARKS=OFF \
-	  -DCMAKE_CXX_FLAGS=-fsanitize=thread -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread >/dev/null
-	@cmake --build $(TSAN_BUILD) -j $(JOBS) --target aquasim aquasim_unit_tests
-	TSAN_OPTIONS=halt_on_error=1 $(TSAN_BUILD)/tests/aquasim_unit_tests --gtest_filter='RunSweep.*'
+	@cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+	  -DAQUASIM_BUILD_BENCHMARKS=OFF -DCMAKE_CXX_FLAGS="$(TSAN)" -DCMAKE_EXE_LINKER_FLAGS="$(TSAN)" >/dev/null
+	@cmake --build $(TSAN_BUILD) -j $(JOBS) --target aquasim aquasim_runner_tests
+	TSAN_OPTIONS=halt_on_error=1 $(TSAN_BUILD)/tests/aquasim_runner_tests
 	@tmp=$$(mktemp -d) && TSAN_OPTIONS=halt_on_error=1 $(TSAN_BUILD)/src/aquasim run \
-	  experiments/thesis/fig6_3.yaml -o $$tmp/tsan.h5 -j 2 -q && rm -rf $$tmp && echo "tsan: no reports"
+	  tests/data/scale/gain_sweep.yaml -o $$tmp/tsan.h5 -j 2 -q --checkpoint-every 5 && \
+	  rm -rf $$tmp && echo "tsan: no reports"
 
 # libFuzzer on the experiment loader and sweep expansion for FUZZ_SECONDS
-# (clang; seeds: every experiment and bad input). A crash stops with exit 1
-# and leaves the reproducer in $(FUZZ_BUILD)/.
-FUZZ_BUILD ?= build-fuzz
+# (seeds: every experiment and bad input), in the sanitizer build. A crash
+# stops with exit 1 and leaves the reproducer in $(ASAN_BUILD)/.
 FUZZ_SECONDS ?= 60
-FUZZ_FLAGS := -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-fuzz:
-	@AQUASIM_EXTRA_PACKAGES="clang libclang-rt-14-dev" scripts/bootstrap.sh
-	@CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DAQUASIM_BUILD_TESTS=OFF -DAQUASIM_BUILD_BENCHMARKS=OFF -DAQUASIM_BUILD_FUZZERS=ON \
-	  -DCMAKE_CXX_FLAGS="$(FUZZ_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
-	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target aquasim_fuzz_experiment
-	@rm -rf $(FUZZ_BUILD)/corpus && mkdir -p $(FUZZ_BUILD)/corpus && \
-	  cp $$(find experiments tests/data/bad -name '*.yaml') $(FUZZ_BUILD)/corpus/
-	cd $(FUZZ_BUILD) && ./fuzz/aquasim_fuzz_experiment -max_total_time=$(FUZZ_SECONDS) \
-	  -max_len=4096 -timeout=30 -rss_limit_mb=4096 corpus
+fuzz: asan-build
+	@rm -rf $(ASAN_BUILD)/corpus && mkdir -p $(ASAN_BUILD)/corpus && \
+	  cp $$(find experiments tests/data/bad -name '*.yaml') $(ASAN_BUILD)/corpus/
+	cd $(ASAN_BUILD) && ./fuzz/aquasim_fuzz_experiment -max_total_time=$(FUZZ_SECONDS) \
+	  -max_len=4096 -timeout=30 -rss_limit_mb=4096 -print_final_stats=1 corpus
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD) $(FUZZ_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD)

@@ -30,6 +30,11 @@ target_compile_definitions(aquasim_unit_tests PRIVATE
   AQUASIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(aquasim_unit_tests DISCOVERY_TIMEOUT 60)
 
+# The parallel runner's tests alone, for the ThreadSanitizer build (make tsan);
+# not built by default (they are also in aquasim_unit_tests).
+add_executable(aquasim_runner_tests EXCLUDE_FROM_ALL unit/sweep_runner_test.cc unit/shard_test.cc)
+target_link_libraries(aquasim_runner_tests PRIVATE aquasim_core GTest::gtest_main)
+
 # End-to-end tests drive the built program and read its HDF5 output with h5py.
 execute_process(
   COMMAND ${CMAKE_SOURCE_DIR}/scripts/find-python.sh

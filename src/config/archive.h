@@ -127,7 +127,7 @@ class Archive {
           Emplace<0, Ts...>(value, i);
         }
       }
-      std::visit([this](auto& alternative) { VisitAlternative(alternative); }, value);
+      std::visit([&](auto& alternative) { VisitAlternative(alternative); }, value);
     }
     EndVariant();
   }

@@ -21,9 +21,12 @@ from aquasim_test_support import AQUASIM, SOURCE_DIR, aquasim, datasets, temp_di
 DATA = os.path.join(SOURCE_DIR, "tests", "data", "scale")
 GAIN_SWEEP = os.path.join(DATA, "gain_sweep.yaml")  # 24 runs, fast
 KILL_SWEEP = os.path.join(DATA, "kill_sweep.yaml")  # 800 runs, ~1 s at -j 2
-# Under the sanitizers (make sanitizers) everything is several times slower:
-# fewer kill moments there; the Release pass runs all 20.
-KILL_MOMENTS = 5 if os.environ.get("AQUASIM_QUICK_TESTS") else 20
+# Under the sanitizers (make sanitizers) everything is ten times slower:
+# there a fifth of the kill sweep (160 runs) and 5 kill moments; the Release
+# pass runs all 800 runs and 20 moments.
+QUICK = bool(os.environ.get("AQUASIM_QUICK_TESTS"))
+KILL_MOMENTS = 5 if QUICK else 20
+KILL = [os.path.join(DATA, "kill_sweep_quick.yaml") if QUICK else KILL_SWEEP]
 
 
 def sha256(path):
@@ -277,7 +280,7 @@ class CrashSafety(unittest.TestCase):
         cls.directory = temp_dir(cls)
         cls.complete = os.path.join(cls.directory, "complete.h5")
         started = time.monotonic()
-        run = aquasim("run", KILL_SWEEP, "-o", cls.complete, "-q", "-j", "2", "--no-checkpoint")
+        run = aquasim("run", *KILL, "-o", cls.complete, "-q", "-j", "2", "--no-checkpoint")
         cls.duration = time.monotonic() - started
         assert run.returncode == 0, run.stderr
         cls.reference = datasets(cls.complete)
@@ -288,12 +291,12 @@ class CrashSafety(unittest.TestCase):
     addCleanup = classmethod(lambda cls, function, *args: cls.addClassCleanup(function, *args))
 
     def start(self, out, *extra):
-        return subprocess.Popen([AQUASIM, "run", KILL_SWEEP, "-o", out, "-q", "-j", "2",
+        return subprocess.Popen([AQUASIM, "run", *KILL, "-o", out, "-q", "-j", "2",
                                  "--checkpoint-every", "40", *extra],
                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
     def resume(self, out):
-        run = aquasim("run", KILL_SWEEP, "-o", out, "-q", "-j", "2", "--resume",
+        run = aquasim("run", *KILL, "-o", out, "-q", "-j", "2", "--resume",
                       "--checkpoint-every", "40")
         self.assertEqual(run.returncode, 0, run.stderr)
         self.assertEqual(datasets(out), self.reference)
@@ -342,7 +345,7 @@ class CrashSafety(unittest.TestCase):
                 self.assertFalse(os.path.exists(out))
                 self.assertTrue(os.path.isdir(out + ".partial"))
                 # Without --resume the checkpoints are not thrown away.
-                again = aquasim("run", KILL_SWEEP, "-o", out, "-q")
+                again = aquasim("run", *KILL, "-o", out, "-q")
                 self.assertEqual(again.returncode, 2)
                 self.assertIn("pass --resume", again.stderr)
                 self.resume(out)
@@ -365,7 +368,7 @@ class CrashSafety(unittest.TestCase):
         second = os.path.join(partial, batches[1])
         corrupt_a_signal_chunk(second, second + ".bad", row=0)
         os.replace(second + ".bad", second)
-        run = aquasim("run", KILL_SWEEP, "-o", out, "-j", "2", "--resume", "--checkpoint-every",
+        run = aquasim("run", *KILL, "-o", out, "-j", "2", "--resume", "--checkpoint-every",
                       "40")
         # Both are found (the truncated one when opened, the corrupted one
         # by its checksum), discarded with a note, and their runs run again.
@@ -382,7 +385,7 @@ class CrashSafety(unittest.TestCase):
         time.sleep(0.4 * self.duration)
         process.send_signal(signal.SIGTERM)
         process.communicate(timeout=120)
-        run = aquasim("run", KILL_SWEEP, "-o", out, "--resume",
+        run = aquasim("run", *KILL, "-o", out, "--resume",
                       "--set", "model.driver.current_gain=0.4")
         self.assertEqual(run.returncode, 2)
         self.assertIn("cannot resume", run.stderr)
@@ -398,7 +401,7 @@ class CrashSafety(unittest.TestCase):
             deadline = time.monotonic() + 30
             while not os.path.exists(manifest) and time.monotonic() < deadline:
                 time.sleep(0.01)
-            second = aquasim("run", KILL_SWEEP, "-o", out, "--resume")
+            second = aquasim("run", *KILL, "-o", out, "--resume")
             self.assertEqual(second.returncode, 3)
             self.assertIn("another aquasim is writing", second.stderr)
         finally:
