@@ -84,7 +84,7 @@ thesis-figures: $(THESIS_FIGURES)
 results/%.h5: experiments/thesis/%.yaml $(AQUASIM)
 	@mkdir -p results
 	@# Exit code 1 (some run failed) still leaves a complete results file.
-	$(AQUASIM) run $< -o $@ --depfile results/$*.d --quiet $(if $(filter-out 0,$(AQUASIM_JOBS)),-j $(AQUASIM_JOBS)) || [ $$? -eq 1 ]
+	$(AQUASIM) run $< -o $@ --depfile results/$*.d --quiet --resume-or-restart $(if $(filter-out 0,$(AQUASIM_JOBS)),-j $(AQUASIM_JOBS)) || [ $$? -eq 1 ]
 
 figures/%_metrics.png: results/%.h5 analysis/plot_metrics.py analysis/aquasim_results.py
 	@mkdir -p figures
@@ -116,7 +116,7 @@ study-figures: $(STUDY_FIGURES)
 .PRECIOUS: results/studies/%.h5
 results/studies/%.h5: experiments/studies/%.yaml $(AQUASIM)
 	@mkdir -p results/studies
-	$(AQUASIM) run $< -o $@ --depfile results/studies/$*.d --quiet $(if $(filter-out 0,$(AQUASIM_JOBS)),-j $(AQUASIM_JOBS)) || [ $$? -eq 1 ]
+	$(AQUASIM) run $< -o $@ --depfile results/studies/$*.d --quiet --resume-or-restart $(if $(filter-out 0,$(AQUASIM_JOBS)),-j $(AQUASIM_JOBS)) || [ $$? -eq 1 ]
 
 figures/studies/%_runs.png: results/studies/%.h5 analysis/plot_droptest.py analysis/aquasim_results.py
 	@mkdir -p figures/studies

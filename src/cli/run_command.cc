@@ -37,6 +37,7 @@ struct RunOptions {
   bool quiet = false;
   std::string shard;
   bool resume = false;
+  bool resume_or_restart = false;
   bool no_checkpoint = false;
   std::uint64_t checkpoint_every = 0;
 };
@@ -139,7 +140,10 @@ RunOutcome RunCheckpointed(const RunContext& context) {
   runner::RunJournal journal(options.output,
                              runner::JournalManifest(context.experiment.merged_text(),
                                                      context.header.shard, range.first, range.end),
-                             options.resume, std::cerr);
+                             options.resume_or_restart ? runner::ResumeMode::kResumeOrRestart
+                             : options.resume          ? runner::ResumeMode::kResume
+                                                       : runner::ResumeMode::kRefuse,
+                             std::cerr);
 
   // The runs no batch holds yet.
   RunRanges done;
@@ -155,7 +159,7 @@ RunOutcome RunCheckpointed(const RunContext& context) {
     }
   }
   const RunRanges remaining = done.ComplementWithin(range.first, range.end);
-  if (options.resume && !options.quiet && !done.empty()) {
+  if (!options.quiet && !done.empty()) {
     std::cerr << context.experiment.name() << ": resuming: " << done.size() << " of "
               << range.size() << " runs kept from " << journal.directory() << ", "
               << remaining.size() << " to run\n";
@@ -241,7 +245,7 @@ int Run(const RunOptions& options, const std::string& command_line) {
   const config::Experiment experiment = config::Experiment::Load(options.experiment, load);
   const runner::Shard shard =
       options.shard.empty() ? runner::Shard{} : runner::ParseShard(options.shard);
-  if (options.resume && options.no_checkpoint) {
+  if ((options.resume || options.resume_or_restart) && options.no_checkpoint) {
     throw InputError(SourceLocation{"--resume", 0, 0}, "",
                      "--resume needs the checkpoints that --no-checkpoint turns off");
   }
@@ -343,6 +347,9 @@ void AddRunCommand(CLI::App& app, int& exit_code, const std::string& command_lin
                   "run only shard K of N (K/N, 1-based): a contiguous block of the runs");
   run->add_flag("--resume", options->resume,
                 "keep the checkpoints of an interrupted run of this OUTPUT and run the rest");
+  run->add_flag("--resume-or-restart", options->resume_or_restart,
+                "like --resume, but discard checkpoints of another experiment instead of "
+                "refusing them (for Make rules)");
   run->add_option("--checkpoint-every", options->checkpoint_every,
                   "runs per checkpoint batch (default: adapts so a batch takes a few seconds)")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 30));

@@ -81,7 +81,7 @@ void RemoveStaleTemporaries(const std::string& output) {
   }
 }
 
-RunJournal::RunJournal(const std::string& output, const std::string& manifest, bool resume,
+RunJournal::RunJournal(const std::string& output, const std::string& manifest, ResumeMode mode,
                        std::ostream& notes)
     : directory_(output + ".partial") {
   std::error_code error;
@@ -119,9 +119,15 @@ RunJournal::RunJournal(const std::string& output, const std::string& manifest, b
   }
   std::sort(batches.begin(), batches.end());
   const bool has_manifest = fs::exists(manifest_path, error);
+  const std::string old = has_manifest ? ReadText(manifest_path) : "";
+  if (has_manifest && !batches.empty() && old != manifest && mode == ResumeMode::kResumeOrRestart) {
+    notes << "aquasim: note: discarding the checkpoints in '" << directory_
+          << "': they were made by another program version, experiment or shard\n";
+    for (const std::string& batch : batches) fs::remove(batch, error);
+    batches.clear();
+  }
   if (has_manifest && !batches.empty()) {
-    const std::string old = ReadText(manifest_path);
-    if (!resume) {
+    if (mode == ResumeMode::kRefuse) {
       throw InputError(SourceLocation{output, 0, 0}, "",
                        "an interrupted run left " + std::to_string(batches.size()) +
                            " checkpoint batch" + (batches.size() == 1 ? "" : "es") + " in '" +
@@ -134,7 +140,8 @@ RunJournal::RunJournal(const std::string& output, const std::string& manifest, b
                        "cannot resume: the checkpoints in '" + directory_ +
                            "' were made by another program version, experiment or shard:\n" + old +
                            "now:\n" + manifest +
-                           "remove that directory to start over, or write to another output");
+                           "remove that directory to start over (or pass --resume-or-restart), or "
+                           "write to another output");
     }
     for (const std::string& batch : batches) {
       try {

@@ -18,13 +18,19 @@
 
 namespace aquasim::runner {
 
+// What to do with the checkpoints of an earlier, interrupted run: refuse to
+// start (the default: never throw work away silently), resume them (and
+// refuse another experiment's), or resume them when they are this
+// experiment's and discard them otherwise (for Make rules, which rerun a
+// target exactly when its experiment changed).
+enum class ResumeMode { kRefuse, kResume, kResumeOrRestart };
+
 class RunJournal {
  public:
   // Opens (creating) the journal of `output`. An existing journal is kept
-  // only with `resume`, and only if its manifest equals `manifest`;
-  // otherwise it is an InputError saying what to do. Batches that cannot
-  // be read are discarded with a note on `notes`.
-  RunJournal(const std::string& output, const std::string& manifest, bool resume,
+  // or refused as `mode` says (an InputError saying what to do); a kept
+  // batch that cannot be read is discarded with a note on `notes`.
+  RunJournal(const std::string& output, const std::string& manifest, ResumeMode mode,
              std::ostream& notes);
   RunJournal(const RunJournal&) = delete;
   RunJournal& operator=(const RunJournal&) = delete;

@@ -390,6 +390,15 @@ class CrashSafety(unittest.TestCase):
         self.assertEqual(run.returncode, 2)
         self.assertIn("cannot resume", run.stderr)
         self.assertFalse(os.path.exists(out))
+        # For Make rules: resume when they match, else discard them and start over.
+        fresh = aquasim("run", *KILL, "-o", out, "--resume-or-restart", "-j", "2",
+                        "--set", "model.driver.current_gain=0.4")
+        self.assertEqual(fresh.returncode, 0, fresh.stderr)
+        self.assertIn("discarding the checkpoints", fresh.stderr)
+        with h5py.File(out, "r") as f:
+            self.assertIn("current_gain: 0.4", f["experiment/resolved"][()].decode())
+            self.assertEqual(len(f["runs"]), len(h5py.File(self.complete, "r")["runs"]))
+        self.assertFalse(os.path.exists(out + ".partial"))
 
     def test_a_second_writer_of_the_same_output_is_refused(self):
         directory = os.path.join(self.directory, "lock")
