@@ -146,18 +146,7 @@ RunOutcome RunCheckpointed(const RunContext& context) {
                              std::cerr);
 
   // The runs no batch holds yet.
-  RunRanges done;
-  {
-    std::vector<RunRange> pieces;
-    for (const auto& part : journal.parts()) {
-      pieces.insert(pieces.end(), part.runs.ranges().begin(), part.runs.ranges().end());
-    }
-    std::sort(pieces.begin(), pieces.end(),
-              [](const RunRange& a, const RunRange& b) { return a.first < b.first; });
-    for (const RunRange& piece : pieces) {
-      done.Append(std::max(piece.first, done.empty() ? piece.first : done.back() + 1), piece.end);
-    }
-  }
+  const RunRanges done = journal.Completed();
   const RunRanges remaining = done.ComplementWithin(range.first, range.end);
   if (!options.quiet && !done.empty()) {
     std::cerr << context.experiment.name() << ": resuming: " << done.size() << " of "

@@ -290,7 +290,6 @@ Sweep::Sweep(const YAML::Node& node, const std::string& file) {
     // Each key takes the next `count` draws of one SplitMix64 sequence
     // (Latin hypercube: count - 1 for its shuffle, then count), uniform
     // ones computed from their position when a run needs them.
-    SplitMix64 generator(seed);
     std::uint64_t draws = 0;
     for (const auto& entry : parameters) {
       const std::string key = entry.first.Scalar();
@@ -332,7 +331,6 @@ Sweep::Sweep(const YAML::Node& node, const std::string& file) {
       axis.generated.push_back(std::move(generated));
       AddKey(key, true, parse.At(entry.first));
     }
-    (void)generator;
     axes_.push_back(std::move(axis));
   }
 

@@ -135,6 +135,21 @@ OpenResults OpenResultsFile(const std::string& path) {
   return results;
 }
 
+std::vector<std::string> SignalNames(hid_t file, const std::string& path) {
+  const H5Handle group(H5Gopen2(file, "signals", H5P_DEFAULT), H5Gclose);
+  CheckH5(group.get(), path, "/signals open");
+  H5G_info_t info;
+  H5Gget_info(group.get(), &info);
+  std::vector<std::string> names;
+  for (hsize_t i = 0; i < info.nlinks; ++i) {
+    char name[256];
+    H5Lget_name_by_idx(group.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof(name),
+                       H5P_DEFAULT);
+    names.emplace_back(name);
+  }
+  return names;
+}
+
 RunRanges ReadRunRanges(hid_t file, const std::string& path) {
   const H5Handle dataset(H5Dopen2(file, "runs", H5P_DEFAULT), H5Dclose);
   CheckH5(dataset.get(), path, "/runs open");
@@ -188,14 +203,8 @@ std::uint64_t VerifyResultsData(hid_t file, const std::string& path) {
   }
   // Signals: run row by run row.
   const H5Handle signals(H5Gopen2(file, "signals", H5P_DEFAULT), H5Gclose);
-  CheckH5(signals.get(), path, "/signals open");
-  H5G_info_t info;
-  H5Gget_info(signals.get(), &info);
-  for (hsize_t i = 0; i < info.nlinks; ++i) {
-    char name[256];
-    H5Lget_name_by_idx(signals.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof(name),
-                       H5P_DEFAULT);
-    const H5Handle dataset(H5Dopen2(signals.get(), name, H5P_DEFAULT), H5Dclose);
+  for (const std::string& name : SignalNames(file, path)) {
+    const H5Handle dataset(H5Dopen2(signals.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
     const H5Handle space(H5Dget_space(dataset.get()), H5Sclose);
     hsize_t dims[2] = {0, 0};
     H5Sget_simple_extent_dims(space.get(), dims, nullptr);

@@ -48,6 +48,9 @@ std::string ReadStringDataset(hid_t parent, const char* name);
 // First dimension of a dataset.
 hsize_t DatasetLength(hid_t dataset);
 
+// The names of the datasets under /signals, in name order.
+std::vector<std::string> SignalNames(hid_t file, const std::string& path);
+
 // The run indices (/runs/index) a file holds; IoError unless they ascend
 // strictly (row order is index order in every file aquasim writes).
 RunRanges ReadRunRanges(hid_t file, const std::string& path);

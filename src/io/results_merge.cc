@@ -2,7 +2,6 @@
 #include "io/results_merge.h"
 
 #include <algorithm>
-#include <map>
 
 #include "common/errors.h"
 #include "io/chunk_encoder.h"

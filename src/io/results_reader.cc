@@ -160,14 +160,8 @@ ResultsSummary ReadResultsSummary(const std::string& path) {
     const H5Handle time(H5Dopen2(f, "time", H5P_DEFAULT), H5Dclose);
     if (time.valid()) summary.samples_per_run = Length(time.get());
     const H5Handle group(H5Gopen2(f, "signals", H5P_DEFAULT), H5Gclose);
-    CheckH5(group.get(), path, "/signals open");
-    H5G_info_t info;
-    H5Gget_info(group.get(), &info);
-    for (hsize_t i = 0; i < info.nlinks; ++i) {
-      char name[256];
-      H5Lget_name_by_idx(group.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof(name),
-                         H5P_DEFAULT);
-      const H5Handle dataset(H5Dopen2(group.get(), name, H5P_DEFAULT), H5Dclose);
+    for (const std::string& name : SignalNames(f, path)) {
+      const H5Handle dataset(H5Dopen2(group.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
       summary.signals.push_back({name, StringAttribute(dataset.get(), "unit"),
                                  StringAttribute(dataset.get(), "description")});
     }

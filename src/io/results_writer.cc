@@ -105,6 +105,10 @@ void AppendableTable::Append(const void* rows, hsize_t count) {
 
 void AppendableTable::AppendAs(hid_t memory_type, const void* rows, hsize_t count) {
   Flush();
+  Store(memory_type, rows, count);
+}
+
+void AppendableTable::Store(hid_t memory_type, const void* rows, hsize_t count) {
   if (count == 0) return;
   const hsize_t new_size[1] = {rows_ + count};
   CheckH5(H5Dset_extent(dataset_.get(), new_size), file_, "table extend");
@@ -125,20 +129,7 @@ void AppendableTable::Close() {
 }
 
 void AppendableTable::Flush() {
-  const hsize_t count = pending_rows_;
-  if (count == 0) return;
-  const void* rows = pending_.data();
-  const hsize_t new_size[1] = {rows_ + count};
-  CheckH5(H5Dset_extent(dataset_.get(), new_size), file_, "table extend");
-  const H5Handle file_space(H5Dget_space(dataset_.get()), H5Sclose);
-  const hsize_t start[1] = {rows_};
-  const hsize_t counts[1] = {count};
-  H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, counts, nullptr);
-  const H5Handle memory_space(H5Screate_simple(1, counts, nullptr), H5Sclose);
-  CheckH5(H5Dwrite(dataset_.get(), type_.get(), memory_space.get(), file_space.get(), H5P_DEFAULT,
-                   rows),
-          file_, "table write");
-  rows_ += count;
+  Store(type_.get(), pending_.data(), pending_rows_);
   pending_.clear();
   pending_rows_ = 0;
   kept_.clear();

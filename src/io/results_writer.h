@@ -94,6 +94,8 @@ class AppendableTable {
   hsize_t pending_rows_ = 0;
   std::deque<std::string> kept_;
   std::string file_;
+  // Extends the dataset by `count` rows given in `memory_type`.
+  void Store(hid_t memory_type, const void* rows, hsize_t count);
 };
 
 class ResultsWriter {

@@ -167,10 +167,18 @@ RunJournal::~RunJournal() {
   if (lock_fd_ >= 0) ::close(lock_fd_);
 }
 
-std::uint64_t RunJournal::completed_runs() const {
-  std::uint64_t runs = 0;
-  for (const auto& part : parts_) runs += part.runs.size();
-  return runs;
+RunRanges RunJournal::Completed() const {
+  std::vector<RunRange> pieces;
+  for (const auto& part : parts_) {
+    pieces.insert(pieces.end(), part.runs.ranges().begin(), part.runs.ranges().end());
+  }
+  std::sort(pieces.begin(), pieces.end(),
+            [](const RunRange& a, const RunRange& b) { return a.first < b.first; });
+  RunRanges done;
+  for (const RunRange& piece : pieces) {
+    done.Append(done.empty() ? piece.first : std::max(piece.first, done.back() + 1), piece.end);
+  }
+  return done;
 }
 
 std::string RunJournal::BatchPath(std::uint64_t first_index) const {

@@ -39,7 +39,9 @@ class RunJournal {
   const std::string& directory() const { return directory_; }
   // The completed batches, in the order found or added.
   const std::vector<io::ResultsPart>& parts() const { return parts_; }
-  std::uint64_t completed_runs() const;
+  // The runs the batches hold (a run in two batches counts once).
+  RunRanges Completed() const;
+  std::uint64_t completed_runs() const { return Completed().size(); }
   // Where the batch starting at run `first_index` goes.
   std::string BatchPath(std::uint64_t first_index) const;
   // Records a batch just committed at `path`.

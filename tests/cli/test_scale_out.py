@@ -295,6 +295,19 @@ class CrashSafety(unittest.TestCase):
                                  "--checkpoint-every", "40", *extra],
                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
+    def interrupted_run(self, name, fraction):
+        """A checkpointed run into a fresh directory `name`, stopped by
+        SIGTERM after `fraction` of the uninterrupted run's length; returns
+        its output path."""
+        directory = os.path.join(self.directory, name)
+        os.makedirs(directory)
+        out = os.path.join(directory, "out.h5")
+        process = self.start(out)
+        time.sleep(fraction * self.duration)
+        process.send_signal(signal.SIGTERM)
+        process.communicate(timeout=120)
+        return out
+
     def resume(self, out):
         run = aquasim("run", *KILL, "-o", out, "-q", "-j", "2", "--resume",
                       "--checkpoint-every", "40")
@@ -351,13 +364,7 @@ class CrashSafety(unittest.TestCase):
                 self.resume(out)
 
     def test_resume_reruns_the_runs_of_a_damaged_checkpoint(self):
-        directory = os.path.join(self.directory, "damaged")
-        os.makedirs(directory)
-        out = os.path.join(directory, "out.h5")
-        process = self.start(out)
-        time.sleep(0.5 * self.duration)
-        process.send_signal(signal.SIGTERM)
-        process.communicate(timeout=120)
+        out = self.interrupted_run("damaged", 0.5)
         partial = out + ".partial"
         batches = sorted(name for name in os.listdir(partial) if name.startswith("runs-"))
         self.assertGreaterEqual(len(batches), 2)
@@ -378,13 +385,7 @@ class CrashSafety(unittest.TestCase):
         self.assertEqual(datasets(out), self.reference)
 
     def test_resume_refuses_checkpoints_of_another_experiment(self):
-        directory = os.path.join(self.directory, "changed")
-        os.makedirs(directory)
-        out = os.path.join(directory, "out.h5")
-        process = self.start(out)
-        time.sleep(0.4 * self.duration)
-        process.send_signal(signal.SIGTERM)
-        process.communicate(timeout=120)
+        out = self.interrupted_run("changed", 0.4)
         run = aquasim("run", *KILL, "-o", out, "--resume",
                       "--set", "model.driver.current_gain=0.4")
         self.assertEqual(run.returncode, 2)
