@@ -68,6 +68,31 @@ BENCHMARK(BM_Fig65bRunWithoutRecording)
     ->Threads(2)
     ->UseRealTime();
 
+// The Figure 6.5b run in the continuous controller form (MODEL.md §1.2)
+// with CVODE BDF at rtol 1e-6 (atol 1e-9), as `aquasim run` does it, every
+// signal every 10 ms; the control period is 10 ms (metrics and samples only:
+// the controller is analog). Target (issue 5): under 2 ms.
+void BM_Fig65bContinuousCvode(benchmark::State& state) {
+  config::LoadOptions options;
+  options.sets = {"model.controller=continuous", "model.control_period=0.01",
+                  "integrator={type: cvode, rtol: 1.0e-6, atol: 1.0e-9}"};
+  const config::Experiment experiment = config::Experiment::Load(
+      std::string(AQUASIM_SOURCE_DIR) + "/experiments/thesis/fig6_5b.yaml", options);
+  const config::ExperimentConfig& config = experiment.first();
+  std::uint64_t steps = 0, rhs = 0;
+  for (auto _ : state) {
+    const sim::RunResult result = runner::RunExperiment(config);
+    steps += result.stats.steps;
+    rhs += result.stats.rhs_evaluations;
+    benchmark::DoNotOptimize(result.columns.data());
+  }
+  state.counters["steps"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kAvgIterations);
+  state.counters["rhs"] =
+      benchmark::Counter(static_cast<double>(rhs), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_Fig65bContinuousCvode)->Unit(benchmark::kMillisecond);
+
 // Storing one run (11 signals × 6001 samples) at compression level range(0).
 void BM_WriteRun(benchmark::State& state) {
   const config::ExperimentConfig& config = Fig65b();

@@ -23,10 +23,13 @@ add_library(aquasim_core STATIC
   models/hexapod/hexapod_metrics.cc
   models/hexapod/hexapod_params.cc
   models/hexapod/leg_kinematics.cc
+  models/joint_actuator/analog_joint_actuator.cc
   models/joint_actuator/joint_actuator.cc
+  models/joint_actuator/joint_actuator_base.cc
   models/joint_actuator/joint_actuator_metrics.cc
   models/joint_actuator/joint_actuator_params.cc
   models/joint_actuator/joint_command_sequencer.cc
+  models/joint_actuator/ramped_order_sequencer.cc
   runner/interrupt.cc
   runner/progress.cc
   runner/results_header.cc

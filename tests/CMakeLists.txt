@@ -7,6 +7,7 @@ endif()
 include(GoogleTest)
 
 add_executable(aquasim_unit_tests
+  unit/analog_joint_actuator_test.cc
   unit/brush_drop_test.cc
   unit/chunk_encoder_test.cc
   unit/document_test.cc

@@ -4,6 +4,7 @@
 #include "config/experiment_config.h"
 #include "models/hexapod/hexapod.h"
 #include "models/hexapod/hexapod_metrics.h"
+#include "models/joint_actuator/analog_joint_actuator.h"
 #include "models/joint_actuator/joint_actuator.h"
 #include "models/joint_actuator/joint_actuator_metrics.h"
 
@@ -17,6 +18,9 @@ const sim::MetricsLayout& JointActuatorModel::Metrics() {
 }
 std::unique_ptr<sim::HybridModel> JointActuatorModel::Build(
     const joint_actuator::JointCommand& command) const {
+  if (controller == joint_actuator::ControllerForm::kContinuous) {
+    return std::make_unique<joint_actuator::AnalogJointActuator>(*this, command);
+  }
   return std::make_unique<joint_actuator::JointActuator>(*this, command);
 }
 

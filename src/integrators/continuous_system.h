@@ -3,8 +3,14 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
+#include <vector>
 
 namespace aquasim::integrators {
+
+// The physical quantity a state component is, so that a variable-step
+// integrator can give each its own absolute tolerance (SI units of each).
+enum class StateQuantity { kAngle, kAngularSpeed, kLength, kSpeed, kAttitude, kOther };
 
 class ContinuousSystem {
  public:
@@ -12,6 +18,19 @@ class ContinuousSystem {
   virtual int StateSize() const = 0;
   // ẋ = f(t, x) with the mode and the controller's outputs held.
   virtual void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const = 0;
+  // What each state component is (empty: kOther for all).
+  virtual std::vector<StateQuantity> StateQuantities() const { return {}; }
+  // Whether the right-hand side changes only at control ticks (a sampled
+  // controller holding its outputs over each interval, true) or is a
+  // continuous function of time and state through the ticks (an analog
+  // controller, continuous contact forces, false). A variable-step
+  // integrator stops at and restarts from every tick in the first case and
+  // steps through the ticks, interpolating there, in the second.
+  virtual bool HeldOverIntervals() const { return true; }
+  // Why the last evaluation could not be done, if it could not (e.g. a
+  // pinned foot out of reach); empty otherwise. Derivatives then returns
+  // non-finite rates and a variable-step integrator retries a smaller step.
+  virtual std::string EvaluationProblem() const { return {}; }
   // A model whose listing defines its own fixed-step update order (the
   // hexapod's semi-implicit update_aquarobot) does one step of length h here
   // and returns true; others return false and get x ← x + h·f(t, x).
@@ -26,6 +45,11 @@ class ContinuousSystem {
   // OnGuard switches the mode (it may change x) and returns whether anything
   // changed, so the integrator restarts there.
   virtual int GuardCount() const { return 0; }
+  // Crossing direction of each guard that counts: +1 increasing through 0,
+  // −1 decreasing, 0 either (the default).
+  virtual void GuardDirections(int* directions) const {
+    for (int i = 0; i < GuardCount(); ++i) directions[i] = 0;
+  }
   virtual void Guards(double t, const Eigen::VectorXd& x, double* g) const {
     (void)t;
     (void)x;
@@ -37,9 +61,11 @@ class ContinuousSystem {
     (void)x;
     return false;
   }
-  // Guard handling after one fixed explicit step from `before` to `after`,
-  // the way the thesis listings apply it (e.g. the stick rule).
-  virtual void AfterFixedStep(const Eigen::VectorXd& before, Eigen::VectorXd& after) {
+  // Guard handling after one fixed explicit step from `before` to `after`
+  // ending at time `t`, the way the thesis listings apply it (e.g. the stick
+  // rule), and for guards a fixed-step integrator sees at step ends only.
+  virtual void AfterFixedStep(double t, const Eigen::VectorXd& before, Eigen::VectorXd& after) {
+    (void)t;
     (void)before;
     (void)after;
   }

@@ -7,6 +7,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -32,6 +33,7 @@ void SilentErrors(int, const char*, const char*, char*, void*) {}
 struct CvodeIntegrator::Solver {
   SUNContext context = nullptr;
   N_Vector y = nullptr;
+  N_Vector abstol = nullptr;
   SUNMatrix matrix = nullptr;
   SUNLinearSolver linear = nullptr;
   void* memory = nullptr;
@@ -40,11 +42,25 @@ struct CvodeIntegrator::Solver {
   int size = 0;
   int guards = 0;
   std::vector<int> roots;
+  // Continuous systems: where the last call ended, to continue from there;
+  // how far the solver's steps reach (its dense output covers the last
+  // step); a root located beyond the last call's end, not yet handled.
+  bool continuing = false;
+  double last_time = 0.0;
+  Eigen::VectorXd last_state;
+  double reached = 0.0;
+  bool root_pending = false;
+  double root_time = 0.0;
+  Eigen::VectorXd root_state;
+  // Counters already added to the run's statistics since the last restart
+  // (CVodeReInit zeroes CVODE's own).
+  IntegratorStats counted;
 
   ~Solver() {
     if (memory != nullptr) CVodeFree(&memory);
     if (linear != nullptr) SUNLinSolFree(linear);
     if (matrix != nullptr) SUNMatDestroy(matrix);
+    if (abstol != nullptr) N_VDestroy(abstol);
     if (y != nullptr) N_VDestroy(y);
     if (context != nullptr) SUNContext_Free(&context);
   }
@@ -100,30 +116,42 @@ void CvodeIntegrator::Advance(ContinuousSystem& system, double t0, double t1, Ei
       throw IntegrationFailure("CVODE: SUNContext_Create failed");
     }
     s.y = N_VNew_Serial(n, s.context);
+    s.abstol = N_VNew_Serial(n, s.context);
     s.memory =
         CVodeCreate(config_.method == CvodeConfig::Method::kBdf ? CV_BDF : CV_ADAMS, s.context);
-    if (s.y == nullptr || s.memory == nullptr) throw IntegrationFailure("CVODE: out of memory");
+    if (s.y == nullptr || s.abstol == nullptr || s.memory == nullptr) {
+      throw IntegrationFailure("CVODE: out of memory");
+    }
     std::copy(x.data(), x.data() + n, N_VGetArrayPointer(s.y));
     Check(CVodeInit(s.memory, &Solver::Rhs, t0, s.y), "CVodeInit");
     Check(CVodeSetErrHandlerFn(s.memory, &SilentErrors, nullptr), "CVodeSetErrHandlerFn");
     Check(CVodeSetUserData(s.memory, &s), "CVodeSetUserData");
-    Check(CVodeSStolerances(s.memory, config_.rtol, config_.atol), "CVodeSStolerances");
+    // Absolute tolerances per component, by the quantity each is.
+    const std::vector<StateQuantity> quantities = system.StateQuantities();
+    double* abstol = N_VGetArrayPointer(s.abstol);
+    for (int i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      abstol[i] = k < quantities.size() ? config_.atol_by_quantity.For(quantities[k], config_.atol)
+                                        : config_.atol;
+    }
+    Check(CVodeSVtolerances(s.memory, config_.rtol, s.abstol), "CVodeSVtolerances");
     s.matrix = SUNDenseMatrix(n, n, s.context);
     s.linear = SUNLinSol_Dense(s.y, s.matrix, s.context);
     Check(CVodeSetLinearSolver(s.memory, s.linear, s.matrix), "CVodeSetLinearSolver");
     Check(CVodeSetMaxNumSteps(s.memory, config_.max_steps), "CVodeSetMaxNumSteps");
     if (config_.max_step > 0) Check(CVodeSetMaxStep(s.memory, config_.max_step), "CVodeSetMaxStep");
-    if (s.guards > 0) Check(CVodeRootInit(s.memory, s.guards, &Solver::Roots), "CVodeRootInit");
+    if (s.guards > 0) {
+      Check(CVodeRootInit(s.memory, s.guards, &Solver::Roots), "CVodeRootInit");
+      std::vector<int> directions(static_cast<std::size_t>(s.guards), 0);
+      system.GuardDirections(directions.data());
+      Check(CVodeSetRootDirection(s.memory, directions.data()), "CVodeSetRootDirection");
+    }
   }
   Solver& s = *solver_;
   s.system = &system;
+  const bool held = system.HeldOverIntervals();
 
-  // Each control interval starts afresh from the state at the tick.
-  const auto restart = [&](double t) {
-    std::copy(x.data(), x.data() + n, N_VGetArrayPointer(s.y));
-    Check(CVodeReInit(s.memory, t, s.y), "CVodeReInit");
-    ++stats.restarts;
-  };
+  // Adds CVODE's counters since the last call to the run's statistics.
   const auto collect = [&] {
     long steps = 0, rhs = 0, jac = 0, err = 0, nonlinear = 0, ls_rhs = 0;
     CVodeGetNumSteps(s.memory, &steps);
@@ -132,41 +160,114 @@ void CvodeIntegrator::Advance(ContinuousSystem& system, double t0, double t1, Ei
     CVodeGetNumJacEvals(s.memory, &jac);
     CVodeGetNumErrTestFails(s.memory, &err);
     CVodeGetNumNonlinSolvConvFails(s.memory, &nonlinear);
-    stats.steps += static_cast<std::uint64_t>(steps);
-    stats.rhs_evaluations += static_cast<std::uint64_t>(rhs + ls_rhs);
-    stats.jacobian_evaluations += static_cast<std::uint64_t>(jac);
-    stats.error_test_failures += static_cast<std::uint64_t>(err);
-    stats.nonlinear_failures += static_cast<std::uint64_t>(nonlinear);
+    const IntegratorStats now{static_cast<std::uint64_t>(steps),
+                              static_cast<std::uint64_t>(rhs + ls_rhs),
+                              static_cast<std::uint64_t>(jac),
+                              static_cast<std::uint64_t>(err),
+                              static_cast<std::uint64_t>(nonlinear),
+                              0,
+                              0};
+    stats.steps += now.steps - s.counted.steps;
+    stats.rhs_evaluations += now.rhs_evaluations - s.counted.rhs_evaluations;
+    stats.jacobian_evaluations += now.jacobian_evaluations - s.counted.jacobian_evaluations;
+    stats.error_test_failures += now.error_test_failures - s.counted.error_test_failures;
+    stats.nonlinear_failures += now.nonlinear_failures - s.counted.nonlinear_failures;
+    s.counted = now;
+  };
+  // A fresh start from x at t: the right-hand side jumped there.
+  const auto restart = [&](double t) {
+    collect();
+    std::copy(x.data(), x.data() + n, N_VGetArrayPointer(s.y));
+    Check(CVodeReInit(s.memory, t, s.y), "CVodeReInit");
+    s.counted = IntegratorStats{};
+    if (held) Check(CVodeSetStopTime(s.memory, t1), "CVodeSetStopTime");
+    ++stats.restarts;
   };
 
-  restart(t0);
-  Check(CVodeSetStopTime(s.memory, t1), "CVodeSetStopTime");
-  double t = t0;
-  while (t < t1) {
-    const int flag = CVode(s.memory, t1, s.y, &t, CV_NORMAL);
-    if (flag < 0) {
-      collect();
-      char where[64];
-      std::snprintf(where, sizeof(where), " at t = %.9g s", t);
-      throw IntegrationFailure("CVODE: " + FlagName(flag) + where);
+  const auto fail = [&](int flag, double t) {
+    collect();
+    s.continuing = false;
+    char where[64];
+    std::snprintf(where, sizeof(where), " at t = %.9g s", t);
+    std::string message = "CVODE: " + FlagName(flag) + where;
+    const std::string problem = system.EvaluationProblem();
+    if (!problem.empty()) message += " (" + problem + ")";
+    throw IntegrationFailure(message);
+  };
+  // The located roots' guards switch the system's mode at t (x there).
+  const auto on_roots = [&](double t) {
+    ++stats.root_events;
+    CVodeGetRootInfo(s.memory, s.roots.data());
+    bool changed = false;
+    for (int g = 0; g < s.guards; ++g) {
+      if (s.roots[static_cast<std::size_t>(g)] != 0) changed = system.OnGuard(g, t, x) || changed;
     }
-    const double* y = N_VGetArrayPointer(s.y);
-    std::copy(y, y + n, x.data());
+    return changed;
+  };
+
+  if (held) {
+    // Afresh at every tick, stopping exactly at the next.
+    restart(t0);
+    double t = t0;
+    while (t < t1) {
+      const int flag = CVode(s.memory, t1, s.y, &t, CV_NORMAL);
+      if (flag < 0) fail(flag, t);
+      const double* y = N_VGetArrayPointer(s.y);
+      std::copy(y, y + n, x.data());
+      if (flag == CV_ROOT_RETURN && on_roots(t)) restart(t);
+    }
+    collect();
+    return;
+  }
+
+  // Continuous: step by step through the ticks, interpolating x(t1) in the
+  // step that covers it (roots are located over each whole step), unless
+  // the caller moved the state since the last call (a projection).
+  const bool continues = s.continuing && s.last_time == t0 && s.last_state.size() == n &&
+                         std::equal(x.data(), x.data() + n, s.last_state.data());
+  if (!continues) {
+    restart(t0);
+    s.reached = t0;
+    s.root_pending = false;
+  }
+  while (true) {
+    if (s.root_pending && s.root_time <= t1) {
+      s.root_pending = false;
+      x = s.root_state;
+      if (on_roots(s.root_time)) {
+        restart(s.root_time);
+        s.reached = s.root_time;
+      }
+      continue;
+    }
+    if (s.root_pending || s.reached >= t1) {
+      if (s.reached == t1 && !s.root_pending) {
+        std::copy(N_VGetArrayPointer(s.y), N_VGetArrayPointer(s.y) + n, x.data());
+      } else {
+        Check(CVodeGetDky(s.memory, t1, 0, s.y), "CVodeGetDky");
+        std::copy(N_VGetArrayPointer(s.y), N_VGetArrayPointer(s.y) + n, x.data());
+      }
+      break;
+    }
+    double t = s.reached;
+    const int flag = CVode(s.memory, t1, s.y, &t, CV_ONE_STEP);
+    if (flag < 0) fail(flag, t);
     if (flag == CV_ROOT_RETURN) {
-      ++stats.root_events;
-      CVodeGetRootInfo(s.memory, s.roots.data());
-      bool changed = false;
-      for (int g = 0; g < s.guards; ++g) {
-        if (s.roots[static_cast<std::size_t>(g)] != 0) changed = system.OnGuard(g, t, x) || changed;
-      }
-      if (changed) {
-        collect();
-        restart(t);
-        Check(CVodeSetStopTime(s.memory, t1), "CVodeSetStopTime");
-      }
+      s.root_pending = true;
+      s.root_time = t;
+      s.root_state.resize(n);
+      std::copy(N_VGetArrayPointer(s.y), N_VGetArrayPointer(s.y) + n, s.root_state.data());
+      double current = t;
+      CVodeGetCurrentTime(s.memory, &current);
+      s.reached = current;
+    } else {
+      s.reached = t;
     }
   }
   collect();
+  s.continuing = true;
+  s.last_time = t1;
+  s.last_state = x;
 }
 
 }  // namespace aquasim::integrators

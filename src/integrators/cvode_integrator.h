@@ -1,12 +1,18 @@
 // SUNDIALS CVODE behind the integrator interface: BDF (default) or Adams,
-// scalar relative and absolute tolerances, a maximum step and step count,
+// a relative tolerance and absolute tolerances per state quantity (angle,
+// speed, ...; one value for all by default), a maximum step and step count,
 // a dense linear solver with difference-quotient Jacobians. Every SUNDIALS
 // object is owned by RAII; each integrator (one per run) has its own
-// SUNContext. Every control interval starts from the state at the tick
-// (CVodeReInit: the held controller outputs change there) and stops exactly
-// at the next tick (CVodeSetStopTime). The system's guards are root
-// functions: at a located root the system switches its mode and the solver
-// restarts there. A failed call throws IntegrationFailure naming the flag.
+// SUNContext.
+// Systems held over intervals (a sampled controller): every control
+// interval starts from the state at the tick (CVodeReInit: the held
+// controller outputs change there) and stops exactly at the next tick
+// (CVodeSetStopTime). Continuous systems: the solver steps through the
+// ticks and interpolates the state there (dense output); it restarts only
+// at a located guard or when the caller changed the state between calls.
+// The system's guards are root functions: at a located root the system
+// switches its mode and the solver restarts there. A failed call throws
+// IntegrationFailure naming the flag.
 #pragma once
 
 #include <memory>
@@ -14,6 +20,63 @@
 #include "integrators/integrator.h"
 
 namespace aquasim::integrators {
+
+// Absolute tolerances by state quantity (0: the common `atol`).
+struct AbsoluteTolerances {
+  double angle = 0.0;          // [rad]
+  double angular_speed = 0.0;  // [rad/s]
+  double length = 0.0;         // [m]
+  double speed = 0.0;          // [m/s]
+  double attitude = 0.0;       // rotation matrix entries [1]
+
+  template <class A>
+  void Visit(A& a) {
+    a.Number("angle", angle,
+             {.doc = "angles: motor and joint positions (0: atol)",
+              .unit = "rad",
+              .min = 0.0,
+              .max = 1e6});
+    a.Number("angular_speed", angular_speed,
+             {.doc = "angular speeds: motor speed, body rates (0: atol)",
+              .unit = "rad/s",
+              .min = 0.0,
+              .max = 1e6});
+    a.Number("length", length,
+             {.doc = "positions: the body centre (0: atol)", .unit = "m", .min = 0.0, .max = 1e6});
+    a.Number(
+        "speed", speed,
+        {.doc = "linear speeds: body velocity (0: atol)", .unit = "m/s", .min = 0.0, .max = 1e6});
+    a.Number("attitude", attitude,
+             {.doc = "entries of the attitude's rotation matrix (0: atol)",
+              .unit = "1",
+              .min = 0.0,
+              .max = 1e6});
+  }
+  // The tolerance for `quantity`, `fallback` where none is set.
+  double For(StateQuantity quantity, double fallback) const {
+    double value = 0.0;
+    switch (quantity) {
+      case StateQuantity::kAngle:
+        value = angle;
+        break;
+      case StateQuantity::kAngularSpeed:
+        value = angular_speed;
+        break;
+      case StateQuantity::kLength:
+        value = length;
+        break;
+      case StateQuantity::kSpeed:
+        value = speed;
+        break;
+      case StateQuantity::kAttitude:
+        value = attitude;
+        break;
+      case StateQuantity::kOther:
+        break;
+    }
+    return value > 0.0 ? value : fallback;
+  }
+};
 
 struct CvodeConfig {
   static constexpr const char* kType = "cvode";
@@ -23,6 +86,7 @@ struct CvodeConfig {
   Method method = Method::kBdf;
   double rtol = 1e-6;
   double atol = 1e-9;
+  AbsoluteTolerances atol_by_quantity;
   double max_step = 0.0;  // 0: no limit
   int max_steps = 100000;
 
@@ -36,6 +100,9 @@ struct CvodeConfig {
               .min = 0.0,
               .max = 1e6,
               .min_exclusive = true});
+    a.Section("atol_by_quantity", atol_by_quantity,
+              {.doc = "absolute tolerances per kind of state component, where their scales "
+                      "differ (each defaults to atol)"});
     a.Number("max_step", max_step,
              {.doc = "largest internal step (0: no limit)", .unit = "s", .min = 0.0, .max = 1e6});
     a.Integer("max_steps", max_steps,

@@ -91,9 +91,11 @@ RunResult Simulate(HybridModel& model, integrators::Integrator& integrator,
       break;
     }
 
-    // Integrate to the next tick.
+    // Integrate to the next tick (its time from its index too, so that
+    // consecutive intervals meet exactly).
+    const double next = static_cast<double>(k + 1) * period;
     try {
-      integrator.Advance(model, t, t + period, x, result.stats);
+      integrator.Advance(model, t, next, x, result.stats);
     } catch (const integrators::IntegrationFailure& e) {
       result.status = RunStatus::kFailed;
       result.message = e.what();
@@ -102,20 +104,20 @@ RunResult Simulate(HybridModel& model, integrators::Integrator& integrator,
     model.Project(x);
     if (!x.allFinite()) {
       result.status = RunStatus::kFailed;
-      result.end_time = t + period;
-      result.message = NonFiniteMessage(model, x, t, t + period);
+      result.end_time = next;
+      result.message = NonFiniteMessage(model, x, t, next);
       break;
     }
     if (energy_bound) {
       const double energy = model.Energy(x);
       if (energy > *energy_bound) {
         result.status = RunStatus::kFailed;
-        result.end_time = t + period;
+        result.end_time = next;
         char buffer[256];
         std::snprintf(buffer, sizeof(buffer),
                       "diverged: energy %.4g J at t = %.6g s is above the physical bound %.4g J "
                       "(last good state at t = %.6g s; a smaller step or tighter tolerances?)",
-                      energy, t + period, *energy_bound, t);
+                      energy, next, *energy_bound, t);
         result.message = buffer;
         break;
       }

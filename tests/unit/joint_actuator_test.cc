@@ -157,8 +157,8 @@ class EnergyMeter final : public integrators::ContinuousSystem {
     // Euler's own energy error per step is ½J(h·ω̇)².
     euler_bound += 0.5 * reflected_.inertia * (h_ * xdot[1]) * (h_ * xdot[1]);
   }
-  void AfterFixedStep(const Eigen::VectorXd& before, Eigen::VectorXd& after) override {
-    model_.AfterFixedStep(before, after);
+  void AfterFixedStep(double t, const Eigen::VectorXd& before, Eigen::VectorXd& after) override {
+    model_.AfterFixedStep(t, before, after);
   }
   mutable double electrical_in = 0, resistive = 0, mechanical = 0, frictional = 0, euler_bound = 0;
 

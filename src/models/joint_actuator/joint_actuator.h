@@ -12,41 +12,24 @@
 // Sampled controller, every T_c: the command enters orders into the pulse
 // counter; V_s = clip(G_e·count − G_v·k_fv·ω_m + G_i·I_a, ±V_max) with
 // I_a the armature current at the tick (held V_s, present ω_m).
-// Fixed-step guard: the stick rule (friction.h).
-//
-// Outputs (all SI): motor_position rad, motor_speed rad/s, joint_position
-// rad, joint_speed rad/s, ordered_position rad, position_error rad (the
-// count), source_voltage V, driver_demand V (unclipped), applied_voltage V,
-// armature_current A, developed_torque N·m. Parameters: see
-// joint_actuator_params.h.
+// Fixed-step guard: the stick rule (friction.h). Outputs and parameters:
+// joint_actuator_base.h, joint_actuator_params.h. The sampled form of
+// MODEL.md §1.2, the default; the continuous one is AnalogJointActuator.
 #pragma once
 
 #include <vector>
 
-#include "models/joint_actuator/friction.h"
-#include "models/joint_actuator/joint_actuator_params.h"
-#include "models/joint_actuator/joint_command_sequencer.h"
+#include "models/joint_actuator/joint_actuator_base.h"
 #include "models/joint_actuator/pulse_counter.h"
-#include "sim/hybrid_model.h"
 
 namespace aquasim::joint_actuator {
 
-class JointActuator final : public sim::HybridModel {
+class JointActuator final : public JointActuatorBase {
  public:
-  enum StateIndex { kMotorPosition = 0, kMotorSpeed = 1 };
-
   JointActuator(const JointActuatorParams& params, const JointCommand& command);
 
-  // The output channels of this model, in order.
-  static const std::vector<sim::Channel>& OutputChannels();
-
-  int StateSize() const override { return 2; }
-  Eigen::VectorXd InitialState() const override;
-  std::vector<std::string> StateNames() const override;
-  double ControlPeriod() const override { return params_.control_period; }
-  bool HasCompletion() const override { return !sequencer_.open_loop(); }
   void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override;
-  void AfterFixedStep(const Eigen::VectorXd& before, Eigen::VectorXd& after) override;
+  void AfterFixedStep(double t, const Eigen::VectorXd& before, Eigen::VectorXd& after) override;
   // Variable-step integrators: ω = 0 is a guard; at it the shaft sticks if
   // friction can hold it (|τ| ≤ Fc), else it reverses.
   int GuardCount() const override { return 1; }
@@ -54,18 +37,9 @@ class JointActuator final : public sim::HybridModel {
   bool OnGuard(int guard, double t, Eigen::VectorXd& x) override;
   sim::TickReport ControlTick(double t, const Eigen::VectorXd& x,
                               std::vector<sim::Event>& events) override;
-  const std::vector<sim::Channel>& Channels() const override { return OutputChannels(); }
   void Outputs(double t, const Eigen::VectorXd& x, double* y) const override;
-  // Kinetic energy ½·J·ω_m² of rotor and reflected load; the bound is that
-  // at ten times the no-load speed of the largest source voltage (driver
-  // clip, or the open-loop voltage), which no real motion reaches.
-  double Energy(const Eigen::VectorXd& x) const override;
-  std::optional<double> EnergyBound(const Eigen::VectorXd& initial) const override;
   std::string Progress() const override { return sequencer_.Progress(); }
-  std::unique_ptr<sim::MetricsObserver> MakeMetricsObserver(
-      const sim::MetricsSettings& settings) const override;
 
-  const ReflectedLoad& reflected() const { return reflected_; }
   double source_voltage() const { return source_voltage_; }
   // Armature current [A] at motor speed ω_m with the held V_s.
   double Current(double motor_speed) const;
@@ -73,9 +47,6 @@ class JointActuator final : public sim::HybridModel {
   double DrivingTorque(double motor_speed) const;
 
  private:
-  JointActuatorParams params_;
-  ReflectedLoad reflected_;
-  Friction friction_;
   JointCommandSequencer sequencer_;
   PulseCounter counter_;
   // Holds V_s (and the armature voltage it gives) until the next tick.
@@ -88,12 +59,7 @@ class JointActuator final : public sim::HybridModel {
   // The direction of motion a shaft at `speed` under the held V_s takes.
   int DirectionAt(double speed) const;
   bool applied_voltage_valid_ = false;
-  // Inverted once: the hot loop multiplies.
-  double inverse_ratio_;           // 1/n
-  double inverse_inertia_;         // 1/J at the motor [1/(kg·m²)]
-  double conductance_;             // 1/R_a [1/Ω]
-  double largest_source_voltage_;  // [V]
-  double driver_demand_ = 0.0;     // unclipped driver sum [V]
+  double driver_demand_ = 0.0;  // unclipped driver sum [V]
 };
 
 }  // namespace aquasim::joint_actuator

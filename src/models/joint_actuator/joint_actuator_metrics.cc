@@ -106,11 +106,13 @@ void JointActuatorMetrics::OnTick(double t, const double* y, const sim::Event* e
   }
   for (std::size_t e = 0; e < event_count; ++e) {
     const std::string_view kind = events[e].kind;
+    // At the event's own time: a tick's in the sampled form, a located
+    // instant between ticks in the continuous one.
     if (kind == "move_complete") {
       moves_.back().completion = events[e].value;
-      if (moves_.size() < move_sizes_.size()) StartMove(moves_.size(), t);
+      if (moves_.size() < move_sizes_.size()) StartMove(moves_.size(), events[e].time);
     } else if (kind == "command_complete") {
-      sequence_time_ = t;
+      sequence_time_ = events[e].time;
     }
   }
 

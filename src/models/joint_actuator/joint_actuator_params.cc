@@ -19,6 +19,16 @@ void JointActuatorParams::Validate() const {
                            "(brush_drop_max*ln2/brush_drop_half_voltage = " +
                                std::to_string(slope) + " > 1)");
   }
+  // The analog current loop V = clip(u + G_i·I_a(V)) has one solution only
+  // if its slope G_i/R_a stays below 1 (MODEL.md §1.2).
+  if (controller == ControllerForm::kContinuous &&
+      driver.current_gain >= motor.armature_resistance) {
+    throw InvalidParameter("driver.current_gain",
+                           "the continuous controller needs current_gain < "
+                           "motor.armature_resistance (the current loop's gain G_i/R_a = " +
+                               std::to_string(driver.current_gain / motor.armature_resistance) +
+                               " must be below 1 for the driver voltage to be unique)");
+  }
 }
 
 ReflectedLoad ReflectToMotor(const MotorParams& motor, const GearParams& gear,

@@ -166,11 +166,16 @@ struct DriverParams {
   }
 };
 
+// The controller forms of MODEL.md §1.2: the thesis's sampled driver, or an
+// analog one (current loop solved exactly, orders entered as a ramp).
+enum class ControllerForm { kSampled, kContinuous };
+
 struct JointActuatorParams {
   MotorParams motor;
   GearParams gear;
   LoadParams load;
   DriverParams driver;
+  ControllerForm controller = ControllerForm::kSampled;
   double control_period = 0.001;  // T_c [s]
 
   template <class A>
@@ -181,10 +186,17 @@ struct JointActuatorParams {
     a.Section("driver", driver,
               {.doc = "motor driver: error, velocity and current feedback "
                       "summed and clipped (eq 3.4)"});
+    a.Choice("controller", controller,
+             {{ControllerForm::kSampled, "sampled"}, {ControllerForm::kContinuous, "continuous"}},
+             {.doc = "sampled: the thesis's driver, updated once per control period from the "
+                     "current of the previous update; continuous: an analog driver, its current "
+                     "loop solved exactly (requires current_gain < armature_resistance), orders "
+                     "entered as a ramp, move completion an event"});
     a.Number("control_period", control_period,
              {.doc = "period T_c of the sampled controller: pulse counter "
                      "entry, completion checks and driver voltage are "
-                     "updated once per period",
+                     "updated once per period (continuous controller: the "
+                     "period of metrics, time-outs and the sample grid only)",
               .unit = "s",
               .min = 1e-7,
               .max = 1.0});

@@ -17,25 +17,63 @@ std::string Printf(const char* format, double a, double b = 0.0, double c = 0.0,
 
 }  // namespace
 
+std::string MoveTimeoutMessage(std::size_t move, const std::vector<double>& moves, double timeout,
+                               double count, double motor_speed) {
+  return "move " + std::to_string(move + 1) + " of " + std::to_string(moves.size()) +
+         Printf(
+             " (%+g rev) not complete %g s after it started "
+             "(|count| = %.4g rad, |motor speed| = %.4g rad/s)",
+             units::RadToRev(moves[move]), timeout, std::abs(count), std::abs(motor_speed));
+}
+
+std::string SpeedTimeoutMessage(double ordered_speed, double timeout, double joint_speed) {
+  return Printf("ordered joint speed %.4g RPM not reached within %g s (joint speed %.4g RPM)",
+                units::RadPerSecToRpm(ordered_speed), timeout, units::RadPerSecToRpm(joint_speed));
+}
+
+std::string SequenceProgress(std::size_t move, std::size_t moves, bool done) {
+  if (done) return "all moves complete";
+  return "move " + std::to_string(move + 1) + " of " + std::to_string(moves) + " in progress";
+}
+
+std::string SpeedProgress(bool reached, double ordered_speed, double joint_speed) {
+  return reached ? "ordered speed reached"
+                 : Printf("ordered speed %.4g RPM not reached (joint at %.4g RPM)",
+                          units::RadPerSecToRpm(ordered_speed), units::RadPerSecToRpm(joint_speed));
+}
+
+CommandPlan PlanOf(const JointCommand& command) {
+  CommandPlan plan;
+  if (const auto* list = std::get_if<MoveListCommand>(&command)) {
+    plan.kind = CommandPlan::Kind::kMoves;
+    for (const double rev : list->moves_rev) plan.moves.push_back(units::RevToRad(rev));
+    plan.settings = list->settings;
+  } else if (const auto* repeat = std::get_if<RepeatMoveCommand>(&command)) {
+    plan.kind = CommandPlan::Kind::kMoves;
+    plan.moves.assign(static_cast<std::size_t>(repeat->repeat), units::RevToRad(repeat->move_rev));
+    plan.settings = repeat->settings;
+  } else if (const auto* speed = std::get_if<SpeedCommand>(&command)) {
+    plan.kind = CommandPlan::Kind::kSpeed;
+    plan.speed_order = units::RpmToRadPerSec(speed->joint_speed_rpm);
+    plan.speed_tolerance = speed->speed_tolerance;
+    plan.speed_timeout = speed->timeout;
+  } else {
+    plan.kind = CommandPlan::Kind::kOpenLoop;
+    plan.open_loop_voltage = std::get<OpenLoopCommand>(command).source_voltage;
+  }
+  return plan;
+}
+
 JointCommandSequencer::JointCommandSequencer(const JointCommand& command, double control_period)
     : control_period_(control_period) {
-  if (const auto* list = std::get_if<MoveListCommand>(&command)) {
-    kind_ = Kind::kMoves;
-    for (const double rev : list->moves_rev) moves_.push_back(units::RevToRad(rev));
-    settings_ = list->settings;
-  } else if (const auto* repeat = std::get_if<RepeatMoveCommand>(&command)) {
-    kind_ = Kind::kMoves;
-    moves_.assign(static_cast<std::size_t>(repeat->repeat), units::RevToRad(repeat->move_rev));
-    settings_ = repeat->settings;
-  } else if (const auto* speed = std::get_if<SpeedCommand>(&command)) {
-    kind_ = Kind::kSpeed;
-    speed_order_ = units::RpmToRadPerSec(speed->joint_speed_rpm);
-    speed_tolerance_ = speed->speed_tolerance;
-    speed_timeout_ = speed->timeout;
-  } else {
-    kind_ = Kind::kOpenLoop;
-    open_loop_voltage_ = std::get<OpenLoopCommand>(command).source_voltage;
-  }
+  const CommandPlan plan = PlanOf(command);
+  kind_ = plan.kind;
+  moves_ = plan.moves;
+  settings_ = plan.settings;
+  speed_order_ = plan.speed_order;
+  speed_tolerance_ = plan.speed_tolerance;
+  speed_timeout_ = plan.speed_timeout;
+  open_loop_voltage_ = plan.open_loop_voltage;
   if (kind_ == Kind::kMoves) StartMove(0, 0.0);
 }
 
@@ -100,13 +138,8 @@ sim::TickReport JointCommandSequencer::TickMoves(double t, const ShaftState& sha
     break;
   }
   if (t - move_start_ > settings_.move_timeout) {
-    report.failure =
-        "move " + std::to_string(move_ + 1) + " of " + std::to_string(moves_.size()) +
-        Printf(
-            " (%+g rev) not complete %g s after it started "
-            "(|count| = %.4g rad, |motor speed| = %.4g rad/s)",
-            units::RadToRev(moves_[move_]), settings_.move_timeout,
-            std::abs(counter.Count(shaft.joint_position)), std::abs(shaft.motor_speed));
+    report.failure = MoveTimeoutMessage(move_, moves_, settings_.move_timeout,
+                                        counter.Count(shaft.joint_position), shaft.motor_speed);
   }
   return report;
 }
@@ -123,11 +156,7 @@ sim::TickReport JointCommandSequencer::TickSpeed(double t, const ShaftState& sha
   counter.Enter(speed_order_ * control_period_);
   report.complete = speed_reached_;
   if (!speed_reached_ && t > speed_timeout_) {
-    report.failure = Printf(
-        "ordered joint speed %.4g RPM not reached within %g s (joint speed "
-        "%.4g RPM)",
-        units::RadPerSecToRpm(speed_order_), speed_timeout_,
-        units::RadPerSecToRpm(shaft.joint_speed));
+    report.failure = SpeedTimeoutMessage(speed_order_, speed_timeout_, shaft.joint_speed);
   }
   return report;
 }
@@ -135,14 +164,9 @@ sim::TickReport JointCommandSequencer::TickSpeed(double t, const ShaftState& sha
 std::string JointCommandSequencer::Progress() const {
   switch (kind_) {
     case Kind::kMoves:
-      if (phase_ == Phase::kDone) return "all moves complete";
-      return "move " + std::to_string(move_ + 1) + " of " + std::to_string(moves_.size()) +
-             " in progress";
+      return SequenceProgress(move_, moves_.size(), phase_ == Phase::kDone);
     case Kind::kSpeed:
-      return speed_reached_ ? "ordered speed reached"
-                            : Printf("ordered speed %.4g RPM not reached (joint at %.4g RPM)",
-                                     units::RadPerSecToRpm(speed_order_),
-                                     units::RadPerSecToRpm(last_joint_speed_));
+      return SpeedProgress(speed_reached_, speed_order_, last_joint_speed_);
     case Kind::kOpenLoop:
       break;
   }

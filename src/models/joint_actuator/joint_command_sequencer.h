@@ -27,6 +27,26 @@ struct ShaftState {
   double motor_speed;     // ω_m [rad/s]
 };
 
+// A command reduced to what the sequencers of both controller forms run.
+struct CommandPlan {
+  enum class Kind { kMoves, kSpeed, kOpenLoop };
+  Kind kind = Kind::kOpenLoop;
+  std::vector<double> moves;  // [joint rad]
+  MoveSettings settings;
+  double speed_order = 0.0;  // [joint rad/s]
+  double speed_tolerance = 0.0;
+  double speed_timeout = 0.0;
+  double open_loop_voltage = 0.0;
+};
+CommandPlan PlanOf(const JointCommand& command);
+
+// Messages shared by both controller forms' sequencers.
+std::string MoveTimeoutMessage(std::size_t move, const std::vector<double>& moves, double timeout,
+                               double count, double motor_speed);
+std::string SpeedTimeoutMessage(double ordered_speed, double timeout, double joint_speed);
+std::string SequenceProgress(std::size_t move, std::size_t moves, bool done);
+std::string SpeedProgress(bool reached, double ordered_speed, double joint_speed);
+
 class JointCommandSequencer {
  public:
   JointCommandSequencer(const JointCommand& command, double control_period);
@@ -41,7 +61,7 @@ class JointCommandSequencer {
   std::string Progress() const;
 
  private:
-  enum class Kind { kMoves, kSpeed, kOpenLoop };
+  using Kind = CommandPlan::Kind;
   enum class Phase { kEntering, kSettling, kDone };
 
   void StartMove(std::size_t index, double t);

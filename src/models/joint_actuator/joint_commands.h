@@ -14,6 +14,7 @@ struct MoveSettings {
   double completion_error = 0.05;        // |count| below this [rad]
   double completion_motor_speed = 10.0;  // |ω_m| below this [rad/s]
   double move_timeout = 30.0;            // a move not complete by then fails [s]
+  double entry_rate = 0.0;  // continuous controller's ramp [rev/s], 0: order_step_rev/T_c
 
   template <class A>
   void Visit(A& a) {
@@ -44,6 +45,12 @@ struct MoveSettings {
               .min = 0.0,
               .max = 1e6,
               .min_exclusive = true});
+    a.Number("entry_rate", entry_rate,
+             {.doc = "continuous controller: rate at which a move is entered as a ramp (0: "
+                     "order_step_rev per control period, 15 rev/s by default)",
+              .unit = "rev/s",
+              .min = 0.0,
+              .max = 1e6});
   }
 };
 
