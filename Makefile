@@ -103,10 +103,12 @@ $(foreach n,$(JOINT_NAMES),figures/$(n).png): figures/%.png: results/%.h5 analys
 
 # The drop-test studies: experiments/studies/*.yaml -> results/studies/ ->
 # figures/studies/NAME.png (study plots) and NAME_runs.png (time plots).
-DROP_STUDIES := $(filter-out integrators,$(basename $(notdir $(wildcard experiments/studies/*.yaml))))
+# Integrator studies (integrators*.yaml) -> work-precision diagrams.
+INTEGRATOR_STUDIES := $(basename $(notdir $(wildcard experiments/studies/integrators*.yaml)))
+DROP_STUDIES := $(filter-out $(INTEGRATOR_STUDIES),$(basename $(notdir $(wildcard experiments/studies/*.yaml))))
 STUDY_FIGURES := $(foreach n,$(DROP_STUDIES),figures/studies/$(n)_runs.png) \
                  $(foreach n,$(filter-out omega_cross_r,$(DROP_STUDIES)),figures/studies/$(n).png) \
-                 figures/studies/integrators.png
+                 $(foreach n,$(INTEGRATOR_STUDIES),figures/studies/$(n).png)
 
 studies: build
 	@$(MAKE) --no-print-directory study-figures
@@ -122,7 +124,7 @@ figures/studies/%_runs.png: results/studies/%.h5 analysis/plot_droptest.py analy
 	@mkdir -p figures/studies
 	$(PYTHON) analysis/plot_droptest.py $< -o $@ >/dev/null
 
-figures/studies/integrators.png: results/studies/integrators.h5 analysis/plot_work_precision.py analysis/aquasim_results.py
+$(foreach n,$(INTEGRATOR_STUDIES),figures/studies/$(n).png): figures/studies/%.png: results/studies/%.h5 analysis/plot_work_precision.py analysis/aquasim_results.py
 	@mkdir -p figures/studies
 	$(PYTHON) analysis/plot_work_precision.py $< -o $@ >/dev/null
 

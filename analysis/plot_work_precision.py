@@ -4,7 +4,10 @@ integrators.yaml): each run's largest deviation of a signal from the
 reference run (the last case, the tightest CVODE run) against its wall time
 and its right-hand-side evaluations, Euler and CVODE as separate series.
 
-    plot_work_precision.py results.h5 -o work_precision.png [--signal joint_position]
+    plot_work_precision.py results.h5 -o work_precision.png [--signal NAME] [--table]
+
+The signal defaults to joint_position (joint actuator) or height (hexapod);
+--table also prints the numbers as a Markdown table (docs/performance.md).
 """
 import os
 import re
@@ -21,7 +24,7 @@ from aquasim_results import fail, open_or_fail, script_arguments, signal, text  
 
 
 def label(setting):
-    """'{substeps: 2, type: euler}' -> ('euler', 'dt = T_c/2')."""
+    """'{substeps: 2, type: euler}' -> ('euler', 'k=2')."""
     kind = re.search(r"type: (\w+)", setting)
     kind = kind.group(1) if kind else "?"
     if kind == "euler":
@@ -32,9 +35,13 @@ def label(setting):
 
 def main():
     parser = script_arguments(__doc__)
-    parser.add_argument("--signal", default="joint_position", help="signal compared")
+    parser.add_argument("--signal", help="signal compared (default: joint_position or height)")
+    parser.add_argument("--table", action="store_true", help="print a Markdown table too")
     args = parser.parse_args()
     with open_or_fail(args.results) as f:
+        if args.signal is None:
+            names = set(f["signals"].keys()) if "signals" in f else set()
+            args.signal = "joint_position" if "joint_position" in names else "height"
         if "parameters" not in f or "integrator" not in f["parameters"].dtype.names:
             fail(f"{args.results}: not an integrator study (no swept 'integrator')")
         settings = [text(v) for v in f["parameters"]["integrator"]]
@@ -47,6 +54,13 @@ def main():
             n = min(len(values), len(reference))
             errors.append(np.max(np.abs(values[:n] - reference[:n])))
         name = text(f["experiment"].attrs["name"])
+        steps = f["runs"]["steps"][:]
+    if args.table:
+        print(f"| integrator | steps | RHS evaluations | wall time [ms] | max error [{unit}] |")
+        print("| --- | --- | --- | --- | --- |")
+        for i, error in enumerate(errors):
+            kind, what = label(settings[i])
+            print(f"| {kind} {what} | {steps[i]} | {rhs[i]} | {1e3 * wall[i]:.2f} | {error:.2e} |")
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     for kind, marker in (("euler", "o-"), ("cvode", "s-")):
         rows = [i for i in range(len(errors)) if label(settings[i])[0] == kind]

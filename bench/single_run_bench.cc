@@ -71,11 +71,13 @@ BENCHMARK(BM_Fig65bRunWithoutRecording)
 // The Figure 6.5b run in the continuous controller form (MODEL.md §1.2)
 // with CVODE BDF at rtol 1e-6 (atol 1e-9), as `aquasim run` does it, every
 // signal every 10 ms; the control period is 10 ms (metrics and samples only:
-// the controller is analog). Target (issue 5): under 2 ms.
+// the controller is analog); range(0) = 0: BDF, 1: Adams. Target (issue 5):
+// under 2 ms.
 void BM_Fig65bContinuousCvode(benchmark::State& state) {
   config::LoadOptions options;
   options.sets = {"model.controller=continuous", "model.control_period=0.01",
-                  "integrator={type: cvode, rtol: 1.0e-6, atol: 1.0e-9}"};
+                  std::string("integrator={type: cvode, rtol: 1.0e-6, atol: 1.0e-9, method: ") +
+                      (state.range(0) == 0 ? "bdf" : "adams") + "}"};
   const config::Experiment experiment = config::Experiment::Load(
       std::string(AQUASIM_SOURCE_DIR) + "/experiments/thesis/fig6_5b.yaml", options);
   const config::ExperimentConfig& config = experiment.first();
@@ -91,7 +93,7 @@ void BM_Fig65bContinuousCvode(benchmark::State& state) {
   state.counters["rhs"] =
       benchmark::Counter(static_cast<double>(rhs), benchmark::Counter::kAvgIterations);
 }
-BENCHMARK(BM_Fig65bContinuousCvode)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fig65bContinuousCvode)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // Storing one run (11 signals × 6001 samples) at compression level range(0).
 void BM_WriteRun(benchmark::State& state) {
@@ -155,6 +157,39 @@ void BM_DropTest(benchmark::State& state) {
   state.counters["sim s per wall s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_DropTest)->Arg(1000)->Arg(10000)->Arg(50000)->Unit(benchmark::kMillisecond);
+
+// The C++ droptest (K 500, D 50, level, from the touching height), 10 s,
+// leg forces continuous with touchdown and release located by CVODE at
+// rtol 1e-6 and atol 1e-7 (0.1 µm, 0.1 µm/s: the states near zero of a
+// level drop need no nanometres) (range(0) = 0: BDF, 1: Adams), every
+// signal every 0.1 s; metrics and the legs' outputs every 0.1 s (range(1) =
+// 0) or 10 ms (1). Target (issue 5): under 5 ms.
+void BM_DropTestContinuousCvode(benchmark::State& state) {
+  config::LoadOptions options;
+  options.sets = {"model.leg_forces=continuous",
+                  "model.update_period=" + std::string(state.range(1) == 0 ? "0.1" : "0.01"),
+                  std::string("integrator={type: cvode, rtol: 1.0e-6, atol: 1.0e-7, method: ") +
+                      (state.range(0) == 0 ? "bdf" : "adams") + "}"};
+  const config::Experiment experiment = config::Experiment::Load(
+      std::string(AQUASIM_SOURCE_DIR) + "/experiments/studies/base/droptest.yaml", options);
+  const config::ExperimentConfig& config = experiment.first();
+  std::uint64_t steps = 0, rhs = 0;
+  for (auto _ : state) {
+    const sim::RunResult result = runner::RunExperiment(config);
+    steps += result.stats.steps;
+    rhs += result.stats.rhs_evaluations;
+    benchmark::DoNotOptimize(result.columns.data());
+  }
+  state.counters["steps"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kAvgIterations);
+  state.counters["rhs"] =
+      benchmark::Counter(static_cast<double>(rhs), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_DropTestContinuousCvode)
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({0, 1})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

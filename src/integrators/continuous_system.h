@@ -27,6 +27,10 @@ class ContinuousSystem {
   // integrator stops at and restarts from every tick in the first case and
   // steps through the ticks, interpolating there, in the second.
   virtual bool HeldOverIntervals() const { return true; }
+  // Whether the mode changed outside a located guard since the last call
+  // (at a control tick): a continuing variable-step integrator must then
+  // restart. Clears the request.
+  virtual bool TakeRestartRequest() { return false; }
   // Why the last evaluation could not be done, if it could not (e.g. a
   // pinned foot out of reach); empty otherwise. Derivatives then returns
   // non-finite rates and a variable-step integrator retries a smaller step.

@@ -223,7 +223,9 @@ void CvodeIntegrator::Advance(ContinuousSystem& system, double t0, double t1, Ei
   // Continuous: step by step through the ticks, interpolating x(t1) in the
   // step that covers it (roots are located over each whole step), unless
   // the caller moved the state since the last call (a projection).
-  const bool continues = s.continuing && s.last_time == t0 && s.last_state.size() == n &&
+  const bool restart_requested = system.TakeRestartRequest();
+  const bool continues = s.continuing && !restart_requested && s.last_time == t0 &&
+                         s.last_state.size() == n &&
                          std::equal(x.data(), x.data() + n, s.last_state.data());
   if (!continues) {
     restart(t0);

@@ -28,7 +28,8 @@ class StudyPlots(unittest.TestCase):
                  ("studies", "drop_height", "plot_drop_study.py"),
                  ("studies", "stiffness_damping", "plot_drop_study.py"),
                  ("studies", "omega_cross_r", "plot_droptest.py"),
-                 ("studies", "integrators", "plot_work_precision.py")]
+                 ("studies", "integrators", "plot_work_precision.py"),
+                 ("studies", "integrators_droptest", "plot_work_precision.py")]
         for folder, name, script in cases:
             with self.subTest(name=name):
                 results = os.path.join(directory, f"{name}.h5")

@@ -276,5 +276,118 @@ TEST(Hexapod, ImpossibleDropsFailCleanly) {
   }
 }
 
+// Continuous leg forces (leg_forces: continuous): touchdown and release are
+// CVODE root functions, the forces follow the state inside every step.
+namespace continuous {
+
+sim::RunResult RunContinuous(HexapodParams p, integrators::Integrator& integrator, double stop) {
+  p.leg_forces = LegForces::kContinuous;
+  Hexapod model(p);
+  sim::SimulationSettings settings;
+  settings.ticks = std::llround(stop / p.update_period);
+  settings.sample_every = 1;
+  std::vector<int> all(Hexapod::OutputChannels().size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  return sim::Simulate(model, integrator, settings, all);
+}
+
+integrators::CvodeConfig Tolerance(double rtol) {
+  integrators::CvodeConfig c;
+  c.rtol = rtol;
+  c.atol = rtol * 0.1;
+  return c;
+}
+
+TEST(HexapodContinuousForces, TouchdownIsLocatedAtTheFreeFallTime) {
+  for (const double h : {0.05, 0.2, 0.8}) {
+    integrators::CvodeIntegrator cvode(Tolerance(1e-10));
+    const sim::RunResult r = RunContinuous(Params(h, 500, 50, 0.01), cvode, 1.0);
+    ASSERT_NE(r.status, sim::RunStatus::kFailed) << r.message;
+    ASSERT_FALSE(r.events.empty());
+    // Free fall from rest over h: every foot lands at sqrt(2h/g), located
+    // to the root finder's precision (not to the 10 ms update grid).
+    const double expected = std::sqrt(2.0 * h / 9.80);
+    int touchdowns = 0;
+    for (const sim::Event& e : r.events) {
+      if (e.kind != "touchdown") continue;
+      ++touchdowns;
+      EXPECT_NEAR(e.time, expected, 1e-8) << "h " << h << " leg " << e.index;
+    }
+    EXPECT_EQ(touchdowns, 6) << "h " << h;
+  }
+}
+
+TEST(HexapodContinuousForces, LevelDropStaysLevelAndStandsOnEqualLegs) {
+  integrators::CvodeIntegrator cvode(Tolerance(1e-8));
+  const HexapodParams p = Params(0.1, 500, 50, 0.01);
+  const sim::RunResult r = RunContinuous(p, cvode, 20.0);
+  ASSERT_EQ(r.status, sim::RunStatus::kOk) << r.message;
+  const std::size_t last = r.samples - 1;
+  const double weight = p.body.mass * p.gravity;
+  for (int n = 1; n <= 6; ++n) {
+    // At rest each leg carries a sixth; to the tolerance of the solver's
+    // residual motion after 20 s (measured ~1e-9).
+    EXPECT_NEAR(-r.columns[Channel("leg" + std::to_string(n) + "_force_z")][last] / (weight / 6),
+                1.0, 1e-6)
+        << "leg " << n;
+  }
+  // Symmetric to the solver's absolute tolerance (atol 1e-9 rad, m): its
+  // difference-quotient Jacobian perturbs one component at a time, which
+  // breaks the exact symmetry Euler keeps; allowed: 10 atol of global error.
+  for (const char* name : {"roll", "pitch", "body_x", "body_y"}) {
+    for (std::size_t k = 0; k < r.samples; ++k) {
+      ASSERT_LE(std::abs(r.columns[Channel(name)][k]), 1e-8) << name << " at sample " << k;
+    }
+  }
+}
+
+TEST(HexapodContinuousForces, EulerConvergesToCvodeAtFirstOrder) {
+  HexapodParams p = Params(0.1, 500, 50, 0.1);
+  p.initial.roll_deg = 5.0;
+  integrators::CvodeIntegrator reference_integrator(Tolerance(1e-11));
+  const sim::RunResult reference = RunContinuous(p, reference_integrator, 3.0);
+  ASSERT_EQ(reference.status, sim::RunStatus::kOk) << reference.message;
+  const int height = Channel("height");
+  std::vector<double> log_h, log_error;
+  for (const int substeps : {100, 200, 400, 800}) {  // dt 1 ms ... 0.125 ms
+    integrators::ExplicitEuler euler(substeps);
+    const sim::RunResult r = RunContinuous(p, euler, 3.0);
+    ASSERT_EQ(r.status, sim::RunStatus::kOk) << r.message;
+    double worst = 0.0;
+    for (std::size_t k = 0; k < r.samples; ++k) {
+      worst = std::max(worst, std::abs(r.columns[height][k] - reference.columns[height][k]));
+    }
+    log_h.push_back(std::log(p.update_period / substeps));
+    log_error.push_back(std::log(worst));
+  }
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (int i = 0; i < 4; ++i) {
+    sx += log_h[i];
+    sy += log_error[i];
+    sxx += log_h[i] * log_h[i];
+    sxy += log_h[i] * log_error[i];
+  }
+  EXPECT_NEAR((4 * sxy - sx * sy) / (4 * sxx - sx * sx), 1.0, 0.1);
+}
+
+TEST(HexapodContinuousForces, AgreesWithTheHeldListingSchemeAtASmallUpdateStep) {
+  // The held scheme converges to the continuous model as its update step
+  // shrinks: at 1 ms the height agrees within 1 mm (first order in the step:
+  // measured ~0.5 mm; the sag to 0.1 mm).
+  HexapodParams p = Params(0.2, 500, 50, 0.01);
+  p.initial.roll_deg = 5.0;
+  integrators::CvodeIntegrator cvode(Tolerance(1e-8));
+  const sim::RunResult a = RunContinuous(p, cvode, 5.0);
+  p.update_period = 0.001;
+  const Drop held = RunDrop(p, 5.0);
+  ASSERT_EQ(a.status, sim::RunStatus::kOk) << a.message;
+  ASSERT_EQ(held.result.status, sim::RunStatus::kOk) << held.result.message;
+  const int height = Channel("height");
+  for (std::size_t k = 0; k < a.samples; ++k) {
+    EXPECT_NEAR(a.columns[height][k], held.result.columns[height][10 * k], 1e-3) << "sample " << k;
+  }
+}
+
+}  // namespace continuous
 }  // namespace
 }  // namespace aquasim::hexapod

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "models/hexapod/hexapod_metrics.h"
 #include "models/hexapod/rotation.h"
@@ -67,7 +68,9 @@ const std::vector<sim::Channel>& Hexapod::OutputChannels() {
 }
 
 Hexapod::Hexapod(const HexapodParams& params)
-    : params_(params), joints_(std::get<SpringDamperJoints>(params.joints)) {
+    : params_(params),
+      joints_(std::get<SpringDamperJoints>(params.joints)),
+      continuous_(params.leg_forces == LegForces::kContinuous) {
   const auto& l = params.legs;
   default_angles_ = Vector3d(l.theta1_deg, l.theta2_deg, l.theta3_deg) * units::kRadPerDeg;
   inertia_ = Vector3d(params.Ixx(), params.Ixx(), params.Izz());
@@ -96,24 +99,51 @@ std::vector<std::string> Hexapod::StateNames() const {
           "R20", "R21", "R22", "u",   "v",   "w",   "p",   "q",   "r"};
 }
 
-Vector3d Hexapod::Acceleration(const Eigen::VectorXd& x, Vector3d& angular) const {
+std::vector<integrators::StateQuantity> Hexapod::StateQuantities() const {
+  using integrators::StateQuantity;
+  std::vector<StateQuantity> q(3, StateQuantity::kLength);
+  q.insert(q.end(), 9, StateQuantity::kAttitude);
+  q.insert(q.end(), 3, StateQuantity::kSpeed);
+  q.insert(q.end(), 3, StateQuantity::kAngularSpeed);
+  return q;
+}
+
+Vector3d Hexapod::Acceleration(const Eigen::VectorXd& x, const Vector3d& force,
+                               const Vector3d& moment, Vector3d& angular) const {
   const Matrix3d r = AttitudeOf(x);
   const Vector3d v = x.segment<3>(12), w = x.segment<3>(15);
   // Eqs 2.1-2.3: v̇ = −ω×v + F/m + g·Rᵀe3 (e3: world down).
   const Vector3d down = r.row(2).transpose();
-  const Vector3d linear = -w.cross(v) + force_ / params_.body.mass + params_.gravity * down;
+  const Vector3d linear = -w.cross(v) + force / params_.body.mass + params_.gravity * down;
   // Eqs 2.4-2.6 (Euler's equations, principal axes).
-  angular = Vector3d(((inertia_[1] - inertia_[2]) * w[1] * w[2] + moment_[0]) / inertia_[0],
-                     ((inertia_[2] - inertia_[0]) * w[2] * w[0] + moment_[1]) / inertia_[1],
-                     ((inertia_[0] - inertia_[1]) * w[0] * w[1] + moment_[2]) / inertia_[2]);
+  angular = Vector3d(((inertia_[1] - inertia_[2]) * w[1] * w[2] + moment[0]) / inertia_[0],
+                     ((inertia_[2] - inertia_[0]) * w[2] * w[0] + moment[1]) / inertia_[1],
+                     ((inertia_[0] - inertia_[1]) * w[0] * w[1] + moment[2]) / inertia_[2]);
   return linear;
 }
 
 void Hexapod::Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const {
   const Matrix3d r = AttitudeOf(x);
   const Vector3d v = x.segment<3>(12), w = x.segment<3>(15);
+  Vector3d force = force_, moment = moment_;
+  if (continuous_) {
+    // The pinned legs' forces at this very state.
+    force.setZero();
+    moment.setZero();
+    evaluation_problem_.clear();
+    for (const Leg& leg : legs_) {
+      if (!leg.pinned) continue;
+      const auto pinned = Pinned(leg, x, &evaluation_problem_);
+      if (!pinned) {
+        xdot.setConstant(std::numeric_limits<double>::quiet_NaN());
+        return;
+      }
+      force += pinned->force_body;
+      moment += pinned->foot_body.cross(pinned->force_body);
+    }
+  }
   Vector3d angular;
-  const Vector3d linear = Acceleration(x, angular);
+  const Vector3d linear = Acceleration(x, force, moment, angular);
   xdot.segment<3>(0) = r * v;
   Matrix3d skew;
   skew << 0, -w[2], w[1], w[2], 0, -w[0], -w[1], w[0], 0;
@@ -125,6 +155,9 @@ void Hexapod::Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdo
 
 void Hexapod::Project(Eigen::VectorXd& x) const {
   Matrix3d r = AttitudeOf(x);
+  if (continuous_ && (r.transpose() * r - Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-7) {
+    return;
+  }
   Vector3d c0 = r.col(0).normalized();
   Vector3d c1 = (r.col(1) - c0.dot(r.col(1)) * c0).normalized();
   r.col(0) = c0;
@@ -134,9 +167,10 @@ void Hexapod::Project(Eigen::VectorXd& x) const {
 }
 
 bool Hexapod::FixedStep(double, double h, Eigen::VectorXd& x) const {
+  if (continuous_) return false;  // plain Euler on the continuous forces
   // update_acceleration and update_velocity: from the held forces.
   Vector3d angular;
-  const Vector3d linear = Acceleration(x, angular);
+  const Vector3d linear = Acceleration(x, force_, moment_, angular);
   x.segment<3>(12) += h * linear;
   x.segment<3>(15) += h * angular;
   // update_H_matrix: H ← H·T(dt·ω, dt·v) with the new velocities.
@@ -151,13 +185,20 @@ sim::TickReport Hexapod::ControlTick(double t, const Eigen::VectorXd& x,
                                      std::vector<sim::Event>& events) {
   sim::TickReport report;
   const Matrix3d r = AttitudeOf(x);
-  const Vector3d p = x.segment<3>(0), v = x.segment<3>(12), w = x.segment<3>(15);
+  const Vector3d p = x.segment<3>(0);
   // Only the feet touch the ground in this model (Chapter V.A): a body
   // centre below it means the drop has no physical meaning any more.
   if (p[2] > 0.0) {
     char buffer[96];
     std::snprintf(buffer, sizeof(buffer), "the body centre went %.3g m below the ground", p[2]);
     report.failure = buffer;
+    return report;
+  }
+  if (continuous_) {
+    if (CatchUp(t, x)) restart_requested_ = true;
+    events.insert(events.end(), pending_events_.begin(), pending_events_.end());
+    pending_events_.clear();
+    report.failure = UpdateLegOutputs(x);
     return report;
   }
   force_.setZero();
@@ -180,30 +221,15 @@ sim::TickReport Hexapod::ControlTick(double t, const Eigen::VectorXd& x,
         continue;
       }
     }
-    // The pinned foot in the body frame, the joint angles that reach it.
-    const Vector3d foot_body = r.transpose() * (leg.pin - p);
     std::string why;
-    const auto theta = InverseKinematics(leg.geometry, foot_body, &why);
-    if (!theta) {
+    const auto pinned = Pinned(leg, x, &why);
+    if (!pinned) {
       report.failure = "leg " + std::to_string(n + 1) + ": " + why;
       return report;
     }
-    const Matrix3d jacobian = Jacobian(leg.geometry, *theta);
-    const double det = jacobian.determinant();
-    if (!(std::abs(det) > 1e-9)) {
-      char buffer[96];
-      std::snprintf(buffer, sizeof(buffer), "leg %d: singular Jacobian (det %.3g)", n + 1, det);
-      report.failure = buffer;
-      return report;
-    }
-    // Joint rates from the foot's velocity relative to the body (eq 5.22).
-    const Vector3d foot_rate =
-        joints_.omega_cross_r ? Vector3d(-(v + w.cross(foot_body))) : Vector3d(-v);
-    const Vector3d rates = jacobian.inverse() * foot_rate;
-    const Vector3d torque =
-        -joints_.stiffness * (*theta - default_angles_) - joints_.damping * rates;
-    const Vector3d f = -(jacobian.transpose().inverse() * torque);
-    const Vector3d f_world = r * f;
+    const Vector3d& f = pinned->force_body;
+    const Vector3d& f_world = pinned->force_world;
+    const Vector3d& foot_body = pinned->foot_body;
     // still_in_contact: a force pulling the body down releases the foot.
     if (f_world[2] > 0.0) {
       leg.pinned = false;
@@ -213,14 +239,131 @@ sim::TickReport Hexapod::ControlTick(double t, const Eigen::VectorXd& x,
       events.push_back({t, "release", n + 1, f_world[2]});
       continue;
     }
-    leg.theta = *theta;
-    leg.torque = torque;
+    leg.theta = pinned->theta;
+    leg.torque = pinned->torque;
     leg.force_world = f_world;
     leg.foot = leg.pin;
     force_ += f;
     moment_ += foot_body.cross(f);
   }
   return report;
+}
+
+std::optional<Hexapod::PinnedLeg> Hexapod::Pinned(const Leg& leg, const Eigen::VectorXd& x,
+                                                  std::string* why) const {
+  const Matrix3d r = AttitudeOf(x);
+  const Vector3d p = x.segment<3>(0), v = x.segment<3>(12), w = x.segment<3>(15);
+  // The pinned foot in the body frame, the joint angles that reach it.
+  PinnedLeg out;
+  out.foot_body = r.transpose() * (leg.pin - p);
+  const auto theta = InverseKinematics(leg.geometry, out.foot_body, why);
+  if (!theta) return std::nullopt;
+  const Matrix3d jacobian = Jacobian(leg.geometry, *theta);
+  const double det = jacobian.determinant();
+  if (!(std::abs(det) > 1e-9)) {
+    char buffer[96];
+    std::snprintf(buffer, sizeof(buffer), "singular Jacobian (det %.3g)", det);
+    *why = buffer;
+    return std::nullopt;
+  }
+  // Joint rates from the foot's velocity relative to the body (eq 5.22).
+  const Vector3d foot_rate =
+      joints_.omega_cross_r ? Vector3d(-(v + w.cross(out.foot_body))) : Vector3d(-v);
+  const Vector3d rates = jacobian.inverse() * foot_rate;
+  out.theta = *theta;
+  out.torque = -joints_.stiffness * (*theta - default_angles_) - joints_.damping * rates;
+  out.force_body = -(jacobian.transpose().inverse() * out.torque);
+  out.force_world = r * out.force_body;
+  return out;
+}
+
+Vector3d Hexapod::FreeFoot(const Leg& leg, const Eigen::VectorXd& x) const {
+  return x.segment<3>(0) + AttitudeOf(x) * ForwardKinematics(leg.geometry, default_angles_);
+}
+
+void Hexapod::GuardDirections(int* directions) const {
+  for (int n = 0; n < kLegs; ++n) directions[n] = +1;
+}
+
+void Hexapod::Guards(double, const Eigen::VectorXd& x, double* g) const {
+  for (int n = 0; n < kLegs; ++n) {
+    const Leg& leg = legs_[static_cast<std::size_t>(n)];
+    if (!leg.pinned) {
+      g[n] = FreeFoot(leg, x)[2];  // > 0: below the ground
+      continue;
+    }
+    std::string why;
+    const auto pinned = Pinned(leg, x, &why);
+    // Out of reach: no sign change to locate (the tick reports it).
+    g[n] = pinned ? pinned->force_world[2] : -1.0;  // > 0: pulling down
+  }
+}
+
+void Hexapod::Touchdown(Leg& leg, int n, double t, const Eigen::VectorXd& x) {
+  const Vector3d foot = FreeFoot(leg, x);
+  leg.pinned = true;
+  leg.pin = Vector3d(foot[0], foot[1], 0.0);
+  pending_events_.push_back({t, "touchdown", n + 1, leg.pin[0]});
+}
+
+void Hexapod::Release(Leg& leg, int n, double t, double vertical_force) {
+  leg.pinned = false;
+  pending_events_.push_back({t, "release", n + 1, vertical_force});
+}
+
+bool Hexapod::OnGuard(int guard, double t, Eigen::VectorXd& x) {
+  Leg& leg = legs_[static_cast<std::size_t>(guard)];
+  if (!leg.pinned) {
+    Touchdown(leg, guard, t, x);
+    return true;
+  }
+  std::string why;
+  const auto pinned = Pinned(leg, x, &why);
+  Release(leg, guard, t, pinned ? pinned->force_world[2] : 0.0);
+  return true;
+}
+
+bool Hexapod::CatchUp(double t, const Eigen::VectorXd& x) {
+  double g[kLegs];
+  Guards(t, x, g);
+  bool changed = false;
+  for (int n = 0; n < kLegs; ++n) {
+    // A free foot on or below the ground touches down (the listing's test
+    // is z > 0; at z = 0 exactly, a foot that starts on the ground, the
+    // crossing lies at the start where no root function can see it).
+    const bool free = !legs_[static_cast<std::size_t>(n)].pinned;
+    if (free ? g[n] >= 0.0 : g[n] > 0.0) {
+      Eigen::VectorXd state = x;
+      OnGuard(n, t, state);
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+void Hexapod::AfterFixedStep(double t, const Eigen::VectorXd&, Eigen::VectorXd& after) {
+  if (continuous_) CatchUp(t, after);
+}
+
+std::optional<std::string> Hexapod::UpdateLegOutputs(const Eigen::VectorXd& x) {
+  for (int n = 0; n < kLegs; ++n) {
+    Leg& leg = legs_[static_cast<std::size_t>(n)];
+    if (!leg.pinned) {
+      leg.theta = default_angles_;
+      leg.torque.setZero();
+      leg.force_world.setZero();
+      leg.foot = FreeFoot(leg, x);
+      continue;
+    }
+    std::string why;
+    const auto pinned = Pinned(leg, x, &why);
+    if (!pinned) return "leg " + std::to_string(n + 1) + ": " + why;
+    leg.theta = pinned->theta;
+    leg.torque = pinned->torque;
+    leg.force_world = pinned->force_world;
+    leg.foot = leg.pin;
+  }
+  return std::nullopt;
 }
 
 void Hexapod::Outputs(double, const Eigen::VectorXd& x, double* y) const {

@@ -17,6 +17,11 @@
 // velocities, then the pose with the new velocities, H ← H·T(dt·ω, dt·v).
 // Failures: a pinned foot out of the leg's reach, a singular Jacobian, the
 // body centre below the ground (only feet touch it in this model).
+// With leg_forces: continuous the forces are computed from the state at
+// every evaluation instead, and each leg's guard (free: the default foot's
+// world z; pinned: its world-vertical force, both rising through zero) is
+// a root function for a variable-step integrator and tested at each step's
+// end by Euler, which then integrates plain x ← x + h·f.
 //
 // Outputs (SI): body x, y, z, height (−z), roll, pitch, yaw, u, v, w, p, q, r,
 // and per leg n = 1..6: legN_contact (1/0), legN_foot_x/y/z (world),
@@ -26,6 +31,8 @@
 
 #include <Eigen/Dense>
 #include <array>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "models/hexapod/hexapod_params.h"
@@ -47,9 +54,24 @@ class Hexapod final : public sim::HybridModel {
   double ControlPeriod() const override { return params_.update_period; }
   bool HasCompletion() const override { return false; }
   void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override;
+  std::vector<integrators::StateQuantity> StateQuantities() const override;
+  bool HeldOverIntervals() const override { return !continuous_; }
+  std::string EvaluationProblem() const override { return evaluation_problem_; }
   bool FixedStep(double t, double h, Eigen::VectorXd& x) const override;
+  // Continuous forces: one guard per leg (see above).
+  int GuardCount() const override { return continuous_ ? kLegs : 0; }
+  void GuardDirections(int* directions) const override;
+  void Guards(double t, const Eigen::VectorXd& x, double* g) const override;
+  bool OnGuard(int guard, double t, Eigen::VectorXd& x) override;
+  void AfterFixedStep(double t, const Eigen::VectorXd& before, Eigen::VectorXd& after) override;
+  bool TakeRestartRequest() override {
+    const bool requested = restart_requested_;
+    restart_requested_ = false;
+    return requested;
+  }
   // The attitude back to the nearest rotation (Gram-Schmidt on its columns):
-  // a variable-step integrator's R drifts from orthonormal.
+  // a variable-step integrator's R drifts from orthonormal. With continuous
+  // forces only once the drift passes 1e-7 (a projection restarts CVODE).
   void Project(Eigen::VectorXd& x) const override;
   sim::TickReport ControlTick(double t, const Eigen::VectorXd& x,
                               std::vector<sim::Event>& events) override;
@@ -80,7 +102,27 @@ class Hexapod final : public sim::HybridModel {
     Eigen::Vector3d torque = Eigen::Vector3d::Zero();  // joint torques
     Eigen::Vector3d force_world = Eigen::Vector3d::Zero();
   };
-  Eigen::Vector3d Acceleration(const Eigen::VectorXd& x, Eigen::Vector3d& angular) const;
+  // A pinned leg's state at the body state x.
+  struct PinnedLeg {
+    Eigen::Vector3d theta, torque, force_body, force_world, foot_body;
+  };
+  // Its angles, torques and ground force; nullopt with `why` when the foot
+  // is out of reach or the Jacobian singular.
+  std::optional<PinnedLeg> Pinned(const Leg& leg, const Eigen::VectorXd& x, std::string* why) const;
+  Eigen::Vector3d Acceleration(const Eigen::VectorXd& x, const Eigen::Vector3d& force,
+                               const Eigen::Vector3d& moment, Eigen::Vector3d& angular) const;
+  // The default-angle foot of a free leg in world coordinates.
+  Eigen::Vector3d FreeFoot(const Leg& leg, const Eigen::VectorXd& x) const;
+  // Continuous forces: pins a free leg (touchdown) or frees a pinned one
+  // (release) at time t, recording the event until the next tick.
+  void Touchdown(Leg& leg, int n, double t, const Eigen::VectorXd& x);
+  void Release(Leg& leg, int n, double t, double vertical_force);
+  // Continuous forces: the guards' signs at a step's end or a tick, where
+  // nothing located them (Euler; a foot that starts on the ground); true if
+  // a leg changed.
+  bool CatchUp(double t, const Eigen::VectorXd& x);
+  // Continuous forces: the legs' outputs at the tick state.
+  std::optional<std::string> UpdateLegOutputs(const Eigen::VectorXd& x);
 
   HexapodParams params_;
   SpringDamperJoints joints_;
@@ -89,6 +131,10 @@ class Hexapod final : public sim::HybridModel {
   std::array<Leg, kLegs> legs_;
   Eigen::Vector3d force_ = Eigen::Vector3d::Zero();   // held F, body frame
   Eigen::Vector3d moment_ = Eigen::Vector3d::Zero();  // held M, body frame
+  bool continuous_;
+  std::vector<sim::Event> pending_events_;  // continuous: since the last tick
+  bool restart_requested_ = false;
+  mutable std::string evaluation_problem_;
 };
 
 }  // namespace aquasim::hexapod

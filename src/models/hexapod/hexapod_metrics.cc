@@ -79,7 +79,7 @@ void HexapodMetrics::OnTick(double t, const double* y, const sim::Event* events,
   for (std::size_t e = 0; e < event_count; ++e) {
     const std::string_view kind = events[e].kind;
     if (kind == "touchdown") {
-      if (first_touchdown_ < 0) first_touchdown_ = t;
+      if (first_touchdown_ < 0) first_touchdown_ = events[e].time;
       ++leg_touchdowns_[static_cast<std::size_t>(events[e].index - 1)];
       ++contact_changes_;
     } else if (kind == "release") {

@@ -138,6 +138,11 @@ struct InitialPose {
   }
 };
 
+// How the legs' ground forces enter the body's equations: held over each
+// update (the listing's update_aquarobot) or computed from the state at
+// every evaluation, with touchdown and release located as events.
+enum class LegForces { kHeld, kContinuous };
+
 struct HexapodParams {
   BodyParams body;
   LegParams legs;
@@ -145,6 +150,7 @@ struct HexapodParams {
   InitialPose initial;
   double gravity = 9.80;        // [m/s²]
   double update_period = 0.01;  // the listing's dynamic update step [s] (Lisp's)
+  LegForces leg_forces = LegForces::kHeld;
 
   template <class A>
   void Visit(A& a) {
@@ -161,6 +167,13 @@ struct HexapodParams {
               .unit = "s",
               .min = 1e-6,
               .max = 1.0});
+    a.Choice("leg_forces", leg_forces,
+             {{LegForces::kHeld, "held"}, {LegForces::kContinuous, "continuous"}},
+             {.doc = "held: the listing's scheme, leg forces and contacts updated once per "
+                     "update_period and held; continuous: forces from the state at every "
+                     "evaluation, touchdown and release located in time (CVODE root "
+                     "functions, Euler at each step's end); update_period is then only the "
+                     "grid of metrics and samples, and Euler integrates plain x + h f"});
   }
 
   void Validate() const;
