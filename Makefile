@@ -103,12 +103,15 @@ $(foreach n,$(JOINT_NAMES),figures/$(n).png): figures/%.png: results/%.h5 analys
 
 # The drop-test studies: experiments/studies/*.yaml -> results/studies/ ->
 # figures/studies/NAME.png (study plots) and NAME_runs.png (time plots).
-# Integrator studies (integrators*.yaml) -> work-precision diagrams.
+# Integrator studies (integrators*.yaml) -> work-precision diagrams; studies
+# without a numeric sweep get only their time plots.
+UNSWEPT_STUDIES := omega_cross_r servo_crouch
 INTEGRATOR_STUDIES := $(basename $(notdir $(wildcard experiments/studies/integrators*.yaml)))
 DROP_STUDIES := $(filter-out $(INTEGRATOR_STUDIES),$(basename $(notdir $(wildcard experiments/studies/*.yaml))))
 STUDY_FIGURES := $(foreach n,$(DROP_STUDIES),figures/studies/$(n)_runs.png) \
-                 $(foreach n,$(filter-out omega_cross_r,$(DROP_STUDIES)),figures/studies/$(n).png) \
-                 $(foreach n,$(INTEGRATOR_STUDIES),figures/studies/$(n).png)
+                 $(foreach n,$(filter-out $(UNSWEPT_STUDIES),$(DROP_STUDIES)),figures/studies/$(n).png) \
+                 $(foreach n,$(INTEGRATOR_STUDIES),figures/studies/$(n).png) \
+                 figures/studies/joint_models.png
 
 studies: build
 	@$(MAKE) --no-print-directory study-figures
@@ -123,6 +126,11 @@ results/studies/%.h5: experiments/studies/%.yaml $(AQUASIM)
 figures/studies/%_runs.png: results/studies/%.h5 analysis/plot_droptest.py analysis/aquasim_results.py
 	@mkdir -p figures/studies
 	$(PYTHON) analysis/plot_droptest.py $< -o $@ >/dev/null
+
+# Servo against spring-damper joints under the same drops (issue 8).
+figures/studies/joint_models.png: results/studies/servo_drop_height.h5 results/studies/spring_damper_drops.h5 analysis/plot_joint_models.py analysis/aquasim_results.py
+	@mkdir -p figures/studies
+	$(PYTHON) analysis/plot_joint_models.py results/studies/servo_drop_height.h5 results/studies/spring_damper_drops.h5 -o $@ >/dev/null
 
 $(foreach n,$(INTEGRATOR_STUDIES),figures/studies/$(n).png): figures/studies/%.png: results/studies/%.h5 analysis/plot_work_precision.py analysis/aquasim_results.py
 	@mkdir -p figures/studies

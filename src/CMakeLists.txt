@@ -23,6 +23,8 @@ add_library(aquasim_core STATIC
   models/hexapod/hexapod_metrics.cc
   models/hexapod/hexapod_params.cc
   models/hexapod/leg_kinematics.cc
+  models/hexapod/joint_orders.cc
+  models/hexapod/servo_actuator.cc
   models/joint_actuator/analog_joint_actuator.cc
   models/joint_actuator/joint_actuator.cc
   models/joint_actuator/joint_actuator_base.cc

@@ -37,8 +37,9 @@ struct HexapodModel : hexapod::HexapodParams {
   static constexpr const char* kDoc =
       "the Aquarobot hexapod dropped onto flat ground (Chapter V, Appendix D; MODEL.md "
       "section 2)";
-  static const std::vector<sim::Channel>& Channels();
-  static const sim::MetricsLayout& Metrics();
+  // The servo joints add their per-joint signals and metrics.
+  const std::vector<sim::Channel>& Channels() const;
+  const sim::MetricsLayout& Metrics() const;
   double Period() const { return update_period; }
   std::unique_ptr<sim::HybridModel> Build(const joint_actuator::JointCommand& command) const;
 };

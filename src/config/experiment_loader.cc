@@ -177,10 +177,32 @@ Experiment::Experiment(const std::string& path, const TextSource& source,
     base_config_.reset();
   }
   // Every run is checked now, so that bad input never starts a sweep.
+  // A results file has one set of signals and metrics: a sweep must not
+  // change them (e.g. by switching the hexapod's joint model).
+  const auto recorded = [](const ExperimentConfig& config) {
+    return std::visit(
+        [](const auto& model) { return std::make_pair(&model.Channels(), &model.Metrics()); },
+        config.model);
+  };
   for (std::uint64_t i = 0; i < RunCount(); ++i) {
     LoadedRun run = LoadRun(i);
     max_samples_ = std::max<std::size_t>(max_samples_, SampleCount(run.config));
-    if (i == 0) first_ = std::move(run);
+    if (i == 0) {
+      first_ = std::move(run);
+    } else if (recorded(run.config) != recorded(first_.config)) {
+      SweptKey key = sweep_.keys().front();
+      for (const SweptKey& k : sweep_.keys()) {
+        if (k.path.rfind("model", 0) == 0) {
+          key = k;
+          break;
+        }
+      }
+      throw InputError(key.where, key.path,
+                       "run " + std::to_string(i) +
+                           " records other signals and metrics than run 0 (a different model "
+                           "or joint model); a results file holds one kind: split the sweep "
+                           "into one experiment per model");
+    }
   }
   name_ = first_.config.name;
 }

@@ -24,10 +24,13 @@ std::unique_ptr<sim::HybridModel> JointActuatorModel::Build(
   return std::make_unique<joint_actuator::JointActuator>(*this, command);
 }
 
-const std::vector<sim::Channel>& HexapodModel::Channels() {
-  return hexapod::Hexapod::OutputChannels();
+const std::vector<sim::Channel>& HexapodModel::Channels() const {
+  const bool servo = std::holds_alternative<hexapod::ServoJoints>(joints);
+  return servo ? hexapod::Hexapod::ServoOutputChannels() : hexapod::Hexapod::OutputChannels();
 }
-const sim::MetricsLayout& HexapodModel::Metrics() { return hexapod::HexapodMetrics::Layout(); }
+const sim::MetricsLayout& HexapodModel::Metrics() const {
+  return hexapod::HexapodMetrics::Layout(std::holds_alternative<hexapod::ServoJoints>(joints));
+}
 std::unique_ptr<sim::HybridModel> HexapodModel::Build(const joint_actuator::JointCommand&) const {
   return std::make_unique<hexapod::Hexapod>(*this);
 }

@@ -12,6 +12,7 @@
 #include "integrators/explicit_euler.h"
 #include "models/hexapod/leg_kinematics.h"
 #include "models/hexapod/rotation.h"
+#include "models/joint_actuator/brush_drop.h"
 #include "sim/simulator.h"
 
 namespace aquasim::hexapod {
@@ -389,5 +390,168 @@ TEST(HexapodContinuousForces, AgreesWithTheHeldListingSchemeAtASmallUpdateStep) 
 }
 
 }  // namespace continuous
+
+// The servo-driven hexapod (MODEL.md section 3, issue 8).
+namespace servo {
+
+HexapodParams ServoParams(double drop, double dt = 1e-4) {
+  HexapodParams p;
+  p.joints = ServoJoints{};
+  p.initial.drop_height = drop;
+  p.update_period = dt;
+  return p;
+}
+
+sim::RunResult RunServo(const HexapodParams& p, integrators::Integrator& integrator, double stop) {
+  Hexapod model(p);
+  sim::SimulationSettings settings;
+  settings.ticks = std::llround(stop / p.update_period);
+  settings.sample_every = 10;
+  std::vector<int> all(model.Channels().size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  return sim::Simulate(model, integrator, settings, all);
+}
+
+int ServoChannel(const std::string& name) {
+  const auto& c = Hexapod::ServoOutputChannels();
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (c[i].name == name) return static_cast<int>(i);
+  }
+  ADD_FAILURE() << name;
+  return 0;
+}
+
+// V_s whose brush-dropped armature voltage is `applied` (bisection on the
+// increasing eq 4.27).
+double SourceFor(double applied, const ServoMotorParams& m) {
+  joint_actuator::MotorParams brush;
+  brush.brush_drop_max = m.brush_drop_max;
+  brush.brush_drop_half_voltage = m.brush_drop_half_voltage;
+  double lo = -200.0, hi = 200.0;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (joint_actuator::AppliedVoltage(brush, mid) > applied ? hi : lo) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+TEST(ServoHexapod, StandingEquilibriumMatchesTheServoSteadyState) {
+  const HexapodParams p = ServoParams(0.0);
+  integrators::ExplicitEuler euler(1);
+  const sim::RunResult r = RunServo(p, euler, 3.0);
+  ASSERT_EQ(r.status, sim::RunStatus::kOk) << r.message;
+  const std::size_t last = r.samples - 1;
+  const ServoJoints servo;
+  double up = 0.0;
+  for (int n = 1; n <= 6; ++n) {
+    const std::string leg = "leg" + std::to_string(n);
+    up -= r.columns[ServoChannel(leg + "_force_z")][last];
+    for (int j = 0; j < 3; ++j) {
+      const std::string k = std::to_string(j + 1);
+      const ServoJointParams& joint = servo.Joint(j);
+      // At rest (no rate: no back-EMF, friction or F/V signal) the motor's
+      // developed torque carries the joint's static torque: I_a = τ/(b K_t),
+      // V_a = R I_a, V_s from the brush drop, and the driver's sum
+      // V_s = G_e V_da + G_i I_a gives the D/A volts, hence the count.
+      const double torque = r.columns[ServoChannel(leg + "_torque" + k)][last];
+      const double current = torque / (joint.bevel_ratio * joint.motor.torque_constant);
+      const double source = SourceFor(joint.motor.armature_resistance * current, joint.motor);
+      const double da = (source - joint.current_gain * current) / joint.error_gain;
+      const double count = da * servo.counter_limit / servo.da_full_scale;
+      const double simulated = r.columns[ServoChannel(leg + "_count" + k)][last];
+      // The residual creep after 3 s leaves a rate of ~1e-7 rad/s; the
+      // count is a few pulses: agreement to 1e-3 pulses.
+      EXPECT_NEAR(simulated, count, 1e-3) << leg << " joint " << k;
+      EXPECT_NEAR(r.columns[ServoChannel(leg + "_current" + k)][last], current, 1e-4);
+    }
+  }
+  EXPECT_NEAR(up / (p.body.mass * p.gravity), 1.0, 1e-6);
+}
+
+TEST(ServoHexapod, LevelDropKeepsAllLegsEqual) {
+  const HexapodParams p = ServoParams(0.2);
+  integrators::ExplicitEuler euler(1);
+  const sim::RunResult r = RunServo(p, euler, 1.0);
+  ASSERT_EQ(r.status, sim::RunStatus::kOk) << r.message;
+  for (std::size_t k = 0; k < r.samples; ++k) {
+    for (const char* what : {"_force_z", "_count2", "_count3", "_current2", "_voltage3"}) {
+      const double first = r.columns[ServoChannel(std::string("leg1") + what)][k];
+      for (int n = 2; n <= 6; ++n) {
+        // Equal to rounding amplified by the drives' stiffness (the legs'
+        // sin/cos of multiples of 60 deg differ in the last bit):
+        // 1e-6 of the value plus 1e-6 absolute.
+        const double other = r.columns[ServoChannel("leg" + std::to_string(n) + what)][k];
+        ASSERT_NEAR(other, first, 1e-6 * std::abs(first) + 1e-6)
+            << what << " leg " << n << " sample " << k;
+      }
+    }
+  }
+}
+
+TEST(ServoHexapod, EulerConvergesToCvodeAtFirstOrder) {
+  HexapodParams p = ServoParams(0.01);
+  p.initial.roll_deg = 2.0;  // legs touch down one after another
+  p.leg_forces = LegForces::kContinuous;
+  integrators::CvodeConfig tight;
+  tight.rtol = 1e-10;
+  tight.atol = 1e-11;
+  integrators::CvodeIntegrator reference_integrator(tight);
+  const sim::RunResult reference = RunServo(p, reference_integrator, 0.1);
+  ASSERT_EQ(reference.status, sim::RunStatus::kOk) << reference.message;
+  const int height = ServoChannel("height");
+  std::vector<double> log_h, log_error;
+  for (const int substeps : {8, 16, 32, 64}) {  // dt 12.5 ... 1.6 µs
+    integrators::ExplicitEuler euler(substeps);
+    const sim::RunResult r = RunServo(p, euler, 0.1);
+    ASSERT_EQ(r.status, sim::RunStatus::kOk) << r.message;
+    double worst = 0.0;
+    for (std::size_t k = 0; k < r.samples; ++k) {
+      worst = std::max(worst, std::abs(r.columns[height][k] - reference.columns[height][k]));
+    }
+    log_h.push_back(std::log(p.update_period / substeps));
+    log_error.push_back(std::log(worst));
+  }
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (int i = 0; i < 4; ++i) {
+    sx += log_h[i];
+    sy += log_error[i];
+    sxx += log_h[i] * log_h[i];
+    sxy += log_h[i] * log_error[i];
+  }
+  EXPECT_NEAR((4 * sxy - sx * sy) / (4 * sxx - sx * sx), 1.0, 0.1);
+}
+
+TEST(ServoHexapod, CounterOverflowIsAnEventOrByOptionAFailure) {
+  // Ordering joint 2 to lift the body faster than its motors can (85 deg
+  // in 0.5 s, 3 rad/s; the no-load speed is 25 RPM / 3 = 0.87 rad/s) while
+  // standing: the error passes 6144 pulses (0.80 rad at 7 639 pulses/rad).
+  // (An inertialess servo cannot be overflowed by a drop: back-EMF braking
+  // stops the body within ~1 cm even from 2 m, measured.)
+  HexapodParams p = ServoParams(0.0);
+  ServoJoints servo;
+  servo.trajectory.times = {0.1, 0.6};
+  servo.trajectory.theta1_deg = {0, 0};
+  servo.trajectory.theta2_deg = {25, -60};
+  servo.trajectory.theta3_deg = {-115, -115};
+  p.joints = servo;
+  integrators::ExplicitEuler euler(1);
+  const sim::RunResult r = RunServo(p, euler, 0.6);
+  int overflows = 0;
+  for (const sim::Event& e : r.events) {
+    if (e.kind != "counter_overflow") continue;
+    ++overflows;
+    EXPECT_EQ(e.index % 10, 2) << "joint 2 overflows";
+    EXPECT_GT(std::abs(e.value), 6144.0);
+  }
+  EXPECT_GE(overflows, 1);
+  servo.overflow_fails = true;
+  p.joints = servo;
+  integrators::ExplicitEuler again(1);
+  const sim::RunResult failed = RunServo(p, again, 0.6);
+  EXPECT_EQ(failed.status, sim::RunStatus::kFailed);
+  EXPECT_NE(failed.message.find("pulse counter overflow"), std::string::npos) << failed.message;
+}
+
+}  // namespace servo
 }  // namespace
 }  // namespace aquasim::hexapod

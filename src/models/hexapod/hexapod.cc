@@ -69,16 +69,50 @@ const std::vector<sim::Channel>& Hexapod::OutputChannels() {
 
 Hexapod::Hexapod(const HexapodParams& params)
     : params_(params),
-      joints_(std::get<SpringDamperJoints>(params.joints)),
+      springs_(std::get_if<SpringDamperJoints>(&params_.joints)),
+      servo_(std::get_if<ServoJoints>(&params_.joints)),
+      omega_cross_r_(springs_ == nullptr || springs_->omega_cross_r),
       continuous_(params.leg_forces == LegForces::kContinuous) {
   const auto& l = params.legs;
   default_angles_ = Vector3d(l.theta1_deg, l.theta2_deg, l.theta3_deg) * units::kRadPerDeg;
   inertia_ = Vector3d(params.Ixx(), params.Ixx(), params.Izz());
-  for (int i = 0; i < kLegs; ++i) {
-    legs_[static_cast<std::size_t>(i)].geometry =
-        LegGeometry{i * units::kPi / 3.0, l.l0, l.l1, l.l2, l.l3};
-    legs_[static_cast<std::size_t>(i)].theta = default_angles_;
+  if (servo_ != nullptr) {
+    orders_.emplace(servo_->trajectory, default_angles_);
+    for (int n = 0; n < kLegs; ++n) {
+      for (int j = 0; j < 3; ++j) servos_.emplace_back(*servo_, j);
+    }
+    overflowed_.assign(servos_.size(), false);
   }
+  for (int i = 0; i < kLegs; ++i) {
+    Leg& leg = legs_[static_cast<std::size_t>(i)];
+    leg.index = i;
+    leg.geometry = LegGeometry{i * units::kPi / 3.0, l.l0, l.l1, l.l2, l.l3};
+    leg.theta = StanceAt(leg, 0.0);
+  }
+}
+
+Vector3d Hexapod::StanceAt(const Leg& leg, double t) const {
+  return orders_ ? orders_->At(leg.index, t) : default_angles_;
+}
+
+const std::vector<sim::Channel>& Hexapod::ServoOutputChannels() {
+  static const std::vector<sim::Channel> channels = [] {
+    std::vector<sim::Channel> c = OutputChannels();
+    for (int n = 1; n <= kLegs; ++n) {
+      const std::string leg = "leg" + std::to_string(n);
+      for (int j = 1; j <= 3; ++j) {
+        const std::string k = std::to_string(j);
+        c.push_back({leg + "_ordered" + k, "rad", "ordered joint angle"});
+        c.push_back({leg + "_count" + k, "1", "pulse counter count (pulses, saturated)"});
+        c.push_back({leg + "_voltage" + k, "V", "driver output V_s (held over the update)"});
+        c.push_back({leg + "_current" + k, "A", "armature current I_a"});
+        c.push_back({leg + "_motor_torque" + k, "N*m",
+                     "developed torque K_t*I_a at the harmonic gear's output"});
+      }
+    }
+    return c;
+  }();
+  return channels;
 }
 
 double Hexapod::TouchingBodyZ() const {
@@ -198,19 +232,21 @@ sim::TickReport Hexapod::ControlTick(double t, const Eigen::VectorXd& x,
     if (CatchUp(t, x)) restart_requested_ = true;
     events.insert(events.end(), pending_events_.begin(), pending_events_.end());
     pending_events_.clear();
-    report.failure = UpdateLegOutputs(x);
+    report.failure = UpdateLegOutputs(t, x, events);
+    if (!report.failure && servo_failure_) report.failure = servo_failure_;
     return report;
   }
   force_.setZero();
   moment_.setZero();
   for (int n = 0; n < kLegs; ++n) {
     Leg& leg = legs_[static_cast<std::size_t>(n)];
-    // update_legs: a free foot follows the body at the default angles.
+    // update_legs: a free foot follows the body at the default (servo:
+    // ordered) angles.
     if (!leg.pinned) {
-      leg.theta = default_angles_;
+      leg.theta = StanceAt(leg, t);
       leg.torque.setZero();
       leg.force_world.setZero();
-      leg.foot = p + r * ForwardKinematics(leg.geometry, default_angles_);
+      leg.foot = p + r * ForwardKinematics(leg.geometry, leg.theta);
       // new_contact: below the ground, it is pinned where it is, on z = 0.
       if (leg.foot[2] > 0.0) {
         leg.pinned = true;
@@ -218,11 +254,12 @@ sim::TickReport Hexapod::ControlTick(double t, const Eigen::VectorXd& x,
         leg.foot = leg.pin;
         events.push_back({t, "touchdown", n + 1, leg.pin[0]});
       } else {
+        if (servo_) TickFreeServos(leg, t, events);
         continue;
       }
     }
     std::string why;
-    const auto pinned = Pinned(leg, x, &why);
+    const auto pinned = PinnedAtTick(leg, x, t, &why, events);
     if (!pinned) {
       report.failure = "leg " + std::to_string(n + 1) + ": " + why;
       return report;
@@ -233,7 +270,7 @@ sim::TickReport Hexapod::ControlTick(double t, const Eigen::VectorXd& x,
     // still_in_contact: a force pulling the body down releases the foot.
     if (f_world[2] > 0.0) {
       leg.pinned = false;
-      leg.theta = default_angles_;
+      leg.theta = StanceAt(leg, t);
       leg.torque.setZero();
       leg.force_world.setZero();
       events.push_back({t, "release", n + 1, f_world[2]});
@@ -246,11 +283,12 @@ sim::TickReport Hexapod::ControlTick(double t, const Eigen::VectorXd& x,
     force_ += f;
     moment_ += foot_body.cross(f);
   }
+  if (servo_failure_) report.failure = servo_failure_;
   return report;
 }
 
-std::optional<Hexapod::PinnedLeg> Hexapod::Pinned(const Leg& leg, const Eigen::VectorXd& x,
-                                                  std::string* why) const {
+std::optional<Hexapod::PinnedLeg> Hexapod::Kinematics(const Leg& leg, const Eigen::VectorXd& x,
+                                                      std::string* why) const {
   const Matrix3d r = AttitudeOf(x);
   const Vector3d p = x.segment<3>(0), v = x.segment<3>(12), w = x.segment<3>(15);
   // The pinned foot in the body frame, the joint angles that reach it.
@@ -258,8 +296,8 @@ std::optional<Hexapod::PinnedLeg> Hexapod::Pinned(const Leg& leg, const Eigen::V
   out.foot_body = r.transpose() * (leg.pin - p);
   const auto theta = InverseKinematics(leg.geometry, out.foot_body, why);
   if (!theta) return std::nullopt;
-  const Matrix3d jacobian = Jacobian(leg.geometry, *theta);
-  const double det = jacobian.determinant();
+  out.jacobian = Jacobian(leg.geometry, *theta);
+  const double det = out.jacobian.determinant();
   if (!(std::abs(det) > 1e-9)) {
     char buffer[96];
     std::snprintf(buffer, sizeof(buffer), "singular Jacobian (det %.3g)", det);
@@ -268,28 +306,85 @@ std::optional<Hexapod::PinnedLeg> Hexapod::Pinned(const Leg& leg, const Eigen::V
   }
   // Joint rates from the foot's velocity relative to the body (eq 5.22).
   const Vector3d foot_rate =
-      joints_.omega_cross_r ? Vector3d(-(v + w.cross(out.foot_body))) : Vector3d(-v);
-  const Vector3d rates = jacobian.inverse() * foot_rate;
+      omega_cross_r_ ? Vector3d(-(v + w.cross(out.foot_body))) : Vector3d(-v);
+  out.rates = out.jacobian.inverse() * foot_rate;
   out.theta = *theta;
-  out.torque = -joints_.stiffness * (*theta - default_angles_) - joints_.damping * rates;
-  out.force_body = -(jacobian.transpose().inverse() * out.torque);
-  out.force_world = r * out.force_body;
   return out;
 }
 
-Vector3d Hexapod::FreeFoot(const Leg& leg, const Eigen::VectorXd& x) const {
-  return x.segment<3>(0) + AttitudeOf(x) * ForwardKinematics(leg.geometry, default_angles_);
+void Hexapod::Load(const Leg& leg, const Eigen::VectorXd& x, PinnedLeg& out) const {
+  if (servo_) {
+    for (int j = 0; j < 3; ++j) {
+      out.torque[j] =
+          servos_[static_cast<std::size_t>(3 * leg.index + j)].JointTorque(out.rates[j]);
+    }
+  } else {
+    out.torque =
+        -springs_->stiffness * (out.theta - default_angles_) - springs_->damping * out.rates;
+  }
+  out.force_body = -(out.jacobian.transpose().inverse() * out.torque);
+  out.force_world = AttitudeOf(x) * out.force_body;
+}
+
+std::optional<Hexapod::PinnedLeg> Hexapod::Pinned(const Leg& leg, const Eigen::VectorXd& x,
+                                                  std::string* why) const {
+  auto out = Kinematics(leg, x, why);
+  if (out) Load(leg, x, *out);
+  return out;
+}
+
+std::optional<Hexapod::PinnedLeg> Hexapod::PinnedAtTick(const Leg& leg, const Eigen::VectorXd& x,
+                                                        double t, std::string* why,
+                                                        std::vector<sim::Event>& events) {
+  auto out = Kinematics(leg, x, why);
+  if (!out) return out;
+  if (servo_) {
+    const Vector3d ordered = StanceAt(leg, t);
+    for (int j = 0; j < 3; ++j)
+      TickServo(leg, j, ordered[j], out->theta[j], out->rates[j], t, events);
+  }
+  Load(leg, x, *out);
+  return out;
+}
+
+void Hexapod::TickFreeServos(const Leg& leg, double t, std::vector<sim::Event>& events) {
+  const Vector3d ordered = StanceAt(leg, t);
+  const Vector3d rates = orders_->RateAt(leg.index, t);
+  for (int j = 0; j < 3; ++j) TickServo(leg, j, ordered[j], ordered[j], rates[j], t, events);
+}
+
+void Hexapod::TickServo(const Leg& leg, int joint, double ordered, double theta, double rate,
+                        double t, std::vector<sim::Event>& events) {
+  const auto k = static_cast<std::size_t>(3 * leg.index + joint);
+  ServoActuator& servo = servos_[k];
+  const bool overflow = servo.Tick(ordered, theta, rate);
+  if (overflow && !overflowed_[k]) {
+    events.push_back({t, "counter_overflow", 10 * (leg.index + 1) + joint + 1, servo.raw_count()});
+    if (servo_->overflow_fails && !servo_failure_) {
+      char buffer[160];
+      std::snprintf(buffer, sizeof(buffer),
+                    "leg %d joint %d: pulse counter overflow (%.0f pulses, range +-%.0f) at t = "
+                    "%.6g s",
+                    leg.index + 1, joint + 1, servo.raw_count(), servo_->counter_limit, t);
+      servo_failure_ = buffer;
+    }
+  }
+  overflowed_[k] = overflow;
+}
+
+Vector3d Hexapod::FreeFoot(const Leg& leg, const Eigen::VectorXd& x, double t) const {
+  return x.segment<3>(0) + AttitudeOf(x) * ForwardKinematics(leg.geometry, StanceAt(leg, t));
 }
 
 void Hexapod::GuardDirections(int* directions) const {
   for (int n = 0; n < kLegs; ++n) directions[n] = +1;
 }
 
-void Hexapod::Guards(double, const Eigen::VectorXd& x, double* g) const {
+void Hexapod::Guards(double t, const Eigen::VectorXd& x, double* g) const {
   for (int n = 0; n < kLegs; ++n) {
     const Leg& leg = legs_[static_cast<std::size_t>(n)];
     if (!leg.pinned) {
-      g[n] = FreeFoot(leg, x)[2];  // > 0: below the ground
+      g[n] = FreeFoot(leg, x, t)[2];  // > 0: below the ground
       continue;
     }
     std::string why;
@@ -300,7 +395,7 @@ void Hexapod::Guards(double, const Eigen::VectorXd& x, double* g) const {
 }
 
 void Hexapod::Touchdown(Leg& leg, int n, double t, const Eigen::VectorXd& x) {
-  const Vector3d foot = FreeFoot(leg, x);
+  const Vector3d foot = FreeFoot(leg, x, t);
   leg.pinned = true;
   leg.pin = Vector3d(foot[0], foot[1], 0.0);
   pending_events_.push_back({t, "touchdown", n + 1, leg.pin[0]});
@@ -341,22 +436,33 @@ bool Hexapod::CatchUp(double t, const Eigen::VectorXd& x) {
   return changed;
 }
 
-void Hexapod::AfterFixedStep(double t, const Eigen::VectorXd&, Eigen::VectorXd& after) {
-  if (continuous_) CatchUp(t, after);
+void Hexapod::AfterFixedStep(double t, const Eigen::VectorXd& before, Eigen::VectorXd& after) {
+  if (!continuous_) return;
+  // What a root finder would see: a guard that went from <= 0 to > 0 in
+  // this step (a foot released below the ground waits for the tick, as it
+  // does under CVODE, whose guard never crosses there).
+  double g_before[kLegs], g_after[kLegs];
+  Guards(t, before, g_before);
+  Guards(t, after, g_after);
+  for (int n = 0; n < kLegs; ++n) {
+    if (g_before[n] <= 0.0 && g_after[n] > 0.0) OnGuard(n, t, after);
+  }
 }
 
-std::optional<std::string> Hexapod::UpdateLegOutputs(const Eigen::VectorXd& x) {
+std::optional<std::string> Hexapod::UpdateLegOutputs(double t, const Eigen::VectorXd& x,
+                                                     std::vector<sim::Event>& events) {
   for (int n = 0; n < kLegs; ++n) {
     Leg& leg = legs_[static_cast<std::size_t>(n)];
     if (!leg.pinned) {
-      leg.theta = default_angles_;
+      leg.theta = StanceAt(leg, t);
       leg.torque.setZero();
       leg.force_world.setZero();
-      leg.foot = FreeFoot(leg, x);
+      leg.foot = FreeFoot(leg, x, t);
+      if (servo_) TickFreeServos(leg, t, events);
       continue;
     }
     std::string why;
-    const auto pinned = Pinned(leg, x, &why);
+    const auto pinned = PinnedAtTick(leg, x, t, &why, events);
     if (!pinned) return "leg " + std::to_string(n + 1) + ": " + why;
     leg.theta = pinned->theta;
     leg.torque = pinned->torque;
@@ -366,7 +472,7 @@ std::optional<std::string> Hexapod::UpdateLegOutputs(const Eigen::VectorXd& x) {
   return std::nullopt;
 }
 
-void Hexapod::Outputs(double, const Eigen::VectorXd& x, double* y) const {
+void Hexapod::Outputs(double t, const Eigen::VectorXd& x, double* y) const {
   const Matrix3d r = AttitudeOf(x);
   const Vector3d rpy = RollPitchYaw(r);
   y[0] = x[0];
@@ -385,6 +491,19 @@ void Hexapod::Outputs(double, const Eigen::VectorXd& x, double* y) const {
     for (int i = 0; i < 3; ++i) y[k++] = leg.theta[i];
     for (int i = 0; i < 3; ++i) y[k++] = leg.torque[i];
   }
+  if (!servo_) return;
+  for (const Leg& leg : legs_) {
+    const Vector3d ordered = StanceAt(leg, t);
+    for (int j = 0; j < 3; ++j) {
+      const ServoActuator& servo = servos_[static_cast<std::size_t>(3 * leg.index + j)];
+      // The current and torque at the tick's joint rate (the saved current).
+      y[k++] = ordered[j];
+      y[k++] = servo.count();
+      y[k++] = servo.source_voltage();
+      y[k++] = servo.saved_current();
+      y[k++] = servo.saved_current() * servo_->Joint(j).motor.torque_constant;
+    }
+  }
 }
 
 double Hexapod::Energy(const Eigen::VectorXd& x) const {
@@ -393,7 +512,9 @@ double Hexapod::Energy(const Eigen::VectorXd& x) const {
                   0.5 * (inertia_.array() * w.array().square()).sum() -
                   params_.body.mass * params_.gravity * x[2];
   for (const Leg& leg : legs_) {
-    if (leg.pinned) energy += 0.5 * joints_.stiffness * (leg.theta - default_angles_).squaredNorm();
+    if (leg.pinned && springs_) {
+      energy += 0.5 * springs_->stiffness * (leg.theta - default_angles_).squaredNorm();
+    }
   }
   return energy;
 }

@@ -36,7 +36,9 @@
 #include <vector>
 
 #include "models/hexapod/hexapod_params.h"
+#include "models/hexapod/joint_orders.h"
 #include "models/hexapod/leg_kinematics.h"
+#include "models/hexapod/servo_actuator.h"
 #include "sim/hybrid_model.h"
 
 namespace aquasim::hexapod {
@@ -47,6 +49,10 @@ class Hexapod final : public sim::HybridModel {
   explicit Hexapod(const HexapodParams& params);
 
   static const std::vector<sim::Channel>& OutputChannels();
+  // With servo joints: the same plus, per leg n and joint j, legN_orderedJ
+  // rad, legN_countJ pulses, legN_voltageJ V (V_s), legN_currentJ A and
+  // legN_motor_torqueJ N·m (K_t·I_a at the harmonic output).
+  static const std::vector<sim::Channel>& ServoOutputChannels();
 
   int StateSize() const override { return 18; }
   Eigen::VectorXd InitialState() const override;
@@ -55,7 +61,8 @@ class Hexapod final : public sim::HybridModel {
   bool HasCompletion() const override { return false; }
   void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override;
   std::vector<integrators::StateQuantity> StateQuantities() const override;
-  bool HeldOverIntervals() const override { return !continuous_; }
+  // The servos' sampled drivers hold V_s over each update.
+  bool HeldOverIntervals() const override { return !continuous_ || servo_ != nullptr; }
   std::string EvaluationProblem() const override { return evaluation_problem_; }
   bool FixedStep(double t, double h, Eigen::VectorXd& x) const override;
   // Continuous forces: one guard per leg (see above).
@@ -75,7 +82,9 @@ class Hexapod final : public sim::HybridModel {
   void Project(Eigen::VectorXd& x) const override;
   sim::TickReport ControlTick(double t, const Eigen::VectorXd& x,
                               std::vector<sim::Event>& events) override;
-  const std::vector<sim::Channel>& Channels() const override { return OutputChannels(); }
+  const std::vector<sim::Channel>& Channels() const override {
+    return servo_ ? ServoOutputChannels() : OutputChannels();
+  }
   void Outputs(double t, const Eigen::VectorXd& x, double* y) const override;
   std::string Progress() const override { return "drop test"; }
   std::unique_ptr<sim::MetricsObserver> MakeMetricsObserver(
@@ -94,6 +103,7 @@ class Hexapod final : public sim::HybridModel {
 
  private:
   struct Leg {
+    int index = 0;  // 0-5
     LegGeometry geometry;
     bool pinned = false;
     Eigen::Vector3d pin = Eigen::Vector3d::Zero();     // world, on the ground
@@ -104,15 +114,33 @@ class Hexapod final : public sim::HybridModel {
   };
   // A pinned leg's state at the body state x.
   struct PinnedLeg {
-    Eigen::Vector3d theta, torque, force_body, force_world, foot_body;
+    Eigen::Vector3d theta, rates, torque, force_body, force_world, foot_body;
+    Eigen::Matrix3d jacobian;
   };
-  // Its angles, torques and ground force; nullopt with `why` when the foot
-  // is out of reach or the Jacobian singular.
+  // Its angles and rates; nullopt with `why` when the foot is out of reach
+  // or the Jacobian singular.
+  std::optional<PinnedLeg> Kinematics(const Leg& leg, const Eigen::VectorXd& x,
+                                      std::string* why) const;
+  // Its joint torques and ground force from the angles and rates.
+  void Load(const Leg& leg, const Eigen::VectorXd& x, PinnedLeg& pinned) const;
+  // Both.
   std::optional<PinnedLeg> Pinned(const Leg& leg, const Eigen::VectorXd& x, std::string* why) const;
+  // At a tick: the kinematics, the leg's servo controllers' update, then
+  // the load (the listing's order).
+  std::optional<PinnedLeg> PinnedAtTick(const Leg& leg, const Eigen::VectorXd& x, double t,
+                                        std::string* why, std::vector<sim::Event>& events);
+  // The servos of a free leg at its ordered angles (no error).
+  void TickFreeServos(const Leg& leg, double t, std::vector<sim::Event>& events);
+  // One servo's update with overflow bookkeeping.
+  void TickServo(const Leg& leg, int joint, double ordered, double theta, double rate, double t,
+                 std::vector<sim::Event>& events);
+  // The angles a free leg holds at time t: the orders (servo) or the
+  // default angles (spring-damper).
+  Eigen::Vector3d StanceAt(const Leg& leg, double t) const;
   Eigen::Vector3d Acceleration(const Eigen::VectorXd& x, const Eigen::Vector3d& force,
                                const Eigen::Vector3d& moment, Eigen::Vector3d& angular) const;
-  // The default-angle foot of a free leg in world coordinates.
-  Eigen::Vector3d FreeFoot(const Leg& leg, const Eigen::VectorXd& x) const;
+  // A free leg's foot at its held angles at time t, in world coordinates.
+  Eigen::Vector3d FreeFoot(const Leg& leg, const Eigen::VectorXd& x, double t) const;
   // Continuous forces: pins a free leg (touchdown) or frees a pinned one
   // (release) at time t, recording the event until the next tick.
   void Touchdown(Leg& leg, int n, double t, const Eigen::VectorXd& x);
@@ -122,10 +150,17 @@ class Hexapod final : public sim::HybridModel {
   // a leg changed.
   bool CatchUp(double t, const Eigen::VectorXd& x);
   // Continuous forces: the legs' outputs at the tick state.
-  std::optional<std::string> UpdateLegOutputs(const Eigen::VectorXd& x);
+  std::optional<std::string> UpdateLegOutputs(double t, const Eigen::VectorXd& x,
+                                              std::vector<sim::Event>& events);
 
   HexapodParams params_;
-  SpringDamperJoints joints_;
+  const SpringDamperJoints* springs_;  // spring-damper joints, or null
+  const ServoJoints* servo_;           // servo joints, or null
+  bool omega_cross_r_;
+  std::vector<ServoActuator> servos_;  // leg n joint j at 3n + j
+  std::vector<bool> overflowed_;       // per servo: beyond the counter's range now
+  std::optional<JointOrders> orders_;
+  std::optional<std::string> servo_failure_;
   Eigen::Vector3d default_angles_;
   Eigen::Vector3d inertia_;  // principal (Ixx, Iyy, Izz)
   std::array<Leg, kLegs> legs_;

@@ -16,8 +16,8 @@ enum { kHeight = 3, kRoll = 4, kPitch = 5, kU = 7, kP = 10, kLeg0 = 13, kPerLeg 
 
 }  // namespace
 
-const sim::MetricsLayout& HexapodMetrics::Layout() {
-  static const sim::MetricsLayout layout{
+const sim::MetricsLayout& HexapodMetrics::Layout(bool servo) {
+  static const sim::MetricsLayout springs{
       {
           {"first_touchdown_time", "s", "time of the first touchdown"},
           {"peak_vertical_force", "N", "largest total upward ground force"},
@@ -41,7 +41,19 @@ const sim::MetricsLayout& HexapodMetrics::Layout() {
           {"touchdowns", "1", "number of touchdowns"},
           {"final_contact", "1", "1 if the foot is on the ground at the end"},
       }};
-  return layout;
+  static const sim::MetricsLayout servos = [] {
+    sim::MetricsLayout layout = springs;
+    layout.run.push_back({"peak_current", "A", "largest |I_a| of the 18 joint motors"});
+    layout.run.push_back({"peak_source_voltage", "V", "largest |V_s| of the 18 drivers"});
+    layout.run.push_back(
+        {"clipped_fraction", "1", "fraction of driver updates with the driver at its clip"});
+    layout.run.push_back({"counter_overflows", "1", "pulse counter overflow events"});
+    layout.run.push_back(
+        {"tracking_rms", "rad", "RMS of ordered - actual joint angle over joints and updates"});
+    layout.run.push_back({"tracking_max", "rad", "largest |ordered - actual joint angle|"});
+    return layout;
+  }();
+  return servo ? servos : springs;
 }
 
 HexapodMetrics::HexapodMetrics(const Hexapod& model, double height_tolerance)
@@ -50,7 +62,10 @@ HexapodMetrics::HexapodMetrics(const Hexapod& model, double height_tolerance)
       tolerance_(height_tolerance),
       leg_peak_(Hexapod::kLegs, 0.0),
       leg_touchdowns_(Hexapod::kLegs, 0),
-      leg_contact_(Hexapod::kLegs, 0.0) {}
+      leg_contact_(Hexapod::kLegs, 0.0),
+      servo_(std::holds_alternative<ServoJoints>(params_.joints)) {
+  if (servo_) voltage_limit_ = std::get<ServoJoints>(params_.joints).voltage_limit;
+}
 
 double HexapodMetrics::Energy(const double* y) const {
   const double m = params_.body.mass;
@@ -59,7 +74,8 @@ double HexapodMetrics::Energy(const double* y) const {
       0.5 * m * (y[kU] * y[kU] + y[kU + 1] * y[kU + 1] + y[kU + 2] * y[kU + 2]) +
       0.5 * (ixx * y[kP] * y[kP] + ixx * y[kP + 1] * y[kP + 1] + izz * y[kP + 2] * y[kP + 2]) +
       m * params_.gravity * y[kHeight];
-  const auto& joints = std::get<SpringDamperJoints>(params_.joints);
+  const auto* springs = std::get_if<SpringDamperJoints>(&params_.joints);
+  if (springs == nullptr) return energy;  // servos store no energy
   const double defaults[3] = {params_.legs.theta1_deg * units::kRadPerDeg,
                               params_.legs.theta2_deg * units::kRadPerDeg,
                               params_.legs.theta3_deg * units::kRadPerDeg};
@@ -68,7 +84,7 @@ double HexapodMetrics::Energy(const double* y) const {
     if (leg[0] < 0.5) continue;
     for (int j = 0; j < 3; ++j) {
       const double d = leg[7 + j] - defaults[j];
-      energy += 0.5 * joints.stiffness * d * d;
+      energy += 0.5 * springs->stiffness * d * d;
     }
   }
   return energy;
@@ -84,6 +100,26 @@ void HexapodMetrics::OnTick(double t, const double* y, const sim::Event* events,
       ++contact_changes_;
     } else if (kind == "release") {
       ++contact_changes_;
+    } else if (kind == "counter_overflow") {
+      ++overflows_;
+    }
+  }
+  if (servo_) {
+    // Servo channels after the 91 of the spring-damper model: per leg and
+    // joint, ordered angle, count, V_s, I_a, motor torque.
+    const double* servo = y + kLeg0 + kPerLeg * Hexapod::kLegs;
+    for (int n = 0; n < Hexapod::kLegs; ++n) {
+      const double* leg = y + kLeg0 + kPerLeg * n;
+      for (int j = 0; j < 3; ++j) {
+        const double* s = servo + 15 * n + 5 * j;
+        const double error = s[0] - leg[7 + j];
+        tracking_max_ = std::max(tracking_max_, std::abs(error));
+        tracking_squares_ += error * error;
+        peak_voltage_ = std::max(peak_voltage_, std::abs(s[2]));
+        peak_current_ = std::max(peak_current_, std::abs(s[3]));
+        ++driver_updates_;
+        if (std::abs(s[2]) >= voltage_limit_) ++clipped_updates_;
+      }
     }
   }
   double total = 0.0;
@@ -139,6 +175,13 @@ sim::RunMetrics HexapodMetrics::Finish() {
       static_cast<double>(contact_changes_),
       initial_energy_ - last_energy_,
   };
+  if (servo_) {
+    const double updates = static_cast<double>(std::max<long long>(driver_updates_, 1));
+    metrics.run.insert(
+        metrics.run.end(),
+        {peak_current_, peak_voltage_, static_cast<double>(clipped_updates_) / updates,
+         static_cast<double>(overflows_), std::sqrt(tracking_squares_ / updates), tracking_max_});
+  }
   for (int n = 0; n < Hexapod::kLegs; ++n) {
     metrics.items.push_back({leg_peak_[static_cast<std::size_t>(n)],
                              static_cast<double>(leg_touchdowns_[static_cast<std::size_t>(n)]),

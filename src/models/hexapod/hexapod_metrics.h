@@ -4,6 +4,9 @@
 // final value), final roll and pitch, roll decay (largest |roll| in the last
 // quarter of the run over the largest after the first touchdown), contact
 // changes and energy dissipated; per leg: peak vertical force, touchdowns.
+// With servo joints also: peak |I_a| and |V_s| over the 18 drivers, the
+// fraction of driver updates at the clip, counter overflows, and the RMS and
+// largest tracking error (ordered − actual joint angle) over all joints.
 #pragma once
 
 #include <vector>
@@ -18,7 +21,7 @@ class Hexapod;
 class HexapodMetrics final : public sim::MetricsObserver {
  public:
   HexapodMetrics(const Hexapod& model, double height_tolerance);
-  static const sim::MetricsLayout& Layout();
+  static const sim::MetricsLayout& Layout(bool servo = false);
   void OnTick(double t, const double* outputs, const sim::Event* events,
               std::size_t event_count) override;
   sim::RunMetrics Finish() override;
@@ -41,6 +44,12 @@ class HexapodMetrics final : public sim::MetricsObserver {
   std::vector<double> leg_peak_;
   std::vector<int> leg_touchdowns_;
   std::vector<double> leg_contact_;
+  // Servo joints.
+  bool servo_;
+  double voltage_limit_ = 0.0;
+  double peak_current_ = 0.0, peak_voltage_ = 0.0, tracking_max_ = 0.0, tracking_squares_ = 0.0;
+  long long driver_updates_ = 0, clipped_updates_ = 0;
+  int overflows_ = 0;
 };
 
 }  // namespace aquasim::hexapod

@@ -15,6 +15,7 @@
 #include <variant>
 
 #include "common/units.h"
+#include "models/hexapod/servo_params.h"
 
 namespace aquasim::hexapod {
 
@@ -108,7 +109,7 @@ struct SpringDamperJoints {
   }
 };
 
-using JointModel = std::variant<SpringDamperJoints>;
+using JointModel = std::variant<SpringDamperJoints, ServoJoints>;
 
 // The drop: initial pose, all velocities zero.
 struct InitialPose {

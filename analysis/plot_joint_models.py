@@ -1,0 +1,62 @@
+#!/usr/bin/env python3
+"""Side-by-side drop tests of two hexapod joint models (issue 8): the
+servo-driven hexapod and the thesis's spring-damper legs under the same
+drops (experiments/studies/servo_drop_height.yaml and
+spring_damper_drops.yaml): sag, settling time and peak vertical ground force
+against the drop height, one line per joint model.
+
+    plot_joint_models.py SERVO.h5 SPRINGS.h5 -o joint_models.png
+"""
+import argparse
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from aquasim_results import fail, open_or_fail, swept_parameters, table, text  # noqa: E402
+
+KEY = "model.initial.drop_height"
+PANELS = (("sag", "sag [m]", "linear"), ("settling_time", "settling time [s]", "linear"),
+          ("peak_vertical_force", "peak vertical force [N]", "log"))
+
+
+def series(path):
+    """(label, drop heights, {metric: values}) of one study file."""
+    with open_or_fail(path) as f:
+        swept = dict(swept_parameters(f))
+        if KEY not in swept:
+            fail(f"{path}: not a drop-height study (no swept {KEY})")
+        metrics, _ = table(f, "metrics")
+        if not metrics:
+            fail(f"{path}: no run metrics")
+        joints = "servo" if "peak_current" in metrics else "spring-damper"
+        return f"{joints} ({text(f['experiment'].attrs['name'])})", swept[KEY], metrics
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("results", nargs=2, help="the two studies' results files")
+    parser.add_argument("-o", "--output", required=True, help="figure file")
+    args = parser.parse_args()
+    lines = [series(path) for path in args.results]
+    fig, axes = plt.subplots(1, len(PANELS), figsize=(13, 3.8))
+    for ax, (metric, ylabel, scale) in zip(axes, PANELS):
+        for label, heights, metrics in lines:
+            ax.plot(heights, metrics[metric], "o-", label=label)
+        ax.set_xlabel("drop height [m]")
+        ax.set_ylabel(ylabel)
+        ax.set_yscale(scale)
+        ax.grid(True, ls=":", lw=0.5)
+    axes[0].legend(fontsize=8)
+    fig.suptitle("Hexapod drop tests: servo joints against spring-damper joints")
+    fig.tight_layout()
+    fig.savefig(args.output, dpi=110)
+    print(args.output)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,34 @@
+// The ordered joint angles of the servo hexapod over time (MODEL.md §3):
+// the stance, or for the legs of a trajectory piecewise-linear through its
+// keyframes, starting from the stance at t = 0 (an implicit first keyframe
+// unless the trajectory has one at 0) and holding the last keyframe after
+// it. Angles in rad.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "models/hexapod/servo_params.h"
+
+namespace aquasim::hexapod {
+
+class JointOrders {
+ public:
+  JointOrders(const ServoTrajectory& trajectory, const Eigen::Vector3d& stance);
+  // Ordered angles and their rates of leg n (0-based) at time t.
+  Eigen::Vector3d At(int leg, double t) const;
+  Eigen::Vector3d RateAt(int leg, double t) const;
+  bool moving() const { return times_.size() > 1; }
+
+ private:
+  // The keyframe segment holding t: index of its start (−1 before the
+  // first, last index after the last).
+  std::size_t Segment(double t) const;
+  Eigen::Vector3d stance_;
+  std::vector<double> times_;
+  std::vector<Eigen::Vector3d> angles_;
+  std::array<bool, 6> follows_{};
+};
+
+}  // namespace aquasim::hexapod

@@ -1,0 +1,56 @@
+// The servo hexapod's joint actuator (see servo_actuator.h).
+#include "models/hexapod/servo_actuator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "models/joint_actuator/brush_drop.h"
+
+namespace aquasim::hexapod {
+
+ServoActuator::ServoActuator(const ServoJoints& servo, int joint)
+    : joint_(servo.Joint(joint)),
+      pulses_per_rad_(joint_.TotalRatio() * servo.pulses_per_rev / (2.0 * units::kPi)),
+      counter_limit_(servo.counter_limit),
+      da_gain_(servo.da_full_scale / servo.counter_limit),
+      da_limit_(servo.da_full_scale),
+      // Volts per joint rad/s: motor RPM = n·θ̇·60/(2π).
+      fv_gain_(servo.fv_volts_per_krpm / 1000.0 * joint_.TotalRatio() / units::kRadPerSecPerRpm),
+      fv_limit_(servo.fv_limit),
+      voltage_limit_(servo.voltage_limit),
+      smoothing_(servo.friction_smoothing),
+      torque_constant_(joint_.motor.torque_constant),
+      back_emf_(joint_.motor.BackEmf()),
+      conductance_(1.0 / joint_.motor.armature_resistance),
+      coulomb_(joint_.motor.CoulombFriction()),
+      viscous_(joint_.motor.ViscousFriction()) {
+  brush_.brush_drop_max = joint_.motor.brush_drop_max;
+  brush_.brush_drop_half_voltage = joint_.motor.brush_drop_half_voltage;
+}
+
+bool ServoActuator::Tick(double ordered, double theta, double rate) {
+  raw_count_ = (ordered - theta) * pulses_per_rad_;
+  const bool overflow = std::abs(raw_count_) > counter_limit_;
+  count_ = std::clamp(raw_count_, -counter_limit_, counter_limit_);
+  const double da = std::clamp(count_ * da_gain_, -da_limit_, da_limit_);
+  const double fv = std::clamp(fv_gain_ * rate, -fv_limit_, fv_limit_);
+  const double demand =
+      joint_.error_gain * da - joint_.velocity_gain * fv + joint_.current_gain * saved_current_;
+  clipped_ = std::abs(demand) > voltage_limit_;
+  source_voltage_ = std::clamp(demand, -voltage_limit_, voltage_limit_);
+  applied_voltage_ = joint_actuator::AppliedVoltage(brush_, source_voltage_);
+  saved_current_ = Current(rate);
+  return overflow;
+}
+
+double ServoActuator::Current(double rate) const {
+  return (applied_voltage_ - back_emf_ * joint_.bevel_ratio * rate) * conductance_;
+}
+
+double ServoActuator::JointTorque(double rate) const {
+  const double speed = joint_.bevel_ratio * rate;  // harmonic output [rad/s]
+  const double friction = viscous_ * speed + coulomb_ * std::clamp(speed / smoothing_, -1.0, 1.0);
+  return joint_.bevel_ratio * (torque_constant_ * Current(rate) - friction);
+}
+
+}  // namespace aquasim::hexapod

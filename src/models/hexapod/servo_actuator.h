@@ -1,0 +1,58 @@
+// One joint of the servo-driven hexapod (MODEL.md §3, Appendix B built from
+// the physics): the thesis's joint actuator, inertialess, sampled once per
+// update. At a tick, from the ordered and actual joint angle θ_o, θ and the
+// joint rate θ̇:
+//   count = (θ_o − θ)·n·p/(2π)  [pulses; n = harmonic × bevel, p = 100/rev]
+//   (|count| > 6144: overflow — the count saturates there)
+//   V_da = clip(count·10/6144, ±10),  V_fv = clip(3e-3·RPM_motor, ±10)
+//   V_s = clip(G_e·V_da − G_v·V_fv + G_i·I_a,prev, ±75), held to the next tick
+// and between ticks, at joint rate θ̇ (harmonic output ω_h = bevel·θ̇):
+//   I_a = (V_a(V_s) − K_b·ω_h)/R_a  (brush drop eq 4.27)
+//   τ_h = K_t·I_a − Fv·ω_h − Fc·sat(ω_h/ω_ε),  τ_joint = bevel·τ_h.
+// Without rotor inertia there is no state to stick with, so the Coulomb term
+// is linear below ω_ε (friction_smoothing); at rest it is zero, which makes
+// the standing equilibrium unique (K_t·I_a carries the whole static torque).
+#pragma once
+
+#include "models/hexapod/servo_params.h"
+#include "models/joint_actuator/joint_actuator_params.h"
+
+namespace aquasim::hexapod {
+
+class ServoActuator {
+ public:
+  ServoActuator(const ServoJoints& servo, int joint);
+
+  // The controller's update at a tick; true if the counter is beyond its
+  // range (overflow).
+  bool Tick(double ordered, double theta, double rate);
+  // Joint torque [N·m] at joint rate `rate` [rad/s] with the held V_s.
+  double JointTorque(double rate) const;
+  // Armature current [A] at joint rate `rate` with the held V_s.
+  double Current(double rate) const;
+
+  double count() const { return count_; }                    // [pulses], saturated
+  double raw_count() const { return raw_count_; }            // [pulses], unsaturated
+  double source_voltage() const { return source_voltage_; }  // held V_s [V]
+  bool clipped() const { return clipped_; }                  // |driver sum| > V_max at the tick
+  double saved_current() const { return saved_current_; }
+  // Developed torque K_t·I_a at the harmonic output [N·m].
+  double MotorTorque(double rate) const { return torque_constant_ * Current(rate); }
+  // Pulses per joint radian.
+  double pulses_per_rad() const { return pulses_per_rad_; }
+
+ private:
+  ServoJointParams joint_;
+  double pulses_per_rad_, counter_limit_, da_gain_, da_limit_, fv_gain_, fv_limit_;
+  double voltage_limit_, smoothing_;
+  double torque_constant_, back_emf_, conductance_, coulomb_, viscous_;
+  joint_actuator::MotorParams brush_;  // brush-drop parameters for eq 4.27
+  double count_ = 0.0;
+  double raw_count_ = 0.0;
+  double source_voltage_ = 0.0;
+  double applied_voltage_ = 0.0;
+  double saved_current_ = 0.0;
+  bool clipped_ = false;
+};
+
+}  // namespace aquasim::hexapod

@@ -1,0 +1,226 @@
+// Parameters of the servo-driven hexapod's joints (MODEL.md §3, thesis
+// Chapter III and Appendix B's untested listing, built from the physics):
+// each of the 18 joints is the thesis's DC-servo joint actuator — pulse
+// counter (100 pulses per motor revolution, overflow at ±6144), D/A (10 V at
+// 6144 pulses, clipped ±10 V), F/V converter (3 V per 1000 motor RPM,
+// clipped ±10 V), driver (G_e on the D/A volts, G_v on the F/V volts, G_i
+// on the armature current, clipped ±75 V), brush drop, and a motor given by
+// its spec sheet at the harmonic gear's output (RA-20 161:1 at the
+// shoulder; RH-25 160:1 with bevel gears 3:1 and 2:1 at the knees).
+// Friction from the sheet (`init_motor`): Fc = K_t·I_start,
+// Fv = (K_t·I_noload − Fc)/ω_noload, in SI (the listing divided by RPM).
+// Listing slips not copied: error = ordered − actual (it fed actual −
+// ordered); harmonic speed = bevel × joint speed and joint torque =
+// bevel × harmonic torque (it divided the speed).
+// Commands: hold the stance, or a piecewise-linear trajectory of the three
+// joint angles for a group of legs (servo_trajectory).
+#pragma once
+
+#include <vector>
+
+#include "common/units.h"
+
+namespace aquasim::hexapod {
+
+// A gear-motor unit from its spec sheet, at the harmonic gear's output.
+struct ServoMotorParams {
+  double torque_constant = 32.0;         // K_t [N·m/A]
+  double back_emf_rpm = 3.4;             // K_b [V per output RPM]
+  double no_load_current = 0.78;         // [A]
+  double no_load_speed_rpm = 25.0;       // [output RPM]
+  double starting_current = 0.32;        // [A]
+  double armature_resistance = 3.2;      // R_a [Ω]
+  double brush_drop_max = 2.0;           // [V]
+  double brush_drop_half_voltage = 3.0;  // [V]
+
+  template <class A>
+  void Visit(A& a) {
+    a.Number("torque_constant", torque_constant,
+             {.doc = "K_t at the harmonic gear's output (spec sheet)",
+              .unit = "N*m/A",
+              .min = 0.0,
+              .max = 1e6,
+              .min_exclusive = true});
+    a.Number("back_emf_rpm", back_emf_rpm,
+             {.doc = "K_b at the harmonic gear's output, per output RPM (spec sheet)",
+              .unit = "V/rpm",
+              .min = 0.0,
+              .max = 1e6});
+    a.Number("no_load_current", no_load_current,
+             {.doc = "no-load current (spec sheet)", .unit = "A", .min = 0.0, .max = 1e4});
+    a.Number("no_load_speed_rpm", no_load_speed_rpm,
+             {.doc = "output speed at which the no-load current is given",
+              .unit = "rpm",
+              .min = 0.0,
+              .max = 1e6,
+              .min_exclusive = true});
+    a.Number("starting_current", starting_current,
+             {.doc = "starting current: Coulomb friction Fc = K_t * starting_current",
+              .unit = "A",
+              .min = 0.0,
+              .max = 1e4});
+    a.Number("armature_resistance", armature_resistance,
+             {.doc = "armature resistance R_a",
+              .unit = "ohm",
+              .min = 0.0,
+              .max = 1e6,
+              .min_exclusive = true});
+    a.Number("brush_drop_max", brush_drop_max,
+             {.doc = "brush drop at high voltage (eq 4.27)", .unit = "V", .min = 0.0, .max = 1e3});
+    a.Number("brush_drop_half_voltage", brush_drop_half_voltage,
+             {.doc = "source voltage at half the brush drop",
+              .unit = "V",
+              .min = 0.0,
+              .max = 1e4,
+              .min_exclusive = true});
+  }
+  // SI values derived from the sheet.
+  double BackEmf() const { return back_emf_rpm / units::kRadPerSecPerRpm; }  // [V·s/rad]
+  double NoLoadSpeed() const { return no_load_speed_rpm * units::kRadPerSecPerRpm; }
+  double CoulombFriction() const { return torque_constant * starting_current; }
+  double ViscousFriction() const {
+    return (torque_constant * no_load_current - CoulombFriction()) / NoLoadSpeed();
+  }
+};
+
+// One joint type: gears, motor, driver gains.
+struct ServoJointParams {
+  double harmonic_ratio = 161.0;  // motor turns per harmonic-output turn
+  double bevel_ratio = 1.0;       // harmonic-output turns per joint turn
+  ServoMotorParams motor;
+  double error_gain = 150.0;   // G_e [V/V of D/A output]
+  double velocity_gain = 5.0;  // G_v [V/V of F/V output]
+  double current_gain = 0.5;   // G_i [V/A]
+
+  template <class A>
+  void Visit(A& a) {
+    a.Number("harmonic_ratio", harmonic_ratio,
+             {.doc = "harmonic gear ratio (motor turns per harmonic output turn)",
+              .min = 1.0,
+              .max = 1e5});
+    a.Number("bevel_ratio", bevel_ratio,
+             {.doc = "bevel gear ratio after the harmonic gear (1: none)", .min = 1.0, .max = 1e3});
+    a.Section("motor", motor, {.doc = "gear-motor unit, spec sheet values at the harmonic output"});
+    a.Number("error_gain", error_gain,
+             {.doc = "driver gain G_e on the D/A converter's volts", .min = 0.0, .max = 1e6});
+    a.Number("velocity_gain", velocity_gain,
+             {.doc = "driver gain G_v on the F/V converter's volts", .min = 0.0, .max = 1e4});
+    a.Number(
+        "current_gain", current_gain,
+        {.doc = "driver gain G_i on the armature current", .unit = "V/A", .min = 0.0, .max = 1e4});
+  }
+  double TotalRatio() const { return harmonic_ratio * bevel_ratio; }
+};
+
+// Joint-angle orders: piecewise-linear in time through the keyframes, for
+// the legs listed (the others hold the stance); before the first keyframe
+// the stance, after the last the last keyframe.
+struct ServoTrajectory {
+  std::vector<double> times;       // [s], strictly increasing
+  std::vector<double> theta1_deg;  // one per time
+  std::vector<double> theta2_deg;
+  std::vector<double> theta3_deg;
+  std::vector<double> legs{1, 2, 3, 4, 5, 6};
+
+  template <class A>
+  void Visit(A& a) {
+    a.NumberList("times", times,
+                 {.doc = "keyframe times, strictly increasing (empty: hold the stance)",
+                  .unit = "s",
+                  .max_items = 10000,
+                  .min = 0.0,
+                  .max = 1e6});
+    a.NumberList("theta1_deg", theta1_deg,
+                 {.doc = "ordered joint 1 angle at each keyframe",
+                  .unit = "deg",
+                  .max_items = 10000,
+                  .min = -180.0,
+                  .max = 180.0});
+    a.NumberList("theta2_deg", theta2_deg,
+                 {.doc = "ordered joint 2 angle at each keyframe",
+                  .unit = "deg",
+                  .max_items = 10000,
+                  .min = -180.0,
+                  .max = 180.0});
+    a.NumberList("theta3_deg", theta3_deg,
+                 {.doc = "ordered joint 3 angle at each keyframe",
+                  .unit = "deg",
+                  .max_items = 10000,
+                  .min = -180.0,
+                  .max = 180.0});
+    a.NumberList("legs", legs,
+                 {.doc = "legs (1-6) that follow the trajectory; the others hold the stance",
+                  .min_items = 1,
+                  .max_items = 6,
+                  .min = 1.0,
+                  .max = 6.0});
+  }
+};
+
+struct ServoJoints {
+  static constexpr const char* kType = "servo";
+  static constexpr const char* kDoc =
+      "the thesis's DC-servo joint actuator in every joint (Appendix B, MODEL.md section 3): "
+      "pulse counter, D/A and F/V converters, driver, motor with brush drop and friction, "
+      "harmonic and bevel gears; inertialess, sampled at the update period";
+  ServoJointParams shoulder{};
+  ServoJointParams knee1{160.0, 3.0, {33.0, 3.5, 0.89, 25.0, 0.48, 1.1, 2.0, 3.0}};
+  ServoJointParams knee2{160.0, 2.0, {33.0, 3.5, 0.89, 25.0, 0.48, 1.1, 2.0, 3.0}};
+  double pulses_per_rev = 100.0;     // per motor revolution
+  double counter_limit = 6144.0;     // overflow beyond ±this [pulses]
+  double da_full_scale = 10.0;       // D/A volts at the counter limit (and its clip) [V]
+  double fv_volts_per_krpm = 3.0;    // F/V gain [V per 1000 motor RPM]
+  double fv_limit = 10.0;            // F/V clip [V]
+  double voltage_limit = 75.0;       // driver clip [V]
+  double friction_smoothing = 0.05;  // Coulomb friction regularised below this [rad/s]
+  bool overflow_fails = false;
+  ServoTrajectory trajectory;
+
+  template <class A>
+  void Visit(A& a) {
+    a.Section("shoulder", shoulder, {.doc = "joint 1: RA-20 harmonic 161:1"});
+    a.Section("knee1", knee1, {.doc = "joint 2: RH-25 harmonic 160:1 and bevel 3:1"});
+    a.Section("knee2", knee2, {.doc = "joint 3: RH-25 harmonic 160:1 and bevel 2:1"});
+    a.Number("pulses_per_rev", pulses_per_rev,
+             {.doc = "pulse counter pulses per motor revolution", .min = 1.0, .max = 1e6});
+    a.Number("counter_limit", counter_limit,
+             {.doc = "pulse counter range: beyond +-counter_limit it overflows (an event; a "
+                     "failure with overflow_fails)",
+              .min = 1.0,
+              .max = 1e9});
+    a.Number("da_full_scale", da_full_scale,
+             {.doc = "D/A output at the counter limit, and its clip",
+              .unit = "V",
+              .min = 0.0,
+              .max = 1e3,
+              .min_exclusive = true});
+    a.Number("fv_volts_per_krpm", fv_volts_per_krpm,
+             {.doc = "F/V converter gain per 1000 motor RPM", .unit = "V", .min = 0.0, .max = 1e3});
+    a.Number(
+        "fv_limit", fv_limit,
+        {.doc = "F/V converter clip", .unit = "V", .min = 0.0, .max = 1e3, .min_exclusive = true});
+    a.Number("voltage_limit", voltage_limit,
+             {.doc = "driver clip +-voltage_limit",
+              .unit = "V",
+              .min = 0.0,
+              .max = 1e5,
+              .min_exclusive = true});
+    a.Number("friction_smoothing", friction_smoothing,
+             {.doc = "harmonic-output speed below which the Coulomb friction is linear in the "
+                     "speed (an inertialess rotor has no state to stick with)",
+              .unit = "rad/s",
+              .min = 0.0,
+              .max = 1e3,
+              .min_exclusive = true});
+    a.Boolean("overflow_fails", overflow_fails,
+              {.doc = "a pulse counter overflow ends the run as failed (otherwise it is "
+                      "recorded as an event and the count saturates)"});
+    a.Section("trajectory", trajectory,
+              {.doc = "joint-angle orders (default: hold the stance at the default angles)"});
+  }
+  const ServoJointParams& Joint(int j) const {
+    return j == 0 ? shoulder : (j == 1 ? knee1 : knee2);
+  }
+};
+
+}  // namespace aquasim::hexapod
