@@ -105,7 +105,7 @@ $(foreach n,$(JOINT_NAMES),figures/$(n).png): figures/%.png: results/%.h5 analys
 # figures/studies/NAME.png (study plots) and NAME_runs.png (time plots).
 # Integrator studies (integrators*.yaml) -> work-precision diagrams; studies
 # without a numeric sweep get only their time plots.
-UNSWEPT_STUDIES := omega_cross_r servo_crouch
+UNSWEPT_STUDIES := omega_cross_r servo_crouch servo_lift_leg
 INTEGRATOR_STUDIES := $(basename $(notdir $(wildcard experiments/studies/integrators*.yaml)))
 DROP_STUDIES := $(filter-out $(INTEGRATOR_STUDIES),$(basename $(notdir $(wildcard experiments/studies/*.yaml))))
 STUDY_FIGURES := $(foreach n,$(DROP_STUDIES),figures/studies/$(n)_runs.png) \

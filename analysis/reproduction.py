@@ -93,6 +93,18 @@ def drop_table(f):
                   f"{math.degrees(metrics['final_roll'][run]):.2f}",
                   f"{int(metrics['contact_changes'][run])}"]
         lines.append("| " + " | ".join(values) + " |")
+    if "peak_current" in metrics:  # servo joints: the drives' side too
+        header = ["peak vertical force [N]", "peak current [A]", "peak V_s [V]",
+                  "clipped fraction", "counter overflows", "tracking max [rad]"]
+        lines += ["", "| " + " | ".join(header) + " |", "|" + " --- |" * len(header)]
+        for run in range(len(runs)):
+            values = [f"{metrics['peak_vertical_force'][run]:.4g}",
+                      f"{metrics['peak_current'][run]:.4g}",
+                      f"{metrics['peak_source_voltage'][run]:.4g}",
+                      f"{metrics['clipped_fraction'][run]:.3g}",
+                      f"{int(metrics['counter_overflows'][run])}",
+                      f"{metrics['tracking_max'][run]:.3g}"]
+            lines.append("| " + " | ".join(values) + " |")
     return "\n".join(lines) + "\n"
 
 

@@ -7,6 +7,7 @@ model:
   initial: {drop_height: 0}
   joints:
     type: servo
+    control_period: 0.0001
     trajectory:
       times: [0.5, 2.5, 3.5, 5.5]
       theta1_deg: [0, 0, 0, 0]

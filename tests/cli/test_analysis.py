@@ -29,7 +29,9 @@ class StudyPlots(unittest.TestCase):
                  ("studies", "stiffness_damping", "plot_drop_study.py"),
                  ("studies", "omega_cross_r", "plot_droptest.py"),
                  ("studies", "integrators", "plot_work_precision.py"),
-                 ("studies", "integrators_droptest", "plot_work_precision.py")]
+                 ("studies", "integrators_droptest", "plot_work_precision.py"),
+                 ("studies", "servo_gains", "plot_drop_study.py"),
+                 ("studies", "servo_crouch", "plot_droptest.py")]
         for folder, name, script in cases:
             with self.subTest(name=name):
                 results = os.path.join(directory, f"{name}.h5")
@@ -40,6 +42,30 @@ class StudyPlots(unittest.TestCase):
                 self.assertEqual(result.returncode, 0, result.stderr)
                 self.check_png(figure)
 
+
+
+class PlotJointModels(unittest.TestCase):
+    def test_servo_against_springs_side_by_side(self):
+        directory = temp_dir(self)
+        files = []
+        for name in ("servo_drop_height", "spring_damper_drops"):
+            path = os.path.join(directory, f"{name}.h5")
+            run = aquasim("run", experiment("studies", f"{name}.yaml"), "-o", path, "-q")
+            self.assertEqual(run.returncode, 0, run.stderr)
+            files.append(path)
+        figure = os.path.join(directory, "joint_models.png")
+        script = os.path.join(SOURCE_DIR, "analysis", "plot_joint_models.py")
+        result = subprocess.run([PYTHON, script, *files, "-o", figure],
+                                capture_output=True, text=True, timeout=300)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(figure, "rb") as f:
+            self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+        # A file without a drop-height sweep is refused with a message.
+        bad = subprocess.run([PYTHON, script, files[0],
+                              os.path.join(directory, "missing.h5"), "-o", figure],
+                             capture_output=True, text=True, timeout=300)
+        self.assertEqual(bad.returncode, 1)
+        self.assertIn("error:", bad.stderr)
 
 
 class PlotJointResponse(unittest.TestCase):

@@ -552,6 +552,41 @@ TEST(ServoHexapod, CounterOverflowIsAnEventOrByOptionAFailure) {
   EXPECT_NE(failed.message.find("pulse counter overflow"), std::string::npos) << failed.message;
 }
 
+TEST(ServoHexapod, ALiftedLegComesDownAndStays) {
+  // Leg 1 lifts its foot (joint 2 to 40 deg), holds, and lowers it again:
+  // one release, one touchdown, then six feet on the ground; the free leg
+  // sits at its orders (tracking error zero while it is lifted).
+  HexapodParams p = ServoParams(0.0);
+  ServoJoints servo;
+  servo.control_period = 1e-4;
+  servo.trajectory.times = {0.5, 1.5, 2.5, 3.5};
+  servo.trajectory.theta1_deg = {0, 0, 0, 0};
+  servo.trajectory.theta2_deg = {25, 40, 40, 25};
+  servo.trajectory.theta3_deg = {-115, -115, -115, -115};
+  servo.trajectory.legs = {1};
+  p.joints = servo;
+  integrators::ExplicitEuler euler(1);
+  const sim::RunResult r = RunServo(p, euler, 5.0);
+  ASSERT_EQ(r.status, sim::RunStatus::kOk) << r.message;
+  int releases = 0, touchdowns = 0;
+  for (const sim::Event& e : r.events) {
+    if (e.index != 1 || e.time < 0.1) continue;
+    releases += e.kind == "release";
+    touchdowns += e.kind == "touchdown";
+  }
+  EXPECT_EQ(releases, 1);
+  EXPECT_EQ(touchdowns, 1);
+  const std::size_t last = r.samples - 1;
+  for (int n = 1; n <= 6; ++n) {
+    EXPECT_EQ(r.columns[ServoChannel("leg" + std::to_string(n) + "_contact")][last], 1.0);
+  }
+  // At 2 s the leg is up: actual = ordered.
+  const std::size_t up = 2000;  // samples every 10 updates of 0.1 ms: 2 s
+  EXPECT_DOUBLE_EQ(r.columns[ServoChannel("leg1_theta2")][up],
+                   r.columns[ServoChannel("leg1_ordered2")][up]);
+  EXPECT_NEAR(r.columns[ServoChannel("leg1_ordered2")][up], 40.0 * units::kRadPerDeg, 1e-12);
+}
+
 }  // namespace servo
 }  // namespace
 }  // namespace aquasim::hexapod

@@ -82,6 +82,7 @@ Hexapod::Hexapod(const HexapodParams& params)
       for (int j = 0; j < 3; ++j) servos_.emplace_back(*servo_, j);
     }
     overflowed_.assign(servos_.size(), false);
+    updates_per_servo_tick_ = std::llround(servo_->control_period / params.update_period);
   }
   for (int i = 0; i < kLegs; ++i) {
     Leg& leg = legs_[static_cast<std::size_t>(i)];
@@ -220,6 +221,11 @@ sim::TickReport Hexapod::ControlTick(double t, const Eigen::VectorXd& x,
   sim::TickReport report;
   const Matrix3d r = AttitudeOf(x);
   const Vector3d p = x.segment<3>(0);
+  if (servo_) {
+    const long long update = std::llround(t / params_.update_period);
+    servo_tick_ = update % updates_per_servo_tick_ == 0;
+    if (servo_tick_ && continuous_) restart_requested_ = true;  // V_s changes
+  }
   // Only the feet touch the ground in this model (Chapter V.A): a body
   // centre below it means the drop has no physical meaning any more.
   if (p[2] > 0.0) {
@@ -254,7 +260,7 @@ sim::TickReport Hexapod::ControlTick(double t, const Eigen::VectorXd& x,
         leg.foot = leg.pin;
         events.push_back({t, "touchdown", n + 1, leg.pin[0]});
       } else {
-        if (servo_) TickFreeServos(leg, t, events);
+        if (servo_) TickFreeServos(leg, t);
         continue;
       }
     }
@@ -347,14 +353,19 @@ std::optional<Hexapod::PinnedLeg> Hexapod::PinnedAtTick(const Leg& leg, const Ei
   return out;
 }
 
-void Hexapod::TickFreeServos(const Leg& leg, double t, std::vector<sim::Event>& events) {
-  const Vector3d ordered = StanceAt(leg, t);
+void Hexapod::TickFreeServos(const Leg& leg, double t) {
+  if (!servo_tick_) return;
   const Vector3d rates = orders_->RateAt(leg.index, t);
-  for (int j = 0; j < 3; ++j) TickServo(leg, j, ordered[j], ordered[j], rates[j], t, events);
+  for (int j = 0; j < 3; ++j) {
+    const auto k = static_cast<std::size_t>(3 * leg.index + j);
+    servos_[k].Follow(rates[j]);
+    overflowed_[k] = false;
+  }
 }
 
 void Hexapod::TickServo(const Leg& leg, int joint, double ordered, double theta, double rate,
                         double t, std::vector<sim::Event>& events) {
+  if (!servo_tick_) return;  // between the drivers' samples V_s is held
   const auto k = static_cast<std::size_t>(3 * leg.index + joint);
   ServoActuator& servo = servos_[k];
   const bool overflow = servo.Tick(ordered, theta, rate);
@@ -458,7 +469,7 @@ std::optional<std::string> Hexapod::UpdateLegOutputs(double t, const Eigen::Vect
       leg.torque.setZero();
       leg.force_world.setZero();
       leg.foot = FreeFoot(leg, x, t);
-      if (servo_) TickFreeServos(leg, t, events);
+      if (servo_) TickFreeServos(leg, t);
       continue;
     }
     std::string why;

@@ -61,8 +61,9 @@ class Hexapod final : public sim::HybridModel {
   bool HasCompletion() const override { return false; }
   void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override;
   std::vector<integrators::StateQuantity> StateQuantities() const override;
-  // The servos' sampled drivers hold V_s over each update.
-  bool HeldOverIntervals() const override { return !continuous_ || servo_ != nullptr; }
+  // Continuous forces: the servos' sampled drivers change V_s at their
+  // ticks, which request a restart (TakeRestartRequest).
+  bool HeldOverIntervals() const override { return !continuous_; }
   std::string EvaluationProblem() const override { return evaluation_problem_; }
   bool FixedStep(double t, double h, Eigen::VectorXd& x) const override;
   // Continuous forces: one guard per leg (see above).
@@ -129,8 +130,8 @@ class Hexapod final : public sim::HybridModel {
   // the load (the listing's order).
   std::optional<PinnedLeg> PinnedAtTick(const Leg& leg, const Eigen::VectorXd& x, double t,
                                         std::string* why, std::vector<sim::Event>& events);
-  // The servos of a free leg at its ordered angles (no error).
-  void TickFreeServos(const Leg& leg, double t, std::vector<sim::Event>& events);
+  // The servos of a free leg: following its orders unloaded (Follow).
+  void TickFreeServos(const Leg& leg, double t);
   // One servo's update with overflow bookkeeping.
   void TickServo(const Leg& leg, int joint, double ordered, double theta, double rate, double t,
                  std::vector<sim::Event>& events);
@@ -161,6 +162,8 @@ class Hexapod final : public sim::HybridModel {
   std::vector<bool> overflowed_;       // per servo: beyond the counter's range now
   std::optional<JointOrders> orders_;
   std::optional<std::string> servo_failure_;
+  long long updates_per_servo_tick_ = 1;
+  bool servo_tick_ = true;  // the drivers update at this tick
   Eigen::Vector3d default_angles_;
   Eigen::Vector3d inertia_;  // principal (Ixx, Iyy, Izz)
   std::array<Leg, kLegs> legs_;

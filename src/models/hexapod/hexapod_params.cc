@@ -2,11 +2,21 @@
 #include "models/hexapod/hexapod_params.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "common/errors.h"
 
 namespace aquasim::hexapod {
+namespace {
+
+std::string Number(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%g", value);
+  return buffer;
+}
+
+}  // namespace
 
 void HexapodParams::Validate() const {
   const double lowest_reach = std::abs(legs.l2 - legs.l3);
@@ -14,6 +24,13 @@ void HexapodParams::Validate() const {
     throw InvalidParameter("legs.l3", "l2 and l3 must differ (the knee would be singular)");
   }
   if (const auto* servo = std::get_if<ServoJoints>(&joints)) {
+    const double ratio = servo->control_period / update_period;
+    if (std::round(ratio) < 1.0 || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
+      throw InvalidParameter("joints.control_period",
+                             "must be a whole multiple of update_period (" +
+                                 Number(update_period) + " s): the drivers are sampled "
+                                 "at updates; got a ratio of " + Number(ratio));
+    }
     const ServoTrajectory& t = servo->trajectory;
     const std::size_t n = t.times.size();
     const char* names[3] = {"theta1_deg", "theta2_deg", "theta3_deg"};
@@ -42,14 +59,24 @@ void HexapodParams::Validate() const {
       }
       seen[static_cast<std::size_t>(leg)] = true;
     }
-    // Every keyframe must be a pose the legs can take: the foot at least
-    // as far from joint 2 as the leg's shortest reach (joint 3's limit).
-    for (std::size_t k = 0; k < n; ++k) {
-      const double knee = t.theta3_deg[k] * units::kRadPerDeg;
-      if (std::abs(std::sin(knee)) < 1e-3 && std::cos(knee) < 0.0) {
-        throw InvalidParameter("joints.trajectory.theta3_deg",
-                               "keyframe " + std::to_string(k + 1) +
-                                   ": joint 3 folds the leg back onto itself (+-180 deg)");
+    // Every keyframe within each joint type's limits.
+    const char* types[3] = {"shoulder", "knee1", "knee2"};
+    for (int j = 0; j < 3; ++j) {
+      const ServoJointParams& joint = servo->Joint(j);
+      if (joint.min_angle_deg > joint.max_angle_deg) {
+        throw InvalidParameter(std::string("joints.") + types[j] + ".min_angle_deg",
+                               "is above max_angle_deg");
+      }
+      for (std::size_t k = 0; k < n; ++k) {
+        const double angle = (*angles[j])[k];
+        if (angle < joint.min_angle_deg || angle > joint.max_angle_deg) {
+          throw InvalidParameter(
+              std::string("joints.trajectory.") + names[j],
+              "keyframe " + std::to_string(k + 1) + " orders " + Number(angle) +
+                  " deg, outside the " + types[j] + "'s limits [" + Number(joint.min_angle_deg) +
+                  ", " + Number(joint.max_angle_deg) + "] deg (joints." + types[j] +
+                  ".min_angle_deg/max_angle_deg)");
+        }
       }
     }
   }

@@ -26,6 +26,12 @@ class ServoActuator {
   // The controller's update at a tick; true if the counter is beyond its
   // range (overflow).
   bool Tick(double ordered, double theta, double rate);
+  // A free (unloaded) joint following its order at `rate`: the state the
+  // loop settles to when it carries no load — the current that overcomes
+  // the friction alone, the V_s that gives it at that speed, and the count
+  // the driver needs for that V_s. So a foot that touches down keeps
+  // driving the way it moved, as a real servo does.
+  void Follow(double rate);
   // Joint torque [N·m] at joint rate `rate` [rad/s] with the held V_s.
   double JointTorque(double rate) const;
   // Armature current [A] at joint rate `rate` with the held V_s.

@@ -91,6 +91,8 @@ struct ServoJointParams {
   double error_gain = 150.0;   // G_e [V/V of D/A output]
   double velocity_gain = 5.0;  // G_v [V/V of F/V output]
   double current_gain = 0.5;   // G_i [V/A]
+  double min_angle_deg = -180.0;  // trajectory limits
+  double max_angle_deg = 180.0;
 
   template <class A>
   void Visit(A& a) {
@@ -163,15 +165,20 @@ struct ServoJoints {
       "the thesis's DC-servo joint actuator in every joint (Appendix B, MODEL.md section 3): "
       "pulse counter, D/A and F/V converters, driver, motor with brush drop and friction, "
       "harmonic and bevel gears; inertialess, sampled at the update period";
-  ServoJointParams shoulder{};
-  ServoJointParams knee1{160.0, 3.0, {33.0, 3.5, 0.89, 25.0, 0.48, 1.1, 2.0, 3.0}};
-  ServoJointParams knee2{160.0, 2.0, {33.0, 3.5, 0.89, 25.0, 0.48, 1.1, 2.0, 3.0}};
+  // Limits: the shoulders within +-60 deg (the legs are 60 deg apart), the
+  // knees within their physical fold.
+  ServoJointParams shoulder{161.0, 1.0, {}, 150.0, 5.0, 0.5, -60.0, 60.0};
+  ServoJointParams knee1{160.0, 3.0, {33.0, 3.5, 0.89, 25.0, 0.48, 1.1, 2.0, 3.0},
+                         150.0, 5.0, 0.5, -90.0, 120.0};
+  ServoJointParams knee2{160.0, 2.0, {33.0, 3.5, 0.89, 25.0, 0.48, 1.1, 2.0, 3.0},
+                         150.0, 5.0, 0.5, -170.0, -10.0};
   double pulses_per_rev = 100.0;     // per motor revolution
   double counter_limit = 6144.0;     // overflow beyond ±this [pulses]
   double da_full_scale = 10.0;       // D/A volts at the counter limit (and its clip) [V]
   double fv_volts_per_krpm = 3.0;    // F/V gain [V per 1000 motor RPM]
   double fv_limit = 10.0;            // F/V clip [V]
   double voltage_limit = 75.0;       // driver clip [V]
+  double control_period = 0.001;     // the drivers' sampling period [s]
   double friction_smoothing = 0.05;  // Coulomb friction regularised below this [rad/s]
   bool overflow_fails = false;
   ServoTrajectory trajectory;
@@ -205,6 +212,10 @@ struct ServoJoints {
               .min = 0.0,
               .max = 1e5,
               .min_exclusive = true});
+    a.Number("control_period", control_period,
+             {.doc = "sampling period of the 18 drivers (the bench model's T_c); a whole "
+                     "multiple of model.update_period, at which the legs' forces are updated",
+              .unit = "s", .min = 1e-7, .max = 1.0});
     a.Number("friction_smoothing", friction_smoothing,
              {.doc = "harmonic-output speed below which the Coulomb friction is linear in the "
                      "speed (an inertialess rotor has no state to stick with)",
