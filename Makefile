@@ -176,7 +176,8 @@ tsan: bootstrap
 FUZZ_SECONDS ?= 60
 fuzz: asan-build
 	@rm -rf $(ASAN_BUILD)/corpus && mkdir -p $(ASAN_BUILD)/corpus && \
-	  cp $$(find experiments tests/data/bad -name '*.yaml') $(ASAN_BUILD)/corpus/
+	  for f in $$(find experiments tests/data/bad -name '*.yaml'); do \
+	    cp "$$f" "$(ASAN_BUILD)/corpus/$$(echo "$$f" | tr / _)"; done
 	cd $(ASAN_BUILD) && ./fuzz/aquasim_fuzz_experiment -max_total_time=$(FUZZ_SECONDS) \
 	  -max_len=4096 -timeout=30 -rss_limit_mb=4096 -print_final_stats=1 corpus
 

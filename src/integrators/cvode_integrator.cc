@@ -116,6 +116,9 @@ void CvodeIntegrator::Advance(ContinuousSystem& system, double t0, double t1, Ei
       throw IntegrationFailure("CVODE: SUNContext_Create failed");
     }
     s.y = N_VNew_Serial(n, s.context);
+    // Fused vector operations: one call instead of several for CVODE's
+    // linear combinations (6 % fewer instructions on a 2-state system).
+    if (s.y != nullptr) N_VEnableFusedOps_Serial(s.y, SUNTRUE);
     s.abstol = N_VNew_Serial(n, s.context);
     s.memory =
         CVodeCreate(config_.method == CvodeConfig::Method::kBdf ? CV_BDF : CV_ADAMS, s.context);
@@ -232,6 +235,7 @@ void CvodeIntegrator::Advance(ContinuousSystem& system, double t0, double t1, Ei
     s.reached = t0;
     s.root_pending = false;
   }
+  bool stepped = !continues;  // whether CVODE's counters moved in this call
   while (true) {
     if (s.root_pending && s.root_time <= t1) {
       s.root_pending = false;
@@ -252,6 +256,7 @@ void CvodeIntegrator::Advance(ContinuousSystem& system, double t0, double t1, Ei
       break;
     }
     double t = s.reached;
+    stepped = true;
     const int flag = CVode(s.memory, t1, s.y, &t, CV_ONE_STEP);
     if (flag < 0) fail(flag, t);
     if (flag == CV_ROOT_RETURN) {
@@ -266,7 +271,8 @@ void CvodeIntegrator::Advance(ContinuousSystem& system, double t0, double t1, Ei
       s.reached = t;
     }
   }
-  collect();
+  // Most ticks of a continuous system only interpolate: nothing to count.
+  if (stepped) collect();
   s.continuing = true;
   s.last_time = t1;
   s.last_state = x;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "integrators/cvode_integrator.h"
@@ -550,6 +551,37 @@ TEST(ServoHexapod, CounterOverflowIsAnEventOrByOptionAFailure) {
   const sim::RunResult failed = RunServo(p, again, 0.6);
   EXPECT_EQ(failed.status, sim::RunStatus::kFailed);
   EXPECT_NE(failed.message.find("pulse counter overflow"), std::string::npos) << failed.message;
+}
+
+TEST(ServoHexapod, AViolentDropOverflowsACounterOfSmallRange) {
+  // From 2 m the knees deflect up to 0.017 rad at impact (132 pulses at
+  // joint 2): within the real ±6144, beyond a ±100-pulse counter, whose
+  // overflows are reported at the impact, one per leg.
+  HexapodParams p = ServoParams(2.0);
+  ServoJoints servo;
+  servo.control_period = 1e-4;
+  servo.counter_limit = 100.0;
+  p.joints = servo;
+  integrators::ExplicitEuler euler(1);
+  const sim::RunResult r = RunServo(p, euler, 1.0);
+  ASSERT_EQ(r.status, sim::RunStatus::kOk) << r.message;
+  const double impact = std::sqrt(2.0 * 2.0 / 9.80);
+  std::vector<int> legs;
+  for (const sim::Event& e : r.events) {
+    if (e.kind != "counter_overflow") continue;
+    legs.push_back(e.index / 10);
+    EXPECT_NEAR(e.time, impact, 0.02) << "at the impact";
+    EXPECT_GT(std::abs(e.value), 100.0);
+  }
+  std::sort(legs.begin(), legs.end());
+  legs.erase(std::unique(legs.begin(), legs.end()), legs.end());
+  EXPECT_EQ(legs, (std::vector<int>{1, 2, 3, 4, 5, 6}));
+  // The real counter range does not overflow in the same drop.
+  p.joints = ServoJoints{};
+  std::get<ServoJoints>(p.joints).control_period = 1e-4;
+  integrators::ExplicitEuler again(1);
+  const sim::RunResult real = RunServo(p, again, 1.0);
+  for (const sim::Event& e : real.events) EXPECT_NE(e.kind, "counter_overflow");
 }
 
 TEST(ServoHexapod, ALiftedLegComesDownAndStays) {

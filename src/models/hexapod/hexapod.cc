@@ -235,10 +235,14 @@ sim::TickReport Hexapod::ControlTick(double t, const Eigen::VectorXd& x,
     return report;
   }
   if (continuous_) {
-    if (CatchUp(t, x)) restart_requested_ = true;
+    std::array<bool, kLegs> was_pinned{};
+    for (int n = 0; n < kLegs; ++n)
+      was_pinned[static_cast<std::size_t>(n)] = legs_[static_cast<std::size_t>(n)].pinned;
+    if (CatchUpTouchdowns(t, x)) restart_requested_ = true;
+    report.failure = UpdateLegOutputs(t, x, events);
+    if (!report.failure && CatchUpReleases(t, x, was_pinned)) restart_requested_ = true;
     events.insert(events.end(), pending_events_.begin(), pending_events_.end());
     pending_events_.clear();
-    report.failure = UpdateLegOutputs(t, x, events);
     if (!report.failure && servo_failure_) report.failure = servo_failure_;
     return report;
   }
@@ -429,20 +433,37 @@ bool Hexapod::OnGuard(int guard, double t, Eigen::VectorXd& x) {
   return true;
 }
 
-bool Hexapod::CatchUp(double t, const Eigen::VectorXd& x) {
-  double g[kLegs];
-  Guards(t, x, g);
+bool Hexapod::CatchUpTouchdowns(double t, const Eigen::VectorXd& x) {
   bool changed = false;
   for (int n = 0; n < kLegs; ++n) {
+    Leg& leg = legs_[static_cast<std::size_t>(n)];
     // A free foot on or below the ground touches down (the listing's test
     // is z > 0; at z = 0 exactly, a foot that starts on the ground, the
     // crossing lies at the start where no root function can see it).
-    const bool free = !legs_[static_cast<std::size_t>(n)].pinned;
-    if (free ? g[n] >= 0.0 : g[n] > 0.0) {
-      Eigen::VectorXd state = x;
-      OnGuard(n, t, state);
+    if (!leg.pinned && FreeFoot(leg, x, t)[2] >= 0.0) {
+      Touchdown(leg, n, t, x);
       changed = true;
     }
+  }
+  return changed;
+}
+
+bool Hexapod::CatchUpReleases(double t, const Eigen::VectorXd& x,
+                              const std::array<bool, kLegs>& was_pinned) {
+  bool changed = false;
+  for (int n = 0; n < kLegs; ++n) {
+    Leg& leg = legs_[static_cast<std::size_t>(n)];
+    // A foot pinned since before this tick that pulls (its force from
+    // UpdateLegOutputs, at this state) and that no root saw: released now.
+    if (!leg.pinned || !was_pinned[static_cast<std::size_t>(n)] || !(leg.force_world[2] > 0.0)) {
+      continue;
+    }
+    Release(leg, n, t, leg.force_world[2]);
+    leg.theta = StanceAt(leg, t);
+    leg.torque.setZero();
+    leg.force_world.setZero();
+    leg.foot = FreeFoot(leg, x, t);
+    changed = true;
   }
   return changed;
 }

@@ -146,10 +146,13 @@ class Hexapod final : public sim::HybridModel {
   // (release) at time t, recording the event until the next tick.
   void Touchdown(Leg& leg, int n, double t, const Eigen::VectorXd& x);
   void Release(Leg& leg, int n, double t, double vertical_force);
-  // Continuous forces: the guards' signs at a step's end or a tick, where
-  // nothing located them (Euler; a foot that starts on the ground); true if
-  // a leg changed.
-  bool CatchUp(double t, const Eigen::VectorXd& x);
+  // Continuous forces, at a tick: contact changes no root located (a foot
+  // that starts on the ground, a guard that started at zero); true if a leg
+  // changed. Releases use the forces UpdateLegOutputs just computed, for
+  // legs pinned since before the tick.
+  bool CatchUpTouchdowns(double t, const Eigen::VectorXd& x);
+  bool CatchUpReleases(double t, const Eigen::VectorXd& x,
+                       const std::array<bool, kLegs>& was_pinned);
   // Continuous forces: the legs' outputs at the tick state.
   std::optional<std::string> UpdateLegOutputs(double t, const Eigen::VectorXd& x,
                                               std::vector<sim::Event>& events);

@@ -27,9 +27,10 @@ void HexapodParams::Validate() const {
     const double ratio = servo->control_period / update_period;
     if (std::round(ratio) < 1.0 || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
       throw InvalidParameter("joints.control_period",
-                             "must be a whole multiple of update_period (" +
-                                 Number(update_period) + " s): the drivers are sampled "
-                                 "at updates; got a ratio of " + Number(ratio));
+                             "must be a whole multiple of update_period (" + Number(update_period) +
+                                 " s): the drivers are sampled "
+                                 "at updates; got a ratio of " +
+                                 Number(ratio));
     }
     const ServoTrajectory& t = servo->trajectory;
     const std::size_t n = t.times.size();
@@ -70,12 +71,12 @@ void HexapodParams::Validate() const {
       for (std::size_t k = 0; k < n; ++k) {
         const double angle = (*angles[j])[k];
         if (angle < joint.min_angle_deg || angle > joint.max_angle_deg) {
-          throw InvalidParameter(
-              std::string("joints.trajectory.") + names[j],
-              "keyframe " + std::to_string(k + 1) + " orders " + Number(angle) +
-                  " deg, outside the " + types[j] + "'s limits [" + Number(joint.min_angle_deg) +
-                  ", " + Number(joint.max_angle_deg) + "] deg (joints." + types[j] +
-                  ".min_angle_deg/max_angle_deg)");
+          throw InvalidParameter(std::string("joints.trajectory.") + names[j],
+                                 "keyframe " + std::to_string(k + 1) + " orders " + Number(angle) +
+                                     " deg, outside the " + types[j] + "'s limits [" +
+                                     Number(joint.min_angle_deg) + ", " +
+                                     Number(joint.max_angle_deg) + "] deg (joints." + types[j] +
+                                     ".min_angle_deg/max_angle_deg)");
         }
       }
     }

@@ -65,10 +65,11 @@ void ServoActuator::Follow(double rate) {
   saved_current_ = Current(rate);
   // The count whose D/A voltage, with the F/V and current terms, gives V_s.
   const double fv = std::clamp(fv_gain_ * rate, -fv_limit_, fv_limit_);
-  const double da = joint_.error_gain > 0.0 ? (source_voltage_ + joint_.velocity_gain * fv -
-                                               joint_.current_gain * saved_current_) /
-                                                  joint_.error_gain
-                                            : 0.0;
+  const double da =
+      joint_.error_gain > 0.0
+          ? (source_voltage_ + joint_.velocity_gain * fv - joint_.current_gain * saved_current_) /
+                joint_.error_gain
+          : 0.0;
   raw_count_ = da / da_gain_;
   count_ = std::clamp(raw_count_, -counter_limit_, counter_limit_);
 }

@@ -88,9 +88,9 @@ struct ServoJointParams {
   double harmonic_ratio = 161.0;  // motor turns per harmonic-output turn
   double bevel_ratio = 1.0;       // harmonic-output turns per joint turn
   ServoMotorParams motor;
-  double error_gain = 150.0;   // G_e [V/V of D/A output]
-  double velocity_gain = 5.0;  // G_v [V/V of F/V output]
-  double current_gain = 0.5;   // G_i [V/A]
+  double error_gain = 150.0;      // G_e [V/V of D/A output]
+  double velocity_gain = 5.0;     // G_v [V/V of F/V output]
+  double current_gain = 0.5;      // G_i [V/A]
   double min_angle_deg = -180.0;  // trajectory limits
   double max_angle_deg = 180.0;
 
@@ -168,10 +168,10 @@ struct ServoJoints {
   // Limits: the shoulders within +-60 deg (the legs are 60 deg apart), the
   // knees within their physical fold.
   ServoJointParams shoulder{161.0, 1.0, {}, 150.0, 5.0, 0.5, -60.0, 60.0};
-  ServoJointParams knee1{160.0, 3.0, {33.0, 3.5, 0.89, 25.0, 0.48, 1.1, 2.0, 3.0},
-                         150.0, 5.0, 0.5, -90.0, 120.0};
-  ServoJointParams knee2{160.0, 2.0, {33.0, 3.5, 0.89, 25.0, 0.48, 1.1, 2.0, 3.0},
-                         150.0, 5.0, 0.5, -170.0, -10.0};
+  ServoJointParams knee1{160.0, 3.0,  {33.0, 3.5, 0.89, 25.0, 0.48, 1.1, 2.0, 3.0}, 150.0, 5.0, 0.5,
+                         -90.0, 120.0};
+  ServoJointParams knee2{
+      160.0, 2.0, {33.0, 3.5, 0.89, 25.0, 0.48, 1.1, 2.0, 3.0}, 150.0, 5.0, 0.5, -170.0, -10.0};
   double pulses_per_rev = 100.0;     // per motor revolution
   double counter_limit = 6144.0;     // overflow beyond ±this [pulses]
   double da_full_scale = 10.0;       // D/A volts at the counter limit (and its clip) [V]
@@ -215,7 +215,9 @@ struct ServoJoints {
     a.Number("control_period", control_period,
              {.doc = "sampling period of the 18 drivers (the bench model's T_c); a whole "
                      "multiple of model.update_period, at which the legs' forces are updated",
-              .unit = "s", .min = 1e-7, .max = 1.0});
+              .unit = "s",
+              .min = 1e-7,
+              .max = 1.0});
     a.Number("friction_smoothing", friction_smoothing,
              {.doc = "harmonic-output speed below which the Coulomb friction is linear in the "
                      "speed (an inertialess rotor has no state to stick with)",

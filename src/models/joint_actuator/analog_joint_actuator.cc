@@ -96,8 +96,9 @@ bool AnalogJointActuator::OnGuard(int guard, double t, Eigen::VectorXd& x) {
     }
     return true;
   }
-  if (guard == 3) return true;  // the clip's kink: restart there
-  if (open_loop()) return false;
+  // The clip's kink changes no formula: the solver's step through it stays
+  // valid and it goes on (a restart would climb back from order 1).
+  if (guard == 3 || open_loop()) return false;
   return sequencer_.OnGuard(guard - 1, t, Shaft(x));
 }
 

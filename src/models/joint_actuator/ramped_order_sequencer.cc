@@ -73,12 +73,13 @@ void RampedOrderSequencer::Complete(double t) {
 
 bool RampedOrderSequencer::Settle(double t, const ShaftState& shaft, bool entry_ended,
                                   bool completed) {
+  // Only a completion changes the order's course (a new ramp starts); the
+  // end of an entry does not (Ordered is the same function either side).
   bool changed = false;
   while (phase_ != Phase::kDone) {
     if (phase_ == Phase::kEntering) {
       if (!entry_ended && t < entry_end_) break;
       phase_ = Phase::kSettling;
-      changed = true;
     }
     entry_ended = false;
     // A located completion root counts even where rounding leaves the

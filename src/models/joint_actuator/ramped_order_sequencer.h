@@ -34,7 +34,8 @@ class RampedOrderSequencer {
   void Guards(double t, const ShaftState& shaft, double* g) const;
   static void GuardDirections(int* directions);
   // A located root of `guard` at t: advances the command; true if the
-  // ordered ramp changed (the solver must restart).
+  // order's course changed (a move completed and the next ramp starts: the
+  // solver, whose step already passed t, must restart there).
   bool OnGuard(int guard, double t, const ShaftState& shaft);
   // After a fixed step ending at t: the same conditions tested directly.
   bool AfterStep(double t, const ShaftState& shaft);
@@ -50,7 +51,8 @@ class RampedOrderSequencer {
   bool Completed(double t, const ShaftState& shaft) const;
   // Completes the move in progress at t and starts the next.
   void Complete(double t);
-  // Ends entry and completes what is complete at t (several zero moves).
+  // Ends entry and completes what is complete at t (several zero moves);
+  // true if a move completed.
   bool Settle(double t, const ShaftState& shaft, bool entry_ended, bool completed);
 
   CommandPlan plan_;
