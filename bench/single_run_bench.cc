@@ -77,7 +77,8 @@ void BM_Fig65bContinuousCvode(benchmark::State& state) {
   config::LoadOptions options;
   options.sets = {"model.controller=continuous", "model.control_period=0.01",
                   std::string("integrator={type: cvode, rtol: 1.0e-6, atol: 1.0e-9, method: ") +
-                      (state.range(0) == 0 ? "bdf" : "adams") + "}"};
+                      (state.range(0) == 0 ? "bdf" : "adams") +
+                      (state.range(0) == 2 ? ", nonlinear_solver: fixed_point}" : "}")};
   const config::Experiment experiment = config::Experiment::Load(
       std::string(AQUASIM_SOURCE_DIR) + "/experiments/thesis/fig6_5b.yaml", options);
   const config::ExperimentConfig& config = experiment.first();
@@ -93,7 +94,7 @@ void BM_Fig65bContinuousCvode(benchmark::State& state) {
   state.counters["rhs"] =
       benchmark::Counter(static_cast<double>(rhs), benchmark::Counter::kAvgIterations);
 }
-BENCHMARK(BM_Fig65bContinuousCvode)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fig65bContinuousCvode)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // Storing one run (11 signals × 6001 samples) at compression level range(0).
 void BM_WriteRun(benchmark::State& state) {

@@ -6,6 +6,7 @@
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <algorithm>
 #include <cmath>
@@ -36,6 +37,7 @@ struct CvodeIntegrator::Solver {
   N_Vector abstol = nullptr;
   SUNMatrix matrix = nullptr;
   SUNLinearSolver linear = nullptr;
+  SUNNonlinearSolver nonlinear = nullptr;
   void* memory = nullptr;
   ContinuousSystem* system = nullptr;
   Eigen::VectorXd x, xdot;  // copies for the system's Eigen interface
@@ -59,6 +61,7 @@ struct CvodeIntegrator::Solver {
   ~Solver() {
     if (memory != nullptr) CVodeFree(&memory);
     if (linear != nullptr) SUNLinSolFree(linear);
+    if (nonlinear != nullptr) SUNNonlinSolFree(nonlinear);
     if (matrix != nullptr) SUNMatDestroy(matrix);
     if (abstol != nullptr) N_VDestroy(abstol);
     if (y != nullptr) N_VDestroy(y);
@@ -138,9 +141,15 @@ void CvodeIntegrator::Advance(ContinuousSystem& system, double t0, double t1, Ei
                                         : config_.atol;
     }
     Check(CVodeSVtolerances(s.memory, config_.rtol, s.abstol), "CVodeSVtolerances");
-    s.matrix = SUNDenseMatrix(n, n, s.context);
-    s.linear = SUNLinSol_Dense(s.y, s.matrix, s.context);
-    Check(CVodeSetLinearSolver(s.memory, s.linear, s.matrix), "CVodeSetLinearSolver");
+    if (config_.nonlinear_solver == CvodeConfig::NonlinearSolver::kFixedPoint) {
+      s.nonlinear = SUNNonlinSol_FixedPoint(s.y, 0, s.context);
+      if (s.nonlinear == nullptr) throw IntegrationFailure("CVODE: out of memory");
+      Check(CVodeSetNonlinearSolver(s.memory, s.nonlinear), "CVodeSetNonlinearSolver");
+    } else {
+      s.matrix = SUNDenseMatrix(n, n, s.context);
+      s.linear = SUNLinSol_Dense(s.y, s.matrix, s.context);
+      Check(CVodeSetLinearSolver(s.memory, s.linear, s.matrix), "CVodeSetLinearSolver");
+    }
     Check(CVodeSetMaxNumSteps(s.memory, config_.max_steps), "CVodeSetMaxNumSteps");
     if (config_.max_step > 0) Check(CVodeSetMaxStep(s.memory, config_.max_step), "CVodeSetMaxStep");
     if (s.guards > 0) {

@@ -84,6 +84,8 @@ struct CvodeConfig {
       "SUNDIALS CVODE, variable step and order, to the given tolerances";
   enum class Method { kBdf, kAdams };
   Method method = Method::kBdf;
+  enum class NonlinearSolver { kNewton, kFixedPoint };
+  NonlinearSolver nonlinear_solver = NonlinearSolver::kNewton;
   double rtol = 1e-6;
   double atol = 1e-9;
   AbsoluteTolerances atol_by_quantity;
@@ -94,6 +96,11 @@ struct CvodeConfig {
   void Visit(A& a) {
     a.Choice("method", method, {{Method::kBdf, "bdf"}, {Method::kAdams, "adams"}},
              {.doc = "linear multistep family: bdf (stiff problems) or adams (non-stiff)"});
+    a.Choice("nonlinear_solver", nonlinear_solver,
+             {{NonlinearSolver::kNewton, "newton"}, {NonlinearSolver::kFixedPoint, "fixed_point"}},
+             {.doc = "newton: Newton iteration with the dense linear solver (any problem); "
+                     "fixed_point: functional iteration, no Jacobian or linear solves "
+                     "(non-stiff problems, usually with adams)"});
     a.Number("rtol", rtol, {.doc = "relative tolerance", .min = 1e-14, .max = 1.0});
     a.Number("atol", atol,
              {.doc = "absolute tolerance, every state component (SI units of each)",

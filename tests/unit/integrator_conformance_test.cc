@@ -2,7 +2,10 @@
 // test): exponential decay and a harmonic oscillator against their closed
 // forms, each integrator to the accuracy its order or tolerance promises,
 // over many control intervals; and for integrators with root finding, a
-// free fall whose ground contact must be located to 1e-9 s.
+// free fall whose ground contact must be located to 1e-9 s. CVODE runs both
+// ways: restarting at every control tick (systems held over intervals) and
+// stepping through the ticks with dense output (continuous systems), with
+// Newton or fixed-point iteration.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,16 +17,23 @@
 namespace aquasim::integrators {
 namespace {
 
-class Decay final : public ContinuousSystem {
+// Whether the test systems declare themselves continuous through ticks.
+struct Continuity {
+  bool continuous = false;
+};
+
+class Decay final : public ContinuousSystem, public Continuity {
  public:
+  bool HeldOverIntervals() const override { return !continuous; }
   int StateSize() const override { return 1; }
   void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override {
     xdot[0] = -2.0 * x[0];
   }
 };
 
-class Oscillator final : public ContinuousSystem {
+class Oscillator final : public ContinuousSystem, public Continuity {
  public:
+  bool HeldOverIntervals() const override { return !continuous; }
   int StateSize() const override { return 2; }
   void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override {
     xdot[0] = x[1];
@@ -32,8 +42,9 @@ class Oscillator final : public ContinuousSystem {
 };
 
 // A ball falling from h: z up, v; the ground z = 0 is a guard.
-class FallingBall final : public ContinuousSystem {
+class FallingBall final : public ContinuousSystem, public Continuity {
  public:
+  bool HeldOverIntervals() const override { return !continuous; }
   int StateSize() const override { return 2; }
   void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override {
     xdot[0] = landed ? 0.0 : x[1];
@@ -58,6 +69,7 @@ struct EulerFine {
   static std::unique_ptr<Integrator> Make() { return std::make_unique<ExplicitEuler>(1000); }
   static constexpr double kTolerance = 2e-3;  // first order, h = 1e-5 s over 1 s
   static constexpr bool kLocatesRoots = false;
+  static constexpr bool kContinuous = false;
 };
 struct CvodeBdf {
   static std::unique_ptr<Integrator> Make() {
@@ -68,6 +80,7 @@ struct CvodeBdf {
   }
   static constexpr double kTolerance = 1e-7;  // rtol 1e-10, error growth over 100 intervals
   static constexpr bool kLocatesRoots = true;
+  static constexpr bool kContinuous = false;
 };
 struct CvodeAdams {
   static std::unique_ptr<Integrator> Make() {
@@ -79,11 +92,29 @@ struct CvodeAdams {
   }
   static constexpr double kTolerance = 1e-7;
   static constexpr bool kLocatesRoots = true;
+  static constexpr bool kContinuous = false;
+};
+
+// The same solvers stepping through the ticks (continuous systems).
+struct CvodeBdfThroughTicks : CvodeBdf {
+  static constexpr bool kContinuous = true;
+};
+struct CvodeAdamsFixedPointThroughTicks : CvodeAdams {
+  static std::unique_ptr<Integrator> Make() {
+    CvodeConfig c;
+    c.method = CvodeConfig::Method::kAdams;
+    c.nonlinear_solver = CvodeConfig::NonlinearSolver::kFixedPoint;
+    c.rtol = 1e-10;
+    c.atol = 1e-12;
+    return std::make_unique<CvodeIntegrator>(c);
+  }
+  static constexpr bool kContinuous = true;
 };
 
 template <class T>
 class IntegratorConformance : public ::testing::Test {};
-using Integrators = ::testing::Types<EulerFine, CvodeBdf, CvodeAdams>;
+using Integrators = ::testing::Types<EulerFine, CvodeBdf, CvodeAdams, CvodeBdfThroughTicks,
+                                     CvodeAdamsFixedPointThroughTicks>;
 TYPED_TEST_SUITE(IntegratorConformance, Integrators);
 
 // Integrates over 100 control intervals of 10 ms.
@@ -96,6 +127,7 @@ Eigen::VectorXd Integrate(ContinuousSystem& system, Eigen::VectorXd x, Integrato
 
 TYPED_TEST(IntegratorConformance, ExponentialDecay) {
   Decay decay;
+  decay.continuous = TypeParam::kContinuous;
   IntegratorStats stats;
   const Eigen::VectorXd x = Integrate<TypeParam>(decay, Eigen::VectorXd::Ones(1), stats);
   EXPECT_NEAR(x[0] / std::exp(-2.0), 1.0, TypeParam::kTolerance);
@@ -105,6 +137,7 @@ TYPED_TEST(IntegratorConformance, ExponentialDecay) {
 
 TYPED_TEST(IntegratorConformance, HarmonicOscillator) {
   Oscillator oscillator;
+  oscillator.continuous = TypeParam::kContinuous;
   IntegratorStats stats;
   Eigen::VectorXd x0(2);
   x0 << 1.0, 0.0;
@@ -116,6 +149,7 @@ TYPED_TEST(IntegratorConformance, HarmonicOscillator) {
 TYPED_TEST(IntegratorConformance, FreeFallContactIsLocated) {
   if (!TypeParam::kLocatesRoots) GTEST_SKIP() << "fixed-step: guards are the model's own rules";
   FallingBall ball;
+  ball.continuous = TypeParam::kContinuous;
   IntegratorStats stats;
   Eigen::VectorXd x0(2);
   x0 << 0.5, 0.0;
@@ -123,6 +157,11 @@ TYPED_TEST(IntegratorConformance, FreeFallContactIsLocated) {
   EXPECT_NEAR(ball.contact_time, std::sqrt(2 * 0.5 / 9.8), 1e-9);
   EXPECT_EQ(stats.root_events, 1u);
   EXPECT_NEAR(x[0], 0.0, 1e-9);
+  // Through ticks the solver restarts only at the contact (held: at every
+  // one of the 100 ticks).
+  if (TypeParam::kContinuous) {
+    EXPECT_LE(stats.restarts, 2u);
+  }
 }
 
 TEST(CvodeIntegrator, FailureNamesTheFlag) {
