@@ -239,10 +239,15 @@ sim::TickReport Hexapod::ControlTick(double t, const Eigen::VectorXd& x,
     for (int n = 0; n < kLegs; ++n)
       was_pinned[static_cast<std::size_t>(n)] = legs_[static_cast<std::size_t>(n)].pinned;
     if (CatchUpTouchdowns(t, x)) restart_requested_ = true;
+    // In time order: the interval's located events, then this tick's.
+    const auto flush = [&] {
+      events.insert(events.end(), pending_events_.begin(), pending_events_.end());
+      pending_events_.clear();
+    };
+    flush();
     report.failure = UpdateLegOutputs(t, x, events);
     if (!report.failure && CatchUpReleases(t, x, was_pinned)) restart_requested_ = true;
-    events.insert(events.end(), pending_events_.begin(), pending_events_.end());
-    pending_events_.clear();
+    flush();
     if (!report.failure && servo_failure_) report.failure = servo_failure_;
     return report;
   }
