@@ -1,5 +1,8 @@
 // The Aquarobot hexapod with spring-damper joints, dropped onto flat ground
-// (Chapter V, Appendix D; MODEL.md §2), as a hybrid model.
+// (Chapter V, Appendix D; MODEL.md §2), as a hybrid model — or with the
+// thesis's servo joint actuators in its 18 joints (Chapter VII.B, Appendix B;
+// MODEL.md §3: servo_actuator.h), whose free legs hold their ordered angles
+// (joint_orders.h) instead of the default ones.
 //
 // State (18): world position p of the body's centre (z down) [m], attitude
 // R (body→world, row-major, 9), body-frame velocity v [m/s] and rates ω

@@ -1,5 +1,6 @@
 // Parameters of the Aquarobot hexapod with spring-damper joints (Chapter V,
-// Appendix D; MODEL.md §2), in SI. Immutable once validated.
+// Appendix D; MODEL.md §2) or servo joints (servo_params.h, MODEL.md §3),
+// in SI. Immutable once validated.
 //
 // Body: a solid homogeneous cylinder, 500 kg, radius 0.30 m, height 0.50 m:
 //   Ixx = Iyy = m(r²/4 + h²/12), Izz = m r²/2.
