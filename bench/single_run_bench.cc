@@ -68,20 +68,9 @@ BENCHMARK(BM_Fig65bRunWithoutRecording)
     ->Threads(2)
     ->UseRealTime();
 
-// The Figure 6.5b run in the continuous controller form (MODEL.md §1.2)
-// with CVODE BDF at rtol 1e-6 (atol 1e-9), as `aquasim run` does it, every
-// signal every 10 ms; the control period is 10 ms (metrics and samples only:
-// the controller is analog); range(0) = 0: BDF, 1: Adams. Target (issue 5):
-// under 2 ms.
-void BM_Fig65bContinuousCvode(benchmark::State& state) {
-  config::LoadOptions options;
-  options.sets = {"model.controller=continuous", "model.control_period=0.01",
-                  std::string("integrator={type: cvode, rtol: 1.0e-6, atol: 1.0e-9, method: ") +
-                      (state.range(0) == 0 ? "bdf" : "adams") +
-                      (state.range(0) == 2 ? ", nonlinear_solver: fixed_point}" : "}")};
-  const config::Experiment experiment = config::Experiment::Load(
-      std::string(AQUASIM_SOURCE_DIR) + "/experiments/thesis/fig6_5b.yaml", options);
-  const config::ExperimentConfig& config = experiment.first();
+// Runs `config` as `aquasim run` does, per iteration, and reports the
+// solver's steps and right-hand-side evaluations per run.
+void RunCountingSolverWork(benchmark::State& state, const config::ExperimentConfig& config) {
   std::uint64_t steps = 0, rhs = 0;
   for (auto _ : state) {
     const sim::RunResult result = runner::RunExperiment(config);
@@ -93,6 +82,22 @@ void BM_Fig65bContinuousCvode(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kAvgIterations);
   state.counters["rhs"] =
       benchmark::Counter(static_cast<double>(rhs), benchmark::Counter::kAvgIterations);
+}
+
+// The Figure 6.5b run in the continuous controller form (MODEL.md §1.2)
+// with CVODE BDF at rtol 1e-6 (atol 1e-9), as `aquasim run` does it, every
+// signal every 10 ms; the control period is 10 ms (metrics and samples only:
+// the controller is analog); range(0) = 0: BDF, 1: Adams, 2: Adams with
+// fixed-point iteration. Target (issue 5): under 2 ms.
+void BM_Fig65bContinuousCvode(benchmark::State& state) {
+  config::LoadOptions options;
+  options.sets = {"model.controller=continuous", "model.control_period=0.01",
+                  std::string("integrator={type: cvode, rtol: 1.0e-6, atol: 1.0e-9, method: ") +
+                      (state.range(0) == 0 ? "bdf" : "adams") +
+                      (state.range(0) == 2 ? ", nonlinear_solver: fixed_point}" : "}")};
+  const config::Experiment experiment = config::Experiment::Load(
+      std::string(AQUASIM_SOURCE_DIR) + "/experiments/thesis/fig6_5b.yaml", options);
+  RunCountingSolverWork(state, experiment.first());
 }
 BENCHMARK(BM_Fig65bContinuousCvode)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
@@ -173,18 +178,7 @@ void BM_DropTestContinuousCvode(benchmark::State& state) {
                       (state.range(0) == 0 ? "bdf" : "adams") + "}"};
   const config::Experiment experiment = config::Experiment::Load(
       std::string(AQUASIM_SOURCE_DIR) + "/experiments/studies/base/droptest.yaml", options);
-  const config::ExperimentConfig& config = experiment.first();
-  std::uint64_t steps = 0, rhs = 0;
-  for (auto _ : state) {
-    const sim::RunResult result = runner::RunExperiment(config);
-    steps += result.stats.steps;
-    rhs += result.stats.rhs_evaluations;
-    benchmark::DoNotOptimize(result.columns.data());
-  }
-  state.counters["steps"] =
-      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kAvgIterations);
-  state.counters["rhs"] =
-      benchmark::Counter(static_cast<double>(rhs), benchmark::Counter::kAvgIterations);
+  RunCountingSolverWork(state, experiment.first());
 }
 BENCHMARK(BM_DropTestContinuousCvode)
     ->Args({0, 0})

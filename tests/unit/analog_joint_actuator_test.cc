@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "common/errors.h"
+#include "convergence.h"
 #include "integrators/cvode_integrator.h"
 #include "integrators/explicit_euler.h"
 #include "models/joint_actuator/analog_driver.h"
@@ -96,11 +97,7 @@ integrators::CvodeConfig Tolerance(double rtol) {
 }
 
 double WorstDifference(const sim::RunResult& a, const sim::RunResult& b) {
-  double worst = 0.0;
-  for (std::size_t k = 0; k < std::min(a.samples, b.samples); ++k) {
-    worst = std::max(worst, std::abs(a.columns[0][k] - b.columns[0][k]));
-  }
-  return worst;
+  return testing::LargestDifference(a.columns[0], b.columns[0]);
 }
 
 TEST(AnalogJointActuator, CompletionIsLocatedWhereTheTestHoldsWithEquality) {
@@ -151,15 +148,7 @@ TEST(AnalogJointActuator, EulerConvergesToCvodeAtFirstOrder) {
     log_h.push_back(std::log(p.control_period / substeps));
     log_error.push_back(std::log(WorstDifference(r, reference)));
   }
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (int i = 0; i < 4; ++i) {
-    sx += log_h[i];
-    sy += log_error[i];
-    sxx += log_h[i] * log_h[i];
-    sxy += log_h[i] * log_error[i];
-  }
-  const double slope = (4 * sxy - sx * sy) / (4 * sxx - sx * sx);
-  EXPECT_NEAR(slope, 1.0, 0.1);
+  EXPECT_NEAR(testing::FittedSlope(log_h, log_error), 1.0, 0.1);
 }
 
 TEST(AnalogJointActuator, CvodeConvergesAsTolerancesTighten) {

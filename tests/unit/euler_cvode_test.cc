@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "convergence.h"
 #include "integrators/cvode_integrator.h"
 #include "integrators/explicit_euler.h"
 #include "models/joint_actuator/joint_actuator.h"
@@ -41,24 +42,11 @@ TEST(EulerAgainstCvode, OpenLoopRiseConvergesAtFirstOrder) {
   for (const int substeps : {1, 2, 4, 8}) {
     integrators::ExplicitEuler euler(substeps);
     const sim::RunResult r = RunWith(p, command, 0.5, euler);
-    double worst = 0.0;
-    for (std::size_t k = 0; k < r.samples; ++k) {
-      worst = std::max(worst, std::abs(r.columns[0][k] - reference.columns[0][k]));
-    }
     log_h.push_back(std::log(p.control_period / substeps));
-    log_error.push_back(std::log(worst));
+    log_error.push_back(std::log(testing::LargestDifference(r.columns[0], reference.columns[0])));
   }
   // Least-squares slope of log error against log step.
-  const double n = 4;
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (int i = 0; i < 4; ++i) {
-    sx += log_h[i];
-    sy += log_error[i];
-    sxx += log_h[i] * log_h[i];
-    sxy += log_h[i] * log_error[i];
-  }
-  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-  EXPECT_NEAR(slope, 1.0, 0.05);
+  EXPECT_NEAR(testing::FittedSlope(log_h, log_error), 1.0, 0.05);
 }
 
 TEST(EulerAgainstCvode, CvodeConvergesAsTolerancesTighten) {
@@ -74,10 +62,7 @@ TEST(EulerAgainstCvode, CvodeConvergesAsTolerancesTighten) {
     c.atol = rtol * 1e-3;
     integrators::CvodeIntegrator cvode(c);
     const sim::RunResult r = RunWith(p, command, 0.5, cvode);
-    double worst = 0.0;
-    for (std::size_t k = 0; k < r.samples; ++k) {
-      worst = std::max(worst, std::abs(r.columns[0][k] - reference.columns[0][k]));
-    }
+    const double worst = testing::LargestDifference(r.columns[0], reference.columns[0]);
     // The error follows the tolerance, smaller at every tightening. Each of
     // the 500 control intervals restarts the solver (the held V_s changes) and
     // may add about rtol of relative error: the bound is 1000·rtol of the

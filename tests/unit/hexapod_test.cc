@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "convergence.h"
 #include "integrators/cvode_integrator.h"
 #include "integrators/explicit_euler.h"
 #include "models/hexapod/leg_kinematics.h"
@@ -355,21 +356,11 @@ TEST(HexapodContinuousForces, EulerConvergesToCvodeAtFirstOrder) {
     integrators::ExplicitEuler euler(substeps);
     const sim::RunResult r = RunContinuous(p, euler, 3.0);
     ASSERT_EQ(r.status, sim::RunStatus::kOk) << r.message;
-    double worst = 0.0;
-    for (std::size_t k = 0; k < r.samples; ++k) {
-      worst = std::max(worst, std::abs(r.columns[height][k] - reference.columns[height][k]));
-    }
     log_h.push_back(std::log(p.update_period / substeps));
-    log_error.push_back(std::log(worst));
+    log_error.push_back(
+        std::log(testing::LargestDifference(r.columns[height], reference.columns[height])));
   }
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (int i = 0; i < 4; ++i) {
-    sx += log_h[i];
-    sy += log_error[i];
-    sxx += log_h[i] * log_h[i];
-    sxy += log_h[i] * log_error[i];
-  }
-  EXPECT_NEAR((4 * sxy - sx * sy) / (4 * sxx - sx * sx), 1.0, 0.1);
+  EXPECT_NEAR(testing::FittedSlope(log_h, log_error), 1.0, 0.1);
 }
 
 TEST(HexapodContinuousForces, AgreesWithTheHeldListingSchemeAtASmallUpdateStep) {
@@ -505,21 +496,11 @@ TEST(ServoHexapod, EulerConvergesToCvodeAtFirstOrder) {
     integrators::ExplicitEuler euler(substeps);
     const sim::RunResult r = RunServo(p, euler, 0.1);
     ASSERT_EQ(r.status, sim::RunStatus::kOk) << r.message;
-    double worst = 0.0;
-    for (std::size_t k = 0; k < r.samples; ++k) {
-      worst = std::max(worst, std::abs(r.columns[height][k] - reference.columns[height][k]));
-    }
     log_h.push_back(std::log(p.update_period / substeps));
-    log_error.push_back(std::log(worst));
+    log_error.push_back(
+        std::log(testing::LargestDifference(r.columns[height], reference.columns[height])));
   }
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (int i = 0; i < 4; ++i) {
-    sx += log_h[i];
-    sy += log_error[i];
-    sxx += log_h[i] * log_h[i];
-    sxy += log_h[i] * log_error[i];
-  }
-  EXPECT_NEAR((4 * sxy - sx * sy) / (4 * sxx - sx * sx), 1.0, 0.1);
+  EXPECT_NEAR(testing::FittedSlope(log_h, log_error), 1.0, 0.1);
 }
 
 TEST(ServoHexapod, CounterOverflowIsAnEventOrByOptionAFailure) {

@@ -219,7 +219,6 @@ bool Hexapod::FixedStep(double, double h, Eigen::VectorXd& x) const {
 sim::TickReport Hexapod::ControlTick(double t, const Eigen::VectorXd& x,
                                      std::vector<sim::Event>& events) {
   sim::TickReport report;
-  const Matrix3d r = AttitudeOf(x);
   const Vector3d p = x.segment<3>(0);
   if (servo_) {
     const long long update = std::llround(t / params_.update_period);
@@ -258,10 +257,7 @@ sim::TickReport Hexapod::ControlTick(double t, const Eigen::VectorXd& x,
     // update_legs: a free foot follows the body at the default (servo:
     // ordered) angles.
     if (!leg.pinned) {
-      leg.theta = StanceAt(leg, t);
-      leg.torque.setZero();
-      leg.force_world.setZero();
-      leg.foot = p + r * ForwardKinematics(leg.geometry, leg.theta);
+      HoldFree(leg, x, t);
       // new_contact: below the ground, it is pinned where it is, on z = 0.
       if (leg.foot[2] > 0.0) {
         leg.pinned = true;
@@ -392,6 +388,13 @@ void Hexapod::TickServo(const Leg& leg, int joint, double ordered, double theta,
   overflowed_[k] = overflow;
 }
 
+void Hexapod::HoldFree(Leg& leg, const Eigen::VectorXd& x, double t) const {
+  leg.theta = StanceAt(leg, t);
+  leg.torque.setZero();
+  leg.force_world.setZero();
+  leg.foot = FreeFoot(leg, x, t);
+}
+
 Vector3d Hexapod::FreeFoot(const Leg& leg, const Eigen::VectorXd& x, double t) const {
   return x.segment<3>(0) + AttitudeOf(x) * ForwardKinematics(leg.geometry, StanceAt(leg, t));
 }
@@ -464,10 +467,7 @@ bool Hexapod::CatchUpReleases(double t, const Eigen::VectorXd& x,
       continue;
     }
     Release(leg, n, t, leg.force_world[2]);
-    leg.theta = StanceAt(leg, t);
-    leg.torque.setZero();
-    leg.force_world.setZero();
-    leg.foot = FreeFoot(leg, x, t);
+    HoldFree(leg, x, t);
     changed = true;
   }
   return changed;
@@ -491,10 +491,7 @@ std::optional<std::string> Hexapod::UpdateLegOutputs(double t, const Eigen::Vect
   for (int n = 0; n < kLegs; ++n) {
     Leg& leg = legs_[static_cast<std::size_t>(n)];
     if (!leg.pinned) {
-      leg.theta = StanceAt(leg, t);
-      leg.torque.setZero();
-      leg.force_world.setZero();
-      leg.foot = FreeFoot(leg, x, t);
+      HoldFree(leg, x, t);
       if (servo_) TickFreeServos(leg, t);
       continue;
     }

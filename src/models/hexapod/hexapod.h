@@ -143,6 +143,9 @@ class Hexapod final : public sim::HybridModel {
   Eigen::Vector3d StanceAt(const Leg& leg, double t) const;
   Eigen::Vector3d Acceleration(const Eigen::VectorXd& x, const Eigen::Vector3d& force,
                                const Eigen::Vector3d& moment, Eigen::Vector3d& angular) const;
+  // A free leg's outputs at time t: its held angles, no torque or force,
+  // the foot where those angles put it.
+  void HoldFree(Leg& leg, const Eigen::VectorXd& x, double t) const;
   // A free leg's foot at its held angles at time t, in world coordinates.
   Eigen::Vector3d FreeFoot(const Leg& leg, const Eigen::VectorXd& x, double t) const;
   // Continuous forces: pins a free leg (touchdown) or frees a pinned one

@@ -48,17 +48,7 @@ void ServoActuator::Follow(double rate) {
   const double friction = viscous_ * speed + coulomb_ * std::clamp(speed / smoothing_, -1.0, 1.0);
   const double current = friction / torque_constant_;
   const double applied = current * joint_.motor.armature_resistance + back_emf_ * speed;
-  // V_s with V_a(V_s) = applied: eq 4.27 is increasing with slope in
-  // [1 − V_bd·ln2/V_half, 1]; Newton from the large-voltage inverse.
-  double source = applied == 0.0 ? 0.0 : applied + std::copysign(brush_.brush_drop_max, applied);
-  for (int i = 0; i < 50 && applied != 0.0; ++i) {
-    const double residual = joint_actuator::AppliedVoltage(brush_, source) - applied;
-    const double slope = 1.0 - brush_.brush_drop_max * std::log(2.0) /
-                                   brush_.brush_drop_half_voltage *
-                                   std::exp2(-std::abs(source) / brush_.brush_drop_half_voltage);
-    source -= residual / slope;
-    if (std::abs(residual) < 1e-12) break;
-  }
+  const double source = joint_actuator::SourceVoltageFor(brush_, applied);
   clipped_ = std::abs(source) > voltage_limit_;
   source_voltage_ = std::clamp(source, -voltage_limit_, voltage_limit_);
   applied_voltage_ = joint_actuator::AppliedVoltage(brush_, source_voltage_);

@@ -28,23 +28,6 @@ struct AnalogDrive {
   double current;          // I_a [A]
 };
 
-// V_a and its derivative dV_a/dV_s at V_s, from one exponential.
-struct AppliedVoltageAndSlope {
-  double value;  // V_a [V]
-  double slope;  // dV_a/dV_s [1]
-};
-inline AppliedVoltageAndSlope AppliedVoltageWithSlope(const MotorParams& motor,
-                                                      double source_voltage) {
-  const double magnitude = std::abs(source_voltage);
-  const double decay = std::exp2(-magnitude / motor.brush_drop_half_voltage);
-  const double value =
-      source_voltage == 0.0
-          ? 0.0
-          : std::copysign(magnitude - motor.brush_drop_max * (1.0 - decay), source_voltage);
-  return {value,
-          1.0 - motor.brush_drop_max * std::numbers::ln2 / motor.brush_drop_half_voltage * decay};
-}
-
 // Positive while the driver is inside its clip, negative while clipped,
 // zero where it enters or leaves it: the smaller residual of V − h(V) at
 // ±V_max, signed (V_a(±V_max) = ±clip_applied).

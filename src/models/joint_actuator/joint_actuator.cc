@@ -11,7 +11,7 @@
 namespace aquasim::joint_actuator {
 
 JointActuator::JointActuator(const JointActuatorParams& params, const JointCommand& command)
-    : JointActuatorBase(params, command), sequencer_(command, params.control_period) {}
+    : JointActuatorBase(params, command), sequencer_(plan_, params.control_period) {}
 
 double JointActuator::Current(double motor_speed) const {
   return ArmatureCurrent(conductance_, params_.motor, applied_voltage_, motor_speed);

@@ -64,25 +64,17 @@ CommandPlan PlanOf(const JointCommand& command) {
   return plan;
 }
 
-JointCommandSequencer::JointCommandSequencer(const JointCommand& command, double control_period)
-    : control_period_(control_period) {
-  const CommandPlan plan = PlanOf(command);
-  kind_ = plan.kind;
-  moves_ = plan.moves;
-  settings_ = plan.settings;
-  speed_order_ = plan.speed_order;
-  speed_tolerance_ = plan.speed_tolerance;
-  speed_timeout_ = plan.speed_timeout;
-  open_loop_voltage_ = plan.open_loop_voltage;
-  if (kind_ == Kind::kMoves) StartMove(0, 0.0);
+JointCommandSequencer::JointCommandSequencer(const CommandPlan& plan, double control_period)
+    : plan_(plan), control_period_(control_period) {
+  if (plan_.kind == Kind::kMoves) StartMove(0, 0.0);
 }
 
 void JointCommandSequencer::StartMove(std::size_t index, double t) {
   move_ = index;
   phase_ = Phase::kEntering;
   move_start_ = t;
-  const double delta = moves_[index];
-  const double step = units::RevToRad(settings_.order_step_rev);
+  const double delta = plan_.moves[index];
+  const double step = units::RevToRad(plan_.settings.order_step_rev);
   // Whole pieces, robust to the rounding of |Δ|/step near an integer.
   pieces_left_ = static_cast<long long>(std::floor(std::abs(delta) / step + 1e-9));
   const double rest = std::max(0.0, std::abs(delta) - pieces_left_ * step);
@@ -93,7 +85,7 @@ void JointCommandSequencer::StartMove(std::size_t index, double t) {
 sim::TickReport JointCommandSequencer::Tick(double t, const ShaftState& shaft,
                                             PulseCounter& counter,
                                             std::vector<sim::Event>& events) {
-  switch (kind_) {
+  switch (plan_.kind) {
     case Kind::kMoves:
       return TickMoves(t, shaft, counter, events);
     case Kind::kSpeed:
@@ -124,10 +116,10 @@ sim::TickReport JointCommandSequencer::TickMoves(double t, const ShaftState& sha
     }
     // Settling: the completion test of the listing's second do* loop.
     const double count = counter.Count(shaft.joint_position);
-    if (std::abs(count) < settings_.completion_error &&
-        std::abs(shaft.motor_speed) < settings_.completion_motor_speed) {
+    if (std::abs(count) < plan_.settings.completion_error &&
+        std::abs(shaft.motor_speed) < plan_.settings.completion_motor_speed) {
       events.push_back({t, "move_complete", static_cast<int>(move_), t - move_start_});
-      if (move_ + 1 == moves_.size()) {
+      if (move_ + 1 == plan_.moves.size()) {
         phase_ = Phase::kDone;
         events.push_back({t, "command_complete", -1, t});
         continue;
@@ -137,8 +129,8 @@ sim::TickReport JointCommandSequencer::TickMoves(double t, const ShaftState& sha
     }
     break;
   }
-  if (t - move_start_ > settings_.move_timeout) {
-    report.failure = MoveTimeoutMessage(move_, moves_, settings_.move_timeout,
+  if (t - move_start_ > plan_.settings.move_timeout) {
+    report.failure = MoveTimeoutMessage(move_, plan_.moves, plan_.settings.move_timeout,
                                         counter.Count(shaft.joint_position), shaft.motor_speed);
   }
   return report;
@@ -149,24 +141,24 @@ sim::TickReport JointCommandSequencer::TickSpeed(double t, const ShaftState& sha
                                                  std::vector<sim::Event>& events) {
   sim::TickReport report;
   last_joint_speed_ = shaft.joint_speed;
-  if (!speed_reached_ && std::abs(speed_order_ - shaft.joint_speed) < speed_tolerance_) {
+  if (!speed_reached_ && std::abs(plan_.speed_order - shaft.joint_speed) < plan_.speed_tolerance) {
     speed_reached_ = true;
     events.push_back({t, "speed_reached", -1, shaft.joint_speed});
   }
-  counter.Enter(speed_order_ * control_period_);
+  counter.Enter(plan_.speed_order * control_period_);
   report.complete = speed_reached_;
-  if (!speed_reached_ && t > speed_timeout_) {
-    report.failure = SpeedTimeoutMessage(speed_order_, speed_timeout_, shaft.joint_speed);
+  if (!speed_reached_ && t > plan_.speed_timeout) {
+    report.failure = SpeedTimeoutMessage(plan_.speed_order, plan_.speed_timeout, shaft.joint_speed);
   }
   return report;
 }
 
 std::string JointCommandSequencer::Progress() const {
-  switch (kind_) {
+  switch (plan_.kind) {
     case Kind::kMoves:
-      return SequenceProgress(move_, moves_.size(), phase_ == Phase::kDone);
+      return SequenceProgress(move_, plan_.moves.size(), phase_ == Phase::kDone);
     case Kind::kSpeed:
-      return SpeedProgress(speed_reached_, speed_order_, last_joint_speed_);
+      return SpeedProgress(speed_reached_, plan_.speed_order, last_joint_speed_);
     case Kind::kOpenLoop:
       break;
   }

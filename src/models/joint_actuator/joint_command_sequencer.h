@@ -49,15 +49,17 @@ std::string SpeedProgress(bool reached, double ordered_speed, double joint_speed
 
 class JointCommandSequencer {
  public:
-  JointCommandSequencer(const JointCommand& command, double control_period);
+  JointCommandSequencer(const CommandPlan& plan, double control_period);
+  JointCommandSequencer(const JointCommand& command, double control_period)
+      : JointCommandSequencer(PlanOf(command), control_period) {}
 
   sim::TickReport Tick(double t, const ShaftState& shaft, PulseCounter& counter,
                        std::vector<sim::Event>& events);
 
-  bool open_loop() const { return kind_ == Kind::kOpenLoop; }
-  double open_loop_voltage() const { return open_loop_voltage_; }
+  bool open_loop() const { return plan_.kind == Kind::kOpenLoop; }
+  double open_loop_voltage() const { return plan_.open_loop_voltage; }
   // The moves in joint rad (empty unless a move command).
-  const std::vector<double>& moves() const { return moves_; }
+  const std::vector<double>& moves() const { return plan_.moves; }
   std::string Progress() const;
 
  private:
@@ -70,11 +72,9 @@ class JointCommandSequencer {
   sim::TickReport TickSpeed(double t, const ShaftState& shaft, PulseCounter& counter,
                             std::vector<sim::Event>& events);
 
-  Kind kind_;
+  CommandPlan plan_;
   double control_period_;
   // Moves.
-  std::vector<double> moves_;  // [joint rad]
-  MoveSettings settings_;
   std::size_t move_ = 0;
   Phase phase_ = Phase::kEntering;
   long long pieces_left_ = 0;
@@ -82,13 +82,8 @@ class JointCommandSequencer {
   double remainder_ = 0.0;  // signed last piece [rad]
   double move_start_ = 0.0;
   // Speed.
-  double speed_order_ = 0.0;  // [joint rad/s]
-  double speed_tolerance_ = 0.0;
-  double speed_timeout_ = 0.0;
   bool speed_reached_ = false;
   double last_joint_speed_ = 0.0;
-  // Open loop.
-  double open_loop_voltage_ = 0.0;
 };
 
 }  // namespace aquasim::joint_actuator

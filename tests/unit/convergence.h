@@ -1,0 +1,34 @@
+// Helpers of the convergence tests: the largest difference between two
+// recorded signals, and the least-squares slope of log error against log
+// step (the observed order of an integrator).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace aquasim::testing {
+
+// max_k |a[k] − b[k]| over the shorter of the two.
+inline double LargestDifference(const std::vector<double>& a, const std::vector<double>& b) {
+  double worst = 0.0;
+  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
+    worst = std::max(worst, std::abs(a[k] - b[k]));
+  }
+  return worst;
+}
+
+// Least-squares slope of y against x.
+inline double FittedSlope(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = static_cast<double>(x.size());
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sx += x[i];
+    sy += y[i];
+    sxx += x[i] * x[i];
+    sxy += x[i] * y[i];
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+}  // namespace aquasim::testing
