@@ -13,6 +13,7 @@ add_library(aquasim_core STATIC
   config/yaml_reader.cc
   config/yaml_writer.cc
   integrators/cvode_integrator.cc
+  integrators/small_vector_ops.cc
   integrators/explicit_euler.cc
   io/chunk_encoder.cc
   io/results_file.cc

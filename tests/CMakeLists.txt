@@ -19,6 +19,7 @@ add_executable(aquasim_unit_tests
   unit/metrics_test.cc
   unit/shard_test.cc
   unit/simulator_test.cc
+  unit/small_vector_ops_test.cc
   unit/sweep_runner_test.cc
   unit/sweep_test.cc
   unit/yaml_reader_test.cc
