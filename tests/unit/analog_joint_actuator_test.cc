@@ -62,6 +62,30 @@ TEST(AnalogDriver, SolvesTheCurrentLoopExactly) {
   }
 }
 
+TEST(AnalogDriver, WarmStartsFindTheSameRoot) {
+  // From any start inside the clip (and from outside, which is ignored) the
+  // same solution to rounding as the cold start; the warm start is updated.
+  JointActuatorParams p;
+  const double clip = AppliedVoltage(p.motor, p.driver.voltage_limit);
+  for (const double gain : {0.3, 0.5, 0.9}) {
+    p.driver.current_gain = gain;
+    for (double u = -90.0; u <= 90.0; u += 1.3) {
+      const AnalogDrive cold = SolveAnalogDriver(p.driver, p.motor, 1.0, clip, u, 20.0);
+      for (double start = -80.0; start <= 80.0; start += 2.9) {
+        double warm_start = start;
+        const AnalogDrive warm =
+            SolveAnalogDriver(p.driver, p.motor, 1.0, clip, u, 20.0, &warm_start);
+        EXPECT_NEAR(warm.source_voltage, cold.source_voltage, 1e-12)
+            << "u " << u << " start " << start << " G_i " << gain;
+        EXPECT_NEAR(warm.current, cold.current, 1e-12) << "u " << u << " start " << start;
+        if (std::abs(cold.source_voltage) < p.driver.voltage_limit) {
+          EXPECT_EQ(warm_start, warm.source_voltage);
+        }
+      }
+    }
+  }
+}
+
 TEST(AnalogDriver, ClipMarginChangesSignWhereTheDriverClips) {
   JointActuatorParams p;
   const double clip = AppliedVoltage(p.motor, p.driver.voltage_limit);

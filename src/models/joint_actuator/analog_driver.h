@@ -9,7 +9,11 @@
 // G_i < R_a the equation V = h(V) has exactly one root V*, found by Newton's
 // method on V − h(V) (slope ≥ 1 − G_i/R_a > 0); and because the clip is
 // monotone, V_s = clip(V*) solves the clipped equation (if V* > V_max then
-// h(V_max) > V_max, so clip(h(V_max)) = V_max).
+// h(V_max) > V_max, so clip(h(V_max)) = V_max). Newton may start from a
+// previous solution (a warm start): the evaluations along a trajectory are
+// close to each other, and that halves the iterations (Figure 6.5b: 1.9
+// instead of 3.6 per solve, 10 % of a CVODE run); the root is the same to
+// rounding from any start.
 #pragma once
 
 #include <algorithm>
@@ -42,10 +46,12 @@ inline double ClipMargin(const DriverParams& driver, const MotorParams& motor, d
 
 // The driver's output for the loop input u [V] at motor speed ω_m [rad/s];
 // `conductance` is 1/R_a, `clip_applied` = V_a(V_max). Requires G_i < R_a
-// (checked by the parameters).
+// (checked by the parameters). `warm_start`, if given: in, a source voltage
+// to start Newton from (used if inside the clip); out, this solution's V_s
+// when Newton ran.
 inline AnalogDrive SolveAnalogDriver(const DriverParams& driver, const MotorParams& motor,
                                      double conductance, double clip_applied, double u,
-                                     double motor_speed) {
+                                     double motor_speed, double* warm_start = nullptr) {
   const double back_emf = motor.back_emf_constant * motor_speed;
   const double loop_gain = driver.current_gain * conductance;  // G_i/R_a < 1
   const double limit = driver.voltage_limit;
@@ -71,6 +77,7 @@ inline AnalogDrive SolveAnalogDriver(const DriverParams& driver, const MotorPara
     v = (u - loop_gain * (std::copysign(motor.brush_drop_max, linear) + back_emf)) /
         (1.0 - loop_gain);
   }
+  if (warm_start != nullptr && std::abs(*warm_start) < limit) v = *warm_start;
   v = std::clamp(v, -limit, limit);
   AppliedVoltageAndSlope va = AppliedVoltageWithSlope(motor, v);
   for (int iteration = 0; iteration < 60; ++iteration) {
@@ -85,6 +92,7 @@ inline AnalogDrive SolveAnalogDriver(const DriverParams& driver, const MotorPara
     }
     va = AppliedVoltageWithSlope(motor, v);
   }
+  if (warm_start != nullptr) *warm_start = v;
   return result(v, va.value);
 }
 

@@ -28,7 +28,7 @@ AnalogDrive AnalogJointActuator::Drive(double t, const Eigen::VectorXd& x) const
     return {source, source, applied, ArmatureCurrent(conductance_, params_.motor, applied, speed)};
   }
   return SolveAnalogDriver(params_.driver, params_.motor, conductance_, clip_applied_voltage_,
-                           LoopInput(t, x), speed);
+                           LoopInput(t, x), speed, &last_source_voltage_);
 }
 
 void AnalogJointActuator::Derivatives(double t, const Eigen::VectorXd& x,

@@ -54,6 +54,10 @@ class AnalogJointActuator final : public JointActuatorBase {
   // Mode: direction of motion (+1, −1) or 0 at rest (stick).
   int direction_ = 0;
   double clip_applied_voltage_;  // V_a(V_max) [V]
+  // The driver's last solved V_s [V]: where its next solve starts (the
+  // solver's memory, not the model's state: results are the same to
+  // rounding without it).
+  mutable double last_source_voltage_ = 0.0;
 };
 
 }  // namespace aquasim::joint_actuator
