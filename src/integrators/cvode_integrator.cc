@@ -72,10 +72,10 @@ struct CvodeIntegrator::Solver {
 
   static int Rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
     auto* solver = static_cast<Solver*>(data);
-    const double* in = N_VGetArrayPointer(y);
+    const double* in = NV_DATA_S(y);
     for (int i = 0; i < solver->size; ++i) solver->x[i] = in[i];
     solver->system->Derivatives(t, solver->x, solver->xdot);
-    double* out = N_VGetArrayPointer(ydot);
+    double* out = NV_DATA_S(ydot);
     for (int i = 0; i < solver->size; ++i) {
       if (!std::isfinite(solver->xdot[i])) return 1;  // recoverable: CVODE retries smaller
       out[i] = solver->xdot[i];
@@ -85,7 +85,7 @@ struct CvodeIntegrator::Solver {
 
   static int Roots(sunrealtype t, N_Vector y, sunrealtype* g, void* data) {
     auto* solver = static_cast<Solver*>(data);
-    const double* in = N_VGetArrayPointer(y);
+    const double* in = NV_DATA_S(y);
     for (int i = 0; i < solver->size; ++i) solver->x[i] = in[i];
     solver->system->Guards(t, solver->x, g);
     return 0;
@@ -135,13 +135,13 @@ void CvodeIntegrator::Advance(ContinuousSystem& system, double t0, double t1, Ei
     if (s.y == nullptr || s.abstol == nullptr || s.memory == nullptr) {
       throw IntegrationFailure("CVODE: out of memory");
     }
-    std::copy(x.data(), x.data() + n, N_VGetArrayPointer(s.y));
+    std::copy(x.data(), x.data() + n, NV_DATA_S(s.y));
     Check(CVodeInit(s.memory, &Solver::Rhs, t0, s.y), "CVodeInit");
     Check(CVodeSetErrHandlerFn(s.memory, &SilentErrors, nullptr), "CVodeSetErrHandlerFn");
     Check(CVodeSetUserData(s.memory, &s), "CVodeSetUserData");
     // Absolute tolerances per component, by the quantity each is.
     const std::vector<StateQuantity> quantities = system.StateQuantities();
-    double* abstol = N_VGetArrayPointer(s.abstol);
+    double* abstol = NV_DATA_S(s.abstol);
     for (int i = 0; i < n; ++i) {
       const auto k = static_cast<std::size_t>(i);
       abstol[i] = k < quantities.size() ? config_.atol_by_quantity.For(quantities[k], config_.atol)
@@ -196,7 +196,7 @@ void CvodeIntegrator::Advance(ContinuousSystem& system, double t0, double t1, Ei
   // A fresh start from x at t: the right-hand side jumped there.
   const auto restart = [&](double t) {
     collect();
-    std::copy(x.data(), x.data() + n, N_VGetArrayPointer(s.y));
+    std::copy(x.data(), x.data() + n, NV_DATA_S(s.y));
     Check(CVodeReInit(s.memory, t, s.y), "CVodeReInit");
     s.counted = IntegratorStats{};
     if (held) Check(CVodeSetStopTime(s.memory, t1), "CVodeSetStopTime");
@@ -231,7 +231,7 @@ void CvodeIntegrator::Advance(ContinuousSystem& system, double t0, double t1, Ei
     while (t < t1) {
       const int flag = CVode(s.memory, t1, s.y, &t, CV_NORMAL);
       if (flag < 0) fail(flag, t);
-      const double* y = N_VGetArrayPointer(s.y);
+      const double* y = NV_DATA_S(s.y);
       std::copy(y, y + n, x.data());
       if (flag == CV_ROOT_RETURN && on_roots(t)) restart(t);
     }
@@ -264,10 +264,10 @@ void CvodeIntegrator::Advance(ContinuousSystem& system, double t0, double t1, Ei
     }
     if (s.root_pending || s.reached >= t1) {
       if (s.reached == t1 && !s.root_pending) {
-        std::copy(N_VGetArrayPointer(s.y), N_VGetArrayPointer(s.y) + n, x.data());
+        std::copy(NV_DATA_S(s.y), NV_DATA_S(s.y) + n, x.data());
       } else {
         Check(CVodeGetDky(s.memory, t1, 0, s.y), "CVodeGetDky");
-        std::copy(N_VGetArrayPointer(s.y), N_VGetArrayPointer(s.y) + n, x.data());
+        std::copy(NV_DATA_S(s.y), NV_DATA_S(s.y) + n, x.data());
       }
       break;
     }
@@ -279,7 +279,7 @@ void CvodeIntegrator::Advance(ContinuousSystem& system, double t0, double t1, Ei
       s.root_pending = true;
       s.root_time = t;
       s.root_state.resize(n);
-      std::copy(N_VGetArrayPointer(s.y), N_VGetArrayPointer(s.y) + n, s.root_state.data());
+      std::copy(NV_DATA_S(s.y), NV_DATA_S(s.y) + n, s.root_state.data());
       double current = t;
       CVodeGetCurrentTime(s.memory, &current);
       s.reached = current;

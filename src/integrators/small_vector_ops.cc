@@ -1,6 +1,8 @@
 // Vector kernels for small serial vectors (see small_vector_ops.h). Each
-// follows the definition of its operation in the SUNDIALS N_Vector API
-// (z may be one of the inputs: every kernel is elementwise).
+// computes its operation of the SUNDIALS N_Vector API with the serial
+// vector's rounding (the same operations in the same order, so CVODE's
+// results do not change by a bit); z may be one of the inputs (every
+// kernel is elementwise).
 #include "integrators/small_vector_ops.h"
 
 #include <nvector/nvector_serial.h>
@@ -10,13 +12,20 @@
 namespace aquasim::integrators {
 namespace {
 
-// z = a·x + b·y
+// z = a·x + b·y, rounded as the serial vector rounds it: a·(x ± y) where
+// b = ±a (its other special cases round the same as the general form).
 void LinearSum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
   const sunindextype n = NV_LENGTH_S(x);
   const sunrealtype* xd = NV_DATA_S(x);
   const sunrealtype* yd = NV_DATA_S(y);
   sunrealtype* zd = NV_DATA_S(z);
-  for (sunindextype i = 0; i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
+  if (a == b) {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] + yd[i]);
+  } else if (a == -b) {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] - yd[i]);
+  } else {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
+  }
 }
 
 // z = c·x
@@ -40,8 +49,12 @@ sunrealtype WrmsNorm(N_Vector x, N_Vector w) {
   return std::sqrt(sum / static_cast<sunrealtype>(n));
 }
 
-// z = Σ_k c_k·X_k
+// z = Σ_k c_k·X_k, summed in k's order (two terms: as the linear sum).
 int LinearCombination(int nvec, sunrealtype* c, N_Vector* X, N_Vector z) {
+  if (nvec == 2) {
+    LinearSum(c[0], X[0], c[1], X[1], z);
+    return 0;
+  }
   const sunindextype n = NV_LENGTH_S(z);
   sunrealtype* zd = NV_DATA_S(z);
   for (sunindextype i = 0; i < n; ++i) {

@@ -4,7 +4,8 @@
 // for long vectors: each call tests for special coefficients and goes
 // through a second function layer, which for two components costs several
 // times the arithmetic; CVODE calls them some 40 times a step. These do
-// the same operations in one loop each. The vector's data layout stays the
+// the same operations in one loop each, rounded as the serial kernels round
+// them (bit-identical results). The vector's data layout stays the
 // serial one; clones copy the table (N_VCloneEmpty_Serial), so every work
 // vector CVODE makes from this one uses them too.
 #pragma once

@@ -1,8 +1,7 @@
 // The small-vector kernels (integrators/small_vector_ops.h) against the
 // SUNDIALS serial vector's own kernels, on lengths 1, 2, 3, 18 and 100 and
-// with the output aliasing an input, as CVODE calls them. Tolerance: a few
-// ulps of the operands' size (the kernels may sum in another order, so
-// results agree to rounding, not bit for bit).
+// with the output aliasing an input, as CVODE calls them: bit for bit (the
+// kernels round as the serial ones, so CVODE's results do not change).
 #include "integrators/small_vector_ops.h"
 
 #include <gtest/gtest.h>
@@ -45,7 +44,7 @@ class SmallVectorOps : public ::testing::TestWithParam<int> {
   }
   void ExpectEqual(N_Vector reference, N_Vector small) {
     for (int i = 0; i < n_; ++i) {
-      EXPECT_NEAR(NV_Ith_S(small, i), NV_Ith_S(reference, i), 1e-13) << "component " << i;
+      EXPECT_EQ(NV_Ith_S(small, i), NV_Ith_S(reference, i)) << "component " << i;
     }
   }
 
@@ -56,7 +55,15 @@ class SmallVectorOps : public ::testing::TestWithParam<int> {
 };
 
 TEST_P(SmallVectorOps, LinearSumIncludingInPlace) {
-  for (const auto& [a, b] : {std::pair{1.0, 1.0}, {1.0, -1.0}, {-0.5, 2.0}, {0.0, 3.0}}) {
+  for (const auto& [a, b] : {std::pair{1.0, 1.0},
+                             {1.0, -1.0},
+                             {-1.0, 1.0},
+                             {-0.5, 2.0},
+                             {0.0, 3.0},
+                             {0.3, 0.3},
+                             {0.3, -0.3},
+                             {1.0, 0.7},
+                             {-1.0, 0.7}}) {
     auto [rx, sx] = Pair();
     auto [ry, sy] = Pair();
     auto [rz, sz] = Pair();
@@ -66,6 +73,9 @@ TEST_P(SmallVectorOps, LinearSumIncludingInPlace) {
     N_VLinearSum(a, rx, b, ry, ry);  // z = y
     N_VLinearSum(a, sx, b, sy, sy);
     ExpectEqual(ry, sy);
+    N_VLinearSum(a, rx, b, ry, rx);  // z = x
+    N_VLinearSum(a, sx, b, sy, sx);
+    ExpectEqual(rx, sx);
   }
 }
 
@@ -75,7 +85,7 @@ TEST_P(SmallVectorOps, ScaleAndWrmsNorm) {
   N_VScale(-1.7, rx, rx);
   N_VScale(-1.7, sx, sx);
   ExpectEqual(rx, sx);
-  EXPECT_NEAR(N_VWrmsNorm(sx, sw), N_VWrmsNorm(rx, rw), 1e-13 * N_VWrmsNorm(rx, rw));
+  EXPECT_EQ(N_VWrmsNorm(sx, sw), N_VWrmsNorm(rx, rw));
 }
 
 TEST_P(SmallVectorOps, LinearCombinationIncludingIntoTheFirst) {
@@ -86,13 +96,18 @@ TEST_P(SmallVectorOps, LinearCombinationIncludingIntoTheFirst) {
       auto [r, s] = Pair();
       rs.push_back(r);
       ss.push_back(s);
-      c.push_back(0.5 + 0.25 * k);
+      c.push_back(k == 0 ? 1.0 : 0.5 + 0.25 * k);
     }
     auto [rz, sz] = Pair();
     ASSERT_EQ(N_VLinearCombination(count, c.data(), rs.data(), rz), 0);
     ASSERT_EQ(N_VLinearCombination(count, c.data(), ss.data(), sz), 0);
     ExpectEqual(rz, sz);
-    // z = X[0], as CVODE's Nordsieck updates do.
+    // z = X[0], as CVODE's Nordsieck updates do, with c_0 = 1 and not.
+    ASSERT_EQ(N_VLinearCombination(count, c.data(), rs.data(), rs[0]), 0);
+    ASSERT_EQ(N_VLinearCombination(count, c.data(), ss.data(), ss[0]), 0);
+    ExpectEqual(rs[0], ss[0]);
+    c[0] = 0.7;
+    c.back() = c[0];  // two terms: b = a
     ASSERT_EQ(N_VLinearCombination(count, c.data(), rs.data(), rs[0]), 0);
     ASSERT_EQ(N_VLinearCombination(count, c.data(), ss.data(), ss[0]), 0);
     ExpectEqual(rs[0], ss[0]);
@@ -100,26 +115,27 @@ TEST_P(SmallVectorOps, LinearCombinationIncludingIntoTheFirst) {
 }
 
 TEST_P(SmallVectorOps, ScaleAddMultiIncludingInPlace) {
-  const int count = 4;
-  auto [rx, sx] = Pair();
-  std::vector<N_Vector> ry, sy, rz, sz;
-  std::vector<double> a;
-  for (int k = 0; k < count; ++k) {
-    auto [r, s] = Pair();
-    ry.push_back(r);
-    sy.push_back(s);
-    auto [r2, s2] = Pair();
-    rz.push_back(r2);
-    sz.push_back(s2);
-    a.push_back(1.0 - 0.3 * k);
+  for (const int count : {1, 4}) {
+    auto [rx, sx] = Pair();
+    std::vector<N_Vector> ry, sy, rz, sz;
+    std::vector<double> a;
+    for (int k = 0; k < count; ++k) {
+      auto [r, s] = Pair();
+      ry.push_back(r);
+      sy.push_back(s);
+      auto [r2, s2] = Pair();
+      rz.push_back(r2);
+      sz.push_back(s2);
+      a.push_back(k == 0 ? -1.0 : 1.0 - 0.3 * k);
+    }
+    ASSERT_EQ(N_VScaleAddMulti(count, a.data(), rx, ry.data(), rz.data()), 0);
+    ASSERT_EQ(N_VScaleAddMulti(count, a.data(), sx, sy.data(), sz.data()), 0);
+    for (int k = 0; k < count; ++k) ExpectEqual(rz[k], sz[k]);
+    // Z = Y, as CVODE's step completion does.
+    ASSERT_EQ(N_VScaleAddMulti(count, a.data(), rx, ry.data(), ry.data()), 0);
+    ASSERT_EQ(N_VScaleAddMulti(count, a.data(), sx, sy.data(), sy.data()), 0);
+    for (int k = 0; k < count; ++k) ExpectEqual(ry[k], sy[k]);
   }
-  ASSERT_EQ(N_VScaleAddMulti(count, a.data(), rx, ry.data(), rz.data()), 0);
-  ASSERT_EQ(N_VScaleAddMulti(count, a.data(), sx, sy.data(), sz.data()), 0);
-  for (int k = 0; k < count; ++k) ExpectEqual(rz[k], sz[k]);
-  // Z = Y, as CVODE's step completion does.
-  ASSERT_EQ(N_VScaleAddMulti(count, a.data(), rx, ry.data(), ry.data()), 0);
-  ASSERT_EQ(N_VScaleAddMulti(count, a.data(), sx, sy.data(), sy.data()), 0);
-  for (int k = 0; k < count; ++k) ExpectEqual(ry[k], sy[k]);
 }
 
 TEST_P(SmallVectorOps, ClonesCarryTheKernels) {
