@@ -1,7 +1,8 @@
 // The hexapod against independent truths: IK∘FK identity, the Jacobian
 // against finite differences, force balance at rest, symmetry of a level
 // drop, free-fall touchdown time, energy with and without damping, the
-// ω × r ablation's limit cycle, and clean failures.
+// ω × r ablation's limit cycle, clean failures, and tumbling in the air
+// (a rotation at constant rate, torque-free invariants).
 #include "models/hexapod/hexapod.h"
 
 #include <gtest/gtest.h>
@@ -361,6 +362,127 @@ TEST(HexapodContinuousForces, EulerConvergesToCvodeAtFirstOrder) {
         std::log(testing::LargestDifference(r.columns[height], reference.columns[height])));
   }
   EXPECT_NEAR(testing::FittedSlope(log_h, log_error), 1.0, 0.1);
+}
+
+// Tumbling in the air (issue 5 item 4): the attitude is a rotation matrix,
+// so orientations where roll-pitch-yaw angles are singular (pitch ±90°)
+// are nothing special. Dropped from 30 m the feet stay in the air for the
+// 2 s of these tests: the body is a torque-free rigid body in free fall.
+HexapodParams Tumbling(double p_rate, double q_rate, double r_rate) {
+  HexapodParams p = Params(30.0, 500, 50, 0.01);
+  p.initial.roll_rate = p_rate;
+  p.initial.pitch_rate = q_rate;
+  p.initial.yaw_rate = r_rate;
+  return p;
+}
+
+Eigen::Vector3d Column3(const sim::RunResult& r, const std::string& prefix, std::size_t k) {
+  return {r.columns[Channel(prefix + "x")][k], r.columns[Channel(prefix + "y")][k],
+          r.columns[Channel(prefix + "z")][k]};
+}
+
+TEST(HexapodTumbling, SpinAboutAPrincipalAxisIsARotationAtConstantRate) {
+  // q = 2 rad/s about body y: R(t) = Ry(2t), through pitch 90° at 0.785 s
+  // and upside down at 1.571 s; the centre falls as in vacuum. Checked on
+  // the feet (free legs at their default angles, so fixed in the body):
+  // foot(t) = centre(t) + R(t)·(foot(0) − centre(0)), no angles involved.
+  const HexapodParams p = Tumbling(0.0, 2.0, 0.0);
+  integrators::CvodeIntegrator cvode(Tolerance(1e-10));
+  const sim::RunResult cv = RunContinuous(p, cvode, 2.0);
+  const Drop euler = RunDrop(p, 2.0);  // the listing's scheme, 10 ms
+  for (const sim::RunResult* r : {&cv, &euler.result}) {
+    ASSERT_EQ(r->status, sim::RunStatus::kOk) << r->message;
+    ASSERT_TRUE(r->events.empty());  // no touchdown
+    double attitude_error = 0.0;
+    for (int n = 1; n <= 6; ++n) {
+      const std::string foot = "leg" + std::to_string(n) + "_foot_";
+      const Eigen::Vector3d arm = Column3(*r, foot, 0) - Column3(*r, "body_", 0);
+      for (std::size_t k = 0; k < r->samples; ++k) {
+        const double t = 0.01 * static_cast<double>(k);
+        const Eigen::Vector3d expected =
+            Column3(*r, "body_", k) + RotationZYX(0.0, 2.0 * t, 0.0) * arm;
+        attitude_error = std::max(attitude_error, (Column3(*r, foot, k) - expected).norm());
+      }
+    }
+    // CVODE over 2 s at rtol 1e-10: measured 5e-10 m on arms of 1.5 m;
+    // Euler's update composes exact Ry increments at a constant rate
+    // (measured 1e-14 m).
+    EXPECT_LT(attitude_error, 1e-8);
+    for (std::size_t k = 0; k < r->samples; ++k)
+      ASSERT_NEAR(r->columns[Channel("q")][k], 2.0, 1e-12);
+  }
+  // The centre falls as in vacuum, z − z0 = g t²/2 (down): CVODE to its
+  // tolerance (measured 5e-8 m); the listing's scheme at first order in its
+  // step (steps the position with the attitude at the step's start while
+  // the body frame turns: 0.36 m at 10 ms), halving with the step.
+  const auto fall_error = [&](const sim::RunResult& r) {
+    return r.columns[Channel("body_z")][r.samples - 1] - r.columns[Channel("body_z")][0] -
+           0.5 * p.gravity * 4.0;
+  };
+  EXPECT_LT(std::abs(fall_error(cv)), 1e-7);
+  std::vector<double> errors;
+  for (const double dt : {0.01, 0.005, 0.0025}) {
+    HexapodParams finer = p;
+    finer.update_period = dt;
+    errors.push_back(std::abs(fall_error(RunDrop(finer, 2.0).result)));
+  }
+  EXPECT_NEAR(errors[1] / errors[0], 0.5, 0.05);
+  EXPECT_NEAR(errors[2] / errors[1], 0.5, 0.05);
+}
+
+TEST(HexapodTumbling, TorqueFreeTumbleKeepsEnergyAndAngularMomentum) {
+  // A general spin of the symmetric body (I_xx = I_yy ≠ I_zz): the body
+  // rates precess, ω_x + iω_y = (ω_x0 + iω_y0)·exp(iΩt) with
+  // Ω = (I_zz − I_xx)/I_xx·ω_z, ω_z constant; the world angular momentum
+  // R·I·ω and the rotational energy stay constant, and R stays a rotation.
+  // Read from the state itself (the attitude matrix), every 10 ms.
+  const double p0 = 0.2, q0 = 3.0, r0 = 0.3;
+  HexapodParams p = Tumbling(p0, q0, r0);
+  p.leg_forces = LegForces::kContinuous;
+  Hexapod model(p);
+  integrators::CvodeIntegrator cvode(Tolerance(1e-10));
+  Eigen::VectorXd x = model.InitialState();
+  const Eigen::Vector3d inertia(p.Ixx(), p.Ixx(), p.Izz());
+  const auto attitude = [&] {
+    Eigen::Matrix3d r;
+    for (int i = 0; i < 9; ++i) r(i / 3, i % 3) = x[3 + i];
+    return r;
+  };
+  const Eigen::Vector3d momentum0 = attitude() * inertia.cwiseProduct(x.segment<3>(15));
+  const double energy0 = 0.5 * inertia.dot(x.segment<3>(15).cwiseAbs2());
+  const double precession = (p.Izz() - p.Ixx()) / p.Ixx() * r0;
+  double largest_pitch = 0.0, momentum_error = 0.0, energy_error = 0.0, rate_error = 0.0,
+         orthogonality = 0.0;
+  integrators::IntegratorStats stats;
+  for (int k = 1; k <= 200; ++k) {
+    const double t = 0.01 * k;
+    cvode.Advance(model, t - 0.01, t, x, stats);
+    model.Project(x);
+    const Eigen::Matrix3d r = attitude();
+    const Eigen::Vector3d w = x.segment<3>(15);
+    momentum_error = std::max(momentum_error,
+                              (r * inertia.cwiseProduct(w) - momentum0).norm() / momentum0.norm());
+    energy_error =
+        std::max(energy_error, std::abs(0.5 * inertia.dot(w.cwiseAbs2()) - energy0) / energy0);
+    const double c = std::cos(precession * t), s = std::sin(precession * t);
+    rate_error =
+        std::max(rate_error, (w - Eigen::Vector3d(p0 * c - q0 * s, p0 * s + q0 * c, r0)).norm());
+    orthogonality =
+        std::max(orthogonality, (r.transpose() * r - Eigen::Matrix3d::Identity()).norm());
+    largest_pitch = std::max(largest_pitch, std::abs(std::asin(-r(2, 0))));
+  }
+  EXPECT_EQ(stats.root_events, 0u);  // no touchdown
+  // Measured over the 2 s at rtol 1e-10: momentum 9e-11 relative, energy
+  // 7e-14, rates 1e-13 rad/s (their precession is slow, 0.013 rad/s), the
+  // attitude's drift from a rotation 5e-9 (projected past 1e-7). Allowed:
+  // 100 × rtol for the invariants, the projection threshold for the drift.
+  EXPECT_LT(momentum_error, 1e-8);
+  EXPECT_LT(energy_error, 1e-8);
+  EXPECT_LT(rate_error, 1e-8);
+  EXPECT_LT(orthogonality, 1e-7);
+  // Within 4° of pitch 90°, where roll-pitch-yaw rates would be 1/cos(86°)
+  // = 14 times the body rates (the principal-axis test above goes through).
+  EXPECT_GT(largest_pitch, 85.0 * kDeg);
 }
 
 TEST(HexapodContinuousForces, AgreesWithTheHeldListingSchemeAtASmallUpdateStep) {

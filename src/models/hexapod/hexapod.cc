@@ -126,6 +126,9 @@ Eigen::VectorXd Hexapod::InitialState() const {
   const auto& pose = params_.initial;
   SetAttitude(x, RotationZYX(pose.yaw_deg * units::kRadPerDeg, pose.pitch_deg * units::kRadPerDeg,
                              pose.roll_deg * units::kRadPerDeg));
+  x[15] = pose.roll_rate;
+  x[16] = pose.pitch_rate;
+  x[17] = pose.yaw_rate;
   return x;
 }
 

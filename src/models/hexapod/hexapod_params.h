@@ -112,12 +112,16 @@ struct SpringDamperJoints {
 
 using JointModel = std::variant<SpringDamperJoints, ServoJoints>;
 
-// The drop: initial pose, all velocities zero.
+// The drop: initial pose and body rates (a tumbling drop); the body's
+// linear velocity starts at zero.
 struct InitialPose {
   double drop_height = 0.0;  // feet above the ground at the default angles [m]
   double roll_deg = 0.0;
   double pitch_deg = 0.0;
   double yaw_deg = 0.0;
+  double roll_rate = 0.0;   // p, about body x [rad/s]
+  double pitch_rate = 0.0;  // q, about body y [rad/s]
+  double yaw_rate = 0.0;    // r, about body z [rad/s]
 
   template <class A>
   void Visit(A& a) {
@@ -137,6 +141,22 @@ struct InitialPose {
              {.doc = "initial pitch", .unit = "deg", .min = -90.0, .max = 90.0});
     a.Number("yaw_deg", yaw_deg,
              {.doc = "initial yaw", .unit = "deg", .min = -180.0, .max = 180.0});
+    a.Number("roll_rate", roll_rate,
+             {.doc = "initial body rate p about body x (nonzero rates: a tumbling drop; the "
+                     "attitude is a rotation matrix, so any orientation works)",
+              .unit = "rad/s",
+              .min = -100.0,
+              .max = 100.0});
+    a.Number("pitch_rate", pitch_rate,
+             {.doc = "initial body rate q about body y",
+              .unit = "rad/s",
+              .min = -100.0,
+              .max = 100.0});
+    a.Number("yaw_rate", yaw_rate,
+             {.doc = "initial body rate r about body z",
+              .unit = "rad/s",
+              .min = -100.0,
+              .max = 100.0});
   }
 };
 
