@@ -31,6 +31,12 @@ class ContinuousSystem {
   // (at a control tick): a continuing variable-step integrator must then
   // restart. Clears the request.
   virtual bool TakeRestartRequest() { return false; }
+  // For a system held over intervals: whether what it holds (or its mode)
+  // changed at the last control tick, so that a variable-step integrator
+  // must restart there; if not, the right-hand side is the same function
+  // and the solver may continue. Always true by default (a restart at
+  // every tick is always correct).
+  virtual bool HeldInputsChanged() const { return true; }
   // Why the last evaluation could not be done, if it could not (e.g. a
   // pinned foot out of reach); empty otherwise. Derivatives then returns
   // non-finite rates and a variable-step integrator retries a smaller step.

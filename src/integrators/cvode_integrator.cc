@@ -224,9 +224,27 @@ void CvodeIntegrator::Advance(ContinuousSystem& system, double t0, double t1, Ei
     return changed;
   };
 
+  // Whether the solver can go on from where the last call ended: the
+  // caller did not move the state since (a projection) and the system says
+  // its right-hand side is the same function.
+  const bool same_system = held ? !system.HeldInputsChanged() : !system.TakeRestartRequest();
+  const bool continues = s.continuing && same_system && s.last_time == t0 &&
+                         s.last_state.size() == n &&
+                         std::equal(x.data(), x.data() + n, s.last_state.data());
+  const auto remember = [&] {
+    s.continuing = true;
+    s.last_time = t1;
+    s.last_state = x;
+  };
+
   if (held) {
-    // Afresh at every tick, stopping exactly at the next.
-    restart(t0);
+    // Afresh at a tick whose held inputs changed, else on from the last
+    // tick (in the solver's own steps); stopping exactly at the next.
+    if (continues) {
+      Check(CVodeSetStopTime(s.memory, t1), "CVodeSetStopTime");
+    } else {
+      restart(t0);
+    }
     double t = t0;
     while (t < t1) {
       const int flag = CVode(s.memory, t1, s.y, &t, CV_NORMAL);
@@ -236,16 +254,12 @@ void CvodeIntegrator::Advance(ContinuousSystem& system, double t0, double t1, Ei
       if (flag == CV_ROOT_RETURN && on_roots(t)) restart(t);
     }
     collect();
+    remember();
     return;
   }
 
   // Continuous: step by step through the ticks, interpolating x(t1) in the
-  // step that covers it (roots are located over each whole step), unless
-  // the caller moved the state since the last call (a projection).
-  const bool restart_requested = system.TakeRestartRequest();
-  const bool continues = s.continuing && !restart_requested && s.last_time == t0 &&
-                         s.last_state.size() == n &&
-                         std::equal(x.data(), x.data() + n, s.last_state.data());
+  // step that covers it (roots are located over each whole step).
   if (!continues) {
     restart(t0);
     s.reached = t0;
@@ -289,9 +303,7 @@ void CvodeIntegrator::Advance(ContinuousSystem& system, double t0, double t1, Ei
   }
   // Most ticks of a continuous system only interpolate: nothing to count.
   if (stepped) collect();
-  s.continuing = true;
-  s.last_time = t1;
-  s.last_state = x;
+  remember();
 }
 
 }  // namespace aquasim::integrators

@@ -4,10 +4,11 @@
 // a dense linear solver with difference-quotient Jacobians. Every SUNDIALS
 // object is owned by RAII; each integrator (one per run) has its own
 // SUNContext.
-// Systems held over intervals (a sampled controller): every control
-// interval starts from the state at the tick (CVodeReInit: the held
-// controller outputs change there) and stops exactly at the next tick
-// (CVodeSetStopTime). Continuous systems: the solver steps through the
+// Systems held over intervals (a sampled controller): a control interval
+// starts afresh from the state at the tick (CVodeReInit) where the held
+// controller outputs changed (the system says: HeldInputsChanged), goes on
+// from the last interval where they did not, and stops exactly at the next
+// tick (CVodeSetStopTime). Continuous systems: the solver steps through the
 // ticks and interpolates the state there (dense output); it restarts only
 // at a located guard or when the caller changed the state between calls.
 // The system's guards are root functions: at a located root the system

@@ -50,8 +50,13 @@ TEST(EulerAgainstCvode, OpenLoopRiseConvergesAtFirstOrder) {
 }
 
 TEST(EulerAgainstCvode, CvodeConvergesAsTolerancesTighten) {
+  // Open loop: V_s never changes, so the solver goes on through the ticks
+  // without restarting (HeldInputsChanged) and steps through the whole rise;
+  // ticks every 50 ms, so that its steps are set by the tolerance and not
+  // by the tick grid.
   JointActuatorParams p;
   p.load = LoadParams{0.0, 0.0, 0.0};
+  p.control_period = 0.05;
   const OpenLoopCommand command{75.0};
   integrators::CvodeIntegrator reference_integrator(Tight());
   const sim::RunResult reference = RunWith(p, command, 0.5, reference_integrator);
@@ -62,12 +67,12 @@ TEST(EulerAgainstCvode, CvodeConvergesAsTolerancesTighten) {
     c.atol = rtol * 1e-3;
     integrators::CvodeIntegrator cvode(c);
     const sim::RunResult r = RunWith(p, command, 0.5, cvode);
+    EXPECT_EQ(r.stats.restarts, 1u);  // the start only
     const double worst = testing::LargestDifference(r.columns[0], reference.columns[0]);
-    // The error follows the tolerance, smaller at every tightening. Each of
-    // the 500 control intervals restarts the solver (the held V_s changes) and
-    // may add about rtol of relative error: the bound is 1000·rtol of the
-    // ~272 rad/s speed (measured: 3.6e-4, 5.8e-5, 1.4e-6 relative).
-    EXPECT_LT(worst, 1000 * rtol * 272.0) << "rtol " << rtol;
+    // The error follows the tolerance, smaller at every tightening, within
+    // 10·rtol of the ~272 rad/s speed (a global error of a few local ones;
+    // measured 1.8, 0.25 and 0.67·rtol).
+    EXPECT_LT(worst, 10 * rtol * 272.0) << "rtol " << rtol;
     EXPECT_LT(worst, previous) << "rtol " << rtol;
     previous = worst;
   }
@@ -90,6 +95,10 @@ TEST(EulerAgainstCvode, AgreeOnTheMoveListMetrics) {
     EXPECT_NEAR(a.metrics.items[i][2], b.metrics.items[i][2], 0.01) << "completion of move " << i;
   }
   EXPECT_GT(b.stats.root_events, 0u);  // the shaft stuck at rest at least once
+  // The solver restarts only at ticks where V_s or the mode changes: on the
+  // clip and at rest V_s holds (about 15 % of the 60 000 ticks change it).
+  EXPECT_LT(b.stats.restarts, 60000u / 4) << b.stats.restarts;
+  EXPECT_GT(b.stats.restarts, 60000u / 20) << b.stats.restarts;
 }
 
 }  // namespace

@@ -5,7 +5,8 @@
 // free fall whose ground contact must be located to 1e-9 s. CVODE runs both
 // ways: restarting at every control tick (systems held over intervals) and
 // stepping through the ticks with dense output (continuous systems), with
-// Newton or fixed-point iteration.
+// Newton or fixed-point iteration; a held system restarts the solver only at
+// the ticks where its held inputs change.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -161,6 +162,48 @@ TYPED_TEST(IntegratorConformance, FreeFallContactIsLocated) {
   // one of the 100 ticks).
   if (TypeParam::kContinuous) {
     EXPECT_LE(stats.restarts, 2u);
+  }
+}
+
+// A first-order lag behind a held input, x' = u − x, u = floor(k/25) held
+// from tick k (a staircase: it changes at ticks 25, 50, 75 only); the
+// system says at which ticks its held input changed.
+class HeldStaircase final : public ContinuousSystem {
+ public:
+  int StateSize() const override { return 1; }
+  void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override {
+    xdot[0] = input - x[0];
+  }
+  bool HeldInputsChanged() const override { return changed; }
+  void Tick(int k) {
+    const double next = std::floor(k / 25.0);
+    changed = k == 0 || next != input;
+    input = next;
+  }
+  double input = 0.0;
+  bool changed = true;
+};
+
+TEST(CvodeIntegrator, HeldSystemsRestartOnlyWhereTheirInputsChange) {
+  for (const auto method : {CvodeConfig::Method::kBdf, CvodeConfig::Method::kAdams}) {
+    CvodeConfig c;
+    c.method = method;
+    c.rtol = 1e-10;
+    c.atol = 1e-12;
+    CvodeIntegrator cvode(c);
+    HeldStaircase system;
+    Eigen::VectorXd x = Eigen::VectorXd::Ones(1);
+    IntegratorStats stats;
+    double exact = 1.0, worst = 0.0;
+    for (int k = 0; k < 100; ++k) {
+      system.Tick(k);
+      cvode.Advance(system, 0.01 * k, 0.01 * (k + 1), x, stats);
+      // The closed form over one interval: u + (x − u)·e^(−h).
+      exact = system.input + (exact - system.input) * std::exp(-0.01);
+      worst = std::max(worst, std::abs(x[0] - exact));
+    }
+    EXPECT_EQ(stats.restarts, 4u);  // the start and the three steps of u
+    EXPECT_LT(worst, 1e-8);         // rtol 1e-10 over 100 intervals, as above
   }
 }
 

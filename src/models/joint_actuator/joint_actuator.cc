@@ -74,15 +74,19 @@ sim::TickReport JointActuator::ControlTick(double t, const Eigen::VectorXd& x,
                                            std::vector<sim::Event>& events) {
   const ShaftState shaft = Shaft(x);
   const sim::TickReport report = sequencer_.Tick(t, shaft, counter_, events);
+  const double held_before = source_voltage_;
+  const int direction_before = direction_;
+  const bool first = !applied_voltage_valid_;
   if (sequencer_.open_loop()) {
     Hold(sequencer_.open_loop_voltage(), sequencer_.open_loop_voltage());
-    direction_ = DirectionAt(x[kMotorSpeed]);
-    return report;
+  } else {
+    const DriverOutput drive = DriveVoltage(params_.driver, counter_.Count(shaft.joint_position),
+                                            shaft.motor_speed, Current(shaft.motor_speed));
+    Hold(drive.source_voltage, drive.demand);
   }
-  const DriverOutput drive = DriveVoltage(params_.driver, counter_.Count(shaft.joint_position),
-                                          shaft.motor_speed, Current(shaft.motor_speed));
-  Hold(drive.source_voltage, drive.demand);
   direction_ = DirectionAt(shaft.motor_speed);
+  // The right-hand side is a function of the held V_s and the mode only.
+  held_inputs_changed_ = first || source_voltage_ != held_before || direction_ != direction_before;
   return report;
 }
 

@@ -39,6 +39,9 @@ class JointActuator final : public JointActuatorBase {
                               std::vector<sim::Event>& events) override;
   void Outputs(double t, const Eigen::VectorXd& x, double* y) const override;
   std::string Progress() const override { return sequencer_.Progress(); }
+  // Whether the last tick changed the held V_s or the mode (on the clip and
+  // at rest it often does not: a variable-step solver then continues).
+  bool HeldInputsChanged() const override { return held_inputs_changed_; }
 
   double source_voltage() const { return source_voltage_; }
   // Armature current [A] at motor speed ω_m with the held V_s.
@@ -60,6 +63,7 @@ class JointActuator final : public JointActuatorBase {
   int DirectionAt(double speed) const;
   bool applied_voltage_valid_ = false;
   double driver_demand_ = 0.0;  // unclipped driver sum [V]
+  bool held_inputs_changed_ = true;
 };
 
 }  // namespace aquasim::joint_actuator
