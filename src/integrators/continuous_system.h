@@ -24,12 +24,13 @@ class ContinuousSystem {
   // controller holding its outputs over each interval, true) or is a
   // continuous function of time and state through the ticks (an analog
   // controller, continuous contact forces, false). A variable-step
-  // integrator stops at and restarts from every tick in the first case and
-  // steps through the ticks, interpolating there, in the second.
+  // integrator stops at every tick in the first case (restarting where the
+  // held values changed: HeldInputsChanged) and steps through the ticks,
+  // interpolating there, in the second.
   virtual bool HeldOverIntervals() const { return true; }
-  // Whether the mode changed outside a located guard since the last call
-  // (at a control tick): a continuing variable-step integrator must then
-  // restart. Clears the request.
+  // For a continuous system: whether the mode changed outside a located
+  // guard since the last call (at a control tick), so that a continuing
+  // variable-step integrator must restart. Clears the request.
   virtual bool TakeRestartRequest() { return false; }
   // For a system held over intervals: whether what it holds (or its mode)
   // changed at the last control tick, so that a variable-step integrator

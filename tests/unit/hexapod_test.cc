@@ -404,17 +404,17 @@ TEST(HexapodTumbling, SpinAboutAPrincipalAxisIsARotationAtConstantRate) {
         attitude_error = std::max(attitude_error, (Column3(*r, foot, k) - expected).norm());
       }
     }
-    // CVODE over 2 s at rtol 1e-10: measured 5e-10 m on arms of 1.5 m;
-    // Euler's update composes exact Ry increments at a constant rate
-    // (measured 1e-14 m).
+    // CVODE over 2 s (4 rad) at rtol 1e-10: measured 3.4e-9 m on arms of
+    // 1.5 m; Euler's update composes exact Ry increments at a constant rate
+    // (measured 4e-15 m).
     EXPECT_LT(attitude_error, 1e-8);
     for (std::size_t k = 0; k < r->samples; ++k)
       ASSERT_NEAR(r->columns[Channel("q")][k], 2.0, 1e-12);
   }
   // The centre falls as in vacuum, z − z0 = g t²/2 (down): CVODE to its
   // tolerance (measured 5e-8 m); the listing's scheme at first order in its
-  // step (steps the position with the attitude at the step's start while
-  // the body frame turns: 0.36 m at 10 ms), halving with the step.
+  // step (it steps the position with the attitude at the step's start while
+  // the body frame turns): measured 0.36, 0.18, 0.090 m at 10, 5, 2.5 ms.
   const auto fall_error = [&](const sim::RunResult& r) {
     return r.columns[Channel("body_z")][r.samples - 1] - r.columns[Channel("body_z")][0] -
            0.5 * p.gravity * 4.0;
@@ -473,15 +473,16 @@ TEST(HexapodTumbling, TorqueFreeTumbleKeepsEnergyAndAngularMomentum) {
   }
   EXPECT_EQ(stats.root_events, 0u);  // no touchdown
   // Measured over the 2 s at rtol 1e-10: momentum 9e-11 relative, energy
-  // 7e-14, rates 1e-13 rad/s (their precession is slow, 0.013 rad/s), the
+  // 7e-14, rates 1e-13 rad/s (their precession is slow, 0.012 rad/s), the
   // attitude's drift from a rotation 5e-9 (projected past 1e-7). Allowed:
   // 100 × rtol for the invariants, the projection threshold for the drift.
   EXPECT_LT(momentum_error, 1e-8);
   EXPECT_LT(energy_error, 1e-8);
   EXPECT_LT(rate_error, 1e-8);
   EXPECT_LT(orthogonality, 1e-7);
-  // Within 4° of pitch 90°, where roll-pitch-yaw rates would be 1/cos(86°)
-  // = 14 times the body rates (the principal-axis test above goes through).
+  // It comes within 3.2° of pitch 90° (asserted: 5°), where roll-pitch-yaw
+  // rates would be 1/cos(86.8°) = 18 times the body rates (the
+  // principal-axis test above goes through 90°).
   EXPECT_GT(largest_pitch, 85.0 * kDeg);
 }
 

@@ -8,8 +8,6 @@
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 
-#include <cmath>
-#include <memory>
 #include <random>
 #include <vector>
 

@@ -147,16 +147,12 @@ struct InitialPose {
               .unit = "rad/s",
               .min = -100.0,
               .max = 100.0});
-    a.Number("pitch_rate", pitch_rate,
-             {.doc = "initial body rate q about body y",
-              .unit = "rad/s",
-              .min = -100.0,
-              .max = 100.0});
-    a.Number("yaw_rate", yaw_rate,
-             {.doc = "initial body rate r about body z",
-              .unit = "rad/s",
-              .min = -100.0,
-              .max = 100.0});
+    a.Number(
+        "pitch_rate", pitch_rate,
+        {.doc = "initial body rate q about body y", .unit = "rad/s", .min = -100.0, .max = 100.0});
+    a.Number(
+        "yaw_rate", yaw_rate,
+        {.doc = "initial body rate r about body z", .unit = "rad/s", .min = -100.0, .max = 100.0});
   }
 };
 
