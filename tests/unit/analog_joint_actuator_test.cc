@@ -164,15 +164,13 @@ TEST(AnalogJointActuator, EulerConvergesToCvodeAtFirstOrder) {
   ASSERT_NE(reference.status, sim::RunStatus::kFailed) << reference.message;
   // Joint position error over the first 1.5 s (ramp, clip, deceleration)
   // for Euler at dt = 250, 125, 62.5, 31.25 µs.
-  std::vector<double> log_h, log_error;
-  for (const int substeps : {200, 400, 800, 1600}) {
-    AnalogJointActuator model(p, command);
-    integrators::ExplicitEuler euler(substeps);
-    const sim::RunResult r = Simulated(model, euler, 1.5, 0.05);
-    log_h.push_back(std::log(p.control_period / substeps));
-    log_error.push_back(std::log(WorstDifference(r, reference)));
-  }
-  EXPECT_NEAR(testing::FittedSlope(log_h, log_error), 1.0, 0.1);
+  const double order =
+      testing::ObservedOrder(p.control_period, {200, 400, 800, 1600}, [&](int substeps) {
+        AnalogJointActuator model(p, command);
+        integrators::ExplicitEuler euler(substeps);
+        return WorstDifference(Simulated(model, euler, 1.5, 0.05), reference);
+      });
+  EXPECT_NEAR(order, 1.0, 0.1);
 }
 
 TEST(AnalogJointActuator, CvodeConvergesAsTolerancesTighten) {

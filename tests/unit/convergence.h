@@ -1,10 +1,11 @@
 // Helpers of the convergence tests: the largest difference between two
-// recorded signals, and the least-squares slope of log error against log
-// step (the observed order of an integrator).
+// recorded signals, the least-squares slope of log error against log step,
+// and from it the observed order of an integrator.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <vector>
 
 namespace aquasim::testing {
@@ -29,6 +30,19 @@ inline double FittedSlope(const std::vector<double>& x, const std::vector<double
     sxy += x[i] * y[i];
   }
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+// The observed order of a fixed-step integrator: the fitted slope of
+// log(error) against log(step) for steps period/k, k in `substeps`;
+// error_with(k) runs with k substeps per period and returns its error.
+template <class ErrorWith>
+double ObservedOrder(double period, std::initializer_list<int> substeps, ErrorWith error_with) {
+  std::vector<double> log_h, log_error;
+  for (const int k : substeps) {
+    log_h.push_back(std::log(period / k));
+    log_error.push_back(std::log(error_with(k)));
+  }
+  return FittedSlope(log_h, log_error);
 }
 
 }  // namespace aquasim::testing

@@ -38,15 +38,12 @@ TEST(EulerAgainstCvode, OpenLoopRiseConvergesAtFirstOrder) {
   const sim::RunResult reference = RunWith(p, command, 0.5, reference_integrator);
   ASSERT_EQ(reference.status, sim::RunStatus::kOk) << reference.message;
   // Largest difference over the rise, for Euler at dt = 1, 1/2, 1/4, 1/8 ms.
-  std::vector<double> log_h, log_error;
-  for (const int substeps : {1, 2, 4, 8}) {
+  const double order = testing::ObservedOrder(p.control_period, {1, 2, 4, 8}, [&](int substeps) {
     integrators::ExplicitEuler euler(substeps);
     const sim::RunResult r = RunWith(p, command, 0.5, euler);
-    log_h.push_back(std::log(p.control_period / substeps));
-    log_error.push_back(std::log(testing::LargestDifference(r.columns[0], reference.columns[0])));
-  }
-  // Least-squares slope of log error against log step.
-  EXPECT_NEAR(testing::FittedSlope(log_h, log_error), 1.0, 0.05);
+    return testing::LargestDifference(r.columns[0], reference.columns[0]);
+  });
+  EXPECT_NEAR(order, 1.0, 0.05);
 }
 
 TEST(EulerAgainstCvode, CvodeConvergesAsTolerancesTighten) {

@@ -352,16 +352,15 @@ TEST(HexapodContinuousForces, EulerConvergesToCvodeAtFirstOrder) {
   const sim::RunResult reference = RunContinuous(p, reference_integrator, 3.0);
   ASSERT_EQ(reference.status, sim::RunStatus::kOk) << reference.message;
   const int height = Channel("height");
-  std::vector<double> log_h, log_error;
-  for (const int substeps : {100, 200, 400, 800}) {  // dt 1 ms ... 0.125 ms
-    integrators::ExplicitEuler euler(substeps);
-    const sim::RunResult r = RunContinuous(p, euler, 3.0);
-    ASSERT_EQ(r.status, sim::RunStatus::kOk) << r.message;
-    log_h.push_back(std::log(p.update_period / substeps));
-    log_error.push_back(
-        std::log(testing::LargestDifference(r.columns[height], reference.columns[height])));
-  }
-  EXPECT_NEAR(testing::FittedSlope(log_h, log_error), 1.0, 0.1);
+  // dt 1 ms ... 0.125 ms
+  const double order =
+      testing::ObservedOrder(p.update_period, {100, 200, 400, 800}, [&](int substeps) {
+        integrators::ExplicitEuler euler(substeps);
+        const sim::RunResult r = RunContinuous(p, euler, 3.0);
+        EXPECT_EQ(r.status, sim::RunStatus::kOk) << r.message;
+        return testing::LargestDifference(r.columns[height], reference.columns[height]);
+      });
+  EXPECT_NEAR(order, 1.0, 0.1);
 }
 
 // Tumbling in the air (issue 5 item 4): the attitude is a rotation matrix,
@@ -614,16 +613,14 @@ TEST(ServoHexapod, EulerConvergesToCvodeAtFirstOrder) {
   const sim::RunResult reference = RunServo(p, reference_integrator, 0.1);
   ASSERT_EQ(reference.status, sim::RunStatus::kOk) << reference.message;
   const int height = ServoChannel("height");
-  std::vector<double> log_h, log_error;
-  for (const int substeps : {8, 16, 32, 64}) {  // dt 12.5 ... 1.6 µs
+  // dt 12.5 ... 1.6 µs
+  const double order = testing::ObservedOrder(p.update_period, {8, 16, 32, 64}, [&](int substeps) {
     integrators::ExplicitEuler euler(substeps);
     const sim::RunResult r = RunServo(p, euler, 0.1);
-    ASSERT_EQ(r.status, sim::RunStatus::kOk) << r.message;
-    log_h.push_back(std::log(p.update_period / substeps));
-    log_error.push_back(
-        std::log(testing::LargestDifference(r.columns[height], reference.columns[height])));
-  }
-  EXPECT_NEAR(testing::FittedSlope(log_h, log_error), 1.0, 0.1);
+    EXPECT_EQ(r.status, sim::RunStatus::kOk) << r.message;
+    return testing::LargestDifference(r.columns[height], reference.columns[height]);
+  });
+  EXPECT_NEAR(order, 1.0, 0.1);
 }
 
 TEST(ServoHexapod, CounterOverflowIsAnEventOrByOptionAFailure) {
