@@ -171,7 +171,8 @@ tsan: bootstrap
 	  rm -rf $$tmp && echo "tsan: no reports"
 
 # libFuzzer on the experiment loader and sweep expansion for FUZZ_SECONDS
-# (seeds: every experiment and bad input), in the sanitizer build. A crash
+# (seeds: every experiment and bad input; dictionary: fuzz/yaml.dict, YAML
+# anchors, aliases and tags among it), in the sanitizer build. A crash
 # stops with exit 1 and leaves the reproducer in $(ASAN_BUILD)/.
 FUZZ_SECONDS ?= 60
 fuzz: asan-build
@@ -179,7 +180,8 @@ fuzz: asan-build
 	  for f in $$(find experiments tests/data/bad -name '*.yaml'); do \
 	    cp "$$f" "$(ASAN_BUILD)/corpus/$$(echo "$$f" | tr / _)"; done
 	cd $(ASAN_BUILD) && ./fuzz/aquasim_fuzz_experiment -max_total_time=$(FUZZ_SECONDS) \
-	  -max_len=4096 -timeout=30 -rss_limit_mb=4096 -print_final_stats=1 corpus
+	  -dict=$(CURDIR)/fuzz/yaml.dict -max_len=4096 -timeout=30 -rss_limit_mb=4096 \
+	  -print_final_stats=1 corpus
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD)

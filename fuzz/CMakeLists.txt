@@ -9,9 +9,11 @@ set(AQUASIM_FUZZED_SOURCES
   ${PROJECT_SOURCE_DIR}/src/config/document.cc
   ${PROJECT_SOURCE_DIR}/src/config/experiment_loader.cc
   ${PROJECT_SOURCE_DIR}/src/config/number_format.cc
+  ${PROJECT_SOURCE_DIR}/src/config/number_text.cc
   ${PROJECT_SOURCE_DIR}/src/config/provenance.cc
   ${PROJECT_SOURCE_DIR}/src/config/sweep.cc
   ${PROJECT_SOURCE_DIR}/src/config/yaml_reader.cc
+  ${PROJECT_SOURCE_DIR}/src/config/yaml_shape.cc
   ${PROJECT_SOURCE_DIR}/src/config/yaml_writer.cc
 )
 add_executable(aquasim_fuzz_experiment experiment_fuzzer.cc ${AQUASIM_FUZZED_SOURCES})

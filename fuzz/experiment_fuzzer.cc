@@ -1,7 +1,8 @@
 // libFuzzer target for the experiment loader and sweep expansion: any bytes
 // must either load or fail with an InputError (a located message), never
 // crash, hang or trip a sanitizer. Built by `make fuzz` (clang), seeded
-// from experiments/ and the bad-input corpus.
+// from experiments/ and the bad-input corpus, with the YAML dictionary
+// fuzz/yaml.dict (anchors, aliases, tags).
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -18,6 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (std::uint64_t i = 0; i < experiment.RunCount() && i < 16; ++i) experiment.LoadRun(i);
   } catch (const aquasim::InputError&) {
     // Bad input, reported: fine.
+  } catch (const aquasim::UnreadableInput&) {
+    // An extends base that does not exist or cannot be read, reported: fine.
   }
   return 0;
 }

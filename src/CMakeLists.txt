@@ -7,10 +7,12 @@ add_library(aquasim_core STATIC
   config/markdown_writer.cc
   config/model_traits.cc
   config/number_format.cc
+  config/number_text.cc
   config/provenance.cc
   config/schema_writer.cc
   config/sweep.cc
   config/yaml_reader.cc
+  config/yaml_shape.cc
   config/yaml_writer.cc
   integrators/cvode_integrator.cc
   integrators/small_vector_ops.cc

@@ -24,6 +24,7 @@ add_executable(aquasim_unit_tests
   unit/sweep_test.cc
   unit/yaml_reader_test.cc
   unit/yaml_writer_test.cc
+  unit/yaml_shape_test.cc
   unit/euler_cvode_test.cc
   unit/experiment_loader_test.cc
 )

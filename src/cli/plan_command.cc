@@ -13,6 +13,7 @@ struct PlanOptions {
   std::string experiment;
   std::vector<std::string> sets;
   bool allow_large = false;
+  bool allow_long = false;
   bool count_only = false;
 };
 
@@ -20,6 +21,7 @@ int Plan(const PlanOptions& options) {
   config::LoadOptions load;
   load.sets = options.sets;
   load.allow_large = options.allow_large;
+  load.allow_long = options.allow_long;
   const config::Experiment experiment = config::Experiment::Load(options.experiment, load);
   const auto& keys = experiment.sweep().keys();
   if (!options.count_only) {
@@ -54,6 +56,8 @@ void AddPlanCommand(CLI::App& app, int& exit_code) {
   plan->add_option("experiment", options->experiment, "experiment file (YAML)")->required();
   plan->add_option("--set", options->sets, "override a key: key.path=value, repeatable");
   plan->add_flag("--allow-large", options->allow_large, "allow sweeps of more than 1000000 runs");
+  plan->add_flag("--allow-long", options->allow_long,
+                 "allow runs of more than 100000000 control ticks");
   plan->add_flag("--count", options->count_only, "print only the number of runs");
   plan->callback([options, &exit_code] { exit_code = Plan(*options); });
 }

@@ -1,4 +1,5 @@
 // `aquasim validate`: check experiment files without running them.
+#include <algorithm>
 #include <iostream>
 
 #include "cli/commands.h"
@@ -12,12 +13,14 @@ struct ValidateOptions {
   std::vector<std::string> files;
   std::vector<std::string> sets;
   bool allow_large = false;
+  bool allow_long = false;
 };
 
 int Validate(const ValidateOptions& options) {
   config::LoadOptions load;
   load.sets = options.sets;
   load.allow_large = options.allow_large;
+  load.allow_long = options.allow_long;
   int exit_code = kExitOk;
   for (const std::string& file : options.files) {
     try {
@@ -26,7 +29,10 @@ int Validate(const ValidateOptions& options) {
                 << (experiment.RunCount() == 1 ? " run" : " runs") << ")\n";
     } catch (const InputError& e) {
       std::cerr << "aquasim: error: " << e.what() << "\n";
-      exit_code = kExitBadInput;
+      exit_code = std::max<int>(exit_code, kExitBadInput);
+    } catch (const IoError& e) {
+      std::cerr << "aquasim: error: " << e.what() << "\n";
+      exit_code = kExitIoError;
     }
   }
   return exit_code;
@@ -43,11 +49,14 @@ void AddValidateCommand(CLI::App& app, int& exit_code) {
       "and every run of a sweep. Each error names file:line:column and the key.\n\n"
       "  aquasim validate experiments/thesis/*.yaml\n"
       "  aquasim validate study.yaml --set model.driver.error_gain=120\n\n"
-      "Exit codes: 0 every file is valid, 2 at least one is not.");
+      "Exit codes: 0 every file is valid, 2 at least one is not, 3 at least one\n"
+      "could not be read (missing, no permission).");
   validate->add_option("experiments", options->files, "experiment files (YAML)")->required();
   validate->add_option("--set", options->sets, "override a key: key.path=value, repeatable");
   validate->add_flag("--allow-large", options->allow_large,
                      "allow sweeps of more than 1000000 runs");
+  validate->add_flag("--allow-long", options->allow_long,
+                     "allow runs of more than 100000000 control ticks");
   validate->callback([options, &exit_code] { exit_code = Validate(*options); });
 }
 

@@ -2,10 +2,9 @@
 #include "common/errors.h"
 
 namespace aquasim {
-namespace {
 
-std::string Format(const SourceLocation& where, const std::string& key_path,
-                   const std::string& message) {
+std::string FormatLocated(const SourceLocation& where, const std::string& key_path,
+                          const std::string& message) {
   // Appends rather than operator+ chains: GCC 12 warns falsely (-Wrestrict,
   // GCC bug 105329) on the latter.
   std::string text;
@@ -20,10 +19,8 @@ std::string Format(const SourceLocation& where, const std::string& key_path,
   return text;
 }
 
-}  // namespace
-
 InputError::InputError(SourceLocation where, std::string key_path, std::string message)
-    : std::runtime_error(Format(where, key_path, message)),
+    : std::runtime_error(FormatLocated(where, key_path, message)),
       where_(std::move(where)),
       key_path_(std::move(key_path)),
       message_(std::move(message)) {}

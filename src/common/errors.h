@@ -1,8 +1,9 @@
 // Error types and exit codes shared by every module.
 //
-// Two tiers (DESIGN.md, "Errors"): bad user input is an InputError that
-// carries where it was found (file, line, column, key path) and maps to exit
-// code 2; a failure to read or write a file is an IoError (exit code 3).
+// Two tiers: bad user input is an InputError that carries where it was
+// found (file, line, column, key path) and maps to exit code 2; a file that
+// cannot be read or written (missing, no permission, disk full) is an
+// IoError (exit code 3).
 // A broken invariant inside the program is a bug: it aborts via AQUASIM_DEMAND.
 #pragma once
 
@@ -27,6 +28,10 @@ struct SourceLocation {
   int line = 0;
   int column = 0;
 };
+
+// "file:line:column: key.path: message" (line and column left out when 0).
+std::string FormatLocated(const SourceLocation& where, const std::string& key_path,
+                          const std::string& message);
 
 // Bad user input: formats as "file:line:column: key.path: message".
 class InputError : public std::runtime_error {
@@ -58,6 +63,23 @@ class InvalidParameter : public std::runtime_error {
 class IoError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+// An input file (the experiment, an extends base) that exists in name but
+// cannot be read (missing, no permission, an I/O error): an IoError (exit
+// code 3), located where the file was asked for when that is known.
+class UnreadableInput : public IoError {
+ public:
+  UnreadableInput(SourceLocation where, std::string key_path, const std::string& message)
+      : IoError(where.line > 0 ? FormatLocated(where, key_path, message) : message),
+        where_(std::move(where)),
+        message_(message) {}
+  const SourceLocation& where() const { return where_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  SourceLocation where_;
+  std::string message_;
 };
 
 [[noreturn]] inline void DemandFailed(const char* condition, const char* file, int line) {

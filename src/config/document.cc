@@ -1,15 +1,20 @@
 // Experiment document assembly: extends chains, deep merge, --set (see document.h).
 #include "config/document.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <system_error>
 
 #include "common/concat.h"
+#include "common/file_kind.h"
+#include "config/yaml_shape.h"
 
 namespace aquasim::config {
 namespace {
@@ -125,6 +130,7 @@ void CheckText(const std::string& text, const std::string& label) {
 
 YAML::Node Parse(const std::string& text, const std::string& label) {
   CheckText(text, label);
+  CheckYamlShape(text, label);
   try {
     return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
@@ -137,27 +143,47 @@ YAML::Node Parse(const std::string& text, const std::string& label) {
 
 std::string ReadTextFile(const std::string& path, const SourceLocation& asked_from,
                          const std::string& key) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) {
-    throw InputError(asked_from, key, Concat({"'", path, "' is a directory, not a file"}));
+  const SourceLocation where = asked_from.line > 0 ? asked_from : SourceLocation{path, 0, 0};
+  const auto unreadable = [&] {
+    return UnreadableInput(where, key,
+                           Concat({"cannot read '", path, "': ", std::strerror(errno)}));
+  };
+  // Only regular files: a device (/dev/zero) never ends and a FIFO blocks;
+  // their stat size says nothing of what a read would bring.
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0) {
+    throw unreadable();
   }
-  const std::uintmax_t size = std::filesystem::file_size(path, error);
-  if (!error && size > kMaxFileBytes) {
-    const SourceLocation where = asked_from.line > 0 ? asked_from : SourceLocation{path, 1, 1};
+  if (!S_ISREG(info.st_mode)) {
     throw InputError(where, key,
-                     Concat({"'", path, "' is ", std::to_string(size >> 20),
-                             " MiB; experiment files are limited to ",
-                             std::to_string(kMaxFileBytes >> 20), " MiB"}));
+                     Concat({"'", path, "' is ", FileKind(info.st_mode),
+                             ", not a regular file: experiment files are read from regular "
+                             "files only"}));
+  }
+  const auto too_large = [&](std::uintmax_t bytes) {
+    const SourceLocation at = asked_from.line > 0 ? asked_from : SourceLocation{path, 1, 1};
+    return InputError(at, key,
+                      Concat({"'", path, "' is ", std::to_string(bytes >> 20),
+                              " MiB; experiment files are limited to ",
+                              std::to_string(kMaxFileBytes >> 20), " MiB"}));
+  };
+  if (static_cast<std::uintmax_t>(info.st_size) > kMaxFileBytes) {
+    throw too_large(static_cast<std::uintmax_t>(info.st_size));
   }
   std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(
-        asked_from, key,
-        Concat({"cannot read '", path, "': ", std::generic_category().message(errno)}));
+  if (!in) throw unreadable();
+  // At most one byte past the limit, whatever the size said (a file that
+  // grows while it is read).
+  std::string text;
+  char block[1 << 16];
+  while (text.size() <= kMaxFileBytes && in.read(block, sizeof(block)).gcount() > 0) {
+    text.append(block, static_cast<std::size_t>(in.gcount()));
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  if (in.bad()) {
+    throw unreadable();
+  }
+  if (text.size() > kMaxFileBytes) throw too_large(text.size());
+  return text;
 }
 
 namespace {
@@ -252,9 +278,23 @@ void ApplySetArgument(ExperimentDocument& document, const std::string& argument)
       std::string::npos) {
     throw InputError(where, path, "a key path is dotted words, e.g. model.driver.error_gain");
   }
+  if (path == "extends" || path.rfind("extends.", 0) == 0) {
+    throw InputError(where, path,
+                     "extends cannot be set with --set: the extends chain is read before the "
+                     "overrides apply; write it in the experiment file");
+  }
+  const std::string text = argument.substr(equals + 1);
   YAML::Node value;
   try {
-    value = YAML::Load(argument.substr(equals + 1));
+    CheckYamlShape(text, "--set value");
+    value = YAML::Load(text);
+  } catch (const InputError& e) {
+    const std::string syntax = "YAML syntax error: ";
+    const std::string& m = e.message();
+    throw InputError(where, path,
+                     m.rfind(syntax, 0) == 0
+                         ? "the value is not valid YAML: " + m.substr(syntax.size())
+                         : "the value is not valid here: " + m);
   } catch (const YAML::ParserException& e) {
     throw InputError(where, path, "the value is not valid YAML: " + e.msg);
   }

@@ -41,9 +41,24 @@ std::vector<std::string> ChannelNames(const ExperimentConfig& config) {
   return names;
 }
 
+// A run longer than kMaxTicksWithoutAllowLong ticks, unless allowed.
+void CheckTickBudget(const ExperimentConfig& config, const YamlReader& reader) {
+  const long long ticks = StopTicks(config);
+  if (ticks <= kMaxTicksWithoutAllowLong) return;
+  const double hours = static_cast<double>(ticks) * 1e-6 / 3600.0;
+  throw InputError(reader.Locate("stop.time"), "stop.time",
+                   "a run of " + FormatNumber(static_cast<double>(ticks)) +
+                       " control ticks (stop time " + FormatNumber(config.stop.time) +
+                       " s at a control period of " + FormatNumber(ControlPeriod(config)) +
+                       " s), more than " + FormatNumber(kMaxTicksWithoutAllowLong) +
+                       " without --allow-long: at 1 us a tick about " +
+                       FormatNumber(std::round(hours * 10.0) / 10.0) +
+                       " h of CPU time a run; check the periods, or pass --allow-long");
+}
+
 // `command_in_base`: a patch reader's runs keep the base's command section.
 void CheckExperiment(const ExperimentConfig& config, const YamlReader& reader,
-                     bool command_in_base = false) {
+                     bool command_in_base = false, bool allow_long = false) {
   const auto fail = [&](const std::string& path, const std::string& message) {
     throw InputError(reader.Locate(path), path, message);
   };
@@ -77,6 +92,7 @@ void CheckExperiment(const ExperimentConfig& config, const YamlReader& reader,
                                      " s is not a whole number of control periods (" +
                                      FormatNumber(period) + " s)");
   }
+  if (!allow_long) CheckTickBudget(config, reader);
   if (config.stop.at_completion &&
       (hexapod || std::holds_alternative<joint_actuator::OpenLoopCommand>(config.command))) {
     fail("stop.at_completion", hexapod
@@ -129,7 +145,7 @@ std::size_t SampleCount(const ExperimentConfig& config) {
 
 Experiment::Experiment(const std::string& path, const TextSource& source,
                        const LoadOptions& options)
-    : sets_(options.sets) {
+    : sets_(options.sets), allow_long_(options.allow_long) {
   // Read every file once, keeping its text for the runs.
   document_ = AssembleDocument(
       path,
@@ -146,7 +162,7 @@ Experiment::Experiment(const std::string& path, const TextSource& source,
   merged_text_ = std::string(merged.c_str()) + "\n";
 
   if (const YAML::Node sweep = document_.root["sweep"]) {
-    sweep_ = Sweep(sweep, document_.provenance.FileOf("sweep"));
+    sweep_ = Sweep(sweep, document_.provenance);
     if (sweep_.RunCount() > kMaxRunsWithoutAllowLarge && !options.allow_large) {
       throw InputError(sweep_.where(), "sweep",
                        "the sweep expands to " + std::to_string(sweep_.RunCount()) +
@@ -170,7 +186,7 @@ Experiment::Experiment(const std::string& path, const TextSource& source,
     ExperimentConfig config;
     YamlReader reader(document_.provenance, root);
     reader.ReadRoot(config);
-    CheckExperiment(config, reader);
+    CheckExperiment(config, reader, false, allow_long_);
     base_has_command_ = reader.Locate("command").line > 0;
     base_config_ = std::move(config);
   } catch (const InputError&) {
@@ -232,7 +248,7 @@ LoadedRun Experiment::Finish(ExperimentConfig config, const YamlReader& reader,
                              bool patched) const {
   LoadedRun run;
   run.config = std::move(config);
-  CheckExperiment(run.config, reader, patched && base_has_command_);
+  CheckExperiment(run.config, reader, patched && base_has_command_, allow_long_);
   if (run.config.name.empty()) {
     run.config.name = std::filesystem::path(source_path()).stem().string();
   }

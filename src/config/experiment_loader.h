@@ -22,7 +22,12 @@ namespace aquasim::config {
 struct LoadOptions {
   std::vector<std::string> sets;  // "key.path=value" from --set
   bool allow_large = false;       // allow more than kMaxRunsWithoutAllowLarge runs
+  bool allow_long = false;        // allow runs of more than kMaxTicksWithoutAllowLong ticks
 };
+
+// Control ticks a run may take without --allow-long: at 1-3 µs a tick, a
+// few minutes of CPU time; beyond it a typo (a period of 1e-7 s) is likely.
+inline constexpr long long kMaxTicksWithoutAllowLong = 100000000;
 
 // One run, fully resolved.
 struct LoadedRun {
@@ -72,6 +77,7 @@ class Experiment {
 
   std::map<std::string, std::string> texts_;  // every file read, by path
   std::vector<std::string> sets_;
+  bool allow_long_ = false;
   ExperimentDocument document_;
   Sweep sweep_;
   // The document without its sweep, read, when it is complete on its own.

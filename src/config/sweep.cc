@@ -7,6 +7,8 @@
 
 #include "common/concat.h"
 #include "config/number_format.h"
+#include "config/number_text.h"
+#include "config/provenance.h"
 #include "config/yaml_reader.h"
 
 namespace aquasim::config {
@@ -40,21 +42,37 @@ class SplitMix64 {
   std::uint64_t state_;
 };
 
+}  // namespace
+
+// Reads the parts of a `sweep` node; locations are the file's, or the
+// --set's that placed the value (its marks are in the --set's own text).
 class SweepParser {
  public:
-  explicit SweepParser(std::string file) : file_(std::move(file)) {}
+  SweepParser(std::string file, const Provenance* provenance)
+      : file_(std::move(file)), provenance_(provenance) {}
 
-  SourceLocation At(const YAML::Node& node) const {
+  SourceLocation At(const YAML::Node& node, const std::string& path) const {
+    if (provenance_ != nullptr) {
+      if (const auto placed = provenance_->OverrideOf(path)) return *placed;
+    }
     const YAML::Mark mark = node.Mark();
     if (mark.is_null()) return {file_, 0, 0};
     return {file_, mark.line + 1, mark.column + 1};
   }
   [[noreturn]] void Fail(const YAML::Node& node, const std::string& path,
                          const std::string& message) const {
-    throw InputError(At(node), path, message);
+    throw InputError(At(node, path), path, message);
+  }
+
+  // A plain scalar's number-text problem (hexadecimal, overflow), if any.
+  void CheckNumberText(const YAML::Node& node, const std::string& path) const {
+    if (!node.IsScalar() || node.Tag() == "!") return;
+    const std::string problem = NumberTextProblem(node.Scalar());
+    if (!problem.empty()) Fail(node, path, problem);
   }
 
   double Number(const YAML::Node& node, const std::string& path) const {
+    CheckNumberText(node, path);
     double value = 0.0;
     if (!node.IsScalar() || node.Tag() == "!" || !YAML::convert<double>::decode(node, value) ||
         !std::isfinite(value)) {
@@ -64,6 +82,7 @@ class SweepParser {
   }
 
   long long Count(const YAML::Node& node, const std::string& path, long long max) const {
+    CheckNumberText(node, path);
     long long value = 0;
     if (!node.IsScalar() || node.Tag() == "!" || !YAML::convert<long long>::decode(node, value) ||
         value < 1 || value > max) {
@@ -110,7 +129,8 @@ class SweepParser {
             !YAML::convert<double>::decode(node[i], ignored)) {
           numeric = false;
         }
-        values.listed.push_back({key, node[i], At(node[i])});
+        values.listed.push_back(
+            {key, node[i], At(node[i], Concat({path, "[", std::to_string(i), "]"}))});
       }
       return values;
     }
@@ -130,7 +150,7 @@ class SweepParser {
       generated.kind = kind == "linspace" ? Sweep::Generated::Kind::kLinspace
                                           : Sweep::Generated::Kind::kLogspace;
       generated.path = key;
-      generated.where = At(spec);
+      generated.where = At(spec, spec_path);
       generated.first = Number(spec[0], spec_path + "[0]");
       generated.last = Number(spec[1], spec_path + "[1]");
       generated.size = static_cast<std::uint64_t>(Count(spec[2], spec_path + "[2]", 10000000));
@@ -145,9 +165,8 @@ class SweepParser {
 
  private:
   std::string file_;
+  const Provenance* provenance_;
 };
-
-}  // namespace
 
 double Sweep::Generated::Value(std::uint64_t i) const {
   switch (kind) {
@@ -167,177 +186,211 @@ double Sweep::Generated::Value(std::uint64_t i) const {
   return 0.0;
 }
 
-void Sweep::AddKey(const std::string& path, bool numeric, const SourceLocation& where) {
+void Sweep::AddKey(const std::string& path, bool numeric, const SourceLocation& where,
+                   const std::string& group) {
   for (auto& key : keys_) {
-    if (key.path == path) {
+    const bool same = key.path == path;
+    const bool nested = path.rfind(key.path + ".", 0) == 0 || key.path.rfind(path + ".", 0) == 0;
+    if ((same || nested) && key.group != group) {
+      throw InputError(
+          where, path,
+          Concat({same ? "swept twice: by " : "overlaps '", same ? "" : key.path,
+                  same ? "" : "', swept by ", key.group, " (line ", std::to_string(key.where.line),
+                  ") and by ", group, "; a key takes its values from one part of the sweep"}));
+    }
+    if (same) {
       key.numeric = key.numeric && numeric;
       return;
     }
   }
-  keys_.push_back({path, numeric, where});
+  keys_.push_back({path, numeric, where, group});
 }
 
-Sweep::Sweep(const YAML::Node& node, const std::string& file) {
-  const SweepParser parse(file);
-  where_ = parse.At(node);
+Sweep::Sweep(const YAML::Node& node, const std::string& file) : Sweep(node, file, nullptr) {}
+
+Sweep::Sweep(const YAML::Node& node, const Provenance& provenance)
+    : Sweep(node, provenance.FileOf("sweep"), &provenance) {}
+
+Sweep::Sweep(const YAML::Node& node, const std::string& file, const Provenance* provenance) {
+  const SweepParser parse(file, provenance);
+  where_ = parse.At(node, "sweep");
   parse.RequireMap(node, "sweep");
   parse.OnlyKeys(node, "sweep", {"cases", "zip", "grid", "random"});
   if (node.size() == 0) parse.Fail(node, "sweep", "empty sweep: give grid, zip, cases or random");
+  if (const YAML::Node cases = node["cases"]) ParseCases(parse, cases);
+  if (const YAML::Node zip = node["zip"]) ParseZip(parse, zip);
+  if (const YAML::Node grid = node["grid"]) ParseGrid(parse, grid);
+  if (const YAML::Node random = node["random"]) ParseRandom(parse, random);
 
-  // cases: a list of override sets.
-  if (const YAML::Node cases = node["cases"]) {
-    if (!cases.IsSequence() || cases.size() == 0) {
-      parse.Fail(cases, "sweep.cases", "expected a non-empty list of {key.path: value} sets");
+  // The product's size, exact; a product beyond 64 bits is refused.
+  std::string factors;
+  bool overflow = false;
+  for (const Axis& axis : axes_) {
+    factors += Concat({factors.empty() ? "" : " x ", std::to_string(axis.size)});
+    overflow = overflow || __builtin_mul_overflow(count_, axis.size, &count_);
+  }
+  if (overflow) {
+    throw InputError(where_, "sweep",
+                     Concat({"the sweep expands to more than 2^64 runs (", factors,
+                             "): far more than can ever be run"}));
+  }
+}
+
+// cases: a list of override sets.
+void Sweep::ParseCases(const SweepParser& parse, const YAML::Node& cases) {
+  if (!cases.IsSequence() || cases.size() == 0) {
+    parse.Fail(cases, "sweep.cases", "expected a non-empty list of {key.path: value} sets");
+  }
+  Axis axis;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string path = Concat({"sweep.cases[", std::to_string(i), "]"});
+    parse.RequireMap(cases[i], path);
+    std::vector<Override> setting;
+    for (const auto& entry : cases[i]) {
+      const std::string key = entry.first.Scalar();
+      const std::string key_path = Concat({path, ".", key});
+      double ignored = 0.0;
+      AddKey(key,
+             entry.second.IsScalar() && entry.second.Tag() != "!" &&
+                 YAML::convert<double>::decode(entry.second, ignored),
+             parse.At(entry.first, key_path), "sweep.cases");
+      setting.push_back({key, entry.second, parse.At(entry.second, key_path)});
     }
+    axis.listed.push_back(std::move(setting));
+  }
+  axis.size = axis.listed.size();
+  axes_.push_back(std::move(axis));
+}
+
+// zip: lists of equal length, taken together.
+void Sweep::ParseZip(const SweepParser& parse, const YAML::Node& zip) {
+  parse.RequireMap(zip, "sweep.zip");
+  if (zip.size() == 0) parse.Fail(zip, "sweep.zip", "empty zip");
+  Axis axis;
+  std::size_t length = 0;
+  std::string first_key;
+  for (const auto& entry : zip) {
+    const std::string key = entry.first.Scalar();
+    const std::string path = "sweep.zip." + key;
+    bool numeric = true;
+    auto values = parse.Values(key, entry.second, path, numeric);
+    AddKey(key, numeric, parse.At(entry.first, path), "sweep.zip");
+    if (first_key.empty()) {
+      length = values.size();
+      first_key = key;
+    } else if (values.size() != length) {
+      parse.Fail(entry.second, path,
+                 Concat({"zip lists must have equal lengths: '", first_key, "' has ",
+                         std::to_string(length), " values, '", key, "' has ",
+                         std::to_string(values.size())}));
+    }
+    if (values.generated) {
+      axis.generated.push_back(std::move(*values.generated));
+      continue;
+    }
+    axis.listed.resize(length);
+    for (std::size_t i = 0; i < length; ++i) axis.listed[i].push_back(values.listed[i]);
+  }
+  axis.size = length;
+  axes_.push_back(std::move(axis));
+}
+
+// grid: one axis per key, the last key fastest.
+void Sweep::ParseGrid(const SweepParser& parse, const YAML::Node& grid) {
+  parse.RequireMap(grid, "sweep.grid");
+  if (grid.size() == 0) parse.Fail(grid, "sweep.grid", "empty grid");
+  for (const auto& entry : grid) {
+    const std::string key = entry.first.Scalar();
+    const std::string path = "sweep.grid." + key;
+    bool numeric = true;
     Axis axis;
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-      const std::string path = Concat({"sweep.cases[", std::to_string(i), "]"});
-      parse.RequireMap(cases[i], path);
-      std::vector<Override> setting;
-      for (const auto& entry : cases[i]) {
-        const std::string key = entry.first.Scalar();
-        double ignored = 0.0;
-        AddKey(key,
-               entry.second.IsScalar() && entry.second.Tag() != "!" &&
-                   YAML::convert<double>::decode(entry.second, ignored),
-               parse.At(entry.first));
-        setting.push_back({key, entry.second, parse.At(entry.second)});
-      }
-      axis.listed.push_back(std::move(setting));
+    auto values = parse.Values(key, entry.second, path, numeric);
+    axis.size = values.size();
+    if (values.generated) {
+      axis.generated.push_back(std::move(*values.generated));
+    } else {
+      for (auto& value : values.listed) axis.listed.push_back({std::move(value)});
     }
-    axis.size = axis.listed.size();
+    AddKey(key, numeric, parse.At(entry.first, path), "sweep.grid");
     axes_.push_back(std::move(axis));
   }
+}
 
-  // zip: lists of equal length, taken together.
-  if (const YAML::Node zip = node["zip"]) {
-    parse.RequireMap(zip, "sweep.zip");
-    if (zip.size() == 0) parse.Fail(zip, "sweep.zip", "empty zip");
-    Axis axis;
-    std::size_t length = 0;
-    std::string first_key;
-    for (const auto& entry : zip) {
-      const std::string key = entry.first.Scalar();
-      bool numeric = true;
-      auto values = parse.Values(key, entry.second, "sweep.zip." + key, numeric);
-      AddKey(key, numeric, parse.At(entry.first));
-      if (first_key.empty()) {
-        length = values.size();
-        first_key = key;
-      } else if (values.size() != length) {
-        parse.Fail(entry.second, "sweep.zip." + key,
-                   Concat({"zip lists must have equal lengths: '", first_key, "' has ",
-                           std::to_string(length), " values, '", key, "' has ",
-                           std::to_string(values.size())}));
-      }
-      if (values.generated) {
-        axis.generated.push_back(std::move(*values.generated));
-        continue;
-      }
-      axis.listed.resize(length);
-      for (std::size_t i = 0; i < length; ++i) axis.listed[i].push_back(values.listed[i]);
-    }
-    axis.size = length;
-    axes_.push_back(std::move(axis));
-  }
-
-  // grid: one axis per key, the last key fastest.
-  if (const YAML::Node grid = node["grid"]) {
-    parse.RequireMap(grid, "sweep.grid");
-    if (grid.size() == 0) parse.Fail(grid, "sweep.grid", "empty grid");
-    for (const auto& entry : grid) {
-      const std::string key = entry.first.Scalar();
-      bool numeric = true;
-      Axis axis;
-      auto values = parse.Values(key, entry.second, "sweep.grid." + key, numeric);
-      axis.size = values.size();
-      if (values.generated) {
-        axis.generated.push_back(std::move(*values.generated));
-      } else {
-        for (auto& value : values.listed) axis.listed.push_back({std::move(value)});
-      }
-      AddKey(key, numeric, parse.At(entry.first));
-      axes_.push_back(std::move(axis));
+// random: `count` draws of every parameter in [low, high].
+void Sweep::ParseRandom(const SweepParser& parse, const YAML::Node& random) {
+  parse.RequireMap(random, "sweep.random");
+  parse.OnlyKeys(random, "sweep.random", {"count", "seed", "method", "parameters"});
+  if (!random["count"]) parse.Fail(random, "sweep.random.count", "missing required key 'count'");
+  const long long count = parse.Count(random["count"], "sweep.random.count", 10000000);
+  std::uint64_t seed = 0;
+  if (const YAML::Node s = random["seed"]) {
+    parse.CheckNumberText(s, "sweep.random.seed");
+    if (!s.IsScalar() || s.Tag() == "!" || !YAML::convert<std::uint64_t>::decode(s, seed)) {
+      parse.Fail(s, "sweep.random.seed", "expected a whole number >= 0");
     }
   }
-
-  // random: `count` draws of every parameter in [low, high].
-  if (const YAML::Node random = node["random"]) {
-    parse.RequireMap(random, "sweep.random");
-    parse.OnlyKeys(random, "sweep.random", {"count", "seed", "method", "parameters"});
-    if (!random["count"]) parse.Fail(random, "sweep.random.count", "missing required key 'count'");
-    const long long count = parse.Count(random["count"], "sweep.random.count", 10000000);
-    std::uint64_t seed = 0;
-    if (const YAML::Node s = random["seed"]) {
-      if (!s.IsScalar() || s.Tag() == "!" || !YAML::convert<std::uint64_t>::decode(s, seed)) {
-        parse.Fail(s, "sweep.random.seed", "expected a whole number >= 0");
-      }
+  std::string method = "uniform";
+  if (const YAML::Node m = random["method"]) {
+    method = m.IsScalar() ? m.Scalar() : "";
+    if (method != "uniform" && method != "latin_hypercube") {
+      parse.Fail(m, "sweep.random.method", "expected uniform or latin_hypercube");
     }
-    std::string method = "uniform";
-    if (const YAML::Node m = random["method"]) {
-      method = m.IsScalar() ? m.Scalar() : "";
-      if (method != "uniform" && method != "latin_hypercube") {
-        parse.Fail(m, "sweep.random.method", "expected uniform or latin_hypercube");
-      }
-    }
-    const YAML::Node parameters = random["parameters"];
-    if (!parameters || !parameters.IsMap() || parameters.size() == 0) {
-      parse.Fail(parameters ? parameters : random, "sweep.random.parameters",
-                 "expected a mapping {key.path: [low, high]}");
-    }
-    Axis axis;
-    axis.size = static_cast<std::uint64_t>(count);
-    // Each key takes the next `count` draws of one SplitMix64 sequence
-    // (Latin hypercube: count - 1 for its shuffle, then count), uniform
-    // ones computed from their position when a run needs them.
-    std::uint64_t draws = 0;
-    for (const auto& entry : parameters) {
-      const std::string key = entry.first.Scalar();
-      const std::string path = "sweep.random.parameters." + key;
-      if (!entry.second.IsSequence() || entry.second.size() != 2) {
-        parse.Fail(entry.second, path, "expected [low, high]");
-      }
-      const double low = parse.Number(entry.second[0], path + "[0]");
-      const double high = parse.Number(entry.second[1], path + "[1]");
-      if (!(low < high)) parse.Fail(entry.second, path, "expected low < high");
-      Generated generated;
-      generated.path = key;
-      generated.where = parse.At(entry.second);
-      generated.first = low;
-      generated.last = high;
-      generated.size = axis.size;
-      if (method == "uniform") {
-        generated.kind = Generated::Kind::kUniform;
-        generated.seed = seed;
-        generated.first_draw = draws;
-        draws += axis.size;
-      } else {
-        // Latin hypercube: one draw in each of `count` equal strata, shuffled.
-        SplitMix64 from(seed + draws * 0x9e3779b97f4a7c15ull);
-        std::vector<std::uint64_t> strata(static_cast<std::size_t>(count));
-        for (std::size_t i = 0; i < strata.size(); ++i) strata[i] = i;
-        for (std::size_t i = strata.size(); i > 1; --i) {
-          std::swap(strata[i - 1], strata[from.Below(i)]);
-        }
-        generated.kind = Generated::Kind::kStored;
-        generated.stored.resize(strata.size());
-        for (std::size_t i = 0; i < strata.size(); ++i) {
-          const double u =
-              (static_cast<double>(strata[i]) + from.Uniform()) / static_cast<double>(count);
-          generated.stored[i] = low + (high - low) * u;
-        }
-        draws += 2 * axis.size - 1;
-      }
-      axis.generated.push_back(std::move(generated));
-      AddKey(key, true, parse.At(entry.first));
-    }
-    axes_.push_back(std::move(axis));
   }
+  const YAML::Node parameters = random["parameters"];
+  if (!parameters || !parameters.IsMap() || parameters.size() == 0) {
+    parse.Fail(parameters ? parameters : random, "sweep.random.parameters",
+               "expected a mapping {key.path: [low, high]}");
+  }
+  Axis axis;
+  axis.size = static_cast<std::uint64_t>(count);
+  // Each key takes the next `count` draws of one SplitMix64 sequence
+  // (Latin hypercube: count - 1 for its shuffle, then count), uniform
+  // ones computed from their position when a run needs them.
+  std::uint64_t draws = 0;
+  for (const auto& entry : parameters) {
+    const std::string key = entry.first.Scalar();
+    const std::string path = "sweep.random.parameters." + key;
+    if (!entry.second.IsSequence() || entry.second.size() != 2) {
+      parse.Fail(entry.second, path, "expected [low, high]");
+    }
+    Generated generated;
+    generated.path = key;
+    generated.where = parse.At(entry.second, path);
+    generated.first = parse.Number(entry.second[0], path + "[0]");
+    generated.last = parse.Number(entry.second[1], path + "[1]");
+    if (!(generated.first < generated.last)) parse.Fail(entry.second, path, "expected low < high");
+    generated.size = axis.size;
+    if (method == "uniform") {
+      generated.kind = Generated::Kind::kUniform;
+      generated.seed = seed;
+      generated.first_draw = draws;
+      draws += axis.size;
+    } else {
+      DrawLatinHypercube(generated, seed + draws * 0x9e3779b97f4a7c15ull);
+      draws += 2 * axis.size - 1;
+    }
+    axis.generated.push_back(std::move(generated));
+    AddKey(key, true, parse.At(entry.first, path), "sweep.random");
+  }
+  axes_.push_back(std::move(axis));
+}
 
-  // The product's size, saturating rather than overflowing.
-  double total = 1.0;
-  for (const Axis& axis : axes_) total *= static_cast<double>(axis.size);
-  count_ = total > 1e18 ? static_cast<std::uint64_t>(1e18) : static_cast<std::uint64_t>(total);
+// Latin hypercube: one draw in each of `size` equal strata of [first,
+// last), shuffled, from SplitMix64 state `state`.
+void Sweep::DrawLatinHypercube(Generated& generated, std::uint64_t state) {
+  SplitMix64 from(state);
+  std::vector<std::uint64_t> strata(static_cast<std::size_t>(generated.size));
+  for (std::size_t i = 0; i < strata.size(); ++i) strata[i] = i;
+  for (std::size_t i = strata.size(); i > 1; --i) {
+    std::swap(strata[i - 1], strata[from.Below(i)]);
+  }
+  generated.kind = Generated::Kind::kStored;
+  generated.stored.resize(strata.size());
+  const double count = static_cast<double>(strata.size());
+  for (std::size_t i = 0; i < strata.size(); ++i) {
+    const double u = (static_cast<double>(strata[i]) + from.Uniform()) / count;
+    generated.stored[i] = generated.first + (generated.last - generated.first) * u;
+  }
 }
 
 std::vector<Override> Sweep::Run(std::uint64_t index) const {

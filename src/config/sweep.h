@@ -31,7 +31,11 @@ struct SweptKey {
   std::string path;
   bool numeric = true;
   SourceLocation where;  // where the sweep first names it
+  std::string group;     // the part of the sweep that sets it: "sweep.grid", ...
 };
+
+class Provenance;
+class SweepParser;
 
 class Sweep {
  public:
@@ -39,6 +43,8 @@ class Sweep {
   Sweep() = default;
   // Parses the `sweep` node (from `file`); throws InputError on bad specs.
   Sweep(const YAML::Node& node, const std::string& file);
+  // The same, locating values placed by --set at the --set.
+  Sweep(const YAML::Node& node, const Provenance& provenance);
 
   std::uint64_t RunCount() const { return count_; }
   // The overrides of run `index` (< RunCount()).
@@ -73,7 +79,16 @@ class Sweep {
     std::vector<std::vector<Override>> listed;
     std::vector<Generated> generated;
   };
-  void AddKey(const std::string& path, bool numeric, const SourceLocation& where);
+  Sweep(const YAML::Node& node, const std::string& file, const Provenance* provenance);
+  void ParseCases(const SweepParser& parse, const YAML::Node& cases);
+  void ParseZip(const SweepParser& parse, const YAML::Node& zip);
+  void ParseGrid(const SweepParser& parse, const YAML::Node& grid);
+  void ParseRandom(const SweepParser& parse, const YAML::Node& random);
+  static void DrawLatinHypercube(Generated& generated, std::uint64_t state);
+  // Records a swept key; a key (or one inside it) set by two parts of the
+  // sweep is an InputError.
+  void AddKey(const std::string& path, bool numeric, const SourceLocation& where,
+              const std::string& group);
 
   std::vector<Axis> axes_;  // outermost first
   std::vector<SweptKey> keys_;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "config/number_format.h"
+#include "config/number_text.h"
 
 namespace aquasim::config {
 namespace {
@@ -179,6 +180,10 @@ YAML::Node YamlReader::Lookup(std::string_view name, bool required) {
 double YamlReader::ReadNumber(const YAML::Node& node, const std::string& path,
                               const NumberSpec& spec) const {
   double value = 0.0;
+  if (IsPlainScalar(node)) {
+    const std::string problem = NumberTextProblem(node.Scalar());
+    if (!problem.empty()) Fail(node, path, problem);
+  }
   if (!IsPlainScalar(node) || !YAML::convert<double>::decode(node, value)) {
     Fail(node, path, "expected a number, got " + Describe(node));
   }
@@ -206,6 +211,10 @@ void YamlReader::Integer(std::string_view name, int& value, const IntegerSpec& s
   if (!node.IsDefined()) return;
   const std::string path = PathOf(name);
   long long parsed = 0;
+  if (IsPlainScalar(node)) {
+    const std::string problem = NumberTextProblem(node.Scalar());
+    if (!problem.empty()) Fail(node, path, problem);
+  }
   if (!IsPlainScalar(node) || !YAML::convert<long long>::decode(node, parsed)) {
     Fail(node, path, "expected a whole number, got " + Describe(node));
   }

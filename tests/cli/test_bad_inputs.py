@@ -38,12 +38,12 @@ class BadInputCorpus(unittest.TestCase):
                 result = aquasim("run", source, "-o", out, "-q")
                 self.assertEqual(result.returncode, code, result.stderr)
                 self.assertIn(fragment, result.stderr)
-                if code == 2:
+                if code in (2, 3):
                     self.assertIn(f"{source}:{where}: ", result.stderr)
                     with open(out, "rb") as f:
                         self.assertEqual(f.read(), b"previous results")  # not clobbered
                     self.assertEqual(sorted(os.listdir(directory)), sorted([f"{name}.yaml", "out.h5"]))
-                    self.assertEqual(aquasim("validate", source).returncode, 2)
+                    self.assertEqual(aquasim("validate", source).returncode, code)
 
     def test_a_100_mib_file_is_refused_quickly(self):
         directory = temp_dir(self)

@@ -234,14 +234,32 @@ class CommandLine(unittest.TestCase):
     def test_bad_usage_exits_2(self):
         good = experiment("thesis", "fig6_5b.yaml")
         for args in ([], ["frobnicate"], ["run", good], ["run", good, "-o"],
-                     ["run", good, "-o", "x.h5", "--bogus"], ["validate"],
-                     ["run", "/nonexistent/experiment.yaml", "-o", "x.h5"]):
+                     ["run", good, "-o", "x.h5", "--bogus"], ["validate"]):
             with self.subTest(args=args):
                 directory = temp_dir(self)
                 result = aquasim(*args, cwd=directory)
                 self.assertEqual(result.returncode, 2, result.stderr)
                 self.assertTrue(result.stderr.strip())
                 self.assertEqual(os.listdir(directory), [])
+
+    def test_unreadable_experiment_exits_3(self):
+        # A file that cannot be read is exit code 3 (README), for the
+        # experiment itself and for a base it extends; validate goes on.
+        directory = temp_dir(self)
+        child = os.path.join(directory, "child.yaml")
+        with open(child, "w") as f:
+            f.write("extends: gone.yaml\n")
+        for args in (["run", "/nonexistent/experiment.yaml", "-o", "x.h5"],
+                     ["run", child, "-o", "x.h5"], ["plan", child],
+                     ["validate", child, experiment("thesis", "fig6_5b.yaml")]):
+            with self.subTest(args=args):
+                result = aquasim(*args, cwd=directory)
+                self.assertEqual(result.returncode, 3, result.stderr)
+                self.assertIn("cannot read", result.stderr)
+                self.assertEqual(sorted(os.listdir(directory)), ["child.yaml"])
+        result = aquasim("validate", child, experiment("thesis", "fig6_5b.yaml"))
+        self.assertIn("fig6_5b.yaml: ok", result.stdout)
+        self.assertIn(f"{child}:1:10: extends: cannot read", result.stderr)
 
     def test_unwritable_output_exits_3(self):
         directory = temp_dir(self)

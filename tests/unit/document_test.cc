@@ -52,8 +52,17 @@ TEST(Extends, CycleIsAnError) {
   EXPECT_EQ(e.key_path(), "extends");
 }
 
-TEST(Extends, MissingBaseIsAnErrorAtTheExtendsKey) {
-  const InputError e = ErrorOf([] { Experiment::Load(kData + "missing_base.yaml"); });
+TEST(Extends, MissingBaseIsAnUnreadableFileAtTheExtendsKey) {
+  // A file that cannot be read is an I/O error (exit code 3), still located.
+  const UnreadableInput e = [] {
+    try {
+      Experiment::Load(kData + "missing_base.yaml");
+    } catch (const UnreadableInput& error) {
+      return error;
+    }
+    ADD_FAILURE() << "no UnreadableInput";
+    return UnreadableInput({}, "", "");
+  }();
   EXPECT_EQ(e.where().file, kData + "missing_base.yaml");
   EXPECT_EQ(e.where().line, 1);
   EXPECT_EQ(e.where().column, 10);

@@ -180,6 +180,17 @@ TEST(Sweep, BadSpecsAreLocated) {
       {"sweep:\n  random: {count: 3, parameters: {model.driver.error_gain: [5, 1]}}\n", 5,
        "sweep.random.parameters.model.driver.error_gain", "low < high"},
       {"sweep:\n  cases: []\n", 5, "sweep.cases", "non-empty list"},
+      // One key from two parts of the sweep (one would silently win).
+      {"sweep:\n  grid:\n    model.driver.error_gain: [100, 150]\n  zip:\n"
+       "    model.driver.error_gain: [1, 2]\n",
+       6, "model.driver.error_gain", "swept twice: by sweep.zip (line 8) and by sweep.grid"},
+      {"sweep:\n  cases: [{model.driver: {error_gain: 100}}]\n  random: {count: 2, "
+       "parameters: {model.driver.error_gain: [100, 200]}}\n",
+       6, "model.driver.error_gain", "overlaps 'model.driver', swept by sweep.cases"},
+      {"sweep:\n  grid:\n    model.driver.error_gain: [0x10]\n", 6, "model.driver.error_gain",
+       "hexadecimal"},
+      {"sweep:\n  random: {count: 0x3, parameters: {model.driver.error_gain: [1, 5]}}\n", 5,
+       "sweep.random.count", "hexadecimal"},
   };
   for (const BadSweep& c : cases) {
     try {
@@ -208,6 +219,25 @@ TEST(Sweep, LargeSweepsNeedAllowLarge) {
   }
   const YAML::Node node = YAML::Load(spec)["sweep"];
   EXPECT_EQ(Sweep(node, "x.yaml").RunCount(), 1001000u);
+}
+
+TEST(Sweep, CountsAreExactAndAProductBeyond64BitsIsRefused) {
+  // 10^7 × 10^7 × 10^5: exact (no saturation at 10^18), though refused
+  // without --allow-large; one more factor of 10^5 overflows 64 bits.
+  std::string spec =
+      "sweep:\n  grid:\n    model.driver.error_gain: {linspace: [1, 2, 10000000]}\n"
+      "    model.driver.velocity_gain: {linspace: [1, 2, 10000000]}\n"
+      "    model.driver.current_gain: {linspace: [0, 1, 100000]}\n";
+  EXPECT_EQ(Sweep(YAML::Load(spec)["sweep"], "x.yaml").RunCount(), 10000000000000000000u);
+  spec += "    model.load.inertia: {linspace: [1, 2, 100000]}\n";
+  try {
+    Sweep(YAML::Load(spec)["sweep"], "x.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(e.message().find("more than 2^64 runs (10000000 x 10000000 x 100000 x 100000)"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -1,0 +1,70 @@
+// Number text checks (see number_text.h).
+#include "config/number_text.h"
+
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+#include "common/concat.h"
+
+namespace aquasim::config {
+namespace {
+
+// [-+]?(digits[.digits] | .digits)([eE][-+]?digits)? with a nonzero digit
+// somewhere in the mantissa reported through `nonzero`.
+bool IsDecimal(const std::string& text, bool& nonzero) {
+  std::size_t i = 0;
+  if (i < text.size() && (text[i] == '-' || text[i] == '+')) ++i;
+  std::size_t digits = 0;
+  nonzero = false;
+  const auto mantissa_digits = [&] {
+    while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) {
+      nonzero = nonzero || text[i] != '0';
+      ++i;
+      ++digits;
+    }
+  };
+  mantissa_digits();
+  if (i < text.size() && text[i] == '.') {
+    ++i;
+    mantissa_digits();
+  }
+  if (digits == 0) return false;
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < text.size() && (text[i] == '-' || text[i] == '+')) ++i;
+    std::size_t exponent = 0;
+    while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) {
+      ++i;
+      ++exponent;
+    }
+    if (exponent == 0) return false;
+  }
+  return i == text.size();
+}
+
+}  // namespace
+
+std::string NumberTextProblem(const std::string& text) {
+  std::size_t sign = text.empty() || (text[0] != '-' && text[0] != '+') ? 0 : 1;
+  if (text.size() > sign + 1 && text[sign] == '0' &&
+      (text[sign + 1] == 'x' || text[sign + 1] == 'X' || text[sign + 1] == 'o' ||
+       text[sign + 1] == 'O')) {
+    return Concat(
+        {"'", text, "' is hexadecimal or octal: numbers in experiment files are decimal"});
+  }
+  bool nonzero = false;
+  if (!IsDecimal(text, nonzero)) return "";
+  errno = 0;
+  const double value = std::strtod(text.c_str(), nullptr);
+  if (errno == ERANGE && std::isinf(value)) {
+    return Concat({"'", text, "' overflows: the largest finite number is about 1.8e308"});
+  }
+  if (errno == ERANGE && value == 0.0 && nonzero) {
+    return Concat({"'", text, "' underflows to 0: the smallest positive number is about 4.9e-324"});
+  }
+  return "";
+}
+
+}  // namespace aquasim::config

@@ -1,0 +1,3 @@
+model: {type: joint_actuator, driver: {error_gain: 0x10}}
+command: {type: move_list, moves_rev: [0.25]}
+stop: {time: 4}
