@@ -40,6 +40,8 @@ struct RunOptions {
   bool resume_or_restart = false;
   bool no_checkpoint = false;
   std::uint64_t checkpoint_every = 0;
+  bool allow_long = false;
+  double progress_every = 5.0;  // [s] between progress lines in logs
 };
 
 // Make escapes spaces in prerequisites with a backslash.
@@ -108,18 +110,22 @@ void ReportRun(const RunContext& context, const io::RunRecord& record, bool sing
 runner::SweepCounts RunIndices(const RunContext& context, const RunRanges& indices,
                                const std::function<void(io::RunRecord&&)>& store) {
   const io::RunEncoder encoder(context.header);
-  runner::Progress progress(context.experiment.name(), indices.size(), context.options.quiet);
+  runner::Progress progress(context.experiment.name(), indices.size(), context.options.quiet,
+                            context.options.progress_every);
   const bool single = context.range.size() == 1;
-  const runner::SweepCounts counts = runner::RunSweep(
-      context.experiment, indices, context.jobs,
-      [&](io::RunRecord&& record) {
-        ReportRun(context, record, single);
-        const bool ok = record.result.status == sim::RunStatus::kOk;
-        store(std::move(record));
-        if (!single) progress.RunDone(!ok);
-      },
-      [&encoder](io::RunRecord& record) { encoder.Encode(record); }, StopRequested);
-  if (!single) progress.Finish();
+  runner::SweepCallbacks callbacks;
+  callbacks.write = [&](io::RunRecord&& record) {
+    ReportRun(context, record, single);
+    const sim::RunStatus status = record.result.status;
+    store(std::move(record));
+    progress.RunDone(status);
+  };
+  callbacks.prepare = [&encoder](io::RunRecord& record) { encoder.Encode(record); };
+  callbacks.stop = StopRequested;
+  callbacks.in_flight = [&](double fraction) { progress.InFlight(fraction); };
+  const runner::SweepCounts counts =
+      runner::RunSweep(context.experiment, indices, context.jobs, callbacks);
+  progress.Finish(counts.stopped);
   return counts;
 }
 
@@ -231,6 +237,7 @@ int Run(const RunOptions& options, const std::string& command_line) {
   config::LoadOptions load;
   load.sets = options.sets;
   load.allow_large = options.allow_large;
+  load.allow_long = options.allow_long;
   const config::Experiment experiment = config::Experiment::Load(options.experiment, load);
   const runner::Shard shard =
       options.shard.empty() ? runner::Shard{} : runner::ParseShard(options.shard);
@@ -263,7 +270,9 @@ int Run(const RunOptions& options, const std::string& command_line) {
       std::cerr << "; nothing kept (--no-checkpoint), " << options.output << " untouched\n";
     } else {
       std::cerr << "; " << outcome.kept << " of " << context.range.size() << " runs kept in "
-                << options.output << ".partial; run again with --resume to finish\n";
+                << options.output
+                << ".partial (runs in flight were stopped and are run again); run again with "
+                   "--resume to finish\n";
     }
     return runner::InterruptGuard::ExitCode();
   }
@@ -310,8 +319,10 @@ void AddRunCommand(CLI::App& app, int& exit_code, const std::string& command_lin
       "Finished runs are checkpointed in batches under OUTPUT.partial/; OUTPUT\n"
       "appears (renamed into place) only when complete, so a kill at any moment\n"
       "leaves OUTPUT as it was. After a kill, --resume runs only the missing\n"
-      "runs and gives the same file. SIGINT/SIGTERM finish the runs in flight,\n"
-      "keep the checkpoints and exit 130/143.\n\n"
+      "runs and gives the same file. SIGINT/SIGTERM stop the runs in flight at\n"
+      "their next tick, keep the checkpoints of finished runs and exit 130/143\n"
+      "(a second signal stops at once). Runs of more than 10^8 control ticks\n"
+      "need --allow-long.\n\n"
       "--shard K/N runs the K-th of N contiguous blocks of the sweep (for job\n"
       "arrays); `aquasim merge` joins the shards' files into the unsharded file.\n\n"
       "  aquasim run experiments/thesis/fig6_5b.yaml -o fig6_5b.h5\n"
@@ -329,6 +340,11 @@ void AddRunCommand(CLI::App& app, int& exit_code, const std::string& command_lin
   run->add_option("--set", options->sets,
                   "override a key for every run: key.path=value (YAML value), repeatable");
   run->add_flag("--allow-large", options->allow_large, "allow sweeps of more than 1000000 runs");
+  run->add_flag("--allow-long", options->allow_long,
+                "allow runs of more than 100000000 control ticks (hours of CPU time each)");
+  run->add_option("--progress-every", options->progress_every,
+                  "seconds between progress lines when stderr is not a terminal (default 5)")
+      ->check(CLI::Range(0.01, 86400.0));
   run->add_option("--depfile", options->depfile,
                   "write a Make dependency line: OUTPUT depends on every file read");
   run->add_flag("-q,--quiet", options->quiet, "print only failures");

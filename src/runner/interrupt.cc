@@ -1,6 +1,8 @@
 // Signal handling for graceful stops (see interrupt.h).
 #include "runner/interrupt.h"
 
+#include <unistd.h>
+
 #include <atomic>
 #include <csignal>
 
@@ -14,7 +16,13 @@ struct sigaction previous_term;
 extern "C" void OnSignal(int signal) {
   int expected = 0;
   if (!received.compare_exchange_strong(expected, signal)) {
-    // Second signal: stop now, by the default action.
+    // Second signal: say so (write is async-signal-safe), then stop now by
+    // the default action; checkpoint batches already complete are kept.
+    static const char kMessage[] =
+        "\naquasim: second signal: stopping at once (complete checkpoint batches are kept; "
+        "--resume finishes)\n";
+    const ssize_t ignored = ::write(STDERR_FILENO, kMessage, sizeof(kMessage) - 1);
+    (void)ignored;
     std::signal(signal, SIG_DFL);
     std::raise(signal);
   }

@@ -1,7 +1,8 @@
 // Graceful stop on SIGINT and SIGTERM while a sweep runs: the first signal
-// only sets a flag (the runner stops starting runs, finishes those in
-// flight, keeps what is complete); a second one ends the process at once
-// (the checkpoint journal still holds every batch completed before).
+// only sets a flag (the runner starts no more runs, stops those in flight
+// at their next tick without keeping them, keeps what is complete); a
+// second one ends the process at once, with a line on stderr (the
+// checkpoint journal still holds every batch completed before).
 #pragma once
 
 namespace aquasim::runner {

@@ -20,41 +20,58 @@ std::string Duration(double seconds) {
 
 }  // namespace
 
-Progress::Progress(std::string label, std::uint64_t total, bool quiet)
+Progress::Progress(std::string label, std::uint64_t total, bool quiet, double log_interval)
     : label_(std::move(label)),
       total_(total),
       quiet_(quiet),
       terminal_(::isatty(STDERR_FILENO) == 1),
+      interval_(terminal_ ? 0.2 : log_interval),
       start_(std::chrono::steady_clock::now()),
       last_print_(start_) {}
 
-void Progress::RunDone(bool failed) {
+void Progress::RunDone(sim::RunStatus status) {
   ++done_;
-  if (failed) ++failed_;
-  if (quiet_) return;
-  const auto now = std::chrono::steady_clock::now();
-  const double since = std::chrono::duration<double>(now - last_print_).count();
-  // A terminal line is refreshed often; a log line every 5 s.
-  if (since >= (terminal_ ? 0.2 : 5.0) && done_ < total_) Print(false);
+  if (status == sim::RunStatus::kFailed) ++failed_;
+  if (status == sim::RunStatus::kIncomplete) ++incomplete_;
+  in_flight_ = 0.0;
+  if (done_ < total_) MaybePrint();
 }
 
-void Progress::Finish() {
-  if (!quiet_) Print(true);
+void Progress::InFlight(double fraction) {
+  in_flight_ = fraction;
+  MaybePrint();
+}
+
+void Progress::MaybePrint() {
+  if (quiet_) return;
+  const auto now = std::chrono::steady_clock::now();
+  // A terminal line is refreshed often; a log line every interval.
+  if (std::chrono::duration<double>(now - last_print_).count() >= interval_) Print(false);
+}
+
+void Progress::Finish(bool stopped) {
+  // A short single run says nothing; a sweep, or a run that showed its
+  // progress, ends with the summary.
+  stopped_ = stopped;
+  if (!quiet_ && (total_ > 1 || printed_)) Print(true);
 }
 
 void Progress::Print(bool final) {
+  printed_ = true;
   last_print_ = std::chrono::steady_clock::now();
   const double elapsed = std::chrono::duration<double>(last_print_ - start_).count();
-  const double rate = elapsed > 0.0 ? static_cast<double>(done_) / elapsed : 0.0;
-  const double eta = rate > 0.0 ? static_cast<double>(total_ - done_) / rate : -1.0;
-  char line[256];
-  std::snprintf(
-      line, sizeof(line), "%s: %llu/%llu runs (%.0f%%), %.1f runs/s, %s %s, %llu failed",
-      label_.c_str(), static_cast<unsigned long long>(done_),
-      static_cast<unsigned long long>(total_),
-      total_ > 0 ? 100.0 * static_cast<double>(done_) / static_cast<double>(total_) : 100.0, rate,
-      final ? "took" : "ETA", Duration(final ? elapsed : eta).c_str(),
-      static_cast<unsigned long long>(failed_));
+  const double done = static_cast<double>(done_) + (final ? 0.0 : in_flight_);
+  const double rate = elapsed > 0.0 ? done / elapsed : 0.0;
+  const double eta = rate > 0.0 ? (static_cast<double>(total_) - done) / rate : -1.0;
+  char line[320];
+  std::snprintf(line, sizeof(line),
+                "%s: %llu/%llu runs (%.*f%%), %.1f runs/s, %s %s, %llu failed, %llu incomplete",
+                label_.c_str(), static_cast<unsigned long long>(done_),
+                static_cast<unsigned long long>(total_), total_ == 1 ? 1 : 0,
+                total_ > 0 ? 100.0 * done / static_cast<double>(total_) : 100.0, rate,
+                final ? (stopped_ ? "stopped after" : "took") : "ETA",
+                Duration(final ? elapsed : eta).c_str(), static_cast<unsigned long long>(failed_),
+                static_cast<unsigned long long>(incomplete_));
   if (terminal_) {
     std::fprintf(stderr, "\r\033[K%s%s", line, final ? "\n" : "");
   } else {

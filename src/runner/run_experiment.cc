@@ -57,7 +57,7 @@ const sim::MetricsLayout& MetricsLayoutOf(const config::ExperimentConfig& config
                     config.model);
 }
 
-sim::RunResult RunExperiment(const config::ExperimentConfig& config) {
+sim::RunResult RunExperiment(const config::ExperimentConfig& config, sim::RunMonitor* monitor) {
   auto model = BuildModel(config);
   auto integrator = BuildIntegrator(config);
   sim::SimulationSettings settings;
@@ -66,6 +66,7 @@ sim::RunResult RunExperiment(const config::ExperimentConfig& config) {
   settings.stop_at_completion = config.stop.at_completion;
   settings.metrics.settling_band = config.metrics.settling_band;
   settings.metrics.settling_tolerance = config.metrics.height_tolerance;
+  settings.monitor = monitor;
   return sim::Simulate(*model, *integrator, settings, ChannelSelection(config, model->Channels()));
 }
 

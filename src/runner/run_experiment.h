@@ -16,7 +16,9 @@ std::vector<sim::Channel> RecordedChannels(const config::ExperimentConfig& confi
 // The metrics an experiment's model reports.
 const sim::MetricsLayout& MetricsLayoutOf(const config::ExperimentConfig& config);
 
-// Runs the experiment once (it must have passed the loader's checks).
-sim::RunResult RunExperiment(const config::ExperimentConfig& config);
+// Runs the experiment once (it must have passed the loader's checks);
+// `monitor`, if given, watches it and can stop it (sim::RunMonitor).
+sim::RunResult RunExperiment(const config::ExperimentConfig& config,
+                             sim::RunMonitor* monitor = nullptr);
 
 }  // namespace aquasim::runner

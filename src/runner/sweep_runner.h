@@ -16,19 +16,33 @@
 namespace aquasim::runner {
 
 struct SweepCounts {
-  std::uint64_t runs = 0;
+  std::uint64_t runs = 0;  // written
   std::uint64_t ok = 0;
   std::uint64_t failed = 0;
   std::uint64_t incomplete = 0;
-  bool stopped = false;  // `stop` asked to end early; runs started were finished
+  bool stopped = false;  // `stop` asked to end early
 };
 
-// Runs the runs of `runs` (ascending) with `jobs` threads; `prepare` (if given)
-// finishes each record on its worker thread (e.g. compresses it); `write`
-// receives each finished run, in the same order, on the calling thread.
-// `stop` (if given) is polled (at least every 100 ms): once it returns true
-// no further run starts, the runs already started are finished and
-// written, and RunSweep returns with `stopped` set.
+struct SweepCallbacks {
+  // Receives each finished run, in index order, on the calling thread.
+  std::function<void(io::RunRecord&&)> write;
+  // Finishes each record on its worker thread (e.g. compresses it); optional.
+  std::function<void(io::RunRecord&)> prepare;
+  // Polled at least every 100 ms; once it returns true no further run
+  // starts, the runs in flight stop at their next tick and are not written
+  // (a resumed sweep runs them again), and RunSweep returns with `stopped`
+  // set, having written an in-order prefix of the runs. Optional.
+  std::function<bool()> stop;
+  // Called about every 100 ms with how much of the runs in flight is done
+  // (the sum of their fractions of ticks), for progress. Optional.
+  std::function<void(double)> in_flight;
+};
+
+// Runs the runs of `runs` (ascending) with `jobs` threads.
+SweepCounts RunSweep(const config::Experiment& experiment, const RunRanges& runs, int jobs,
+                     const SweepCallbacks& callbacks);
+
+// The same with positional callbacks (write, prepare, stop).
 SweepCounts RunSweep(const config::Experiment& experiment, const RunRanges& runs, int jobs,
                      const std::function<void(io::RunRecord&&)>& write,
                      const std::function<void(io::RunRecord&)>& prepare = {},

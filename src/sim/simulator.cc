@@ -55,7 +55,22 @@ RunResult Simulate(HybridModel& model, integrators::Integrator& integrator,
   const std::unique_ptr<MetricsObserver> metrics = model.MakeMetricsObserver(settings.metrics);
 
   long long until_sample = 0;  // ticks to the next sample (no division per tick)
+  RunMonitor* const monitor = settings.monitor;
+  if (monitor != nullptr) monitor->ticks_total.store(settings.ticks, std::memory_order_relaxed);
   for (long long k = 0;; ++k) {
+    // A stop asked from outside (a signal): this tick is the run's last.
+    if (monitor != nullptr) {
+      if ((k & 255) == 0) monitor->ticks_done.store(k, std::memory_order_relaxed);
+      if (monitor->stop.load(std::memory_order_relaxed) && k > 0) {
+        result.status = RunStatus::kIncomplete;
+        result.stopped = true;
+        char buffer[96];
+        std::snprintf(buffer, sizeof(buffer), "stopped by a signal at t = %g s of %g s",
+                      result.end_time, static_cast<double>(settings.ticks) * period);
+        result.message = buffer;
+        break;
+      }
+    }
     // Times from the tick index, never accumulated.
     const double t = static_cast<double>(k) * period;
     result.end_time = t;
@@ -123,6 +138,7 @@ RunResult Simulate(HybridModel& model, integrators::Integrator& integrator,
       }
     }
   }
+  if (monitor != nullptr) monitor->ticks_total.store(0, std::memory_order_relaxed);
   result.metrics = metrics->Finish();
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

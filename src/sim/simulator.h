@@ -3,6 +3,7 @@
 // grid, stop conditions and the run's status.
 #pragma once
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -15,11 +16,21 @@ namespace aquasim::sim {
 enum class RunStatus { kOk, kFailed, kIncomplete };
 const char* StatusName(RunStatus status);
 
+// Watches one run from another thread: how far it is, and a request to stop
+// it. The run reads `stop` at every tick and, once it is set, ends at that
+// tick with `RunResult::stopped`.
+struct RunMonitor {
+  std::atomic<bool> stop{false};
+  std::atomic<long long> ticks_done{0};   // updated every few hundred ticks
+  std::atomic<long long> ticks_total{0};  // of the run in progress, 0 between runs
+};
+
 struct SimulationSettings {
   long long ticks = 0;              // control periods to simulate
   bool stop_at_completion = false;  // end at the tick the command completes
   long long sample_every = 1;       // ticks between samples
   MetricsSettings metrics;
+  RunMonitor* monitor = nullptr;  // optional
 };
 
 struct RunResult {
@@ -32,6 +43,7 @@ struct RunResult {
   RunMetrics metrics;
   integrators::IntegratorStats stats;
   double wall_time = 0.0;  // [s]
+  bool stopped = false;    // ended early by RunMonitor::stop (status incomplete)
 };
 
 // Runs `model` from its initial state. `channels` selects, by index into

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstring>
 
 namespace aquasim::runner {
@@ -82,8 +84,9 @@ TEST(RunSweep, AStopEndsItAfterTheRunsStartedWithAnInOrderPrefix) {
           ++count;
         },
         {}, [&] { return count.load() >= 3; });
-    // Every run started is finished and written, in order; no more start
-    // after the stop than the window and the threads allow.
+    // An in-order prefix is written (runs in flight are stopped and not
+    // written); no more start after the stop than the window and the
+    // threads allow.
     EXPECT_TRUE(counts.stopped) << jobs << " threads";
     EXPECT_EQ(counts.runs, written.size());
     ASSERT_GE(written.size(), 3u);
@@ -96,6 +99,35 @@ TEST(RunSweep, AStopEndsItAfterTheRunsStartedWithAnInOrderPrefix) {
       e, indices, 2, [&](io::RunRecord&&) { ++calls; }, {}, [] { return true; });
   EXPECT_TRUE(none.stopped);
   EXPECT_EQ(calls, 0u);
+}
+
+TEST(RunSweep, AStopEndsTheRunsInFlightAtTheirNextTickUnwritten) {
+  // Three runs of 10^8 ticks (minutes each): a stop after 0.2 s ends them
+  // within a second, writes none of them and reports the stop.
+  const config::Experiment e = config::Experiment::LoadText(
+      "model: {type: joint_actuator, control_period: 1.0e-6}\n"
+      "command: {type: move_list, moves_rev: [1]}\n"
+      "stop: {time: 100}\noutput: {sample_period: 1}\n"
+      "sweep:\n  grid:\n    model.driver.error_gain: [100, 150, 200]\n",
+      "long.yaml");
+  const auto started = std::chrono::steady_clock::now();
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
+  std::size_t written = 0;
+  double largest_in_flight = 0.0;
+  SweepCallbacks callbacks;
+  callbacks.write = [&](io::RunRecord&&) { ++written; };
+  callbacks.stop = [&] { return elapsed() > 0.2; };
+  callbacks.in_flight = [&](double f) { largest_in_flight = std::max(largest_in_flight, f); };
+  const SweepCounts counts = RunSweep(e, RunRanges::Interval(0, 3), 2, callbacks);
+  EXPECT_LT(elapsed(), 1.5);
+  EXPECT_TRUE(counts.stopped);
+  EXPECT_EQ(written, 0u);
+  EXPECT_EQ(counts.runs, 0u);
+  // Two runs in flight, each a small part done: the progress saw them.
+  EXPECT_GT(largest_in_flight, 0.0);
+  EXPECT_LT(largest_in_flight, 2.0);
 }
 
 }  // namespace
