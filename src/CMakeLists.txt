@@ -18,6 +18,9 @@ add_library(aquasim_core STATIC
   integrators/small_vector_ops.cc
   integrators/explicit_euler.cc
   io/chunk_encoder.cc
+  io/content_checksum.cc
+  io/hdf5_handle.cc
+  io/output_paths.cc
   io/results_file.cc
   io/results_merge.cc
   io/results_reader.cc

@@ -25,6 +25,8 @@ add_executable(aquasim_unit_tests
   unit/yaml_reader_test.cc
   unit/yaml_writer_test.cc
   unit/yaml_shape_test.cc
+  unit/output_paths_test.cc
+  unit/content_checksum_test.cc
   unit/euler_cvode_test.cc
   unit/experiment_loader_test.cc
 )
@@ -48,7 +50,7 @@ if(NOT find_python_rc EQUAL 0)
 endif()
 message(STATUS "Python for analysis and CLI tests: ${AQUASIM_PYTHON}")
 
-foreach(suite cli sweep bad_inputs schema analysis reproduction scale_out)
+foreach(suite cli sweep bad_inputs schema analysis reproduction scale_out hardening)
   add_test(NAME cli.${suite}
            COMMAND ${AQUASIM_PYTHON} -m unittest -v test_${suite}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cli)

@@ -16,8 +16,4 @@ void AddSchemaCommand(CLI::App& app, int& exit_code);
 void AddInfoCommand(CLI::App& app, int& exit_code);
 void AddMergeCommand(CLI::App& app, int& exit_code, const std::string& command_line);
 
-// Throws IoError unless `path` can be written (its directory exists and it
-// is not a directory).
-void CheckWritable(const std::string& path);
-
 }  // namespace aquasim::cli

@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "common/errors.h"
+#include "io/content_checksum.h"
 #include "io/results_file.h"
 #include "io/results_reader.h"
 
@@ -152,7 +153,8 @@ void AddInfoCommand(CLI::App& app, int& exit_code) {
   info->add_option("results", *files, "results files (HDF5)")->required();
   info->add_flag("-e,--experiment", *show_experiment, "also print the resolved experiment");
   info->add_flag("--verify", *verify,
-                 "read every signal chunk and table through its Fletcher-32 checksum");
+                 "read every signal chunk and table through its Fletcher-32 checksum, and "
+                 "check every content checksum (strings, /time, attributes) and row count");
   info->callback([files, show_experiment, verify, &exit_code] {
     exit_code = kExitOk;
     for (const std::string& file : *files) {
@@ -162,6 +164,11 @@ void AddInfoCommand(CLI::App& app, int& exit_code) {
         const std::uint64_t chunks = io::VerifyResultsData(results.file.get(), file);
         std::printf("  verified     %llu run rows and tables: every checksum matches\n",
                     static_cast<unsigned long long>(chunks));
+        if (!io::HasContentChecksums(results.file.get())) {
+          std::printf(
+              "  note         written before content checksums: strings, /time and attributes "
+              "could not be checked\n");
+        }
       }
     }
   });

@@ -1,12 +1,14 @@
 // aquasim: batch experiment runner for the Aquarobot thesis models.
 // Parses the command line and dispatches to the subcommands; maps errors to
-// the documented exit codes (0 ok, 1 runs failed, 2 bad input, 3 I/O).
+// the documented exit codes (0 ok, 1 runs failed, 2 bad input, 3 I/O,
+// 130/143 signals).
 #include <iostream>
 #include <string>
 
 #include "cli/commands.h"
 #include "common/build_info.h"
 #include "common/errors.h"
+#include "io/hdf5_handle.h"
 
 namespace {
 
@@ -28,17 +30,18 @@ std::string JoinCommandLine(int argc, char** argv) {
   return text;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// The program: parses the command line, runs the subcommand, maps errors to
+// exit codes.
+int Main(int argc, char** argv) {
   CLI::App app{
       "aquasim runs experiments on the models of the 1994 Aquarobot thesis\n"
-      "(a DC-servo joint actuator; later the hexapod) from YAML files and\n"
-      "writes HDF5 results.\n\n"
+      "(the DC-servo joint actuator and the Aquarobot hexapod) from YAML files\n"
+      "and writes HDF5 results.\n\n"
       "  aquasim run experiments/thesis/fig6_5b.yaml -o fig6_5b.h5\n"
       "  aquasim info fig6_5b.h5\n\n"
       "Exit codes: 0 ok, 1 some runs failed or did not complete, 2 bad input\n"
-      "or usage, 3 a file could not be read or written.",
+      "or usage, 3 a file could not be read or written (a missing experiment,\n"
+      "a full disk), 130/143 stopped by SIGINT/SIGTERM.",
       "aquasim"};
   app.set_version_flag("--version", std::string("aquasim ") + aquasim::ProgramVersion() + " (" +
                                         aquasim::GitRevision() + ")");
@@ -69,4 +72,13 @@ int main(int argc, char** argv) {
     return aquasim::kExitIoError;
   }
   return exit_code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  aquasim::io::BeginHdf5Library();
+  const int code = Main(argc, argv);
+  aquasim::io::EndHdf5Library();
+  return code;
 }

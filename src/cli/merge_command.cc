@@ -5,6 +5,7 @@
 #include "cli/commands.h"
 #include "common/errors.h"
 #include "config/experiment_loader.h"
+#include "io/output_paths.h"
 #include "io/results_merge.h"
 #include "runner/interrupt.h"
 #include "runner/results_header.h"
@@ -20,6 +21,7 @@ struct MergeOptions {
 };
 
 int Merge(const MergeOptions& options, const std::string& command_line) {
+  const std::string output = io::OutputClaims(options.inputs).Claim("--output", options.output);
   std::vector<io::ResultsPart> parts;
   for (const std::string& input : options.inputs) parts.push_back(io::ReadResultsPart(input));
   const io::ResultsIdentity identity = parts.front().identity;
@@ -28,6 +30,7 @@ int Merge(const MergeOptions& options, const std::string& command_line) {
   // The header `run` would write, from the experiment the files carry.
   config::LoadOptions load;
   load.allow_large = true;
+  load.allow_long = true;
   const config::Experiment experiment =
       config::Experiment::LoadText(identity.merged_text, identity.source_path, load);
   if (experiment.RunCount() != identity.total_runs ||
@@ -40,10 +43,9 @@ int Merge(const MergeOptions& options, const std::string& command_line) {
   header.source_path = identity.source_path;
   header.source_text = identity.source_text;
 
-  CheckWritable(options.output);
-  runner::RemoveStaleTemporaries(options.output);
+  runner::RemoveStaleTemporaries(output);
   const runner::InterruptGuard interrupts;
-  io::ResultsWriter writer(options.output, header);
+  io::ResultsWriter writer(output, header);
   io::StatusCounts statuses;
   for (const io::ResultsPart& part : ordered) {
     if (!io::CopyRuns(part, writer, [] { return runner::InterruptGuard::Received() != 0; })) {

@@ -15,6 +15,7 @@
 #include "cli/commands.h"
 #include "common/errors.h"
 #include "config/experiment_loader.h"
+#include "io/output_paths.h"
 #include "io/results_merge.h"
 #include "io/results_writer.h"
 #include "runner/interrupt.h"
@@ -34,8 +35,10 @@ struct RunOptions {
   int jobs = 0;
   bool allow_large = false;
   std::string depfile;
+  bool depfile_given = false;  // (an empty --depfile is an error, not "none")
   bool quiet = false;
   std::string shard;
+  bool shard_given = false;
   bool resume = false;
   bool resume_or_restart = false;
   bool no_checkpoint = false;
@@ -44,11 +47,13 @@ struct RunOptions {
   double progress_every = 5.0;  // [s] between progress lines in logs
 };
 
-// Make escapes spaces in prerequisites with a backslash.
-std::string MakeEscape(const std::string& path) {
+// A path as Make reads it in a rule: spaces, '#' and ':' escaped with a
+// backslash, '$' doubled, and in a target (`target`) also '%', which would
+// make the rule a pattern rule.
+std::string MakeEscape(const std::string& path, bool target) {
   std::string escaped;
   for (const char c : path) {
-    if (c == ' ' || c == '#') escaped += '\\';
+    if (c == ' ' || c == '#' || c == ':' || (target && c == '%')) escaped += '\\';
     if (c == '$') escaped += '$';
     escaped += c;
   }
@@ -59,20 +64,17 @@ std::string MakeEscape(const std::string& path) {
 // deleted base file does not break the build; written via rename.
 void WriteDepfile(const std::string& depfile, const std::string& output,
                   const std::vector<std::string>& files) {
-  std::string text = MakeEscape(output) + ":";
-  for (const auto& file : files) text += " " + MakeEscape(file);
+  for (const std::string& path : files) {
+    if (path.find('\n') != std::string::npos) {
+      throw IoError("cannot write the dependency file '" + depfile + "': the file name '" + path +
+                    "' holds a line break, which Make cannot read");
+    }
+  }
+  std::string text = MakeEscape(output, true) + ":";
+  for (const auto& file : files) text += " " + MakeEscape(file, false);
   text += "\n";
-  for (const auto& file : files) text += "\n" + MakeEscape(file) + ":\n";
-  const std::string temp = depfile + ".tmp";
-  {
-    std::ofstream out(temp, std::ios::binary);
-    out << text;
-    if (!out) throw IoError("cannot write the dependency file '" + depfile + "'");
-  }
-  if (std::rename(temp.c_str(), depfile.c_str()) != 0) {
-    std::remove(temp.c_str());
-    throw IoError("cannot write the dependency file '" + depfile + "'");
-  }
+  for (const auto& file : files) text += "\n" + MakeEscape(file, true) + ":\n";
+  io::WriteFileAtomically(depfile, text, "the dependency file");
 }
 
 // What a run did, for the summary line and the exit code.
@@ -93,6 +95,8 @@ struct RunContext {
   io::ResultsHeader header;
   RunRange range;
   int jobs = 1;
+  std::string output_path;   // where OUTPUT is written (a link's target)
+  std::string depfile_path;  // likewise for --depfile, or empty
 };
 
 bool StopRequested() { return runner::InterruptGuard::Received() != 0; }
@@ -131,7 +135,7 @@ runner::SweepCounts RunIndices(const RunContext& context, const RunRanges& indic
 
 // --no-checkpoint: straight into the output's temporary file.
 RunOutcome RunDirect(const RunContext& context, const RunRanges& indices) {
-  io::ResultsWriter writer(context.options.output, context.header);
+  io::ResultsWriter writer(context.output_path, context.header);
   const runner::SweepCounts counts =
       RunIndices(context, indices, [&](io::RunRecord&& record) { writer.WriteRun(record); });
   RunOutcome outcome{counts.runs, counts.ok, counts.failed, counts.incomplete, counts.stopped, 0};
@@ -143,7 +147,7 @@ RunOutcome RunDirect(const RunContext& context, const RunRanges& indices) {
 RunOutcome RunCheckpointed(const RunContext& context) {
   const RunOptions& options = context.options;
   const RunRange range = context.range;
-  runner::RunJournal journal(options.output,
+  runner::RunJournal journal(context.output_path,
                              runner::JournalManifest(context.experiment.merged_text(),
                                                      context.header.shard, range.first, range.end),
                              options.resume_or_restart ? runner::ResumeMode::kResumeOrRestart
@@ -213,11 +217,12 @@ RunOutcome RunCheckpointed(const RunContext& context) {
       range.size() == 0 ? std::vector<io::ResultsPart>{}
                         : io::PlanMerge(journal.parts(), range.first, range.end);
   if (parts.size() == 1 && parts.front().runs.size() == range.size()) {
-    if (std::rename(parts.front().path.c_str(), options.output.c_str()) != 0) {
-      throw IoError("cannot move the results to '" + options.output + "': " + std::strerror(errno));
+    if (std::rename(parts.front().path.c_str(), context.output_path.c_str()) != 0) {
+      throw IoError("cannot move the results to '" + context.output_path +
+                    "': " + std::strerror(errno));
     }
   } else {
-    io::ResultsWriter writer(options.output, context.header);
+    io::ResultsWriter writer(context.output_path, context.header);
     for (const io::ResultsPart& part : parts) {
       if (!io::CopyRuns(part, writer, StopRequested)) {
         outcome.interrupted = true;
@@ -240,16 +245,21 @@ int Run(const RunOptions& options, const std::string& command_line) {
   load.allow_long = options.allow_long;
   const config::Experiment experiment = config::Experiment::Load(options.experiment, load);
   const runner::Shard shard =
-      options.shard.empty() ? runner::Shard{} : runner::ParseShard(options.shard);
+      options.shard_given ? runner::ParseShard(options.shard) : runner::Shard{};
   if ((options.resume || options.resume_or_restart) && options.no_checkpoint) {
     throw InputError(SourceLocation{"--resume", 0, 0}, "",
                      "--resume needs the checkpoints that --no-checkpoint turns off");
   }
-  CheckWritable(options.output);
-  if (!options.depfile.empty()) CheckWritable(options.depfile);
-
-  RunContext context{options, experiment, runner::MakeResultsHeader(experiment, command_line),
-                     runner::ShardRange(experiment.RunCount(), shard), 1};
+  RunContext context{options,
+                     experiment,
+                     runner::MakeResultsHeader(experiment, command_line),
+                     runner::ShardRange(experiment.RunCount(), shard),
+                     1,
+                     "",
+                     ""};
+  io::OutputClaims claims(experiment.files());
+  context.output_path = claims.Claim("--output", options.output);
+  if (options.depfile_given) context.depfile_path = claims.Claim("--depfile", options.depfile);
   context.header.run_count = context.range.size();
   if (!shard.whole()) context.header.shard = shard.Text();
   context.jobs = options.jobs > 0
@@ -270,13 +280,15 @@ int Run(const RunOptions& options, const std::string& command_line) {
       std::cerr << "; nothing kept (--no-checkpoint), " << options.output << " untouched\n";
     } else {
       std::cerr << "; " << outcome.kept << " of " << context.range.size() << " runs kept in "
-                << options.output
-                << ".partial (runs in flight were stopped and are run again); run again with "
-                   "--resume to finish\n";
+                << io::SiblingPath(context.output_path, "", ".partial")
+                << " (runs in flight were stopped and are run again); run again with --resume "
+                   "to finish\n";
     }
     return runner::InterruptGuard::ExitCode();
   }
-  if (!options.depfile.empty()) WriteDepfile(options.depfile, options.output, experiment.files());
+  if (options.depfile_given) {
+    WriteDepfile(context.depfile_path, options.output, experiment.files());
+  }
 
   if (!options.quiet) {
     std::cerr << experiment.name() << ": " << outcome.runs << " run"
@@ -294,20 +306,6 @@ int Run(const RunOptions& options, const std::string& command_line) {
 
 }  // namespace
 
-void CheckWritable(const std::string& path) {
-  const std::filesystem::path output(path);
-  const std::filesystem::path directory =
-      output.has_parent_path() ? output.parent_path() : std::filesystem::path(".");
-  std::error_code error;
-  if (!std::filesystem::is_directory(directory, error)) {
-    throw IoError("cannot write '" + path + "': directory '" + directory.string() +
-                  "' does not exist");
-  }
-  if (std::filesystem::is_directory(output, error)) {
-    throw IoError("cannot write '" + path + "': it is a directory");
-  }
-}
-
 void AddRunCommand(CLI::App& app, int& exit_code, const std::string& command_line) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* run = app.add_subcommand(
@@ -321,8 +319,10 @@ void AddRunCommand(CLI::App& app, int& exit_code, const std::string& command_lin
       "leaves OUTPUT as it was. After a kill, --resume runs only the missing\n"
       "runs and gives the same file. SIGINT/SIGTERM stop the runs in flight at\n"
       "their next tick, keep the checkpoints of finished runs and exit 130/143\n"
-      "(a second signal stops at once). Runs of more than 10^8 control ticks\n"
-      "need --allow-long.\n\n"
+      "(a second signal stops at once).\n\n"
+      "OUTPUT and --depfile must be regular files (or not exist yet), and never\n"
+      "a file the experiment reads; through a symbolic link the link's target is\n"
+      "written. Runs of more than 10^8 control ticks need --allow-long.\n\n"
       "--shard K/N runs the K-th of N contiguous blocks of the sweep (for job\n"
       "arrays); `aquasim merge` joins the shards' files into the unsharded file.\n\n"
       "  aquasim run experiments/thesis/fig6_5b.yaml -o fig6_5b.h5\n"
@@ -331,8 +331,9 @@ void AddRunCommand(CLI::App& app, int& exit_code, const std::string& command_lin
       "  aquasim run fig.yaml -o results/fig.h5 --depfile results/fig.d   # for Make\n"
       "  aquasim run study.yaml -o part-3.h5 --shard 3/8 --resume\n\n"
       "Exit codes: 0 every run ok, 1 some run failed or did not complete (the file\n"
-      "is written; `aquasim info OUTPUT` says why), 2 bad input, 3 I/O error,\n"
-      "130/143 stopped by SIGINT/SIGTERM (checkpoints kept).");
+      "is written; `aquasim info OUTPUT` says why), 2 bad input or usage, 3 a file\n"
+      "could not be read or written (the experiment missing, disk full), 130/143\n"
+      "stopped by SIGINT/SIGTERM (checkpoints kept).");
   run->add_option("experiment", options->experiment, "experiment file (YAML)")->required();
   run->add_option("-o,--output", options->output, "results file to write (HDF5)")->required();
   run->add_option("-j,--jobs", options->jobs, "worker threads (default: all cores)")
@@ -345,11 +346,13 @@ void AddRunCommand(CLI::App& app, int& exit_code, const std::string& command_lin
   run->add_option("--progress-every", options->progress_every,
                   "seconds between progress lines when stderr is not a terminal (default 5)")
       ->check(CLI::Range(0.01, 86400.0));
-  run->add_option("--depfile", options->depfile,
-                  "write a Make dependency line: OUTPUT depends on every file read");
+  CLI::Option* depfile =
+      run->add_option("--depfile", options->depfile,
+                      "write a Make dependency line: OUTPUT depends on every file read");
   run->add_flag("-q,--quiet", options->quiet, "print only failures");
-  run->add_option("--shard", options->shard,
-                  "run only shard K of N (K/N, 1-based): a contiguous block of the runs");
+  CLI::Option* shard =
+      run->add_option("--shard", options->shard,
+                      "run only shard K of N (K/N, 1-based): a contiguous block of the runs");
   run->add_flag("--resume", options->resume,
                 "keep the checkpoints of an interrupted run of this OUTPUT and run the rest");
   run->add_flag("--resume-or-restart", options->resume_or_restart,
@@ -360,7 +363,11 @@ void AddRunCommand(CLI::App& app, int& exit_code, const std::string& command_lin
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 30));
   run->add_flag("--no-checkpoint", options->no_checkpoint,
                 "write OUTPUT directly, without checkpoints (a kill loses the whole run)");
-  run->callback([options, &exit_code, command_line] { exit_code = Run(*options, command_line); });
+  run->callback([options, depfile, shard, &exit_code, command_line] {
+    options->depfile_given = depfile->count() > 0;
+    options->shard_given = shard->count() > 0;
+    exit_code = Run(*options, command_line);
+  });
 }
 
 }  // namespace aquasim::cli

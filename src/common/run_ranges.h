@@ -66,6 +66,12 @@ class RunRanges {
     }
     return 0;
   }
+  bool Contains(std::uint64_t index) const {
+    const auto it =
+        std::upper_bound(ranges_.begin(), ranges_.end(), index,
+                         [](std::uint64_t i, const RunRange& r) { return i < r.first; });
+    return it != ranges_.begin() && index < std::prev(it)->end;
+  }
   // The end of the range holding `index` (which must be in the set).
   std::uint64_t EndOfRangeHolding(std::uint64_t index) const {
     const auto it =

@@ -44,11 +44,13 @@ class H5Handle {
   Closer close_ = nullptr;
 };
 
-// Throws IoError("<file>: <what> failed") when `status` is negative.
-inline hid_t CheckH5(hid_t status, const std::string& file, const char* what) {
-  if (status < 0) throw IoError(file + ": HDF5 " + what + " failed");
-  return status;
-}
+// Throws IoError("<file>: <what> failed: <reason>") when `status` is
+// negative; the reason is the system's, from HDF5's error stack, when a
+// read or write of the file failed ("No space left on device").
+hid_t CheckH5(hid_t status, const std::string& file, const char* what);
+
+// The system's reason for the last failed HDF5 call ("" if it gave none).
+std::string Hdf5FailureReason();
 
 // A variable-length UTF-8 string type.
 inline H5Handle VariableString() {
@@ -62,5 +64,15 @@ inline H5Handle VariableString() {
 // stack printing off (errors are reported through IoError instead) and the
 // library's free lists bounded.
 void SilenceHdf5Errors();
+
+// The HDF5 library's lifetime in a program (main): Begin before any HDF5
+// call keeps HDF5 from closing itself at exit, and End closes it, unless a
+// file failed to close. HDF5 1.10 frees such a file but keeps its id, and
+// closing the library then crashes (CVE-2020-10812, fixed in 1.14.1); a
+// disk-full run must end with its message and exit code, not a segfault.
+void BeginHdf5Library();
+void EndHdf5Library();
+// Records that a file did not close (its flush failed).
+void NoteFailedFileClose();
 
 }  // namespace aquasim::io

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "io/content_checksum.h"
 #include "io/results_layout.h"
 
 namespace aquasim::io {
@@ -132,7 +133,46 @@ OpenResults OpenResultsFile(const std::string& path) {
       throw IoError(path + ": an aquasim results file without /" + required + " (corrupted)");
     }
   }
+  CheckRowCounts(f, path);
   return results;
+}
+
+void CheckRowCounts(hid_t file, const std::string& path) {
+  const auto length = [&](const char* name) {
+    const H5Handle dataset(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose);
+    CheckH5(dataset.get(), path, "dataset open");
+    return DatasetLength(dataset.get());
+  };
+  const hsize_t runs = length("runs");
+  for (const char* table : {"metrics", "timing/wall_time", "parameters"}) {
+    if (H5Lexists(file, "timing", H5P_DEFAULT) <= 0 || H5Lexists(file, table, H5P_DEFAULT) <= 0) {
+      if (std::string(table) == "parameters") continue;
+      throw IoError(path + ": an aquasim results file without /" + table + " (corrupted)");
+    }
+    const hsize_t rows = length(table);
+    if (rows != runs) {
+      throw IoError(path + ": /" + table + " has " + std::to_string(rows) + " rows for " +
+                    std::to_string(runs) + " runs (corrupted: a table was cut or extended)");
+    }
+  }
+  const hsize_t samples = length("time");
+  const H5Handle signals(H5Gopen2(file, "signals", H5P_DEFAULT), H5Gclose);
+  CheckH5(signals.get(), path, "/signals open");
+  for (const std::string& name : SignalNames(file, path)) {
+    const H5Handle dataset(H5Dopen2(signals.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
+    CheckH5(dataset.get(), path, "signal open");
+    const H5Handle space(H5Dget_space(dataset.get()), H5Sclose);
+    hsize_t dims[2] = {0, 0};
+    if (H5Sget_simple_extent_ndims(space.get()) != 2) {
+      throw IoError(path + ": /signals/" + name + " is not a [run, sample] dataset (corrupted)");
+    }
+    H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+    if (dims[0] != runs || dims[1] != samples) {
+      throw IoError(path + ": /signals/" + name + " is " + std::to_string(dims[0]) + " x " +
+                    std::to_string(dims[1]) + " for " + std::to_string(runs) + " runs of " +
+                    std::to_string(samples) + " samples (corrupted)");
+    }
+  }
 }
 
 std::vector<std::string> SignalNames(hid_t file, const std::string& path) {
@@ -150,19 +190,21 @@ std::vector<std::string> SignalNames(hid_t file, const std::string& path) {
   return names;
 }
 
-RunRanges ReadRunRanges(hid_t file, const std::string& path) {
-  const H5Handle dataset(H5Dopen2(file, "runs", H5P_DEFAULT), H5Dclose);
-  CheckH5(dataset.get(), path, "/runs open");
+namespace {
+
+// Calls visit(row, value) for each row of the uint64 field `column` of
+// `table`, read in blocks so that memory does not grow with the rows.
+template <class Visit>
+void ForEachIndex(hid_t file, const std::string& table, const char* column, const std::string& path,
+                  Visit&& visit) {
+  const H5Handle dataset(H5Dopen2(file, table.c_str(), H5P_DEFAULT), H5Dclose);
+  CheckH5(dataset.get(), path, "table open");
   const hsize_t rows = DatasetLength(dataset.get());
   const H5Handle memory(H5Tcreate(H5T_COMPOUND, sizeof(std::uint64_t)), H5Tclose);
-  H5Tinsert(memory.get(), "index", 0, H5T_NATIVE_UINT64);
+  H5Tinsert(memory.get(), column, 0, H5T_NATIVE_UINT64);
   const H5Handle file_space(H5Dget_space(dataset.get()), H5Sclose);
-  // In blocks, so that memory does not grow with the file's runs.
   constexpr hsize_t kBlock = 65536;
   std::vector<std::uint64_t> block;
-  RunRanges runs;
-  bool any = false;
-  std::uint64_t previous = 0;
   for (hsize_t first = 0; first < rows; first += kBlock) {
     const hsize_t count = std::min(kBlock, rows - first);
     block.resize(count);
@@ -170,26 +212,56 @@ RunRanges ReadRunRanges(hid_t file, const std::string& path) {
     const H5Handle memory_space(H5Screate_simple(1, &count, nullptr), H5Sclose);
     if (H5Dread(dataset.get(), memory.get(), memory_space.get(), file_space.get(), H5P_DEFAULT,
                 block.data()) < 0) {
-      throw IoError(path + ": /runs cannot be read (corrupted)");
+      throw IoError(path + ": /" + table + " cannot be read (corrupted)");
     }
-    for (const std::uint64_t index : block) {
-      if (any && index <= previous) {
-        throw IoError(path + ": its runs are not in ascending order (corrupted)");
-      }
-      runs.Append(index);
-      previous = index;
-      any = true;
-    }
+    for (hsize_t i = 0; i < count; ++i) visit(first + i, block[i]);
   }
+}
+
+// The `run` column of a table: every value must be one of the file's runs,
+// in ascending order (rows are grouped by run).
+void CheckRunColumn(hid_t file, const std::string& table, const RunRanges& runs,
+                    const std::string& path) {
+  std::uint64_t previous = 0;
+  ForEachIndex(file, table, "run", path, [&](hsize_t row, std::uint64_t run) {
+    if (!runs.Contains(run) || run < previous) {
+      throw IoError(path + ": /" + table + " row " + std::to_string(row) + " names run " +
+                    std::to_string(run) +
+                    ", which the file does not hold in that place (corrupted)");
+    }
+    previous = run;
+  });
+}
+
+}  // namespace
+
+RunRanges ReadRunRanges(hid_t file, const std::string& path) {
+  RunRanges runs;
+  ForEachIndex(file, "runs", "index", path, [&](hsize_t row, std::uint64_t index) {
+    if (row > 0 && index <= runs.back()) {
+      throw IoError(path + ": its runs are not in ascending order (corrupted)");
+    }
+    runs.Append(index);
+  });
   return runs;
 }
 
 std::uint64_t VerifyResultsData(hid_t file, const std::string& path) {
+  CheckRowCounts(file, path);
   std::uint64_t chunks = 0;
+  const std::string item_table = [&] {
+    const H5Handle metrics(H5Dopen2(file, "metrics", H5P_DEFAULT), H5Dclose);
+    return ReadStringAttribute(metrics.get(), "item_table");
+  }();
   // Tables: whole, through their checksums.
-  for (const char* table : {"runs", "events", "metrics", "parameters", "timing/wall_time"}) {
-    if (H5Lexists(file, table, H5P_DEFAULT) <= 0) continue;
-    const H5Handle dataset(H5Dopen2(file, table, H5P_DEFAULT), H5Dclose);
+  std::vector<std::string> tables{"runs", "events", "metrics", "parameters", "timing/wall_time"};
+  if (!item_table.empty()) tables.push_back(item_table);
+  for (const std::string& table : tables) {
+    if (H5Lexists(file, table.c_str(), H5P_DEFAULT) <= 0) {
+      if (table == item_table) throw IoError(path + ": /" + table + " is missing (corrupted)");
+      continue;
+    }
+    const H5Handle dataset(H5Dopen2(file, table.c_str(), H5P_DEFAULT), H5Dclose);
     const H5Handle stored(H5Dget_type(dataset.get()), H5Tclose);
     const H5Handle memory(H5Tget_native_type(stored.get(), H5T_DIR_DEFAULT), H5Tclose);
     const H5Handle space(H5Dget_space(dataset.get()), H5Sclose);
@@ -201,6 +273,19 @@ std::uint64_t VerifyResultsData(hid_t file, const std::string& path) {
     H5Dvlen_reclaim(memory.get(), space.get(), H5P_DEFAULT, buffer.data());
     ++chunks;
   }
+  // Rows of events and per-item metrics belong to the file's runs.
+  const RunRanges runs = ReadRunRanges(file, path);
+  CheckRunColumn(file, "events", runs, path);
+  CheckRunColumn(file, "metrics", runs, path);
+  if (!item_table.empty()) CheckRunColumn(file, item_table, runs, path);
+  // Strings, /time, /experiment and attributes: the content checksums.
+  VerifyContentChecksums(file, path);
+  chunks += VerifySignalChunks(file, path);
+  return chunks;
+}
+
+std::uint64_t VerifySignalChunks(hid_t file, const std::string& path) {
+  std::uint64_t chunks = 0;
   // Signals: run row by run row.
   const H5Handle signals(H5Gopen2(file, "signals", H5P_DEFAULT), H5Gclose);
   for (const std::string& name : SignalNames(file, path)) {

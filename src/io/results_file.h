@@ -55,11 +55,19 @@ std::vector<std::string> SignalNames(hid_t file, const std::string& path);
 // strictly (row order is index order in every file aquasim writes).
 RunRanges ReadRunRanges(hid_t file, const std::string& path);
 
+// Every table and signal has one row per run (signals also one column per
+// sample time); IoError naming the dataset otherwise. OpenResultsFile checks it.
+void CheckRowCounts(hid_t file, const std::string& path);
+
 // Reads every signal chunk and table row through HDF5's filters, so that a
 // corrupted chunk (its Fletcher-32 checksum, or a deflate stream that does
-// not decode) is found; throws IoError naming the dataset and run row.
+// not decode) is found; checks that events and metric rows name the file's
+// runs, and every content checksum (content_checksum.h): strings, /time,
+// /experiment, attributes. Throws IoError naming the dataset (and run row).
 // Returns the number of chunks checked.
 std::uint64_t VerifyResultsData(hid_t file, const std::string& path);
+// The signal part of it: every signal chunk, run row by run row.
+std::uint64_t VerifySignalChunks(hid_t file, const std::string& path);
 
 // How many runs of a file have each status.
 struct StatusCounts {

@@ -18,6 +18,9 @@
 //   /events           table [event]: run, time [s], kind, index, value
 //   /timing/wall_time [run] wall-clock seconds per run (the only part of
 //                     the datasets that differs between identical runs)
+//   every object      attr content_checksum: FNV-1a 64 of its values, shape
+//                     and attributes (content_checksum.h); files of layout 1
+//                     from before it lack it and verify without it
 #pragma once
 
 namespace aquasim::io {

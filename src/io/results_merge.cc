@@ -5,6 +5,7 @@
 
 #include "common/errors.h"
 #include "io/chunk_encoder.h"
+#include "io/content_checksum.h"
 
 namespace aquasim::io {
 namespace {
@@ -172,6 +173,9 @@ bool CopyRuns(const ResultsPart& part, ResultsWriter& writer, const std::functio
   const std::string& path = part.path;
   const std::size_t runs = part.runs.size();
   const std::size_t first_row = writer.rows_written();
+  // Strings, /time and the tables' values are checked before they are
+  // copied (the signal chunks as they are copied, below).
+  VerifyContentChecksums(f, path);
 
   // The signals, chunk by chunk, as stored.
   const H5Handle signals(H5Gopen2(f, "signals", H5P_DEFAULT), H5Gclose);

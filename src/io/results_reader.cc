@@ -76,14 +76,6 @@ const TableColumn* Table::Find(const std::string& column) const {
   return nullptr;
 }
 
-void SilenceHdf5Errors() {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  // HDF5 keeps freed blocks on free lists for reuse, unbounded by default:
-  // over a 10^5-run sweep they grew to most of the heap. Bounded (bytes):
-  // regular, array and block lists, in total and per list.
-  H5set_free_list_limits(1 << 18, 1 << 16, 1 << 18, 1 << 16, 1 << 20, 1 << 18);
-}
-
 ResultsSummary ReadResultsSummary(const std::string& path) {
   OpenResults results = OpenResultsFile(path);
   const hid_t f = results.file.get();

@@ -14,6 +14,8 @@
 #include <limits>
 
 #include "common/build_info.h"
+#include "io/content_checksum.h"
+#include "io/output_paths.h"
 #include "io/results_file.h"
 #include "io/results_layout.h"
 
@@ -128,6 +130,13 @@ void AppendableTable::Close() {
   dataset_.Reset();
 }
 
+void AppendableTable::Discard() noexcept {
+  pending_.clear();
+  pending_rows_ = 0;
+  kept_.clear();
+  dataset_.Reset();
+}
+
 void AppendableTable::Flush() {
   Store(type_.get(), pending_.data(), pending_rows_);
   pending_.clear();
@@ -162,12 +171,8 @@ ResultsWriter::ResultsWriter(std::string final_path, const ResultsHeader& header
       run_metric_count_(header.metrics.run.size()),
       item_metric_count_(header.metrics.item.size()) {
   SilenceHdf5Errors();
-  const std::filesystem::path target(final_path_);
   // A hidden name in the target's directory, so the rename is atomic.
-  std::string temp_name = ".";
-  temp_name.append(target.filename().string());
-  temp_name.append(".tmp-").append(std::to_string(::getpid()));
-  temp_path_ = (target.parent_path() / temp_name).string();
+  temp_path_ = TemporaryPath(final_path_);
   file_ =
       H5Handle(H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, BoundedFileAccess().get()),
                H5Fclose);
@@ -182,11 +187,19 @@ ResultsWriter::ResultsWriter(std::string final_path, const ResultsHeader& header
 }
 
 ResultsWriter::~ResultsWriter() {
-  if (!committed_) {
-    signals_.clear();
-    file_.Reset();
-    std::remove(temp_path_.c_str());
+  if (!committed_) Abandon();
+}
+
+void ResultsWriter::Abandon() noexcept {
+  // Every object closes before the file (buffered rows are dropped: the
+  // file is deleted), so that no close of a doomed file is left to HDF5.
+  signals_.clear();
+  for (AppendableTable* table :
+       {&runs_, &events_, &wall_time_, &parameters_, &metrics_, &item_metrics_}) {
+    table->Discard();
   }
+  if (file_.valid() && H5Fclose(file_.Release()) < 0) NoteFailedFileClose();
+  std::remove(temp_path_.c_str());
 }
 
 void ResultsWriter::WriteStringAttribute(hid_t object, const char* key, const std::string& value) {
@@ -512,22 +525,31 @@ void ResultsWriter::WriteRun(const RunRecord& record) {
 }
 
 void ResultsWriter::Commit() {
-  // A file cut short (an interrupted batch) keeps only the rows it has.
-  if (rows_written_ < run_count_) {
-    const hsize_t dims[2] = {rows_written_, max_samples_};
-    for (const H5Handle& signal : signals_) {
-      CheckH5(H5Dset_extent(signal.get(), dims), final_path_, "signal resize");
+  try {
+    // A file cut short (an interrupted batch) keeps only the rows it has.
+    if (rows_written_ < run_count_) {
+      const hsize_t dims[2] = {rows_written_, max_samples_};
+      for (const H5Handle& signal : signals_) {
+        CheckH5(H5Dset_extent(signal.get(), dims), final_path_, "signal resize");
+      }
     }
-  }
-  // Close everything so the file is complete on disk before it is renamed.
-  signals_.clear();
-  for (AppendableTable* table :
-       {&runs_, &events_, &wall_time_, &parameters_, &metrics_, &item_metrics_}) {
-    table->Close();
+    // Close everything so the file is complete on disk before it is renamed.
+    signals_.clear();
+    for (AppendableTable* table :
+         {&runs_, &events_, &wall_time_, &parameters_, &metrics_, &item_metrics_}) {
+      table->Close();
+    }
+    WriteContentChecksums(file_.get(), temp_path_);
+  } catch (const IoError&) {
+    Abandon();
+    throw;
   }
   if (H5Fclose(file_.Release()) < 0) {
+    const std::string reason = Hdf5FailureReason();
+    NoteFailedFileClose();
     std::remove(temp_path_.c_str());
-    throw IoError("cannot finish writing '" + temp_path_ + "'");
+    throw IoError("cannot finish writing '" + temp_path_ + "'" +
+                  (reason.empty() ? std::string() : ": " + reason));
   }
   if (std::rename(temp_path_.c_str(), final_path_.c_str()) != 0) {
     const std::string reason = std::strerror(errno);

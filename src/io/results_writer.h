@@ -83,6 +83,8 @@ class AppendableTable {
   hid_t dataset() const { return dataset_.get(); }
   // Flushes and closes.
   void Close();
+  // Closes without storing the buffered rows (the file is being abandoned).
+  void Discard() noexcept;
 
  private:
   H5Handle dataset_;
@@ -124,6 +126,8 @@ class ResultsWriter {
   const std::vector<std::string>& signal_names() const { return signal_names_; }
 
  private:
+  // Closes every object and the file, and deletes the temporary file.
+  void Abandon() noexcept;
   void WriteHeader(const ResultsHeader& header);
   void WriteStringAttribute(hid_t object, const char* key, const std::string& value);
   void WriteStringDataset(hid_t parent, const char* key, const std::string& value);

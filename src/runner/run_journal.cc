@@ -19,6 +19,7 @@
 #include "common/concat.h"
 #include "common/errors.h"
 #include "common/hash.h"
+#include "io/output_paths.h"
 
 namespace aquasim::runner {
 namespace fs = std::filesystem;
@@ -31,18 +32,6 @@ std::string ReadText(const fs::path& path) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
-}
-
-void WriteTextAtomically(const fs::path& path, const std::string& text) {
-  const fs::path temp = path.string() + ".tmp";
-  {
-    std::ofstream out(temp, std::ios::binary);
-    out << text;
-    if (!out) throw IoError("cannot write '" + temp.string() + "'");
-  }
-  std::error_code error;
-  fs::rename(temp, path, error);
-  if (error) throw IoError("cannot write '" + path.string() + "': " + error.message());
 }
 
 bool IsBatchName(const std::string& name) {
@@ -65,7 +54,7 @@ std::string JournalManifest(const std::string& merged_text, const std::string& s
 void RemoveStaleTemporaries(const std::string& output) {
   const fs::path target(output);
   const fs::path directory = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  const std::string prefix = Concat({".", target.filename().string(), ".tmp-"});
+  const std::string prefix = fs::path(io::TemporaryPrefix(output)).filename().string();
   std::error_code error;
   for (const auto& entry : fs::directory_iterator(directory, error)) {
     const std::string name = entry.path().filename().string();
@@ -81,33 +70,50 @@ void RemoveStaleTemporaries(const std::string& output) {
   }
 }
 
+namespace {
+
+constexpr const char* kLock = "lock";
+constexpr const char* kManifestHeading = "aquasim checkpoint journal\n";
+
+// A name aquasim makes in a journal: the lock, the manifest, batch files,
+// and the temporaries of either (".NAME.tmp-PID").
+bool IsTemporaryName(const std::string& name) {
+  return name.size() > 1 && name[0] == '.' && name.find(".tmp-") != std::string::npos &&
+         (IsBatchName(name.substr(1, name.find(".tmp-") - 1)) ||
+          name.rfind(".manifest.tmp-", 0) == 0);
+}
+bool IsJournalName(const std::string& name) {
+  return name == kLock || name == kManifest || IsBatchName(name) || IsTemporaryName(name);
+}
+
+// The entries of `directory` that aquasim did not make.
+std::vector<std::string> ForeignEntries(const fs::path& directory) {
+  std::vector<std::string> foreign;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(directory, error)) {
+    const std::string name = entry.path().filename().string();
+    if (!IsJournalName(name)) foreign.push_back(name);
+  }
+  std::sort(foreign.begin(), foreign.end());
+  return foreign;
+}
+
+std::string ListNames(const std::vector<std::string>& names) {
+  std::string text;
+  for (std::size_t i = 0; i < names.size() && i < 3; ++i) text += (i ? ", " : "") + names[i];
+  return names.size() > 3 ? text + ", ..." : text;
+}
+
+}  // namespace
+
 RunJournal::RunJournal(const std::string& output, const std::string& manifest, ResumeMode mode,
                        std::ostream& notes)
-    : directory_(output + ".partial") {
+    : directory_(io::SiblingPath(output, "", ".partial")), notes_(&notes) {
+  OpenDirectory(output);
+  // Leftovers of a process killed while writing: its temporary files.
   std::error_code error;
-  const bool existed = fs::exists(directory_, error);
-  if (existed && !fs::is_directory(directory_, error)) {
-    throw IoError("cannot keep checkpoints in '" + directory_ + "': it is not a directory");
-  }
-  fs::create_directory(directory_, error);
-  if (error) {
-    throw IoError("cannot create the checkpoint directory '" + directory_ +
-                  "': " + error.message());
-  }
-  const std::string lock_path = directory_ + "/lock";
-  lock_fd_ = ::open(lock_path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
-  if (lock_fd_ < 0) throw IoError("cannot create '" + lock_path + "': " + std::strerror(errno));
-  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
-    ::close(lock_fd_);
-    lock_fd_ = -1;
-    throw IoError("another aquasim is writing '" + output + "' (its checkpoints in '" + directory_ +
-                  "' are locked)");
-  }
-
-  // Leftovers of a process killed while writing: temporary files.
   for (const auto& entry : fs::directory_iterator(directory_, error)) {
-    const std::string name = entry.path().filename().string();
-    if (name.find(".tmp") != std::string::npos) fs::remove(entry.path(), error);
+    if (IsTemporaryName(entry.path().filename().string())) fs::remove(entry.path(), error);
   }
   RemoveStaleTemporaries(output);
 
@@ -118,49 +124,91 @@ RunJournal::RunJournal(const std::string& output, const std::string& manifest, R
     if (IsBatchName(name)) batches.push_back(entry.path().string());
   }
   std::sort(batches.begin(), batches.end());
-  const bool has_manifest = fs::exists(manifest_path, error);
-  const std::string old = has_manifest ? ReadText(manifest_path) : "";
-  if (has_manifest && !batches.empty() && old != manifest && mode == ResumeMode::kResumeOrRestart) {
+  const std::string old = fs::exists(manifest_path, error) ? ReadText(manifest_path) : "";
+  if (!batches.empty() && old != manifest && mode == ResumeMode::kResumeOrRestart) {
     notes << "aquasim: note: discarding the checkpoints in '" << directory_
           << "': they were made by another program version, experiment or shard\n";
     for (const std::string& batch : batches) fs::remove(batch, error);
     batches.clear();
   }
-  if (has_manifest && !batches.empty()) {
-    if (mode == ResumeMode::kRefuse) {
-      throw InputError(SourceLocation{output, 0, 0}, "",
-                       "an interrupted run left " + std::to_string(batches.size()) +
-                           " checkpoint batch" + (batches.size() == 1 ? "" : "es") + " in '" +
-                           directory_ +
-                           "'; pass --resume to finish only the missing runs, or remove that "
-                           "directory to start over");
-    }
-    if (old != manifest) {
-      throw InputError(SourceLocation{output, 0, 0}, "",
-                       "cannot resume: the checkpoints in '" + directory_ +
-                           "' were made by another program version, experiment or shard:\n" + old +
-                           "now:\n" + manifest +
-                           "remove that directory to start over (or pass --resume-or-restart), or "
-                           "write to another output");
-    }
-    for (const std::string& batch : batches) {
-      try {
-        // Every chunk is read through its checksum: a damaged batch is
-        // rerun, not merged.
-        io::ResultsPart part = io::ReadResultsPart(batch);
-        io::VerifyResultsData(io::OpenResultsFile(batch).file.get(), batch);
-        parts_.push_back(std::move(part));
-      } catch (const IoError& e) {
-        notes << "aquasim: note: discarding an unreadable checkpoint (" << e.what()
-              << "); its runs are run again\n";
-        fs::remove(batch, error);
-      }
-    }
-  } else {
-    // A fresh journal (or one killed before its first batch).
-    for (const std::string& batch : batches) fs::remove(batch, error);
+  if (!batches.empty()) KeepBatches(output, batches, old, manifest, mode);
+  io::WriteFileAtomically(manifest_path.string(), manifest, "the checkpoint manifest");
+}
+
+void RunJournal::OpenDirectory(const std::string& output) {
+  std::error_code error;
+  const bool existed = fs::exists(fs::symlink_status(directory_, error));
+  if (existed && !fs::is_directory(fs::symlink_status(directory_, error))) {
+    throw InputError(SourceLocation{"--output", 0, 0}, "",
+                     "'" + directory_ + "' (where the checkpoints of '" + output +
+                         "' go) exists and is not a directory; move it away or choose another "
+                         "output");
   }
-  WriteTextAtomically(manifest_path, manifest);
+  if (!existed) {
+    fs::create_directory(directory_, error);
+    if (error) {
+      throw IoError("cannot create the checkpoint directory '" + directory_ +
+                    "': " + error.message());
+    }
+  }
+  // An existing directory is only used when aquasim made it: it has a
+  // journal's manifest, or nothing but the files of one killed at its start.
+  const fs::path manifest_path = fs::path(directory_) / kManifest;
+  const bool has_manifest = fs::is_regular_file(manifest_path, error) &&
+                            ReadText(manifest_path).rfind(kManifestHeading, 0) == 0;
+  const std::vector<std::string> foreign = ForeignEntries(directory_);
+  if (existed && ((!has_manifest && fs::exists(manifest_path, error)) ||
+                  (!has_manifest && !foreign.empty()))) {
+    throw InputError(SourceLocation{"--output", 0, 0}, "",
+                     "'" + directory_ + "' exists but is not an aquasim checkpoint directory (" +
+                         (foreign.empty() ? std::string("its manifest is not one")
+                                          : "it holds " + ListNames(foreign)) +
+                         "); aquasim neither deletes nor writes into it: move it away or choose "
+                         "another output");
+  }
+  const std::string lock_path = (fs::path(directory_) / kLock).string();
+  lock_fd_ = ::open(lock_path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
+  if (lock_fd_ < 0) throw IoError("cannot create '" + lock_path + "': " + std::strerror(errno));
+  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(lock_fd_);
+    lock_fd_ = -1;
+    throw IoError("another aquasim is writing '" + output + "' (its checkpoints in '" + directory_ +
+                  "' are locked)");
+  }
+}
+
+void RunJournal::KeepBatches(const std::string& output, const std::vector<std::string>& batches,
+                             const std::string& old, const std::string& manifest, ResumeMode mode) {
+  if (mode == ResumeMode::kRefuse) {
+    throw InputError(SourceLocation{output, 0, 0}, "",
+                     "an interrupted run left " + std::to_string(batches.size()) +
+                         " checkpoint batch" + (batches.size() == 1 ? "" : "es") + " in '" +
+                         directory_ +
+                         "'; pass --resume to finish only the missing runs, or remove that "
+                         "directory to start over");
+  }
+  if (old != manifest) {
+    throw InputError(SourceLocation{output, 0, 0}, "",
+                     "cannot resume: the checkpoints in '" + directory_ +
+                         "' were made by another program version, experiment or shard:\n" + old +
+                         "now:\n" + manifest +
+                         "remove that directory to start over (or pass --resume-or-restart), or "
+                         "write to another output");
+  }
+  std::error_code error;
+  for (const std::string& batch : batches) {
+    try {
+      // Every chunk and every string is read through its checksum: a
+      // damaged batch is rerun, not merged.
+      io::ResultsPart part = io::ReadResultsPart(batch);
+      io::VerifyResultsData(io::OpenResultsFile(batch).file.get(), batch);
+      parts_.push_back(std::move(part));
+    } catch (const IoError& e) {
+      *notes_ << "aquasim: note: discarding an unreadable checkpoint (" << e.what()
+              << "); its runs are run again\n";
+      fs::remove(batch, error);
+    }
+  }
 }
 
 RunJournal::~RunJournal() {
@@ -191,10 +239,20 @@ std::string RunJournal::BatchPath(std::uint64_t first_index) const {
 void RunJournal::Add(const std::string& path) { parts_.push_back(io::ReadResultsPart(path)); }
 
 void RunJournal::Remove() {
+  // Only what aquasim wrote goes; a directory that also holds someone
+  // else's files stays, with them.
   std::error_code error;
-  fs::remove_all(directory_, error);
+  for (const auto& entry : fs::directory_iterator(directory_, error)) {
+    const std::string name = entry.path().filename().string();
+    if (IsJournalName(name) && name != kLock) fs::remove(entry.path(), error);
+  }
+  fs::remove(fs::path(directory_) / kLock, error);
   if (lock_fd_ >= 0) ::close(lock_fd_);
   lock_fd_ = -1;
+  if (!fs::remove(directory_, error)) {
+    *notes_ << "aquasim: note: left '" << directory_ << "' in place: it holds files aquasim did "
+            << "not write (" << ListNames(ForeignEntries(directory_)) << ")\n";
+  }
 }
 
 }  // namespace aquasim::runner

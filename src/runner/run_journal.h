@@ -6,7 +6,9 @@
 // keeps its batches (each read through its checksums: a damaged one is
 // discarded and its runs run again) and runs only the rest; the finished output is the
 // merge of the batches (results_merge.h), after which the journal goes.
-// An exclusive lock keeps two processes from writing one output.
+// An exclusive lock keeps two processes from writing one output. An
+// existing OUTPUT.partial/ that aquasim did not make (no manifest, files of
+// someone else's) is refused, and only aquasim's own files are ever deleted.
 #pragma once
 
 #include <cstdint>
@@ -46,11 +48,19 @@ class RunJournal {
   std::string BatchPath(std::uint64_t first_index) const;
   // Records a batch just committed at `path`.
   void Add(const std::string& path);
-  // Deletes the journal (the output is complete).
+  // Deletes the journal's files (the output is complete), and the
+  // directory unless it holds files aquasim did not write (then a note).
   void Remove();
 
  private:
+  // Creates the directory, or checks that an existing one is aquasim's; locks it.
+  void OpenDirectory(const std::string& output);
+  // Keeps (resumes) the batches of an earlier run, or refuses them.
+  void KeepBatches(const std::string& output, const std::vector<std::string>& batches,
+                   const std::string& old, const std::string& manifest, ResumeMode mode);
+
   std::string directory_;
+  std::ostream* notes_;
   int lock_fd_ = -1;
   std::vector<io::ResultsPart> parts_;
 };

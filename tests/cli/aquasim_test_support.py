@@ -47,6 +47,6 @@ def datasets(path):
                     content[f"{name}@{key}"] = str(value)
         f.visititems(visit)
         for key, value in f.attrs.items():
-            if key not in ("created_utc", "command_line"):
+            if key not in ("created_utc", "command_line", "content_checksum"):
                 content[f"/@{key}"] = str(value)
     return content

@@ -384,6 +384,39 @@ class CrashSafety(unittest.TestCase):
         self.assertIn("is corrupted at run row 0", run.stderr)
         self.assertEqual(datasets(out), self.reference)
 
+    def test_resume_reruns_a_checkpoint_with_a_flipped_string(self):
+        # Strings live outside HDF5's chunk checksums; the content checksum
+        # finds a flipped run id, and the batch is run again.
+        out = self.interrupted_run("flipped", 0.5)
+        partial = out + ".partial"
+        batch = os.path.join(partial, sorted(n for n in os.listdir(partial)
+                                             if n.startswith("runs-"))[0])
+        with h5py.File(batch, "r") as f:
+            run_id = f["runs"]["id"][0]
+        with open(batch, "rb") as f:
+            data = f.read()
+        at = data.find(run_id)
+        with open(batch, "r+b") as f:
+            f.seek(at)
+            f.write(bytes([run_id[0] ^ 1]))
+        run = aquasim("run", *KILL, "-o", out, "-j", "2", "--resume", "--checkpoint-every", "40")
+        self.assertEqual(run.returncode, 0, run.stderr)
+        self.assertEqual(run.stderr.count("discarding an unreadable checkpoint"), 1, run.stderr)
+        self.assertIn("/runs is corrupted (content checksum mismatch", run.stderr)
+        self.assertEqual(datasets(out), self.reference)
+
+    def test_files_a_user_put_into_the_checkpoints_survive_the_run(self):
+        out = self.interrupted_run("notes", 0.4)
+        notes = os.path.join(out + ".partial", "notes.txt")
+        with open(notes, "w") as f:
+            f.write("mine\n")
+        run = aquasim("run", *KILL, "-o", out, "-j", "2", "--resume", "--checkpoint-every", "40")
+        self.assertEqual(run.returncode, 0, run.stderr)
+        self.assertIn("left '" + out + ".partial' in place: it holds files aquasim did not write "
+                      "(notes.txt)", run.stderr)
+        self.assertEqual(os.listdir(out + ".partial"), ["notes.txt"])
+        self.assertEqual(datasets(out), self.reference)
+
     def test_resume_refuses_checkpoints_of_another_experiment(self):
         out = self.interrupted_run("changed", 0.4)
         run = aquasim("run", *KILL, "-o", out, "--resume",
