@@ -16,7 +16,9 @@ add_library(aquasim_core STATIC
   config/yaml_writer.cc
   integrators/cvode_integrator.cc
   integrators/small_vector_ops.cc
+  integrators/continuous_system.cc
   integrators/explicit_euler.cc
+  integrators/semi_implicit_euler.cc
   io/chunk_encoder.cc
   io/content_checksum.cc
   io/hdf5_handle.cc
@@ -25,19 +27,28 @@ add_library(aquasim_core STATIC
   io/results_merge.cc
   io/results_reader.cc
   io/results_writer.cc
+  models/hexapod/continuous_leg_forces.cc
+  models/hexapod/ground_registry.cc
+  models/hexapod/held_leg_forces.cc
   models/hexapod/hexapod.cc
   models/hexapod/hexapod_metrics.cc
   models/hexapod/hexapod_params.cc
+  models/hexapod/hexapod_parts.cc
+  models/hexapod/hexapod_signals.cc
+  models/hexapod/joint_trajectories.cc
   models/hexapod/leg_kinematics.cc
-  models/hexapod/joint_orders.cc
+  models/hexapod/pinned_leg.cc
+  models/hexapod/rigid_body.cc
   models/hexapod/servo_actuator.cc
-  models/joint_actuator/analog_joint_actuator.cc
+  models/hexapod/servo_drive.cc
+  models/joint_actuator/analog_controller.cc
   models/joint_actuator/joint_actuator.cc
-  models/joint_actuator/joint_actuator_base.cc
   models/joint_actuator/joint_actuator_metrics.cc
   models/joint_actuator/joint_actuator_params.cc
   models/joint_actuator/joint_command_sequencer.cc
+  models/joint_actuator/joint_mechanics.cc
   models/joint_actuator/ramped_order_sequencer.cc
+  models/joint_actuator/sampled_controller.cc
   runner/interrupt.cc
   runner/progress.cc
   runner/results_header.cc
@@ -45,6 +56,7 @@ add_library(aquasim_core STATIC
   runner/run_journal.cc
   runner/shard.cc
   runner/sweep_runner.cc
+  sim/hybrid_model.cc
   sim/simulator.cc
   ${AQUASIM_GENERATED_DIR}/build_info.cc
 )

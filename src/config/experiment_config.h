@@ -19,6 +19,8 @@
 
 namespace aquasim::config {
 
+struct ExperimentConfig;
+
 // Each model alternative also says what it records, what it measures, its
 // tick, and builds its simulation model (config/model_traits.cc).
 struct JointActuatorModel : joint_actuator::JointActuatorParams {
@@ -29,7 +31,7 @@ struct JointActuatorModel : joint_actuator::JointActuatorParams {
   static const std::vector<sim::Channel>& Channels();
   static const sim::MetricsLayout& Metrics();
   double Period() const { return control_period; }
-  std::unique_ptr<sim::HybridModel> Build(const joint_actuator::JointCommand& command) const;
+  std::unique_ptr<sim::HybridModel> Build(const ExperimentConfig& experiment) const;
 };
 
 struct HexapodModel : hexapod::HexapodParams {
@@ -41,7 +43,7 @@ struct HexapodModel : hexapod::HexapodParams {
   const std::vector<sim::Channel>& Channels() const;
   const sim::MetricsLayout& Metrics() const;
   double Period() const { return update_period; }
-  std::unique_ptr<sim::HybridModel> Build(const joint_actuator::JointCommand& command) const;
+  std::unique_ptr<sim::HybridModel> Build(const ExperimentConfig& experiment) const;
 };
 
 using ModelConfig = std::variant<JointActuatorModel, HexapodModel>;

@@ -1,10 +1,12 @@
 // What an integrator sees of a model: the continuous dynamics under the
-// model's current (held) discrete mode and controller outputs.
+// model's current discrete mode and controller outputs, and its guards.
 #pragma once
 
 #include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include "integrators/guard.h"
 
 namespace aquasim::integrators {
 
@@ -16,70 +18,37 @@ class ContinuousSystem {
  public:
   virtual ~ContinuousSystem() = default;
   virtual int StateSize() const = 0;
-  // ẋ = f(t, x) with the mode and the controller's outputs held.
-  virtual void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const = 0;
+  // ẋ = f(t, x) with the mode and the controller's outputs held. Not const:
+  // an evaluation may record why it could not be done, or warm-start a
+  // solver the model uses inside.
+  virtual void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) = 0;
   // What each state component is (empty: kOther for all).
   virtual std::vector<StateQuantity> StateQuantities() const { return {}; }
   // Whether the right-hand side changes only at control ticks (a sampled
   // controller holding its outputs over each interval, true) or is a
   // continuous function of time and state through the ticks (an analog
   // controller, continuous contact forces, false). A variable-step
-  // integrator stops at every tick in the first case (restarting where the
-  // held values changed: HeldInputsChanged) and steps through the ticks,
-  // interpolating there, in the second.
+  // integrator stops at every tick in the first case and steps through the
+  // ticks, interpolating there, in the second; in both it restarts at a
+  // tick only where the tick changed the right-hand side
+  // (sim::TickReport::rhs_changed).
   virtual bool HeldOverIntervals() const { return true; }
-  // For a continuous system: whether the mode changed outside a located
-  // guard since the last call (at a control tick), so that a continuing
-  // variable-step integrator must restart. Clears the request.
-  virtual bool TakeRestartRequest() { return false; }
-  // For a system held over intervals: whether what it holds (or its mode)
-  // changed at the last control tick, so that a variable-step integrator
-  // must restart there; if not, the right-hand side is the same function
-  // and the solver may continue. Always true by default (a restart at
-  // every tick is always correct).
-  virtual bool HeldInputsChanged() const { return true; }
   // Why the last evaluation could not be done, if it could not (e.g. a
   // pinned foot out of reach); empty otherwise. Derivatives then returns
   // non-finite rates and a variable-step integrator retries a smaller step.
   virtual std::string EvaluationProblem() const { return {}; }
-  // A model whose listing defines its own fixed-step update order (the
-  // hexapod's semi-implicit update_aquarobot) does one step of length h here
-  // and returns true; others return false and get x ← x + h·f(t, x).
-  virtual bool FixedStep(double t, double h, Eigen::VectorXd& x) const {
-    (void)t;
-    (void)h;
-    (void)x;
-    return false;
+  // The system's guards, for root finding (owned by the system, the same
+  // objects for the whole run).
+  virtual const std::vector<Guard*>& Guards() {
+    static const std::vector<Guard*> none;
+    return none;
   }
-  // Guards for variable-step integrators: functions whose sign change is an
-  // event (the joint actuator's ω = 0 for stick/slip). At a located root,
-  // OnGuard switches the mode (it may change x) and returns whether anything
-  // changed, so the integrator restarts there.
-  virtual int GuardCount() const { return 0; }
-  // Crossing direction of each guard that counts: +1 increasing through 0,
-  // −1 decreasing, 0 either (the default).
-  virtual void GuardDirections(int* directions) const {
-    for (int i = 0; i < GuardCount(); ++i) directions[i] = 0;
-  }
-  virtual void Guards(double t, const Eigen::VectorXd& x, double* g) const {
-    (void)t;
-    (void)x;
-    (void)g;
-  }
-  virtual bool OnGuard(int guard, double t, Eigen::VectorXd& x) {
-    (void)guard;
-    (void)t;
-    (void)x;
-    return false;
-  }
-  // Guard handling after one fixed explicit step from `before` to `after`
-  // ending at time `t`, the way the thesis listings apply it (e.g. the stick
-  // rule), and for guards a fixed-step integrator sees at step ends only.
-  virtual void AfterFixedStep(double t, const Eigen::VectorXd& before, Eigen::VectorXd& after) {
-    (void)t;
-    (void)before;
-    (void)after;
-  }
+  // What an explicit fixed step from `before` to `after`, ending at time t,
+  // does at its end: by default the guards that crossed (evaluated at t on
+  // both states) act, in order, as a root finder would have them. A model
+  // whose listing has its own step-end rule (the joint actuator's stick
+  // rule) applies it instead.
+  virtual void AtStepEnd(double t, const Eigen::VectorXd& before, Eigen::VectorXd& after);
 };
 
 }  // namespace aquasim::integrators

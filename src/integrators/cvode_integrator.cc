@@ -42,9 +42,9 @@ struct CvodeIntegrator::Solver {
   SUNNonlinearSolver nonlinear = nullptr;
   void* memory = nullptr;
   ContinuousSystem* system = nullptr;
-  Eigen::VectorXd x, xdot;  // copies for the system's Eigen interface
+  std::vector<Guard*> guards;  // the system's, fixed for the run
+  Eigen::VectorXd x, xdot;     // copies for the system's Eigen interface
   int size = 0;
-  int guards = 0;
   std::vector<int> roots;
   // Continuous systems: where the last call ended, to continue from there;
   // how far the solver's steps reach (its dense output covers the last
@@ -87,9 +87,27 @@ struct CvodeIntegrator::Solver {
     auto* solver = static_cast<Solver*>(data);
     const double* in = NV_DATA_S(y);
     for (int i = 0; i < solver->size; ++i) solver->x[i] = in[i];
-    solver->system->Guards(t, solver->x, g);
+    for (std::size_t k = 0; k < solver->guards.size(); ++k) {
+      g[k] = solver->guards[k]->Value(t, solver->x);
+    }
     return 0;
   }
+
+  // Creates the SUNDIALS objects for `system`, starting from x at t0.
+  void Create(ContinuousSystem& system, const CvodeConfig& config, double t0,
+              const Eigen::VectorXd& x);
+  // Adds CVODE's counters since the last call to the run's statistics.
+  void Collect(IntegratorStats& stats);
+  // A fresh start from x at t (the right-hand side jumped there); a held
+  // system stops exactly at t1.
+  void Restart(double t, const Eigen::VectorXd& x, bool held, double t1, IntegratorStats& stats);
+  [[noreturn]] void Fail(int flag, double t, IntegratorStats& stats);
+  // The located roots' guards act at t (x there); whether anything changed.
+  bool OnRoots(double t, Eigen::VectorXd& x, IntegratorStats& stats);
+  void AdvanceHeld(double t0, double t1, Eigen::VectorXd& x, IntegratorStats& stats,
+                   bool continues);
+  void AdvanceContinuous(double t0, double t1, Eigen::VectorXd& x, IntegratorStats& stats,
+                         bool continues);
 };
 
 CvodeIntegrator::CvodeIntegrator(const CvodeConfig& config) : config_(config) {}
@@ -105,205 +123,204 @@ void Check(int flag, const char* call) {
 
 }  // namespace
 
-void CvodeIntegrator::Advance(ContinuousSystem& system, double t0, double t1, Eigen::VectorXd& x,
-                              IntegratorStats& stats) {
+void CvodeIntegrator::Solver::Create(ContinuousSystem& system, const CvodeConfig& config, double t0,
+                                     const Eigen::VectorXd& x) {
   const int n = static_cast<int>(x.size());
-  // First use: build the solver for this system.
-  if (!solver_) {
-    solver_ = std::make_unique<Solver>();
-    Solver& s = *solver_;
-    s.size = n;
-    s.guards = system.GuardCount();
-    s.x.resize(n);
-    s.xdot.resize(n);
-    s.roots.resize(static_cast<std::size_t>(s.guards));
-    if (SUNContext_Create(nullptr, &s.context) != 0) {
-      throw IntegrationFailure("CVODE: SUNContext_Create failed");
-    }
-    s.y = N_VNew_Serial(n, s.context);
-    // Fused vector operations (one call instead of several for CVODE's
-    // linear combinations), done by kernels for short vectors
-    // (small_vector_ops.h: a 2-state run 20 % fewer instructions, 29 %
-    // less time than with the serial vector's own).
-    if (s.y != nullptr) {
-      N_VEnableFusedOps_Serial(s.y, SUNTRUE);
-      UseSmallVectorOps(s.y);
-    }
-    s.abstol = N_VNew_Serial(n, s.context);
-    s.memory =
-        CVodeCreate(config_.method == CvodeConfig::Method::kBdf ? CV_BDF : CV_ADAMS, s.context);
-    if (s.y == nullptr || s.abstol == nullptr || s.memory == nullptr) {
-      throw IntegrationFailure("CVODE: out of memory");
-    }
-    std::copy(x.data(), x.data() + n, NV_DATA_S(s.y));
-    Check(CVodeInit(s.memory, &Solver::Rhs, t0, s.y), "CVodeInit");
-    Check(CVodeSetErrHandlerFn(s.memory, &SilentErrors, nullptr), "CVodeSetErrHandlerFn");
-    Check(CVodeSetUserData(s.memory, &s), "CVodeSetUserData");
-    // Absolute tolerances per component, by the quantity each is.
-    const std::vector<StateQuantity> quantities = system.StateQuantities();
-    double* abstol = NV_DATA_S(s.abstol);
-    for (int i = 0; i < n; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      abstol[i] = k < quantities.size() ? config_.atol_by_quantity.For(quantities[k], config_.atol)
-                                        : config_.atol;
-    }
-    Check(CVodeSVtolerances(s.memory, config_.rtol, s.abstol), "CVodeSVtolerances");
-    if (config_.nonlinear_solver == CvodeConfig::NonlinearSolver::kFixedPoint) {
-      s.nonlinear = SUNNonlinSol_FixedPoint(s.y, 0, s.context);
-      if (s.nonlinear == nullptr) throw IntegrationFailure("CVODE: out of memory");
-      Check(CVodeSetNonlinearSolver(s.memory, s.nonlinear), "CVodeSetNonlinearSolver");
-    } else {
-      s.matrix = SUNDenseMatrix(n, n, s.context);
-      s.linear = SUNLinSol_Dense(s.y, s.matrix, s.context);
-      Check(CVodeSetLinearSolver(s.memory, s.linear, s.matrix), "CVodeSetLinearSolver");
-    }
-    Check(CVodeSetMaxNumSteps(s.memory, config_.max_steps), "CVodeSetMaxNumSteps");
-    if (config_.max_step > 0) Check(CVodeSetMaxStep(s.memory, config_.max_step), "CVodeSetMaxStep");
-    if (s.guards > 0) {
-      Check(CVodeRootInit(s.memory, s.guards, &Solver::Roots), "CVodeRootInit");
-      std::vector<int> directions(static_cast<std::size_t>(s.guards), 0);
-      system.GuardDirections(directions.data());
-      Check(CVodeSetRootDirection(s.memory, directions.data()), "CVodeSetRootDirection");
-    }
+  size = n;
+  guards = system.Guards();
+  this->x.resize(n);
+  xdot.resize(n);
+  roots.resize(guards.size());
+  if (SUNContext_Create(nullptr, &context) != 0) {
+    throw IntegrationFailure("CVODE: SUNContext_Create failed");
   }
-  Solver& s = *solver_;
-  s.system = &system;
-  const bool held = system.HeldOverIntervals();
-
-  // Adds CVODE's counters since the last call to the run's statistics.
-  const auto collect = [&] {
-    long steps = 0, rhs = 0, jac = 0, err = 0, nonlinear = 0, ls_rhs = 0;
-    CVodeGetNumSteps(s.memory, &steps);
-    CVodeGetNumRhsEvals(s.memory, &rhs);
-    CVodeGetNumLinRhsEvals(s.memory, &ls_rhs);
-    CVodeGetNumJacEvals(s.memory, &jac);
-    CVodeGetNumErrTestFails(s.memory, &err);
-    CVodeGetNumNonlinSolvConvFails(s.memory, &nonlinear);
-    const IntegratorStats now{static_cast<std::uint64_t>(steps),
-                              static_cast<std::uint64_t>(rhs + ls_rhs),
-                              static_cast<std::uint64_t>(jac),
-                              static_cast<std::uint64_t>(err),
-                              static_cast<std::uint64_t>(nonlinear),
-                              0,
-                              0};
-    stats.steps += now.steps - s.counted.steps;
-    stats.rhs_evaluations += now.rhs_evaluations - s.counted.rhs_evaluations;
-    stats.jacobian_evaluations += now.jacobian_evaluations - s.counted.jacobian_evaluations;
-    stats.error_test_failures += now.error_test_failures - s.counted.error_test_failures;
-    stats.nonlinear_failures += now.nonlinear_failures - s.counted.nonlinear_failures;
-    s.counted = now;
-  };
-  // A fresh start from x at t: the right-hand side jumped there.
-  const auto restart = [&](double t) {
-    collect();
-    std::copy(x.data(), x.data() + n, NV_DATA_S(s.y));
-    Check(CVodeReInit(s.memory, t, s.y), "CVodeReInit");
-    s.counted = IntegratorStats{};
-    if (held) Check(CVodeSetStopTime(s.memory, t1), "CVodeSetStopTime");
-    ++stats.restarts;
-  };
-
-  const auto fail = [&](int flag, double t) {
-    collect();
-    s.continuing = false;
-    char where[64];
-    std::snprintf(where, sizeof(where), " at t = %.9g s", t);
-    std::string message = "CVODE: " + FlagName(flag) + where;
-    const std::string problem = system.EvaluationProblem();
-    if (!problem.empty()) message += " (" + problem + ")";
-    throw IntegrationFailure(message);
-  };
-  // The located roots' guards switch the system's mode at t (x there).
-  const auto on_roots = [&](double t) {
-    ++stats.root_events;
-    CVodeGetRootInfo(s.memory, s.roots.data());
-    bool changed = false;
-    for (int g = 0; g < s.guards; ++g) {
-      if (s.roots[static_cast<std::size_t>(g)] != 0) changed = system.OnGuard(g, t, x) || changed;
-    }
-    return changed;
-  };
-
-  // Whether the solver can go on from where the last call ended: the
-  // caller did not move the state since (a projection) and the system says
-  // its right-hand side is the same function.
-  const bool same_system = held ? !system.HeldInputsChanged() : !system.TakeRestartRequest();
-  const bool continues = s.continuing && same_system && s.last_time == t0 &&
-                         s.last_state.size() == n &&
-                         std::equal(x.data(), x.data() + n, s.last_state.data());
-  const auto remember = [&] {
-    s.continuing = true;
-    s.last_time = t1;
-    s.last_state = x;
-  };
-
-  if (held) {
-    // Afresh at a tick whose held inputs changed, else on from the last
-    // tick (in the solver's own steps); stopping exactly at the next.
-    if (continues) {
-      Check(CVodeSetStopTime(s.memory, t1), "CVodeSetStopTime");
-    } else {
-      restart(t0);
-    }
-    double t = t0;
-    while (t < t1) {
-      const int flag = CVode(s.memory, t1, s.y, &t, CV_NORMAL);
-      if (flag < 0) fail(flag, t);
-      const double* y = NV_DATA_S(s.y);
-      std::copy(y, y + n, x.data());
-      if (flag == CV_ROOT_RETURN && on_roots(t)) restart(t);
-    }
-    collect();
-    remember();
-    return;
+  y = N_VNew_Serial(n, context);
+  // Fused vector operations (one call instead of several for CVODE's
+  // linear combinations), done by kernels for short vectors
+  // (small_vector_ops.h: a 2-state run 20 % fewer instructions, 29 %
+  // less time than with the serial vector's own).
+  if (y != nullptr) {
+    N_VEnableFusedOps_Serial(y, SUNTRUE);
+    UseSmallVectorOps(y);
   }
+  abstol = N_VNew_Serial(n, context);
+  memory = CVodeCreate(config.method == CvodeConfig::Method::kBdf ? CV_BDF : CV_ADAMS, context);
+  if (y == nullptr || abstol == nullptr || memory == nullptr) {
+    throw IntegrationFailure("CVODE: out of memory");
+  }
+  std::copy(x.data(), x.data() + n, NV_DATA_S(y));
+  Check(CVodeInit(memory, &Solver::Rhs, t0, y), "CVodeInit");
+  Check(CVodeSetErrHandlerFn(memory, &SilentErrors, nullptr), "CVodeSetErrHandlerFn");
+  Check(CVodeSetUserData(memory, this), "CVodeSetUserData");
+  // Absolute tolerances per component, by the quantity each is.
+  const std::vector<StateQuantity> quantities = system.StateQuantities();
+  double* tolerances = NV_DATA_S(abstol);
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    tolerances[i] = k < quantities.size() ? config.atol_by_quantity.For(quantities[k], config.atol)
+                                          : config.atol;
+  }
+  Check(CVodeSVtolerances(memory, config.rtol, abstol), "CVodeSVtolerances");
+  if (config.nonlinear_solver == CvodeConfig::NonlinearSolver::kFixedPoint) {
+    nonlinear = SUNNonlinSol_FixedPoint(y, 0, context);
+    if (nonlinear == nullptr) throw IntegrationFailure("CVODE: out of memory");
+    Check(CVodeSetNonlinearSolver(memory, nonlinear), "CVodeSetNonlinearSolver");
+  } else {
+    matrix = SUNDenseMatrix(n, n, context);
+    linear = SUNLinSol_Dense(y, matrix, context);
+    Check(CVodeSetLinearSolver(memory, linear, matrix), "CVodeSetLinearSolver");
+  }
+  Check(CVodeSetMaxNumSteps(memory, config.max_steps), "CVodeSetMaxNumSteps");
+  if (config.max_step > 0) Check(CVodeSetMaxStep(memory, config.max_step), "CVodeSetMaxStep");
+  if (!guards.empty()) {
+    const int count = static_cast<int>(guards.size());
+    Check(CVodeRootInit(memory, count, &Solver::Roots), "CVodeRootInit");
+    std::vector<int> directions;
+    for (const Guard* guard : guards) directions.push_back(static_cast<int>(guard->crossing()));
+    Check(CVodeSetRootDirection(memory, directions.data()), "CVodeSetRootDirection");
+  }
+}
 
-  // Continuous: step by step through the ticks, interpolating x(t1) in the
-  // step that covers it (roots are located over each whole step).
+void CvodeIntegrator::Solver::Collect(IntegratorStats& stats) {
+  long steps = 0, rhs = 0, jac = 0, err = 0, failures = 0, ls_rhs = 0;
+  CVodeGetNumSteps(memory, &steps);
+  CVodeGetNumRhsEvals(memory, &rhs);
+  CVodeGetNumLinRhsEvals(memory, &ls_rhs);
+  CVodeGetNumJacEvals(memory, &jac);
+  CVodeGetNumErrTestFails(memory, &err);
+  CVodeGetNumNonlinSolvConvFails(memory, &failures);
+  const IntegratorStats now{static_cast<std::uint64_t>(steps),
+                            static_cast<std::uint64_t>(rhs + ls_rhs),
+                            static_cast<std::uint64_t>(jac),
+                            static_cast<std::uint64_t>(err),
+                            static_cast<std::uint64_t>(failures),
+                            0,
+                            0};
+  stats.steps += now.steps - counted.steps;
+  stats.rhs_evaluations += now.rhs_evaluations - counted.rhs_evaluations;
+  stats.jacobian_evaluations += now.jacobian_evaluations - counted.jacobian_evaluations;
+  stats.error_test_failures += now.error_test_failures - counted.error_test_failures;
+  stats.nonlinear_failures += now.nonlinear_failures - counted.nonlinear_failures;
+  counted = now;
+}
+
+void CvodeIntegrator::Solver::Restart(double t, const Eigen::VectorXd& state, bool held, double t1,
+                                      IntegratorStats& stats) {
+  Collect(stats);
+  std::copy(state.data(), state.data() + size, NV_DATA_S(y));
+  Check(CVodeReInit(memory, t, y), "CVodeReInit");
+  counted = IntegratorStats{};
+  if (held) Check(CVodeSetStopTime(memory, t1), "CVodeSetStopTime");
+  ++stats.restarts;
+}
+
+void CvodeIntegrator::Solver::Fail(int flag, double t, IntegratorStats& stats) {
+  Collect(stats);
+  continuing = false;
+  char where[64];
+  std::snprintf(where, sizeof(where), " at t = %.9g s", t);
+  std::string message = "CVODE: " + FlagName(flag) + where;
+  const std::string problem = system->EvaluationProblem();
+  if (!problem.empty()) message += " (" + problem + ")";
+  throw IntegrationFailure(message);
+}
+
+bool CvodeIntegrator::Solver::OnRoots(double t, Eigen::VectorXd& state, IntegratorStats& stats) {
+  ++stats.root_events;
+  CVodeGetRootInfo(memory, roots.data());
+  bool changed = false;
+  for (std::size_t g = 0; g < guards.size(); ++g) {
+    if (roots[g] != 0) changed = guards[g]->Act(t, state) || changed;
+  }
+  return changed;
+}
+
+void CvodeIntegrator::Solver::AdvanceHeld(double t0, double t1, Eigen::VectorXd& state,
+                                          IntegratorStats& stats, bool continues) {
+  // Afresh at a tick that changed the right-hand side, else on from the
+  // last tick (in the solver's own steps); stopping exactly at the next.
+  if (continues) {
+    Check(CVodeSetStopTime(memory, t1), "CVodeSetStopTime");
+  } else {
+    Restart(t0, state, true, t1, stats);
+  }
+  double t = t0;
+  while (t < t1) {
+    const int flag = CVode(memory, t1, y, &t, CV_NORMAL);
+    if (flag < 0) Fail(flag, t, stats);
+    const double* values = NV_DATA_S(y);
+    std::copy(values, values + size, state.data());
+    if (flag == CV_ROOT_RETURN && OnRoots(t, state, stats)) Restart(t, state, true, t1, stats);
+  }
+  Collect(stats);
+}
+
+void CvodeIntegrator::Solver::AdvanceContinuous(double t0, double t1, Eigen::VectorXd& state,
+                                                IntegratorStats& stats, bool continues) {
+  // Step by step through the ticks, interpolating x(t1) in the step that
+  // covers it (roots are located over each whole step).
   if (!continues) {
-    restart(t0);
-    s.reached = t0;
-    s.root_pending = false;
+    Restart(t0, state, false, t1, stats);
+    reached = t0;
+    root_pending = false;
   }
   bool stepped = !continues;  // whether CVODE's counters moved in this call
   while (true) {
-    if (s.root_pending && s.root_time <= t1) {
-      s.root_pending = false;
-      x = s.root_state;
-      if (on_roots(s.root_time)) {
-        restart(s.root_time);
-        s.reached = s.root_time;
+    if (root_pending && root_time <= t1) {
+      root_pending = false;
+      state = root_state;
+      if (OnRoots(root_time, state, stats)) {
+        Restart(root_time, state, false, t1, stats);
+        reached = root_time;
       }
       continue;
     }
-    if (s.root_pending || s.reached >= t1) {
-      if (s.reached == t1 && !s.root_pending) {
-        std::copy(NV_DATA_S(s.y), NV_DATA_S(s.y) + n, x.data());
-      } else {
-        Check(CVodeGetDky(s.memory, t1, 0, s.y), "CVodeGetDky");
-        std::copy(NV_DATA_S(s.y), NV_DATA_S(s.y) + n, x.data());
-      }
+    if (root_pending || reached >= t1) {
+      if (reached != t1 || root_pending) Check(CVodeGetDky(memory, t1, 0, y), "CVodeGetDky");
+      std::copy(NV_DATA_S(y), NV_DATA_S(y) + size, state.data());
       break;
     }
-    double t = s.reached;
+    double t = reached;
     stepped = true;
-    const int flag = CVode(s.memory, t1, s.y, &t, CV_ONE_STEP);
-    if (flag < 0) fail(flag, t);
+    const int flag = CVode(memory, t1, y, &t, CV_ONE_STEP);
+    if (flag < 0) Fail(flag, t, stats);
+    reached = t;
     if (flag == CV_ROOT_RETURN) {
-      s.root_pending = true;
-      s.root_time = t;
-      s.root_state.resize(n);
-      std::copy(NV_DATA_S(s.y), NV_DATA_S(s.y) + n, s.root_state.data());
-      double current = t;
-      CVodeGetCurrentTime(s.memory, &current);
-      s.reached = current;
-    } else {
-      s.reached = t;
+      root_pending = true;
+      root_time = t;
+      root_state.resize(size);
+      std::copy(NV_DATA_S(y), NV_DATA_S(y) + size, root_state.data());
+      CVodeGetCurrentTime(memory, &reached);
     }
   }
   // Most ticks of a continuous system only interpolate: nothing to count.
-  if (stepped) collect();
-  remember();
+  if (stepped) Collect(stats);
+}
+
+void CvodeIntegrator::Advance(ContinuousSystem& system, double t0, double t1, Eigen::VectorXd& x,
+                              IntegratorStats& stats, bool rhs_changed) {
+  // First use: build the solver for this system.
+  if (!solver_) {
+    solver_ = std::make_unique<Solver>();
+    solver_->Create(system, config_, t0, x);
+  }
+  Solver& s = *solver_;
+  s.system = &system;
+  const int n = static_cast<int>(x.size());
+  // Whether the solver can go on from where the last call ended: the tick
+  // did not change the right-hand side and the caller did not move the
+  // state since (a projection).
+  const bool continues = s.continuing && !rhs_changed && s.last_time == t0 &&
+                         s.last_state.size() == n &&
+                         std::equal(x.data(), x.data() + n, s.last_state.data());
+  if (system.HeldOverIntervals()) {
+    s.AdvanceHeld(t0, t1, x, stats, continues);
+  } else {
+    s.AdvanceContinuous(t0, t1, x, stats, continues);
+  }
+  s.continuing = true;
+  s.last_time = t1;
+  s.last_state = x;
 }
 
 }  // namespace aquasim::integrators

@@ -5,15 +5,16 @@
 // object is owned by RAII; each integrator (one per run) has its own
 // SUNContext.
 // Systems held over intervals (a sampled controller): a control interval
-// starts afresh from the state at the tick (CVodeReInit) where the held
-// controller outputs changed (the system says: HeldInputsChanged), goes on
-// from the last interval where they did not, and stops exactly at the next
-// tick (CVodeSetStopTime). Continuous systems: the solver steps through the
+// starts afresh from the state at the tick (CVodeReInit) where the tick
+// changed the right-hand side (sim::TickReport::rhs_changed), goes on from
+// the last interval where it did not, and stops exactly at the next tick
+// (CVodeSetStopTime). Continuous systems: the solver steps through the
 // ticks and interpolates the state there (dense output); it restarts only
-// at a located guard or when the caller changed the state between calls.
-// The system's guards are root functions: at a located root the system
-// switches its mode and the solver restarts there. A failed call throws
-// IntegrationFailure naming the flag.
+// at a located guard, where a tick changed the right-hand side, or when
+// the caller changed the state between calls. The system's guards are
+// root functions with their crossing directions: at a located root the
+// guard acts and the solver restarts there if the right-hand side changed.
+// A failed call throws IntegrationFailure naming the flag.
 #pragma once
 
 #include <memory>
@@ -128,7 +129,7 @@ class CvodeIntegrator final : public Integrator {
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
   void Advance(ContinuousSystem& system, double t0, double t1, Eigen::VectorXd& x,
-               IntegratorStats& stats) override;
+               IntegratorStats& stats, bool rhs_changed) override;
 
  private:
   struct Solver;  // the SUNDIALS objects

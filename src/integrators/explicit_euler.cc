@@ -4,7 +4,7 @@
 namespace aquasim::integrators {
 
 void ExplicitEuler::Advance(ContinuousSystem& system, double t0, double t1, Eigen::VectorXd& x,
-                            IntegratorStats& stats) {
+                            IntegratorStats& stats, bool) {
   const double h = (t1 - t0) / substeps_;
   const Eigen::Index n = x.size();
   if (xdot_.size() != n) {
@@ -18,14 +18,13 @@ void ExplicitEuler::Advance(ContinuousSystem& system, double t0, double t1, Eige
   for (int i = 0; i < substeps_; ++i) {
     // Substep times from the interval start, not by accumulation.
     const double t = t0 + i * h;
-    if (system.FixedStep(t, h, x)) continue;
     system.Derivatives(t, x, xdot_);
     // x ← x + h·ẋ on raw storage: the states are few, the loop is hot.
     for (Eigen::Index j = 0; j < n; ++j) {
       before[j] = state[j];
       state[j] += h * rate[j];
     }
-    system.AfterFixedStep(t + h, before_, x);
+    system.AtStepEnd(t + h, before_, x);
   }
   stats.steps += static_cast<std::uint64_t>(substeps_);
   stats.rhs_evaluations += static_cast<std::uint64_t>(substeps_);

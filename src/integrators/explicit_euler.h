@@ -1,7 +1,10 @@
 // Fixed-step explicit Euler with k substeps per control interval, the
 // scheme of the listing's `run-motor` (Appendix A): x ← x + h·f(t, x), i.e.
 // θ += ω·h with the old ω, then ω += ω̇·h; after each step the system's
-// fixed-step guards are applied.
+// step-end handling (its listing's rule, or its guards' crossings).
+// `integrator: {type: euler}` is each model's own fixed-step scheme: this
+// one, or the semi-implicit update of a model that asks for it
+// (semi_implicit_euler.h: the hexapod with held leg forces).
 #pragma once
 
 #include "integrators/integrator.h"
@@ -29,7 +32,7 @@ class ExplicitEuler final : public Integrator {
  public:
   explicit ExplicitEuler(int substeps) : substeps_(substeps) {}
   void Advance(ContinuousSystem& system, double t0, double t1, Eigen::VectorXd& x,
-               IntegratorStats& stats) override;
+               IntegratorStats& stats, bool rhs_changed) override;
 
  private:
   int substeps_;

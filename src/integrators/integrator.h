@@ -1,5 +1,7 @@
 // The integrator interface: advance a continuous system over one control
-// interval [t0, t1] with its mode held. Euler now; CVODE plugs in here.
+// interval [t0, t1]. The stepping schemes: explicit Euler (explicit_euler.h),
+// the listing's semi-implicit update (semi_implicit_euler.h) and SUNDIALS
+// CVODE (cvode_integrator.h).
 #pragma once
 
 #include <cstdint>
@@ -30,8 +32,11 @@ class IntegrationFailure : public std::runtime_error {
 class Integrator {
  public:
   virtual ~Integrator() = default;
+  // From x(t0) to x(t1). `rhs_changed`: the control tick at t0 changed the
+  // right-hand side (its held inputs or the mode), so a solver that carries
+  // history from the last interval must start afresh.
   virtual void Advance(ContinuousSystem& system, double t0, double t1, Eigen::VectorXd& x,
-                       IntegratorStats& stats) = 0;
+                       IntegratorStats& stats, bool rhs_changed) = 0;
 };
 
 }  // namespace aquasim::integrators

@@ -474,7 +474,7 @@ void ResultsWriter::WriteRun(const RunRecord& record) {
   events.reserve(result.events.size());
   for (const sim::Event& event : result.events) {
     events.push_back(
-        {record.index, event.time, events_.Keep(event.kind), event.index, event.value});
+        {record.index, event.time, sim::EventKindName(event.kind), event.FileIndex(), event.value});
   }
   events_.Append(events.data(), events.size());
   std::vector<double> metric_row(1 + run_metric_count_);

@@ -11,15 +11,17 @@ namespace aquasim::runner {
 namespace {
 
 std::unique_ptr<sim::HybridModel> BuildModel(const config::ExperimentConfig& config) {
-  return std::visit([&](const auto& model) { return model.Build(config.command); }, config.model);
+  return std::visit([&](const auto& model) { return model.Build(config); }, config.model);
 }
 
-std::unique_ptr<integrators::Integrator> BuildIntegrator(const config::ExperimentConfig& config) {
+std::unique_ptr<integrators::Integrator> BuildIntegrator(const config::ExperimentConfig& config,
+                                                         sim::HybridModel& model) {
   if (const auto* cvode = std::get_if<integrators::CvodeConfig>(&config.integrator)) {
     return std::make_unique<integrators::CvodeIntegrator>(*cvode);
   }
-  const auto& euler = std::get<integrators::EulerConfig>(config.integrator);
-  return std::make_unique<integrators::ExplicitEuler>(euler.substeps);
+  // Euler: each model's own fixed-step scheme.
+  return model.MakeFixedStepIntegrator(
+      std::get<integrators::EulerConfig>(config.integrator).substeps);
 }
 
 // Indices into the model's channels of the recorded signals.
@@ -59,13 +61,11 @@ const sim::MetricsLayout& MetricsLayoutOf(const config::ExperimentConfig& config
 
 sim::RunResult RunExperiment(const config::ExperimentConfig& config, sim::RunMonitor* monitor) {
   auto model = BuildModel(config);
-  auto integrator = BuildIntegrator(config);
+  auto integrator = BuildIntegrator(config, *model);
   sim::SimulationSettings settings;
   settings.ticks = config::StopTicks(config);
   settings.sample_every = config::TicksPerSample(config);
   settings.stop_at_completion = config.stop.at_completion;
-  settings.metrics.settling_band = config.metrics.settling_band;
-  settings.metrics.settling_tolerance = config.metrics.height_tolerance;
   settings.monitor = monitor;
   return sim::Simulate(*model, *integrator, settings, ChannelSelection(config, model->Channels()));
 }

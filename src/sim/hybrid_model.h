@@ -11,17 +11,13 @@
 #include <vector>
 
 #include "integrators/continuous_system.h"
+#include "integrators/integrator.h"
+#include "sim/model_state.h"
 
 namespace aquasim::sim {
 
 struct MetricsLayout;
 class MetricsObserver;
-
-// How metrics are measured (from the experiment's `metrics` section).
-struct MetricsSettings {
-  double settling_band = 0.02;        // fraction of a move's size
-  double settling_tolerance = 0.001;  // [m] hexapod height band
-};
 
 // A recorded output signal. Units are SI.
 struct Channel {
@@ -30,22 +26,63 @@ struct Channel {
   std::string description;
 };
 
-// A discrete event of a run (move completed, touchdown, ...).
+// What happened, for a discrete event of a run.
+enum class EventKind {
+  kMoveComplete,     // move: its number (0-based); value: its duration [s]
+  kCommandComplete,  // value: the time [s]
+  kSpeedReached,     // value: the joint speed [rad/s]
+  kTouchdown,        // leg 1-6; value: world x of the pin [m]
+  kRelease,          // leg 1-6; value: the vertical force that released it [N]
+  kCounterOverflow,  // leg 1-6, joint 1-3; value: the count [pulses]
+};
+// Its name in results files ("move_complete", "touchdown", ...).
+const char* EventKindName(EventKind kind);
+
+// A discrete event of a run, with what it concerns as fields.
 struct Event {
-  double time;       // [s]
-  std::string kind;  // e.g. "move_complete"
-  int index;         // move number, leg number, ... (-1 when none)
-  double value;      // kind-specific value (documented per kind)
+  double time = 0.0;  // [s]
+  EventKind kind = EventKind::kCommandComplete;
+  double value = 0.0;  // kind-specific (see EventKind)
+  int move = -1;       // move number (0-based), or -1
+  int leg = 0;         // leg number 1-6, or 0
+  int joint = 0;       // joint number 1-3, or 0
+
+  static Event MoveComplete(double t, int move, double duration) {
+    return {t, EventKind::kMoveComplete, duration, move};
+  }
+  static Event CommandComplete(double t) { return {t, EventKind::kCommandComplete, t}; }
+  static Event SpeedReached(double t, double speed) { return {t, EventKind::kSpeedReached, speed}; }
+  static Event Touchdown(double t, int leg, double pin_x) {
+    return {t, EventKind::kTouchdown, pin_x, -1, leg};
+  }
+  static Event Release(double t, int leg, double vertical_force) {
+    return {t, EventKind::kRelease, vertical_force, -1, leg};
+  }
+  static Event CounterOverflow(double t, int leg, int joint, double count) {
+    return {t, EventKind::kCounterOverflow, count, -1, leg, joint};
+  }
+  // The `index` column of the results file's events table: the move for
+  // move_complete, the leg for touchdown and release, 10·leg + joint for
+  // counter_overflow (e.g. 23), else -1.
+  int FileIndex() const;
 };
 
-// What the controller decided at a tick.
+// What the controller decided at a tick: one result, read by the
+// simulator and the integrator.
 struct TickReport {
   bool complete = false;               // the command has completed
   std::optional<std::string> failure;  // the run must end as failed
+  // Whether the tick changed the right-hand side (held inputs, mode): a
+  // solver carrying history restarts here. True is always correct.
+  bool rhs_changed = true;
 };
 
 class HybridModel : public integrators::ContinuousSystem {
  public:
+  // The integrator `integrator: {type: euler, substeps}` means for this
+  // model: explicit Euler, or the model's listing's own fixed-step scheme
+  // (the hexapod's semi-implicit update with held leg forces).
+  virtual std::unique_ptr<integrators::Integrator> MakeFixedStepIntegrator(int substeps);
   // Initial continuous state.
   virtual Eigen::VectorXd InitialState() const = 0;
   // Names of the state components, for messages.
@@ -57,8 +94,9 @@ class HybridModel : public integrators::ContinuousSystem {
   virtual TickReport ControlTick(double t, const Eigen::VectorXd& x,
                                  std::vector<Event>& events) = 0;
   virtual const std::vector<Channel>& Channels() const = 0;
-  // Output values, in Channels() order, just after the tick at time t.
-  virtual void Outputs(double t, const Eigen::VectorXd& x, double* y) const = 0;
+  // Output values, in Channels() order, just after the tick at time t (not
+  // const: computing them may warm-start a solver the model uses inside).
+  virtual void Outputs(double t, const Eigen::VectorXd& x, double* y) = 0;
   // Where the command stands, for an incomplete run's message.
   virtual std::string Progress() const = 0;
   // Projects the state back onto its manifold after each control interval
@@ -76,9 +114,14 @@ class HybridModel : public integrators::ContinuousSystem {
     (void)x;
     return 0.0;
   }
-  // The observer that measures this run's metrics.
-  virtual std::unique_ptr<MetricsObserver> MakeMetricsObserver(
-      const MetricsSettings& settings) const = 0;
+  // The observer that measures this run's metrics (with the model's own
+  // settings of how, given when it was built).
+  virtual std::unique_ptr<MetricsObserver> MakeMetricsObserver() const = 0;
+  // Everything that changes during a run but the continuous state (mode,
+  // held values, the parts' states), and its restoration: a run continued
+  // from a restored state is the same as one never interrupted.
+  virtual std::unique_ptr<ModelState> SaveState() const = 0;
+  virtual void RestoreState(const ModelState& state) = 0;
 };
 
 }  // namespace aquasim::sim

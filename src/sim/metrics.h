@@ -23,6 +23,9 @@ struct MetricsLayout {
   std::string item_table;  // e.g. "move_metrics"
   std::string item_name;   // e.g. "move"
   std::vector<MetricColumn> item;
+  // The signals the metrics read (checked against the model's when an
+  // experiment is loaded).
+  std::vector<std::string> signals;
 };
 
 struct RunMetrics {

@@ -52,7 +52,7 @@ RunResult Simulate(HybridModel& model, integrators::Integrator& integrator,
   const double period = model.ControlPeriod();
   Eigen::VectorXd x = model.InitialState();
   const std::optional<double> energy_bound = model.EnergyBound(x);
-  const std::unique_ptr<MetricsObserver> metrics = model.MakeMetricsObserver(settings.metrics);
+  const std::unique_ptr<MetricsObserver> metrics = model.MakeMetricsObserver();
 
   long long until_sample = 0;  // ticks to the next sample (no division per tick)
   RunMonitor* const monitor = settings.monitor;
@@ -110,7 +110,7 @@ RunResult Simulate(HybridModel& model, integrators::Integrator& integrator,
     // consecutive intervals meet exactly).
     const double next = static_cast<double>(k + 1) * period;
     try {
-      integrator.Advance(model, t, next, x, result.stats);
+      integrator.Advance(model, t, next, x, result.stats, report.rhs_changed);
     } catch (const integrators::IntegrationFailure& e) {
       result.status = RunStatus::kFailed;
       result.message = e.what();

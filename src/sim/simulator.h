@@ -29,8 +29,7 @@ struct SimulationSettings {
   long long ticks = 0;              // control periods to simulate
   bool stop_at_completion = false;  // end at the tick the command completes
   long long sample_every = 1;       // ticks between samples
-  MetricsSettings metrics;
-  RunMonitor* monitor = nullptr;  // optional
+  RunMonitor* monitor = nullptr;    // optional
 };
 
 struct RunResult {

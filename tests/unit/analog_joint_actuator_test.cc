@@ -1,12 +1,10 @@
-// The continuous (analog) controller form of the joint actuator (MODEL.md
-// §1.2): the driver's current loop solved exactly (checked against its own
-// equation and an independent bisection), move completion located as an
+// The continuous (analog) controller form of the joint actuator
+// (analog_controller.h; docs/model.md "Joint actuator"): the driver's current loop solved exactly
+// (checked against its own equation and an independent bisection), move completion located as an
 // event (the completion test holds with equality there), Euler converging to
 // CVODE at first order in this form, CVODE converging as tolerances
 // tighten, and the two controller forms agreeing on Figure 6.5b's metrics to
 // within what the sampled form's one-tick delays explain.
-#include "models/joint_actuator/analog_joint_actuator.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,6 +16,7 @@
 #include "integrators/explicit_euler.h"
 #include "models/joint_actuator/analog_driver.h"
 #include "models/joint_actuator/joint_actuator.h"
+#include "sim/signal_layout.h"
 #include "sim/simulator.h"
 
 namespace aquasim::joint_actuator {
@@ -132,7 +131,7 @@ TEST(AnalogJointActuator, CompletionIsLocatedWhereTheTestHoldsWithEquality) {
   ASSERT_EQ(r.status, sim::RunStatus::kOk) << r.message;
   int completions = 0;
   for (const sim::Event& e : r.events) {
-    if (e.kind != "move_complete") continue;
+    if (e.kind != sim::EventKind::kMoveComplete) continue;
     ++completions;
     // Re-run to the event's time with a fresh model and read the state
     // there: one of the two bounds is met with equality (|count| = 0.05 rad
@@ -144,12 +143,13 @@ TEST(AnalogJointActuator, CompletionIsLocatedWhereTheTestHoldsWithEquality) {
     probe.ControlTick(0.0, x, events);
     integrators::IntegratorStats stats;
     // Integrate to just before the event, then read the completion margin.
-    solver.Advance(probe, 0.0, e.time - 1e-9, x, stats);
+    solver.Advance(probe, 0.0, e.time - 1e-9, x, stats, true);
     std::vector<double> y(probe.Channels().size());
     probe.Outputs(e.time - 1e-9, x, y.data());
-    const double count_margin = 0.05 - std::abs(y[5]);
-    const double speed_margin = 10.0 - std::abs(y[1]);
-    EXPECT_NEAR(std::min(count_margin, speed_margin), 0.0, 1e-6) << "move " << e.index;
+    const auto& channels = probe.Channels();
+    const double count_margin = 0.05 - std::abs(y[*sim::FindSignal(channels, "position_error")]);
+    const double speed_margin = 10.0 - std::abs(y[*sim::FindSignal(channels, "motor_speed")]);
+    EXPECT_NEAR(std::min(count_margin, speed_margin), 0.0, 1e-6) << "move " << e.move;
   }
   EXPECT_EQ(completions, 6);
 }
@@ -197,7 +197,7 @@ TEST(AnalogJointActuator, AgreesWithTheSampledFormOnFigure65b) {
   JointActuatorParams sampled = Bench();
   sampled.controller = ControllerForm::kSampled;
   sampled.control_period = 0.001;
-  JointActuator a(sampled, MoveListCommand{});
+  SampledJointActuator a(sampled, MoveListCommand{});
   integrators::ExplicitEuler euler(1);
   const sim::RunResult ra = Simulated(a, euler, 60.0, sampled.control_period);
   AnalogJointActuator b(Bench(), MoveListCommand{});

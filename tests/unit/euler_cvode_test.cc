@@ -16,7 +16,7 @@ namespace {
 
 sim::RunResult RunWith(const JointActuatorParams& p, const JointCommand& command, double stop,
                        integrators::Integrator& integrator) {
-  JointActuator model(p, command);
+  SampledJointActuator model(p, command);
   sim::SimulationSettings settings;
   settings.ticks = std::llround(stop / p.control_period);
   settings.sample_every = 1;

@@ -87,14 +87,16 @@ struct Drop {
 
 Drop RunDrop(const HexapodParams& p, double stop_time) {
   Hexapod model(p);
-  integrators::ExplicitEuler euler(1);
+  // `integrator: euler`: the model's fixed-step scheme (held forces: the
+  // listing's semi-implicit update).
+  const auto euler = model.MakeFixedStepIntegrator(1);
   sim::SimulationSettings settings;
   settings.ticks = std::llround(stop_time / p.update_period);
   settings.sample_every = 1;
-  std::vector<int> all(Hexapod::OutputChannels().size());
+  std::vector<int> all(Hexapod::ChannelsFor(HexapodParams{}).size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
   Drop drop;
-  drop.result = sim::Simulate(model, euler, settings, all);
+  drop.result = sim::Simulate(model, *euler, settings, all);
   return drop;
 }
 
@@ -107,7 +109,7 @@ HexapodParams Params(double drop, double k, double d, double dt = 0.001) {
 }
 
 int Channel(const std::string& name) {
-  const auto& c = Hexapod::OutputChannels();
+  const auto& c = Hexapod::ChannelsFor(HexapodParams{});
   for (std::size_t i = 0; i < c.size(); ++i) {
     if (c[i].name == name) return static_cast<int>(i);
   }
@@ -144,7 +146,7 @@ TEST(Hexapod, FirstTouchdownComesAfterAFreeFall) {
     const Drop drop = RunDrop(p, 2.0);
     double touchdown = -1;
     for (const auto& e : drop.result.events) {
-      if (e.kind == "touchdown") {
+      if (e.kind == sim::EventKind::kTouchdown) {
         touchdown = e.time;
         break;
       }
@@ -290,7 +292,7 @@ sim::RunResult RunContinuous(HexapodParams p, integrators::Integrator& integrato
   sim::SimulationSettings settings;
   settings.ticks = std::llround(stop / p.update_period);
   settings.sample_every = 1;
-  std::vector<int> all(Hexapod::OutputChannels().size());
+  std::vector<int> all(Hexapod::ChannelsFor(HexapodParams{}).size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
   return sim::Simulate(model, integrator, settings, all);
 }
@@ -313,9 +315,9 @@ TEST(HexapodContinuousForces, TouchdownIsLocatedAtTheFreeFallTime) {
     const double expected = std::sqrt(2.0 * h / 9.80);
     int touchdowns = 0;
     for (const sim::Event& e : r.events) {
-      if (e.kind != "touchdown") continue;
+      if (e.kind != sim::EventKind::kTouchdown) continue;
       ++touchdowns;
-      EXPECT_NEAR(e.time, expected, 1e-8) << "h " << h << " leg " << e.index;
+      EXPECT_NEAR(e.time, expected, 1e-8) << "h " << h << " leg " << e.leg;
     }
     EXPECT_EQ(touchdowns, 6) << "h " << h;
   }
@@ -455,7 +457,7 @@ TEST(HexapodTumbling, TorqueFreeTumbleKeepsEnergyAndAngularMomentum) {
   integrators::IntegratorStats stats;
   for (int k = 1; k <= 200; ++k) {
     const double t = 0.01 * k;
-    cvode.Advance(model, t - 0.01, t, x, stats);
+    cvode.Advance(model, t - 0.01, t, x, stats, false);
     model.Project(x);
     const Eigen::Matrix3d r = attitude();
     const Eigen::Vector3d w = x.segment<3>(15);
@@ -526,8 +528,22 @@ sim::RunResult RunServo(const HexapodParams& p, integrators::Integrator& integra
   return sim::Simulate(model, integrator, settings, all);
 }
 
+// The same with `integrator: euler` (the model's own fixed-step scheme).
+sim::RunResult RunServo(const HexapodParams& p, double stop) {
+  Hexapod model(p);
+  sim::SimulationSettings settings;
+  settings.ticks = std::llround(stop / p.update_period);
+  settings.sample_every = 10;
+  std::vector<int> all(model.Channels().size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  const auto euler = model.MakeFixedStepIntegrator(1);
+  return sim::Simulate(model, *euler, settings, all);
+}
+
 int ServoChannel(const std::string& name) {
-  const auto& c = Hexapod::ServoOutputChannels();
+  HexapodParams servo;
+  servo.joints = ServoJoints{};
+  const auto& c = Hexapod::ChannelsFor(servo);
   for (std::size_t i = 0; i < c.size(); ++i) {
     if (c[i].name == name) return static_cast<int>(i);
   }
@@ -551,8 +567,7 @@ double SourceFor(double applied, const ServoMotorParams& m) {
 
 TEST(ServoHexapod, StandingEquilibriumMatchesTheServoSteadyState) {
   const HexapodParams p = ServoParams(0.0);
-  integrators::ExplicitEuler euler(1);
-  const sim::RunResult r = RunServo(p, euler, 3.0);
+  const sim::RunResult r = RunServo(p, 3.0);
   ASSERT_EQ(r.status, sim::RunStatus::kOk) << r.message;
   const std::size_t last = r.samples - 1;
   const ServoJoints servo;
@@ -584,8 +599,7 @@ TEST(ServoHexapod, StandingEquilibriumMatchesTheServoSteadyState) {
 
 TEST(ServoHexapod, LevelDropKeepsAllLegsEqual) {
   const HexapodParams p = ServoParams(0.2);
-  integrators::ExplicitEuler euler(1);
-  const sim::RunResult r = RunServo(p, euler, 1.0);
+  const sim::RunResult r = RunServo(p, 1.0);
   ASSERT_EQ(r.status, sim::RunStatus::kOk) << r.message;
   for (std::size_t k = 0; k < r.samples; ++k) {
     for (const char* what : {"_force_z", "_count2", "_count3", "_current2", "_voltage3"}) {
@@ -636,20 +650,18 @@ TEST(ServoHexapod, CounterOverflowIsAnEventOrByOptionAFailure) {
   servo.trajectory.theta2_deg = {25, -60};
   servo.trajectory.theta3_deg = {-115, -115};
   p.joints = servo;
-  integrators::ExplicitEuler euler(1);
-  const sim::RunResult r = RunServo(p, euler, 0.6);
+  const sim::RunResult r = RunServo(p, 0.6);
   int overflows = 0;
   for (const sim::Event& e : r.events) {
-    if (e.kind != "counter_overflow") continue;
+    if (e.kind != sim::EventKind::kCounterOverflow) continue;
     ++overflows;
-    EXPECT_EQ(e.index % 10, 2) << "joint 2 overflows";
+    EXPECT_EQ(e.joint, 2) << "joint 2 overflows";
     EXPECT_GT(std::abs(e.value), 6144.0);
   }
   EXPECT_GE(overflows, 1);
   servo.overflow_fails = true;
   p.joints = servo;
-  integrators::ExplicitEuler again(1);
-  const sim::RunResult failed = RunServo(p, again, 0.6);
+  const sim::RunResult failed = RunServo(p, 0.6);
   EXPECT_EQ(failed.status, sim::RunStatus::kFailed);
   EXPECT_NE(failed.message.find("pulse counter overflow"), std::string::npos) << failed.message;
 }
@@ -663,14 +675,13 @@ TEST(ServoHexapod, AViolentDropOverflowsACounterOfSmallRange) {
   servo.control_period = 1e-4;
   servo.counter_limit = 100.0;
   p.joints = servo;
-  integrators::ExplicitEuler euler(1);
-  const sim::RunResult r = RunServo(p, euler, 1.0);
+  const sim::RunResult r = RunServo(p, 1.0);
   ASSERT_EQ(r.status, sim::RunStatus::kOk) << r.message;
   const double impact = std::sqrt(2.0 * 2.0 / 9.80);
   std::vector<int> legs;
   for (const sim::Event& e : r.events) {
-    if (e.kind != "counter_overflow") continue;
-    legs.push_back(e.index / 10);
+    if (e.kind != sim::EventKind::kCounterOverflow) continue;
+    legs.push_back(e.leg);
     EXPECT_NEAR(e.time, impact, 0.02) << "at the impact";
     EXPECT_GT(std::abs(e.value), 100.0);
   }
@@ -680,9 +691,8 @@ TEST(ServoHexapod, AViolentDropOverflowsACounterOfSmallRange) {
   // The real counter range does not overflow in the same drop.
   p.joints = ServoJoints{};
   std::get<ServoJoints>(p.joints).control_period = 1e-4;
-  integrators::ExplicitEuler again(1);
-  const sim::RunResult real = RunServo(p, again, 1.0);
-  for (const sim::Event& e : real.events) EXPECT_NE(e.kind, "counter_overflow");
+  const sim::RunResult real = RunServo(p, 1.0);
+  for (const sim::Event& e : real.events) EXPECT_NE(e.kind, sim::EventKind::kCounterOverflow);
 }
 
 TEST(ServoHexapod, ALiftedLegComesDownAndStays) {
@@ -698,14 +708,13 @@ TEST(ServoHexapod, ALiftedLegComesDownAndStays) {
   servo.trajectory.theta3_deg = {-115, -115, -115, -115};
   servo.trajectory.legs = {1};
   p.joints = servo;
-  integrators::ExplicitEuler euler(1);
-  const sim::RunResult r = RunServo(p, euler, 5.0);
+  const sim::RunResult r = RunServo(p, 5.0);
   ASSERT_EQ(r.status, sim::RunStatus::kOk) << r.message;
   int releases = 0, touchdowns = 0;
   for (const sim::Event& e : r.events) {
-    if (e.index != 1 || e.time < 0.1) continue;
-    releases += e.kind == "release";
-    touchdowns += e.kind == "touchdown";
+    if (e.leg != 1 || e.time < 0.1) continue;
+    releases += e.kind == sim::EventKind::kRelease;
+    touchdowns += e.kind == sim::EventKind::kTouchdown;
   }
   EXPECT_EQ(releases, 1);
   EXPECT_EQ(touchdowns, 1);

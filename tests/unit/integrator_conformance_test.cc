@@ -27,7 +27,7 @@ class Decay final : public ContinuousSystem, public Continuity {
  public:
   bool HeldOverIntervals() const override { return !continuous; }
   int StateSize() const override { return 1; }
-  void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override {
+  void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
     xdot[0] = -2.0 * x[0];
   }
 };
@@ -36,7 +36,7 @@ class Oscillator final : public ContinuousSystem, public Continuity {
  public:
   bool HeldOverIntervals() const override { return !continuous; }
   int StateSize() const override { return 2; }
-  void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override {
+  void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
     xdot[0] = x[1];
     xdot[1] = -4.0 * x[0];  // ω = 2 rad/s
   }
@@ -47,21 +47,24 @@ class FallingBall final : public ContinuousSystem, public Continuity {
  public:
   bool HeldOverIntervals() const override { return !continuous; }
   int StateSize() const override { return 2; }
-  void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override {
+  void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
     xdot[0] = landed ? 0.0 : x[1];
     xdot[1] = landed ? 0.0 : -9.8;
   }
-  int GuardCount() const override { return 1; }
-  void Guards(double, const Eigen::VectorXd& x, double* g) const override {
-    g[0] = landed ? 1.0 : x[0];
+  FallingBall() {
+    guards_.Add(
+        "ground", Crossing::kEither,
+        [this](double, const Eigen::VectorXd& x) { return landed ? 1.0 : x[0]; },
+        [this](double t, Eigen::VectorXd& x) {
+          contact_time = t;
+          landed = true;  // a perfectly plastic ground: it lands and stays
+          x[0] = 0.0;
+          x[1] = 0.0;
+          return true;
+        });
   }
-  bool OnGuard(int, double t, Eigen::VectorXd& x) override {
-    contact_time = t;
-    landed = true;  // a perfectly plastic ground: it lands and stays
-    x[0] = 0.0;
-    x[1] = 0.0;
-    return true;
-  }
+  const std::vector<Guard*>& Guards() override { return guards_.views(); }
+  GuardSet guards_;
   double contact_time = -1.0;
   bool landed = false;
 };
@@ -122,7 +125,12 @@ TYPED_TEST_SUITE(IntegratorConformance, Integrators);
 template <class T>
 Eigen::VectorXd Integrate(ContinuousSystem& system, Eigen::VectorXd x, IntegratorStats& stats) {
   auto integrator = T::Make();
-  for (int k = 0; k < 100; ++k) integrator->Advance(system, 0.01 * k, 0.01 * (k + 1), x, stats);
+  // A held system's inputs change at every tick (the safe default); a
+  // continuous one's right-hand side does not change at ticks.
+  const bool rhs_changed = system.HeldOverIntervals();
+  for (int k = 0; k < 100; ++k) {
+    integrator->Advance(system, 0.01 * k, 0.01 * (k + 1), x, stats, rhs_changed);
+  }
   return x;
 }
 
@@ -166,15 +174,14 @@ TYPED_TEST(IntegratorConformance, FreeFallContactIsLocated) {
 }
 
 // A first-order lag behind a held input, x' = u − x, u = floor(k/25) held
-// from tick k (a staircase: it changes at ticks 25, 50, 75 only); the
-// system says at which ticks its held input changed.
+// from tick k (a staircase: it changes at ticks 25, 50, 75 only); its
+// tick says whether the held input changed.
 class HeldStaircase final : public ContinuousSystem {
  public:
   int StateSize() const override { return 1; }
-  void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override {
+  void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
     xdot[0] = input - x[0];
   }
-  bool HeldInputsChanged() const override { return changed; }
   void Tick(int k) {
     const double next = std::floor(k / 25.0);
     changed = k == 0 || next != input;
@@ -197,7 +204,7 @@ TEST(CvodeIntegrator, HeldSystemsRestartOnlyWhereTheirInputsChange) {
     double exact = 1.0, worst = 0.0;
     for (int k = 0; k < 100; ++k) {
       system.Tick(k);
-      cvode.Advance(system, 0.01 * k, 0.01 * (k + 1), x, stats);
+      cvode.Advance(system, 0.01 * k, 0.01 * (k + 1), x, stats, system.changed);
       // The closed form over one interval: u + (x − u)·e^(−h).
       exact = system.input + (exact - system.input) * std::exp(-0.01);
       worst = std::max(worst, std::abs(x[0] - exact));
@@ -216,7 +223,7 @@ TEST(CvodeIntegrator, FailureNamesTheFlag) {
   Eigen::VectorXd x = Eigen::VectorXd::Ones(1);
   IntegratorStats stats;
   try {
-    cvode.Advance(decay, 0.0, 10.0, x, stats);
+    cvode.Advance(decay, 0.0, 10.0, x, stats, true);
     FAIL() << "no failure";
   } catch (const IntegrationFailure& e) {
     EXPECT_NE(std::string(e.what()).find("CV_TOO_MUCH_WORK"), std::string::npos) << e.what();

@@ -11,6 +11,7 @@
 #include "integrators/explicit_euler.h"
 #include "models/joint_actuator/brush_drop.h"
 #include "models/joint_actuator/friction.h"
+#include "models/joint_actuator/sampled_controller.h"
 #include "sim/simulator.h"
 
 namespace aquasim::joint_actuator {
@@ -24,12 +25,12 @@ JointActuatorParams NoLoad() {
 
 sim::RunResult SimulateJoint(const JointActuatorParams& params, const JointCommand& command,
                              double stop_time, int substeps, long long sample_every = 1) {
-  JointActuator model(params, command);
+  SampledJointActuator model(params, command);
   integrators::ExplicitEuler euler(substeps);
   sim::SimulationSettings settings;
   settings.ticks = std::llround(stop_time / params.control_period);
   settings.sample_every = sample_every;
-  std::vector<int> all(JointActuator::OutputChannels().size());
+  std::vector<int> all(JointMechanics::Channels().size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
   return sim::Simulate(model, euler, settings, all);
 }
@@ -118,7 +119,7 @@ TEST(JointActuator, CoastingShaftSticksAtZeroWithoutChatter) {
   // Coasting at 5 rad/s with V_s = 0: back-EMF and friction brake the shaft;
   // once ω reaches 0 the remaining torque is below Fc and it must stay 0.
   const JointActuatorParams p;
-  JointActuator model(p, OpenLoopCommand{0.0});
+  SampledJointActuator model(p, OpenLoopCommand{0.0});
   std::vector<sim::Event> events;
   Eigen::VectorXd x(2);
   x << 0.0, 5.0;  // coasting at 5 rad/s, V_s = 0: braking by back-EMF and friction
@@ -128,7 +129,7 @@ TEST(JointActuator, CoastingShaftSticksAtZeroWithoutChatter) {
   int sign_changes = 0;
   double previous = x[1];
   for (int k = 0; k < 20000; ++k) {
-    euler.Advance(model, k * 1e-3, (k + 1) * 1e-3, x, stats);
+    euler.Advance(model, k * 1e-3, (k + 1) * 1e-3, x, stats, true);
     if ((previous > 0) != (x[1] > 0) && x[1] != 0.0) ++sign_changes;
     previous = x[1];
   }
@@ -140,14 +141,15 @@ TEST(JointActuator, CoastingShaftSticksAtZeroWithoutChatter) {
 // rule, the same as Euler's), as an independent account of the energy.
 class EnergyMeter final : public integrators::ContinuousSystem {
  public:
-  EnergyMeter(JointActuator& model, const JointActuatorParams& p, double h)
+  EnergyMeter(SampledJointActuator& model, const JointActuatorParams& p, double h)
       : model_(model), p_(p), h_(h), reflected_(ReflectToMotor(p.motor, p.gear, p.load)) {}
   int StateSize() const override { return 2; }
-  void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override {
+  void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
     model_.Derivatives(t, x, xdot);
     const double w = x[1];
-    const double current = model_.Current(w);
-    const double va = AppliedVoltage(p_.motor, model_.source_voltage());
+    auto& sampled = model_.controller();
+    const double current = sampled.Current(w);
+    const double va = AppliedVoltage(p_.motor, sampled.source_voltage());
     const double torque = p_.motor.torque_constant * current;
     const Friction friction{reflected_.coulomb_friction, reflected_.viscous_friction};
     electrical_in += va * current * h_;
@@ -157,13 +159,13 @@ class EnergyMeter final : public integrators::ContinuousSystem {
     // Euler's own energy error per step is ½J(h·ω̇)².
     euler_bound += 0.5 * reflected_.inertia * (h_ * xdot[1]) * (h_ * xdot[1]);
   }
-  void AfterFixedStep(double t, const Eigen::VectorXd& before, Eigen::VectorXd& after) override {
-    model_.AfterFixedStep(t, before, after);
+  void AtStepEnd(double t, const Eigen::VectorXd& before, Eigen::VectorXd& after) override {
+    model_.AtStepEnd(t, before, after);
   }
-  mutable double electrical_in = 0, resistive = 0, mechanical = 0, frictional = 0, euler_bound = 0;
+  double electrical_in = 0, resistive = 0, mechanical = 0, frictional = 0, euler_bound = 0;
 
  private:
-  JointActuator& model_;
+  SampledJointActuator& model_;
   const JointActuatorParams& p_;
   double h_;
   ReflectedLoad reflected_;
@@ -175,7 +177,7 @@ struct EnergyAccount {
 
 EnergyAccount MeasureEnergy(const JointActuatorParams& p, const JointCommand& command,
                             double stop_time, int substeps) {
-  JointActuator model(p, command);
+  SampledJointActuator model(p, command);
   EnergyMeter meter(model, p, p.control_period / substeps);
   integrators::ExplicitEuler euler(substeps);
   integrators::IntegratorStats stats;
@@ -185,7 +187,7 @@ EnergyAccount MeasureEnergy(const JointActuatorParams& p, const JointCommand& co
   for (long long k = 0; k < ticks; ++k) {
     const double t = k * p.control_period;
     model.ControlTick(t, x, events);
-    euler.Advance(meter, t, t + p.control_period, x, stats);
+    euler.Advance(meter, t, t + p.control_period, x, stats, true);
   }
   const double inertia = ReflectToMotor(p.motor, p.gear, p.load).inertia;
   return {0.5 * inertia * x[1] * x[1],
@@ -265,7 +267,7 @@ TEST(JointActuator, ThesisMoveListCompletesEveryMove) {
     const sim::RunResult r = SimulateJoint(p, MoveListCommand{}, 60.0, 1, 10);
     ASSERT_EQ(r.status, sim::RunStatus::kOk) << r.message;
     int completed = 0;
-    for (const auto& event : r.events) completed += event.kind == "move_complete";
+    for (const auto& event : r.events) completed += event.kind == sim::EventKind::kMoveComplete;
     EXPECT_EQ(completed, 6);
     // Sum of the moves: +3.25 rev.
     EXPECT_NEAR(r.columns[kOrdered].back(), units::RevToRad(3.25), 1e-9);

@@ -49,8 +49,9 @@ TEST(JointCommandSequencer, CompletionStartsTheNextMoveAtTheSameTick) {
   const sim::TickReport report =
       sequencer.Tick(2 * kPeriod, ShaftState{first - 0.04, 0.0, 9.0}, counter, events);
   ASSERT_EQ(events.size(), 1u);
-  EXPECT_EQ(events[0].kind, "move_complete");
-  EXPECT_EQ(events[0].index, 0);
+  EXPECT_EQ(events[0].kind, sim::EventKind::kMoveComplete);
+  EXPECT_EQ(events[0].move, 0);
+  EXPECT_EQ(events[0].FileIndex(), 0);
   EXPECT_DOUBLE_EQ(events[0].value, 2 * kPeriod);
   EXPECT_FALSE(report.complete);
   EXPECT_NEAR(counter.Ordered(), first + units::RevToRad(0.015), 1e-12);
@@ -71,7 +72,7 @@ TEST(JointCommandSequencer, RepeatMoveRepeatsAndCompletes) {
   EXPECT_TRUE(report.complete);
   EXPECT_NEAR(units::RadToRev(counter.Ordered()), -0.045, 1e-12);
   ASSERT_EQ(events.size(), 4u);
-  EXPECT_EQ(events.back().kind, "command_complete");
+  EXPECT_EQ(events.back().kind, sim::EventKind::kCommandComplete);
 }
 
 TEST(JointCommandSequencer, MoveTimeOutFails) {
@@ -103,7 +104,7 @@ TEST(JointCommandSequencer, SpeedCommandEntersSpeedTimesPeriod) {
       sequencer.Tick(kPeriod, ShaftState{0.0, order - 0.05, 0.0}, counter, events);
   EXPECT_TRUE(report.complete);
   ASSERT_EQ(events.size(), 1u);
-  EXPECT_EQ(events[0].kind, "speed_reached");
+  EXPECT_EQ(events[0].kind, sim::EventKind::kSpeedReached);
 }
 
 }  // namespace

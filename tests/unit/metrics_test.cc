@@ -20,12 +20,12 @@ enum { kSize, kStart, kCompletion, kOvershoot, kOvershootPercent, kSettling, kSi
 
 sim::RunResult RunEveryTick(const JointActuatorParams& p, const JointCommand& command,
                             double stop_time, int substeps = 1) {
-  JointActuator model(p, command);
+  SampledJointActuator model(p, command);
   integrators::ExplicitEuler euler(substeps);
   sim::SimulationSettings settings;
   settings.ticks = std::llround(stop_time / p.control_period);
   settings.sample_every = 1;
-  std::vector<int> all(JointActuator::OutputChannels().size());
+  std::vector<int> all(JointMechanics::Channels().size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
   return sim::Simulate(model, euler, settings, all);
 }
@@ -64,8 +64,8 @@ TEST(JointActuatorMetrics, MoveMetricsAgreeWithTheSignalsAndEvents) {
   std::vector<double> completions;
   double complete_time = -1;
   for (const auto& e : r.events) {
-    if (e.kind == "move_complete") completions.push_back(e.value);
-    if (e.kind == "command_complete") complete_time = e.time;
+    if (e.kind == sim::EventKind::kMoveComplete) completions.push_back(e.value);
+    if (e.kind == sim::EventKind::kCommandComplete) complete_time = e.time;
   }
   ASSERT_EQ(completions.size(), 6u);
   EXPECT_EQ(r.metrics.run[kSequence], complete_time);

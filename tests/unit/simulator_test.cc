@@ -26,7 +26,7 @@ class Growth final : public HybridModel {
  public:
   Growth(double rate, std::optional<double> bound) : rate_(rate), bound_(bound) {}
   int StateSize() const override { return 1; }
-  void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override {
+  void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
     xdot[0] = rate_ * x[0];
   }
   Eigen::VectorXd InitialState() const override { return Eigen::VectorXd::Ones(1); }
@@ -40,13 +40,18 @@ class Growth final : public HybridModel {
     static const std::vector<Channel> channels{{"x", "1", "state"}};
     return channels;
   }
-  void Outputs(double, const Eigen::VectorXd& x, double* y) const override { y[0] = x[0]; }
+  void Outputs(double, const Eigen::VectorXd& x, double* y) override { y[0] = x[0]; }
   std::string Progress() const override { return ""; }
   std::optional<double> EnergyBound(const Eigen::VectorXd&) const override { return bound_; }
   double Energy(const Eigen::VectorXd& x) const override { return x[0] * x[0]; }
-  std::unique_ptr<MetricsObserver> MakeMetricsObserver(const MetricsSettings&) const override {
+  std::unique_ptr<MetricsObserver> MakeMetricsObserver() const override {
     return std::make_unique<NoMetrics>();
   }
+  // No state but the continuous one.
+  std::unique_ptr<ModelState> SaveState() const override {
+    return std::make_unique<StateCopy<int>>(0);
+  }
+  void RestoreState(const ModelState&) override {}
 
  private:
   double rate_;

@@ -3,16 +3,36 @@
 
 #include <cmath>
 #include <limits>
-#include <string_view>
+#include <string>
 
-#include "models/hexapod/hexapod.h"
+#include "models/hexapod/hexapod_state.h"
+#include "sim/signal_layout.h"
 
 namespace aquasim::hexapod {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-// Output indices (Hexapod::OutputChannels order).
-enum { kHeight = 3, kRoll = 4, kPitch = 5, kU = 7, kP = 10, kLeg0 = 13, kPerLeg = 13 };
+
+// "legN_<what>J" for leg n (0-based) and joint j (0-based).
+std::string LegSignal(int n, const char* what, int j = -1) {
+  std::string name = "leg" + std::to_string(n + 1) + "_" + what;
+  if (j >= 0) name += std::to_string(j + 1);
+  return name;
+}
+
+std::vector<std::string> RequiredSignals(bool servo) {
+  std::vector<std::string> names{"height", "roll", "pitch", "u", "v", "w", "p", "q", "r"};
+  for (int n = 0; n < kLegs; ++n) {
+    names.push_back(LegSignal(n, "contact"));
+    names.push_back(LegSignal(n, "force_z"));
+    for (int j = 0; j < 3; ++j) names.push_back(LegSignal(n, "theta", j));
+    if (!servo) continue;
+    for (const char* what : {"ordered", "voltage", "current"}) {
+      for (int j = 0; j < 3; ++j) names.push_back(LegSignal(n, what, j));
+    }
+  }
+  return names;
+}
 
 }  // namespace
 
@@ -40,7 +60,8 @@ const sim::MetricsLayout& HexapodMetrics::Layout(bool servo) {
           {"peak_vertical_force", "N", "largest upward ground force through this leg"},
           {"touchdowns", "1", "number of touchdowns"},
           {"final_contact", "1", "1 if the foot is on the ground at the end"},
-      }};
+      },
+      RequiredSignals(false)};
   static const sim::MetricsLayout servos = [] {
     sim::MetricsLayout layout = springs;
     layout.run.push_back({"peak_current", "A", "largest |I_a| of the 18 joint motors"});
@@ -51,96 +72,125 @@ const sim::MetricsLayout& HexapodMetrics::Layout(bool servo) {
     layout.run.push_back(
         {"tracking_rms", "rad", "RMS of ordered - actual joint angle over joints and updates"});
     layout.run.push_back({"tracking_max", "rad", "largest |ordered - actual joint angle|"});
+    layout.signals = RequiredSignals(true);
     return layout;
   }();
   return servo ? servos : springs;
 }
 
-HexapodMetrics::HexapodMetrics(const Hexapod& model, double height_tolerance)
-    : params_(model.params()),
-      stance_height_(-model.TouchingBodyZ()),
+HexapodMetrics::HexapodMetrics(const std::vector<sim::Channel>& channels,
+                               const HexapodParams& params, double stance_height,
+                               double height_tolerance)
+    : params_(params),
+      stance_height_(stance_height),
       tolerance_(height_tolerance),
-      leg_peak_(Hexapod::kLegs, 0.0),
-      leg_touchdowns_(Hexapod::kLegs, 0),
-      leg_contact_(Hexapod::kLegs, 0.0),
+      leg_peak_(kLegs, 0.0),
+      leg_touchdowns_(kLegs, 0),
+      leg_contact_(kLegs, 0.0),
       servo_(std::holds_alternative<ServoJoints>(params_.joints)) {
+  const auto find = [&](const std::string& name) {
+    return sim::RequireSignal(channels, name, "the drop-test metrics");
+  };
+  height_ = find("height");
+  roll_ = find("roll");
+  pitch_ = find("pitch");
+  const char* velocity[3] = {"u", "v", "w"};
+  const char* rates[3] = {"p", "q", "r"};
+  for (int i = 0; i < 3; ++i) {
+    velocity_[static_cast<std::size_t>(i)] = find(velocity[i]);
+    rates_[static_cast<std::size_t>(i)] = find(rates[i]);
+  }
+  for (int n = 0; n < kLegs; ++n) {
+    const auto leg = static_cast<std::size_t>(n);
+    contact_[leg] = find(LegSignal(n, "contact"));
+    force_z_[leg] = find(LegSignal(n, "force_z"));
+    for (int j = 0; j < 3; ++j) {
+      const auto k = static_cast<std::size_t>(j);
+      theta_[leg][k] = find(LegSignal(n, "theta", j));
+      if (!servo_) continue;
+      ordered_[leg][k] = find(LegSignal(n, "ordered", j));
+      voltage_[leg][k] = find(LegSignal(n, "voltage", j));
+      current_[leg][k] = find(LegSignal(n, "current", j));
+    }
+  }
   if (servo_) voltage_limit_ = std::get<ServoJoints>(params_.joints).voltage_limit;
 }
 
 double HexapodMetrics::Energy(const double* y) const {
   const double m = params_.body.mass;
   const double ixx = params_.Ixx(), izz = params_.Izz();
-  double energy =
-      0.5 * m * (y[kU] * y[kU] + y[kU + 1] * y[kU + 1] + y[kU + 2] * y[kU + 2]) +
-      0.5 * (ixx * y[kP] * y[kP] + ixx * y[kP + 1] * y[kP + 1] + izz * y[kP + 2] * y[kP + 2]) +
-      m * params_.gravity * y[kHeight];
+  const double u = y[velocity_[0]], v = y[velocity_[1]], w = y[velocity_[2]];
+  const double p = y[rates_[0]], q = y[rates_[1]], r = y[rates_[2]];
+  double energy = 0.5 * m * (u * u + v * v + w * w) +
+                  0.5 * (ixx * p * p + ixx * q * q + izz * r * r) +
+                  m * params_.gravity * y[height_];
   const auto* springs = std::get_if<SpringDamperJoints>(&params_.joints);
   if (springs == nullptr) return energy;  // servos store no energy
   const double defaults[3] = {params_.legs.theta1_deg * units::kRadPerDeg,
                               params_.legs.theta2_deg * units::kRadPerDeg,
                               params_.legs.theta3_deg * units::kRadPerDeg};
-  for (int n = 0; n < Hexapod::kLegs; ++n) {
-    const double* leg = y + kLeg0 + kPerLeg * n;
-    if (leg[0] < 0.5) continue;
-    for (int j = 0; j < 3; ++j) {
-      const double d = leg[7 + j] - defaults[j];
+  for (std::size_t n = 0; n < kLegs; ++n) {
+    if (y[contact_[n]] < 0.5) continue;
+    for (std::size_t j = 0; j < 3; ++j) {
+      const double d = y[theta_[n][j]] - defaults[j];
       energy += 0.5 * springs->stiffness * d * d;
     }
   }
   return energy;
 }
 
+void HexapodMetrics::OnServoTick(const double* y) {
+  for (std::size_t n = 0; n < kLegs; ++n) {
+    for (std::size_t j = 0; j < 3; ++j) {
+      const double error = y[ordered_[n][j]] - y[theta_[n][j]];
+      tracking_max_ = std::max(tracking_max_, std::abs(error));
+      tracking_squares_ += error * error;
+      peak_voltage_ = std::max(peak_voltage_, std::abs(y[voltage_[n][j]]));
+      peak_current_ = std::max(peak_current_, std::abs(y[current_[n][j]]));
+      ++driver_updates_;
+      if (std::abs(y[voltage_[n][j]]) >= voltage_limit_) ++clipped_updates_;
+    }
+  }
+}
+
 void HexapodMetrics::OnTick(double t, const double* y, const sim::Event* events,
                             std::size_t event_count) {
   for (std::size_t e = 0; e < event_count; ++e) {
-    const std::string_view kind = events[e].kind;
-    if (kind == "touchdown") {
-      if (first_touchdown_ < 0) first_touchdown_ = events[e].time;
-      ++leg_touchdowns_[static_cast<std::size_t>(events[e].index - 1)];
-      ++contact_changes_;
-    } else if (kind == "release") {
-      ++contact_changes_;
-    } else if (kind == "counter_overflow") {
-      ++overflows_;
+    switch (events[e].kind) {
+      case sim::EventKind::kTouchdown:
+        if (first_touchdown_ < 0) first_touchdown_ = events[e].time;
+        ++leg_touchdowns_[static_cast<std::size_t>(events[e].leg - 1)];
+        ++contact_changes_;
+        break;
+      case sim::EventKind::kRelease:
+        ++contact_changes_;
+        break;
+      case sim::EventKind::kCounterOverflow:
+        ++overflows_;
+        break;
+      default:
+        break;
     }
   }
-  if (servo_) {
-    // Servo channels after the 91 of the spring-damper model: per leg and
-    // joint, ordered angle, count, V_s, I_a, motor torque.
-    const double* servo = y + kLeg0 + kPerLeg * Hexapod::kLegs;
-    for (int n = 0; n < Hexapod::kLegs; ++n) {
-      const double* leg = y + kLeg0 + kPerLeg * n;
-      for (int j = 0; j < 3; ++j) {
-        const double* s = servo + 15 * n + 5 * j;
-        const double error = s[0] - leg[7 + j];
-        tracking_max_ = std::max(tracking_max_, std::abs(error));
-        tracking_squares_ += error * error;
-        peak_voltage_ = std::max(peak_voltage_, std::abs(s[2]));
-        peak_current_ = std::max(peak_current_, std::abs(s[3]));
-        ++driver_updates_;
-        if (std::abs(s[2]) >= voltage_limit_) ++clipped_updates_;
-      }
-    }
-  }
+  if (servo_) OnServoTick(y);
   double total = 0.0;
-  for (int n = 0; n < Hexapod::kLegs; ++n) {
-    const double* leg = y + kLeg0 + kPerLeg * n;
-    const double up = -leg[6];  // world z is down
+  for (std::size_t n = 0; n < kLegs; ++n) {
+    const double up = -y[force_z_[n]];  // world z is down
     total += up;
-    leg_peak_[static_cast<std::size_t>(n)] = std::max(leg_peak_[static_cast<std::size_t>(n)], up);
-    leg_contact_[static_cast<std::size_t>(n)] = leg[0];
+    leg_peak_[n] = std::max(leg_peak_[n], up);
+    leg_contact_[n] = y[contact_[n]];
   }
   peak_force_ = std::max(peak_force_, total);
-  lowest_height_ = std::min(lowest_height_, y[kHeight]);
+  lowest_height_ = std::min(lowest_height_, y[height_]);
   last_energy_ = Energy(y);
   if (first_) {
     initial_energy_ = last_energy_;
     first_ = false;
   }
   times_.push_back(t);
-  heights_.push_back(y[kHeight]);
-  rolls_.push_back(y[kRoll]);
-  final_pitch_ = y[kPitch];
+  heights_.push_back(y[height_]);
+  rolls_.push_back(y[roll_]);
+  final_pitch_ = y[pitch_];
 }
 
 sim::RunMetrics HexapodMetrics::Finish() {
@@ -182,7 +232,7 @@ sim::RunMetrics HexapodMetrics::Finish() {
         {peak_current_, peak_voltage_, static_cast<double>(clipped_updates_) / updates,
          static_cast<double>(overflows_), std::sqrt(tracking_squares_ / updates), tracking_max_});
   }
-  for (int n = 0; n < Hexapod::kLegs; ++n) {
+  for (int n = 0; n < kLegs; ++n) {
     metrics.items.push_back({leg_peak_[static_cast<std::size_t>(n)],
                              static_cast<double>(leg_touchdowns_[static_cast<std::size_t>(n)]),
                              leg_contact_[static_cast<std::size_t>(n)]});

@@ -9,18 +9,21 @@
 // largest tracking error (ordered − actual joint angle) over all joints.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "models/hexapod/hexapod_params.h"
+#include "sim/hybrid_model.h"
 #include "sim/metrics.h"
 
 namespace aquasim::hexapod {
 
-class Hexapod;
-
 class HexapodMetrics final : public sim::MetricsObserver {
  public:
-  HexapodMetrics(const Hexapod& model, double height_tolerance);
+  // The signals it reads are found by name in `channels`; `stance_height`
+  // is the height of the drop-free stance.
+  HexapodMetrics(const std::vector<sim::Channel>& channels, const HexapodParams& params,
+                 double stance_height, double height_tolerance);
   static const sim::MetricsLayout& Layout(bool servo = false);
   void OnTick(double t, const double* outputs, const sim::Event* events,
               std::size_t event_count) override;
@@ -28,6 +31,13 @@ class HexapodMetrics final : public sim::MetricsObserver {
 
  private:
   double Energy(const double* y) const;
+  void OnServoTick(const double* y);
+
+  // Where its signals are in the outputs.
+  int height_, roll_, pitch_;
+  std::array<int, 3> velocity_{}, rates_{};
+  std::array<int, 6> contact_{}, force_z_{};
+  std::array<std::array<int, 3>, 6> theta_{}, ordered_{}, voltage_{}, current_{};
 
   HexapodParams params_;
   double stance_height_;

@@ -28,50 +28,50 @@ ServoActuator::ServoActuator(const ServoJoints& servo, int joint)
   brush_.brush_drop_half_voltage = joint_.motor.brush_drop_half_voltage;
 }
 
-bool ServoActuator::Tick(double ordered, double theta, double rate) {
-  raw_count_ = (ordered - theta) * pulses_per_rad_;
-  const bool overflow = std::abs(raw_count_) > counter_limit_;
-  count_ = std::clamp(raw_count_, -counter_limit_, counter_limit_);
-  const double da = std::clamp(count_ * da_gain_, -da_limit_, da_limit_);
+bool ServoActuator::Tick(ServoState& s, double ordered, double theta, double rate) const {
+  s.raw_count = (ordered - theta) * pulses_per_rad_;
+  const bool overflow = std::abs(s.raw_count) > counter_limit_;
+  s.count = std::clamp(s.raw_count, -counter_limit_, counter_limit_);
+  const double da = std::clamp(s.count * da_gain_, -da_limit_, da_limit_);
   const double fv = std::clamp(fv_gain_ * rate, -fv_limit_, fv_limit_);
   const double demand =
-      joint_.error_gain * da - joint_.velocity_gain * fv + joint_.current_gain * saved_current_;
-  clipped_ = std::abs(demand) > voltage_limit_;
-  source_voltage_ = std::clamp(demand, -voltage_limit_, voltage_limit_);
-  applied_voltage_ = joint_actuator::AppliedVoltage(brush_, source_voltage_);
-  saved_current_ = Current(rate);
+      joint_.error_gain * da - joint_.velocity_gain * fv + joint_.current_gain * s.saved_current;
+  s.clipped = std::abs(demand) > voltage_limit_;
+  s.source_voltage = std::clamp(demand, -voltage_limit_, voltage_limit_);
+  s.applied_voltage = joint_actuator::AppliedVoltage(brush_, s.source_voltage);
+  s.saved_current = Current(s, rate);
   return overflow;
 }
 
-void ServoActuator::Follow(double rate) {
+void ServoActuator::Follow(ServoState& s, double rate) const {
   const double speed = joint_.bevel_ratio * rate;
   const double friction = viscous_ * speed + coulomb_ * std::clamp(speed / smoothing_, -1.0, 1.0);
   const double current = friction / torque_constant_;
   const double applied = current * joint_.motor.armature_resistance + back_emf_ * speed;
   const double source = joint_actuator::SourceVoltageFor(brush_, applied);
-  clipped_ = std::abs(source) > voltage_limit_;
-  source_voltage_ = std::clamp(source, -voltage_limit_, voltage_limit_);
-  applied_voltage_ = joint_actuator::AppliedVoltage(brush_, source_voltage_);
-  saved_current_ = Current(rate);
+  s.clipped = std::abs(source) > voltage_limit_;
+  s.source_voltage = std::clamp(source, -voltage_limit_, voltage_limit_);
+  s.applied_voltage = joint_actuator::AppliedVoltage(brush_, s.source_voltage);
+  s.saved_current = Current(s, rate);
   // The count whose D/A voltage, with the F/V and current terms, gives V_s.
   const double fv = std::clamp(fv_gain_ * rate, -fv_limit_, fv_limit_);
   const double da =
       joint_.error_gain > 0.0
-          ? (source_voltage_ + joint_.velocity_gain * fv - joint_.current_gain * saved_current_) /
+          ? (s.source_voltage + joint_.velocity_gain * fv - joint_.current_gain * s.saved_current) /
                 joint_.error_gain
           : 0.0;
-  raw_count_ = da / da_gain_;
-  count_ = std::clamp(raw_count_, -counter_limit_, counter_limit_);
+  s.raw_count = da / da_gain_;
+  s.count = std::clamp(s.raw_count, -counter_limit_, counter_limit_);
 }
 
-double ServoActuator::Current(double rate) const {
-  return (applied_voltage_ - back_emf_ * joint_.bevel_ratio * rate) * conductance_;
+double ServoActuator::Current(const ServoState& s, double rate) const {
+  return (s.applied_voltage - back_emf_ * joint_.bevel_ratio * rate) * conductance_;
 }
 
-double ServoActuator::JointTorque(double rate) const {
+double ServoActuator::JointTorque(const ServoState& s, double rate) const {
   const double speed = joint_.bevel_ratio * rate;  // harmonic output [rad/s]
   const double friction = viscous_ * speed + coulomb_ * std::clamp(speed / smoothing_, -1.0, 1.0);
-  return joint_.bevel_ratio * (torque_constant_ * Current(rate) - friction);
+  return joint_.bevel_ratio * (torque_constant_ * Current(s, rate) - friction);
 }
 
 }  // namespace aquasim::hexapod

@@ -19,31 +19,38 @@
 
 namespace aquasim::hexapod {
 
+// What changes in one servo during a run.
+struct ServoState {
+  double count = 0.0;            // [pulses], saturated
+  double raw_count = 0.0;        // [pulses], unsaturated
+  double source_voltage = 0.0;   // held V_s [V]
+  double applied_voltage = 0.0;  // V_a(V_s) [V]
+  double saved_current = 0.0;    // I_a at the tick's joint rate [A]
+  bool clipped = false;          // |driver sum| > V_max at the tick
+};
+
+// The servo of one joint type: parameters and constants; the state apart.
 class ServoActuator {
  public:
   ServoActuator(const ServoJoints& servo, int joint);
 
   // The controller's update at a tick; true if the counter is beyond its
   // range (overflow).
-  bool Tick(double ordered, double theta, double rate);
+  bool Tick(ServoState& s, double ordered, double theta, double rate) const;
   // A free (unloaded) joint following its order at `rate`: the state the
   // loop settles to when it carries no load — the current that overcomes
   // the friction alone, the V_s that gives it at that speed, and the count
   // the driver needs for that V_s. So a foot that touches down keeps
   // driving the way it moved, as a real servo does.
-  void Follow(double rate);
+  void Follow(ServoState& s, double rate) const;
   // Joint torque [N·m] at joint rate `rate` [rad/s] with the held V_s.
-  double JointTorque(double rate) const;
+  double JointTorque(const ServoState& s, double rate) const;
   // Armature current [A] at joint rate `rate` with the held V_s.
-  double Current(double rate) const;
-
-  double count() const { return count_; }                    // [pulses], saturated
-  double raw_count() const { return raw_count_; }            // [pulses], unsaturated
-  double source_voltage() const { return source_voltage_; }  // held V_s [V]
-  bool clipped() const { return clipped_; }                  // |driver sum| > V_max at the tick
-  double saved_current() const { return saved_current_; }
+  double Current(const ServoState& s, double rate) const;
   // Developed torque K_t·I_a at the harmonic output [N·m].
-  double MotorTorque(double rate) const { return torque_constant_ * Current(rate); }
+  double MotorTorque(const ServoState& s, double rate) const {
+    return torque_constant_ * Current(s, rate);
+  }
   // Pulses per joint radian.
   double pulses_per_rad() const { return pulses_per_rad_; }
 
@@ -53,12 +60,6 @@ class ServoActuator {
   double voltage_limit_, smoothing_;
   double torque_constant_, back_emf_, conductance_, coulomb_, viscous_;
   joint_actuator::MotorParams brush_;  // brush-drop parameters for eq 4.27
-  double count_ = 0.0;
-  double raw_count_ = 0.0;
-  double source_voltage_ = 0.0;
-  double applied_voltage_ = 0.0;
-  double saved_current_ = 0.0;
-  bool clipped_ = false;
 };
 
 }  // namespace aquasim::hexapod

@@ -1,69 +1,101 @@
-// The thesis's joint actuator (Chapter IV, Appendix A; MODEL.md §1):
-// pulse counter → driver (clip) → brush drop → DC motor → reduction gear →
-// load, with Coulomb/viscous friction and stick/slip, as a hybrid model.
+// The thesis's joint actuator (Chapter IV, Appendix A; docs/model.md "Joint
+// actuator"): pulse counter → driver (clip) → brush drop → DC motor →
+// reduction gear → load, with Coulomb/viscous friction and stick/slip, as a
+// hybrid model composed of two parts: the shared mechanics
+// (joint_mechanics.h: state, friction, outputs) and a controller form
+// (joint_controller.h: the listing's sampled controller, or the analog one,
+// as `model.controller` chooses: MakeJointActuator).
 //
 // State (motor shaft; the load is rigid behind the gear, θ_L = θ_m/n):
 //   x0 = θ_m motor position [rad], x1 = ω_m motor speed [rad/s].
-// Dynamics between controller ticks, V_s held (eqs 4.6, 4.7, 4.12, 4.24,
-// 4.27):
-//   V_a = V_s − sgn(V_s)·V_bd,max·(1 − 0.5^(|V_s|/V_bd,half))
-//   I_a = (V_a − K_b·ω_m)/R_a,  τ = K_t·I_a
-//   ω̇_m = (τ − loss(ω_m, τ))/J,  θ̇_m = ω_m,  J, Fc, Fv reflected to the motor.
-// Sampled controller, every T_c: the command enters orders into the pulse
-// counter; V_s = clip(G_e·count − G_v·k_fv·ω_m + G_i·I_a, ±V_max) with
-// I_a the armature current at the tick (held V_s, present ω_m).
-// Fixed-step guard: the stick rule (friction.h). Outputs and parameters:
-// joint_actuator_base.h, joint_actuator_params.h. The sampled form of
-// MODEL.md §1.2, the default; the continuous one is AnalogJointActuator.
+// Dynamics: θ̇_m = ω_m, ω̇_m = (τ − loss(ω_m, τ, mode))/J with the
+// controller's developed torque τ and J, Fc, Fv reflected to the motor.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <memory>
 #include <vector>
 
-#include "models/joint_actuator/joint_actuator_base.h"
-#include "models/joint_actuator/pulse_counter.h"
+#include "models/joint_actuator/analog_controller.h"
+#include "models/joint_actuator/joint_actuator_metrics.h"
+#include "models/joint_actuator/joint_controller.h"
+#include "models/joint_actuator/joint_mechanics.h"
+#include "models/joint_actuator/sampled_controller.h"
+#include "sim/hybrid_model.h"
 
 namespace aquasim::joint_actuator {
 
-class JointActuator final : public JointActuatorBase {
+template <JointController Controller>
+class JointActuatorWith final : public sim::HybridModel {
  public:
-  JointActuator(const JointActuatorParams& params, const JointCommand& command);
+  // `settling_band`: of the move metrics (a fraction of a move's size).
+  JointActuatorWith(const JointActuatorParams& params, const JointCommand& command,
+                    double settling_band = 0.02)
+      : mechanics_(params),
+        plan_(PlanOf(command)),
+        settling_band_(settling_band),
+        controller_(mechanics_, plan_) {}
 
-  void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) const override;
-  void AfterFixedStep(double t, const Eigen::VectorXd& before, Eigen::VectorXd& after) override;
-  // Variable-step integrators: ω = 0 is a guard; at it the shaft sticks if
-  // friction can hold it (|τ| ≤ Fc), else it reverses.
-  int GuardCount() const override { return 1; }
-  void Guards(double t, const Eigen::VectorXd& x, double* g) const override;
-  bool OnGuard(int guard, double t, Eigen::VectorXd& x) override;
+  int StateSize() const override { return 2; }
+  Eigen::VectorXd InitialState() const override { return Eigen::VectorXd::Zero(2); }
+  std::vector<std::string> StateNames() const override { return {"motor_position", "motor_speed"}; }
+  std::vector<integrators::StateQuantity> StateQuantities() const override {
+    return {integrators::StateQuantity::kAngle, integrators::StateQuantity::kAngularSpeed};
+  }
+  double ControlPeriod() const override { return mechanics_.params().control_period; }
+  bool HasCompletion() const override { return !open_loop(); }
+  bool HeldOverIntervals() const override { return controller_.HeldOverIntervals(); }
+  void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
+    mechanics_.Derivatives(x, controller_.Torque(t, x), controller_.direction(), xdot);
+  }
+  const std::vector<integrators::Guard*>& Guards() override { return controller_.Guards(); }
+  void AtStepEnd(double t, const Eigen::VectorXd& before, Eigen::VectorXd& after) override {
+    controller_.AtStepEnd(t, before, after);
+  }
   sim::TickReport ControlTick(double t, const Eigen::VectorXd& x,
-                              std::vector<sim::Event>& events) override;
-  void Outputs(double t, const Eigen::VectorXd& x, double* y) const override;
-  std::string Progress() const override { return sequencer_.Progress(); }
-  // Whether the last tick changed the held V_s or the mode (on the clip and
-  // at rest it often does not: a variable-step solver then continues).
-  bool HeldInputsChanged() const override { return held_inputs_changed_; }
+                              std::vector<sim::Event>& events) override {
+    return controller_.Tick(t, x, events);
+  }
+  const std::vector<sim::Channel>& Channels() const override { return JointMechanics::Channels(); }
+  void Outputs(double t, const Eigen::VectorXd& x, double* y) override {
+    mechanics_.WriteOutputs(x, open_loop(), controller_.Drive(t, x), y);
+  }
+  std::string Progress() const override { return controller_.Progress(); }
+  double Energy(const Eigen::VectorXd& x) const override { return mechanics_.Energy(x); }
+  std::optional<double> EnergyBound(const Eigen::VectorXd&) const override {
+    double largest = mechanics_.params().driver.voltage_limit;
+    if (open_loop()) largest = std::max(largest, std::abs(plan_.open_loop_voltage));
+    return mechanics_.EnergyBound(largest);
+  }
+  std::unique_ptr<sim::MetricsObserver> MakeMetricsObserver() const override {
+    const JointActuatorParams& p = mechanics_.params();
+    return std::make_unique<JointActuatorMetrics>(JointMechanics::Channels(), plan_.moves,
+                                                  open_loop(), p.driver.voltage_limit,
+                                                  settling_band_, p.control_period);
+  }
+  std::unique_ptr<sim::ModelState> SaveState() const override { return controller_.SaveState(); }
+  void RestoreState(const sim::ModelState& state) override { controller_.RestoreState(state); }
 
-  double source_voltage() const { return source_voltage_; }
-  // Armature current [A] at motor speed ω_m with the held V_s.
-  double Current(double motor_speed) const;
-  // Developed plus external torque at the motor [N·m] (no external torque).
-  double DrivingTorque(double motor_speed) const;
+  const JointMechanics& mechanics() const { return mechanics_; }
+  Controller& controller() { return controller_; }
 
  private:
-  JointCommandSequencer sequencer_;
-  PulseCounter counter_;
-  // Holds V_s (and the armature voltage it gives) until the next tick.
-  void Hold(double source_voltage, double demand);
+  bool open_loop() const { return plan_.kind == CommandPlan::Kind::kOpenLoop; }
 
-  double source_voltage_ = 0.0;   // held V_s [V]
-  double applied_voltage_ = 0.0;  // V_a for the held V_s [V]
-  // Mode: direction of motion (+1, −1) or 0 at rest (stick).
-  int direction_ = 0;
-  // The direction of motion a shaft at `speed` under the held V_s takes.
-  int DirectionAt(double speed) const;
-  bool applied_voltage_valid_ = false;
-  double driver_demand_ = 0.0;  // unclipped driver sum [V]
-  bool held_inputs_changed_ = true;
+  JointMechanics mechanics_;
+  CommandPlan plan_;
+  double settling_band_;
+  Controller controller_;
 };
+
+// The two controller forms.
+using SampledJointActuator = JointActuatorWith<SampledController>;
+using AnalogJointActuator = JointActuatorWith<AnalogController>;
+
+// The joint actuator with the controller form `params.controller` selects.
+std::unique_ptr<sim::HybridModel> MakeJointActuator(const JointActuatorParams& params,
+                                                    const JointCommand& command,
+                                                    double settling_band = 0.02);
 
 }  // namespace aquasim::joint_actuator

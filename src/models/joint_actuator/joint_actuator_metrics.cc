@@ -6,13 +6,12 @@
 #include <string_view>
 
 #include "common/units.h"
+#include "sim/signal_layout.h"
 
 namespace aquasim::joint_actuator {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-// Output channel indices (JointActuator::OutputChannels order).
-enum { kJointPosition = 2, kMotorSpeed = 1, kError = 5, kSource = 6, kDemand = 7, kCurrent = 9 };
 constexpr std::size_t kMaxHistory = 1u << 20;
 
 int Sign(double x) { return x > 0.0 ? 1 : (x < 0.0 ? -1 : 0); }
@@ -55,14 +54,23 @@ const sim::MetricsLayout& JointActuatorMetrics::Layout() {
            "time from start until the joint stays within the settling band (NaN: not "
            "settled before the next move)"},
           {"error_sign_changes", "1", "sign changes of target - joint position"},
-      }};
+      },
+      {"joint_position", "motor_speed", "position_error", "source_voltage", "driver_demand",
+       "armature_current"}};
   return layout;
 }
 
-JointActuatorMetrics::JointActuatorMetrics(std::vector<double> moves, bool open_loop,
+JointActuatorMetrics::JointActuatorMetrics(const std::vector<sim::Channel>& channels,
+                                           std::vector<double> moves, bool open_loop,
                                            double voltage_limit, double settling_band,
                                            double control_period)
-    : move_sizes_(std::move(moves)),
+    : joint_position_(sim::RequireSignal(channels, "joint_position", "the move metrics")),
+      motor_speed_(sim::RequireSignal(channels, "motor_speed", "the move metrics")),
+      error_(sim::RequireSignal(channels, "position_error", "the move metrics")),
+      source_(sim::RequireSignal(channels, "source_voltage", "the move metrics")),
+      demand_(sim::RequireSignal(channels, "driver_demand", "the move metrics")),
+      current_(sim::RequireSignal(channels, "armature_current", "the move metrics")),
+      move_sizes_(std::move(moves)),
       open_loop_(open_loop),
       voltage_limit_(voltage_limit),
       settling_band_(settling_band),
@@ -84,42 +92,42 @@ void JointActuatorMetrics::OnTick(double t, const double* y, const sim::Event* e
   last_time_ = t;
   ++ticks_;
   // Driver and error.
-  if (!open_loop_ && std::abs(y[kDemand]) > voltage_limit_) ++clipped_ticks_;
-  peak_voltage_ = std::max(peak_voltage_, std::abs(y[kSource]));
-  peak_current_ = std::max(peak_current_, std::abs(y[kCurrent]));
-  error_squares_ += y[kError] * y[kError];
+  if (!open_loop_ && std::abs(y[demand_]) > voltage_limit_) ++clipped_ticks_;
+  peak_voltage_ = std::max(peak_voltage_, std::abs(y[source_]));
+  peak_current_ = std::max(peak_current_, std::abs(y[current_]));
+  error_squares_ += y[error_] * y[error_];
 
   // The move in progress.
   if (!moves_.empty()) {
     Move& move = moves_.back();
-    const double travel = (y[kJointPosition] - move.target) * Sign(move.size);
+    const double travel = (y[joint_position_] - move.target) * Sign(move.size);
     move.overshoot = std::max(move.overshoot, travel);
     const bool outside =
-        std::abs(y[kJointPosition] - move.target) > settling_band_ * std::abs(move.size);
+        std::abs(y[joint_position_] - move.target) > settling_band_ * std::abs(move.size);
     if (outside) move.last_outside = t;
     move.outside_at_end = outside;
-    const int sign = Sign(move.target - y[kJointPosition]);
+    const int sign = Sign(move.target - y[joint_position_]);
     if (sign != 0) {
       if (move.last_sign != 0 && sign != move.last_sign) ++move.sign_changes;
       move.last_sign = sign;
     }
   }
   for (std::size_t e = 0; e < event_count; ++e) {
-    const std::string_view kind = events[e].kind;
+    const sim::EventKind kind = events[e].kind;
     // At the event's own time: a tick's in the sampled form, a located
     // instant between ticks in the continuous one.
-    if (kind == "move_complete") {
+    if (kind == sim::EventKind::kMoveComplete) {
       moves_.back().completion = events[e].value;
       if (moves_.size() < move_sizes_.size()) StartMove(moves_.size(), events[e].time);
-    } else if (kind == "command_complete") {
+    } else if (kind == sim::EventKind::kCommandComplete) {
       sequence_time_ = events[e].time;
     }
   }
 
   // Open loop: the speed history for the rise times.
   if (open_loop_) {
-    final_speed_ = y[kMotorSpeed];
-    if ((ticks_ - 1) % stride_ == 0) speed_history_.push_back(std::abs(y[kMotorSpeed]));
+    final_speed_ = y[motor_speed_];
+    if ((ticks_ - 1) % stride_ == 0) speed_history_.push_back(std::abs(y[motor_speed_]));
     if (speed_history_.size() >= kMaxHistory) {
       for (std::size_t k = 0; 2 * k < speed_history_.size(); ++k) {
         speed_history_[k] = speed_history_[2 * k];

@@ -15,9 +15,11 @@ namespace aquasim::joint_actuator {
 
 class JointActuatorMetrics final : public sim::MetricsObserver {
  public:
-  // `moves` in joint rad (empty for speed and open-loop commands).
-  JointActuatorMetrics(std::vector<double> moves, bool open_loop, double voltage_limit,
-                       double settling_band, double control_period);
+  // `moves` in joint rad (empty for speed and open-loop commands); the
+  // signals it reads are found by name in `channels`.
+  JointActuatorMetrics(const std::vector<sim::Channel>& channels, std::vector<double> moves,
+                       bool open_loop, double voltage_limit, double settling_band,
+                       double control_period);
 
   static const sim::MetricsLayout& Layout();
 
@@ -39,6 +41,8 @@ class JointActuatorMetrics final : public sim::MetricsObserver {
   };
   void StartMove(std::size_t index, double t);
 
+  // Where the signals it reads are in the outputs.
+  int joint_position_, motor_speed_, error_, source_, demand_, current_;
   std::vector<double> move_sizes_;
   bool open_loop_;
   double voltage_limit_;

@@ -118,10 +118,10 @@ sim::TickReport JointCommandSequencer::TickMoves(double t, const ShaftState& sha
     const double count = counter.Count(shaft.joint_position);
     if (std::abs(count) < plan_.settings.completion_error &&
         std::abs(shaft.motor_speed) < plan_.settings.completion_motor_speed) {
-      events.push_back({t, "move_complete", static_cast<int>(move_), t - move_start_});
+      events.push_back(sim::Event::MoveComplete(t, static_cast<int>(move_), t - move_start_));
       if (move_ + 1 == plan_.moves.size()) {
         phase_ = Phase::kDone;
-        events.push_back({t, "command_complete", -1, t});
+        events.push_back(sim::Event::CommandComplete(t));
         continue;
       }
       StartMove(move_ + 1, t);
@@ -143,7 +143,7 @@ sim::TickReport JointCommandSequencer::TickSpeed(double t, const ShaftState& sha
   last_joint_speed_ = shaft.joint_speed;
   if (!speed_reached_ && std::abs(plan_.speed_order - shaft.joint_speed) < plan_.speed_tolerance) {
     speed_reached_ = true;
-    events.push_back({t, "speed_reached", -1, shaft.joint_speed});
+    events.push_back(sim::Event::SpeedReached(t, shaft.joint_speed));
   }
   counter.Enter(plan_.speed_order * control_period_);
   report.complete = speed_reached_;

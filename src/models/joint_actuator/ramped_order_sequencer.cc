@@ -35,34 +35,27 @@ bool RampedOrderSequencer::Completed(double t, const ShaftState& shaft) const {
          std::abs(shaft.motor_speed) < plan_.settings.completion_motor_speed;
 }
 
-void RampedOrderSequencer::Guards(double t, const ShaftState& shaft, double* g) const {
-  g[0] = 1.0;
-  g[1] = -1.0;
+double RampedOrderSequencer::GuardValue(int guard, double t, const ShaftState& shaft) const {
   if (plan_.kind == CommandPlan::Kind::kSpeed) {
-    if (!speed_reached_) {
-      g[1] = plan_.speed_tolerance - std::abs(plan_.speed_order - shaft.joint_speed);
-    }
-    return;
+    if (guard == 0 || speed_reached_) return guard == 0 ? 1.0 : -1.0;
+    return plan_.speed_tolerance - std::abs(plan_.speed_order - shaft.joint_speed);
   }
-  if (phase_ == Phase::kEntering) {
-    g[0] = entry_end_ - t;
-  } else if (phase_ == Phase::kSettling) {
-    g[1] = std::min(plan_.settings.completion_error - std::abs(Ordered(t) - shaft.joint_position),
-                    plan_.settings.completion_motor_speed - std::abs(shaft.motor_speed));
-  }
+  if (guard == 0) return phase_ == Phase::kEntering ? entry_end_ - t : 1.0;
+  if (phase_ != Phase::kSettling) return -1.0;
+  return std::min(plan_.settings.completion_error - std::abs(Ordered(t) - shaft.joint_position),
+                  plan_.settings.completion_motor_speed - std::abs(shaft.motor_speed));
 }
 
-void RampedOrderSequencer::GuardDirections(int* directions) {
-  directions[0] = -1;
-  directions[1] = +1;
+integrators::Crossing RampedOrderSequencer::GuardCrossing(int guard) {
+  return guard == 0 ? integrators::Crossing::kFalling : integrators::Crossing::kRising;
 }
 
 void RampedOrderSequencer::Complete(double t) {
-  pending_.push_back({t, "move_complete", static_cast<int>(move_), t - start_});
+  pending_.push_back(sim::Event::MoveComplete(t, static_cast<int>(move_), t - start_));
   origin_ += plan_.moves[move_];
   if (move_ + 1 == plan_.moves.size()) {
     phase_ = Phase::kDone;
-    pending_.push_back({t, "command_complete", -1, t});
+    pending_.push_back(sim::Event::CommandComplete(t));
     return;
   }
   ++move_;
@@ -96,7 +89,7 @@ bool RampedOrderSequencer::OnGuard(int guard, double t, const ShaftState& shaft)
   if (plan_.kind == CommandPlan::Kind::kSpeed) {
     if (guard != 1 || speed_reached_) return false;
     speed_reached_ = true;
-    pending_.push_back({t, "speed_reached", -1, shaft.joint_speed});
+    pending_.push_back(sim::Event::SpeedReached(t, shaft.joint_speed));
     return false;  // the ramp goes on unchanged
   }
   const bool entry_ended = guard == 0 && phase_ == Phase::kEntering;

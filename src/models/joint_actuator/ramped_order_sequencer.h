@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "integrators/guard.h"
 #include "models/joint_actuator/joint_command_sequencer.h"
 #include "sim/hybrid_model.h"
 
@@ -31,8 +32,9 @@ class RampedOrderSequencer {
 
   // The sum of the orders entered by time t [joint rad].
   double Ordered(double t) const;
-  void Guards(double t, const ShaftState& shaft, double* g) const;
-  static void GuardDirections(int* directions);
+  // Guard `guard` (0 entry end, 1 completion) at t, and its crossing.
+  double GuardValue(int guard, double t, const ShaftState& shaft) const;
+  static integrators::Crossing GuardCrossing(int guard);
   // A located root of `guard` at t: advances the command; true if the
   // order's course changed (a move completed and the next ramp starts: the
   // solver, whose step already passed t, must restart there).

@@ -1,11 +1,12 @@
-// Ordered joint angles of the servo hexapod (see joint_orders.h).
-#include "models/hexapod/joint_orders.h"
+// Joint trajectories of the servo hexapod (see joint_trajectories.h).
+#include "models/hexapod/joint_trajectories.h"
 
 #include <algorithm>
 
 namespace aquasim::hexapod {
 
-JointOrders::JointOrders(const ServoTrajectory& trajectory, const Eigen::Vector3d& stance)
+JointTrajectories::JointTrajectories(const ServoTrajectory& trajectory,
+                                     const Eigen::Vector3d& stance)
     : stance_(stance) {
   if (trajectory.times.empty()) return;
   if (trajectory.times.front() > 0.0) {
@@ -21,13 +22,13 @@ JointOrders::JointOrders(const ServoTrajectory& trajectory, const Eigen::Vector3
   for (const double leg : trajectory.legs) follows_[static_cast<std::size_t>(leg) - 1] = true;
 }
 
-std::size_t JointOrders::Segment(double t) const {
+std::size_t JointTrajectories::Segment(double t) const {
   // Last keyframe at or before t.
   const auto after = std::upper_bound(times_.begin(), times_.end(), t);
   return static_cast<std::size_t>(after - times_.begin()) - 1;
 }
 
-Eigen::Vector3d JointOrders::At(int leg, double t) const {
+Eigen::Vector3d JointTrajectories::Orders(int leg, double t) const {
   if (times_.empty() || !follows_[static_cast<std::size_t>(leg)]) return stance_;
   if (t <= times_.front()) return angles_.front();
   const std::size_t k = Segment(t);
@@ -36,7 +37,7 @@ Eigen::Vector3d JointOrders::At(int leg, double t) const {
   return angles_[k] + f * (angles_[k + 1] - angles_[k]);
 }
 
-Eigen::Vector3d JointOrders::RateAt(int leg, double t) const {
+Eigen::Vector3d JointTrajectories::OrderRates(int leg, double t) const {
   if (times_.size() < 2 || !follows_[static_cast<std::size_t>(leg)] || t < times_.front()) {
     return Eigen::Vector3d::Zero();
   }

@@ -1,0 +1,63 @@
+// The parts the hexapod is composed of (docs/model.md "Hexapod"; adding a
+// part: docs/design-notes.md), all const during a run: the body, the six
+// legs' geometry, a joint drive, a ground and a commander, and the leg
+// operations both force schemes share. The force scheme (force_scheme.h)
+// composes them with the run's state (hexapod_state.h).
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "models/hexapod/commander.h"
+#include "models/hexapod/ground.h"
+#include "models/hexapod/hexapod_params.h"
+#include "models/hexapod/hexapod_state.h"
+#include "models/hexapod/joint_drive.h"
+#include "models/hexapod/leg_kinematics.h"
+#include "models/hexapod/pinned_leg.h"
+#include "models/hexapod/rigid_body.h"
+
+namespace aquasim::hexapod {
+
+struct HexapodParts {
+  // The parts the experiment's parameters select: the joint drive its
+  // joints, the commander its trajectory (servo joints) or the stance,
+  // the flat ground.
+  explicit HexapodParts(const HexapodParams& params);
+  HexapodParts(const HexapodParams& params, std::unique_ptr<JointDrive> drive,
+               std::unique_ptr<Ground> ground, std::unique_ptr<Commander> commander);
+
+  HexapodParams params;
+  RigidBody body;
+  std::array<LegGeometry, kLegs> legs;
+  Eigen::Vector3d default_angles;
+  std::unique_ptr<JointDrive> drive;
+  std::unique_ptr<Ground> ground;
+  std::unique_ptr<Commander> commander;
+  bool omega_cross_r;  // the drive's (eq 5.22's ω×r term)
+
+  // The stance body z at which the level feet at the default angles just
+  // touch the plane z = 0 (−0.8002 m).
+  double TouchingBodyZ() const;
+  // A free leg's foot at its ordered angles at time t, in world coordinates.
+  Eigen::Vector3d FreeFoot(int leg, const Eigen::VectorXd& x, double t) const;
+  // A free leg's outputs at time t: its ordered angles, no torque or
+  // force, the foot where those angles put it.
+  void HoldFree(int leg, LegState& state, const Eigen::VectorXd& x, double t) const;
+  // A pinned leg at state x, into `out`: its kinematics and the drive's
+  // torques; false with `why` when it cannot be (out of reach, singular).
+  bool Pinned(int leg, const LegState& state, const Eigen::VectorXd& x, const DriveState& drive,
+              PinnedLeg& out, std::string* why) const;
+  // The same at an update: the kinematics, the drive's update (its
+  // controllers sample the leg), then the torques — the listing's order.
+  bool PinnedAtUpdate(int leg, const LegState& state, const Eigen::VectorXd& x, double t,
+                      DriveState& drive, PinnedLeg& out, std::string* why,
+                      std::vector<sim::Event>& events) const;
+  // Whether the body centre went beyond the ground (only the feet touch
+  // it in this model), with the message.
+  std::optional<std::string> BodyBelowGround(const Eigen::VectorXd& x) const;
+};
+
+}  // namespace aquasim::hexapod

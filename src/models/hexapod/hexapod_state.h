@@ -1,0 +1,51 @@
+// Everything of the hexapod that changes during a run, apart from the
+// body's continuous state (rigid_body.h), in one copyable struct: the legs'
+// contact modes and their outputs at the last update, the held ground force
+// and moment (held leg forces), the joint drive's controllers, and the
+// events located between ticks. The parts (hexapod.h) are const and work on
+// this state; the model saves and restores it whole.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "models/hexapod/servo_actuator.h"
+#include "sim/hybrid_model.h"
+
+namespace aquasim::hexapod {
+
+inline constexpr int kLegs = 6;
+inline constexpr int kJoints = 3 * kLegs;
+
+// One leg: free, or its foot pinned at a world point on the ground; and
+// what it had at the last update (or evaluation).
+struct LegState {
+  bool pinned = false;
+  Eigen::Vector3d pin = Eigen::Vector3d::Zero();          // world, on the ground [m]
+  Eigen::Vector3d foot = Eigen::Vector3d::Zero();         // world [m]
+  Eigen::Vector3d theta = Eigen::Vector3d::Zero();        // joint angles [rad]
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();       // joint torques [N·m]
+  Eigen::Vector3d force_world = Eigen::Vector3d::Zero();  // ground force on the body [N]
+};
+
+// The joint drive's per-run state: its controllers, per joint at 3·leg + j.
+struct DriveState {
+  std::array<ServoState, kJoints> servos{};
+  std::array<bool, kJoints> overflowed{};  // beyond the counter's range now
+  std::optional<std::string> failure;      // the drive ends the run
+  bool sampling = true;                    // the controllers update at this tick
+};
+
+struct HexapodState {
+  std::array<LegState, kLegs> legs;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   // held F, body frame [N]
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // held M, body frame [N·m]
+  DriveState drive;
+  std::vector<sim::Event> pending_events;  // located since the last tick
+  std::string evaluation_problem;          // why the last evaluation failed
+};
+
+}  // namespace aquasim::hexapod

@@ -1,0 +1,19 @@
+// The commander of the drop test: every leg holds the default stance
+// angles (θ1, θ2, θ3) all the time (docs/model.md "Hexapod, commands").
+#pragma once
+
+#include "models/hexapod/commander.h"
+
+namespace aquasim::hexapod {
+
+class HoldStance final : public Commander {
+ public:
+  explicit HoldStance(const Eigen::Vector3d& stance) : stance_(stance) {}
+  Eigen::Vector3d Orders(int, double) const override { return stance_; }
+  Eigen::Vector3d OrderRates(int, double) const override { return Eigen::Vector3d::Zero(); }
+
+ private:
+  Eigen::Vector3d stance_;
+};
+
+}  // namespace aquasim::hexapod

@@ -1,0 +1,55 @@
+// What turns a leg's joint angles, rates and orders into joint torques, a
+// part behind this interface (docs/model.md "Hexapod, joint drives"): the
+// thesis's spring-dampers (spring_damper_drive.h), the inertialess servos
+// of Chapter VII.B (servo_drive.h); room for a drive with rotor inertia.
+// A drive may have controllers that update at the model's updates (the
+// servos' drivers) with their state in DriveState, signals of its own, and
+// energy it stores (springs). Parts are const; state is passed in.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "models/hexapod/commander.h"
+#include "models/hexapod/hexapod_state.h"
+#include "models/hexapod/pinned_leg.h"
+#include "sim/signal_layout.h"
+
+namespace aquasim::hexapod {
+
+class JointDrive {
+ public:
+  virtual ~JointDrive() = default;
+
+  // A name of the drive's kind (its signals are the same for every drive
+  // of the kind).
+  virtual std::string Kind() const = 0;
+  // Whether a pinned foot's velocity relative to the body includes ω×r
+  // (eq 5.22; false only in the Chapter VII.A ablation of the springs).
+  virtual bool OmegaCrossR() const { return true; }
+  // Declares the drive's signals (after the body's and the legs'); returns
+  // the indices it got, in its own order, for WriteSignals.
+  virtual std::vector<int> DeclareSignals(sim::SignalLayout&) const { return {}; }
+  virtual void WriteSignals(double, const Commander&, const HexapodState&, const std::vector<int>&,
+                            double*) const {}
+  // At the update at time t: whether the drive's controllers update now
+  // (held inputs change). Sets drive.sampling.
+  virtual bool BeginUpdate(double, DriveState&) const { return false; }
+  // A free leg's controllers at an update (it follows its orders unloaded).
+  virtual void UpdateFree(int, double, const Commander&, DriveState&) const {}
+  // A pinned leg's controllers at an update, from its angles and rates.
+  virtual void UpdatePinned(int, double, const Commander&, const PinnedLeg&, DriveState&,
+                            std::vector<sim::Event>&) const {}
+  // The joint torques [N·m] of pinned leg `leg` at its angles and rates.
+  virtual Eigen::Vector3d Torques(int leg, const PinnedLeg& pinned,
+                                  const DriveState& drive) const = 0;
+  // Energy stored in the pinned legs' joints [J] (springs), added to
+  // `energy` leg by leg.
+  virtual double AddStoredEnergy(double energy, const std::array<LegState, kLegs>&) const {
+    return energy;
+  }
+};
+
+}  // namespace aquasim::hexapod

@@ -1,0 +1,41 @@
+// The thesis's joint actuator in all 18 joints (Chapter VII.B, Appendix B;
+// docs/model.md "Hexapod, joint drives"): per joint a servo
+// (servo_actuator.h), its driver sampled every `joints.control_period` (a
+// whole multiple of the update). A pinned leg's servos are updated from the
+// ordered and actual angles and the rates; a free leg's follow their orders
+// unloaded. A counter beyond its range is a counter_overflow event (and with
+// overflow_fails the run's failure). Signals per leg n and joint j:
+// legN_orderedJ rad, legN_countJ pulses, legN_voltageJ V (V_s), legN_currentJ
+// A and legN_motor_torqueJ N·m (K_t·I_a at the harmonic output).
+#pragma once
+
+#include <array>
+
+#include "models/hexapod/hexapod_params.h"
+#include "models/hexapod/joint_drive.h"
+#include "models/hexapod/servo_actuator.h"
+
+namespace aquasim::hexapod {
+
+class ServoDrive final : public JointDrive {
+ public:
+  ServoDrive(const ServoJoints& joints, double update_period);
+
+  std::string Kind() const override { return "servo"; }
+  std::vector<int> DeclareSignals(sim::SignalLayout& layout) const override;
+  void WriteSignals(double t, const Commander& commander, const HexapodState& state,
+                    const std::vector<int>& at, double* y) const override;
+  bool BeginUpdate(double t, DriveState& drive) const override;
+  void UpdateFree(int leg, double t, const Commander& commander, DriveState& drive) const override;
+  void UpdatePinned(int leg, double t, const Commander& commander, const PinnedLeg& pinned,
+                    DriveState& drive, std::vector<sim::Event>& events) const override;
+  Eigen::Vector3d Torques(int leg, const PinnedLeg& pinned, const DriveState& drive) const override;
+
+ private:
+  ServoJoints joints_;
+  double update_period_;
+  long long updates_per_sample_;
+  std::array<ServoActuator, 3> types_;  // shoulder, knee1, knee2
+};
+
+}  // namespace aquasim::hexapod
