@@ -17,6 +17,7 @@
 #include "config/number_format.h"
 #include "config/yaml_reader.h"
 #include "config/yaml_writer.h"
+#include "sim/signal_layout.h"
 
 namespace aquasim::config {
 namespace {
@@ -100,6 +101,14 @@ void CheckExperiment(const ExperimentConfig& config, const YamlReader& reader,
                                    : "an open_loop command never completes; remove at_completion");
   }
 
+  // The metrics' signals are the model's (a declaration bug otherwise).
+  try {
+    std::visit(
+        [](const auto& model) { sim::CheckMetricSignals(model.Metrics(), model.Channels()); },
+        config.model);
+  } catch (const sim::MissingSignal& e) {
+    fail("model.type", e.what());
+  }
   // Recorded signals exist, and the recording fits in memory.
   const std::vector<std::string> names = ChannelNames(config);
   for (std::size_t i = 0; i < config.output.signals.size(); ++i) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sim/hybrid_model.h"
+#include "sim/metrics.h"
 
 namespace aquasim::sim {
 
@@ -73,6 +74,11 @@ inline int RequireSignal(const std::vector<Channel>& channels, std::string_view 
   if (const auto index = FindSignal(channels, name)) return *index;
   throw MissingSignal(std::string(who) + " needs the signal '" + std::string(name) +
                       "', which the model does not declare");
+}
+
+// Every signal `layout` reads is one of `channels`; MissingSignal otherwise.
+inline void CheckMetricSignals(const MetricsLayout& layout, const std::vector<Channel>& channels) {
+  for (const std::string& name : layout.signals) RequireSignal(channels, name, "the metrics");
 }
 
 }  // namespace aquasim::sim

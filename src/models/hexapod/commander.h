@@ -3,9 +3,10 @@
 // and whether the leg is meant to be on the ground. A free leg holds its
 // ordered angles (the servos drive it there; spring-damper joints hold the
 // default angles); a pinned leg's servos are driven toward them. A contact
-// intent kLift releases a pinned foot at the next update (a gait lifts a
-// transfer leg); kAny leaves contact to the physics (touchdown when the foot
-// reaches the ground, release when the leg pulls on it).
+// intent kLift releases a pinned foot at the next update and keeps it from
+// touching down while it lasts (a gait lifts a transfer leg); kAny leaves
+// contact to the physics (touchdown when the foot reaches the ground,
+// release when the leg pulls on it).
 // Implementations: hold_stance.h, joint_trajectories.h.
 #pragma once
 

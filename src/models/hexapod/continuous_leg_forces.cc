@@ -56,6 +56,8 @@ void ContinuousLegForces::Derivatives(double, const Eigen::VectorXd& x, Eigen::V
 double ContinuousLegForces::ContactGuard(int n, double t, const Eigen::VectorXd& x) const {
   const LegState& leg = state_.legs[static_cast<std::size_t>(n)];
   if (!leg.pinned) {
+    // A foot the commander lifts does not touch down.
+    if (parts_.commander->Intent(n, t) == ContactIntent::kLift) return -1.0;
     const Vector3d foot = parts_.FreeFoot(n, x, t);
     return foot[2] - parts_.ground->SurfaceZ(foot[0], foot[1]);  // > 0: in the ground
   }
@@ -85,7 +87,10 @@ bool ContinuousLegForces::CatchUpTouchdowns(double t, const Eigen::VectorXd& x) 
     // A free foot on or in the ground touches down (the listing's test is
     // depth > 0; at 0 exactly, a foot that starts on the ground, the
     // crossing lies at the start where no root function can see it).
-    if (state_.legs[static_cast<std::size_t>(n)].pinned) continue;
+    if (state_.legs[static_cast<std::size_t>(n)].pinned ||
+        parts_.commander->Intent(n, t) == ContactIntent::kLift) {
+      continue;
+    }
     const Vector3d foot = parts_.FreeFoot(n, x, t);
     if (foot[2] >= parts_.ground->SurfaceZ(foot[0], foot[1])) {
       Touchdown(n, t, x);

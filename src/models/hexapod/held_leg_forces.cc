@@ -38,12 +38,14 @@ sim::TickReport HeldLegForces::Update(double t, const Eigen::VectorXd& x,
 std::optional<std::string> HeldLegForces::UpdateLeg(int n, double t, const Eigen::VectorXd& x,
                                                     std::vector<sim::Event>& events) {
   LegState& leg = state_.legs[static_cast<std::size_t>(n)];
+  const bool lifted = parts_.commander->Intent(n, t) == ContactIntent::kLift;
   // update_legs: a free foot follows the body at its ordered angles.
   if (!leg.pinned) {
     parts_.HoldFree(n, leg, x, t);
-    // new_contact: in the ground, it is pinned where it is, on the surface.
+    // new_contact: in the ground, it is pinned where it is, on the surface
+    // (unless the commander lifts it).
     const double surface = parts_.ground->SurfaceZ(leg.foot[0], leg.foot[1]);
-    if (!(leg.foot[2] > surface)) {
+    if (!(leg.foot[2] > surface) || lifted) {
       parts_.drive->UpdateFree(n, t, *parts_.commander, state_.drive);
       return std::nullopt;
     }
@@ -59,7 +61,6 @@ std::optional<std::string> HeldLegForces::UpdateLeg(int n, double t, const Eigen
   }
   // still_in_contact: a force pulling the body down releases the foot, as
   // does a commander lifting the leg.
-  const bool lifted = parts_.commander->Intent(n, t) == ContactIntent::kLift;
   if (pinned.force_world[2] > 0.0 || lifted) {
     leg.pinned = false;
     leg.theta = parts_.commander->Orders(n, t);
