@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -62,6 +63,22 @@ struct KeywordListSpec {
   std::vector<std::string> choices{};
 };
 
+// A 64-bit unsigned key (a seed).
+struct UnsignedSpec {
+  const char* doc = "";
+  bool required = false;
+};
+
+// What the values of a mapping from key paths are (the sweep's grammar):
+// a list of values, or {linspace|logspace: [first, last, count]}; or an
+// interval [low, high].
+enum class KeyedValues { kSweptValues, kInterval };
+struct KeyedMapSpec {
+  const char* doc = "";
+  bool required = false;
+  KeyedValues values = KeyedValues::kSweptValues;
+};
+
 class Archive {
  public:
   virtual ~Archive() = default;
@@ -83,6 +100,45 @@ class Archive {
   virtual void Extension(std::string_view name, const FieldDoc& doc) {
     (void)name;
     (void)doc;
+  }
+
+  // A key whose content another part reads from its own declaration (the
+  // sweep, sweep_config.h): the schema and key reference describe it with
+  // T's declaration; for the other archives it is an Extension.
+  template <class T>
+  void Grammar(std::string_view name, const FieldDoc& doc) {
+    if (!DescribesGrammars()) {
+      Extension(name, doc);
+      return;
+    }
+    T grammar{};
+    Section(name, grammar, doc);
+  }
+
+  // The grammar's own kinds of keys, for the archives that read or describe
+  // it: an unsigned 64-bit integer; a mapping from key paths to values whose
+  // content the sweep parser reads (the archive checks its shape); a list of
+  // such mappings; a section that may be absent (its required keys only
+  // required when it is there).
+  virtual void Unsigned(std::string_view name, std::uint64_t& value, const UnsignedSpec& spec) {
+    (void)name;
+    (void)value;
+    (void)spec;
+  }
+  virtual void KeyedMap(std::string_view name, const KeyedMapSpec& spec) {
+    (void)name;
+    (void)spec;
+  }
+  virtual void MappingList(std::string_view name, const FieldDoc& doc) {
+    (void)name;
+    (void)doc;
+  }
+  template <class T>
+  void OptionalSection(std::string_view name, T& section, const FieldDoc& doc) {
+    if (BeginOptionalSection(name, doc)) {
+      section.Visit(*this);
+      EndSection();
+    }
   }
 
   // An enum stored as one of the given keywords.
@@ -135,6 +191,12 @@ class Archive {
  protected:
   // Returns false when the section is to be skipped.
   virtual bool BeginSection(std::string_view name, const FieldDoc& doc) = 0;
+  // The same for a section that may be absent: skipped when it is.
+  virtual bool BeginOptionalSection(std::string_view name, const FieldDoc& doc) {
+    return BeginSection(name, doc);
+  }
+  // The schema and key-reference writers describe grammars (Grammar<T>).
+  virtual bool DescribesGrammars() const { return false; }
   virtual void EndSection() = 0;
   // `selected` is in/out: the active type; a reader replaces it with the
   // type read from the file. Returns false when the variant is to be skipped.

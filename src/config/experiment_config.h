@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "config/sweep_config.h"
 #include "integrators/cvode_integrator.h"
 #include "integrators/explicit_euler.h"
 #include "models/hexapod/hexapod_params.h"
@@ -140,8 +141,9 @@ struct ExperimentConfig {
     a.Section("stop", stop, {.doc = "when the run ends", .required = true});
     a.Section("output", output, {.doc = "what is recorded, how often"});
     a.Section("metrics", metrics, {.doc = "how the per-run metrics are measured"});
-    a.Extension("sweep",
-                {.doc = "parameter sweep: grid, zip, cases, random (one run when absent)"});
+    a.template Grammar<SweepConfig>(
+        "sweep", {.doc = "parameter sweep: cases x zip x grid x random, keys are dotted key "
+                         "paths (one run when absent; see docs/experiment-format.md)"});
   }
 };
 

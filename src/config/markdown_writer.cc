@@ -92,8 +92,25 @@ void MarkdownWriter::KeywordList(std::string_view name, std::vector<std::string>
 }
 
 void MarkdownWriter::Extension(std::string_view name, const FieldDoc& doc) {
-  AddRow(name, name == "sweep" ? "mapping" : "text", "", "none", "see experiment-format.md",
-         doc.doc, doc.required);
+  AddRow(name, "text", "", "none", "see experiment-format.md", doc.doc, doc.required);
+}
+
+void MarkdownWriter::Unsigned(std::string_view name, std::uint64_t& value,
+                              const UnsignedSpec& spec) {
+  AddRow(name, "integer", "", std::to_string(value), ">= 0", spec.doc, spec.required);
+}
+
+void MarkdownWriter::KeyedMap(std::string_view name, const KeyedMapSpec& spec) {
+  AddRow(name, "mapping", "", "none",
+         spec.values == KeyedValues::kInterval
+             ? "key path: [low, high]"
+             : "key path: [values] or {linspace: [first, last, count]} or {logspace: ...}",
+         spec.doc, spec.required);
+}
+
+void MarkdownWriter::MappingList(std::string_view name, const FieldDoc& doc) {
+  AddRow(name, "list of mappings", "", "none", "each {key.path: value, ...}", doc.doc,
+         doc.required);
 }
 
 bool MarkdownWriter::BeginSection(std::string_view name, const FieldDoc&) {

@@ -34,6 +34,9 @@ class MarkdownWriter final : public Archive {
   void KeywordList(std::string_view name, std::vector<std::string>& value,
                    const KeywordListSpec& spec) override;
   void Extension(std::string_view name, const FieldDoc& doc) override;
+  void Unsigned(std::string_view name, std::uint64_t& value, const UnsignedSpec& spec) override;
+  void KeyedMap(std::string_view name, const KeyedMapSpec& spec) override;
+  void MappingList(std::string_view name, const FieldDoc& doc) override;
 
  protected:
   bool BeginSection(std::string_view name, const FieldDoc& doc) override;
@@ -44,6 +47,7 @@ class MarkdownWriter final : public Archive {
   void EndAlternative() override;
   void EndVariant() override;
   bool VisitsAllAlternatives() const override { return true; }
+  bool DescribesGrammars() const override { return true; }
 
  private:
   struct Row {

@@ -2,7 +2,6 @@
 #include "config/schema_writer.h"
 
 #include "common/errors.h"
-#include "config/sweep.h"
 
 namespace aquasim::config {
 
@@ -111,12 +110,76 @@ void SchemaWriter::KeywordList(std::string_view name, std::vector<std::string>& 
 
 void SchemaWriter::Extension(std::string_view name, const FieldDoc& doc) {
   Json schema = Json::MakeObject();
-  if (name == "sweep") {
-    schema = Sweep::Schema();
-  } else {
-    schema["type"] = "string";
-  }
+  schema["type"] = "string";
   schema["description"] = doc.doc;
+  Add(name, doc.required, std::move(schema));
+}
+
+void SchemaWriter::Unsigned(std::string_view name, std::uint64_t& value, const UnsignedSpec& spec) {
+  Json schema = Described(spec.doc, "");
+  schema["type"] = "integer";
+  schema["minimum"] = 0;
+  if (!spec.required) schema["default"] = static_cast<long long>(value);
+  Add(name, spec.required, std::move(schema));
+}
+
+namespace {
+
+// The values a swept key takes: a non-empty list, or one range.
+Json SweptValuesSchema() {
+  Json list = Json::MakeObject();
+  list["type"] = "array";
+  list["minItems"] = 1;
+  Json triple = Json::MakeObject();
+  triple["type"] = "array";
+  triple["minItems"] = 3;
+  triple["maxItems"] = 3;
+  Json ranges = Json::MakeObject();
+  ranges["linspace"] = triple;
+  ranges["logspace"] = triple;
+  Json range = Json::MakeObject();
+  range["type"] = "object";
+  range["minProperties"] = 1;
+  range["maxProperties"] = 1;
+  range["properties"] = std::move(ranges);
+  range["additionalProperties"] = false;
+  Json choices = Json::MakeArray();
+  choices.Append(std::move(list));
+  choices.Append(std::move(range));
+  Json any = Json::MakeObject();
+  any["oneOf"] = std::move(choices);
+  return any;
+}
+
+Json IntervalSchema() {
+  Json interval = Json::MakeObject();
+  interval["type"] = "array";
+  interval["minItems"] = 2;
+  interval["maxItems"] = 2;
+  Json number = Json::MakeObject();
+  number["type"] = "number";
+  interval["items"] = std::move(number);
+  return interval;
+}
+
+}  // namespace
+
+void SchemaWriter::KeyedMap(std::string_view name, const KeyedMapSpec& spec) {
+  Json schema = Described(spec.doc, "");
+  schema["type"] = "object";
+  schema["minProperties"] = 1;
+  schema["additionalProperties"] =
+      spec.values == KeyedValues::kInterval ? IntervalSchema() : SweptValuesSchema();
+  Add(name, spec.required, std::move(schema));
+}
+
+void SchemaWriter::MappingList(std::string_view name, const FieldDoc& doc) {
+  Json schema = Described(doc.doc, doc.unit);
+  schema["type"] = "array";
+  schema["minItems"] = 1;
+  Json item = Json::MakeObject();
+  item["type"] = "object";
+  schema["items"] = std::move(item);
   Add(name, doc.required, std::move(schema));
 }
 

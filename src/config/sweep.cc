@@ -9,6 +9,7 @@
 #include "config/number_format.h"
 #include "config/number_text.h"
 #include "config/provenance.h"
+#include "config/sweep_config.h"
 #include "config/yaml_reader.h"
 
 namespace aquasim::config {
@@ -40,6 +41,19 @@ class SplitMix64 {
 
  private:
   std::uint64_t state_;
+};
+
+}  // namespace
+
+namespace {
+
+// A document holding only the sweep, for the strict reader.
+struct SweepDocument {
+  SweepConfig sweep;
+  template <class A>
+  void Visit(A& a) {
+    a.Section("sweep", sweep, {.doc = "the sweep"});
+  }
 };
 
 }  // namespace
@@ -93,22 +107,6 @@ class SweepParser {
 
   void RequireMap(const YAML::Node& node, const std::string& path) const {
     if (!node.IsMap()) Fail(node, path, "expected a mapping");
-  }
-
-  // Rejects keys of `node` not in `allowed`.
-  void OnlyKeys(const YAML::Node& node, const std::string& path,
-                const std::vector<std::string>& allowed) const {
-    for (const auto& entry : node) {
-      const std::string& key = entry.first.Scalar();
-      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-      const std::string guess = ClosestMatch(key, allowed);
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      Fail(entry.first, Concat({path, ".", key}),
-           Concat({"unknown key '", key, "'",
-                   guess.empty() ? Concat({"; expected one of: ", list})
-                                 : Concat({"; did you mean '", guess, "'?"})}));
-    }
   }
 
   // The values a grid or zip key takes: a list (the document's nodes), or
@@ -215,12 +213,21 @@ Sweep::Sweep(const YAML::Node& node, const std::string& file, const Provenance* 
   const SweepParser parse(file, provenance);
   where_ = parse.At(node, "sweep");
   parse.RequireMap(node, "sweep");
-  parse.OnlyKeys(node, "sweep", {"cases", "zip", "grid", "random"});
   if (node.size() == 0) parse.Fail(node, "sweep", "empty sweep: give grid, zip, cases or random");
+  // Its structure and fixed keys through its declaration (sweep_config.h),
+  // read as the `sweep` key of a document holding only it.
+  SweepDocument document;
+  {
+    YAML::Node root(YAML::NodeType::Map);
+    root.force_insert(YAML::Node("sweep"), node);
+    const Provenance own(file);
+    YamlReader reader(provenance != nullptr ? *provenance : own, root);
+    reader.ReadRoot(document);
+  }
   if (const YAML::Node cases = node["cases"]) ParseCases(parse, cases);
   if (const YAML::Node zip = node["zip"]) ParseZip(parse, zip);
   if (const YAML::Node grid = node["grid"]) ParseGrid(parse, grid);
-  if (const YAML::Node random = node["random"]) ParseRandom(parse, random);
+  if (const YAML::Node random = node["random"]) ParseRandom(parse, random, document.sweep.random);
 
   // The product's size, exact; a product beyond 64 bits is refused.
   std::string factors;
@@ -238,9 +245,6 @@ Sweep::Sweep(const YAML::Node& node, const std::string& file, const Provenance* 
 
 // cases: a list of override sets.
 void Sweep::ParseCases(const SweepParser& parse, const YAML::Node& cases) {
-  if (!cases.IsSequence() || cases.size() == 0) {
-    parse.Fail(cases, "sweep.cases", "expected a non-empty list of {key.path: value} sets");
-  }
   Axis axis;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const std::string path = Concat({"sweep.cases[", std::to_string(i), "]"});
@@ -264,7 +268,6 @@ void Sweep::ParseCases(const SweepParser& parse, const YAML::Node& cases) {
 
 // zip: lists of equal length, taken together.
 void Sweep::ParseZip(const SweepParser& parse, const YAML::Node& zip) {
-  parse.RequireMap(zip, "sweep.zip");
   if (zip.size() == 0) parse.Fail(zip, "sweep.zip", "empty zip");
   Axis axis;
   std::size_t length = 0;
@@ -297,7 +300,6 @@ void Sweep::ParseZip(const SweepParser& parse, const YAML::Node& zip) {
 
 // grid: one axis per key, the last key fastest.
 void Sweep::ParseGrid(const SweepParser& parse, const YAML::Node& grid) {
-  parse.RequireMap(grid, "sweep.grid");
   if (grid.size() == 0) parse.Fail(grid, "sweep.grid", "empty grid");
   for (const auto& entry : grid) {
     const std::string key = entry.first.Scalar();
@@ -317,29 +319,15 @@ void Sweep::ParseGrid(const SweepParser& parse, const YAML::Node& grid) {
 }
 
 // random: `count` draws of every parameter in [low, high].
-void Sweep::ParseRandom(const SweepParser& parse, const YAML::Node& random) {
-  parse.RequireMap(random, "sweep.random");
-  parse.OnlyKeys(random, "sweep.random", {"count", "seed", "method", "parameters"});
-  if (!random["count"]) parse.Fail(random, "sweep.random.count", "missing required key 'count'");
-  const long long count = parse.Count(random["count"], "sweep.random.count", 10000000);
-  std::uint64_t seed = 0;
-  if (const YAML::Node s = random["seed"]) {
-    parse.CheckNumberText(s, "sweep.random.seed");
-    if (!s.IsScalar() || s.Tag() == "!" || !YAML::convert<std::uint64_t>::decode(s, seed)) {
-      parse.Fail(s, "sweep.random.seed", "expected a whole number >= 0");
-    }
-  }
-  std::string method = "uniform";
-  if (const YAML::Node m = random["method"]) {
-    method = m.IsScalar() ? m.Scalar() : "";
-    if (method != "uniform" && method != "latin_hypercube") {
-      parse.Fail(m, "sweep.random.method", "expected uniform or latin_hypercube");
-    }
-  }
+void Sweep::ParseRandom(const SweepParser& parse, const YAML::Node& random,
+                        const RandomSweepConfig& config) {
+  const long long count = config.count;
+  const std::uint64_t seed = config.seed;
+  const bool uniform = config.method == RandomSweepConfig::Method::kUniform;
   const YAML::Node parameters = random["parameters"];
-  if (!parameters || !parameters.IsMap() || parameters.size() == 0) {
-    parse.Fail(parameters ? parameters : random, "sweep.random.parameters",
-               "expected a mapping {key.path: [low, high]}");
+  if (parameters.size() == 0) {
+    parse.Fail(parameters, "sweep.random.parameters",
+               "expected at least one key path: [low, high]");
   }
   Axis axis;
   axis.size = static_cast<std::uint64_t>(count);
@@ -360,7 +348,7 @@ void Sweep::ParseRandom(const SweepParser& parse, const YAML::Node& random) {
     generated.last = parse.Number(entry.second[1], path + "[1]");
     if (!(generated.first < generated.last)) parse.Fail(entry.second, path, "expected low < high");
     generated.size = axis.size;
-    if (method == "uniform") {
+    if (uniform) {
       generated.kind = Generated::Kind::kUniform;
       generated.seed = seed;
       generated.first_draw = draws;
@@ -412,82 +400,6 @@ std::vector<Override> Sweep::Run(std::uint64_t index) const {
     }
   }
   return overrides;
-}
-
-Json Sweep::Schema() {
-  const auto values = [] {
-    Json range = Json::MakeObject();
-    range["type"] = "object";
-    range["minProperties"] = 1;
-    range["maxProperties"] = 1;
-    Json spec = Json::MakeObject();
-    spec["type"] = "array";
-    spec["minItems"] = 3;
-    spec["maxItems"] = 3;
-    Json properties = Json::MakeObject();
-    properties["linspace"] = spec;
-    properties["logspace"] = spec;
-    range["properties"] = std::move(properties);
-    range["additionalProperties"] = false;
-    Json list = Json::MakeObject();
-    list["type"] = "array";
-    list["minItems"] = 1;
-    Json any = Json::MakeObject();
-    Json choices = Json::MakeArray();
-    choices.Append(std::move(list));
-    choices.Append(std::move(range));
-    any["oneOf"] = std::move(choices);
-    return any;
-  };
-  const auto keyed = [](Json value_schema) {
-    Json map = Json::MakeObject();
-    map["type"] = "object";
-    map["minProperties"] = 1;
-    map["additionalProperties"] = std::move(value_schema);
-    return map;
-  };
-  Json schema = Json::MakeObject();
-  schema["description"] =
-      "parameter sweep: cases x zip x grid x random, keys are dotted key paths "
-      "(see docs/experiment-format.md)";
-  schema["type"] = "object";
-  schema["additionalProperties"] = false;
-  schema["minProperties"] = 1;
-  Json properties = Json::MakeObject();
-  properties["grid"] = keyed(values());
-  properties["zip"] = keyed(values());
-  Json cases = Json::MakeObject();
-  cases["type"] = "array";
-  cases["minItems"] = 1;
-  Json case_item = Json::MakeObject();
-  case_item["type"] = "object";
-  cases["items"] = std::move(case_item);
-  properties["cases"] = std::move(cases);
-  Json random = Json::MakeObject();
-  random["type"] = "object";
-  random["additionalProperties"] = false;
-  random["required"] = Json::Array{Json("count"), Json("parameters")};
-  Json random_properties = Json::MakeObject();
-  Json count = Json::MakeObject();
-  count["type"] = "integer";
-  count["minimum"] = 1;
-  random_properties["count"] = std::move(count);
-  Json seed = Json::MakeObject();
-  seed["type"] = "integer";
-  seed["minimum"] = 0;
-  random_properties["seed"] = std::move(seed);
-  Json method = Json::MakeObject();
-  method["enum"] = Json::Array{Json("uniform"), Json("latin_hypercube")};
-  random_properties["method"] = std::move(method);
-  Json interval = Json::MakeObject();
-  interval["type"] = "array";
-  interval["minItems"] = 2;
-  interval["maxItems"] = 2;
-  random_properties["parameters"] = keyed(std::move(interval));
-  random["properties"] = std::move(random_properties);
-  properties["random"] = std::move(random);
-  schema["properties"] = std::move(properties);
-  return schema;
 }
 
 }  // namespace aquasim::config

@@ -36,6 +36,7 @@ struct SweptKey {
 
 class Provenance;
 class SweepParser;
+struct RandomSweepConfig;
 
 class Sweep {
  public:
@@ -52,9 +53,6 @@ class Sweep {
   // Every key some run overrides, in declaration order.
   const std::vector<SweptKey>& keys() const { return keys_; }
   const SourceLocation& where() const { return where_; }
-
-  // JSON Schema of the sweep section (for the experiment schema).
-  static Json Schema();
 
   // A key whose values are generated: value(i) for i < size.
   struct Generated {
@@ -83,7 +81,8 @@ class Sweep {
   void ParseCases(const SweepParser& parse, const YAML::Node& cases);
   void ParseZip(const SweepParser& parse, const YAML::Node& zip);
   void ParseGrid(const SweepParser& parse, const YAML::Node& grid);
-  void ParseRandom(const SweepParser& parse, const YAML::Node& random);
+  void ParseRandom(const SweepParser& parse, const YAML::Node& random,
+                   const RandomSweepConfig& config);
   static void DrawLatinHypercube(Generated& generated, std::uint64_t state);
   // Records a swept key; a key (or one inside it) set by two parts of the
   // sweep is an InputError.

@@ -226,6 +226,37 @@ void YamlReader::Integer(std::string_view name, int& value, const IntegerSpec& s
   value = static_cast<int>(parsed);
 }
 
+void YamlReader::Unsigned(std::string_view name, std::uint64_t& value, const UnsignedSpec& spec) {
+  const YAML::Node node = Lookup(name, spec.required);
+  if (!node.IsDefined()) return;
+  const std::string path = PathOf(name);
+  if (IsPlainScalar(node)) {
+    const std::string problem = NumberTextProblem(node.Scalar());
+    if (!problem.empty()) Fail(node, path, problem);
+  }
+  const bool negative = node.IsScalar() && !node.Scalar().empty() && node.Scalar()[0] == '-';
+  if (!IsPlainScalar(node) || negative || !YAML::convert<std::uint64_t>::decode(node, value)) {
+    Fail(node, path, "expected a whole number >= 0, got " + Describe(node));
+  }
+}
+
+void YamlReader::KeyedMap(std::string_view name, const KeyedMapSpec& spec) {
+  const YAML::Node node = Lookup(name, spec.required);
+  if (node.IsDefined() && !node.IsMap()) {
+    Fail(node, PathOf(name),
+         std::string("expected a mapping of key paths to ") +
+             (spec.values == KeyedValues::kInterval ? "[low, high]" : "values") + ", got " +
+             Describe(node));
+  }
+}
+
+void YamlReader::MappingList(std::string_view name, const FieldDoc& doc) {
+  const YAML::Node node = Lookup(name, doc.required);
+  if (node.IsDefined() && (!node.IsSequence() || node.size() == 0)) {
+    Fail(node, PathOf(name), "expected a non-empty list of {key.path: value} sets");
+  }
+}
+
 void YamlReader::Boolean(std::string_view name, bool& value, const FieldDoc& doc) {
   const YAML::Node node = Lookup(name, doc.required);
   if (!node.IsDefined()) return;
@@ -319,6 +350,15 @@ bool YamlReader::BeginSection(std::string_view name, const FieldDoc& doc) {
   // are still reported (at the enclosing section).
   const SourceLocation where = node.IsDefined() ? Where(node, path) : stack_.back().where;
   PushContext(node, path, where);
+  return true;
+}
+
+bool YamlReader::BeginOptionalSection(std::string_view name, const FieldDoc& doc) {
+  const YAML::Node node = Lookup(name, doc.required);
+  if (!node.IsDefined()) return false;
+  const std::string path = PathOf(name);
+  if (!node.IsMap()) Fail(node, path, "expected a mapping of keys, got " + Describe(node));
+  PushContext(node, path, Where(node, path));
   return true;
 }
 

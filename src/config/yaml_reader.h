@@ -50,9 +50,14 @@ class YamlReader final : public Archive {
                    const KeywordListSpec& spec) override;
   // Keys the loader consumed before reading (sweep, extends) are known keys.
   void Extension(std::string_view name, const FieldDoc&) override { Lookup(name, false); }
+  void Unsigned(std::string_view name, std::uint64_t& value, const UnsignedSpec& spec) override;
+  // The shape only (a mapping, a non-empty list); the sweep parser reads them.
+  void KeyedMap(std::string_view name, const KeyedMapSpec& spec) override;
+  void MappingList(std::string_view name, const FieldDoc& doc) override;
 
  protected:
   bool BeginSection(std::string_view name, const FieldDoc& doc) override;
+  bool BeginOptionalSection(std::string_view name, const FieldDoc& doc) override;
   void EndSection() override;
   bool BeginVariant(std::string_view name, const FieldDoc& doc,
                     const std::vector<std::string>& types, std::string& selected) override;

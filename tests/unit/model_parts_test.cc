@@ -118,7 +118,8 @@ auto Cvode() {
     integrators::CvodeConfig c;
     c.rtol = 1e-8;
     c.atol = 1e-10;
-    return std::unique_ptr<integrators::Integrator>(std::make_unique<integrators::CvodeIntegrator>(c));
+    return std::unique_ptr<integrators::Integrator>(
+        std::make_unique<integrators::CvodeIntegrator>(c));
   };
 }
 
@@ -161,11 +162,12 @@ Stance Settle(std::unique_ptr<hexapod::Ground> ground) {
   hexapod::HexapodParams p;
   p.update_period = 0.001;
   p.initial.drop_height = 0.05;
-  hexapod::HexapodParts parts(p, std::make_unique<hexapod::SpringDamperDrive>(
-                                     std::get<hexapod::SpringDamperJoints>(p.joints),
-                                     hexapod::HexapodParts(p).default_angles),
-                              std::move(ground),
-                              std::make_unique<hexapod::HoldStance>(hexapod::HexapodParts(p).default_angles));
+  hexapod::HexapodParts parts(
+      p,
+      std::make_unique<hexapod::SpringDamperDrive>(std::get<hexapod::SpringDamperJoints>(p.joints),
+                                                   hexapod::HexapodParts(p).default_angles),
+      std::move(ground),
+      std::make_unique<hexapod::HoldStance>(hexapod::HexapodParts(p).default_angles));
   hexapod::Hexapod model(std::move(parts), 0.001);
   const auto integrator = model.MakeFixedStepIntegrator(1);
   sim::SimulationSettings settings;
@@ -225,11 +227,12 @@ TEST(CommanderParts, ALiftIntentReleasesTheFootUnderBothForceSchemes) {
     const hexapod::HexapodParts defaults(p);
     hexapod::HexapodParts parts(
         p,
-        std::make_unique<hexapod::SpringDamperDrive>(std::get<hexapod::SpringDamperJoints>(p.joints),
-                                                     defaults.default_angles),
+        std::make_unique<hexapod::SpringDamperDrive>(
+            std::get<hexapod::SpringDamperJoints>(p.joints), defaults.default_angles),
         hexapod::MakeGround("flat"), std::make_unique<LiftLegOne>(defaults.default_angles));
     hexapod::Hexapod model(std::move(parts), 0.001);
-    const auto integrator = model.MakeFixedStepIntegrator(forces == hexapod::LegForces::kHeld ? 1 : 10);
+    const auto integrator =
+        model.MakeFixedStepIntegrator(forces == hexapod::LegForces::kHeld ? 1 : 10);
     sim::SimulationSettings settings;
     settings.ticks = 3000;
     std::vector<int> none;
