@@ -54,7 +54,7 @@ void BM_Fig65bRunWithoutRecording(benchmark::State& state) {
   settings.sample_every = config::TicksPerSample(config);
   std::uint64_t steps = 0;
   for (auto _ : state) {
-    joint_actuator::SampledJointActuator model(params, config.command);
+    joint_actuator::SampledJointActuator model(params, params.command);
     integrators::ExplicitEuler euler(1);
     const sim::RunResult result = sim::Simulate(model, euler, settings, {});
     steps += result.stats.steps;

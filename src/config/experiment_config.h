@@ -24,11 +24,31 @@ struct ExperimentConfig;
 
 // Each model alternative also says what it records, what it measures, its
 // tick, and builds its simulation model (config/model_traits.cc).
+// Each model also owns the experiment's `command` section (the file keeps it
+// at the top level), says whether a command must or must not be there and
+// whether its runs can complete.
 struct JointActuatorModel : joint_actuator::JointActuatorParams {
   static constexpr const char* kType = "joint_actuator";
   static constexpr const char* kDoc =
       "the thesis's DC-servo joint actuator on the bench (Chapter IV, "
-      "Appendix A; MODEL.md section 1)";
+      "Appendix A; docs/model.md, Joint actuator)";
+  joint_actuator::JointCommand command;
+
+  template <class A>
+  void VisitCommand(A& a) {
+    a.Variant("command", command,
+              {.doc = "what drives the joint actuator (required for it; the hexapod takes none)"});
+  }
+  // Why the experiment's command section is wrong for this model, or "".
+  static std::string CommandProblem(bool has_command) {
+    return has_command ? "" : "missing required key 'command' (the joint actuator needs one)";
+  }
+  // Why its runs cannot stop at completion, or "".
+  std::string CompletionProblem() const {
+    return std::holds_alternative<joint_actuator::OpenLoopCommand>(command)
+               ? "an open_loop command never completes; remove at_completion"
+               : "";
+  }
   static const std::vector<sim::Channel>& Channels();
   static const sim::MetricsLayout& Metrics();
   double Period() const { return control_period; }
@@ -38,8 +58,23 @@ struct JointActuatorModel : joint_actuator::JointActuatorParams {
 struct HexapodModel : hexapod::HexapodParams {
   static constexpr const char* kType = "hexapod";
   static constexpr const char* kDoc =
-      "the Aquarobot hexapod dropped onto flat ground (Chapter V, Appendix D; MODEL.md "
-      "section 2)";
+      "the Aquarobot hexapod dropped onto flat ground (Chapter V, Appendix D; docs/model.md, "
+      "Hexapod)";
+  // The drop test takes no command; a run's resolved text still holds the
+  // joint actuator's default section, as results layout 1 has it.
+  joint_actuator::JointCommand command;
+
+  template <class A>
+  void VisitCommand(A& a) {
+    a.Variant("command", command,
+              {.doc = "what drives the joint actuator (required for it; the hexapod takes none)"});
+  }
+  static std::string CommandProblem(bool has_command) {
+    return has_command ? "the hexapod drop test takes no command; remove this section" : "";
+  }
+  std::string CompletionProblem() const {
+    return "a drop test never completes; remove at_completion";
+  }
   // The servo joints add their per-joint signals and metrics.
   const std::vector<sim::Channel>& Channels() const;
   const sim::MetricsLayout& Metrics() const;
@@ -119,7 +154,6 @@ struct ExperimentConfig {
   std::string name;
   std::string description;
   ModelConfig model;
-  joint_actuator::JointCommand command;
   IntegratorConfig integrator;
   StopConfig stop;
   OutputConfig output;
@@ -133,8 +167,7 @@ struct ExperimentConfig {
     a.Text("name", name, {.doc = "experiment name (default: the file name without .yaml)"});
     a.Text("description", description, {.doc = "free text"});
     a.Variant("model", model, {.doc = "the model and its parameters", .required = true});
-    a.Variant("command", command,
-              {.doc = "what drives the joint actuator (required for it; the hexapod takes none)"});
+    std::visit([&](auto& chosen) { chosen.VisitCommand(a); }, model);
     a.Variant("integrator", integrator,
               {.doc = "the integrator (default: Euler, 1 step per control "
                       "period)"});

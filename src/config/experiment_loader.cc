@@ -71,15 +71,13 @@ void CheckExperiment(const ExperimentConfig& config, const YamlReader& reader,
     fail("model." + e.key_path(), e.what());
   }
 
-  // The joint actuator needs a command; the hexapod takes none.
-  const bool hexapod = std::holds_alternative<HexapodModel>(config.model);
+  // The model says whether it needs a command (or takes none).
   const bool has_command = command_in_base || reader.Locate("command").line > 0;
-  if (!hexapod && !has_command) {
-    throw InputError(reader.Locate("model.type"), "command",
-                     "missing required key 'command' (the joint actuator needs one)");
-  }
-  if (hexapod && has_command) {
-    fail("command", "the hexapod drop test takes no command; remove this section");
+  const std::string command_problem = std::visit(
+      [&](const auto& model) { return model.CommandProblem(has_command); }, config.model);
+  if (!command_problem.empty()) {
+    if (!has_command) throw InputError(reader.Locate("model.type"), "command", command_problem);
+    fail("command", command_problem);
   }
   // Stop time and sampling on the control grid.
   const double period = ControlPeriod(config);
@@ -94,11 +92,10 @@ void CheckExperiment(const ExperimentConfig& config, const YamlReader& reader,
                                      FormatNumber(period) + " s)");
   }
   if (!allow_long) CheckTickBudget(config, reader);
-  if (config.stop.at_completion &&
-      (hexapod || std::holds_alternative<joint_actuator::OpenLoopCommand>(config.command))) {
-    fail("stop.at_completion", hexapod
-                                   ? "a drop test never completes; remove at_completion"
-                                   : "an open_loop command never completes; remove at_completion");
+  if (config.stop.at_completion) {
+    const std::string problem =
+        std::visit([](const auto& model) { return model.CompletionProblem(); }, config.model);
+    if (!problem.empty()) fail("stop.at_completion", problem);
   }
 
   // The metrics' signals are the model's (a declaration bug otherwise).

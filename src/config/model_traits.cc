@@ -17,8 +17,7 @@ const sim::MetricsLayout& JointActuatorModel::Metrics() {
 }
 std::unique_ptr<sim::HybridModel> JointActuatorModel::Build(
     const ExperimentConfig& experiment) const {
-  return joint_actuator::MakeJointActuator(*this, experiment.command,
-                                           experiment.metrics.settling_band);
+  return joint_actuator::MakeJointActuator(*this, command, experiment.metrics.settling_band);
 }
 
 const std::vector<sim::Channel>& HexapodModel::Channels() const {

@@ -1,5 +1,8 @@
-// The default step-end handling of guards (see continuous_system.h).
+// The default step-end handling of guards and fixed-step scheme (see
+// continuous_system.h).
 #include "integrators/continuous_system.h"
+
+#include "integrators/explicit_euler.h"
 
 namespace aquasim::integrators {
 
@@ -22,6 +25,10 @@ void ContinuousSystem::AtStepEnd(double t, const Eigen::VectorXd& before, Eigen:
   for (std::size_t i = 0; i < guards.size(); ++i) {
     if (Crossed(guards[i]->crossing(), at_start[i], at_end[i])) guards[i]->Act(t, after);
   }
+}
+
+std::unique_ptr<Integrator> ContinuousSystem::MakeFixedStepIntegrator(int substeps) {
+  return std::make_unique<ExplicitEuler>(substeps);
 }
 
 }  // namespace aquasim::integrators

@@ -3,12 +3,15 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "integrators/guard.h"
 
 namespace aquasim::integrators {
+
+class Integrator;
 
 // The physical quantity a state component is, so that a variable-step
 // integrator can give each its own absolute tolerance (SI units of each).
@@ -49,6 +52,10 @@ class ContinuousSystem {
   // whose listing has its own step-end rule (the joint actuator's stick
   // rule) applies it instead.
   virtual void AtStepEnd(double t, const Eigen::VectorXd& before, Eigen::VectorXd& after);
+  // The integrator `integrator: {type: euler, substeps}` means for this
+  // system: explicit Euler, or the system's listing's own fixed-step scheme
+  // (the hexapod's semi-implicit update with held leg forces).
+  virtual std::unique_ptr<Integrator> MakeFixedStepIntegrator(int substeps);
 };
 
 }  // namespace aquasim::integrators

@@ -111,6 +111,10 @@ struct CvodeIntegrator::Solver {
 };
 
 CvodeIntegrator::CvodeIntegrator(const CvodeConfig& config) : config_(config) {}
+
+std::unique_ptr<Integrator> MakeCvodeIntegrator(const CvodeConfig& config) {
+  return std::make_unique<CvodeIntegrator>(config);
+}
 CvodeIntegrator::~CvodeIntegrator() = default;
 
 namespace {

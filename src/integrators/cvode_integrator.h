@@ -80,6 +80,9 @@ struct AbsoluteTolerances {
   }
 };
 
+struct CvodeConfig;
+std::unique_ptr<Integrator> MakeCvodeIntegrator(const CvodeConfig& config);
+
 struct CvodeConfig {
   static constexpr const char* kType = "cvode";
   static constexpr const char* kDoc =
@@ -119,6 +122,7 @@ struct CvodeConfig {
                .min = 1,
                .max = 100000000});
   }
+  std::unique_ptr<Integrator> Build(ContinuousSystem&) const { return MakeCvodeIntegrator(*this); }
 };
 
 class CvodeIntegrator final : public Integrator {

@@ -7,6 +7,8 @@
 // (semi_implicit_euler.h: the hexapod with held leg forces).
 #pragma once
 
+#include <memory>
+
 #include "integrators/integrator.h"
 
 namespace aquasim::integrators {
@@ -25,6 +27,10 @@ struct EulerConfig {
                       "1 is the thesis's scheme",
                .min = 1,
                .max = 1000000});
+  }
+  // The system's own fixed-step scheme with `substeps` steps a period.
+  std::unique_ptr<Integrator> Build(ContinuousSystem& system) const {
+    return system.MakeFixedStepIntegrator(substeps);
   }
 };
 

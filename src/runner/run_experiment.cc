@@ -4,24 +4,12 @@
 #include <algorithm>
 
 #include "config/experiment_loader.h"
-#include "integrators/cvode_integrator.h"
-#include "integrators/explicit_euler.h"
 
 namespace aquasim::runner {
 namespace {
 
 std::unique_ptr<sim::HybridModel> BuildModel(const config::ExperimentConfig& config) {
   return std::visit([&](const auto& model) { return model.Build(config); }, config.model);
-}
-
-std::unique_ptr<integrators::Integrator> BuildIntegrator(const config::ExperimentConfig& config,
-                                                         sim::HybridModel& model) {
-  if (const auto* cvode = std::get_if<integrators::CvodeConfig>(&config.integrator)) {
-    return std::make_unique<integrators::CvodeIntegrator>(*cvode);
-  }
-  // Euler: each model's own fixed-step scheme.
-  return model.MakeFixedStepIntegrator(
-      std::get<integrators::EulerConfig>(config.integrator).substeps);
 }
 
 // Indices into the model's channels of the recorded signals.
@@ -61,7 +49,8 @@ const sim::MetricsLayout& MetricsLayoutOf(const config::ExperimentConfig& config
 
 sim::RunResult RunExperiment(const config::ExperimentConfig& config, sim::RunMonitor* monitor) {
   auto model = BuildModel(config);
-  auto integrator = BuildIntegrator(config, *model);
+  auto integrator =
+      std::visit([&](const auto& chosen) { return chosen.Build(*model); }, config.integrator);
   sim::SimulationSettings settings;
   settings.ticks = config::StopTicks(config);
   settings.sample_every = config::TicksPerSample(config);

@@ -1,8 +1,5 @@
-// Event names and file indices, and the default fixed-step scheme (see
-// hybrid_model.h).
+// Event names and file indices (see hybrid_model.h).
 #include "sim/hybrid_model.h"
-
-#include "integrators/explicit_euler.h"
 
 namespace aquasim::sim {
 
@@ -38,10 +35,6 @@ int Event::FileIndex() const {
       return -1;
   }
   return -1;
-}
-
-std::unique_ptr<integrators::Integrator> HybridModel::MakeFixedStepIntegrator(int substeps) {
-  return std::make_unique<integrators::ExplicitEuler>(substeps);
 }
 
 }  // namespace aquasim::sim

@@ -79,10 +79,6 @@ struct TickReport {
 
 class HybridModel : public integrators::ContinuousSystem {
  public:
-  // The integrator `integrator: {type: euler, substeps}` means for this
-  // model: explicit Euler, or the model's listing's own fixed-step scheme
-  // (the hexapod's semi-implicit update with held leg forces).
-  virtual std::unique_ptr<integrators::Integrator> MakeFixedStepIntegrator(int substeps);
   // Initial continuous state.
   virtual Eigen::VectorXd InitialState() const = 0;
   // Names of the state components, for messages.
