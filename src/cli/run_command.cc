@@ -143,76 +143,73 @@ RunOutcome RunDirect(const RunContext& context, const RunRanges& indices) {
   return outcome;
 }
 
-// Checkpointed: batches into the journal, then the output from them.
-RunOutcome RunCheckpointed(const RunContext& context) {
-  const RunOptions& options = context.options;
+// The checkpoint batches of a run: consecutive runs into one file each,
+// committed into the journal when full. Their size adapts so that one
+// takes a few seconds (a kill loses at most the batch in progress) unless
+// fixed by --checkpoint-every.
+class CheckpointBatches {
+ public:
+  CheckpointBatches(const RunContext& context, runner::RunJournal& journal,
+                    const RunRanges& remaining)
+      : context_(context),
+        journal_(journal),
+        remaining_(remaining),
+        fixed_(context.options.checkpoint_every > 0),
+        batch_size_(fixed_ ? context.options.checkpoint_every : 16) {}
+
+  void Store(io::RunRecord&& record) {
+    if (!batch_) Open(record.index);
+    batch_->WriteRun(record);
+    if (batch_->rows_written() == batch_runs_) Commit();
+  }
+  // Commits a batch cut short by a stop.
+  void Finish() {
+    if (batch_) Commit();
+  }
+
+ private:
+  // At most batch_size runs, and only consecutive indices.
+  void Open(std::uint64_t first) {
+    io::ResultsHeader header = context_.header;
+    header.run_count =
+        std::min<std::uint64_t>(batch_size_, remaining_.EndOfRangeHolding(first) - first);
+    path_ = journal_.BatchPath(first);
+    batch_ = std::make_unique<io::ResultsWriter>(path_, header);
+    batch_runs_ = header.run_count;
+    started_ = std::chrono::steady_clock::now();
+  }
+  void Commit() {
+    batch_->Commit();
+    batch_.reset();
+    journal_.Add(path_);
+    if (fixed_) return;
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    if (seconds < 2.0 && batch_size_ < 65536) batch_size_ *= 2;
+    if (seconds > 20.0 && batch_size_ > 1) batch_size_ /= 2;
+  }
+
+  const RunContext& context_;
+  runner::RunJournal& journal_;
+  const RunRanges& remaining_;
+  const bool fixed_;
+  std::uint64_t batch_size_;
+  std::unique_ptr<io::ResultsWriter> batch_;
+  std::string path_;
+  std::size_t batch_runs_ = 0;
+  std::chrono::steady_clock::time_point started_;
+};
+
+runner::ResumeMode ResumeModeOf(const RunOptions& options) {
+  if (options.resume_or_restart) return runner::ResumeMode::kResumeOrRestart;
+  return options.resume ? runner::ResumeMode::kResume : runner::ResumeMode::kRefuse;
+}
+
+// The output from the journal's batches: the one batch renamed, or the
+// batches merged (a shard with no runs, more shards than runs, is an empty
+// file). False when a stop cut the merge short.
+bool BuildOutput(const RunContext& context, const runner::RunJournal& journal) {
   const RunRange range = context.range;
-  runner::RunJournal journal(context.output_path,
-                             runner::JournalManifest(context.experiment.merged_text(),
-                                                     context.header.shard, range.first, range.end),
-                             options.resume_or_restart ? runner::ResumeMode::kResumeOrRestart
-                             : options.resume          ? runner::ResumeMode::kResume
-                                                       : runner::ResumeMode::kRefuse,
-                             std::cerr);
-
-  // The runs no batch holds yet.
-  const RunRanges done = journal.Completed();
-  const RunRanges remaining = done.ComplementWithin(range.first, range.end);
-  if (!options.quiet && !done.empty()) {
-    std::cerr << context.experiment.name() << ": resuming: " << done.size() << " of "
-              << range.size() << " runs kept from " << journal.directory() << ", "
-              << remaining.size() << " to run\n";
-  }
-
-  // Batches of consecutive runs; their size adapts so that one takes a few
-  // seconds (a kill loses at most the batch in progress) unless fixed.
-  std::uint64_t batch_size = options.checkpoint_every > 0 ? options.checkpoint_every : 16;
-  std::unique_ptr<io::ResultsWriter> batch;
-  std::string batch_path;
-  std::size_t batch_runs = 0;
-  auto batch_started = std::chrono::steady_clock::now();
-  const auto commit = [&] {
-    batch->Commit();
-    batch.reset();
-    journal.Add(batch_path);
-    if (options.checkpoint_every == 0) {
-      const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - batch_started).count();
-      if (seconds < 2.0 && batch_size < 65536) batch_size *= 2;
-      if (seconds > 20.0 && batch_size > 1) batch_size /= 2;
-    }
-  };
-  const runner::SweepCounts counts = RunIndices(context, remaining, [&](io::RunRecord&& record) {
-    if (!batch) {
-      // At most batch_size runs, and only consecutive indices.
-      io::ResultsHeader header = context.header;
-      header.run_count = std::min<std::uint64_t>(
-          batch_size, remaining.EndOfRangeHolding(record.index) - record.index);
-      batch_path = journal.BatchPath(record.index);
-      batch = std::make_unique<io::ResultsWriter>(batch_path, header);
-      batch_runs = header.run_count;
-      batch_started = std::chrono::steady_clock::now();
-    }
-    batch->WriteRun(record);
-    if (batch->rows_written() == batch_runs) commit();
-  });
-  if (batch) commit();  // cut short by a stop
-
-  RunOutcome outcome;
-  for (const auto& part : journal.parts()) {
-    outcome.runs += part.runs.size();
-    outcome.ok += part.statuses.ok;
-    outcome.failed += part.statuses.failed;
-    outcome.incomplete += part.statuses.incomplete;
-  }
-  if (counts.stopped) {
-    outcome.interrupted = true;
-    outcome.kept = journal.completed_runs();
-    return outcome;
-  }
-
-  // The output: the one batch renamed, or the batches merged.
-  // (A shard with no runs, more shards than runs, is an empty file.)
   const std::vector<io::ResultsPart> parts =
       range.size() == 0 ? std::vector<io::ResultsPart>{}
                         : io::PlanMerge(journal.parts(), range.first, range.end);
@@ -221,16 +218,48 @@ RunOutcome RunCheckpointed(const RunContext& context) {
       throw IoError("cannot move the results to '" + context.output_path +
                     "': " + std::strerror(errno));
     }
-  } else {
-    io::ResultsWriter writer(context.output_path, context.header);
-    for (const io::ResultsPart& part : parts) {
-      if (!io::CopyRuns(part, writer, StopRequested)) {
-        outcome.interrupted = true;
-        outcome.kept = journal.completed_runs();
-        return outcome;
-      }
-    }
-    writer.Commit();
+    return true;
+  }
+  io::ResultsWriter writer(context.output_path, context.header);
+  for (const io::ResultsPart& part : parts) {
+    if (!io::CopyRuns(part, writer, StopRequested)) return false;
+  }
+  writer.Commit();
+  return true;
+}
+
+// Checkpointed: batches into the journal, then the output from them.
+RunOutcome RunCheckpointed(const RunContext& context) {
+  const RunRange range = context.range;
+  runner::RunJournal journal(context.output_path,
+                             runner::JournalManifest(context.experiment.merged_text(),
+                                                     context.header.shard, range.first, range.end),
+                             ResumeModeOf(context.options), std::cerr);
+
+  // The runs no batch holds yet.
+  const RunRanges done = journal.Completed();
+  const RunRanges remaining = done.ComplementWithin(range.first, range.end);
+  if (!context.options.quiet && !done.empty()) {
+    std::cerr << context.experiment.name() << ": resuming: " << done.size() << " of "
+              << range.size() << " runs kept from " << journal.directory() << ", "
+              << remaining.size() << " to run\n";
+  }
+  CheckpointBatches batches(context, journal, remaining);
+  const runner::SweepCounts counts = RunIndices(
+      context, remaining, [&](io::RunRecord&& record) { batches.Store(std::move(record)); });
+  batches.Finish();
+
+  RunOutcome outcome;
+  for (const auto& part : journal.parts()) {
+    outcome.runs += part.runs.size();
+    outcome.ok += part.statuses.ok;
+    outcome.failed += part.statuses.failed;
+    outcome.incomplete += part.statuses.incomplete;
+  }
+  if (counts.stopped || !BuildOutput(context, journal)) {
+    outcome.interrupted = true;
+    outcome.kept = journal.completed_runs();
+    return outcome;
   }
   journal.Remove();
   return outcome;

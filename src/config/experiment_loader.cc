@@ -167,25 +167,33 @@ Experiment::Experiment(const std::string& path, const TextSource& source,
   merged << document_.root;
   merged_text_ = std::string(merged.c_str()) + "\n";
 
-  if (const YAML::Node sweep = document_.root["sweep"]) {
-    sweep_ = Sweep(sweep, document_.provenance);
-    if (sweep_.RunCount() > kMaxRunsWithoutAllowLarge && !options.allow_large) {
-      throw InputError(sweep_.where(), "sweep",
-                       "the sweep expands to " + std::to_string(sweep_.RunCount()) +
-                           " runs, more than " + std::to_string(kMaxRunsWithoutAllowLarge) +
-                           "; pass --allow-large to run it anyway");
-    }
-    // What is recorded is shared by every run of the results file.
-    for (const SweptKey& key : sweep_.keys()) {
-      if (key.path == "output" || key.path.rfind("output.", 0) == 0) {
-        throw InputError(key.where, key.path,
-                         "'" + key.path +
-                             "' cannot be swept: the output settings are shared by all "
-                             "runs of a results file");
-      }
+  if (const YAML::Node sweep = document_.root["sweep"]) ReadSweep(sweep, options);
+  ReadBase();
+  CheckEveryRun();
+  name_ = first_.config.name;
+}
+
+void Experiment::ReadSweep(const YAML::Node& sweep, const LoadOptions& options) {
+  sweep_ = Sweep(sweep, document_.provenance);
+  if (sweep_.RunCount() > kMaxRunsWithoutAllowLarge && !options.allow_large) {
+    throw InputError(sweep_.where(), "sweep",
+                     "the sweep expands to " + std::to_string(sweep_.RunCount()) +
+                         " runs, more than " + std::to_string(kMaxRunsWithoutAllowLarge) +
+                         "; pass --allow-large to run it anyway");
+  }
+  // What is recorded is shared by every run of the results file.
+  for (const SweptKey& key : sweep_.keys()) {
+    if (key.path == "output" || key.path.rfind("output.", 0) == 0) {
+      throw InputError(key.where, key.path,
+                       "'" + key.path +
+                           "' cannot be swept: the output settings are shared by all "
+                           "runs of a results file");
     }
   }
-  // The base alone (a sweep may supply keys it lacks: then there is none).
+}
+
+// The base alone (a sweep may supply keys it lacks: then there is none).
+void Experiment::ReadBase() {
   try {
     YAML::Node root = Reassemble().root;
     root.remove("sweep");
@@ -198,9 +206,12 @@ Experiment::Experiment(const std::string& path, const TextSource& source,
   } catch (const InputError&) {
     base_config_.reset();
   }
-  // Every run is checked now, so that bad input never starts a sweep.
-  // A results file has one set of signals and metrics: a sweep must not
-  // change them (e.g. by switching the hexapod's joint model).
+}
+
+// Every run is checked now, so that bad input never starts a sweep.
+// A results file has one set of signals and metrics: a sweep must not
+// change them (e.g. by switching the hexapod's joint model).
+void Experiment::CheckEveryRun() {
   const auto recorded = [](const ExperimentConfig& config) {
     return std::visit(
         [](const auto& model) { return std::make_pair(&model.Channels(), &model.Metrics()); },
@@ -226,7 +237,6 @@ Experiment::Experiment(const std::string& path, const TextSource& source,
                            "into one experiment per model");
     }
   }
-  name_ = first_.config.name;
 }
 
 ExperimentDocument Experiment::Reassemble() const {

@@ -68,6 +68,11 @@ class Experiment {
 
  private:
   Experiment(const std::string& path, const TextSource& source, const LoadOptions& options);
+  // The steps of loading after the document is assembled: the sweep and
+  // its limits, the base without the sweep, every run.
+  void ReadSweep(const YAML::Node& sweep, const LoadOptions& options);
+  void ReadBase();
+  void CheckEveryRun();
   // The document again, parsed from the texts read at load.
   ExperimentDocument Reassemble() const;
   // The sweep's overrides of run `index`, with values this thread owns.

@@ -86,14 +86,12 @@ ResultsPart ReadResultsPart(const std::string& path) {
   return part;
 }
 
-std::vector<ResultsPart> PlanMerge(std::vector<ResultsPart> parts, std::uint64_t first,
-                                   std::uint64_t end, bool allow_missing) {
-  if (parts.empty())
-    throw InputError(SourceLocation{"cannot merge", 0, 0}, "", "no results files given");
-  for (const ResultsPart& part : parts) CheckSameSweep(parts.front(), part);
+namespace {
 
-  // Every index of the range exactly once: the parts' ranges, sorted,
-  // must tile [first, end).
+// Every index of [first, end) in exactly one part: the parts' ranges,
+// sorted, must tile it (missing runs allowed with `allow_missing`).
+void CheckTiling(const std::vector<ResultsPart>& parts, std::uint64_t first, std::uint64_t end,
+                 bool allow_missing) {
   struct Piece {
     RunRange range;
     const ResultsPart* part;
@@ -148,8 +146,10 @@ std::vector<ResultsPart> PlanMerge(std::vector<ResultsPart> parts, std::uint64_t
                          " runs are missing: runs " + missing.Describe() +
                          " (is a shard's file absent or incomplete?)");
   }
+}
 
-  // Parts in run order; their runs must not interleave.
+// The parts holding runs, in run order; their runs must not interleave.
+std::vector<ResultsPart> InRunOrder(std::vector<ResultsPart> parts) {
   std::sort(parts.begin(), parts.end(), [](const ResultsPart& a, const ResultsPart& b) {
     const std::uint64_t fa = a.runs.empty() ? 0 : a.runs.front();
     const std::uint64_t fb = b.runs.empty() ? 0 : b.runs.front();
@@ -167,24 +167,22 @@ std::vector<ResultsPart> PlanMerge(std::vector<ResultsPart> parts, std::uint64_t
   return ordered;
 }
 
-bool CopyRuns(const ResultsPart& part, ResultsWriter& writer, const std::function<bool()>& stop) {
-  OpenResults results = OpenResultsFile(part.path);
-  const hid_t f = results.file.get();
-  const std::string& path = part.path;
-  const std::size_t runs = part.runs.size();
-  const std::size_t first_row = writer.rows_written();
-  // Strings, /time and the tables' values are checked before they are
-  // copied (the signal chunks as they are copied, below).
-  VerifyContentChecksums(f, path);
+// A part's signal dataset, opened for copying its chunks as stored.
+struct StoredSignal {
+  H5Handle dataset;
+  int fletcher_filter = -1;  // Fletcher-32's place in the pipeline, or -1
+};
 
-  // The signals, chunk by chunk, as stored.
+// The part's [run, sample] signals of `names` (all chunked by run, with
+// `runs` rows); their sample count and chunk length into `samples`,
+// `chunk_samples`.
+std::vector<StoredSignal> OpenStoredSignals(hid_t f, const std::string& path,
+                                            const std::vector<std::string>& names, std::size_t runs,
+                                            hsize_t& samples, hsize_t& chunk_samples) {
   const H5Handle signals(H5Gopen2(f, "signals", H5P_DEFAULT), H5Gclose);
   CheckH5(signals.get(), path, "/signals open");
-  std::vector<H5Handle> inputs;
-  std::vector<int> fletcher_filter;  // per signal: Fletcher-32's place, or -1
-  hsize_t samples = 0;
-  hsize_t chunk_samples = 1;
-  for (const std::string& name : writer.signal_names()) {
+  std::vector<StoredSignal> stored;
+  for (const std::string& name : names) {
     if (H5Lexists(signals.get(), name.c_str(), H5P_DEFAULT) <= 0) {
       throw IoError(path + ": has no signal '" + name + "' (not from this experiment?)");
     }
@@ -206,7 +204,6 @@ bool CopyRuns(const ResultsPart& part, ResultsWriter& writer, const std::functio
       throw IoError(path + ": /signals/" + name + " is not chunked by run");
     }
     chunk_samples = chunk[1];
-    // Where Fletcher-32 sits in the pipeline (its bit in a chunk's mask).
     int fletcher = -1;
     for (int k = 0; k < H5Pget_nfilters(plist.get()); ++k) {
       unsigned flags = 0;
@@ -217,41 +214,41 @@ bool CopyRuns(const ResultsPart& part, ResultsWriter& writer, const std::functio
         fletcher = k;
       }
     }
-    fletcher_filter.push_back(fletcher);
-    inputs.push_back(std::move(dataset));
+    stored.push_back({std::move(dataset), fletcher});
   }
-  std::vector<unsigned char> bytes;
-  for (std::size_t row = 0; row < runs; ++row) {
-    if (stop && row % 64 == 0 && stop()) return false;
-    for (std::size_t s = 0; s < inputs.size(); ++s) {
-      for (hsize_t sample = 0; sample < samples; sample += chunk_samples) {
-        const hsize_t offset[2] = {row, sample};
-        // (H5Dget_chunk_storage_size is a direct index lookup; 1.10's
-        // H5Dget_chunk_info_by_coord scans every chunk.)
-        hsize_t size = 0;
-        CheckH5(H5Dget_chunk_storage_size(inputs[s].get(), offset, &size), path, "chunk lookup");
-        if (size == 0) continue;  // never written: NaN fill
-        bytes.resize(size);
-        std::uint32_t mask = 0;
-        if (H5Dread_chunk(inputs[s].get(), H5P_DEFAULT, offset, &mask, bytes.data()) < 0) {
-          throw IoError(path + ": a chunk of /signals/" + writer.signal_names()[s] +
-                        " cannot be read (corrupted)");
-        }
-        // The last filter, Fletcher-32, covers the stored bytes: checked
-        // here, since the chunk is copied without passing the filters.
-        const int fletcher = fletcher_filter[s];
-        if (fletcher >= 0 && (mask & (1u << fletcher)) == 0 &&
-            !VerifyFletcher32(bytes.data(), bytes.size())) {
-          throw IoError(path + ": /signals/" + writer.signal_names()[s] +
-                        " is corrupted at run row " + std::to_string(row) +
-                        " (Fletcher-32 checksum mismatch)");
-        }
-        writer.WriteSignalChunk(s, first_row + row, sample, mask, bytes.data(), bytes.size());
-      }
-    }
-  }
+  return stored;
+}
 
-  // The tables, which hold the global run index in every row.
+// Copies signal `s`'s chunks of part row `row` as stored (checking their
+// Fletcher-32, which the copy does not pass through) to writer row `to`.
+void CopySignalRow(const StoredSignal& signal, std::size_t s, std::size_t row, std::size_t to,
+                   hsize_t samples, hsize_t chunk_samples, const std::string& path,
+                   ResultsWriter& writer, std::vector<unsigned char>& bytes) {
+  for (hsize_t sample = 0; sample < samples; sample += chunk_samples) {
+    const hsize_t offset[2] = {row, sample};
+    // (H5Dget_chunk_storage_size is a direct index lookup; 1.10's
+    // H5Dget_chunk_info_by_coord scans every chunk.)
+    hsize_t size = 0;
+    CheckH5(H5Dget_chunk_storage_size(signal.dataset.get(), offset, &size), path, "chunk lookup");
+    if (size == 0) continue;  // never written: NaN fill
+    bytes.resize(size);
+    std::uint32_t mask = 0;
+    if (H5Dread_chunk(signal.dataset.get(), H5P_DEFAULT, offset, &mask, bytes.data()) < 0) {
+      throw IoError(path + ": a chunk of /signals/" + writer.signal_names()[s] +
+                    " cannot be read (corrupted)");
+    }
+    const int fletcher = signal.fletcher_filter;
+    if (fletcher >= 0 && (mask & (1u << fletcher)) == 0 &&
+        !VerifyFletcher32(bytes.data(), bytes.size())) {
+      throw IoError(path + ": /signals/" + writer.signal_names()[s] + " is corrupted at run row " +
+                    std::to_string(row) + " (Fletcher-32 checksum mismatch)");
+    }
+    writer.WriteSignalChunk(s, to, sample, mask, bytes.data(), bytes.size());
+  }
+}
+
+// The tables, which hold the global run index in every row.
+void CopyTables(hid_t f, const std::string& path, ResultsWriter& writer) {
   const std::string item_table = [&] {
     const H5Handle metrics(H5Dopen2(f, "metrics", H5P_DEFAULT), H5Dclose);
     return ReadStringAttribute(metrics.get(), "item_table");
@@ -263,6 +260,43 @@ bool CopyRuns(const ResultsPart& part, ResultsWriter& writer, const std::functio
   CopyTable(f, "metrics", path, ResultsTable::kMetrics, writer);
   if (!item_table.empty())
     CopyTable(f, item_table.c_str(), path, ResultsTable::kItemMetrics, writer);
+}
+
+}  // namespace
+
+std::vector<ResultsPart> PlanMerge(std::vector<ResultsPart> parts, std::uint64_t first,
+                                   std::uint64_t end, bool allow_missing) {
+  if (parts.empty())
+    throw InputError(SourceLocation{"cannot merge", 0, 0}, "", "no results files given");
+  for (const ResultsPart& part : parts) CheckSameSweep(parts.front(), part);
+  CheckTiling(parts, first, end, allow_missing);
+  return InRunOrder(std::move(parts));
+}
+
+bool CopyRuns(const ResultsPart& part, ResultsWriter& writer, const std::function<bool()>& stop) {
+  OpenResults results = OpenResultsFile(part.path);
+  const hid_t f = results.file.get();
+  const std::string& path = part.path;
+  const std::size_t runs = part.runs.size();
+  const std::size_t first_row = writer.rows_written();
+  // Strings, /time and the tables' values are checked before they are
+  // copied (the signal chunks as they are copied).
+  VerifyContentChecksums(f, path);
+
+  // The signals, chunk by chunk, as stored.
+  hsize_t samples = 0;
+  hsize_t chunk_samples = 1;
+  const std::vector<StoredSignal> signals =
+      OpenStoredSignals(f, path, writer.signal_names(), runs, samples, chunk_samples);
+  std::vector<unsigned char> bytes;
+  for (std::size_t row = 0; row < runs; ++row) {
+    if (stop && row % 64 == 0 && stop()) return false;
+    for (std::size_t s = 0; s < signals.size(); ++s) {
+      CopySignalRow(signals[s], s, row, first_row + row, samples, chunk_samples, path, writer,
+                    bytes);
+    }
+  }
+  CopyTables(f, path, writer);
   writer.AddCopiedRuns(runs);
   return true;
 }

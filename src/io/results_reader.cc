@@ -76,6 +76,90 @@ const TableColumn* Table::Find(const std::string& column) const {
   return nullptr;
 }
 
+namespace {
+
+// A table's columns by name, or an error naming the file and table.
+class ColumnsOf {
+ public:
+  ColumnsOf(const Table& table, const std::string& path) : table_(table), path_(path) {}
+  const std::vector<double>& Numbers(const char* name) const {
+    const TableColumn* column = table_.Find(name);
+    if (column == nullptr || !column->numeric) {
+      throw IoError(path_ + ": /" + table_.name + " has no column '" + name + "'");
+    }
+    return column->numbers;
+  }
+  const std::vector<std::string>& Texts(const char* name) const {
+    const TableColumn* column = table_.Find(name);
+    if (column == nullptr || column->numeric) {
+      throw IoError(path_ + ": /" + table_.name + " has no text column '" + name + "'");
+    }
+    return column->texts;
+  }
+
+ private:
+  const Table& table_;
+  const std::string& path_;
+};
+
+// The run table, with each run's wall time.
+void ReadRuns(hid_t f, const std::string& path, ResultsSummary& summary) {
+  const Table runs = ReadCompoundTable(f, "runs", path);
+  const ColumnsOf c(runs, path);
+  for (std::size_t r = 0; r < runs.rows; ++r) {
+    summary.runs.push_back(
+        {static_cast<std::uint64_t>(c.Numbers("index")[r]), c.Texts("id")[r], c.Texts("status")[r],
+         c.Texts("message")[r], static_cast<std::uint64_t>(c.Numbers("samples")[r]),
+         c.Numbers("end_time")[r], static_cast<std::uint64_t>(c.Numbers("steps")[r]),
+         static_cast<std::uint64_t>(c.Numbers("rhs_evaluations")[r]), 0.0});
+  }
+  const H5Handle dataset(H5Dopen2(f, "timing/wall_time", H5P_DEFAULT), H5Dclose);
+  if (dataset.valid() && Length(dataset.get()) == summary.runs.size() && !summary.runs.empty()) {
+    std::vector<double> wall(summary.runs.size());
+    if (H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, wall.data()) >=
+        0) {
+      for (std::size_t i = 0; i < wall.size(); ++i) summary.runs[i].wall_time = wall[i];
+    }
+  }
+}
+
+void ReadEvents(hid_t f, const std::string& path, ResultsSummary& summary) {
+  const Table events = ReadCompoundTable(f, "events", path);
+  const ColumnsOf c(events, path);
+  for (std::size_t e = 0; e < events.rows; ++e) {
+    summary.events.push_back({static_cast<std::uint64_t>(c.Numbers("run")[e]), c.Numbers("time")[e],
+                              c.Texts("kind")[e], static_cast<int>(c.Numbers("index")[e]),
+                              c.Numbers("value")[e]});
+  }
+}
+
+// Swept parameters and metrics, with the per-item table the metrics name
+// (move_metrics, leg_metrics, ...).
+void ReadParametersAndMetrics(hid_t f, const std::string& path, ResultsSummary& summary) {
+  summary.parameters = ReadCompoundTable(f, "parameters", path);
+  summary.metrics = ReadCompoundTable(f, "metrics", path);
+  std::string item_table;
+  if (H5Lexists(f, "metrics", H5P_DEFAULT) > 0) {
+    const H5Handle metrics(H5Dopen2(f, "metrics", H5P_DEFAULT), H5Dclose);
+    item_table = StringAttribute(metrics.get(), "item_table");
+  }
+  if (!item_table.empty()) summary.item_metrics = ReadCompoundTable(f, item_table.c_str(), path);
+}
+
+// The signals with their units, and the samples per run.
+void ReadSignals(hid_t f, const std::string& path, ResultsSummary& summary) {
+  const H5Handle time(H5Dopen2(f, "time", H5P_DEFAULT), H5Dclose);
+  if (time.valid()) summary.samples_per_run = Length(time.get());
+  const H5Handle group(H5Gopen2(f, "signals", H5P_DEFAULT), H5Gclose);
+  for (const std::string& name : SignalNames(f, path)) {
+    const H5Handle dataset(H5Dopen2(group.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
+    summary.signals.push_back({name, StringAttribute(dataset.get(), "unit"),
+                               StringAttribute(dataset.get(), "description")});
+  }
+}
+
+}  // namespace
+
 ResultsSummary ReadResultsSummary(const std::string& path) {
   OpenResults results = OpenResultsFile(path);
   const hid_t f = results.file.get();
@@ -91,73 +175,10 @@ ResultsSummary ReadResultsSummary(const std::string& path) {
   summary.resolved_text = id.resolved_text;
   summary.total_runs = id.total_runs;
   summary.shard = id.shard;
-
-  // The run table and wall times.
-  const Table runs = ReadCompoundTable(f, "runs", path);
-  const auto numbers = [&](const Table& table, const char* name) -> const std::vector<double>& {
-    const TableColumn* column = table.Find(name);
-    if (column == nullptr || !column->numeric) {
-      throw IoError(path + ": /" + table.name + " has no column '" + name + "'");
-    }
-    return column->numbers;
-  };
-  const auto texts = [&](const Table& table, const char* name) -> const std::vector<std::string>& {
-    const TableColumn* column = table.Find(name);
-    if (column == nullptr || column->numeric) {
-      throw IoError(path + ": /" + table.name + " has no text column '" + name + "'");
-    }
-    return column->texts;
-  };
-  for (std::size_t r = 0; r < runs.rows; ++r) {
-    summary.runs.push_back(
-        {static_cast<std::uint64_t>(numbers(runs, "index")[r]), texts(runs, "id")[r],
-         texts(runs, "status")[r], texts(runs, "message")[r],
-         static_cast<std::uint64_t>(numbers(runs, "samples")[r]), numbers(runs, "end_time")[r],
-         static_cast<std::uint64_t>(numbers(runs, "steps")[r]),
-         static_cast<std::uint64_t>(numbers(runs, "rhs_evaluations")[r]), 0.0});
-  }
-  {
-    const H5Handle dataset(H5Dopen2(f, "timing/wall_time", H5P_DEFAULT), H5Dclose);
-    if (dataset.valid() && Length(dataset.get()) == summary.runs.size() && !summary.runs.empty()) {
-      std::vector<double> wall(summary.runs.size());
-      if (H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, wall.data()) >=
-          0) {
-        for (std::size_t i = 0; i < wall.size(); ++i) summary.runs[i].wall_time = wall[i];
-      }
-    }
-  }
-
-  // Events.
-  const Table events = ReadCompoundTable(f, "events", path);
-  for (std::size_t e = 0; e < events.rows; ++e) {
-    summary.events.push_back({static_cast<std::uint64_t>(numbers(events, "run")[e]),
-                              numbers(events, "time")[e], texts(events, "kind")[e],
-                              static_cast<int>(numbers(events, "index")[e]),
-                              numbers(events, "value")[e]});
-  }
-
-  // Swept parameters and metrics.
-  summary.parameters = ReadCompoundTable(f, "parameters", path);
-  summary.metrics = ReadCompoundTable(f, "metrics", path);
-  // The per-item table the metrics name (move_metrics, leg_metrics, ...).
-  std::string item_table;
-  if (H5Lexists(f, "metrics", H5P_DEFAULT) > 0) {
-    const H5Handle metrics(H5Dopen2(f, "metrics", H5P_DEFAULT), H5Dclose);
-    item_table = StringAttribute(metrics.get(), "item_table");
-  }
-  if (!item_table.empty()) summary.item_metrics = ReadCompoundTable(f, item_table.c_str(), path);
-
-  // Signals with their units.
-  {
-    const H5Handle time(H5Dopen2(f, "time", H5P_DEFAULT), H5Dclose);
-    if (time.valid()) summary.samples_per_run = Length(time.get());
-    const H5Handle group(H5Gopen2(f, "signals", H5P_DEFAULT), H5Gclose);
-    for (const std::string& name : SignalNames(f, path)) {
-      const H5Handle dataset(H5Dopen2(group.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
-      summary.signals.push_back({name, StringAttribute(dataset.get(), "unit"),
-                                 StringAttribute(dataset.get(), "description")});
-    }
-  }
+  ReadRuns(f, path, summary);
+  ReadEvents(f, path, summary);
+  ReadParametersAndMetrics(f, path, summary);
+  ReadSignals(f, path, summary);
   return summary;
 }
 

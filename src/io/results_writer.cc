@@ -320,7 +320,12 @@ void ResultsWriter::CreateTables(const ResultsHeader& header) {
   wall_time_ = AppendableTable(timing.get(), "wall_time",
                                H5Handle(H5Tcopy(H5T_NATIVE_DOUBLE), H5Tclose), 256, final_path_);
   WriteStringAttribute(wall_time_.dataset(), "unit", "s");
+  CreateParameterAndMetricTables(header);
+}
 
+void ResultsWriter::CreateParameterAndMetricTables(const ResultsHeader& header) {
+  const hid_t file = file_.get();
+  const hid_t text = string_type_.get();
   // Swept parameters: one field per swept key, numbers or text, 8 bytes each.
   if (!header.swept_keys.empty()) {
     H5Handle type(H5Tcreate(H5T_COMPOUND, 8 * header.swept_keys.size()), H5Tclose);
@@ -452,6 +457,12 @@ void ResultsWriter::WriteRun(const RunRecord& record) {
                    record.seed};
   runs_.Append(&row, 1);
   wall_time_.Append(&result.wall_time, 1);
+  WriteParameters(record);
+  WriteEventsAndMetrics(record);
+  WriteSignals(record, file_row);
+}
+
+void ResultsWriter::WriteParameters(const RunRecord& record) {
   if (!swept_keys_.empty()) {
     std::vector<unsigned char> buffer(8 * swept_keys_.size());
     for (std::size_t i = 0; i < swept_keys_.size(); ++i) {
@@ -468,8 +479,10 @@ void ResultsWriter::WriteRun(const RunRecord& record) {
     }
     parameters_.Append(buffer.data(), 1);
   }
+}
 
-  // Events and metrics.
+void ResultsWriter::WriteEventsAndMetrics(const RunRecord& record) {
+  const sim::RunResult& result = record.result;
   std::vector<EventRow> events;
   events.reserve(result.events.size());
   for (const sim::Event& event : result.events) {
@@ -496,9 +509,12 @@ void ResultsWriter::WriteRun(const RunRecord& record) {
     }
     item_metrics_.Append(item_rows.data(), result.metrics.items.size());
   }
+}
 
-  // Row `index` of every signal dataset: encoded chunks as they are, or the
-  // first `samples` columns through HDF5's own filters.
+void ResultsWriter::WriteSignals(const RunRecord& record, hsize_t file_row) {
+  const sim::RunResult& result = record.result;
+  // Row `file_row` of every signal dataset: encoded chunks as they are, or
+  // the first `samples` columns through HDF5's own filters.
   if (!record.encoded.empty()) {
     AQUASIM_DEMAND(record.encoded.size() == signals_.size());
     for (std::size_t c = 0; c < signals_.size(); ++c) {

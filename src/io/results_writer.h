@@ -132,6 +132,12 @@ class ResultsWriter {
   void WriteStringAttribute(hid_t object, const char* key, const std::string& value);
   void WriteStringDataset(hid_t parent, const char* key, const std::string& value);
   void CreateTables(const ResultsHeader& header);
+  void CreateParameterAndMetricTables(const ResultsHeader& header);
+  // The parts of WriteRun: the swept values' row, the events and metrics
+  // rows, the signals' row `file_row`.
+  void WriteParameters(const RunRecord& record);
+  void WriteEventsAndMetrics(const RunRecord& record);
+  void WriteSignals(const RunRecord& record, hsize_t file_row);
   void CreateSignals(const ResultsHeader& header);
   AppendableTable& TableOf(ResultsTable table);
 

@@ -39,15 +39,96 @@ const char* StatusName(RunStatus status) {
   return "unknown";
 }
 
+namespace {
+
+// A stop asked from outside (a signal) makes tick k > 0 the run's last;
+// publishes the ticks done every 256 ticks.
+bool StoppedFromOutside(RunMonitor* monitor, long long k, double horizon, RunResult& result) {
+  if (monitor == nullptr) return false;
+  if ((k & 255) == 0) monitor->ticks_done.store(k, std::memory_order_relaxed);
+  if (!monitor->stop.load(std::memory_order_relaxed) || k == 0) return false;
+  result.status = RunStatus::kIncomplete;
+  result.stopped = true;
+  char buffer[96];
+  std::snprintf(buffer, sizeof(buffer), "stopped by a signal at t = %g s of %g s", result.end_time,
+                horizon);
+  result.message = buffer;
+  return true;
+}
+
+// The stop conditions after the tick k at time t, in order: failure,
+// completion, stop time.
+bool EndsAtTick(const HybridModel& model, const TickReport& report,
+                const SimulationSettings& settings, long long k, double t, RunResult& result) {
+  if (report.failure) {
+    result.status = RunStatus::kFailed;
+    result.message = *report.failure;
+    return true;
+  }
+  if (report.complete && settings.stop_at_completion) return true;
+  if (k != settings.ticks) return false;
+  if (model.HasCompletion() && !report.complete) {
+    result.status = RunStatus::kIncomplete;
+    char buffer[64];
+    std::snprintf(buffer, sizeof(buffer), "stopped at t = %g s with ", t);
+    result.message = buffer + model.Progress();
+  }
+  return true;
+}
+
+// Whether the state at `next` (reached from the good state at t) is fit to
+// go on: finite and within the model's energy bound; else the run fails.
+bool StateIsSound(const HybridModel& model, const Eigen::VectorXd& x, double t, double next,
+                  const std::optional<double>& energy_bound, RunResult& result) {
+  if (!x.allFinite()) {
+    result.status = RunStatus::kFailed;
+    result.end_time = next;
+    result.message = NonFiniteMessage(model, x, t, next);
+    return false;
+  }
+  if (!energy_bound) return true;
+  const double energy = model.Energy(x);
+  if (energy <= *energy_bound) return true;
+  result.status = RunStatus::kFailed;
+  result.end_time = next;
+  char buffer[256];
+  std::snprintf(buffer, sizeof(buffer),
+                "diverged: energy %.4g J at t = %.6g s is above the physical bound %.4g J "
+                "(last good state at t = %.6g s; a smaller step or tighter tolerances?)",
+                energy, next, *energy_bound, t);
+  result.message = buffer;
+  return false;
+}
+
+// Integrates from the tick at t to the next; false when the run failed.
+bool AdvanceToNextTick(HybridModel& model, integrators::Integrator& integrator, double t,
+                       double next, bool rhs_changed, const std::optional<double>& energy_bound,
+                       Eigen::VectorXd& x, RunResult& result) {
+  try {
+    integrator.Advance(model, t, next, x, result.stats, rhs_changed);
+  } catch (const integrators::IntegrationFailure& e) {
+    result.status = RunStatus::kFailed;
+    result.message = e.what();
+    return false;
+  }
+  model.Project(x);
+  return StateIsSound(model, x, t, next, energy_bound, result);
+}
+
+// The recorded columns: one per channel asked for, on the sample grid.
+void StartColumns(const SimulationSettings& settings, std::size_t channels, RunResult& result) {
+  result.columns.resize(channels);
+  const long long expected_samples = settings.ticks / settings.sample_every + 1;
+  for (auto& column : result.columns) column.reserve(static_cast<std::size_t>(expected_samples));
+}
+
+}  // namespace
+
 RunResult Simulate(HybridModel& model, integrators::Integrator& integrator,
                    const SimulationSettings& settings, const std::vector<int>& channels) {
   const auto started = std::chrono::steady_clock::now();
   RunResult result;
-  result.columns.resize(channels.size());
-  const long long expected_samples = settings.ticks / settings.sample_every + 1;
-  for (auto& column : result.columns) {
-    column.reserve(static_cast<std::size_t>(expected_samples));
-  }
+  StartColumns(settings, channels.size(), result);
   std::vector<double> outputs(model.Channels().size());
   const double period = model.ControlPeriod();
   Eigen::VectorXd x = model.InitialState();
@@ -57,20 +138,9 @@ RunResult Simulate(HybridModel& model, integrators::Integrator& integrator,
   long long until_sample = 0;  // ticks to the next sample (no division per tick)
   RunMonitor* const monitor = settings.monitor;
   if (monitor != nullptr) monitor->ticks_total.store(settings.ticks, std::memory_order_relaxed);
+  const double horizon = static_cast<double>(settings.ticks) * period;
   for (long long k = 0;; ++k) {
-    // A stop asked from outside (a signal): this tick is the run's last.
-    if (monitor != nullptr) {
-      if ((k & 255) == 0) monitor->ticks_done.store(k, std::memory_order_relaxed);
-      if (monitor->stop.load(std::memory_order_relaxed) && k > 0) {
-        result.status = RunStatus::kIncomplete;
-        result.stopped = true;
-        char buffer[96];
-        std::snprintf(buffer, sizeof(buffer), "stopped by a signal at t = %g s of %g s",
-                      result.end_time, static_cast<double>(settings.ticks) * period);
-        result.message = buffer;
-        break;
-      }
-    }
+    if (StoppedFromOutside(monitor, k, horizon, result)) break;
     // Times from the tick index, never accumulated.
     const double t = static_cast<double>(k) * period;
     result.end_time = t;
@@ -88,54 +158,14 @@ RunResult Simulate(HybridModel& model, integrators::Integrator& integrator,
       }
       ++result.samples;
     }
-
-    // Stop conditions, in order: failure, completion, stop time.
-    if (report.failure) {
-      result.status = RunStatus::kFailed;
-      result.message = *report.failure;
-      break;
-    }
-    if (report.complete && settings.stop_at_completion) break;
-    if (k == settings.ticks) {
-      if (model.HasCompletion() && !report.complete) {
-        result.status = RunStatus::kIncomplete;
-        char buffer[64];
-        std::snprintf(buffer, sizeof(buffer), "stopped at t = %g s with ", t);
-        result.message = buffer + model.Progress();
-      }
-      break;
-    }
+    if (EndsAtTick(model, report, settings, k, t, result)) break;
 
     // Integrate to the next tick (its time from its index too, so that
     // consecutive intervals meet exactly).
     const double next = static_cast<double>(k + 1) * period;
-    try {
-      integrator.Advance(model, t, next, x, result.stats, report.rhs_changed);
-    } catch (const integrators::IntegrationFailure& e) {
-      result.status = RunStatus::kFailed;
-      result.message = e.what();
+    if (!AdvanceToNextTick(model, integrator, t, next, report.rhs_changed, energy_bound, x,
+                           result)) {
       break;
-    }
-    model.Project(x);
-    if (!x.allFinite()) {
-      result.status = RunStatus::kFailed;
-      result.end_time = next;
-      result.message = NonFiniteMessage(model, x, t, next);
-      break;
-    }
-    if (energy_bound) {
-      const double energy = model.Energy(x);
-      if (energy > *energy_bound) {
-        result.status = RunStatus::kFailed;
-        result.end_time = next;
-        char buffer[256];
-        std::snprintf(buffer, sizeof(buffer),
-                      "diverged: energy %.4g J at t = %.6g s is above the physical bound %.4g J "
-                      "(last good state at t = %.6g s; a smaller step or tighter tolerances?)",
-                      energy, next, *energy_bound, t);
-        result.message = buffer;
-        break;
-      }
     }
   }
   if (monitor != nullptr) monitor->ticks_total.store(0, std::memory_order_relaxed);
