@@ -40,6 +40,13 @@ def leftovers(directory, name):
                   if entry != name and name in entry)
 
 
+def batch_files(partial):
+    """The committed checkpoint batches in an OUTPUT.partial/ directory, in
+    run order (temporaries start with a dot)."""
+    return sorted(name for name in os.listdir(partial)
+                  if name.startswith("runs-") and name.endswith(".h5"))
+
+
 def corrupt_a_signal_chunk(source, target, signal="motor_speed", row=5):
     """A copy of `source` with one byte flipped inside a stored signal chunk
     (what a bad disk or a botched copy does); returns `target`."""
@@ -295,17 +302,33 @@ class CrashSafety(unittest.TestCase):
                                  "--checkpoint-every", "40", *extra],
                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
-    def interrupted_run(self, name, fraction):
+    def wait_for_batches(self, process, out, count):
+        """Waits until the run `process` has committed `count` checkpoint
+        batches (of its 20) into OUTPUT.partial/. A condition, not a time:
+        a sleep of a fraction of a measured run's length misses the run
+        when the machine's load changes between the measurement and the
+        test (the run is then already complete)."""
+        partial = out + ".partial"
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline:
+            self.assertIsNone(process.poll(), "the run ended before it was interrupted")
+            if os.path.isdir(partial) and len(batch_files(partial)) >= count:
+                return
+            time.sleep(0.002)
+        self.fail(f"no {count} checkpoint batches in {partial} within 120 s")
+
+    def interrupted_run(self, name, batches):
         """A checkpointed run into a fresh directory `name`, stopped by
-        SIGTERM after `fraction` of the uninterrupted run's length; returns
-        its output path."""
+        SIGTERM once it has committed `batches` batches; returns its output
+        path."""
         directory = os.path.join(self.directory, name)
         os.makedirs(directory)
         out = os.path.join(directory, "out.h5")
         process = self.start(out)
-        time.sleep(fraction * self.duration)
+        self.wait_for_batches(process, out, batches)
         process.send_signal(signal.SIGTERM)
         process.communicate(timeout=120)
+        self.assertEqual(process.returncode, 143)
         return out
 
     def resume(self, out):
@@ -349,7 +372,7 @@ class CrashSafety(unittest.TestCase):
                 os.makedirs(directory)
                 out = os.path.join(directory, "out.h5")
                 process = self.start(out)
-                time.sleep(0.4 * self.duration)
+                self.wait_for_batches(process, out, 2)
                 process.send_signal(number)
                 _, stderr = process.communicate(timeout=120)
                 self.assertEqual(process.returncode, code, stderr)
@@ -364,9 +387,9 @@ class CrashSafety(unittest.TestCase):
                 self.resume(out)
 
     def test_resume_reruns_the_runs_of_a_damaged_checkpoint(self):
-        out = self.interrupted_run("damaged", 0.5)
+        out = self.interrupted_run("damaged", 2)
         partial = out + ".partial"
-        batches = sorted(name for name in os.listdir(partial) if name.startswith("runs-"))
+        batches = batch_files(partial)
         self.assertGreaterEqual(len(batches), 2)
         # One batch truncated (a disk that lost its tail), one corrupted.
         first = os.path.join(partial, batches[0])
@@ -387,10 +410,9 @@ class CrashSafety(unittest.TestCase):
     def test_resume_reruns_a_checkpoint_with_a_flipped_string(self):
         # Strings live outside HDF5's chunk checksums; the content checksum
         # finds a flipped run id, and the batch is run again.
-        out = self.interrupted_run("flipped", 0.5)
+        out = self.interrupted_run("flipped", 1)
         partial = out + ".partial"
-        batch = os.path.join(partial, sorted(n for n in os.listdir(partial)
-                                             if n.startswith("runs-"))[0])
+        batch = os.path.join(partial, batch_files(partial)[0])
         with h5py.File(batch, "r") as f:
             run_id = f["runs"]["id"][0]
         with open(batch, "rb") as f:
@@ -406,7 +428,7 @@ class CrashSafety(unittest.TestCase):
         self.assertEqual(datasets(out), self.reference)
 
     def test_files_a_user_put_into_the_checkpoints_survive_the_run(self):
-        out = self.interrupted_run("notes", 0.4)
+        out = self.interrupted_run("notes", 1)
         notes = os.path.join(out + ".partial", "notes.txt")
         with open(notes, "w") as f:
             f.write("mine\n")
@@ -418,7 +440,7 @@ class CrashSafety(unittest.TestCase):
         self.assertEqual(datasets(out), self.reference)
 
     def test_resume_refuses_checkpoints_of_another_experiment(self):
-        out = self.interrupted_run("changed", 0.4)
+        out = self.interrupted_run("changed", 1)
         run = aquasim("run", *KILL, "-o", out, "--resume",
                       "--set", "model.driver.current_gain=0.4")
         self.assertEqual(run.returncode, 2)

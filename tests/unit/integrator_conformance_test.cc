@@ -74,6 +74,7 @@ struct EulerFine {
   static constexpr double kTolerance = 2e-3;  // first order, h = 1e-5 s over 1 s
   static constexpr bool kLocatesRoots = false;
   static constexpr bool kContinuous = false;
+  static constexpr double kStep = 0.01 / 1000;  // [s]
 };
 struct CvodeBdf {
   static std::unique_ptr<Integrator> Make() {
@@ -156,14 +157,26 @@ TYPED_TEST(IntegratorConformance, HarmonicOscillator) {
 }
 
 TYPED_TEST(IntegratorConformance, FreeFallContactIsLocated) {
-  if (!TypeParam::kLocatesRoots) GTEST_SKIP() << "fixed-step: guards are the model's own rules";
   FallingBall ball;
   ball.continuous = TypeParam::kContinuous;
   IntegratorStats stats;
   Eigen::VectorXd x0(2);
   x0 << 0.5, 0.0;
   const Eigen::VectorXd x = Integrate<TypeParam>(ball, x0, stats);
-  EXPECT_NEAR(ball.contact_time, std::sqrt(2 * 0.5 / 9.8), 1e-9);
+  const double exact = std::sqrt(2 * 0.5 / 9.8);
+  if constexpr (!TypeParam::kLocatesRoots) {
+    // A fixed step sees the crossing at the end of the step that crossed.
+    // Explicit Euler's height x_n = x0 − g h² n(n−1)/2 reaches 0 at about
+    // exact + h/2, so the guard acts at a step end in [exact, exact + 2h]
+    // (h = 1e-5 s); the action lands the ball exactly.
+    constexpr double h = TypeParam::kStep;
+    EXPECT_GE(ball.contact_time, exact);
+    EXPECT_LE(ball.contact_time, exact + 2 * h);
+    EXPECT_EQ(x[0], 0.0);
+    EXPECT_EQ(x[1], 0.0);
+    return;
+  }
+  EXPECT_NEAR(ball.contact_time, exact, 1e-9);
   EXPECT_EQ(stats.root_events, 1u);
   EXPECT_NEAR(x[0], 0.0, 1e-9);
   // Through ticks the solver restarts only at the contact (held: at every
