@@ -84,7 +84,7 @@ void RunCountingSolverWork(benchmark::State& state, const config::ExperimentConf
       benchmark::Counter(static_cast<double>(rhs), benchmark::Counter::kAvgIterations);
 }
 
-// The Figure 6.5b run in the continuous controller form (MODEL.md §1.2)
+// The Figure 6.5b run in the continuous controller form (docs/model.md, "Continuous controller")
 // with CVODE BDF at rtol 1e-6 (atol 1e-9), as `aquasim run` does it, every
 // signal every 10 ms; the control period is 10 ms (metrics and samples only:
 // the controller is analog); range(0) = 0: BDF, 1: Adams, 2: Adams with

@@ -21,7 +21,16 @@ import subprocess
 import sys
 import tempfile
 
-import h5py
+try:
+    import h5py
+except ImportError:
+    # A python3 without h5py (a pyenv or venv one): run again under the one
+    # scripts/find-python.sh picks ($AQUASIM_PYTHON, then Debian's).
+    finder = os.path.join(os.path.dirname(os.path.abspath(__file__)), "find-python.sh")
+    found = subprocess.run([finder], stdout=subprocess.PIPE, text=True).stdout.strip()
+    if not found or os.path.realpath(found) == os.path.realpath(sys.executable):
+        sys.exit("compare_builds.py: no Python with h5py (see scripts/find-python.sh)")
+    os.execv(found, [found] + sys.argv)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 IGNORED_ROOT = {"created_utc", "command_line", "program_version", "git_revision",

@@ -1,5 +1,5 @@
 # Integrator study on the Figure 6.5b run in the continuous (analog)
-# controller form of MODEL.md 1.2 (current loop solved exactly, orders
+# controller form of docs/model.md (current loop solved exactly, orders
 # entered as a ramp, completion located as an event): the right-hand side no
 # longer jumps every control period, so Euler's step is free of the
 # controller and CVODE steps through whole moves. The control period (100 ms)

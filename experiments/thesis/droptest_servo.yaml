@@ -1,5 +1,5 @@
-# The thesis's unfinished next step (Chapter VII.B, Appendix B, MODEL.md
-# section 3): the C++ droptest (level, from the touching height, 20 s) with
+# The thesis's unfinished next step (Chapter VII.B, Appendix B; docs/model.md,
+# "Servos"): the C++ droptest (level, from the touching height, 20 s) with
 # the thesis's joint actuators in all 18 joints instead of springs and
 # dampers, holding the stance with the default gains (150, 5, 0.5).
 # Inertialess actuators; legs' forces and the drivers updated every 0.1 ms

@@ -1,5 +1,5 @@
 // The hybrid-system contract every model implements for the simulator
-// (DESIGN.md, "Models"): continuous state and dynamics (ContinuousSystem),
+// (docs/design-notes.md, "Models as parts"): continuous state and dynamics (ContinuousSystem),
 // a sampled controller ticked once per control period that may change the
 // mode, emit events, complete or fail the run, and named output channels
 // with units.

@@ -507,7 +507,7 @@ TEST(HexapodContinuousForces, AgreesWithTheHeldListingSchemeAtASmallUpdateStep) 
 
 }  // namespace continuous
 
-// The servo-driven hexapod (MODEL.md section 3, issue 8).
+// The servo-driven hexapod (docs/model.md "Servos", issue 8).
 namespace servo {
 
 HexapodParams ServoParams(double drop, double dt = 1e-4) {

@@ -1,4 +1,4 @@
-# The servo-driven hexapod (MODEL.md section 3): the thesis's joint actuator
+# The servo-driven hexapod (docs/model.md, "Servos"): the thesis's joint actuator
 # in all 18 joints, inertialess, holding the stance. The legs' forces are
 # updated every 0.1 ms (the listing's held-force scheme): the drives'
 # back-EMF and velocity feedback damp the joints very stiffly (about

@@ -1,5 +1,5 @@
 // Parameters of the Aquarobot hexapod with spring-damper joints (Chapter V,
-// Appendix D; MODEL.md §2) or servo joints (servo_params.h, MODEL.md §3),
+// Appendix D; docs/model.md "Hexapod") or servo joints (servo_params.h),
 // in SI. Immutable once validated.
 //
 // Body: a solid homogeneous cylinder, 500 kg, radius 0.30 m, height 0.50 m:

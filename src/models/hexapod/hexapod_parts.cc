@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <variant>
 
 #include "models/hexapod/ground_registry.h"
 #include "models/hexapod/hold_stance.h"
@@ -18,12 +19,12 @@ Eigen::Vector3d DefaultAngles(const HexapodParams& params) {
   return Eigen::Vector3d(l.theta1_deg, l.theta2_deg, l.theta3_deg) * units::kRadPerDeg;
 }
 
+// The drive of the experiment's `joints` alternative: each drive's header
+// declares MakeJointDrive for its parameters.
 std::unique_ptr<JointDrive> MakeDrive(const HexapodParams& params) {
-  if (const auto* servo = std::get_if<ServoJoints>(&params.joints)) {
-    return std::make_unique<ServoDrive>(*servo, params.update_period);
-  }
-  return std::make_unique<SpringDamperDrive>(std::get<SpringDamperJoints>(params.joints),
-                                             DefaultAngles(params));
+  const DriveSetting setting{DefaultAngles(params), params.update_period};
+  return std::visit([&](const auto& joints) { return MakeJointDrive(joints, setting); },
+                    params.joints);
 }
 
 std::unique_ptr<Commander> MakeCommander(const HexapodParams& params) {

@@ -19,6 +19,12 @@
 
 namespace aquasim::hexapod {
 
+// What a drive may need of the rest of the robot when it is built.
+struct DriveSetting {
+  Eigen::Vector3d default_angles;  // the legs' stance angles [rad]
+  double update_period;            // the model's update period [s]
+};
+
 class JointDrive {
  public:
   virtual ~JointDrive() = default;

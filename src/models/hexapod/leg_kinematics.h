@@ -1,4 +1,4 @@
-// Kinematics of one massless Aquarobot leg in the body frame (MODEL.md §2,
+// Kinematics of one massless Aquarobot leg in the body frame (docs/model.md "Legs",
 // Appendix D `aqua_leg.c`): forward kinematics (eq 5.15, with its misprint
 // corrected: the last term is cos θ23), the listing's inverse kinematics
 // (eqs 5.1-5.11) and Jacobian (eq 5.21 is misprinted; the listing is right).

@@ -1,4 +1,4 @@
-// Attitude conventions of the hexapod (MODEL.md §2): R = Rz(yaw)·Ry(pitch)·Rx(roll)
+// Attitude conventions of the hexapod (docs/model.md "Body"): R = Rz(yaw)·Ry(pitch)·Rx(roll)
 // maps body to world; the C++ listing's `homogeneous_transform` has a sign
 // slip in one element, the Lisp's `rotation-and-translation` is the true
 // product used here.

@@ -1,4 +1,4 @@
-// One joint of the servo-driven hexapod (MODEL.md §3, Appendix B built from
+// One joint of the servo-driven hexapod (docs/model.md "Servos", Appendix B built from
 // the physics): the thesis's joint actuator, inertialess, sampled once per
 // update. At a tick, from the ordered and actual joint angle θ_o, θ and the
 // joint rate θ̇:

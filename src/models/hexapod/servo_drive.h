@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 
 #include "models/hexapod/hexapod_params.h"
 #include "models/hexapod/joint_drive.h"
@@ -37,5 +38,12 @@ class ServoDrive final : public JointDrive {
   long long updates_per_sample_;
   std::array<ServoActuator, 3> types_;  // shoulder, knee1, knee2
 };
+
+// The drive of `joints.type: servo` (found by hexapod_parts.cc for that
+// alternative of JointModel).
+inline std::unique_ptr<JointDrive> MakeJointDrive(const ServoJoints& joints,
+                                                  const DriveSetting& setting) {
+  return std::make_unique<ServoDrive>(joints, setting.update_period);
+}
 
 }  // namespace aquasim::hexapod

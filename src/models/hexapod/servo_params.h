@@ -1,4 +1,4 @@
-// Parameters of the servo-driven hexapod's joints (MODEL.md §3, thesis
+// Parameters of the servo-driven hexapod's joints (docs/model.md "Servos", thesis
 // Chapter III and Appendix B's untested listing, built from the physics):
 // each of the 18 joints is the thesis's DC-servo joint actuator — pulse
 // counter (100 pulses per motor revolution, overflow at ±6144), D/A (10 V at
@@ -162,7 +162,7 @@ struct ServoTrajectory {
 struct ServoJoints {
   static constexpr const char* kType = "servo";
   static constexpr const char* kDoc =
-      "the thesis's DC-servo joint actuator in every joint (Appendix B, MODEL.md section 3): "
+      "the thesis's DC-servo joint actuator in every joint (Appendix B; docs/model.md, Servos): "
       "pulse counter, D/A and F/V converters, driver, motor with brush drop and friction, "
       "harmonic and bevel gears; inertialess, sampled at the update period";
   // Limits: the shoulders within +-60 deg (the legs are 60 deg apart), the

@@ -4,6 +4,8 @@
 // its own.
 #pragma once
 
+#include <memory>
+
 #include "models/hexapod/hexapod_params.h"
 #include "models/hexapod/joint_drive.h"
 
@@ -31,5 +33,12 @@ class SpringDamperDrive final : public JointDrive {
   SpringDamperJoints joints_;
   Eigen::Vector3d default_angles_;
 };
+
+// The drive of `joints.type: spring_damper` (found by hexapod_parts.cc for
+// that alternative of JointModel).
+inline std::unique_ptr<JointDrive> MakeJointDrive(const SpringDamperJoints& joints,
+                                                  const DriveSetting& setting) {
+  return std::make_unique<SpringDamperDrive>(joints, setting.default_angles);
+}
 
 }  // namespace aquasim::hexapod

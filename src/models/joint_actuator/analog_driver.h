@@ -1,4 +1,5 @@
-// The motor driver as an analog amplifier (MODEL.md §1.2, continuous form):
+// The motor driver as an analog amplifier (docs/model.md, "Continuous
+// controller"):
 // the current-feedback loop of eq 3.4 closed instantaneously,
 //   V_s = clip(u + G_i·I_a(V_s), ±V_max),  u = G_e·count − G_v·k_fv·ω_m,
 //   I_a(V_s) = (V_a(V_s) − K_b·ω_m)/R_a,  V_a from the brush drop (eq 4.27),

@@ -2,7 +2,7 @@
 // `omega-dot` in motor.class.cl):
 //   moving (ω ≠ 0):  loss = Fv·ω + Fc·sgn(ω)
 //   at rest:         loss = τ if |τ| ≤ Fc (stays at rest), else Fc·sgn(τ)
-// and the fixed-step stick rule of MODEL.md §1: a step that would reverse
+// and the fixed-step stick rule (docs/model.md, "Sampled controller"): a step that would reverse
 // the sign of ω while |τ| ≤ Fc ends at ω = 0 instead of chattering through it.
 #pragma once
 

@@ -20,7 +20,7 @@ void JointActuatorParams::Validate() const {
                                std::to_string(slope) + " > 1)");
   }
   // The analog current loop V = clip(u + G_i·I_a(V)) has one solution only
-  // if its slope G_i/R_a stays below 1 (MODEL.md §1.2).
+  // if its slope G_i/R_a stays below 1 (docs/model.md, "Continuous controller").
   if (controller == ControllerForm::kContinuous &&
       driver.current_gain >= motor.armature_resistance) {
     throw InvalidParameter("driver.current_gain",

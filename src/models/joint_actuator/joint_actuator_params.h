@@ -1,5 +1,5 @@
 // Parameters of the thesis joint actuator (Chapter IV, Appendix A
-// `joint.instance.cl`; MODEL.md §1). Immutable once validated; shared
+// `joint.instance.cl`; docs/model.md "Joint actuator"). Immutable once validated; shared
 // read-only by every run of a sweep.
 //
 // Defaults are the bench instance used for Figures 6.1–6.5:
@@ -10,7 +10,7 @@
 //   load    J_L 5 kg·m², Fc_L 0.1 N·m, Fv_L 0.02 N·m·s/rad
 //   driver  G_e 150 V/rad, G_v 5, G_i 0.5 V/A, clip ±75 V,
 //           F/V converter 0.003 V per motor RPM (= 0.0286479 V·s/rad)
-//   control period T_c 1 ms (MODEL.md §1.2: the thesis took dt from the
+//   control period T_c 1 ms (the thesis took dt from the
 //           wall clock; a fixed period makes runs reproducible)
 // K_t ≠ K_b is the thesis's choice (physically, in SI, K_t = K_b); both are
 // kept as parameters, so with the defaults electrical power K_b·ω·I_a and
@@ -24,7 +24,7 @@
 namespace aquasim::joint_actuator {
 
 // How the load's viscous friction is reflected to the motor shaft
-// (MODEL.md §1, "Discrepancy"): physics says Fv_L/n²; the Lisp listing's
+// (docs/model.md, "Mechanics"): physics says Fv_L/n²; the Lisp listing's
 // `motor-load-viscous-friction-constant` uses Fv_L/n.
 enum class ViscousReflection { kPhysical, kListing };
 
@@ -166,7 +166,7 @@ struct DriverParams {
   }
 };
 
-// The controller forms of MODEL.md §1.2: the thesis's sampled driver, or an
+// The controller forms of docs/model.md "Joint actuator": the thesis's sampled driver, or an
 // analog one (current loop solved exactly, orders entered as a ramp).
 enum class ControllerForm { kSampled, kContinuous };
 

@@ -1,5 +1,5 @@
 // Runs a joint command at each control tick, exactly in the order of the
-// listing's `move-joint` / `run-joint` loops (MODEL.md §1.1):
+// listing's `move-joint` / `run-joint` loops (docs/model.md, "Commands"):
 // - move: |Δ| is entered into the pulse counter order_step per update (the
 //   last piece, the remainder, together with the first completion test);
 //   the move is complete when |count| < completion_error and

@@ -1,4 +1,4 @@
-// Commands that drive the joint actuator (MODEL.md §1.1; `joint.instance.cl`
+// Commands that drive the joint actuator (docs/model.md "Commands"; `joint.instance.cl`
 // move-joint, move-joint-list, move-joint-mult, run-joint; Figure 6.1's
 // open-loop voltage). Plain parameter structs; JointCommandSequencer runs them.
 #pragma once

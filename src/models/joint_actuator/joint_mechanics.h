@@ -1,5 +1,5 @@
-// What both controller forms of the thesis joint actuator share (MODEL.md
-// §1; docs/model.md "Joint actuator"): the parameters, the load reflected to
+// What both controller forms of the thesis joint actuator share (docs/model.md,
+// "Joint actuator"): the parameters, the load reflected to
 // the motor (eqs 4.22-4.24), the friction with its modes, the state (θ_m,
 // ω_m at the motor shaft; θ_L = θ_m/n), the direction-of-motion rule, the
 // energy guard and the named output signals.

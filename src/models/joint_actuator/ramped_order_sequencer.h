@@ -1,4 +1,5 @@
-// Commands for the continuous (analog) controller form (MODEL.md §1.2):
+// Commands for the continuous (analog) controller form (docs/model.md,
+// "Continuous controller"):
 // orders reach the pulse counter as a ramp in time instead of pieces per
 // control update, and completion is an event located in time.
 // - move: the order ramps from the previous target to the new one at the
