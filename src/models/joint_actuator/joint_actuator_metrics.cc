@@ -5,6 +5,7 @@
 #include <limits>
 #include <string_view>
 
+#include "common/errors.h"
 #include "common/units.h"
 #include "sim/signal_layout.h"
 
@@ -64,17 +65,22 @@ JointActuatorMetrics::JointActuatorMetrics(const std::vector<sim::Channel>& chan
                                            std::vector<double> moves, bool open_loop,
                                            double voltage_limit, double settling_band,
                                            double control_period)
-    : joint_position_(sim::RequireSignal(channels, "joint_position", "the move metrics")),
-      motor_speed_(sim::RequireSignal(channels, "motor_speed", "the move metrics")),
-      error_(sim::RequireSignal(channels, "position_error", "the move metrics")),
-      source_(sim::RequireSignal(channels, "source_voltage", "the move metrics")),
-      demand_(sim::RequireSignal(channels, "driver_demand", "the move metrics")),
-      current_(sim::RequireSignal(channels, "armature_current", "the move metrics")),
-      move_sizes_(std::move(moves)),
+    : move_sizes_(std::move(moves)),
       open_loop_(open_loop),
       voltage_limit_(voltage_limit),
       settling_band_(settling_band),
       period_(control_period) {
+  // The indices are the joint mechanics' own (resolved by name when this
+  // is compiled); the outputs given must be laid out that way.
+  const auto require = [&](const char* name, int at) {
+    AQUASIM_DEMAND(sim::RequireSignal(channels, name, "the move metrics") == at);
+  };
+  require("joint_position", kJointPosition);
+  require("motor_speed", kMotorSpeed);
+  require("position_error", kError);
+  require("source_voltage", kSource);
+  require("driver_demand", kDemand);
+  require("armature_current", kCurrent);
   if (!move_sizes_.empty()) StartMove(0, 0.0);
 }
 
@@ -92,21 +98,21 @@ void JointActuatorMetrics::OnTick(double t, const double* y, const sim::Event* e
   last_time_ = t;
   ++ticks_;
   // Driver and error.
-  if (!open_loop_ && std::abs(y[demand_]) > voltage_limit_) ++clipped_ticks_;
-  peak_voltage_ = std::max(peak_voltage_, std::abs(y[source_]));
-  peak_current_ = std::max(peak_current_, std::abs(y[current_]));
-  error_squares_ += y[error_] * y[error_];
+  if (!open_loop_ && std::abs(y[kDemand]) > voltage_limit_) ++clipped_ticks_;
+  peak_voltage_ = std::max(peak_voltage_, std::abs(y[kSource]));
+  peak_current_ = std::max(peak_current_, std::abs(y[kCurrent]));
+  error_squares_ += y[kError] * y[kError];
 
   // The move in progress.
   if (!moves_.empty()) {
     Move& move = moves_.back();
-    const double travel = (y[joint_position_] - move.target) * Sign(move.size);
+    const double travel = (y[kJointPosition] - move.target) * Sign(move.size);
     move.overshoot = std::max(move.overshoot, travel);
     const bool outside =
-        std::abs(y[joint_position_] - move.target) > settling_band_ * std::abs(move.size);
+        std::abs(y[kJointPosition] - move.target) > settling_band_ * std::abs(move.size);
     if (outside) move.last_outside = t;
     move.outside_at_end = outside;
-    const int sign = Sign(move.target - y[joint_position_]);
+    const int sign = Sign(move.target - y[kJointPosition]);
     if (sign != 0) {
       if (move.last_sign != 0 && sign != move.last_sign) ++move.sign_changes;
       move.last_sign = sign;
@@ -126,8 +132,8 @@ void JointActuatorMetrics::OnTick(double t, const double* y, const sim::Event* e
 
   // Open loop: the speed history for the rise times.
   if (open_loop_) {
-    final_speed_ = y[motor_speed_];
-    if ((ticks_ - 1) % stride_ == 0) speed_history_.push_back(std::abs(y[motor_speed_]));
+    final_speed_ = y[kMotorSpeed];
+    if ((ticks_ - 1) % stride_ == 0) speed_history_.push_back(std::abs(y[kMotorSpeed]));
     if (speed_history_.size() >= kMaxHistory) {
       for (std::size_t k = 0; 2 * k < speed_history_.size(); ++k) {
         speed_history_[k] = speed_history_[2 * k];

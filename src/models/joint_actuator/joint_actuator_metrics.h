@@ -9,6 +9,7 @@
 
 #include <vector>
 
+#include "models/joint_actuator/joint_mechanics.h"
 #include "sim/metrics.h"
 
 namespace aquasim::joint_actuator {
@@ -42,7 +43,13 @@ class JointActuatorMetrics final : public sim::MetricsObserver {
   void StartMove(std::size_t index, double t);
 
   // Where the signals it reads are in the outputs.
-  int joint_position_, motor_speed_, error_, source_, demand_, current_;
+  // Where the signals the metrics read are in the outputs (by name).
+  static constexpr int kJointPosition = detail::kAt<"joint_position">;
+  static constexpr int kMotorSpeed = detail::kAt<"motor_speed">;
+  static constexpr int kError = detail::kAt<"position_error">;
+  static constexpr int kSource = detail::kAt<"source_voltage">;
+  static constexpr int kDemand = detail::kAt<"driver_demand">;
+  static constexpr int kCurrent = detail::kAt<"armature_current">;
   std::vector<double> move_sizes_;
   bool open_loop_;
   double voltage_limit_;
