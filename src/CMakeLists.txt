@@ -33,6 +33,7 @@ add_library(aquasim_core STATIC
   models/hexapod/hexapod.cc
   models/hexapod/hexapod_metrics.cc
   models/hexapod/hexapod_params.cc
+  models/hexapod/servo_params.cc
   models/hexapod/hexapod_parts.cc
   models/hexapod/hexapod_signals.cc
   models/hexapod/joint_trajectories.cc

@@ -3,7 +3,6 @@
 // `model.type` of an experiment to the model code.
 #include "config/experiment_config.h"
 #include "models/hexapod/hexapod.h"
-#include "models/hexapod/hexapod_metrics.h"
 #include "models/joint_actuator/joint_actuator.h"
 #include "models/joint_actuator/joint_actuator_metrics.h"
 
@@ -24,7 +23,7 @@ const std::vector<sim::Channel>& HexapodModel::Channels() const {
   return hexapod::Hexapod::ChannelsFor(*this);
 }
 const sim::MetricsLayout& HexapodModel::Metrics() const {
-  return hexapod::HexapodMetrics::Layout(std::holds_alternative<hexapod::ServoJoints>(joints));
+  return hexapod::Hexapod::MetricsFor(*this);
 }
 std::unique_ptr<sim::HybridModel> HexapodModel::Build(const ExperimentConfig& experiment) const {
   return std::make_unique<hexapod::Hexapod>(*this, experiment.metrics.height_tolerance);

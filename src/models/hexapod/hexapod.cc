@@ -32,7 +32,11 @@ Hexapod::Hexapod(HexapodParts parts, double height_tolerance)
 }
 
 const std::vector<sim::Channel>& Hexapod::ChannelsFor(const HexapodParams& params) {
-  return SignalsFor(*HexapodParts(params).drive).layout.channels();
+  return SignalsFor(*MakeJointDrive(params)).layout.channels();
+}
+
+const sim::MetricsLayout& Hexapod::MetricsFor(const HexapodParams& params) {
+  return HexapodMetrics::Layout(*MakeJointDrive(params));
 }
 
 Eigen::VectorXd Hexapod::InitialState() const {
@@ -81,8 +85,8 @@ std::optional<double> Hexapod::EnergyBound(const Eigen::VectorXd& initial) const
 }
 
 std::unique_ptr<sim::MetricsObserver> Hexapod::MakeMetricsObserver() const {
-  return std::make_unique<HexapodMetrics>(Channels(), parts_.params, -TouchingBodyZ(),
-                                          height_tolerance_);
+  return std::make_unique<HexapodMetrics>(Channels(), parts_.params, *parts_.drive,
+                                          -TouchingBodyZ(), height_tolerance_);
 }
 
 }  // namespace aquasim::hexapod

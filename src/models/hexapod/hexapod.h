@@ -33,6 +33,7 @@ class Hexapod final : public sim::HybridModel {
 
   // The signals of a hexapod with the joints of `params`.
   static const std::vector<sim::Channel>& ChannelsFor(const HexapodParams& params);
+  static const sim::MetricsLayout& MetricsFor(const HexapodParams& params);
 
   int StateSize() const override { return RigidBody::kStateSize; }
   Eigen::VectorXd InitialState() const override;

@@ -3,8 +3,11 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <string>
 
+#include "models/hexapod/hexapod_signals.h"
 #include "models/hexapod/hexapod_state.h"
 #include "sim/signal_layout.h"
 
@@ -13,81 +16,68 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// "legN_<what>J" for leg n (0-based) and joint j (0-based).
-std::string LegSignal(int n, const char* what, int j = -1) {
-  std::string name = "leg" + std::to_string(n + 1) + "_" + what;
-  if (j >= 0) name += std::to_string(j + 1);
-  return name;
-}
-
-std::vector<std::string> RequiredSignals(bool servo) {
+// The signals the drop-test metrics read themselves.
+std::vector<std::string> RequiredSignals() {
   std::vector<std::string> names{"height", "roll", "pitch", "u", "v", "w", "p", "q", "r"};
   for (int n = 0; n < kLegs; ++n) {
-    names.push_back(LegSignal(n, "contact"));
-    names.push_back(LegSignal(n, "force_z"));
-    for (int j = 0; j < 3; ++j) names.push_back(LegSignal(n, "theta", j));
-    if (!servo) continue;
-    for (const char* what : {"ordered", "voltage", "current"}) {
-      for (int j = 0; j < 3; ++j) names.push_back(LegSignal(n, what, j));
-    }
+    names.push_back(LegSignalName(n, "contact"));
+    names.push_back(LegSignalName(n, "force_z"));
   }
   return names;
 }
 
+// The drop test's own columns and signals.
+sim::MetricsLayout DropTestLayout() {
+  return {{
+              {"first_touchdown_time", "s", "time of the first touchdown"},
+              {"peak_vertical_force", "N", "largest total upward ground force"},
+              {"lowest_height", "m", "lowest height of the body centre"},
+              {"final_height", "m", "height of the body centre at the end"},
+              {"sag", "m", "drop-free stance height minus the final height"},
+              {"settling_time", "s",
+               "time after which the height stays within the tolerance of its final value"},
+              {"final_roll", "rad", "roll at the end"},
+              {"final_pitch", "rad", "pitch at the end"},
+              {"roll_decay_ratio", "1",
+               "largest |roll| in the last quarter over the largest after first touchdown"},
+              {"contact_changes", "1", "touchdowns plus releases"},
+              {"energy_dissipated", "J",
+               "initial minus final total energy (kinetic, potential, springs)"},
+          },
+          "leg_metrics",
+          "leg",
+          {
+              {"peak_vertical_force", "N", "largest upward ground force through this leg"},
+              {"touchdowns", "1", "number of touchdowns"},
+              {"final_contact", "1", "1 if the foot is on the ground at the end"},
+          },
+          RequiredSignals()};
+}
+
 }  // namespace
 
-const sim::MetricsLayout& HexapodMetrics::Layout(bool servo) {
-  static const sim::MetricsLayout springs{
-      {
-          {"first_touchdown_time", "s", "time of the first touchdown"},
-          {"peak_vertical_force", "N", "largest total upward ground force"},
-          {"lowest_height", "m", "lowest height of the body centre"},
-          {"final_height", "m", "height of the body centre at the end"},
-          {"sag", "m", "drop-free stance height minus the final height"},
-          {"settling_time", "s",
-           "time after which the height stays within the tolerance of its final value"},
-          {"final_roll", "rad", "roll at the end"},
-          {"final_pitch", "rad", "pitch at the end"},
-          {"roll_decay_ratio", "1",
-           "largest |roll| in the last quarter over the largest after first touchdown"},
-          {"contact_changes", "1", "touchdowns plus releases"},
-          {"energy_dissipated", "J",
-           "initial minus final total energy (kinetic, potential, springs)"},
-      },
-      "leg_metrics",
-      "leg",
-      {
-          {"peak_vertical_force", "N", "largest upward ground force through this leg"},
-          {"touchdowns", "1", "number of touchdowns"},
-          {"final_contact", "1", "1 if the foot is on the ground at the end"},
-      },
-      RequiredSignals(false)};
-  static const sim::MetricsLayout servos = [] {
-    sim::MetricsLayout layout = springs;
-    layout.run.push_back({"peak_current", "A", "largest |I_a| of the 18 joint motors"});
-    layout.run.push_back({"peak_source_voltage", "V", "largest |V_s| of the 18 drivers"});
-    layout.run.push_back(
-        {"clipped_fraction", "1", "fraction of driver updates with the driver at its clip"});
-    layout.run.push_back({"counter_overflows", "1", "pulse counter overflow events"});
-    layout.run.push_back(
-        {"tracking_rms", "rad", "RMS of ordered - actual joint angle over joints and updates"});
-    layout.run.push_back({"tracking_max", "rad", "largest |ordered - actual joint angle|"});
-    layout.signals = RequiredSignals(true);
-    return layout;
-  }();
-  return servo ? servos : springs;
+const sim::MetricsLayout& HexapodMetrics::Layout(const JointDrive& drive) {
+  static std::mutex mutex;
+  static std::map<std::string, std::unique_ptr<sim::MetricsLayout>> layouts;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto& layout = layouts[drive.Kind()];
+  if (!layout) {
+    layout = std::make_unique<sim::MetricsLayout>(DropTestLayout());
+    drive.DeclareMetrics(*layout);
+  }
+  return *layout;
 }
 
 HexapodMetrics::HexapodMetrics(const std::vector<sim::Channel>& channels,
-                               const HexapodParams& params, double stance_height,
-                               double height_tolerance)
+                               const HexapodParams& params, const JointDrive& drive,
+                               double stance_height, double height_tolerance)
     : params_(params),
       stance_height_(stance_height),
       tolerance_(height_tolerance),
       leg_peak_(kLegs, 0.0),
       leg_touchdowns_(kLegs, 0),
       leg_contact_(kLegs, 0.0),
-      servo_(std::holds_alternative<ServoJoints>(params_.joints)) {
+      drive_(drive.MakeMetrics(channels)) {
   const auto find = [&](const std::string& name) {
     return sim::RequireSignal(channels, name, "the drop-test metrics");
   };
@@ -102,18 +92,9 @@ HexapodMetrics::HexapodMetrics(const std::vector<sim::Channel>& channels,
   }
   for (int n = 0; n < kLegs; ++n) {
     const auto leg = static_cast<std::size_t>(n);
-    contact_[leg] = find(LegSignal(n, "contact"));
-    force_z_[leg] = find(LegSignal(n, "force_z"));
-    for (int j = 0; j < 3; ++j) {
-      const auto k = static_cast<std::size_t>(j);
-      theta_[leg][k] = find(LegSignal(n, "theta", j));
-      if (!servo_) continue;
-      ordered_[leg][k] = find(LegSignal(n, "ordered", j));
-      voltage_[leg][k] = find(LegSignal(n, "voltage", j));
-      current_[leg][k] = find(LegSignal(n, "current", j));
-    }
+    contact_[leg] = find(LegSignalName(n, "contact"));
+    force_z_[leg] = find(LegSignalName(n, "force_z"));
   }
-  if (servo_) voltage_limit_ = std::get<ServoJoints>(params_.joints).voltage_limit;
 }
 
 double HexapodMetrics::Energy(const double* y) const {
@@ -121,36 +102,10 @@ double HexapodMetrics::Energy(const double* y) const {
   const double ixx = params_.Ixx(), izz = params_.Izz();
   const double u = y[velocity_[0]], v = y[velocity_[1]], w = y[velocity_[2]];
   const double p = y[rates_[0]], q = y[rates_[1]], r = y[rates_[2]];
-  double energy = 0.5 * m * (u * u + v * v + w * w) +
-                  0.5 * (ixx * p * p + ixx * q * q + izz * r * r) +
-                  m * params_.gravity * y[height_];
-  const auto* springs = std::get_if<SpringDamperJoints>(&params_.joints);
-  if (springs == nullptr) return energy;  // servos store no energy
-  const double defaults[3] = {params_.legs.theta1_deg * units::kRadPerDeg,
-                              params_.legs.theta2_deg * units::kRadPerDeg,
-                              params_.legs.theta3_deg * units::kRadPerDeg};
-  for (std::size_t n = 0; n < kLegs; ++n) {
-    if (y[contact_[n]] < 0.5) continue;
-    for (std::size_t j = 0; j < 3; ++j) {
-      const double d = y[theta_[n][j]] - defaults[j];
-      energy += 0.5 * springs->stiffness * d * d;
-    }
-  }
-  return energy;
-}
-
-void HexapodMetrics::OnServoTick(const double* y) {
-  for (std::size_t n = 0; n < kLegs; ++n) {
-    for (std::size_t j = 0; j < 3; ++j) {
-      const double error = y[ordered_[n][j]] - y[theta_[n][j]];
-      tracking_max_ = std::max(tracking_max_, std::abs(error));
-      tracking_squares_ += error * error;
-      peak_voltage_ = std::max(peak_voltage_, std::abs(y[voltage_[n][j]]));
-      peak_current_ = std::max(peak_current_, std::abs(y[current_[n][j]]));
-      ++driver_updates_;
-      if (std::abs(y[voltage_[n][j]]) >= voltage_limit_) ++clipped_updates_;
-    }
-  }
+  const double energy = 0.5 * m * (u * u + v * v + w * w) +
+                        0.5 * (ixx * p * p + ixx * q * q + izz * r * r) +
+                        m * params_.gravity * y[height_];
+  return drive_->AddStoredEnergy(energy, y);
 }
 
 void HexapodMetrics::OnTick(double t, const double* y, const sim::Event* events,
@@ -165,14 +120,11 @@ void HexapodMetrics::OnTick(double t, const double* y, const sim::Event* events,
       case sim::EventKind::kRelease:
         ++contact_changes_;
         break;
-      case sim::EventKind::kCounterOverflow:
-        ++overflows_;
-        break;
       default:
         break;
     }
   }
-  if (servo_) OnServoTick(y);
+  drive_->OnTick(y, events, event_count);
   double total = 0.0;
   for (std::size_t n = 0; n < kLegs; ++n) {
     const double up = -y[force_z_[n]];  // world z is down
@@ -225,13 +177,7 @@ sim::RunMetrics HexapodMetrics::Finish() {
       static_cast<double>(contact_changes_),
       initial_energy_ - last_energy_,
   };
-  if (servo_) {
-    const double updates = static_cast<double>(std::max<long long>(driver_updates_, 1));
-    metrics.run.insert(
-        metrics.run.end(),
-        {peak_current_, peak_voltage_, static_cast<double>(clipped_updates_) / updates,
-         static_cast<double>(overflows_), std::sqrt(tracking_squares_ / updates), tracking_max_});
-  }
+  drive_->AppendRunMetrics(metrics.run);
   for (int n = 0; n < kLegs; ++n) {
     metrics.items.push_back({leg_peak_[static_cast<std::size_t>(n)],
                              static_cast<double>(leg_touchdowns_[static_cast<std::size_t>(n)]),

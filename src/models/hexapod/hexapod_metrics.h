@@ -4,15 +4,18 @@
 // final value), final roll and pitch, roll decay (largest |roll| in the last
 // quarter of the run over the largest after the first touchdown), contact
 // changes and energy dissipated; per leg: peak vertical force, touchdowns.
-// With servo joints also: peak |I_a| and |V_s| over the 18 drivers, the
-// fraction of driver updates at the clip, counter overflows, and the RMS and
-// largest tracking error (ordered − actual joint angle) over all joints.
+// The joint drive adds its own (drive_metrics.h: the springs' stored energy
+// in the energy balance; the servos' currents, voltages, clip, overflows and
+// tracking as further run metrics).
 #pragma once
 
 #include <array>
+#include <memory>
 #include <vector>
 
+#include "models/hexapod/drive_metrics.h"
 #include "models/hexapod/hexapod_params.h"
+#include "models/hexapod/joint_drive.h"
 #include "sim/hybrid_model.h"
 #include "sim/metrics.h"
 
@@ -21,23 +24,22 @@ namespace aquasim::hexapod {
 class HexapodMetrics final : public sim::MetricsObserver {
  public:
   // The signals it reads are found by name in `channels`; `stance_height`
-  // is the height of the drop-free stance.
+  // is the height of the drop-free stance; `drive` adds its part.
   HexapodMetrics(const std::vector<sim::Channel>& channels, const HexapodParams& params,
-                 double stance_height, double height_tolerance);
-  static const sim::MetricsLayout& Layout(bool servo = false);
+                 const JointDrive& drive, double stance_height, double height_tolerance);
+  // The columns and signals with `drive` (cached by the drive's kind).
+  static const sim::MetricsLayout& Layout(const JointDrive& drive);
   void OnTick(double t, const double* outputs, const sim::Event* events,
               std::size_t event_count) override;
   sim::RunMetrics Finish() override;
 
  private:
   double Energy(const double* y) const;
-  void OnServoTick(const double* y);
 
   // Where its signals are in the outputs.
   int height_, roll_, pitch_;
   std::array<int, 3> velocity_{}, rates_{};
   std::array<int, 6> contact_{}, force_z_{};
-  std::array<std::array<int, 3>, 6> theta_{}, ordered_{}, voltage_{}, current_{};
 
   HexapodParams params_;
   double stance_height_;
@@ -54,12 +56,7 @@ class HexapodMetrics final : public sim::MetricsObserver {
   std::vector<double> leg_peak_;
   std::vector<int> leg_touchdowns_;
   std::vector<double> leg_contact_;
-  // Servo joints.
-  bool servo_;
-  double voltage_limit_ = 0.0;
-  double peak_current_ = 0.0, peak_voltage_ = 0.0, tracking_max_ = 0.0, tracking_squares_ = 0.0;
-  long long driver_updates_ = 0, clipped_updates_ = 0;
-  int overflows_ = 0;
+  std::unique_ptr<DriveMetrics> drive_;
 };
 
 }  // namespace aquasim::hexapod

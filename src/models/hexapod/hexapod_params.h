@@ -108,6 +108,7 @@ struct SpringDamperJoints {
               {.doc = "include the omega x r term in the foot velocity (false: the ablation "
                       "that reproduces Chapter VII.A's limit cycle)"});
   }
+  void Validate(double) const {}  // no cross-field checks
 };
 
 using JointModel = std::variant<SpringDamperJoints, ServoJoints>;

@@ -19,14 +19,6 @@ Eigen::Vector3d DefaultAngles(const HexapodParams& params) {
   return Eigen::Vector3d(l.theta1_deg, l.theta2_deg, l.theta3_deg) * units::kRadPerDeg;
 }
 
-// The drive of the experiment's `joints` alternative: each drive's header
-// declares MakeJointDrive for its parameters.
-std::unique_ptr<JointDrive> MakeDrive(const HexapodParams& params) {
-  const DriveSetting setting{DefaultAngles(params), params.update_period};
-  return std::visit([&](const auto& joints) { return MakeJointDrive(joints, setting); },
-                    params.joints);
-}
-
 std::unique_ptr<Commander> MakeCommander(const HexapodParams& params) {
   if (const auto* servo = std::get_if<ServoJoints>(&params.joints)) {
     return std::make_unique<JointTrajectories>(servo->trajectory, DefaultAngles(params));
@@ -36,8 +28,14 @@ std::unique_ptr<Commander> MakeCommander(const HexapodParams& params) {
 
 }  // namespace
 
+std::unique_ptr<JointDrive> MakeJointDrive(const HexapodParams& params) {
+  const DriveSetting setting{DefaultAngles(params), params.update_period};
+  return std::visit([&](const auto& joints) { return MakeJointDrive(joints, setting); },
+                    params.joints);
+}
+
 HexapodParts::HexapodParts(const HexapodParams& params)
-    : HexapodParts(params, MakeDrive(params), MakeGround("flat"), MakeCommander(params)) {}
+    : HexapodParts(params, MakeJointDrive(params), MakeGround("flat"), MakeCommander(params)) {}
 
 HexapodParts::HexapodParts(const HexapodParams& p, std::unique_ptr<JointDrive> d,
                            std::unique_ptr<Ground> g, std::unique_ptr<Commander> c)

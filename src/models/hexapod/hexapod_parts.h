@@ -21,6 +21,10 @@
 
 namespace aquasim::hexapod {
 
+// The drive of the experiment's `joints` alternative: each drive's header
+// declares MakeJointDrive for its own parameters, found by std::visit.
+std::unique_ptr<JointDrive> MakeJointDrive(const HexapodParams& params);
+
 struct HexapodParts {
   // The parts the experiment's parameters select: the joint drive its
   // joints, the commander its trajectory (servo joints) or the stance,

@@ -67,6 +67,11 @@ constexpr std::array<int, 3> LegTriple(std::string_view a, std::string_view b, s
           sim::SignalIndex(kLegSignals, c)};
 }
 
+// "legN_<name>" for leg `leg` (0-5), e.g. LegSignalName(0, "theta1").
+inline std::string LegSignalName(int leg, std::string_view name) {
+  return "leg" + std::to_string(leg + 1) + "_" + std::string(name);
+}
+
 struct HexapodSignals {
   sim::SignalLayout layout;
   std::vector<int> drive;  // the drive's, in its order

@@ -9,12 +9,15 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "models/hexapod/commander.h"
+#include "models/hexapod/drive_metrics.h"
 #include "models/hexapod/hexapod_state.h"
 #include "models/hexapod/pinned_leg.h"
+#include "sim/metrics.h"
 #include "sim/signal_layout.h"
 
 namespace aquasim::hexapod {
@@ -51,6 +54,13 @@ class JointDrive {
   // The joint torques [N·m] of pinned leg `leg` at its angles and rates.
   virtual Eigen::Vector3d Torques(int leg, const PinnedLeg& pinned,
                                   const DriveState& drive) const = 0;
+  // Its run-metric columns and the signals they read, appended to the
+  // drop test's (the same for every drive of the kind), and its part of a
+  // run's metrics, reading its signals in `channels` by name.
+  virtual void DeclareMetrics(sim::MetricsLayout&) const {}
+  virtual std::unique_ptr<DriveMetrics> MakeMetrics(const std::vector<sim::Channel>&) const {
+    return std::make_unique<DriveMetrics>();
+  }
   // Energy stored in the pinned legs' joints [J] (springs), added to
   // `energy` leg by leg.
   virtual double AddStoredEnergy(double energy, const std::array<LegState, kLegs>&) const {

@@ -1,10 +1,66 @@
 // The servo joints of the hexapod (see servo_drive.h).
 #include "models/hexapod/servo_drive.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+
+#include "models/hexapod/hexapod_signals.h"
 
 namespace aquasim::hexapod {
+namespace {
+
+// The servos' part of the drop-test metrics (see ServoDrive::DeclareMetrics).
+class ServoDriverMetrics final : public DriveMetrics {
+ public:
+  ServoDriverMetrics(const std::vector<sim::Channel>& channels, double voltage_limit)
+      : voltage_limit_(voltage_limit) {
+    for (int n = 0; n < kLegs; ++n) {
+      for (int j = 0; j < 3; ++j) {
+        const auto k = static_cast<std::size_t>(3 * n + j);
+        const std::string joint = std::to_string(j + 1);
+        const auto find = [&](const char* what) {
+          return sim::RequireSignal(channels, LegSignalName(n, what + joint), "servo metrics");
+        };
+        theta_[k] = find("theta");
+        ordered_[k] = find("ordered");
+        voltage_[k] = find("voltage");
+        current_[k] = find("current");
+      }
+    }
+  }
+  void OnTick(const double* y, const sim::Event* events, std::size_t event_count) override {
+    for (std::size_t e = 0; e < event_count; ++e) {
+      if (events[e].kind == sim::EventKind::kCounterOverflow) ++overflows_;
+    }
+    for (std::size_t k = 0; k < 3 * kLegs; ++k) {
+      const double error = y[ordered_[k]] - y[theta_[k]];
+      tracking_max_ = std::max(tracking_max_, std::abs(error));
+      tracking_squares_ += error * error;
+      peak_voltage_ = std::max(peak_voltage_, std::abs(y[voltage_[k]]));
+      peak_current_ = std::max(peak_current_, std::abs(y[current_[k]]));
+      ++driver_updates_;
+      if (std::abs(y[voltage_[k]]) >= voltage_limit_) ++clipped_updates_;
+    }
+  }
+  void AppendRunMetrics(std::vector<double>& run) const override {
+    const double updates = static_cast<double>(std::max<long long>(driver_updates_, 1));
+    run.insert(
+        run.end(),
+        {peak_current_, peak_voltage_, static_cast<double>(clipped_updates_) / updates,
+         static_cast<double>(overflows_), std::sqrt(tracking_squares_ / updates), tracking_max_});
+  }
+
+ private:
+  double voltage_limit_;
+  std::array<int, 3 * kLegs> theta_{}, ordered_{}, voltage_{}, current_{};
+  double peak_current_ = 0.0, peak_voltage_ = 0.0, tracking_max_ = 0.0, tracking_squares_ = 0.0;
+  long long driver_updates_ = 0, clipped_updates_ = 0;
+  int overflows_ = 0;
+};
+
+}  // namespace
 
 ServoDrive::ServoDrive(const ServoJoints& joints, double update_period)
     : joints_(joints),
@@ -97,6 +153,28 @@ Eigen::Vector3d ServoDrive::Torques(int leg, const PinnedLeg& pinned,
         drive.servos[static_cast<std::size_t>(3 * leg + j)], pinned.rates[j]);
   }
   return torque;
+}
+
+void ServoDrive::DeclareMetrics(sim::MetricsLayout& layout) const {
+  layout.run.push_back({"peak_current", "A", "largest |I_a| of the 18 joint motors"});
+  layout.run.push_back({"peak_source_voltage", "V", "largest |V_s| of the 18 drivers"});
+  layout.run.push_back(
+      {"clipped_fraction", "1", "fraction of driver updates with the driver at its clip"});
+  layout.run.push_back({"counter_overflows", "1", "pulse counter overflow events"});
+  layout.run.push_back(
+      {"tracking_rms", "rad", "RMS of ordered - actual joint angle over joints and updates"});
+  layout.run.push_back({"tracking_max", "rad", "largest |ordered - actual joint angle|"});
+  for (int n = 0; n < kLegs; ++n) {
+    for (const char* what : {"theta", "ordered", "voltage", "current"}) {
+      for (int j = 1; j <= 3; ++j)
+        layout.signals.push_back(LegSignalName(n, what + std::to_string(j)));
+    }
+  }
+}
+
+std::unique_ptr<DriveMetrics> ServoDrive::MakeMetrics(
+    const std::vector<sim::Channel>& channels) const {
+  return std::make_unique<ServoDriverMetrics>(channels, joints_.voltage_limit);
 }
 
 }  // namespace aquasim::hexapod

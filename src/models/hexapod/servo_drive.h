@@ -31,6 +31,12 @@ class ServoDrive final : public JointDrive {
   void UpdatePinned(int leg, double t, const Commander& commander, const PinnedLeg& pinned,
                     DriveState& drive, std::vector<sim::Event>& events) const override;
   Eigen::Vector3d Torques(int leg, const PinnedLeg& pinned, const DriveState& drive) const override;
+  // Metrics: peak |I_a| and |V_s| over the 18 drivers, the fraction of
+  // driver updates at the clip, counter overflows, and the RMS and largest
+  // tracking error (ordered − actual joint angle) over all joints.
+  void DeclareMetrics(sim::MetricsLayout& layout) const override;
+  std::unique_ptr<DriveMetrics> MakeMetrics(
+      const std::vector<sim::Channel>& channels) const override;
 
  private:
   ServoJoints joints_;

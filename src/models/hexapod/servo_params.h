@@ -234,6 +234,10 @@ struct ServoJoints {
   const ServoJointParams& Joint(int j) const {
     return j == 0 ? shoulder : (j == 1 ? knee1 : knee2);
   }
+  // The cross-field checks: the drivers' period a whole multiple of the
+  // model's update period, the trajectory's keyframes well formed and
+  // within each joint type's limits. Throws InvalidParameter.
+  void Validate(double update_period) const;
 };
 
 }  // namespace aquasim::hexapod

@@ -1,15 +1,53 @@
 // Spring-damper joints (Chapter V.D; docs/model.md "Hexapod, joint
 // drives"): τ = −K(θ − θ0) − D·θ̇ about the default angles θ0, storing
 // ½·K·|θ − θ0|² while the foot is pinned. No controllers, no signals of
-// its own.
+// its own; its part of the metrics is the energy the springs store.
 #pragma once
 
+#include <array>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "models/hexapod/hexapod_params.h"
+#include "models/hexapod/hexapod_signals.h"
 #include "models/hexapod/joint_drive.h"
 
 namespace aquasim::hexapod {
+
+// The springs' part of the drop-test metrics: the energy they store while
+// the feet are pinned, from the joint angles in the outputs.
+class SpringEnergy final : public DriveMetrics {
+ public:
+  SpringEnergy(const std::vector<sim::Channel>& channels, double stiffness,
+               const Eigen::Vector3d& default_angles)
+      : stiffness_(stiffness), default_angles_(default_angles) {
+    for (int n = 0; n < kLegs; ++n) {
+      const auto leg = static_cast<std::size_t>(n);
+      contact_[leg] = sim::RequireSignal(channels, LegSignalName(n, "contact"), "spring metrics");
+      for (std::size_t j = 0; j < 3; ++j) {
+        theta_[leg][j] = sim::RequireSignal(
+            channels, LegSignalName(n, "theta" + std::to_string(j + 1)), "spring metrics");
+      }
+    }
+  }
+  double AddStoredEnergy(double energy, const double* y) const override {
+    for (std::size_t n = 0; n < kLegs; ++n) {
+      if (y[contact_[n]] < 0.5) continue;
+      for (std::size_t j = 0; j < 3; ++j) {
+        const double d = y[theta_[n][j]] - default_angles_[static_cast<Eigen::Index>(j)];
+        energy += 0.5 * stiffness_ * d * d;
+      }
+    }
+    return energy;
+  }
+
+ private:
+  double stiffness_;
+  Eigen::Vector3d default_angles_;
+  std::array<int, kLegs> contact_{};
+  std::array<std::array<int, 3>, kLegs> theta_{};
+};
 
 class SpringDamperDrive final : public JointDrive {
  public:
@@ -27,6 +65,16 @@ class SpringDamperDrive final : public JointDrive {
         energy += 0.5 * joints_.stiffness * (leg.theta - default_angles_).squaredNorm();
     }
     return energy;
+  }
+  void DeclareMetrics(sim::MetricsLayout& layout) const override {
+    for (int n = 0; n < kLegs; ++n) {
+      for (const char* theta : {"theta1", "theta2", "theta3"})
+        layout.signals.push_back(LegSignalName(n, theta));
+    }
+  }
+  std::unique_ptr<DriveMetrics> MakeMetrics(
+      const std::vector<sim::Channel>& channels) const override {
+    return std::make_unique<SpringEnergy>(channels, joints_.stiffness, default_angles_);
   }
 
  private:
