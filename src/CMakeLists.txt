@@ -29,11 +29,17 @@ add_library(aquasim_core STATIC
   io/results_writer.cc
   models/hexapod/continuous_leg_forces.cc
   models/hexapod/ground_registry.cc
+  models/hexapod/gait_check.cc
+  models/hexapod/gait_commander.cc
+  models/hexapod/gait_metrics.cc
+  models/hexapod/gait_plan.cc
   models/hexapod/held_leg_forces.cc
+  models/hexapod/implicit_damping.cc
   models/hexapod/hexapod.cc
   models/hexapod/hexapod_metrics.cc
   models/hexapod/hexapod_params.cc
   models/hexapod/servo_params.cc
+  models/hexapod/support_polygon.cc
   models/hexapod/hexapod_parts.cc
   models/hexapod/hexapod_signals.cc
   models/hexapod/joint_trajectories.cc

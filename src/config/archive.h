@@ -141,6 +141,24 @@ class Archive {
     }
   }
 
+  // A section, or a variant, that may be absent, held as std::optional:
+  // read when the file has it, written only when it is set, described
+  // always (so that adding one leaves every existing experiment's resolved
+  // text, and so its run ids, as they were).
+  template <class T>
+  void OptionalSection(std::string_view name, std::optional<T>& section, const FieldDoc& doc) {
+    if (!VisitsOptional(name, section.has_value())) return;
+    if (!section) section.emplace();
+    Section(name, *section, doc);
+  }
+  template <class... Ts>
+  void OptionalVariant(std::string_view name, std::optional<std::variant<Ts...>>& value,
+                       const FieldDoc& doc) {
+    if (!VisitsOptional(name, value.has_value())) return;
+    if (!value) value.emplace();
+    Variant(name, *value, doc);
+  }
+
   // An enum stored as one of the given keywords.
   template <class E>
   void Choice(std::string_view name, E& value,
@@ -194,6 +212,12 @@ class Archive {
   // The same for a section that may be absent: skipped when it is.
   virtual bool BeginOptionalSection(std::string_view name, const FieldDoc& doc) {
     return BeginSection(name, doc);
+  }
+  // Whether an optional value (set or not: `present`) is visited: the
+  // readers visit what the file has, the writers what is set, the
+  // describing archives always.
+  virtual bool VisitsOptional(std::string_view, bool present) {
+    return present || DescribesGrammars();
   }
   // The schema and key-reference writers describe grammars (Grammar<T>).
   virtual bool DescribesGrammars() const { return false; }

@@ -362,6 +362,12 @@ bool YamlReader::BeginOptionalSection(std::string_view name, const FieldDoc& doc
   return true;
 }
 
+bool YamlReader::VisitsOptional(std::string_view name, bool present) {
+  // In the file: read it (into what the struct holds, for a patch).
+  if (Lookup(name, false).IsDefined()) return true;
+  return patch_ && present;
+}
+
 void YamlReader::EndSection() { FinishContext(); }
 
 bool YamlReader::BeginVariant(std::string_view name, const FieldDoc& doc,

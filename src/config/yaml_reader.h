@@ -58,6 +58,7 @@ class YamlReader final : public Archive {
  protected:
   bool BeginSection(std::string_view name, const FieldDoc& doc) override;
   bool BeginOptionalSection(std::string_view name, const FieldDoc& doc) override;
+  bool VisitsOptional(std::string_view name, bool present) override;
   void EndSection() override;
   bool BeginVariant(std::string_view name, const FieldDoc& doc,
                     const std::vector<std::string>& types, std::string& selected) override;

@@ -17,6 +17,10 @@ const char* EventKindName(EventKind kind) {
       return "release";
     case EventKind::kCounterOverflow:
       return "counter_overflow";
+    case EventKind::kLiftOff:
+      return "lift_off";
+    case EventKind::kTouchdownOffPlan:
+      return "touchdown_off_plan";
   }
   return "unknown";
 }
@@ -27,6 +31,8 @@ int Event::FileIndex() const {
       return move;
     case EventKind::kTouchdown:
     case EventKind::kRelease:
+    case EventKind::kLiftOff:
+    case EventKind::kTouchdownOffPlan:
       return leg;
     case EventKind::kCounterOverflow:
       return 10 * leg + joint;

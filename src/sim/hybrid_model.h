@@ -28,12 +28,16 @@ struct Channel {
 
 // What happened, for a discrete event of a run.
 enum class EventKind {
-  kMoveComplete,     // move: its number (0-based); value: its duration [s]
-  kCommandComplete,  // value: the time [s]
-  kSpeedReached,     // value: the joint speed [rad/s]
-  kTouchdown,        // leg 1-6; value: world x of the pin [m]
-  kRelease,          // leg 1-6; value: the vertical force that released it [N]
-  kCounterOverflow,  // leg 1-6, joint 1-3; value: the count [pulses]
+  kMoveComplete,      // move: its number (0-based); value: its duration [s]
+  kCommandComplete,   // value: the time [s]
+  kSpeedReached,      // value: the joint speed [rad/s]
+  kTouchdown,         // leg 1-6; value: world x of the pin [m]
+  kRelease,           // leg 1-6; value: the vertical force that released it [N]
+  kCounterOverflow,   // leg 1-6, joint 1-3; value: the count [pulses]
+  kLiftOff,           // leg 1-6, released because the commander lifts it; value: its
+                      // vertical force then [N]
+  kTouchdownOffPlan,  // leg 1-6, a touchdown off the commander's plan; value: how late [s]
+                      // (negative: early)
 };
 // Its name in results files ("move_complete", "touchdown", ...).
 const char* EventKindName(EventKind kind);
@@ -57,6 +61,12 @@ struct Event {
   }
   static Event Release(double t, int leg, double vertical_force) {
     return {t, EventKind::kRelease, vertical_force, -1, leg};
+  }
+  static Event LiftOff(double t, int leg, double vertical_force) {
+    return {t, EventKind::kLiftOff, vertical_force, -1, leg};
+  }
+  static Event TouchdownOffPlan(double t, int leg, double lateness) {
+    return {t, EventKind::kTouchdownOffPlan, lateness, -1, leg};
   }
   static Event CounterOverflow(double t, int leg, int joint, double count) {
     return {t, EventKind::kCounterOverflow, count, -1, leg, joint};

@@ -34,7 +34,8 @@ TEST(Extends, DeepMergesTheChildOverItsBase) {
 
 TEST(Extends, AnotherTypeReplacesTheBaseMapping) {
   const Experiment experiment = Experiment::Load(kData + "switch_type.yaml");
-  const auto& command = std::get<joint_actuator::OpenLoopCommand>(std::get<JointActuatorModel>(experiment.first().model).command);
+  const auto& command = std::get<joint_actuator::OpenLoopCommand>(
+      std::get<JointActuatorModel>(experiment.first().model).command);
   EXPECT_EQ(command.source_voltage, 10.0);
 }
 
@@ -75,7 +76,8 @@ TEST(SetArgument, OverridesLikeTheFileAndIsValidatedLikeIt) {
   const Experiment experiment = Experiment::Load(kData + "base.yaml", options);
   const auto& model = std::get<JointActuatorModel>(experiment.first().model);
   EXPECT_EQ(model.driver.error_gain, 120.0);
-  const auto& moves = std::get<joint_actuator::MoveListCommand>(std::get<JointActuatorModel>(experiment.first().model).command);
+  const auto& moves = std::get<joint_actuator::MoveListCommand>(
+      std::get<JointActuatorModel>(experiment.first().model).command);
   EXPECT_EQ(moves.moves_rev, (std::vector<double>{0.5, -0.5}));
 
   options.sets = {"model.driver.eror_gain=1"};

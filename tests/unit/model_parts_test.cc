@@ -205,11 +205,13 @@ TEST(GroundParts, ARaisedPlaneRaisesTheStanceByItsHeight) {
 class LiftLegOne final : public hexapod::Commander {
  public:
   explicit LiftLegOne(const Eigen::Vector3d& stance) : stance_(stance) {}
-  Eigen::Vector3d Orders(int leg, double t) const override {
+  Eigen::Vector3d Orders(int leg, double t, const hexapod::LegState&) const override {
     if (leg != 0 || !Lifting(t)) return stance_;
     return stance_ + Eigen::Vector3d(0.0, 20.0 * units::kRadPerDeg, 0.0);
   }
-  Eigen::Vector3d OrderRates(int, double) const override { return Eigen::Vector3d::Zero(); }
+  Eigen::Vector3d OrderRates(int, double, const hexapod::LegState&) const override {
+    return Eigen::Vector3d::Zero();
+  }
   hexapod::ContactIntent Intent(int leg, double t) const override {
     return leg == 0 && Lifting(t) ? hexapod::ContactIntent::kLift : hexapod::ContactIntent::kAny;
   }
@@ -238,15 +240,16 @@ TEST(CommanderParts, ALiftIntentReleasesTheFootUnderBothForceSchemes) {
     std::vector<int> none;
     const sim::RunResult r = sim::Simulate(model, *integrator, settings, none);
     ASSERT_EQ(r.status, sim::RunStatus::kOk) << r.message;
-    // Leg 1: down at the start, released at 1 s by the lift, down again once
-    // its orders bring the foot back to the ground after 2 s.
+    // Leg 1: down at the start, lifted off at 1 s by the lift (a lift-off,
+    // not a release by the physics), down again once its orders bring the
+    // foot back to the ground after 2 s.
     std::vector<std::pair<sim::EventKind, double>> leg_one;
     for (const sim::Event& e : r.events) {
       if (e.leg == 1) leg_one.emplace_back(e.kind, e.time);
     }
     ASSERT_EQ(leg_one.size(), 3u) << "held: " << (forces == hexapod::LegForces::kHeld);
     EXPECT_EQ(leg_one[0].first, sim::EventKind::kTouchdown);
-    EXPECT_EQ(leg_one[1].first, sim::EventKind::kRelease);
+    EXPECT_EQ(leg_one[1].first, sim::EventKind::kLiftOff);
     EXPECT_NEAR(leg_one[1].second, 1.0, 1e-9);
     EXPECT_EQ(leg_one[2].first, sim::EventKind::kTouchdown);
     EXPECT_GE(leg_one[2].second, 2.0);

@@ -7,10 +7,22 @@
 // touching down while it lasts (a gait lifts a transfer leg); kAny leaves
 // contact to the physics (touchdown when the foot reaches the ground,
 // release when the leg pulls on it).
-// Implementations: hold_stance.h, joint_trajectories.h.
+// A commander may also plan its touchdowns (a gait): then a touchdown off
+// the plan is recorded, and a plan the legs cannot follow ends the run.
+// Implementations: hold_stance.h, joint_trajectories.h, gait_commander.h.
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "models/hexapod/hexapod_state.h"
+#include "models/hexapod/part_metrics.h"
+#include "sim/metrics.h"
+#include "sim/signal_layout.h"
 
 namespace aquasim::hexapod {
 
@@ -19,10 +31,35 @@ enum class ContactIntent { kAny, kLift };
 class Commander {
  public:
   virtual ~Commander() = default;
-  // Ordered joint angles [rad] of leg n (0-5) at time t, and their rates.
-  virtual Eigen::Vector3d Orders(int leg, double t) const = 0;
-  virtual Eigen::Vector3d OrderRates(int leg, double t) const = 0;
+  // Ordered joint angles [rad] of leg n (0-5) at time t, and their rates,
+  // for the leg as it is (`now`: its contact and where its foot is pinned;
+  // a gait puts a support leg's foot where it stands).
+  virtual Eigen::Vector3d Orders(int leg, double t, const LegState& now) const = 0;
+  virtual Eigen::Vector3d OrderRates(int leg, double t, const LegState& now) const = 0;
   virtual ContactIntent Intent(int, double) const { return ContactIntent::kAny; }
+  // A name of the commander's kind (its metrics are the same for every
+  // commander of the kind).
+  virtual std::string Kind() const { return "joint_orders"; }
+  // For a foot of leg n that touches down at t: how late it is against the
+  // plan [s] (negative: early), if the commander plans touchdowns and this
+  // one is further off the plan than the commander's tolerance.
+  virtual std::optional<double> TouchdownLateness(int, double) const { return std::nullopt; }
+  // Why the orders at t cannot be followed (a planned foot out of reach),
+  // or nothing.
+  virtual std::optional<std::string> Problem(double, const std::array<LegState, kLegs>&) const {
+    return std::nullopt;
+  }
+  // Its signals, after the drive's (the indices it got, for WriteSignals),
+  // written from the state x and the hexapod's state at an output.
+  virtual std::vector<int> DeclareSignals(sim::SignalLayout&) const { return {}; }
+  virtual void WriteSignals(double, const Eigen::VectorXd&, const HexapodState&,
+                            const std::vector<int>&, double*) const {}
+  // Its run-metric columns and signals, after the drive's, and its part
+  // of a run's metrics (as JointDrive::DeclareMetrics / MakeMetrics).
+  virtual void DeclareMetrics(sim::MetricsLayout&) const {}
+  virtual std::unique_ptr<PartMetrics> MakeMetrics(const std::vector<sim::Channel>&) const {
+    return std::make_unique<PartMetrics>();
+  }
 };
 
 }  // namespace aquasim::hexapod

@@ -58,7 +58,7 @@ double ContinuousLegForces::ContactGuard(int n, double t, const Eigen::VectorXd&
   if (!leg.pinned) {
     // A foot the commander lifts does not touch down.
     if (parts_.commander->Intent(n, t) == ContactIntent::kLift) return -1.0;
-    const Vector3d foot = parts_.FreeFoot(n, x, t);
+    const Vector3d foot = parts_.FreeFoot(n, state_.legs[static_cast<std::size_t>(n)], x, t);
     return foot[2] - parts_.ground->SurfaceZ(foot[0], foot[1]);  // > 0: in the ground
   }
   std::string why;
@@ -70,10 +70,11 @@ double ContinuousLegForces::ContactGuard(int n, double t, const Eigen::VectorXd&
 
 void ContinuousLegForces::Touchdown(int n, double t, const Eigen::VectorXd& x) {
   LegState& leg = state_.legs[static_cast<std::size_t>(n)];
-  const Vector3d foot = parts_.FreeFoot(n, x, t);
+  const Vector3d foot = parts_.FreeFoot(n, state_.legs[static_cast<std::size_t>(n)], x, t);
   leg.pinned = true;
+  leg.landed = true;
   leg.pin = Vector3d(foot[0], foot[1], parts_.ground->SurfaceZ(foot[0], foot[1]));
-  state_.pending_events.push_back(sim::Event::Touchdown(t, n + 1, leg.pin[0]));
+  parts_.TouchdownEvents(n, t, leg.pin, state_.pending_events);
 }
 
 void ContinuousLegForces::Release(int n, double t, double vertical_force) {
@@ -91,7 +92,7 @@ bool ContinuousLegForces::CatchUpTouchdowns(double t, const Eigen::VectorXd& x) 
         parts_.commander->Intent(n, t) == ContactIntent::kLift) {
       continue;
     }
-    const Vector3d foot = parts_.FreeFoot(n, x, t);
+    const Vector3d foot = parts_.FreeFoot(n, state_.legs[static_cast<std::size_t>(n)], x, t);
     if (foot[2] >= parts_.ground->SurfaceZ(foot[0], foot[1])) {
       Touchdown(n, t, x);
       changed = true;
@@ -113,7 +114,12 @@ bool ContinuousLegForces::CatchUpReleases(double t, const Eigen::VectorXd& x,
         !(leg.force_world[2] > 0.0 || lifted)) {
       continue;
     }
-    Release(n, t, leg.force_world[2]);
+    if (lifted) {
+      leg.pinned = false;
+      state_.pending_events.push_back(sim::Event::LiftOff(t, n + 1, leg.force_world[2]));
+    } else {
+      Release(n, t, leg.force_world[2]);
+    }
     parts_.HoldFree(n, leg, x, t);
     changed = true;
   }
@@ -126,7 +132,7 @@ std::optional<std::string> ContinuousLegForces::UpdateLegOutputs(double t, const
     LegState& leg = state_.legs[static_cast<std::size_t>(n)];
     if (!leg.pinned) {
       parts_.HoldFree(n, leg, x, t);
-      parts_.drive->UpdateFree(n, t, *parts_.commander, state_.drive);
+      parts_.UpdateFreeDrive(n, leg, t, state_.drive);
       continue;
     }
     std::string why;
@@ -147,8 +153,8 @@ sim::TickReport ContinuousLegForces::Update(double t, const Eigen::VectorXd& x,
   sim::TickReport report;
   // The drive's sampled controllers change V_s: the right-hand side changes.
   report.rhs_changed = parts_.drive->BeginUpdate(t, state_.drive);
-  if (auto below = parts_.BodyBelowGround(x)) {
-    report.failure = std::move(below);
+  if (auto problem = parts_.UpdateProblem(t, x, state_.legs)) {
+    report.failure = std::move(problem);
     return report;
   }
   std::array<bool, kLegs> was_pinned{};

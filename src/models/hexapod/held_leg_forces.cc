@@ -19,18 +19,20 @@ sim::TickReport HeldLegForces::Update(double t, const Eigen::VectorXd& x,
                                       std::vector<sim::Event>& events) {
   sim::TickReport report;
   parts_.drive->BeginUpdate(t, state_.drive);
-  if (auto below = parts_.BodyBelowGround(x)) {
-    report.failure = std::move(below);
+  if (auto problem = parts_.UpdateProblem(t, x, state_.legs)) {
+    report.failure = std::move(problem);
     return report;
   }
   state_.force.setZero();
   state_.moment.setZero();
+  rule_->Begin();
   for (int n = 0; n < kLegs; ++n) {
     if (auto failure = UpdateLeg(n, t, x, events)) {
       report.failure = std::move(failure);
       return report;
     }
   }
+  rule_->Finish(x, state_.force, state_.moment);
   if (state_.drive.failure) report.failure = state_.drive.failure;
   return report;
 }
@@ -46,13 +48,14 @@ std::optional<std::string> HeldLegForces::UpdateLeg(int n, double t, const Eigen
     // (unless the commander lifts it).
     const double surface = parts_.ground->SurfaceZ(leg.foot[0], leg.foot[1]);
     if (!(leg.foot[2] > surface) || lifted) {
-      parts_.drive->UpdateFree(n, t, *parts_.commander, state_.drive);
+      parts_.UpdateFreeDrive(n, leg, t, state_.drive);
       return std::nullopt;
     }
     leg.pinned = true;
+    leg.landed = true;
     leg.pin = Vector3d(leg.foot[0], leg.foot[1], surface);
     leg.foot = leg.pin;
-    events.push_back(sim::Event::Touchdown(t, n + 1, leg.pin[0]));
+    parts_.TouchdownEvents(n, t, leg.pin, events);
   }
   std::string why;
   PinnedLeg pinned;
@@ -63,10 +66,11 @@ std::optional<std::string> HeldLegForces::UpdateLeg(int n, double t, const Eigen
   // does a commander lifting the leg.
   if (pinned.force_world[2] > 0.0 || lifted) {
     leg.pinned = false;
-    leg.theta = parts_.commander->Orders(n, t);
+    leg.theta = parts_.commander->Orders(n, t, leg);
     leg.torque.setZero();
     leg.force_world.setZero();
-    events.push_back(sim::Event::Release(t, n + 1, pinned.force_world[2]));
+    events.push_back(lifted ? sim::Event::LiftOff(t, n + 1, pinned.force_world[2])
+                            : sim::Event::Release(t, n + 1, pinned.force_world[2]));
     return std::nullopt;
   }
   leg.theta = pinned.theta;
@@ -75,6 +79,7 @@ std::optional<std::string> HeldLegForces::UpdateLeg(int n, double t, const Eigen
   leg.foot = leg.pin;
   state_.force += pinned.force_body;
   state_.moment += pinned.foot_body.cross(pinned.force_body);
+  rule_->AddPinnedLeg(n, pinned, state_.drive);
   return std::nullopt;
 }
 

@@ -5,20 +5,26 @@
 // from the inverse kinematics of its pin, its rates from eq 5.22, its drive
 // gives the torques and so the ground force, and a leg pulling the body
 // down (world-vertical force > 0) is released. The sum of the pinned legs'
-// forces and moments r×f is held until the next update. Fixed step: the
+// forces and moments r×f is held until the next update (as it is, or with
+// the joints' damping implicit: held_force_rule.h). Fixed step: the
 // semi-implicit update (semi_implicit_euler.h): accelerations from the held
 // forces, then the velocities, then the pose with the new velocities.
 #pragma once
 
+#include <memory>
+
 #include "integrators/semi_implicit_euler.h"
 #include "models/hexapod/force_scheme.h"
+#include "models/hexapod/held_force_rule.h"
 #include "models/hexapod/hexapod_parts.h"
 
 namespace aquasim::hexapod {
 
 class HeldLegForces final : public ForceScheme, public integrators::MechanicalSystem {
  public:
-  HeldLegForces(const HexapodParts& parts, HexapodState& state) : parts_(parts), state_(state) {}
+  // `rule`: what is held (held_force_rule.h).
+  HeldLegForces(const HexapodParts& parts, HexapodState& state, std::unique_ptr<HeldForceRule> rule)
+      : parts_(parts), state_(state), rule_(std::move(rule)) {}
 
   bool HeldOverIntervals() const override { return true; }
   sim::TickReport Update(double t, const Eigen::VectorXd& x,
@@ -45,6 +51,7 @@ class HeldLegForces final : public ForceScheme, public integrators::MechanicalSy
 
   const HexapodParts& parts_;
   HexapodState& state_;
+  std::unique_ptr<HeldForceRule> rule_;
   std::vector<integrators::Guard*> no_guards_;
 };
 

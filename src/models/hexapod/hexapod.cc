@@ -4,16 +4,24 @@
 #include "models/hexapod/continuous_leg_forces.h"
 #include "models/hexapod/held_leg_forces.h"
 #include "models/hexapod/hexapod_metrics.h"
+#include "models/hexapod/implicit_damping.h"
 #include "models/hexapod/rotation.h"
 
 namespace aquasim::hexapod {
 namespace {
 
 std::unique_ptr<ForceScheme> MakeScheme(const HexapodParts& parts, HexapodState& state) {
-  if (parts.params.leg_forces == LegForces::kContinuous) {
-    return std::make_unique<ContinuousLegForces>(parts, state);
+  switch (parts.params.leg_forces) {
+    case LegForces::kContinuous:
+      return std::make_unique<ContinuousLegForces>(parts, state);
+    case LegForces::kHeldImplicit:
+      return std::make_unique<HeldLegForces>(
+          parts, state,
+          std::make_unique<ImplicitDamping>(parts.body, *parts.drive, parts.params.update_period));
+    case LegForces::kHeld:
+      break;
   }
-  return std::make_unique<HeldLegForces>(parts, state);
+  return std::make_unique<HeldLegForces>(parts, state, std::make_unique<ListingHold>());
 }
 
 }  // namespace
@@ -23,20 +31,23 @@ Hexapod::Hexapod(const HexapodParams& params, double height_tolerance)
 
 Hexapod::Hexapod(HexapodParts parts, double height_tolerance)
     : parts_(std::move(parts)),
-      signals_(SignalsFor(*parts_.drive)),
+      signals_(SignalsFor(*parts_.drive, *parts_.commander)),
       scheme_(MakeScheme(parts_, state_)),
       height_tolerance_(height_tolerance) {
   for (int n = 0; n < kLegs; ++n) {
-    state_.legs[static_cast<std::size_t>(n)].theta = parts_.commander->Orders(n, 0.0);
+    LegState& leg = state_.legs[static_cast<std::size_t>(n)];
+    leg.theta = parts_.commander->Orders(n, 0.0, leg);
   }
 }
 
 const std::vector<sim::Channel>& Hexapod::ChannelsFor(const HexapodParams& params) {
-  return SignalsFor(*MakeJointDrive(params)).layout.channels();
+  const HexapodParts parts(params);
+  return SignalsFor(*parts.drive, *parts.commander).layout.channels();
 }
 
 const sim::MetricsLayout& Hexapod::MetricsFor(const HexapodParams& params) {
-  return HexapodMetrics::Layout(*MakeJointDrive(params));
+  const HexapodParts parts(params);
+  return HexapodMetrics::Layout(*parts.drive, *parts.commander);
 }
 
 Eigen::VectorXd Hexapod::InitialState() const {
@@ -74,6 +85,7 @@ void Hexapod::Outputs(double t, const Eigen::VectorXd& x, double* y) {
     }
   }
   parts_.drive->WriteSignals(t, *parts_.commander, state_, signals_.drive, y);
+  parts_.commander->WriteSignals(t, x, state_, signals_.commander, y);
 }
 
 double Hexapod::Energy(const Eigen::VectorXd& x) const {
@@ -86,7 +98,7 @@ std::optional<double> Hexapod::EnergyBound(const Eigen::VectorXd& initial) const
 
 std::unique_ptr<sim::MetricsObserver> Hexapod::MakeMetricsObserver() const {
   return std::make_unique<HexapodMetrics>(Channels(), parts_.params, *parts_.drive,
-                                          -TouchingBodyZ(), height_tolerance_);
+                                          *parts_.commander, -TouchingBodyZ(), height_tolerance_);
 }
 
 }  // namespace aquasim::hexapod

@@ -56,28 +56,32 @@ sim::MetricsLayout DropTestLayout() {
 
 }  // namespace
 
-const sim::MetricsLayout& HexapodMetrics::Layout(const JointDrive& drive) {
+const sim::MetricsLayout& HexapodMetrics::Layout(const JointDrive& drive,
+                                                 const Commander& commander) {
   static std::mutex mutex;
   static std::map<std::string, std::unique_ptr<sim::MetricsLayout>> layouts;
   const std::lock_guard<std::mutex> lock(mutex);
-  auto& layout = layouts[drive.Kind()];
+  auto& layout = layouts[drive.Kind() + " " + commander.Kind()];
   if (!layout) {
     layout = std::make_unique<sim::MetricsLayout>(DropTestLayout());
     drive.DeclareMetrics(*layout);
+    commander.DeclareMetrics(*layout);
   }
   return *layout;
 }
 
 HexapodMetrics::HexapodMetrics(const std::vector<sim::Channel>& channels,
                                const HexapodParams& params, const JointDrive& drive,
-                               double stance_height, double height_tolerance)
+                               const Commander& commander, double stance_height,
+                               double height_tolerance)
     : params_(params),
       stance_height_(stance_height),
       tolerance_(height_tolerance),
       leg_peak_(kLegs, 0.0),
       leg_touchdowns_(kLegs, 0),
       leg_contact_(kLegs, 0.0),
-      drive_(drive.MakeMetrics(channels)) {
+      drive_(drive.MakeMetrics(channels)),
+      commander_(commander.MakeMetrics(channels)) {
   const auto find = [&](const std::string& name) {
     return sim::RequireSignal(channels, name, "the drop-test metrics");
   };
@@ -118,13 +122,15 @@ void HexapodMetrics::OnTick(double t, const double* y, const sim::Event* events,
         ++contact_changes_;
         break;
       case sim::EventKind::kRelease:
+      case sim::EventKind::kLiftOff:
         ++contact_changes_;
         break;
       default:
         break;
     }
   }
-  drive_->OnTick(y, events, event_count);
+  drive_->OnTick(t, y, events, event_count);
+  commander_->OnTick(t, y, events, event_count);
   double total = 0.0;
   for (std::size_t n = 0; n < kLegs; ++n) {
     const double up = -y[force_z_[n]];  // world z is down
@@ -178,10 +184,13 @@ sim::RunMetrics HexapodMetrics::Finish() {
       initial_energy_ - last_energy_,
   };
   drive_->AppendRunMetrics(metrics.run);
+  commander_->AppendRunMetrics(metrics.run);
   for (int n = 0; n < kLegs; ++n) {
     metrics.items.push_back({leg_peak_[static_cast<std::size_t>(n)],
                              static_cast<double>(leg_touchdowns_[static_cast<std::size_t>(n)]),
                              leg_contact_[static_cast<std::size_t>(n)]});
+    drive_->AppendLegMetrics(n, metrics.items.back());
+    commander_->AppendLegMetrics(n, metrics.items.back());
   }
   return metrics;
 }

@@ -4,18 +4,20 @@
 // final value), final roll and pitch, roll decay (largest |roll| in the last
 // quarter of the run over the largest after the first touchdown), contact
 // changes and energy dissipated; per leg: peak vertical force, touchdowns.
-// The joint drive adds its own (drive_metrics.h: the springs' stored energy
+// The joint drive adds its own (part_metrics.h: the springs' stored energy
 // in the energy balance; the servos' currents, voltages, clip, overflows and
-// tracking as further run metrics).
+// tracking as further run metrics), and so does the commander (a gait's
+// walking metrics: gait_metrics.h).
 #pragma once
 
 #include <array>
 #include <memory>
 #include <vector>
 
-#include "models/hexapod/drive_metrics.h"
+#include "models/hexapod/commander.h"
 #include "models/hexapod/hexapod_params.h"
 #include "models/hexapod/joint_drive.h"
+#include "models/hexapod/part_metrics.h"
 #include "sim/hybrid_model.h"
 #include "sim/metrics.h"
 
@@ -26,9 +28,11 @@ class HexapodMetrics final : public sim::MetricsObserver {
   // The signals it reads are found by name in `channels`; `stance_height`
   // is the height of the drop-free stance; `drive` adds its part.
   HexapodMetrics(const std::vector<sim::Channel>& channels, const HexapodParams& params,
-                 const JointDrive& drive, double stance_height, double height_tolerance);
-  // The columns and signals with `drive` (cached by the drive's kind).
-  static const sim::MetricsLayout& Layout(const JointDrive& drive);
+                 const JointDrive& drive, const Commander& commander, double stance_height,
+                 double height_tolerance);
+  // The columns and signals with `drive` and `commander` (cached by their
+  // kinds).
+  static const sim::MetricsLayout& Layout(const JointDrive& drive, const Commander& commander);
   void OnTick(double t, const double* outputs, const sim::Event* events,
               std::size_t event_count) override;
   sim::RunMetrics Finish() override;
@@ -56,7 +60,7 @@ class HexapodMetrics final : public sim::MetricsObserver {
   std::vector<double> leg_peak_;
   std::vector<int> leg_touchdowns_;
   std::vector<double> leg_contact_;
-  std::unique_ptr<DriveMetrics> drive_;
+  std::unique_ptr<PartMetrics> drive_, commander_;
 };
 
 }  // namespace aquasim::hexapod

@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "common/errors.h"
+#include "models/hexapod/hexapod_parts.h"
 
 namespace aquasim::hexapod {
 
@@ -16,6 +17,7 @@ void HexapodParams::Validate() const {
     throw InvalidParameter("legs.l3", "l2 and l3 must differ (the knee would be singular)");
   }
   std::visit([&](const auto& drive) { drive.Validate(update_period); }, joints);
+  CheckCommand(*this);
 }
 
 }  // namespace aquasim::hexapod

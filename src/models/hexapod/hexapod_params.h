@@ -160,7 +160,7 @@ struct InitialPose {
 // How the legs' ground forces enter the body's equations: held over each
 // update (the listing's update_aquarobot) or computed from the state at
 // every evaluation, with touchdown and release located as events.
-enum class LegForces { kHeld, kContinuous };
+enum class LegForces { kHeld, kContinuous, kHeldImplicit };
 
 struct HexapodParams {
   BodyParams body;
@@ -187,9 +187,14 @@ struct HexapodParams {
               .min = 1e-6,
               .max = 1.0});
     a.Choice("leg_forces", leg_forces,
-             {{LegForces::kHeld, "held"}, {LegForces::kContinuous, "continuous"}},
+             {{LegForces::kHeld, "held"},
+              {LegForces::kContinuous, "continuous"},
+              {LegForces::kHeldImplicit, "held_implicit"}},
              {.doc = "held: the listing's scheme, leg forces and contacts updated once per "
-                     "update_period and held; continuous: forces from the state at every "
+                     "update_period and held; held_implicit: the same with the joints' "
+                     "rate-dependent torques (dampers, the servos' back-EMF and friction) "
+                     "taken implicitly over the update, stable at periods where held rings; "
+                     "continuous: forces from the state at every "
                      "evaluation, touchdown and release located in time (CVODE root "
                      "functions, Euler at each step's end); update_period is then only the "
                      "grid of metrics and samples, and Euler integrates plain x + h f"});

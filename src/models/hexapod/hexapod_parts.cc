@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <variant>
 
+#include "models/hexapod/gait_commander.h"
 #include "models/hexapod/ground_registry.h"
 #include "models/hexapod/hold_stance.h"
 #include "models/hexapod/joint_trajectories.h"
@@ -19,11 +20,20 @@ Eigen::Vector3d DefaultAngles(const HexapodParams& params) {
   return Eigen::Vector3d(l.theta1_deg, l.theta2_deg, l.theta3_deg) * units::kRadPerDeg;
 }
 
-std::unique_ptr<Commander> MakeCommander(const HexapodParams& params) {
-  if (const auto* servo = std::get_if<ServoJoints>(&params.joints)) {
-    return std::make_unique<JointTrajectories>(servo->trajectory, DefaultAngles(params));
+// The commander the joints' command selects: the gait, the joint
+// trajectories (servo joints), or the stance held.
+std::unique_ptr<Commander> MakeCommander(const HexapodParts& parts) {
+  const HexapodParams& params = parts.params;
+  const auto* servo = std::get_if<ServoJoints>(&params.joints);
+  if (servo == nullptr) return std::make_unique<HoldStance>(parts.default_angles);
+  if (!servo->gait) {
+    return std::make_unique<JointTrajectories>(servo->trajectory, parts.default_angles);
   }
-  return std::make_unique<HoldStance>(DefaultAngles(params));
+  const Eigen::Vector3d start(0.0, 0.0, parts.TouchingBodyZ() - params.initial.drop_height);
+  return std::make_unique<GaitCommander>(
+      ResolveGait(*servo->gait), parts.legs, parts.default_angles, *parts.ground, start,
+      params.initial.yaw_deg * units::kRadPerDeg,
+      GaitCommand{ResolveGait(*servo->gait), params.body.mass, params.gravity});
 }
 
 }  // namespace
@@ -35,7 +45,7 @@ std::unique_ptr<JointDrive> MakeJointDrive(const HexapodParams& params) {
 }
 
 HexapodParts::HexapodParts(const HexapodParams& params)
-    : HexapodParts(params, MakeJointDrive(params), MakeGround("flat"), MakeCommander(params)) {}
+    : HexapodParts(params, MakeJointDrive(params), MakeGround("flat"), nullptr) {}
 
 HexapodParts::HexapodParts(const HexapodParams& p, std::unique_ptr<JointDrive> d,
                            std::unique_ptr<Ground> g, std::unique_ptr<Commander> c)
@@ -50,18 +60,32 @@ HexapodParts::HexapodParts(const HexapodParams& p, std::unique_ptr<JointDrive> d
     legs[static_cast<std::size_t>(i)] =
         LegGeometry{i * units::kPi / 3.0, p.legs.l0, p.legs.l1, p.legs.l2, p.legs.l3};
   }
+  if (!commander) commander = MakeCommander(*this);
+}
+
+void CheckCommand(const HexapodParams& params) {
+  const auto* servo = std::get_if<ServoJoints>(&params.joints);
+  if (servo == nullptr || !servo->gait) return;
+  const HexapodParts parts(params);
+  CheckGaitReach(static_cast<const GaitCommander&>(*parts.commander), *servo);
 }
 
 double HexapodParts::TouchingBodyZ() const {
   return params.legs.l2 * std::sin(default_angles[1]) - params.legs.l3;
 }
 
-Eigen::Vector3d HexapodParts::FreeFoot(int leg, const Eigen::VectorXd& x, double t) const {
-  return FootInWorld(legs[static_cast<std::size_t>(leg)], commander->Orders(leg, t), x);
+Eigen::Vector3d HexapodParts::FreeFoot(int leg, const LegState& state, const Eigen::VectorXd& x,
+                                       double t) const {
+  return FootInWorld(legs[static_cast<std::size_t>(leg)], commander->Orders(leg, t, state), x);
+}
+
+void HexapodParts::UpdateFreeDrive(int leg, const LegState& state, double t, DriveState& d) const {
+  if (!d.sampling) return;
+  drive->UpdateFree(leg, commander->OrderRates(leg, t, state), d);
 }
 
 void HexapodParts::HoldFree(int leg, LegState& state, const Eigen::VectorXd& x, double t) const {
-  state.theta = commander->Orders(leg, t);
+  state.theta = commander->Orders(leg, t, state);
   state.torque.setZero();
   state.force_world.setZero();
   state.foot = FootInWorld(legs[static_cast<std::size_t>(leg)], state.theta, x);
@@ -84,9 +108,23 @@ bool HexapodParts::PinnedAtUpdate(int leg, const LegState& state, const Eigen::V
                         why)) {
     return false;
   }
-  drive->UpdatePinned(leg, t, *commander, out, d, events);
+  if (d.sampling) drive->UpdatePinned(leg, t, commander->Orders(leg, t, state), out, d, events);
   ApplyTorques(drive->Torques(leg, out, d), out);
   return true;
+}
+
+void HexapodParts::TouchdownEvents(int leg, double t, const Eigen::Vector3d& pin,
+                                   std::vector<sim::Event>& events) const {
+  events.push_back(sim::Event::Touchdown(t, leg + 1, pin[0]));
+  if (const auto late = commander->TouchdownLateness(leg, t)) {
+    events.push_back(sim::Event::TouchdownOffPlan(t, leg + 1, *late));
+  }
+}
+
+std::optional<std::string> HexapodParts::UpdateProblem(
+    double t, const Eigen::VectorXd& x, const std::array<LegState, kLegs>& legs) const {
+  if (auto problem = commander->Problem(t, legs)) return problem;
+  return BodyBelowGround(x);
 }
 
 std::optional<std::string> HexapodParts::BodyBelowGround(const Eigen::VectorXd& x) const {

@@ -25,10 +25,15 @@ namespace aquasim::hexapod {
 // declares MakeJointDrive for its own parameters, found by std::visit.
 std::unique_ptr<JointDrive> MakeJointDrive(const HexapodParams& params);
 
+// The load-time checks of the command against the robot (a gait the legs
+// cannot walk): InvalidParameter naming the key.
+void CheckCommand(const HexapodParams& params);
+
 struct HexapodParts {
   // The parts the experiment's parameters select: the joint drive its
-  // joints, the commander its trajectory (servo joints) or the stance,
-  // the flat ground.
+  // joints, the commander its gait or trajectory (servo joints) or the
+  // stance, the flat ground. A null commander: the one the parameters
+  // select.
   explicit HexapodParts(const HexapodParams& params);
   HexapodParts(const HexapodParams& params, std::unique_ptr<JointDrive> drive,
                std::unique_ptr<Ground> ground, std::unique_ptr<Commander> commander);
@@ -46,7 +51,10 @@ struct HexapodParts {
   // touch the plane z = 0 (−0.8002 m).
   double TouchingBodyZ() const;
   // A free leg's foot at its ordered angles at time t, in world coordinates.
-  Eigen::Vector3d FreeFoot(int leg, const Eigen::VectorXd& x, double t) const;
+  Eigen::Vector3d FreeFoot(int leg, const LegState& state, const Eigen::VectorXd& x,
+                           double t) const;
+  // A free leg's drive at an update: its controllers follow the orders.
+  void UpdateFreeDrive(int leg, const LegState& state, double t, DriveState& drive) const;
   // A free leg's outputs at time t: its ordered angles, no torque or
   // force, the foot where those angles put it.
   void HoldFree(int leg, LegState& state, const Eigen::VectorXd& x, double t) const;
@@ -59,6 +67,14 @@ struct HexapodParts {
   bool PinnedAtUpdate(int leg, const LegState& state, const Eigen::VectorXd& x, double t,
                       DriveState& drive, PinnedLeg& out, std::string* why,
                       std::vector<sim::Event>& events) const;
+  // The events of leg n's foot touching down at t, pinned at `pin`: the
+  // touchdown, and, if the commander plans it otherwise, how far off.
+  void TouchdownEvents(int leg, double t, const Eigen::Vector3d& pin,
+                       std::vector<sim::Event>& events) const;
+  // Why the update at t cannot go on: the commander's orders cannot be
+  // followed, or the body centre went beyond the ground.
+  std::optional<std::string> UpdateProblem(double t, const Eigen::VectorXd& x,
+                                           const std::array<LegState, kLegs>& legs) const;
   // Whether the body centre went beyond the ground (only the feet touch
   // it in this model), with the message.
   std::optional<std::string> BodyBelowGround(const Eigen::VectorXd& x) const;

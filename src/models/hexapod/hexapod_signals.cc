@@ -8,7 +8,7 @@
 namespace aquasim::hexapod {
 namespace {
 
-std::unique_ptr<HexapodSignals> Declare(const JointDrive& drive) {
+std::unique_ptr<HexapodSignals> Declare(const JointDrive& drive, const Commander& commander) {
   auto signals = std::make_unique<HexapodSignals>();
   sim::SignalLayout& layout = signals->layout;
   for (const sim::SignalSpec& s : kBodySignals) {
@@ -21,17 +21,18 @@ std::unique_ptr<HexapodSignals> Declare(const JointDrive& drive) {
     }
   }
   signals->drive = drive.DeclareSignals(layout);
+  signals->commander = commander.DeclareSignals(layout);
   return signals;
 }
 
 }  // namespace
 
-const HexapodSignals& SignalsFor(const JointDrive& drive) {
+const HexapodSignals& SignalsFor(const JointDrive& drive, const Commander& commander) {
   static std::mutex mutex;
   static std::map<std::string, std::unique_ptr<HexapodSignals>> layouts;
   const std::lock_guard<std::mutex> lock(mutex);
-  auto& layout = layouts[drive.Kind()];
-  if (!layout) layout = Declare(drive);
+  auto& layout = layouts[drive.Kind() + " " + commander.Kind()];
+  if (!layout) layout = Declare(drive, commander);
   return *layout;
 }
 

@@ -3,9 +3,10 @@
 // roll, pitch, yaw, u, v, w, p, q, r), per leg n = 1..6 legN_contact (1/0),
 // legN_foot_x/y/z (world), legN_force_x/y/z (world ground force on the body
 // through the leg), legN_theta1..3, legN_torque1..3, then the joint drive's
-// own (servo_drive.h). The body's and the legs' are fixed lists, their
-// indices found by name at compile time; the drive declares its own at run
-// time. One layout per kind of drive, built once.
+// own (servo_drive.h), then the commander's (gait_commander.h). The body's
+// and the legs' are fixed lists, their indices found by name at compile
+// time; the drive and the commander declare theirs at run time. One layout
+// per kind of drive and commander, built once.
 #pragma once
 
 #include <array>
@@ -13,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "models/hexapod/commander.h"
 #include "models/hexapod/hexapod_state.h"
 #include "models/hexapod/joint_drive.h"
 #include "sim/signal_layout.h"
@@ -74,10 +76,12 @@ inline std::string LegSignalName(int leg, std::string_view name) {
 
 struct HexapodSignals {
   sim::SignalLayout layout;
-  std::vector<int> drive;  // the drive's, in its order
+  std::vector<int> drive;      // the drive's, in its order
+  std::vector<int> commander;  // the commander's, in its order
 };
 
-// The layout of a hexapod with `drive` (cached by the drive's kind).
-const HexapodSignals& SignalsFor(const JointDrive& drive);
+// The layout of a hexapod with `drive` and `commander` (cached by their
+// kinds).
+const HexapodSignals& SignalsFor(const JointDrive& drive, const Commander& commander);
 
 }  // namespace aquasim::hexapod

@@ -24,7 +24,9 @@ inline constexpr int kJoints = 3 * kLegs;
 // what it had at the last update (or evaluation).
 struct LegState {
   bool pinned = false;
-  Eigen::Vector3d pin = Eigen::Vector3d::Zero();          // world, on the ground [m]
+  bool landed = false;                                    // pinned at least once
+  Eigen::Vector3d pin = Eigen::Vector3d::Zero();          // world, on the ground [m]; the
+                                                          // last one once released
   Eigen::Vector3d foot = Eigen::Vector3d::Zero();         // world [m]
   Eigen::Vector3d theta = Eigen::Vector3d::Zero();        // joint angles [rad]
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();       // joint torques [N·m]

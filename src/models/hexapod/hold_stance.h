@@ -9,8 +9,10 @@ namespace aquasim::hexapod {
 class HoldStance final : public Commander {
  public:
   explicit HoldStance(const Eigen::Vector3d& stance) : stance_(stance) {}
-  Eigen::Vector3d Orders(int, double) const override { return stance_; }
-  Eigen::Vector3d OrderRates(int, double) const override { return Eigen::Vector3d::Zero(); }
+  Eigen::Vector3d Orders(int, double, const LegState&) const override { return stance_; }
+  Eigen::Vector3d OrderRates(int, double, const LegState&) const override {
+    return Eigen::Vector3d::Zero();
+  }
 
  private:
   Eigen::Vector3d stance_;

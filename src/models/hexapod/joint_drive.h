@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "models/hexapod/commander.h"
-#include "models/hexapod/drive_metrics.h"
 #include "models/hexapod/hexapod_state.h"
+#include "models/hexapod/part_metrics.h"
 #include "models/hexapod/pinned_leg.h"
 #include "sim/metrics.h"
 #include "sim/signal_layout.h"
@@ -46,20 +46,32 @@ class JointDrive {
   // At the update at time t: whether the drive's controllers update now
   // (held inputs change). Sets drive.sampling.
   virtual bool BeginUpdate(double, DriveState&) const { return false; }
-  // A free leg's controllers at an update (it follows its orders unloaded).
-  virtual void UpdateFree(int, double, const Commander&, DriveState&) const {}
-  // A pinned leg's controllers at an update, from its angles and rates.
-  virtual void UpdatePinned(int, double, const Commander&, const PinnedLeg&, DriveState&,
-                            std::vector<sim::Event>&) const {}
+  // A free leg's controllers at an update (it follows its orders, turning
+  // at `order_rates`, unloaded).
+  virtual void UpdateFree(int, const Eigen::Vector3d& order_rates, DriveState&) const {
+    (void)order_rates;
+  }
+  // A pinned leg's controllers at an update, from its ordered angles and
+  // its angles and rates.
+  virtual void UpdatePinned(int, double, const Eigen::Vector3d& ordered, const PinnedLeg&,
+                            DriveState&, std::vector<sim::Event>&) const {
+    (void)ordered;
+  }
   // The joint torques [N·m] of pinned leg `leg` at its angles and rates.
   virtual Eigen::Vector3d Torques(int leg, const PinnedLeg& pinned,
                                   const DriveState& drive) const = 0;
+  // ∂τ_j/∂θ̇_j [N·m·s/rad] of pinned leg `leg` at its rates, the joints'
+  // rate-dependent torques (dampers, back-EMF, friction) with the
+  // controllers' held outputs fixed: what the held_implicit force scheme
+  // takes implicitly over an update (≤ 0 for a passive joint).
+  virtual Eigen::Vector3d RateSensitivity(int leg, const PinnedLeg& pinned,
+                                          const DriveState& drive) const = 0;
   // Its run-metric columns and the signals they read, appended to the
   // drop test's (the same for every drive of the kind), and its part of a
   // run's metrics, reading its signals in `channels` by name.
   virtual void DeclareMetrics(sim::MetricsLayout&) const {}
-  virtual std::unique_ptr<DriveMetrics> MakeMetrics(const std::vector<sim::Channel>&) const {
-    return std::make_unique<DriveMetrics>();
+  virtual std::unique_ptr<PartMetrics> MakeMetrics(const std::vector<sim::Channel>&) const {
+    return std::make_unique<PartMetrics>();
   }
   // Energy stored in the pinned legs' joints [J] (springs), added to
   // `energy` leg by leg.

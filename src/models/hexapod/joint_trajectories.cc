@@ -28,7 +28,7 @@ std::size_t JointTrajectories::Segment(double t) const {
   return static_cast<std::size_t>(after - times_.begin()) - 1;
 }
 
-Eigen::Vector3d JointTrajectories::Orders(int leg, double t) const {
+Eigen::Vector3d JointTrajectories::Orders(int leg, double t, const LegState&) const {
   if (times_.empty() || !follows_[static_cast<std::size_t>(leg)]) return stance_;
   if (t <= times_.front()) return angles_.front();
   const std::size_t k = Segment(t);
@@ -37,7 +37,7 @@ Eigen::Vector3d JointTrajectories::Orders(int leg, double t) const {
   return angles_[k] + f * (angles_[k + 1] - angles_[k]);
 }
 
-Eigen::Vector3d JointTrajectories::OrderRates(int leg, double t) const {
+Eigen::Vector3d JointTrajectories::OrderRates(int leg, double t, const LegState&) const {
   if (times_.size() < 2 || !follows_[static_cast<std::size_t>(leg)] || t < times_.front()) {
     return Eigen::Vector3d::Zero();
   }

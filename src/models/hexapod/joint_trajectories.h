@@ -19,8 +19,8 @@ class JointTrajectories final : public Commander {
  public:
   JointTrajectories(const ServoTrajectory& trajectory, const Eigen::Vector3d& stance);
   // Ordered angles and their rates of leg n (0-based) at time t.
-  Eigen::Vector3d Orders(int leg, double t) const override;
-  Eigen::Vector3d OrderRates(int leg, double t) const override;
+  Eigen::Vector3d Orders(int leg, double t, const LegState& now) const override;
+  Eigen::Vector3d OrderRates(int leg, double t, const LegState& now) const override;
   bool moving() const { return times_.size() > 1; }
 
  private:

@@ -74,4 +74,11 @@ double ServoActuator::JointTorque(const ServoState& s, double rate) const {
   return joint_.bevel_ratio * (torque_constant_ * Current(s, rate) - friction);
 }
 
+double ServoActuator::TorqueRateSlope(double rate) const {
+  const double b = joint_.bevel_ratio;
+  const double speed = b * rate;
+  const double coulomb = std::abs(speed) < smoothing_ ? coulomb_ / smoothing_ : 0.0;
+  return -b * b * (torque_constant_ * back_emf_ * conductance_ + viscous_ + coulomb);
+}
+
 }  // namespace aquasim::hexapod

@@ -45,6 +45,10 @@ class ServoActuator {
   void Follow(ServoState& s, double rate) const;
   // Joint torque [N·m] at joint rate `rate` [rad/s] with the held V_s.
   double JointTorque(const ServoState& s, double rate) const;
+  // ∂(joint torque)/∂(joint rate) [N·m·s/rad] with V_s held: the back-EMF
+  // and friction reflected through the bevel gear, −b²(K_t·K_b/R_a + Fv
+  // + Fc/ω_ε below ω_ε).
+  double TorqueRateSlope(double rate) const;
   // Armature current [A] at joint rate `rate` with the held V_s.
   double Current(const ServoState& s, double rate) const;
   // Developed torque K_t·I_a at the harmonic output [N·m].

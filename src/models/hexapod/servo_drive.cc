@@ -12,7 +12,7 @@ namespace aquasim::hexapod {
 namespace {
 
 // The servos' part of the drop-test metrics (see ServoDrive::DeclareMetrics).
-class ServoDriverMetrics final : public DriveMetrics {
+class ServoDriverMetrics final : public PartMetrics {
  public:
   ServoDriverMetrics(const std::vector<sim::Channel>& channels, double voltage_limit)
       : voltage_limit_(voltage_limit) {
@@ -30,7 +30,7 @@ class ServoDriverMetrics final : public DriveMetrics {
       }
     }
   }
-  void OnTick(const double* y, const sim::Event* events, std::size_t event_count) override {
+  void OnTick(double, const double* y, const sim::Event* events, std::size_t event_count) override {
     for (std::size_t e = 0; e < event_count; ++e) {
       if (events[e].kind == sim::EventKind::kCounterOverflow) ++overflows_;
     }
@@ -90,7 +90,7 @@ void ServoDrive::WriteSignals(double t, const Commander& commander, const Hexapo
                               const std::vector<int>& at, double* y) const {
   std::size_t i = 0;
   for (int n = 0; n < kLegs; ++n) {
-    const Eigen::Vector3d ordered = commander.Orders(n, t);
+    const Eigen::Vector3d ordered = commander.Orders(n, t, state.legs[static_cast<std::size_t>(n)]);
     for (int j = 0; j < 3; ++j) {
       const ServoState& servo = state.drive.servos[static_cast<std::size_t>(3 * n + j)];
       // The current and torque at the tick's joint rate (the saved current).
@@ -109,10 +109,8 @@ bool ServoDrive::BeginUpdate(double t, DriveState& drive) const {
   return drive.sampling;  // V_s changes
 }
 
-void ServoDrive::UpdateFree(int leg, double t, const Commander& commander,
-                            DriveState& drive) const {
+void ServoDrive::UpdateFree(int leg, const Eigen::Vector3d& rates, DriveState& drive) const {
   if (!drive.sampling) return;
-  const Eigen::Vector3d rates = commander.OrderRates(leg, t);
   for (int j = 0; j < 3; ++j) {
     const auto k = static_cast<std::size_t>(3 * leg + j);
     types_[static_cast<std::size_t>(j)].Follow(drive.servos[k], rates[j]);
@@ -120,11 +118,10 @@ void ServoDrive::UpdateFree(int leg, double t, const Commander& commander,
   }
 }
 
-void ServoDrive::UpdatePinned(int leg, double t, const Commander& commander,
+void ServoDrive::UpdatePinned(int leg, double t, const Eigen::Vector3d& ordered,
                               const PinnedLeg& pinned, DriveState& drive,
                               std::vector<sim::Event>& events) const {
   if (!drive.sampling) return;  // between the drivers' samples V_s is held
-  const Eigen::Vector3d ordered = commander.Orders(leg, t);
   for (int j = 0; j < 3; ++j) {
     const auto k = static_cast<std::size_t>(3 * leg + j);
     ServoState& servo = drive.servos[k];
@@ -155,6 +152,14 @@ Eigen::Vector3d ServoDrive::Torques(int leg, const PinnedLeg& pinned,
   return torque;
 }
 
+Eigen::Vector3d ServoDrive::RateSensitivity(int, const PinnedLeg& pinned, const DriveState&) const {
+  Eigen::Vector3d slope;
+  for (int j = 0; j < 3; ++j) {
+    slope[j] = types_[static_cast<std::size_t>(j)].TorqueRateSlope(pinned.rates[j]);
+  }
+  return slope;
+}
+
 void ServoDrive::DeclareMetrics(sim::MetricsLayout& layout) const {
   layout.run.push_back({"peak_current", "A", "largest |I_a| of the 18 joint motors"});
   layout.run.push_back({"peak_source_voltage", "V", "largest |V_s| of the 18 drivers"});
@@ -172,7 +177,7 @@ void ServoDrive::DeclareMetrics(sim::MetricsLayout& layout) const {
   }
 }
 
-std::unique_ptr<DriveMetrics> ServoDrive::MakeMetrics(
+std::unique_ptr<PartMetrics> ServoDrive::MakeMetrics(
     const std::vector<sim::Channel>& channels) const {
   return std::make_unique<ServoDriverMetrics>(channels, joints_.voltage_limit);
 }

@@ -27,15 +27,17 @@ class ServoDrive final : public JointDrive {
   void WriteSignals(double t, const Commander& commander, const HexapodState& state,
                     const std::vector<int>& at, double* y) const override;
   bool BeginUpdate(double t, DriveState& drive) const override;
-  void UpdateFree(int leg, double t, const Commander& commander, DriveState& drive) const override;
-  void UpdatePinned(int leg, double t, const Commander& commander, const PinnedLeg& pinned,
+  void UpdateFree(int leg, const Eigen::Vector3d& order_rates, DriveState& drive) const override;
+  void UpdatePinned(int leg, double t, const Eigen::Vector3d& ordered, const PinnedLeg& pinned,
                     DriveState& drive, std::vector<sim::Event>& events) const override;
   Eigen::Vector3d Torques(int leg, const PinnedLeg& pinned, const DriveState& drive) const override;
+  Eigen::Vector3d RateSensitivity(int leg, const PinnedLeg& pinned,
+                                  const DriveState& drive) const override;
   // Metrics: peak |I_a| and |V_s| over the 18 drivers, the fraction of
   // driver updates at the clip, counter overflows, and the RMS and largest
   // tracking error (ordered − actual joint angle) over all joints.
   void DeclareMetrics(sim::MetricsLayout& layout) const override;
-  std::unique_ptr<DriveMetrics> MakeMetrics(
+  std::unique_ptr<PartMetrics> MakeMetrics(
       const std::vector<sim::Channel>& channels) const override;
 
  private:

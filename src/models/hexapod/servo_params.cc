@@ -31,6 +31,10 @@ void ServoJoints::Validate(double update_period) const {
   }
   const ServoTrajectory& t = trajectory;
   const std::size_t n = t.times.size();
+  if (gait && n > 0) {
+    throw InvalidParameter("joints.gait",
+                           "a gait and a trajectory both command the joints; give one");
+  }
   const char* names[3] = {"theta1_deg", "theta2_deg", "theta3_deg"};
   const std::vector<double>* angles[3] = {&t.theta1_deg, &t.theta2_deg, &t.theta3_deg};
   for (int j = 0; j < 3; ++j) {

@@ -12,13 +12,16 @@
 // Listing slips not copied: error = ordered − actual (it fed actual −
 // ordered); harmonic speed = bevel × joint speed and joint torque =
 // bevel × harmonic torque (it divided the speed).
-// Commands: hold the stance, or a piecewise-linear trajectory of the three
-// joint angles for a group of legs (servo_trajectory).
+// Commands: hold the stance, a piecewise-linear trajectory of the three
+// joint angles for a group of legs (servo_trajectory), or a walking gait
+// (gait_params.h).
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "common/units.h"
+#include "models/hexapod/gait_params.h"
 
 namespace aquasim::hexapod {
 
@@ -182,6 +185,7 @@ struct ServoJoints {
   double friction_smoothing = 0.05;  // Coulomb friction regularised below this [rad/s]
   bool overflow_fails = false;
   ServoTrajectory trajectory;
+  std::optional<GaitParams> gait;  // a walking gait instead of the trajectory
 
   template <class A>
   void Visit(A& a) {
@@ -230,6 +234,10 @@ struct ServoJoints {
                       "recorded as an event and the count saturates)"});
     a.Section("trajectory", trajectory,
               {.doc = "joint-angle orders (default: hold the stance at the default angles)"});
+    a.OptionalSection("gait", gait,
+                      {.doc = "walk: a periodic wave gait whose joint orders come from the "
+                              "legs' inverse kinematics of the planned feet (instead of a "
+                              "trajectory; docs/model.md, the gait)"});
   }
   const ServoJointParams& Joint(int j) const {
     return j == 0 ? shoulder : (j == 1 ? knee1 : knee2);

@@ -17,7 +17,7 @@ namespace aquasim::hexapod {
 
 // The springs' part of the drop-test metrics: the energy they store while
 // the feet are pinned, from the joint angles in the outputs.
-class SpringEnergy final : public DriveMetrics {
+class SpringEnergy final : public PartMetrics {
  public:
   SpringEnergy(const std::vector<sim::Channel>& channels, double stiffness,
                const Eigen::Vector3d& default_angles)
@@ -59,6 +59,9 @@ class SpringDamperDrive final : public JointDrive {
   Eigen::Vector3d Torques(int, const PinnedLeg& pinned, const DriveState&) const override {
     return -joints_.stiffness * (pinned.theta - default_angles_) - joints_.damping * pinned.rates;
   }
+  Eigen::Vector3d RateSensitivity(int, const PinnedLeg&, const DriveState&) const override {
+    return Eigen::Vector3d::Constant(-joints_.damping);
+  }
   double AddStoredEnergy(double energy, const std::array<LegState, kLegs>& legs) const override {
     for (const LegState& leg : legs) {
       if (leg.pinned)
@@ -72,7 +75,7 @@ class SpringDamperDrive final : public JointDrive {
         layout.signals.push_back(LegSignalName(n, theta));
     }
   }
-  std::unique_ptr<DriveMetrics> MakeMetrics(
+  std::unique_ptr<PartMetrics> MakeMetrics(
       const std::vector<sim::Channel>& channels) const override {
     return std::make_unique<SpringEnergy>(channels, joints_.stiffness, default_angles_);
   }

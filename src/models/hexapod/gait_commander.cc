@@ -1,0 +1,145 @@
+// The walking gait's commander (see gait_commander.h).
+#include "models/hexapod/gait_commander.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "common/errors.h"
+#include "common/units.h"
+#include "models/hexapod/gait_metrics.h"
+#include "models/hexapod/hexapod_signals.h"
+#include "models/hexapod/rigid_body.h"
+#include "models/hexapod/support_polygon.h"
+
+namespace aquasim::hexapod {
+namespace {
+
+constexpr double kRateStep = 1e-6;  // [s], the central difference's half width
+
+std::array<Eigen::Vector3d, kLegs> StancePoints(const std::array<LegGeometry, kLegs>& legs,
+                                                const Eigen::Vector3d& angles) {
+  std::array<Eigen::Vector3d, kLegs> points;
+  for (std::size_t n = 0; n < kLegs; ++n) points[n] = ForwardKinematics(legs[n], angles);
+  return points;
+}
+
+std::string Format(const char* format, double a, double b = 0.0, double c = 0.0) {
+  char buffer[200];
+  std::snprintf(buffer, sizeof(buffer), format, a, b, c);
+  return buffer;
+}
+
+}  // namespace
+
+GaitCommander::GaitCommander(const ResolvedGait& gait, const std::array<LegGeometry, kLegs>& legs,
+                             const Eigen::Vector3d& stance_angles, const Ground& ground,
+                             const Eigen::Vector3d& start, double start_yaw, GaitCommand command)
+    : legs_(legs),
+      stance_angles_(stance_angles),
+      plan_(gait, StancePoints(legs, stance_angles), ground, start, start_yaw,
+            ForwardKinematics(legs[0], stance_angles)[2]),
+      command_(std::move(command)) {}
+
+Eigen::Vector3d GaitCommander::TargetFoot(int leg, double t, const LegState& now) const {
+  const double s = plan_.Progress(t);
+  const LegPhase phase = plan_.Phase(leg, s);
+  if (now.pinned && (!phase.transfer || phase.fraction >= 0.5)) return now.pin;
+  if (phase.transfer) {
+    return plan_.TransferFoot(leg, phase, now.landed ? now.pin : plan_.Foothold(leg, 0));
+  }
+  Eigen::Vector3d foot = plan_.Foothold(leg, phase.step);
+  if (phase.step > 0 && !now.pinned) {
+    // Late: reach down at the descent's mean speed, 2·step height per
+    // transfer time.
+    const ResolvedGait& g = plan_.gait();
+    const double descent = 2.0 * g.step_height / ((1.0 - g.duty_factor) * g.cycle_time);
+    foot[2] += std::min(descent * (s - plan_.Landing(leg, phase.step)), 2.0 * g.step_height);
+  }
+  return foot;
+}
+
+std::optional<Eigen::Vector3d> GaitCommander::PlannedAngles(int leg, double t, const LegState& now,
+                                                            std::string* why) const {
+  return InverseKinematics(legs_[static_cast<std::size_t>(leg)],
+                           plan_.InBody(t, TargetFoot(leg, t, now)), why);
+}
+
+Eigen::Vector3d GaitCommander::Orders(int leg, double t, const LegState& now) const {
+  // Out of reach (terrain the check did not see): the stance angles; the
+  // run ends at the update (Problem).
+  return PlannedAngles(leg, t, now, nullptr).value_or(stance_angles_);
+}
+
+Eigen::Vector3d GaitCommander::OrderRates(int leg, double t, const LegState& now) const {
+  return (Orders(leg, t + kRateStep, now) - Orders(leg, t - kRateStep, now)) / (2.0 * kRateStep);
+}
+
+ContactIntent GaitCommander::Intent(int leg, double t) const {
+  const LegPhase phase = plan_.Phase(leg, plan_.Progress(t));
+  return phase.transfer && phase.fraction < 0.5 ? ContactIntent::kLift : ContactIntent::kAny;
+}
+
+std::optional<double> GaitCommander::TouchdownLateness(int leg, double t) const {
+  const double s = plan_.Progress(t);
+  const LegPhase phase = plan_.Phase(leg, s);
+  if (phase.step == 0) return std::nullopt;  // the start's stance: no plan
+  // Early: the plan's landing still ahead; late: since the plan's landing.
+  // Progress to time: after the ramp ṡ = 1; in it, by the rate now.
+  const double rate = std::max(plan_.ProgressRate(t), 1e-6);
+  const double late = (s - plan_.Landing(leg, phase.step)) / rate;
+  if (std::abs(late) <= plan_.gait().timing_tolerance) return std::nullopt;
+  return late;
+}
+
+std::optional<std::string> GaitCommander::Problem(double t,
+                                                  const std::array<LegState, kLegs>& legs) const {
+  for (int n = 0; n < kLegs; ++n) {
+    std::string why;
+    const LegState& now = legs[static_cast<std::size_t>(n)];
+    if (!PlannedAngles(n, t, now, &why)) {
+      const Eigen::Vector3d foot = TargetFoot(n, t, now);
+      return "leg " + std::to_string(n + 1) + ": the gait's foot at" +
+             Format(" (%.3f, %.3f, %.3f) m", foot[0], foot[1], foot[2]) +
+             " is out of reach: " + why;
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<int> GaitCommander::DeclareSignals(sim::SignalLayout& layout) const {
+  std::vector<int> at;
+  at.push_back(layout.Add("stability_margin", "m",
+                          "static stability margin: distance of the body centre's ground "
+                          "projection inside (> 0) or outside the pinned feet's support polygon"));
+  for (int n = 0; n < kLegs; ++n) {
+    at.push_back(layout.Add(LegSignalName(n, "planned_support"), "1",
+                            "1 while the gait plans the foot on the ground"));
+  }
+  return at;
+}
+
+void GaitCommander::WriteSignals(double t, const Eigen::VectorXd& x, const HexapodState& state,
+                                 const std::vector<int>& at, double* y) const {
+  std::vector<Eigen::Vector2d> feet;
+  for (const LegState& leg : state.legs) {
+    if (leg.pinned) feet.emplace_back(leg.pin[0], leg.pin[1]);
+  }
+  const Eigen::Vector2d centre(x[RigidBody::kPosition], x[RigidBody::kPosition + 1]);
+  y[at[0]] = StabilityMargin(std::move(feet), centre);
+  const double s = plan_.Progress(t);
+  for (int n = 0; n < kLegs; ++n) {
+    y[at[static_cast<std::size_t>(n) + 1]] = plan_.Phase(n, s).transfer ? 0.0 : 1.0;
+  }
+}
+
+void GaitCommander::DeclareMetrics(sim::MetricsLayout& layout) const {
+  GaitMetrics::Declare(layout);
+}
+
+std::unique_ptr<PartMetrics> GaitCommander::MakeMetrics(
+    const std::vector<sim::Channel>& channels) const {
+  return std::make_unique<GaitMetrics>(channels, plan_, command_);
+}
+
+}  // namespace aquasim::hexapod

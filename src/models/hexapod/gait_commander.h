@@ -1,0 +1,85 @@
+// The walking gait's commander (`joints.gait` of the servo hexapod;
+// docs/model.md "Hexapod, the gait"): the joint orders of each leg are the
+// inverse kinematics (leg_kinematics.h) of its planned foot (gait_plan.h)
+// in the planned body frame, and go through the servos like any orders.
+// A leg in the rising half of its transfer is lifted (contact intent
+// kLift: its foot is released and cannot touch down); in the falling half
+// contact is left to the physics, so a foot touches down where it meets
+// the ground, early or late against the plan. The orders close the loop
+// on where the feet are (TargetFoot): a support leg's foot is ordered to
+// where it is pinned, not to the plan's foothold, so the body follows its
+// planned path over the feet as they stand and errors in footholds do not
+// add up from step to step. Order rates are central
+// differences of the orders (±1 µs; the plan is smooth in every phase).
+//
+// Signals: `stability_margin` (support_polygon.h, of the pinned feet about
+// the body centre, the centre of mass of the massless-legged robot) and
+// per leg `legN_planned_support` (1 while the plan has the foot down).
+// Its metrics: gait_metrics.h.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include "models/hexapod/commander.h"
+#include "models/hexapod/gait_plan.h"
+#include "models/hexapod/leg_kinematics.h"
+#include "models/hexapod/servo_params.h"
+
+namespace aquasim::hexapod {
+
+// What the walking metrics compare with: the commanded motion.
+struct GaitCommand {
+  ResolvedGait gait;
+  double mass = 0.0, gravity = 0.0;  // for the cost of transport
+};
+
+class GaitCommander final : public Commander {
+ public:
+  GaitCommander(const ResolvedGait& gait, const std::array<LegGeometry, kLegs>& legs,
+                const Eigen::Vector3d& stance_angles, const Ground& ground,
+                const Eigen::Vector3d& start, double start_yaw, GaitCommand command);
+
+  Eigen::Vector3d Orders(int leg, double t, const LegState& now) const override;
+  Eigen::Vector3d OrderRates(int leg, double t, const LegState& now) const override;
+  ContactIntent Intent(int leg, double t) const override;
+  std::string Kind() const override { return "gait"; }
+  std::optional<double> TouchdownLateness(int leg, double t) const override;
+  std::optional<std::string> Problem(double t,
+                                     const std::array<LegState, kLegs>& legs) const override;
+  std::vector<int> DeclareSignals(sim::SignalLayout& layout) const override;
+  void WriteSignals(double t, const Eigen::VectorXd& x, const HexapodState& state,
+                    const std::vector<int>& at, double* y) const override;
+  void DeclareMetrics(sim::MetricsLayout& layout) const override;
+  std::unique_ptr<PartMetrics> MakeMetrics(
+      const std::vector<sim::Channel>& channels) const override;
+
+  const GaitPlan& plan() const { return plan_; }
+  const std::array<LegGeometry, kLegs>& legs() const { return legs_; }
+  const Eigen::Vector3d& stance_angles() const { return stance_angles_; }
+  // Where leg n's foot is meant to be at t (world), the leg being as `now`:
+  // a pinned foot stays where it stands (the plan's foothold once it
+  // lands, early or on time); a lifted one flies from where it lifted off
+  // to its next foothold; a foot late for its foothold reaches down for
+  // the ground at the transfer's descent speed (up to 2 step heights).
+  Eigen::Vector3d TargetFoot(int leg, double t, const LegState& now) const;
+  // Leg n's joint angles for its target foot at t, or nothing (`why`).
+  std::optional<Eigen::Vector3d> PlannedAngles(int leg, double t, const LegState& now,
+                                               std::string* why) const;
+
+ private:
+  std::array<LegGeometry, kLegs> legs_;
+  Eigen::Vector3d stance_angles_;
+  GaitPlan plan_;
+  GaitCommand command_;
+};
+
+// The load-time check of a gait on the servo joints: its planned feet
+// reachable, the joints within their types' angle limits and turning no
+// faster than their motors can (the voltage limit over the back-EMF), over
+// the ramp and two cycles after it. InvalidParameter naming the key (under
+// joints.gait) and the limit broken.
+void CheckGaitReach(const GaitCommander& commander, const ServoJoints& joints);
+
+}  // namespace aquasim::hexapod

@@ -1,0 +1,43 @@
+// A part's share of the hexapod's metrics (hexapod_metrics.h): what a
+// joint drive or a commander adds, measured from the outputs at every
+// update — the energy the joints store (springs), the drivers' currents,
+// voltages, clip and tracking (servos), the walk's distance, speed,
+// stability margin and cost (a gait). Each part declares its run-metric
+// columns and the signals they read (DeclareMetrics) and makes one of
+// these per run (MakeMetrics); the drop-test metrics know no part.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "sim/hybrid_model.h"
+
+namespace aquasim::hexapod {
+
+class PartMetrics {
+ public:
+  virtual ~PartMetrics() = default;
+  // At an update: the outputs and the events the update emitted.
+  virtual void OnTick(double t, const double* y, const sim::Event* events,
+                      std::size_t event_count) {
+    (void)t;
+    (void)y;
+    (void)events;
+    (void)event_count;
+  }
+  // `energy` plus the energy the joints store at outputs y [J].
+  virtual double AddStoredEnergy(double energy, const double* y) const {
+    (void)y;
+    return energy;
+  }
+  // Appends the part's run metrics, in its declared columns' order.
+  virtual void AppendRunMetrics(std::vector<double>& run) const { (void)run; }
+  // Appends its per-leg metrics to leg n's row (0-5), in its declared
+  // item columns' order.
+  virtual void AppendLegMetrics(int leg, std::vector<double>& row) const {
+    (void)leg;
+    (void)row;
+  }
+};
+
+}  // namespace aquasim::hexapod
