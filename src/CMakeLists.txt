@@ -5,6 +5,7 @@ add_library(aquasim_core STATIC
   config/experiment_loader.cc
   config/json.cc
   config/markdown_writer.cc
+  config/model_files.cc
   config/model_traits.cc
   config/number_format.cc
   config/number_text.cc
@@ -22,6 +23,7 @@ add_library(aquasim_core STATIC
   io/chunk_encoder.cc
   io/content_checksum.cc
   io/hdf5_handle.cc
+  io/height_grid_file.cc
   io/output_paths.cc
   io/results_file.cc
   io/results_merge.cc
@@ -33,6 +35,7 @@ add_library(aquasim_core STATIC
   models/hexapod/gait_commander.cc
   models/hexapod/gait_metrics.cc
   models/hexapod/gait_plan.cc
+  models/hexapod/height_map_ground.cc
   models/hexapod/held_leg_forces.cc
   models/hexapod/implicit_damping.cc
   models/hexapod/hexapod.cc

@@ -14,6 +14,7 @@
 
 #include "common/hash.h"
 #include "config/flat_values.h"
+#include "config/model_files.h"
 #include "config/number_format.h"
 #include "config/yaml_reader.h"
 #include "config/yaml_writer.h"
@@ -200,6 +201,7 @@ void Experiment::ReadBase() {
     ExperimentConfig config;
     YamlReader reader(document_.provenance, root);
     reader.ReadRoot(config);
+    ReadModelFiles(config, source_path(), reader);
     CheckExperiment(config, reader, false, allow_long_);
     base_has_command_ = reader.Locate("command").line > 0;
     base_config_ = std::move(config);
@@ -264,12 +266,13 @@ LoadedRun Experiment::Finish(ExperimentConfig config, const YamlReader& reader,
                              bool patched) const {
   LoadedRun run;
   run.config = std::move(config);
+  const std::string files = ReadModelFiles(run.config, source_path(), reader);
   CheckExperiment(run.config, reader, patched && base_has_command_, allow_long_);
   if (run.config.name.empty()) {
     run.config.name = std::filesystem::path(source_path()).stem().string();
   }
   run.resolved_text = YamlWriter::Write(run.config);
-  run.id = HexId(Fnv1a64(run.resolved_text));
+  run.id = HexId(Fnv1a64(run.resolved_text + files));
   run.seed = Fnv1a64(run.id);
   // Swept keys' values as resolved (defaults included); a key that is a
   // whole section shows its resolved keys.

@@ -2,7 +2,10 @@
 // "Hexapod, the ground").
 #pragma once
 
+#include <memory>
+
 #include "models/hexapod/ground.h"
+#include "models/hexapod/ground_params.h"
 
 namespace aquasim::hexapod {
 
@@ -10,5 +13,9 @@ class FlatGround final : public Ground {
  public:
   double SurfaceZ(double, double) const override { return 0.0; }
 };
+
+inline std::unique_ptr<Ground> MakeGround(const FlatGroundParams&) {
+  return std::make_unique<FlatGround>();
+}
 
 }  // namespace aquasim::hexapod

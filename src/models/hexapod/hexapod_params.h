@@ -13,9 +13,11 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
 #include <variant>
 
 #include "common/units.h"
+#include "models/hexapod/ground_params.h"
 #include "models/hexapod/servo_params.h"
 
 namespace aquasim::hexapod {
@@ -170,6 +172,7 @@ struct HexapodParams {
   double gravity = 9.80;        // [m/s²]
   double update_period = 0.01;  // the listing's dynamic update step [s] (Lisp's)
   LegForces leg_forces = LegForces::kHeld;
+  std::optional<GroundModel> ground;  // absent: the flat plane
 
   template <class A>
   void Visit(A& a) {
@@ -198,6 +201,8 @@ struct HexapodParams {
                      "evaluation, touchdown and release located in time (CVODE root "
                      "functions, Euler at each step's end); update_period is then only the "
                      "grid of metrics and samples, and Euler integrates plain x + h f"});
+    a.OptionalVariant("ground", ground,
+                      {.doc = "the ground the feet stand on (default: the flat plane z = 0)"});
   }
 
   void Validate() const;

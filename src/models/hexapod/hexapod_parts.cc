@@ -5,12 +5,16 @@
 #include <cstdio>
 #include <variant>
 
+#include "models/hexapod/flat_ground.h"
 #include "models/hexapod/gait_commander.h"
 #include "models/hexapod/ground_registry.h"
+#include "models/hexapod/height_map_ground.h"
 #include "models/hexapod/hold_stance.h"
 #include "models/hexapod/joint_trajectories.h"
 #include "models/hexapod/servo_drive.h"
+#include "models/hexapod/slope_ground.h"
 #include "models/hexapod/spring_damper_drive.h"
+#include "models/hexapod/step_ground.h"
 
 namespace aquasim::hexapod {
 namespace {
@@ -44,8 +48,13 @@ std::unique_ptr<JointDrive> MakeJointDrive(const HexapodParams& params) {
                     params.joints);
 }
 
+std::unique_ptr<Ground> MakeGround(const HexapodParams& params) {
+  if (!params.ground) return MakeGround(FlatGroundParams{});
+  return std::visit([](const auto& ground) { return MakeGround(ground); }, *params.ground);
+}
+
 HexapodParts::HexapodParts(const HexapodParams& params)
-    : HexapodParts(params, MakeJointDrive(params), MakeGround("flat"), nullptr) {}
+    : HexapodParts(params, MakeJointDrive(params), MakeGround(params), nullptr) {}
 
 HexapodParts::HexapodParts(const HexapodParams& p, std::unique_ptr<JointDrive> d,
                            std::unique_ptr<Ground> g, std::unique_ptr<Commander> c)

@@ -24,6 +24,9 @@ namespace aquasim::hexapod {
 // The drive of the experiment's `joints` alternative: each drive's header
 // declares MakeJointDrive for its own parameters, found by std::visit.
 std::unique_ptr<JointDrive> MakeJointDrive(const HexapodParams& params);
+// The ground of the experiment's `ground` alternative (flat without one):
+// each kind's header declares MakeGround for its own parameters.
+std::unique_ptr<Ground> MakeGround(const HexapodParams& params);
 
 // The load-time checks of the command against the robot (a gait the legs
 // cannot walk): InvalidParameter naming the key.
