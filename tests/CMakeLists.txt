@@ -17,6 +17,7 @@ add_executable(aquasim_unit_tests
   unit/joint_actuator_test.cc
   unit/joint_command_test.cc
   unit/metrics_test.cc
+  unit/gait_test.cc
   unit/model_parts_test.cc
   unit/shard_test.cc
   unit/simulator_test.cc

@@ -6,7 +6,8 @@
 
 namespace aquasim::integrators {
 
-void ContinuousSystem::AtStepEnd(double t, const Eigen::VectorXd& before, Eigen::VectorXd& after) {
+void ContinuousSystem::AtStepEnd(double t_start, double t, const Eigen::VectorXd& before,
+                                 Eigen::VectorXd& after) {
   const std::vector<Guard*>& guards = Guards();
   if (guards.empty()) return;
   // Every guard on both states first: an action changes the mode, which
@@ -20,7 +21,8 @@ void ContinuousSystem::AtStepEnd(double t, const Eigen::VectorXd& before, Eigen:
   }
   double* at_start = guards.size() > kFew ? many_start.data() : few_start;
   double* at_end = guards.size() > kFew ? many_end.data() : few_end;
-  for (std::size_t i = 0; i < guards.size(); ++i) at_start[i] = guards[i]->Value(t, before);
+  const double start = GuardsDependOnTime() ? t_start : t;
+  for (std::size_t i = 0; i < guards.size(); ++i) at_start[i] = guards[i]->Value(start, before);
   for (std::size_t i = 0; i < guards.size(); ++i) at_end[i] = guards[i]->Value(t, after);
   for (std::size_t i = 0; i < guards.size(); ++i) {
     if (Crossed(guards[i]->crossing(), at_start[i], at_end[i])) guards[i]->Act(t, after);

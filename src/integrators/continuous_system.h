@@ -46,12 +46,17 @@ class ContinuousSystem {
     static const std::vector<Guard*> none;
     return none;
   }
-  // What an explicit fixed step from `before` to `after`, ending at time t,
-  // does at its end: by default the guards that crossed (evaluated at t on
-  // both states) act, in order, as a root finder would have them. A model
-  // whose listing has its own step-end rule (the joint actuator's stick
-  // rule) applies it instead.
-  virtual void AtStepEnd(double t, const Eigen::VectorXd& before, Eigen::VectorXd& after);
+  // What an explicit fixed step from `before` at t_start to `after` at t
+  // does at its end: by default the guards that crossed act, in order, as
+  // a root finder would have them — evaluated at t on both states, or, for
+  // guards that depend on time themselves (GuardsDependOnTime), `before` at
+  // t_start. A model whose listing has its own step-end rule (the joint
+  // actuator's stick rule) applies it instead.
+  virtual void AtStepEnd(double t_start, double t, const Eigen::VectorXd& before,
+                         Eigen::VectorXd& after);
+  // Whether a guard's value changes with time at a fixed state (a free
+  // foot following time-varying orders).
+  virtual bool GuardsDependOnTime() const { return false; }
   // The integrator `integrator: {type: euler, substeps}` means for this
   // system: explicit Euler, or the system's listing's own fixed-step scheme
   // (the hexapod's semi-implicit update with held leg forces).

@@ -24,7 +24,7 @@ void ExplicitEuler::Advance(ContinuousSystem& system, double t0, double t1, Eige
       before[j] = state[j];
       state[j] += h * rate[j];
     }
-    system.AtStepEnd(t + h, before_, x);
+    system.AtStepEnd(t, t + h, before_, x);
   }
   stats.steps += static_cast<std::uint64_t>(substeps_);
   stats.rhs_evaluations += static_cast<std::uint64_t>(substeps_);

@@ -37,6 +37,8 @@ class Commander {
   virtual Eigen::Vector3d Orders(int leg, double t, const LegState& now) const = 0;
   virtual Eigen::Vector3d OrderRates(int leg, double t, const LegState& now) const = 0;
   virtual ContactIntent Intent(int, double) const { return ContactIntent::kAny; }
+  // Whether the orders change with time (not a stance held).
+  virtual bool OrdersDependOnTime() const { return true; }
   // A name of the commander's kind (its metrics are the same for every
   // commander of the kind).
   virtual std::string Kind() const { return "joint_orders"; }
@@ -44,9 +46,11 @@ class Commander {
   // plan [s] (negative: early), if the commander plans touchdowns and this
   // one is further off the plan than the commander's tolerance.
   virtual std::optional<double> TouchdownLateness(int, double) const { return std::nullopt; }
-  // Why the orders at t cannot be followed (a planned foot out of reach),
+  // Why the orders at t cannot be followed with the body at state x and
+  // the legs as they are (a planned foot out of reach, the support lost),
   // or nothing.
-  virtual std::optional<std::string> Problem(double, const std::array<LegState, kLegs>&) const {
+  virtual std::optional<std::string> Problem(double, const Eigen::VectorXd&,
+                                             const std::array<LegState, kLegs>&) const {
     return std::nullopt;
   }
   // Its signals, after the drive's (the indices it got, for WriteSignals),

@@ -121,6 +121,7 @@ bool ContinuousLegForces::CatchUpReleases(double t, const Eigen::VectorXd& x,
       Release(n, t, leg.force_world[2]);
     }
     parts_.HoldFree(n, leg, x, t);
+    if (lifted) parts_.UpdateFreeDrive(n, leg, t, state_.drive);
     changed = true;
   }
   return changed;
@@ -141,6 +142,7 @@ std::optional<std::string> ContinuousLegForces::UpdateLegOutputs(double t, const
       return "leg " + std::to_string(n + 1) + ": " + why;
     }
     leg.theta = pinned.theta;
+    leg.rates = pinned.rates;
     leg.torque = pinned.torque;
     leg.force_world = pinned.force_world;
     leg.foot = leg.pin;

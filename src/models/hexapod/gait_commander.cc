@@ -1,6 +1,7 @@
 // The walking gait's commander (see gait_commander.h).
 #include "models/hexapod/gait_commander.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -15,7 +16,7 @@
 namespace aquasim::hexapod {
 namespace {
 
-constexpr double kRateStep = 1e-6;  // [s], the central difference's half width
+constexpr double kRateStep = 1e-6;  // [s], the forward difference's step
 
 std::array<Eigen::Vector3d, kLegs> StancePoints(const std::array<LegGeometry, kLegs>& legs,
                                                 const Eigen::Vector3d& angles) {
@@ -61,8 +62,17 @@ Eigen::Vector3d GaitCommander::TargetFoot(int leg, double t, const LegState& now
 
 std::optional<Eigen::Vector3d> GaitCommander::PlannedAngles(int leg, double t, const LegState& now,
                                                             std::string* why) const {
-  return InverseKinematics(legs_[static_cast<std::size_t>(leg)],
-                           plan_.InBody(t, TargetFoot(leg, t, now)), why);
+  const Eigen::Vector3d foot = plan_.InBody(t, TargetFoot(leg, t, now));
+  AnglesMemo& memo = angles_[static_cast<std::size_t>(leg)];
+  if (!memo.set || memo.t != t || memo.foot != foot) {
+    memo.set = true;
+    memo.t = t;
+    memo.foot = foot;
+    memo.why.clear();
+    memo.angles = InverseKinematics(legs_[static_cast<std::size_t>(leg)], foot, &memo.why);
+  }
+  if (why != nullptr) *why = memo.why;
+  return memo.angles;
 }
 
 Eigen::Vector3d GaitCommander::Orders(int leg, double t, const LegState& now) const {
@@ -72,7 +82,14 @@ Eigen::Vector3d GaitCommander::Orders(int leg, double t, const LegState& now) co
 }
 
 Eigen::Vector3d GaitCommander::OrderRates(int leg, double t, const LegState& now) const {
-  return (Orders(leg, t + kRateStep, now) - Orders(leg, t - kRateStep, now)) / (2.0 * kRateStep);
+  const auto angles = PlannedAngles(leg, t, now, nullptr);
+  if (!angles) return Eigen::Vector3d::Zero();
+  // Forward: the leg as it is now goes on into the next phase (a lifted
+  // foot into its transfer), not back into the last.
+  const Eigen::Vector3d ahead = plan_.InBody(t + kRateStep, TargetFoot(leg, t + kRateStep, now));
+  const Eigen::Vector3d here = plan_.InBody(t, TargetFoot(leg, t, now));
+  const Eigen::Matrix3d jacobian = Jacobian(legs_[static_cast<std::size_t>(leg)], *angles);
+  return jacobian.partialPivLu().solve((ahead - here) / kRateStep);
 }
 
 ContactIntent GaitCommander::Intent(int leg, double t) const {
@@ -92,7 +109,7 @@ std::optional<double> GaitCommander::TouchdownLateness(int leg, double t) const 
   return late;
 }
 
-std::optional<std::string> GaitCommander::Problem(double t,
+std::optional<std::string> GaitCommander::Problem(double t, const Eigen::VectorXd& x,
                                                   const std::array<LegState, kLegs>& legs) const {
   for (int n = 0; n < kLegs; ++n) {
     std::string why;
@@ -103,6 +120,12 @@ std::optional<std::string> GaitCommander::Problem(double t,
              Format(" (%.3f, %.3f, %.3f) m", foot[0], foot[1], foot[2]) +
              " is out of reach: " + why;
     }
+  }
+  const double sunk = x[RigidBody::kPosition + 2] - plan_.BodyPosition(t)[2];  // z down
+  const double limit = std::max(plan_.gait().step_height, 0.05);
+  if (sunk > limit) {
+    return Format("support lost: the body is %.3f m below its planned height (more than %.3f m)",
+                  sunk, limit);
   }
   return std::nullopt;
 }
@@ -115,6 +138,13 @@ std::vector<int> GaitCommander::DeclareSignals(sim::SignalLayout& layout) const 
   for (int n = 0; n < kLegs; ++n) {
     at.push_back(layout.Add(LegSignalName(n, "planned_support"), "1",
                             "1 while the gait plans the foot on the ground"));
+  }
+  for (int n = 0; n < kLegs; ++n) {
+    for (int j = 1; j <= 3; ++j) {
+      at.push_back(layout.Add(LegSignalName(n, "rate" + std::to_string(j)), "rad/s",
+                              "joint rate at the update (pinned: from the body; free: the "
+                              "orders')"));
+    }
   }
   return at;
 }
@@ -130,6 +160,10 @@ void GaitCommander::WriteSignals(double t, const Eigen::VectorXd& x, const Hexap
   const double s = plan_.Progress(t);
   for (int n = 0; n < kLegs; ++n) {
     y[at[static_cast<std::size_t>(n) + 1]] = plan_.Phase(n, s).transfer ? 0.0 : 1.0;
+  }
+  std::size_t k = 1 + kLegs;
+  for (const LegState& leg : state.legs) {
+    for (int j = 0; j < 3; ++j) y[at[k++]] = leg.rates[j];
   }
 }
 

@@ -10,11 +10,14 @@
 // where it is pinned, not to the plan's foothold, so the body follows its
 // planned path over the feet as they stand and errors in footholds do not
 // add up from step to step. Order rates are central
-// differences of the orders (±1 µs; the plan is smooth in every phase).
+// differences of the planned foot (1 µs ahead; the plan is smooth within
+// every phase) through the leg's Jacobian, θ̇ = J⁻¹·ḟ.
 //
 // Signals: `stability_margin` (support_polygon.h, of the pinned feet about
-// the body centre, the centre of mass of the massless-legged robot) and
-// per leg `legN_planned_support` (1 while the plan has the foot down).
+// the body centre, the centre of mass of the massless-legged robot), per
+// leg `legN_planned_support` (1 while the plan has the foot down) and
+// `legN_rate1..3` (the joint rates the drives saw at the update, for the
+// energy balance).
 // Its metrics: gait_metrics.h.
 #pragma once
 
@@ -33,6 +36,7 @@ namespace aquasim::hexapod {
 struct GaitCommand {
   ResolvedGait gait;
   double mass = 0.0, gravity = 0.0;  // for the cost of transport
+  ServoJoints joints;                // for the energy balance
 };
 
 class GaitCommander final : public Commander {
@@ -46,7 +50,9 @@ class GaitCommander final : public Commander {
   ContactIntent Intent(int leg, double t) const override;
   std::string Kind() const override { return "gait"; }
   std::optional<double> TouchdownLateness(int leg, double t) const override;
-  std::optional<std::string> Problem(double t,
+  // Also the support lost: the body more than a step height (at least
+  // 5 cm) below its planned height.
+  std::optional<std::string> Problem(double t, const Eigen::VectorXd& x,
                                      const std::array<LegState, kLegs>& legs) const override;
   std::vector<int> DeclareSignals(sim::SignalLayout& layout) const override;
   void WriteSignals(double t, const Eigen::VectorXd& x, const HexapodState& state,
@@ -73,6 +79,17 @@ class GaitCommander final : public Commander {
   Eigen::Vector3d stance_angles_;
   GaitPlan plan_;
   GaitCommand command_;
+  // A memo per leg of the last inverse kinematics (an update asks for a
+  // leg's orders several times at one time: its outputs, its drive, the
+  // reach check); the same values with or without it.
+  struct AnglesMemo {
+    bool set = false;
+    double t = 0.0;
+    Eigen::Vector3d foot = Eigen::Vector3d::Zero();
+    std::optional<Eigen::Vector3d> angles;
+    std::string why;
+  };
+  mutable std::array<AnglesMemo, kLegs> angles_{};
 };
 
 // The load-time check of a gait on the servo joints: its planned feet

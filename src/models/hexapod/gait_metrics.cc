@@ -1,12 +1,14 @@
 // The walking metrics (see gait_metrics.h).
 #include "models/hexapod/gait_metrics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
 
 #include "common/units.h"
 #include "models/hexapod/hexapod_signals.h"
+#include "models/joint_actuator/brush_drop.h"
 
 namespace aquasim::hexapod {
 namespace {
@@ -62,6 +64,13 @@ void GaitMetrics::Declare(sim::MetricsLayout& layout) {
                  "energy the 18 drivers delivered in the walk, "
                  "integral of sum V_s*I_a"});
   run.push_back({"cost_of_transport", "1", "electrical_energy / (m g walk_distance)"});
+  run.push_back({"copper_loss", "J", "integral of sum I_a^2 R_a in the walk"});
+  run.push_back({"brush_loss", "J", "integral of sum (V_s - V_a) I_a in the walk"});
+  run.push_back({"friction_loss", "J", "motor friction's share, integral of sum friction*w_h"});
+  run.push_back({"joint_work", "J", "the joints' work on the body, integral of sum torque*rate"});
+  run.push_back({"emf_constant_difference", "J",
+                 "integral of sum (K_b - K_t) w_h I_a: the spec sheet's back-EMF and torque "
+                 "constants differ"});
   run.push_back({"lift_offs", "1", "feet the gait lifted"});
   run.push_back({"early_touchdowns", "1", "touchdowns before the plan's (beyond its tolerance)"});
   run.push_back({"late_touchdowns", "1", "touchdowns after the plan's (beyond its tolerance)"});
@@ -77,8 +86,8 @@ void GaitMetrics::Declare(sim::MetricsLayout& layout) {
   for (int n = 0; n < kLegs; ++n) {
     layout.signals.push_back(LegSignalName(n, "contact"));
     for (int j = 1; j <= 3; ++j) {
-      layout.signals.push_back(LegSignalName(n, "current" + std::to_string(j)));
-      layout.signals.push_back(LegSignalName(n, "voltage" + std::to_string(j)));
+      for (const char* what : {"current", "voltage", "torque", "rate"})
+        layout.signals.push_back(LegSignalName(n, what + std::to_string(j)));
     }
   }
 }
@@ -107,6 +116,8 @@ GaitMetrics::GaitMetrics(const std::vector<sim::Channel>& channels, const GaitPl
       const std::string k = std::to_string(j + 1);
       current_[leg][static_cast<std::size_t>(j)] = find(LegSignalName(n, "current" + k));
       voltage_[leg][static_cast<std::size_t>(j)] = find(LegSignalName(n, "voltage" + k));
+      torque_[leg][static_cast<std::size_t>(j)] = find(LegSignalName(n, "torque" + k));
+      rate_[leg][static_cast<std::size_t>(j)] = find(LegSignalName(n, "rate" + k));
     }
   }
 }
@@ -122,10 +133,27 @@ void GaitMetrics::CountEvents(const sim::Event* events, std::size_t event_count)
 }
 
 void GaitMetrics::AddDrives(const double* y, double dt) {
-  for (int n = 0; n < kLegs; ++n) {
+  const ServoJoints& joints = command_.joints;
+  for (std::size_t n = 0; n < kLegs; ++n) {
     for (std::size_t j = 0; j < 3; ++j) {
-      const double current = y[current_[static_cast<std::size_t>(n)][j]];
-      const double voltage = y[voltage_[static_cast<std::size_t>(n)][j]];
+      const double current = y[current_[n][j]];
+      const double voltage = y[voltage_[n][j]];
+      const double rate = y[rate_[n][j]];
+      const ServoJointParams& p = joints.Joint(static_cast<int>(j));
+      const ServoMotorParams& m = p.motor;
+      const double speed = p.bevel_ratio * rate;  // harmonic output [rad/s]
+      joint_actuator::MotorParams brush;
+      brush.brush_drop_max = m.brush_drop_max;
+      brush.brush_drop_half_voltage = m.brush_drop_half_voltage;
+      const double applied = joint_actuator::AppliedVoltage(brush, voltage);
+      const double friction =
+          m.ViscousFriction() * speed +
+          m.CoulombFriction() * std::clamp(speed / joints.friction_smoothing, -1.0, 1.0);
+      copper_ += current * current * m.armature_resistance * dt;
+      brush_ += (voltage - applied) * current * dt;
+      friction_ += friction * speed * dt;
+      work_ += y[torque_[n][j]] * rate * dt;
+      emf_difference_ += (m.BackEmf() - m.torque_constant) * speed * current * dt;
       JointTypeLoad& load = loads_[j];
       load.peak_current = std::max(load.peak_current, std::abs(current));
       load.peak_voltage = std::max(load.peak_voltage, std::abs(voltage));
@@ -215,10 +243,10 @@ void GaitMetrics::AppendRunMetrics(std::vector<double>& run) const {
     early += early_[n];
     late += late_[n];
   }
-  run.insert(
-      run.end(),
-      {electrical_energy_, walked > 0.0 ? electrical_energy_ / (weight * walked) : kNaN,
-       static_cast<double>(liftoffs), static_cast<double>(early), static_cast<double>(late)});
+  run.insert(run.end(),
+             {electrical_energy_, walked > 0.0 ? electrical_energy_ / (weight * walked) : kNaN,
+              copper_, brush_, friction_, work_, emf_difference_, static_cast<double>(liftoffs),
+              static_cast<double>(early), static_cast<double>(late)});
 }
 
 void GaitMetrics::AppendLegMetrics(int leg, std::vector<double>& row) const {

@@ -11,7 +11,13 @@
 //   over the steady state's whole cycles);
 // - the drives over the walk: peak and RMS armature current and driver
 //   voltage per joint type, the electrical energy the drivers delivered,
-//   ∫ Σ V_s·I_a dt, and the cost of transport E / (m·g·d);
+//   E = ∫ Σ V_s·I_a dt, and the cost of transport E / (m·g·d); where E
+//   went: copper ∫ I_a²R_a, brushes ∫ (V_s − V_a)·I_a, friction
+//   ∫ (Fv·ω_h + Fc·sat(ω_h/ω_ε))·ω_h, the joints' work on the body ∫ τ·θ̇,
+//   and the spec sheet's K_b ≠ K_t, ∫ (K_b − K_t)·ω_h·I_a (ω_h the
+//   harmonic output's speed). Sampled at the updates, the five add up to E
+//   exactly when the drivers are sampled at every update (the held V_s
+//   and the current, torque and rates all of that update);
 // - lift-offs, and touchdowns off the plan (early, late), per leg and in all.
 // A metric whose window is empty is NaN.
 #pragma once
@@ -66,7 +72,7 @@ class GaitMetrics final : public PartMetrics {
   // Where its signals are.
   int body_x_, body_y_, yaw_, height_, roll_, pitch_, margin_;
   std::array<int, kLegs> contact_{};
-  std::array<std::array<int, 3>, kLegs> current_{}, voltage_{};
+  std::array<std::array<int, 3>, kLegs> current_{}, voltage_{}, torque_{}, rate_{};
   // What it has measured.
   bool started_ = false;
   double last_t_ = 0.0, walk_time_ = 0.0, steady_time_ = 0.0;
@@ -77,6 +83,7 @@ class GaitMetrics final : public PartMetrics {
   double min_margin_ = 1e300, negative_margin_time_ = 0.0;
   std::array<JointTypeLoad, 3> loads_{};
   double electrical_energy_ = 0.0;
+  double copper_ = 0.0, brush_ = 0.0, friction_ = 0.0, work_ = 0.0, emf_difference_ = 0.0;
   // Per whole cycle of the steady state: its length and each foot's time
   // pinned (the duty factor over whole cycles only).
   std::vector<double> cycle_time_;

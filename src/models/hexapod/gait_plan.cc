@@ -173,6 +173,18 @@ Eigen::Vector2d GaitPlan::PlanarPosition(double s) const {
 }
 
 Eigen::Vector3d GaitPlan::Foothold(int leg, int k) const {
+  FootholdMemo& memo = footholds_[static_cast<std::size_t>(leg)];
+  for (std::size_t i = 0; i < memo.step.size(); ++i) {
+    if (memo.step[i] == k) return memo.at[i];
+  }
+  const std::size_t slot = memo.next;
+  memo.next = (memo.next + 1) % memo.step.size();
+  memo.step[slot] = k;
+  memo.at[slot] = ComputeFoothold(leg, k);
+  return memo.at[slot];
+}
+
+Eigen::Vector3d GaitPlan::ComputeFoothold(int leg, int k) const {
   const Eigen::Vector3d& point = stance_[static_cast<std::size_t>(leg)];
   // The start's foothold: under the start pose; then at mid-support.
   const double s =
@@ -222,7 +234,23 @@ double GaitPlan::MeanGroundZ(double s) const {
   return sum / kLegs;
 }
 
-Eigen::Vector3d GaitPlan::BodyPosition(double t) const {
+const GaitPlan::Pose& GaitPlan::PoseAt(double t) const {
+  for (std::size_t i = 0; i < poses_.size(); ++i) {
+    if (pose_set_[i] && poses_[i].t == t) return poses_[i];
+  }
+  const std::size_t slot = next_pose_;
+  next_pose_ = (next_pose_ + 1) % poses_.size();
+  poses_[slot] = ComputePose(t);
+  pose_set_[slot] = true;
+  return poses_[slot];
+}
+
+GaitPlan::Pose GaitPlan::ComputePose(double t) const {
+  Pose pose;
+  pose.t = t;
+  pose.yaw = start_yaw_ + gait_.yaw_rate * Progress(t);
+  pose.cos_yaw = std::cos(pose.yaw);
+  pose.sin_yaw = std::sin(pose.yaw);
   const double s = Progress(t);
   const Eigen::Vector2d planar = PlanarPosition(s);
   const double start_offset = start_[2] - start_ground_z_;
@@ -230,17 +258,20 @@ Eigen::Vector3d GaitPlan::BodyPosition(double t) const {
   const double tau = gait_.ramp_time > 0.0 ? std::clamp(since / gait_.ramp_time, 0.0, 1.0)
                                            : (since > 0.0 ? 1.0 : 0.0);
   const double offset = start_offset + (target_offset_ - start_offset) * Smooth(tau);
-  return {planar[0], planar[1], MeanGroundZ(s) + offset};
+  pose.position = Eigen::Vector3d(planar[0], planar[1], MeanGroundZ(s) + offset);
+  return pose;
 }
+
+Eigen::Vector3d GaitPlan::BodyPosition(double t) const { return PoseAt(t).position; }
 
 Eigen::Vector3d GaitPlan::FootInBody(int leg, double t) const {
   return InBody(t, Foot(leg, Progress(t)));
 }
 
 Eigen::Vector3d GaitPlan::InBody(double t, const Eigen::Vector3d& world) const {
-  const Eigen::Vector3d relative = world - BodyPosition(t);
-  const double yaw = BodyYaw(t);
-  const double c = std::cos(yaw), s = std::sin(yaw);
+  const Pose& pose = PoseAt(t);
+  const Eigen::Vector3d relative = world - pose.position;
+  const double c = pose.cos_yaw, s = pose.sin_yaw;
   return {c * relative[0] + s * relative[1], -s * relative[0] + c * relative[1], relative[2]};
 }
 

@@ -80,10 +80,33 @@ class GaitPlan {
   const ResolvedGait& gait() const { return gait_; }
 
  private:
+  // The planned body pose at t: position, yaw and its cosine and sine.
+  struct Pose {
+    double t = 0.0;
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    double yaw = 0.0, cos_yaw = 1.0, sin_yaw = 0.0;
+  };
+  const Pose& PoseAt(double t) const;
+  Pose ComputePose(double t) const;
   // The body's planned horizontal position and yaw at progress s.
   Eigen::Vector2d PlanarPosition(double s) const;
+  Eigen::Vector3d ComputeFoothold(int leg, int k) const;
   // The feet's mean base height (footholds interpolated, no lift) at s.
   double MeanGroundZ(double s) const;
+
+  // Memos of pure functions of their arguments (the last poses asked for,
+  // a few footholds per leg): an update asks for the same pose and
+  // footholds for every leg, and for the order rates at t ± 1 µs. Values
+  // are the same with or without them; one plan serves one run.
+  struct FootholdMemo {
+    std::array<int, 3> step{-1, -1, -1};
+    std::array<Eigen::Vector3d, 3> at{};
+    std::size_t next = 0;
+  };
+  mutable std::array<Pose, 4> poses_{};
+  mutable std::array<bool, 4> pose_set_{};
+  mutable std::size_t next_pose_ = 0;
+  mutable std::array<FootholdMemo, kLegs> footholds_{};
   ResolvedGait gait_;
   std::array<Eigen::Vector3d, kLegs> stance_;
   const Ground& ground_;

@@ -71,9 +71,13 @@ std::optional<std::string> HeldLegForces::UpdateLeg(int n, double t, const Eigen
     leg.force_world.setZero();
     events.push_back(lifted ? sim::Event::LiftOff(t, n + 1, pinned.force_world[2])
                             : sim::Event::Release(t, n + 1, pinned.force_world[2]));
+    // Lifted, its drivers follow the transfer from now (the listing's
+    // release keeps the pinned update's until the next one).
+    if (lifted) parts_.UpdateFreeDrive(n, leg, t, state_.drive);
     return std::nullopt;
   }
   leg.theta = pinned.theta;
+  leg.rates = pinned.rates;
   leg.torque = pinned.torque;
   leg.force_world = pinned.force_world;
   leg.foot = leg.pin;

@@ -49,6 +49,8 @@ class Hexapod final : public sim::HybridModel {
   }
   std::string EvaluationProblem() const override { return state_.evaluation_problem; }
   const std::vector<integrators::Guard*>& Guards() override { return scheme_->Guards(); }
+  // A free foot's contact guard moves with its orders.
+  bool GuardsDependOnTime() const override { return parts_.commander->OrdersDependOnTime(); }
   std::unique_ptr<integrators::Integrator> MakeFixedStepIntegrator(int substeps) override {
     return scheme_->MakeFixedStepIntegrator(substeps);
   }

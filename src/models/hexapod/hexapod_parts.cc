@@ -37,7 +37,7 @@ std::unique_ptr<Commander> MakeCommander(const HexapodParts& parts) {
   return std::make_unique<GaitCommander>(
       ResolveGait(*servo->gait), parts.legs, parts.default_angles, *parts.ground, start,
       params.initial.yaw_deg * units::kRadPerDeg,
-      GaitCommand{ResolveGait(*servo->gait), params.body.mass, params.gravity});
+      GaitCommand{ResolveGait(*servo->gait), params.body.mass, params.gravity, *servo});
 }
 
 }  // namespace
@@ -75,7 +75,11 @@ HexapodParts::HexapodParts(const HexapodParams& p, std::unique_ptr<JointDrive> d
 void CheckCommand(const HexapodParams& params) {
   const auto* servo = std::get_if<ServoJoints>(&params.joints);
   if (servo == nullptr || !servo->gait) return;
-  const HexapodParts parts(params);
+  // The gait on the flat plane: what the legs can do at all (terrain a
+  // run meets is the run's: it fails with the reason).
+  HexapodParams flat = params;
+  flat.ground.reset();
+  const HexapodParts parts(flat);
   CheckGaitReach(static_cast<const GaitCommander&>(*parts.commander), *servo);
 }
 
@@ -88,9 +92,10 @@ Eigen::Vector3d HexapodParts::FreeFoot(int leg, const LegState& state, const Eig
   return FootInWorld(legs[static_cast<std::size_t>(leg)], commander->Orders(leg, t, state), x);
 }
 
-void HexapodParts::UpdateFreeDrive(int leg, const LegState& state, double t, DriveState& d) const {
+void HexapodParts::UpdateFreeDrive(int leg, LegState& state, double t, DriveState& d) const {
   if (!d.sampling) return;
-  drive->UpdateFree(leg, commander->OrderRates(leg, t, state), d);
+  state.rates = commander->OrderRates(leg, t, state);
+  drive->UpdateFree(leg, state.rates, d);
 }
 
 void HexapodParts::HoldFree(int leg, LegState& state, const Eigen::VectorXd& x, double t) const {
@@ -132,7 +137,7 @@ void HexapodParts::TouchdownEvents(int leg, double t, const Eigen::Vector3d& pin
 
 std::optional<std::string> HexapodParts::UpdateProblem(
     double t, const Eigen::VectorXd& x, const std::array<LegState, kLegs>& legs) const {
-  if (auto problem = commander->Problem(t, legs)) return problem;
+  if (auto problem = commander->Problem(t, x, legs)) return problem;
   return BodyBelowGround(x);
 }
 

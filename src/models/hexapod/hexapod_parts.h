@@ -57,7 +57,8 @@ struct HexapodParts {
   Eigen::Vector3d FreeFoot(int leg, const LegState& state, const Eigen::VectorXd& x,
                            double t) const;
   // A free leg's drive at an update: its controllers follow the orders.
-  void UpdateFreeDrive(int leg, const LegState& state, double t, DriveState& drive) const;
+  // Its rates are then its orders'.
+  void UpdateFreeDrive(int leg, LegState& state, double t, DriveState& drive) const;
   // A free leg's outputs at time t: its ordered angles, no torque or
   // force, the foot where those angles put it.
   void HoldFree(int leg, LegState& state, const Eigen::VectorXd& x, double t) const;

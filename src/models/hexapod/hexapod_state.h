@@ -29,6 +29,9 @@ struct LegState {
                                                           // last one once released
   Eigen::Vector3d foot = Eigen::Vector3d::Zero();         // world [m]
   Eigen::Vector3d theta = Eigen::Vector3d::Zero();        // joint angles [rad]
+  Eigen::Vector3d rates = Eigen::Vector3d::Zero();        // joint rates [rad/s]: a pinned
+                                                          // leg's from the body, a free
+                                                          // one's its orders' (servos)
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();       // joint torques [N·m]
   Eigen::Vector3d force_world = Eigen::Vector3d::Zero();  // ground force on the body [N]
 };

@@ -10,6 +10,7 @@ class HoldStance final : public Commander {
  public:
   explicit HoldStance(const Eigen::Vector3d& stance) : stance_(stance) {}
   Eigen::Vector3d Orders(int, double, const LegState&) const override { return stance_; }
+  bool OrdersDependOnTime() const override { return false; }
   Eigen::Vector3d OrderRates(int, double, const LegState&) const override {
     return Eigen::Vector3d::Zero();
   }

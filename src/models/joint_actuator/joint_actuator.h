@@ -50,7 +50,7 @@ class JointActuatorWith final : public sim::HybridModel {
     mechanics_.Derivatives(x, controller_.Torque(t, x), controller_.direction(), xdot);
   }
   const std::vector<integrators::Guard*>& Guards() override { return controller_.Guards(); }
-  void AtStepEnd(double t, const Eigen::VectorXd& before, Eigen::VectorXd& after) override {
+  void AtStepEnd(double, double t, const Eigen::VectorXd& before, Eigen::VectorXd& after) override {
     controller_.AtStepEnd(t, before, after);
   }
   sim::TickReport ControlTick(double t, const Eigen::VectorXd& x,
