@@ -9,7 +9,7 @@ DEMO    ?= experiments/thesis/fig6_5b.yaml
 DEMO_NAME := $(basename $(notdir $(DEMO)))
 
 .PHONY: all demo test check asan-build sanitizers tsan fuzz build configure bootstrap schema format clean figures thesis-figures \
-        reproduction studies study-figures
+        reproduction studies study-figures walking walking-figures
 
 # Every thesis experiment -> results/NAME.h5 -> figures/NAME.png (the
 # four-trace view, one panel per run) and figures/NAME_metrics.png.
@@ -114,7 +114,7 @@ STUDY_FIGURES := $(foreach n,$(DROP_STUDIES),figures/studies/$(n)_runs.png) \
                  figures/studies/joint_models.png
 
 studies: build
-	@$(MAKE) --no-print-directory study-figures
+	@$(MAKE) --no-print-directory study-figures walking-figures
 
 study-figures: $(STUDY_FIGURES)
 
@@ -141,6 +141,29 @@ $(foreach n,$(DROP_STUDIES),figures/studies/$(n).png): figures/studies/%.png: re
 	$(PYTHON) analysis/plot_drop_study.py $< -o $@ >/dev/null
 
 -include $(wildcard results/studies/*.d)
+
+# The walking experiments: experiments/walking/*.yaml -> results/walking/ ->
+# figures/walking/NAME.png (footfall diagram, path, attitude, stability
+# margin, currents); `make walking` also rewrites docs/walking.md's tables.
+WALKING_NAMES := $(basename $(notdir $(wildcard experiments/walking/*.yaml)))
+WALKING_FIGURES := $(foreach n,$(WALKING_NAMES),figures/walking/$(n).png)
+
+walking: build
+	@$(MAKE) --no-print-directory walking-figures
+	$(PYTHON) analysis/walking_report.py --results results/walking --update docs/walking.md
+
+walking-figures: $(WALKING_FIGURES)
+
+.PRECIOUS: results/walking/%.h5
+results/walking/%.h5: experiments/walking/%.yaml $(AQUASIM)
+	@mkdir -p results/walking
+	$(AQUASIM) run $< -o $@ --depfile results/walking/$*.d --quiet --resume-or-restart $(if $(filter-out 0,$(AQUASIM_JOBS)),-j $(AQUASIM_JOBS)) || [ $$? -eq 1 ]
+
+figures/walking/%.png: results/walking/%.h5 analysis/plot_walk.py analysis/aquasim_results.py
+	@mkdir -p figures/walking
+	$(PYTHON) analysis/plot_walk.py $< -o $@ --max-runs 4 >/dev/null
+
+-include $(wildcard results/walking/*.d)
 
 # Rewrites the generated tables of docs/reproduction.md from fresh results.
 reproduction: figures

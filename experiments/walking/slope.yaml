@@ -1,7 +1,9 @@
 # Walking up a slope: flat for the first 1.2 m, then rising along +x at
-# 0-20 deg; the tripod at 5 cm/s with 0.2 m strides plans its footholds on
-# the surface and its body over the feet's mean ground, 30 s. The steep
-# ones fail with the reason (a foot out of reach).
+# 0-35 deg; the tripod at 5 cm/s with 0.2 m strides plans its footholds on
+# the surface and its body (level) over the feet's mean ground, 30 s. From
+# 15 deg the uphill feet land late and the tripod is for moments without
+# support (a negative stability margin); at 35 deg a foothold is out of
+# reach and the run fails with the reason.
 extends: base/servo_walk.yaml
 name: slope
 description: Tripod gait up a slope of 0-20 deg
@@ -11,4 +13,4 @@ stop:
   time: 30
 sweep:
   grid:
-    model.ground.angle_deg: [0, 5, 10, 15, 20]
+    model.ground.angle_deg: [0, 5, 10, 15, 20, 25, 30, 35]

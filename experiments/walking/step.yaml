@@ -1,10 +1,13 @@
-# Over a step: the ground 1.3 m ahead steps up or down by -15 to +15 cm;
-# the tripod at 5 cm/s lifts its feet 8 cm, so a step up beyond that is
-# met early by the falling half of a transfer (an early touchdown) and the
-# highest fail with the reason. Then a 10 cm-wide ditch 10 cm deep.
+# Over a step: the ground 1.3 m ahead steps down or up by -15 cm to +60 cm;
+# then a 10 cm-wide ditch 10 cm deep, and one 3 m wide and 1 m deep. The
+# tripod at 5 cm/s plans its footholds on the surface and its body over the
+# feet's mean ground, so steps the legs can reach are walked (the legs
+# reach 0.5 to 1.54 m from their knee joints); the 0.6 m step puts a
+# foothold out of reach and the deep ditch leaves the feet reaching down
+# for ground that is not there: those runs fail with the reason.
 extends: base/servo_walk.yaml
 name: step
-description: Tripod gait over a step of -15 to +15 cm, and a ditch
+description: Tripod gait over steps of -15 to +60 cm and two ditches
 model:
   ground: {type: step, height: 0.05, distance: 1.3, direction_deg: 0, width: 0}
 stop:
@@ -14,6 +17,8 @@ sweep:
     - {model.ground.height: -0.15}
     - {model.ground.height: -0.05}
     - {model.ground.height: 0.05}
-    - {model.ground.height: 0.1}
     - {model.ground.height: 0.15}
-    - {model.ground: {type: step, height: -0.1, distance: 1.3, direction_deg: 0, width: 0.1}}
+    - {model.ground.height: 0.3}
+    - {model.ground.height: 0.6}
+    - {model.ground.height: -0.1, model.ground.width: 0.1}
+    - {model.ground.height: -1.0, model.ground.width: 3.0}

@@ -383,7 +383,7 @@ TEST(Walk, TerrainFailuresGiveTheirReasons) {
   up.ground = StepGroundParams{0.6, 1.3, 0.0, 0.0};
   const Walked blocked = RunWalk(up, 30.0);
   ASSERT_EQ(blocked.result.status, sim::RunStatus::kFailed);
-  EXPECT_NE(blocked.result.message.find("out of reach"), std::string::npos)
+  EXPECT_NE(blocked.result.message.find("foot out of reach"), std::string::npos)
       << blocked.result.message;
   // A 1 m deep, 3 m wide ditch: the feet reach down for ground that is not
   // there and the body falls.

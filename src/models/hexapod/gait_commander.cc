@@ -117,8 +117,7 @@ std::optional<std::string> GaitCommander::Problem(double t, const Eigen::VectorX
     if (!PlannedAngles(n, t, now, &why)) {
       const Eigen::Vector3d foot = TargetFoot(n, t, now);
       return "leg " + std::to_string(n + 1) + ": the gait's foot at" +
-             Format(" (%.3f, %.3f, %.3f) m", foot[0], foot[1], foot[2]) +
-             " is out of reach: " + why;
+             Format(" (%.3f, %.3f, %.3f) m: ", foot[0], foot[1], foot[2]) + why;
     }
   }
   const double sunk = x[RigidBody::kPosition + 2] - plan_.BodyPosition(t)[2];  // z down

@@ -48,11 +48,13 @@ void GaitMetrics::Declare(sim::MetricsLayout& layout) {
   run.push_back({"speed_error", "1", "mean_speed / commanded_speed - 1"});
   run.push_back({"heading_drift", "rad", "final yaw minus the plan's"});
   run.push_back({"lateral_drift", "m", "final position off the plan's, across its heading"});
-  run.push_back({"heave_pp", "m", "peak-to-peak body height in the steady state"});
+  run.push_back(
+      {"heave_pp", "m", "peak-to-peak of the body height less the plan's, in the steady state"});
   run.push_back({"roll_pp", "rad", "peak-to-peak roll in the steady state"});
   run.push_back({"pitch_pp", "rad", "peak-to-peak pitch in the steady state"});
   run.push_back({"min_stability_margin", "m", "smallest static stability margin in the walk"});
-  run.push_back({"negative_margin_time", "s", "time in the walk with a negative margin"});
+  run.push_back(
+      {"negative_margin_time", "s", "time in the walk with a negative margin or no foot down"});
   for (const char* type : kTypes) {
     const std::string t = type;
     run.push_back({"peak_current_" + t, "A", "largest |I_a| of the " + t + " motors in the walk"});
@@ -187,14 +189,15 @@ void GaitMetrics::OnTick(double t, const double* y, const sim::Event* events,
   walk_time_ += dt;
   walk_path_.Add(t, position);
   const double margin = y[margin_];
-  min_margin_ = std::min(min_margin_, std::isnan(margin) ? -1e300 : margin);
+  // No foot down (NaN): no margin to take the minimum of, but no support.
+  if (!std::isnan(margin)) min_margin_ = std::min(min_margin_, margin);
   if (!(margin >= 0.0)) negative_margin_time_ += dt;
   AddDrives(y, dt);
   if (t < steady_start_) return;
   steady_path_.Add(t, position);
   if (t == steady_path_.first_t) return;  // where the steady state starts
   steady_time_ += dt;
-  heave_.Add(y[height_]);
+  heave_.Add(y[height_] + plan_.BodyPosition(t)[2]);  // against the plan's (z down)
   roll_range_.Add(y[roll_]);
   pitch_range_.Add(y[pitch_]);
   // The cycle this update's interval belongs to.
@@ -224,12 +227,12 @@ void GaitMetrics::AppendRunMetrics(std::vector<double>& run) const {
   const double heading = plan_.BodyYaw(end);
   const Eigen::Vector2d across(-std::sin(heading), std::cos(heading));
   const Eigen::Vector2d off = last_position_ - planned_end.head<2>();
-  run.insert(run.end(),
-             {walked, planned, mean_speed, commanded,
-              commanded > 0.0 ? mean_speed / commanded - 1.0 : kNaN,
-              walk_time_ > 0.0 ? (unwrapped_yaw_ - start_yaw_) - planned_yaw : kNaN,
-              walk_time_ > 0.0 ? off.dot(across) : kNaN, heave_.Spread(), roll_range_.Spread(),
-              pitch_range_.Spread(), walk_time_ > 0.0 ? min_margin_ : kNaN, negative_margin_time_});
+  run.insert(run.end(), {walked, planned, mean_speed, commanded,
+                         commanded > 0.0 ? mean_speed / commanded - 1.0 : kNaN,
+                         walk_time_ > 0.0 ? (unwrapped_yaw_ - start_yaw_) - planned_yaw : kNaN,
+                         walk_time_ > 0.0 ? off.dot(across) : kNaN, heave_.Spread(),
+                         roll_range_.Spread(), pitch_range_.Spread(),
+                         min_margin_ < 1e300 ? min_margin_ : kNaN, negative_margin_time_});
   for (const JointTypeLoad& load : loads_) {
     const double time = walk_time_ * kLegs;
     run.insert(run.end(),

@@ -6,7 +6,8 @@
 //   of the final pose against the plan's, the static stability margin's
 //   minimum and the time it was negative;
 // - the steady state (from one cycle after the ramp to the end): mean speed
-//   against the command, peak-to-peak heave, roll and pitch; each leg's
+//   against the command, peak-to-peak heave (the body's height less the
+//   plan's, which follows the ground), roll and pitch; each leg's
 //   realised duty factor (the fraction of the time its foot was pinned,
 //   over the steady state's whole cycles);
 // - the drives over the walk: peak and RMS armature current and driver

@@ -1,0 +1,59 @@
+"""The walking experiments from the command line: each loads and runs,
+docs/walking.md's tables are what the current code gives, the walking
+figures are drawn, and a gait the legs cannot walk is refused with its file
+position, key and limit, writing nothing."""
+import os
+import re
+import subprocess
+import unittest
+
+from aquasim_test_support import PYTHON, SOURCE_DIR, aquasim, experiment, temp_dir
+
+REPORT = os.path.join(SOURCE_DIR, "analysis", "walking_report.py")
+PLOT = os.path.join(SOURCE_DIR, "analysis", "plot_walk.py")
+DOC = os.path.join(SOURCE_DIR, "docs", "walking.md")
+
+
+class Walking(unittest.TestCase):
+    def test_document_tables_match_the_current_results_and_figures_are_drawn(self):
+        directory = temp_dir(self)
+        with open(DOC) as f:
+            names = re.findall(r"<!-- generated: (\w+) -->", f.read())
+        shipped = sorted(n[:-5] for n in os.listdir(os.path.join(SOURCE_DIR, "experiments", "walking"))
+                         if n.endswith(".yaml"))
+        self.assertEqual(sorted(names), shipped)  # every walking experiment is reported
+        for name in names:
+            result = aquasim("run", experiment("walking", f"{name}.yaml"), "-o",
+                             os.path.join(directory, f"{name}.h5"), "-q", "-j", "2")
+            # Exit 1 is a result too: the steepest slope and the highest step fail.
+            self.assertIn(result.returncode, (0, 1), f"{name}: {result.stderr}")
+        check = subprocess.run([PYTHON, REPORT, "--results", directory, "--check", DOC],
+                               capture_output=True, text=True, timeout=300)
+        self.assertEqual(check.returncode, 0, check.stderr)
+        self.assertIn("every table matches", check.stdout)
+        figure = os.path.join(directory, "step.png")
+        plot = subprocess.run([PYTHON, PLOT, os.path.join(directory, "step.h5"), "-o", figure],
+                              capture_output=True, text=True, timeout=300)
+        self.assertEqual(plot.returncode, 0, plot.stderr)
+        self.assertGreater(os.path.getsize(figure), 50_000)
+
+    def test_an_unwalkable_gait_is_refused_with_its_place_and_limit(self):
+        directory = temp_dir(self)
+        path = os.path.join(directory, "too_fast.yaml")
+        with open(path, "w") as f:
+            f.write("extends: " + experiment("walking", "base", "servo_walk.yaml") + "\n"
+                    "name: too_fast\n"
+                    "model:\n"
+                    "  joints:\n"
+                    "    gait: {pattern: wave, forward_speed: 0.1, stride_length: 0.3}\n")
+        out = os.path.join(directory, "out.h5")
+        result = aquasim("run", path, "-o", out)
+        self.assertEqual(result.returncode, 2, result.stderr)
+        self.assertRegex(result.stderr, r"too_fast\.yaml:5:\d+: model\.joints\.gait\.stride_length: "
+                                        r"the gait is faster than the joints can turn: .* beyond the "
+                                        r"knee\d's [0-9.]+ rad/s")
+        self.assertFalse(os.path.exists(out))
+
+
+if __name__ == "__main__":
+    unittest.main()
