@@ -2,7 +2,8 @@
 # Runs aquasim's benchmarks and prints the numbers recorded in
 # docs/performance.md: single-run cost (Google Benchmark), sweep throughput of
 # a 1 000-run gain grid at -j 1 and -j 2 (runs/s, parallel efficiency, bytes
-# written, MB/s), and peak RSS at 100 and 10 000 runs.
+# written, MB/s), peak RSS at 100 and 10 000 runs, the drop test and the
+# walking servo robot (one run, and a 100-run gait study at -j 1 and -j 2).
 # Usage: bench/run_benchmarks.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -63,3 +64,14 @@ for jobs in 1 2; do
   read -r _ wall rss < <(measure dh$jobs run bench/drop_height_1000.yaml -o "$out/dh.h5" -j $jobs)
   echo "-j $jobs: wall $wall s, $(awk "BEGIN{printf \"%.0f\", 1000/$wall}") runs/s, peak RSS $rss kB, file $(stat -c %s "$out/dh.h5") bytes"
 done
+
+echo
+echo "== the servo robot walking (single thread) and a 100-run gait study"
+"$build/bench/aquasim_bench" --benchmark_filter='BM_Walk' --benchmark_repetitions=5 \
+  --benchmark_report_aggregates_only=true 2>/dev/null | grep -E 'median'
+for jobs in 1 2; do
+  read -r _ wall rss < <(measure walk$jobs run bench/walking/gait_study_100.yaml -o "$out/walk.h5" -j $jobs)
+  echo "-j $jobs: wall $wall s, $(awk "BEGIN{printf \"%.1f\", 100/$wall}") runs/s, peak RSS $rss kB"
+  eval "walk_$jobs=$wall"
+done
+echo "parallel efficiency at 2 threads: $(awk "BEGIN{printf \"%.0f\", 100*$walk_1/(2*$walk_2)}") %"

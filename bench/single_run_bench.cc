@@ -186,6 +186,26 @@ BENCHMARK(BM_DropTestContinuousCvode)
     ->Args({0, 1})
     ->Unit(benchmark::kMillisecond);
 
+// The servo robot walking (experiments/walking/tripod_flat.yaml: tripod,
+// 10 cm/s, drivers and leg forces every 1 ms, joints' damping implicit),
+// 20 s, every signal every 0.1 s; metrics at every update. Target
+// (issue 16): at most 2 ms of wall time per simulated second.
+void BM_Walk(benchmark::State& state) {
+  config::LoadOptions options;
+  options.sets = {"output.sample_period=0.1"};
+  const config::Experiment experiment = config::Experiment::Load(
+      std::string(AQUASIM_SOURCE_DIR) + "/experiments/walking/tripod_flat.yaml", options);
+  const config::ExperimentConfig config = experiment.first();
+  double simulated = 0.0;
+  for (auto _ : state) {
+    const sim::RunResult result = runner::RunExperiment(config);
+    simulated += result.end_time;
+    benchmark::DoNotOptimize(result.columns.data());
+  }
+  state.counters["sim s per wall s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Walk)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

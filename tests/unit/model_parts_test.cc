@@ -139,6 +139,18 @@ TEST(ModelState, AHexapodRestoredMidRunContinuesExactly) {
   ExpectRestoredRunIsTheSame(continuous, 1500, 1500, FixedStep(continuous));
   hexapod::Hexapod with_cvode(servo);
   ExpectRestoredRunIsTheSame(with_cvode, 1500, 500, Cvode());
+  // A walk (the gait's footholds closed on the pins, lift-offs, early
+  // touchdowns, implicit damping): saved at 2.6 s, mid-transfer.
+  hexapod::HexapodParams walk;
+  hexapod::ServoJoints walking;
+  walking.control_period = 0.001;
+  walking.gait = hexapod::GaitParams{};
+  walking.gait->stride_length = 0.2;
+  walk.joints = walking;
+  walk.update_period = 0.001;
+  walk.leg_forces = hexapod::LegForces::kHeldImplicit;
+  hexapod::Hexapod walker(walk);
+  ExpectRestoredRunIsTheSame(walker, 2600, 2000, FixedStep(walker));
 }
 
 TEST(ModelState, AJointActuatorRestoredMidMoveContinuesExactly) {
