@@ -62,14 +62,17 @@ Eigen::Vector3d GaitCommander::TargetFoot(int leg, double t, const LegState& now
 
 std::optional<Eigen::Vector3d> GaitCommander::PlannedAngles(int leg, double t, const LegState& now,
                                                             std::string* why) const {
-  const Eigen::Vector3d foot = plan_.InBody(t, TargetFoot(leg, t, now));
   AnglesMemo& memo = angles_[static_cast<std::size_t>(leg)];
-  if (!memo.set || memo.t != t || memo.foot != foot) {
+  if (!memo.set || memo.t != t || memo.pinned != now.pinned || memo.landed != now.landed ||
+      memo.pin != now.pin) {
     memo.set = true;
     memo.t = t;
-    memo.foot = foot;
+    memo.pinned = now.pinned;
+    memo.landed = now.landed;
+    memo.pin = now.pin;
+    memo.foot = plan_.InBody(t, TargetFoot(leg, t, now));
     memo.why.clear();
-    memo.angles = InverseKinematics(legs_[static_cast<std::size_t>(leg)], foot, &memo.why);
+    memo.angles = InverseKinematics(legs_[static_cast<std::size_t>(leg)], memo.foot, &memo.why);
   }
   if (why != nullptr) *why = memo.why;
   return memo.angles;
@@ -87,7 +90,7 @@ Eigen::Vector3d GaitCommander::OrderRates(int leg, double t, const LegState& now
   // Forward: the leg as it is now goes on into the next phase (a lifted
   // foot into its transfer), not back into the last.
   const Eigen::Vector3d ahead = plan_.InBody(t + kRateStep, TargetFoot(leg, t + kRateStep, now));
-  const Eigen::Vector3d here = plan_.InBody(t, TargetFoot(leg, t, now));
+  const Eigen::Vector3d& here = angles_[static_cast<std::size_t>(leg)].foot;  // at t, as now
   const Eigen::Matrix3d jacobian = Jacobian(legs_[static_cast<std::size_t>(leg)], *angles);
   return jacobian.partialPivLu().solve((ahead - here) / kRateStep);
 }

@@ -82,10 +82,14 @@ class GaitCommander final : public Commander {
   // A memo per leg of the last inverse kinematics (an update asks for a
   // leg's orders several times at one time: its outputs, its drive, the
   // reach check); the same values with or without it.
+  // Keyed by what the target depends on: the time and the leg's contact
+  // and pin.
   struct AnglesMemo {
     bool set = false;
     double t = 0.0;
-    Eigen::Vector3d foot = Eigen::Vector3d::Zero();
+    bool pinned = false, landed = false;
+    Eigen::Vector3d pin = Eigen::Vector3d::Zero();
+    Eigen::Vector3d foot = Eigen::Vector3d::Zero();  // in the planned body frame
     std::optional<Eigen::Vector3d> angles;
     std::string why;
   };

@@ -19,8 +19,8 @@ sim::TickReport HeldLegForces::Update(double t, const Eigen::VectorXd& x,
                                       std::vector<sim::Event>& events) {
   sim::TickReport report;
   parts_.drive->BeginUpdate(t, state_.drive);
-  if (auto problem = parts_.UpdateProblem(t, x, state_.legs)) {
-    report.failure = std::move(problem);
+  if (auto below = parts_.BodyBelowGround(x)) {
+    report.failure = std::move(below);
     return report;
   }
   state_.force.setZero();
@@ -33,6 +33,12 @@ sim::TickReport HeldLegForces::Update(double t, const Eigen::VectorXd& x,
     }
   }
   rule_->Finish(x, state_.force, state_.moment);
+  // The commander's orders for the legs as they now are (after this
+  // update's touchdowns and lift-offs).
+  if (auto problem = parts_.commander->Problem(t, x, state_.legs)) {
+    report.failure = std::move(problem);
+    return report;
+  }
   if (state_.drive.failure) report.failure = state_.drive.failure;
   return report;
 }
