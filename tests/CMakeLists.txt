@@ -18,6 +18,7 @@ add_executable(aquasim_unit_tests
   unit/joint_command_test.cc
   unit/metrics_test.cc
   unit/gait_test.cc
+  unit/ground_test.cc
   unit/model_parts_test.cc
   unit/shard_test.cc
   unit/simulator_test.cc

@@ -19,11 +19,18 @@ struct GridCache {
   std::map<std::string, std::shared_ptr<const hexapod::HeightGrid>> grids;
 };
 
+// The grid of `path`, read again when the file changed (by size and
+// modification time) since it was last read.
 std::shared_ptr<const hexapod::HeightGrid> LoadGrid(const std::string& path,
                                                     const std::string& dataset) {
+  std::error_code error;
+  const auto size = std::filesystem::file_size(path, error);
+  const auto modified = std::filesystem::last_write_time(path, error);
+  if (error) throw io::HeightGridError("cannot be read: " + error.message());
   static GridCache cache;
   const std::lock_guard<std::mutex> lock(cache.mutex);
-  auto& grid = cache.grids[path + "\n" + dataset];
+  auto& grid = cache.grids[path + "\n" + dataset + "\n" + std::to_string(size) + "\n" +
+                           std::to_string(modified.time_since_epoch().count())];
   if (!grid) grid = std::make_shared<const hexapod::HeightGrid>(io::ReadHeightGrid(path, dataset));
   return grid;
 }
