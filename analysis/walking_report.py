@@ -137,6 +137,7 @@ TABLES = {
     "tripod_flat": single_walk,
     "wave_5cms": single_walk,
     "rough_terrain": single_walk,
+    "turn": single_walk,
     "speed_duty": speed_duty,
     "gains_walking": gains,
     "slope": lambda f: terrain(f, "model.ground.angle_deg", "slope [deg]"),

@@ -14,20 +14,35 @@ PLOT = os.path.join(SOURCE_DIR, "analysis", "plot_walk.py")
 DOC = os.path.join(SOURCE_DIR, "docs", "walking.md")
 
 
+# The sanitizer builds check two experiments' tables (the Release suite
+# checks them all): a flat walk, and steps with failing runs.
+QUICK = bool(os.environ.get("AQUASIM_QUICK_TESTS"))
+QUICK_TABLES = ("tripod_flat", "step")
+BLOCK = re.compile(r"<!-- generated: (\w+) -->\n.*?<!-- end generated -->\n", re.S)
+
+
 class Walking(unittest.TestCase):
     def test_document_tables_match_the_current_results_and_figures_are_drawn(self):
         directory = temp_dir(self)
         with open(DOC) as f:
-            names = re.findall(r"<!-- generated: (\w+) -->", f.read())
+            document = f.read()
+        names = re.findall(r"<!-- generated: (\w+) -->", document)
         shipped = sorted(n[:-5] for n in os.listdir(os.path.join(SOURCE_DIR, "experiments", "walking"))
                          if n.endswith(".yaml"))
         self.assertEqual(sorted(names), shipped)  # every walking experiment is reported
+        doc = DOC
+        if QUICK:
+            names = list(QUICK_TABLES)
+            doc = os.path.join(directory, "walking.md")
+            with open(doc, "w") as f:
+                f.write("".join(m.group(0) for m in BLOCK.finditer(document)
+                                if m.group(1) in QUICK_TABLES))
         for name in names:
             result = aquasim("run", experiment("walking", f"{name}.yaml"), "-o",
                              os.path.join(directory, f"{name}.h5"), "-q", "-j", "2")
             # Exit 1 is a result too: the steepest slope and the highest step fail.
             self.assertIn(result.returncode, (0, 1), f"{name}: {result.stderr}")
-        check = subprocess.run([PYTHON, REPORT, "--results", directory, "--check", DOC],
+        check = subprocess.run([PYTHON, REPORT, "--results", directory, "--check", doc],
                                capture_output=True, text=True, timeout=300)
         self.assertEqual(check.returncode, 0, check.stderr)
         self.assertIn("every table matches", check.stdout)
