@@ -8,7 +8,7 @@ AQUASIM := $(BUILD)/src/aquasim
 DEMO    ?= experiments/thesis/fig6_5b.yaml
 DEMO_NAME := $(basename $(notdir $(DEMO)))
 
-.PHONY: all demo test check asan-build sanitizers tsan fuzz build configure bootstrap schema format clean figures thesis-figures \
+.PHONY: all demo test check test-packages asan-build sanitizers tsan fuzz build configure bootstrap schema format clean figures thesis-figures \
         reproduction studies study-figures walking walking-figures
 
 # Every thesis experiment -> results/NAME.h5 -> figures/NAME.png (the
@@ -50,8 +50,16 @@ demo: build
 # first, for quick iteration.
 test: check sanitizers tsan fuzz
 
-check: build
+check: build test-packages
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# What only the tests need: a throwaway Slurm cluster (slurm-wlm, munge) and
+# GNU parallel for the cluster recipes (tests/cli/test_slurm.py). Without
+# root the install is skipped and those tests say they were skipped.
+TEST_PACKAGES := slurm-wlm munge parallel
+test-packages:
+	@AQUASIM_EXTRA_PACKAGES="$(TEST_PACKAGES)" scripts/bootstrap.sh || \
+	  echo "make: $(TEST_PACKAGES) not installed: the Slurm and GNU parallel tests will be skipped"
 
 # AddressSanitizer + UndefinedBehaviorSanitizer, built with clang (-O1 -g1,
 # quick to build) so that the same build holds the libFuzzer target.
@@ -66,7 +74,7 @@ asan-build:
 	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE)" >/dev/null
 	@cmake --build $(ASAN_BUILD) -j $(JOBS)
 
-sanitizers: asan-build
+sanitizers: asan-build test-packages
 	@cd $(ASAN_BUILD) && AQUASIM_QUICK_TESTS=1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS)
 

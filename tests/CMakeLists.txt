@@ -53,7 +53,7 @@ if(NOT find_python_rc EQUAL 0)
 endif()
 message(STATUS "Python for analysis and CLI tests: ${AQUASIM_PYTHON}")
 
-foreach(suite cli sweep bad_inputs schema docs analysis reproduction walking scale_out hardening)
+foreach(suite cli sweep bad_inputs schema docs analysis reproduction walking slurm scale_out hardening)
   add_test(NAME cli.${suite}
            COMMAND ${AQUASIM_PYTHON} -m unittest -v test_${suite}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cli)

@@ -7,8 +7,11 @@
 #
 # The array must be a plain range (1-N or 0-(N-1)), no step or list.
 # AQUASIM names the program (default: aquasim on PATH).
+# One core a task by default (every node has one); ask for more with
+# SBATCH_OPTIONS="--cpus-per-task=N" (submit.sh checks a node has them) and
+# the task runs its shard on that many threads.
 #SBATCH --job-name=aquasim-shard
-#SBATCH --cpus-per-task=4
+#SBATCH --cpus-per-task=1
 #SBATCH --requeue
 set -euo pipefail
 if [[ $# -lt 2 ]]; then
