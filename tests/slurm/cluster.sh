@@ -2,8 +2,8 @@
 # A throwaway single-node Slurm cluster for the tests: munged, slurmctld and
 # slurmd started by hand as background processes from one temporary
 # directory, on localhost, with the machine's cores; plugins that need no
-# cgroups, systemd or accounting database. Debian's slurm-wlm and munge (the
-# bootstrap installs them: AQUASIM_EXTRA_PACKAGES="slurm-wlm munge").
+# cgroups, systemd or accounting database. Debian's slurm-wlm and munge,
+# installed through scripts/bootstrap.sh when missing.
 #
 #   tests/slurm/cluster.sh start DIR   # prints SLURM_CONF=DIR/slurm.conf once the node is idle
 #   tests/slurm/cluster.sh stop DIR    # stops what start started (by PID), removes nothing else
@@ -84,9 +84,15 @@ CONF
 }
 
 start() {
-  for program in munged slurmctld slurmd sinfo; do
-    command -v "$program" >/dev/null || fail "$program is not installed (scripts/bootstrap.sh with AQUASIM_EXTRA_PACKAGES=\"slurm-wlm munge\")"
+  # What is missing comes from Debian through the bootstrap (as root).
+  local missing=0
+  for program in munged slurmctld slurmd sinfo sbatch; do
+    command -v "$program" >/dev/null || missing=1
   done
+  if ((missing)); then
+    AQUASIM_EXTRA_PACKAGES="slurm-wlm munge" "$(dirname "$0")/../../scripts/bootstrap.sh" >&2 ||
+      fail "slurm-wlm and munge are not installed and could not be (run scripts/bootstrap.sh as root with AQUASIM_EXTRA_PACKAGES=\"slurm-wlm munge\")"
+  fi
   mkdir -p "$dir/state" "$dir/spool"
   chmod 700 "$dir"
   stop  # what an earlier start left
