@@ -88,6 +88,18 @@ class SlurmCluster(unittest.TestCase):
             time.sleep(0.2)
         self.fail(f"jobs {jobs} still queued after {seconds} s:\n{queued}")
 
+    def wait_for_state(self, job, state, seconds=300, **fields):
+        """Waits until `job` is in `state` with the given fields (scontrol's
+        view: a job just requeued may be between queue states in squeue's)."""
+        deadline = time.monotonic() + seconds
+        while time.monotonic() < deadline:
+            if (self.job_field(job, "JobState") == state and
+                    all(self.job_field(job, k) == v for k, v in fields.items())):
+                return
+            time.sleep(0.2)
+        self.fail(f"job {job} not {state} {fields} after {seconds} s: "
+                  f"{self.slurm('scontrol', 'show', 'job', job).stdout}")
+
     def job_field(self, job, field):
         shown = self.slurm("scontrol", "show", "job", job).stdout
         return re.search(rf"\b{field}=(\S+)", shown).group(1)
@@ -143,8 +155,8 @@ class SlurmCluster(unittest.TestCase):
         # A requeued job is held back (BeginTime) for a while to stop a
         # failing job from thrashing the queue; this one may start now.
         self.slurm("scontrol", "update", f"JobId={task}", "StartTime=now")
+        self.wait_for_state(task, "COMPLETED", Restarts="1")
         self.wait_until_done(array)
-        self.assertEqual(self.job_field(task, "Restarts"), "1")
         merged = os.path.join(self.work, "merged.h5")
         merge = aquasim("merge", os.path.join(shards, "shard-1-of-2.h5"),
                         os.path.join(shards, "shard-2-of-2.h5"), "-o", merged)

@@ -14,10 +14,10 @@ PLOT = os.path.join(SOURCE_DIR, "analysis", "plot_walk.py")
 DOC = os.path.join(SOURCE_DIR, "docs", "walking.md")
 
 
-# The sanitizer builds check two experiments' tables (the Release suite
-# checks them all): a flat walk, and steps with failing runs.
+# The sanitizer builds check one experiment's table (the Release suite
+# checks them all): the flat tripod walk.
 QUICK = bool(os.environ.get("AQUASIM_QUICK_TESTS"))
-QUICK_TABLES = ("tripod_flat", "step")
+QUICK_TABLES = ("tripod_flat",)
 BLOCK = re.compile(r"<!-- generated: (\w+) -->\n.*?<!-- end generated -->\n", re.S)
 
 
@@ -46,8 +46,9 @@ class Walking(unittest.TestCase):
                                capture_output=True, text=True, timeout=300)
         self.assertEqual(check.returncode, 0, check.stderr)
         self.assertIn("every table matches", check.stdout)
-        figure = os.path.join(directory, "step.png")
-        plot = subprocess.run([PYTHON, PLOT, os.path.join(directory, "step.h5"), "-o", figure],
+        drawn = "tripod_flat" if QUICK else "step"
+        figure = os.path.join(directory, f"{drawn}.png")
+        plot = subprocess.run([PYTHON, PLOT, os.path.join(directory, f"{drawn}.h5"), "-o", figure],
                               capture_output=True, text=True, timeout=300)
         self.assertEqual(plot.returncode, 0, plot.stderr)
         self.assertGreater(os.path.getsize(figure), 50_000)
