@@ -8,6 +8,7 @@
 #include <string>
 
 #include "common/errors.h"
+#include "common/text_format.h"
 #include "common/units.h"
 #include "models/hexapod/gait_commander.h"
 
@@ -15,12 +16,6 @@ namespace aquasim::hexapod {
 namespace {
 
 constexpr const char* kJointTypes[3] = {"shoulder", "knee1", "knee2"};
-
-std::string Text(const char* format, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
-  char buffer[240];
-  std::snprintf(buffer, sizeof(buffer), format, a, b, c, d);
-  return buffer;
-}
 
 // The fastest joint j turns unloaded: the driver's clip less the brush drop
 // over the back-EMF, at the joint [rad/s].
@@ -40,8 +35,8 @@ std::string AngleProblem(const ServoJoints& joints, const Eigen::Vector3d& theta
     const ServoJointParams& p = joints.Joint(j);
     const double deg = theta[j] / units::kRadPerDeg;
     if (deg < p.min_angle_deg || deg > p.max_angle_deg) {
-      return Text("joint %.0f at %.1f deg, outside the ", j + 1, deg) + kJointTypes[j] +
-             Text("'s limits [%g, %g] deg", p.min_angle_deg, p.max_angle_deg);
+      return FormatText("joint %d at %.1f deg, outside the ", j + 1, deg) + kJointTypes[j] +
+             FormatText("'s limits [%g, %g] deg", p.min_angle_deg, p.max_angle_deg);
     }
   }
   return "";
@@ -61,11 +56,12 @@ void CheckStance(const std::array<LegGeometry, kLegs>& legs, const Eigen::Vector
     const std::string problem =
         theta ? AngleProblem(joints, *theta) : "its foot out of reach (" + why + ")";
     if (!problem.empty()) {
-      throw InvalidParameter("joints.gait.body_height",
-                             Text("body height %g m is out of the legs' range: standing on the "
-                                  "stance footholds, leg %.0f has ",
-                                  body_height, n + 1) +
-                                 problem);
+      throw InvalidParameter(
+          "joints.gait.body_height",
+          FormatText("body height %g m is out of the legs' range: standing on the "
+                     "stance footholds, leg %d has ",
+                     body_height, n + 1) +
+              problem);
     }
   }
 }
@@ -90,16 +86,16 @@ void CheckGaitReach(const GaitCommander& commander, const ServoJoints& joints) {
       const bool standing = t <= gait.start_time;
       const std::string key = standing ? "joints.gait.body_height" : StrideKey(params);
       if (!theta) {
-        throw InvalidParameter(key, Text("the gait cannot be walked: at t = %.3f s leg %.0f's "
-                                         "planned foot is out of reach (",
-                                         t, n + 1) +
+        throw InvalidParameter(key, FormatText("the gait cannot be walked: at t = %.3f s leg %d's "
+                                               "planned foot is out of reach (",
+                                               t, n + 1) +
                                         why + ")");
       }
       const std::string angle = AngleProblem(joints, *theta);
       if (!angle.empty()) {
-        throw InvalidParameter(key, Text("the gait cannot be walked: at t = %.3f s leg %.0f "
-                                         "needs ",
-                                         t, n + 1) +
+        throw InvalidParameter(key, FormatText("the gait cannot be walked: at t = %.3f s leg %d "
+                                               "needs ",
+                                               t, n + 1) +
                                         angle);
       }
       if (k > 0) {
@@ -109,13 +105,13 @@ void CheckGaitReach(const GaitCommander& commander, const ServoJoints& joints) {
           if (rate > top) {
             throw InvalidParameter(
                 StrideKey(params),
-                Text("the gait is faster than the joints can turn: at t = %.3f s leg %.0f "
-                     "joint %.0f turns at %.3g rad/s, beyond the ",
-                     t, n + 1, j + 1, rate) +
+                FormatText("the gait is faster than the joints can turn: at t = %.3f s leg %d "
+                           "joint %d turns at %.3g rad/s, beyond the ",
+                           t, n + 1, j + 1, rate) +
                     kJointTypes[j] +
-                    Text("'s %.3g rad/s (voltage limit less brush drop over the back-EMF); "
-                         "a longer cycle, a shorter stride or a higher duty factor",
-                         top));
+                    FormatText("'s %.3g rad/s (voltage limit less brush drop over the back-EMF); "
+                               "a longer cycle, a shorter stride or a higher duty factor",
+                               top));
           }
         }
       }

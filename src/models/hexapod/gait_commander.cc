@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "common/errors.h"
+#include "common/text_format.h"
 #include "common/units.h"
 #include "models/hexapod/gait_metrics.h"
 #include "models/hexapod/hexapod_signals.h"
@@ -23,12 +24,6 @@ std::array<Eigen::Vector3d, kLegs> StancePoints(const std::array<LegGeometry, kL
   std::array<Eigen::Vector3d, kLegs> points;
   for (std::size_t n = 0; n < kLegs; ++n) points[n] = ForwardKinematics(legs[n], angles);
   return points;
-}
-
-std::string Format(const char* format, double a, double b = 0.0, double c = 0.0) {
-  char buffer[200];
-  std::snprintf(buffer, sizeof(buffer), format, a, b, c);
-  return buffer;
 }
 
 }  // namespace
@@ -120,14 +115,15 @@ std::optional<std::string> GaitCommander::Problem(double t, const Eigen::VectorX
     if (!PlannedAngles(n, t, now, &why)) {
       const Eigen::Vector3d foot = TargetFoot(n, t, now);
       return "leg " + std::to_string(n + 1) + ": the gait's foot at" +
-             Format(" (%.3f, %.3f, %.3f) m: ", foot[0], foot[1], foot[2]) + why;
+             FormatText(" (%.3f, %.3f, %.3f) m: ", foot[0], foot[1], foot[2]) + why;
     }
   }
   const double sunk = x[RigidBody::kPosition + 2] - plan_.BodyPosition(t)[2];  // z down
   const double limit = std::max(plan_.gait().step_height, 0.05);
   if (sunk > limit) {
-    return Format("support lost: the body is %.3f m below its planned height (more than %.3f m)",
-                  sunk, limit);
+    return FormatText(
+        "support lost: the body is %.3f m below its planned height (more than %.3f m)", sunk,
+        limit);
   }
   return std::nullopt;
 }

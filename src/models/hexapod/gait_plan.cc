@@ -7,16 +7,13 @@
 #include <string>
 
 #include "common/errors.h"
+#include "common/text_format.h"
 #include "common/units.h"
 
 namespace aquasim::hexapod {
 namespace {
 
-std::string Number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.6g", value);
-  return buffer;
-}
+std::string Number(double value) { return FormatText("%.6g", value); }
 
 struct Pattern {
   const char* name;
@@ -248,10 +245,10 @@ const GaitPlan::Pose& GaitPlan::PoseAt(double t) const {
 GaitPlan::Pose GaitPlan::ComputePose(double t) const {
   Pose pose;
   pose.t = t;
-  pose.yaw = start_yaw_ + gait_.yaw_rate * Progress(t);
+  const double s = Progress(t);
+  pose.yaw = start_yaw_ + gait_.yaw_rate * s;
   pose.cos_yaw = std::cos(pose.yaw);
   pose.sin_yaw = std::sin(pose.yaw);
-  const double s = Progress(t);
   const Eigen::Vector2d planar = PlanarPosition(s);
   const double start_offset = start_[2] - start_ground_z_;
   const double since = t - gait_.start_time;

@@ -8,15 +8,12 @@
 #include <vector>
 
 #include "common/errors.h"
+#include "common/text_format.h"
 
 namespace aquasim::hexapod {
 namespace {
 
-std::string Number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%g", value);
-  return buffer;
-}
+std::string Number(double value) { return FormatText("%g", value); }
 
 }  // namespace
 
