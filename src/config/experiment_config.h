@@ -27,11 +27,10 @@ struct ExperimentConfig;
 // Each model also owns the experiment's `command` section (the file keeps it
 // at the top level), says whether a command must or must not be there and
 // whether its runs can complete.
-struct JointActuatorModel : joint_actuator::JointActuatorParams {
-  static constexpr const char* kType = "joint_actuator";
-  static constexpr const char* kDoc =
-      "the thesis's DC-servo joint actuator on the bench (Chapter IV, "
-      "Appendix A; docs/model.md, Joint actuator)";
+// The experiment's `command` section: the joint actuator's; the hexapod
+// takes none, but a run's resolved text still holds its default section,
+// as results layout 1 has it.
+struct JointCommandSection {
   joint_actuator::JointCommand command;
 
   template <class A>
@@ -39,6 +38,13 @@ struct JointActuatorModel : joint_actuator::JointActuatorParams {
     a.Variant("command", command,
               {.doc = "what drives the joint actuator (required for it; the hexapod takes none)"});
   }
+};
+
+struct JointActuatorModel : joint_actuator::JointActuatorParams, JointCommandSection {
+  static constexpr const char* kType = "joint_actuator";
+  static constexpr const char* kDoc =
+      "the thesis's DC-servo joint actuator on the bench (Chapter IV, "
+      "Appendix A; docs/model.md, Joint actuator)";
   // Why the experiment's command section is wrong for this model, or "".
   static std::string CommandProblem(bool has_command) {
     return has_command ? "" : "missing required key 'command' (the joint actuator needs one)";
@@ -55,20 +61,12 @@ struct JointActuatorModel : joint_actuator::JointActuatorParams {
   std::unique_ptr<sim::HybridModel> Build(const ExperimentConfig& experiment) const;
 };
 
-struct HexapodModel : hexapod::HexapodParams {
+struct HexapodModel : hexapod::HexapodParams, JointCommandSection {
   static constexpr const char* kType = "hexapod";
   static constexpr const char* kDoc =
-      "the Aquarobot hexapod dropped onto flat ground (Chapter V, Appendix D; docs/model.md, "
+      "the Aquarobot hexapod: drop tests, and with servo joints trajectories and walking "
+      "gaits over flat or uneven ground (Chapter V, Appendix D, Chapter VII; docs/model.md, "
       "Hexapod)";
-  // The drop test takes no command; a run's resolved text still holds the
-  // joint actuator's default section, as results layout 1 has it.
-  joint_actuator::JointCommand command;
-
-  template <class A>
-  void VisitCommand(A& a) {
-    a.Variant("command", command,
-              {.doc = "what drives the joint actuator (required for it; the hexapod takes none)"});
-  }
   static std::string CommandProblem(bool has_command) {
     return has_command ? "the hexapod drop test takes no command; remove this section" : "";
   }
