@@ -2,8 +2,10 @@
 #include "config/experiment_loader.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -11,6 +13,7 @@
 #include <optional>
 #include <sstream>
 #include <system_error>
+#include <thread>
 
 #include "common/hash.h"
 #include "config/flat_values.h"
@@ -170,7 +173,8 @@ Experiment::Experiment(const std::string& path, const TextSource& source,
 
   if (const YAML::Node sweep = document_.root["sweep"]) ReadSweep(sweep, options);
   ReadBase();
-  CheckEveryRun();
+  CheckEveryRun(options.check_threads);
+  runs_checked_ = true;
   name_ = first_.config.name;
 }
 
@@ -210,35 +214,72 @@ void Experiment::ReadBase() {
   }
 }
 
-// Every run is checked now, so that bad input never starts a sweep.
-// A results file has one set of signals and metrics: a sweep must not
-// change them (e.g. by switching the hexapod's joint model).
-void Experiment::CheckEveryRun() {
+// Every run is checked now, so that bad input never starts a sweep: on
+// `threads` threads, reporting the lowest failing run's error (as a check
+// in index order would). A results file has one set of signals and
+// metrics: a sweep must not change them (e.g. by switching the hexapod's
+// joint model).
+void Experiment::CheckEveryRun(int threads) {
   const auto recorded = [](const ExperimentConfig& config) {
     return std::visit(
         [](const auto& model) { return std::make_pair(&model.Channels(), &model.Metrics()); },
         config.model);
   };
-  for (std::uint64_t i = 0; i < RunCount(); ++i) {
-    LoadedRun run = LoadRun(i);
-    max_samples_ = std::max<std::size_t>(max_samples_, SampleCount(run.config));
-    if (i == 0) {
-      first_ = std::move(run);
-    } else if (recorded(run.config) != recorded(first_.config)) {
-      SweptKey key = sweep_.keys().front();
-      for (const SweptKey& k : sweep_.keys()) {
-        if (k.path.rfind("model", 0) == 0) {
-          key = k;
-          break;
+  first_ = LoadRun(0);
+  max_samples_ = SampleCount(first_.config);
+  const auto reference = recorded(first_.config);
+  const std::uint64_t count = RunCount();
+  std::atomic<std::uint64_t> next{1};
+  std::mutex mutex;
+  std::uint64_t failed_at = count;  // the lowest failing run so far
+  std::exception_ptr failure;
+  const auto check_runs = [&] {
+    // Runs are taken in increasing order: once one fails, later ones need
+    // no check.
+    for (std::uint64_t i = next++; i < count; i = next++) {
+      try {
+        {
+          const std::lock_guard<std::mutex> lock(mutex);
+          if (i > failed_at) return;
+        }
+        const LoadedRun run = LoadRun(i);
+        if (recorded(run.config) != reference) ThrowOtherRecording(i);
+        const std::lock_guard<std::mutex> lock(mutex);
+        max_samples_ = std::max<std::size_t>(max_samples_, SampleCount(run.config));
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (i < failed_at) {
+          failed_at = i;
+          failure = std::current_exception();
         }
       }
-      throw InputError(key.where, key.path,
-                       "run " + std::to_string(i) +
-                           " records other signals and metrics than run 0 (a different model "
-                           "or joint model); a results file holds one kind: split the sweep "
-                           "into one experiment per model");
+    }
+  };
+  const auto helpers = static_cast<std::uint64_t>(std::max(threads, 1)) - 1;
+  std::vector<std::thread> pool;
+  for (std::uint64_t k = 0; k < std::min(helpers, count > 2 ? count - 2 : 0); ++k) {
+    pool.emplace_back(check_runs);
+  }
+  check_runs();
+  for (std::thread& thread : pool) thread.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+// Run `index` records other signals than run 0: the swept key that
+// changes the model is blamed.
+void Experiment::ThrowOtherRecording(std::uint64_t index) const {
+  SweptKey key = sweep_.keys().front();
+  for (const SweptKey& k : sweep_.keys()) {
+    if (k.path.rfind("model", 0) == 0) {
+      key = k;
+      break;
     }
   }
+  throw InputError(key.where, key.path,
+                   "run " + std::to_string(index) +
+                       " records other signals and metrics than run 0 (a different model "
+                       "or joint model); a results file holds one kind: split the sweep "
+                       "into one experiment per model");
 }
 
 ExperimentDocument Experiment::Reassemble() const {
@@ -267,7 +308,9 @@ LoadedRun Experiment::Finish(ExperimentConfig config, const YamlReader& reader,
   LoadedRun run;
   run.config = std::move(config);
   const std::string files = ReadModelFiles(run.config, source_path(), reader);
-  CheckExperiment(run.config, reader, patched && base_has_command_, allow_long_);
+  if (!runs_checked_) {
+    CheckExperiment(run.config, reader, patched && base_has_command_, allow_long_);
+  }
   if (run.config.name.empty()) {
     run.config.name = std::filesystem::path(source_path()).stem().string();
   }

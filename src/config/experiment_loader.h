@@ -23,6 +23,11 @@ struct LoadOptions {
   std::vector<std::string> sets;  // "key.path=value" from --set
   bool allow_large = false;       // allow more than kMaxRunsWithoutAllowLarge runs
   bool allow_long = false;        // allow runs of more than kMaxTicksWithoutAllowLong ticks
+  // Threads that check the sweep's runs at load (the runs' own checks, a
+  // gait's reach over its cycles among them, can cost milliseconds each).
+  // The outcome is the same whatever the count: the error of the lowest
+  // failing run.
+  int check_threads = 1;
 };
 
 // Control ticks a run may take without --allow-long: at 1-3 µs a tick, a
@@ -49,6 +54,7 @@ class Experiment {
   // Run `index` resolved (thread-safe: the experiment is only read). Runs
   // whose overrides only set values are read as a patch over the base
   // configuration; others (and any error) go through the whole document.
+  // Every run was checked at load, so the checks are not repeated.
   LoadedRun LoadRun(std::uint64_t index) const;
   // Run `index` read from its whole document (the reference LoadRun agrees with).
   LoadedRun LoadRunFromDocument(std::uint64_t index) const;
@@ -72,7 +78,8 @@ class Experiment {
   // its limits, the base without the sweep, every run.
   void ReadSweep(const YAML::Node& sweep, const LoadOptions& options);
   void ReadBase();
-  void CheckEveryRun();
+  void CheckEveryRun(int threads);
+  [[noreturn]] void ThrowOtherRecording(std::uint64_t index) const;
   // The document again, parsed from the texts read at load.
   ExperimentDocument Reassemble() const;
   // The sweep's overrides of run `index`, with values this thread owns.
@@ -92,6 +99,8 @@ class Experiment {
   std::string merged_text_;
   LoadedRun first_;
   std::size_t max_samples_ = 0;
+  // Every run passed its checks at load: LoadRun does not repeat them.
+  bool runs_checked_ = false;
 };
 
 // Single-run convenience for tests and tools: run 0 of a file or text.
