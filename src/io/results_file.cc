@@ -178,15 +178,16 @@ void CheckRowCounts(hid_t file, const std::string& path) {
 std::vector<std::string> SignalNames(hid_t file, const std::string& path) {
   const H5Handle group(H5Gopen2(file, "signals", H5P_DEFAULT), H5Gclose);
   CheckH5(group.get(), path, "/signals open");
-  H5G_info_t info;
-  H5Gget_info(group.get(), &info);
+  // One pass over the links in name order (by-index lookups rebuild the
+  // group's name table for every index: quadratic in the signals).
   std::vector<std::string> names;
-  for (hsize_t i = 0; i < info.nlinks; ++i) {
-    char name[256];
-    H5Lget_name_by_idx(group.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof(name),
-                       H5P_DEFAULT);
-    names.emplace_back(name);
-  }
+  const auto collect = [](hid_t, const char* name, const H5L_info_t*, void* data) -> herr_t {
+    static_cast<std::vector<std::string>*>(data)->emplace_back(name);
+    return 0;
+  };
+  hsize_t position = 0;
+  CheckH5(H5Literate(group.get(), H5_INDEX_NAME, H5_ITER_INC, &position, collect, &names), path,
+          "/signals listing");
   return names;
 }
 
