@@ -13,6 +13,48 @@
 #include "common/errors.h"
 
 namespace aquasim::io {
+namespace {
+
+// zlib's compress2 on a stream kept by the thread: deflateReset instead of
+// deflateInit/deflateEnd per chunk (the same bytes: a reset stream is a
+// freshly initialised one; but no 256 KiB of state allocated and cleared
+// per chunk, which cost about as much as the simulation of a short run).
+class Deflater {
+ public:
+  Deflater() = default;
+  Deflater(const Deflater&) = delete;
+  Deflater& operator=(const Deflater&) = delete;
+  ~Deflater() {
+    if (level_ >= 0) deflateEnd(&stream_);
+  }
+
+  // Compresses `size` bytes into `out` (resized to the compressed size).
+  void Compress(int level, const unsigned char* in, std::size_t size,
+                std::vector<unsigned char>& out) {
+    if (level != level_) {
+      if (level_ >= 0) deflateEnd(&stream_);
+      level_ = -1;
+      stream_ = z_stream{};
+      AQUASIM_DEMAND(deflateInit(&stream_, level) == Z_OK);
+      level_ = level;
+    } else {
+      AQUASIM_DEMAND(deflateReset(&stream_) == Z_OK);
+    }
+    out.resize(deflateBound(&stream_, static_cast<uLong>(size)));
+    stream_.next_in = const_cast<unsigned char*>(in);  // zlib's API is not const
+    stream_.avail_in = static_cast<uInt>(size);
+    stream_.next_out = out.data();
+    stream_.avail_out = static_cast<uInt>(out.size());
+    AQUASIM_DEMAND(deflate(&stream_, Z_FINISH) == Z_STREAM_END);
+    out.resize(out.size() - stream_.avail_out);
+  }
+
+ private:
+  z_stream stream_{};
+  int level_ = -1;  // the stream's level, -1 before the first chunk
+};
+
+}  // namespace
 
 std::uint32_t Fletcher32(const unsigned char* data, std::size_t size) {
   std::uint32_t sum1 = 0;
@@ -71,13 +113,9 @@ std::vector<EncodedChunk> ChunkEncoder::Encode(const std::vector<double>& sample
     // Deflate.
     EncodedChunk encoded;
     encoded.first_sample = first;
-    uLongf size = compressBound(static_cast<uLong>(shuffled.size()));
-    encoded.bytes.resize(size);
-    const int status = compress2(encoded.bytes.data(), &size, shuffled.data(),
-                                 static_cast<uLong>(shuffled.size()), level_);
-    AQUASIM_DEMAND(status == Z_OK);
-    encoded.bytes.resize(size);
-    const std::uint32_t checksum = Fletcher32(encoded.bytes.data(), size);
+    thread_local Deflater deflater;
+    deflater.Compress(level_, shuffled.data(), shuffled.size(), encoded.bytes);
+    const std::uint32_t checksum = Fletcher32(encoded.bytes.data(), encoded.bytes.size());
     for (int b = 0; b < 4; ++b) {
       encoded.bytes.push_back(static_cast<unsigned char>(checksum >> (8 * b)));
     }
