@@ -205,6 +205,37 @@ TEST(Sweep, BadSpecsAreLocated) {
   }
 }
 
+TEST(Sweep, TheErrorOfTheLowestFailingRunWhateverTheCheckingThreads) {
+  // 64 runs, one value a line; runs 37 and 5 fail (a negative gain):
+  // every thread count reports run 5's value, at its line.
+  std::string spec = "sweep:\n  grid:\n    model.driver.error_gain:\n";
+  for (int i = 0; i < 64; ++i) {
+    spec += std::string("      - ") + (i == 5 ? "-5" : i == 37 ? "-37" : "150") + "\n";
+  }
+  const int first_value_line = 7;  // kBase's 3 lines, then the sweep's 3
+  for (const int threads : {1, 2, 3, 8}) {
+    LoadOptions options;
+    options.check_threads = threads;
+    try {
+      Load(spec, options);
+      ADD_FAILURE() << "no error with " << threads << " threads";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where().line, first_value_line + 5) << threads << " threads: " << e.what();
+      EXPECT_EQ(e.key_path(), "model.driver.error_gain") << e.what();
+      EXPECT_NE(e.message().find("-5"), std::string::npos) << e.what();
+    }
+  }
+  // Valid, every count gives the same runs.
+  std::string valid = "sweep:\n  grid:\n    model.driver.error_gain: {linspace: [100, 200, 40]}\n";
+  LoadOptions four;
+  four.check_threads = 4;
+  const Experiment one = Load(valid), many = Load(valid, four);
+  ASSERT_EQ(one.RunCount(), many.RunCount());
+  EXPECT_EQ(one.max_samples(), many.max_samples());
+  for (std::uint64_t i = 0; i < one.RunCount(); ++i)
+    EXPECT_EQ(one.LoadRun(i).id, many.LoadRun(i).id);
+}
+
 TEST(Sweep, LargeSweepsNeedAllowLarge) {
   // 1001 × 1000 runs: refused before any run is expanded.
   const std::string spec =
