@@ -166,6 +166,8 @@ class CheckpointBatches {
   void Finish() {
     if (batch_) Commit();
   }
+  // Whether runs `range` fit the first batch (which then becomes the output).
+  bool OneBatch(const RunRange& range) const { return range.size() <= batch_size_; }
 
  private:
   // At most batch_size runs, and only consecutive indices.
@@ -185,7 +187,16 @@ class CheckpointBatches {
     if (fixed_) return;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-    if (seconds < 2.0 && batch_size_ < 65536) batch_size_ *= 2;
+    // Short batches grow towards ~3 s by the rate just measured (at most
+    // 8-fold, so one slow run in a fast first batch cannot balloon it);
+    // each costs the writer a file's creation, checksums and check.
+    if (seconds < 2.0) {
+      const double factor = std::min(8.0, 3.0 / std::max(seconds, 1e-3));
+      batch_size_ = std::min<std::uint64_t>(
+          65536, std::max<std::uint64_t>(
+                     batch_size_ * 2,
+                     static_cast<std::uint64_t>(static_cast<double>(batch_size_) * factor)));
+    }
     if (seconds > 20.0 && batch_size_ > 1) batch_size_ /= 2;
   }
 
@@ -245,8 +256,20 @@ RunOutcome RunCheckpointed(const RunContext& context) {
               << remaining.size() << " to run\n";
   }
   CheckpointBatches batches(context, journal, remaining);
-  const runner::SweepCounts counts = RunIndices(
-      context, remaining, [&](io::RunRecord&& record) { batches.Store(std::move(record)); });
+  // A fresh run of more than one batch writes each run into the output as
+  // well as into its batch: the output is complete when the last run is
+  // in, with no copy of the batches at the end (which took the writer, a
+  // single thread, a few milliseconds a run while the workers idled). A
+  // resumed run, whose new runs fall between kept ones, and a run of one
+  // batch (renamed into place) build the output from the batches.
+  std::unique_ptr<io::ResultsWriter> streamed;
+  if (done.empty() && !batches.OneBatch(range)) {
+    streamed = std::make_unique<io::ResultsWriter>(context.output_path, context.header);
+  }
+  const runner::SweepCounts counts = RunIndices(context, remaining, [&](io::RunRecord&& record) {
+    if (streamed) streamed->WriteRun(record);
+    batches.Store(std::move(record));
+  });
   batches.Finish();
 
   RunOutcome outcome;
@@ -255,6 +278,11 @@ RunOutcome RunCheckpointed(const RunContext& context) {
     outcome.ok += part.statuses.ok;
     outcome.failed += part.statuses.failed;
     outcome.incomplete += part.statuses.incomplete;
+  }
+  if (!counts.stopped && streamed) {
+    streamed->Commit();
+    journal.Remove();
+    return outcome;
   }
   if (counts.stopped || !BuildOutput(context, journal)) {
     outcome.interrupted = true;
@@ -272,6 +300,10 @@ int Run(const RunOptions& options, const std::string& command_line) {
   load.sets = options.sets;
   load.allow_large = options.allow_large;
   load.allow_long = options.allow_long;
+  const int jobs = options.jobs > 0
+                       ? options.jobs
+                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  load.check_threads = jobs;
   const config::Experiment experiment = config::Experiment::Load(options.experiment, load);
   const runner::Shard shard =
       options.shard_given ? runner::ParseShard(options.shard) : runner::Shard{};
@@ -291,9 +323,7 @@ int Run(const RunOptions& options, const std::string& command_line) {
   if (options.depfile_given) context.depfile_path = claims.Claim("--depfile", options.depfile);
   context.header.run_count = context.range.size();
   if (!shard.whole()) context.header.shard = shard.Text();
-  context.jobs = options.jobs > 0
-                     ? options.jobs
-                     : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  context.jobs = jobs;
 
   const runner::InterruptGuard interrupts;
   RunOutcome outcome;
