@@ -80,6 +80,45 @@ TEST(LegKinematics, JacobianMatchesFiniteDifferences) {
   }
 }
 
+// The inverse with its Jacobian (the gait's orders): the same angles as the
+// inverse, and the Jacobian at them from the triangle's sides equal to the
+// one from the angles' sines and cosines. Entries are O(1 m); the sides
+// carry a few ulps and the sines from √(1 − cos²) amplify them by 1/sin² ≤ 4
+// over these angles (inner knee angle 30-140°), so 1e-12 m bounds rounding.
+TEST(LegKinematics, InverseWithJacobianAgreesWithTheAnglesJacobian) {
+  int checked = 0;
+  const auto check = [&](int n, const Eigen::Vector3d& foot) {
+    std::string why;
+    const auto angles = InverseKinematics(Leg(n), foot, &why);
+    const auto solution = InverseKinematicsWithJacobian(Leg(n), foot, &why);
+    ASSERT_EQ(angles.has_value(), solution.has_value());
+    if (!angles) return;
+    EXPECT_EQ(solution->theta, *angles);  // the same computation
+    EXPECT_LT((solution->jacobian - Jacobian(Leg(n), *angles)).cwiseAbs().maxCoeff(), 1e-12)
+        << "leg " << n << " foot " << foot.transpose();
+    ++checked;
+  };
+  for (int n = 0; n < 6; ++n) {
+    for (double t1 = -60; t1 <= 60; t1 += 30) {
+      for (double t2 = -20; t2 <= 70; t2 += 15) {
+        for (double t3 = -150; t3 <= -40; t3 += 20) {
+          check(n, ForwardKinematics(Leg(n), Eigen::Vector3d(t1, t2, t3) * kDeg));
+        }
+      }
+    }
+    // Feet behind joint 1 (x < 0: the listing's flipped θ1) and inside
+    // joint 2 (x2 < 0: π − asin), in leg n's frame rotated to the body.
+    const double a = n * units::kPi / 3.0;
+    for (const Eigen::Vector2d& radial_side :
+         {Eigen::Vector2d(0.2, 0.1), Eigen::Vector2d(0.45, -0.1), Eigen::Vector2d(0.5, 0.05)}) {
+      const Eigen::Vector2d planar(std::cos(a) * radial_side[0] - std::sin(a) * radial_side[1],
+                                   std::sin(a) * radial_side[0] + std::cos(a) * radial_side[1]);
+      check(n, Eigen::Vector3d(planar[0], planar[1], 0.9));
+    }
+  }
+  EXPECT_EQ(checked, 6 * (5 * 7 * 6 + 3));
+}
+
 struct Drop {
   sim::RunResult result;
   std::vector<double> energy;  // per update

@@ -30,7 +30,8 @@ bool PinnedKinematics(const LegGeometry& leg, const Vector3d& pin, const Eigen::
   }
   // Joint rates from the foot's velocity relative to the body (eq 5.22).
   const Vector3d foot_rate = omega_cross_r ? Vector3d(-(v + w.cross(out.foot_body))) : Vector3d(-v);
-  out.rates = out.jacobian.inverse() * foot_rate;
+  out.jacobian_inverse = out.jacobian.inverse();
+  out.rates = out.jacobian_inverse * foot_rate;
   out.theta = *theta;
   out.attitude = r;
   return true;

@@ -17,7 +17,7 @@ namespace aquasim::hexapod {
 
 struct PinnedLeg {
   Eigen::Vector3d theta, rates, torque, force_body, force_world, foot_body;
-  Eigen::Matrix3d jacobian;
+  Eigen::Matrix3d jacobian, jacobian_inverse;
   Eigen::Matrix3d attitude;  // the body's R at the state it was computed at
 };
 

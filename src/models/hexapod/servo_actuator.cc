@@ -44,11 +44,32 @@ bool ServoActuator::Tick(ServoState& s, double ordered, double theta, double rat
 }
 
 void ServoActuator::Follow(ServoState& s, double rate) const {
+  FollowFrom(s, rate, joint_actuator::SourceVoltageFor(brush_, FollowingArmatureVoltage(rate)));
+}
+
+void ServoActuator::FollowLeg(const std::array<ServoActuator, 3>& types,
+                              const std::array<ServoState*, 3>& states,
+                              const Eigen::Vector3d& rates) {
+  std::array<const joint_actuator::MotorParams*, 3> motors{};
+  std::array<double, 3> applied{};
+  for (std::size_t j = 0; j < 3; ++j) {
+    motors[j] = &types[j].brush_;
+    applied[j] = types[j].FollowingArmatureVoltage(rates[static_cast<Eigen::Index>(j)]);
+  }
+  const std::array<double, 3> source = joint_actuator::SourceVoltagesFor(motors, applied);
+  for (std::size_t j = 0; j < 3; ++j) {
+    types[j].FollowFrom(*states[j], rates[static_cast<Eigen::Index>(j)], source[j]);
+  }
+}
+
+double ServoActuator::FollowingArmatureVoltage(double rate) const {
   const double speed = joint_.bevel_ratio * rate;
   const double friction = viscous_ * speed + coulomb_ * std::clamp(speed / smoothing_, -1.0, 1.0);
   const double current = friction / torque_constant_;
-  const double applied = current * joint_.motor.armature_resistance + back_emf_ * speed;
-  const double source = joint_actuator::SourceVoltageFor(brush_, applied);
+  return current * joint_.motor.armature_resistance + back_emf_ * speed;
+}
+
+void ServoActuator::FollowFrom(ServoState& s, double rate, double source) const {
   s.clipped = std::abs(source) > voltage_limit_;
   s.source_voltage = std::clamp(source, -voltage_limit_, voltage_limit_);
   s.applied_voltage = joint_actuator::AppliedVoltage(brush_, s.source_voltage);

@@ -14,6 +14,9 @@
 // the standing equilibrium unique (K_t·I_a carries the whole static torque).
 #pragma once
 
+#include <Eigen/Core>
+#include <array>
+
 #include "models/hexapod/servo_params.h"
 #include "models/joint_actuator/joint_actuator_params.h"
 
@@ -43,6 +46,10 @@ class ServoActuator {
   // the driver needs for that V_s. So a foot that touches down keeps
   // driving the way it moved, as a real servo does.
   void Follow(ServoState& s, double rate) const;
+  // Follow for the three joints of a leg at once (the same states bit for
+  // bit; the three brush-drop inverses overlap).
+  static void FollowLeg(const std::array<ServoActuator, 3>& types,
+                        const std::array<ServoState*, 3>& states, const Eigen::Vector3d& rates);
   // Joint torque [N·m] at joint rate `rate` [rad/s] with the held V_s.
   double JointTorque(const ServoState& s, double rate) const;
   // ∂(joint torque)/∂(joint rate) [N·m·s/rad] with V_s held: the back-EMF
@@ -55,6 +62,10 @@ class ServoActuator {
   double MotorTorque(const ServoState& s, double rate) const {
     return torque_constant_ * Current(s, rate);
   }
+  // Follow's two halves: the armature voltage that drives the friction's
+  // current at `rate`, and the state from the source voltage giving it.
+  double FollowingArmatureVoltage(double rate) const;
+  void FollowFrom(ServoState& s, double rate, double source) const;
   // Pulses per joint radian.
   double pulses_per_rad() const { return pulses_per_rad_; }
 

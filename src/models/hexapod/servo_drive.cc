@@ -111,11 +111,10 @@ bool ServoDrive::BeginUpdate(double t, DriveState& drive) const {
 
 void ServoDrive::UpdateFree(int leg, const Eigen::Vector3d& rates, DriveState& drive) const {
   if (!drive.sampling) return;
-  for (int j = 0; j < 3; ++j) {
-    const auto k = static_cast<std::size_t>(3 * leg + j);
-    types_[static_cast<std::size_t>(j)].Follow(drive.servos[k], rates[j]);
-    drive.overflowed[k] = false;
-  }
+  const auto k = static_cast<std::size_t>(3 * leg);
+  ServoActuator::FollowLeg(types_, {&drive.servos[k], &drive.servos[k + 1], &drive.servos[k + 2]},
+                           rates);
+  for (std::size_t j = 0; j < 3; ++j) drive.overflowed[k + j] = false;
 }
 
 void ServoDrive::UpdatePinned(int leg, double t, const Eigen::Vector3d& ordered,

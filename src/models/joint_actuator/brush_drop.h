@@ -4,7 +4,9 @@
 // its slope, and its inverse (V_a is increasing: slope in [1 − V_bd,max·ln2/V_bd,half, 1]).
 #pragma once
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <numbers>
 
 #include "models/joint_actuator/joint_actuator_params.h"
@@ -37,18 +39,37 @@ inline AppliedVoltageAndSlope AppliedVoltageWithSlope(const MotorParams& motor,
           1.0 - motor.brush_drop_max * std::numbers::ln2 / motor.brush_drop_half_voltage * decay};
 }
 
-// The source voltage V_s whose armature voltage is `applied` [V]: Newton
-// from the large-voltage inverse V_a + sgn·V_bd,max (a few iterations).
-inline double SourceVoltageFor(const MotorParams& motor, double applied) {
-  if (applied == 0.0) return 0.0;
-  double source = applied + std::copysign(motor.brush_drop_max, applied);
+// The source voltages V_s whose armature voltages are `applied` [V], for
+// N motors at once: Newton from the large-voltage inverse V_a + sgn·V_bd,max
+// (a few iterations), lane by lane exactly as for one motor, so the lanes'
+// independent iterations overlap in the processor.
+template <std::size_t N>
+std::array<double, N> SourceVoltagesFor(const std::array<const MotorParams*, N>& motors,
+                                        const std::array<double, N>& applied) {
+  std::array<double, N> source{};
+  std::array<bool, N> done{};
+  for (std::size_t k = 0; k < N; ++k) {
+    done[k] = applied[k] == 0.0;
+    source[k] = done[k] ? 0.0 : applied[k] + std::copysign(motors[k]->brush_drop_max, applied[k]);
+  }
   for (int i = 0; i < 50; ++i) {
-    const AppliedVoltageAndSlope va = AppliedVoltageWithSlope(motor, source);
-    const double residual = va.value - applied;
-    source -= residual / va.slope;
-    if (std::abs(residual) < 1e-12) break;
+    bool all_done = true;
+    for (std::size_t k = 0; k < N; ++k) {
+      if (done[k]) continue;
+      const AppliedVoltageAndSlope va = AppliedVoltageWithSlope(*motors[k], source[k]);
+      const double residual = va.value - applied[k];
+      source[k] -= residual / va.slope;
+      done[k] = std::abs(residual) < 1e-12;
+      all_done = all_done && done[k];
+    }
+    if (all_done) break;
   }
   return source;
+}
+
+// The source voltage V_s whose armature voltage is `applied` [V].
+inline double SourceVoltageFor(const MotorParams& motor, double applied) {
+  return SourceVoltagesFor<1>({&motor}, {applied})[0];
 }
 
 }  // namespace aquasim::joint_actuator
