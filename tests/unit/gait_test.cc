@@ -141,6 +141,52 @@ TEST(GaitPlan, ATurningBodyFollowsItsCircle) {
   EXPECT_NEAR(plan.BodyYaw(quarter), units::kPi / 2, 1e-12);
 }
 
+// The order rates in closed form against central differences of the
+// orders, for free legs over the ramp and two cycles: turning, on a step
+// (footholds at different heights: the body's height rate), away from
+// the plan's corners (lift-off, touch-down, the late reach's cap), where
+// the orders are not smooth. Central differences with h = 1e-5 s: error
+// h²/6·|θ⃛| ≲ 1e-10·(2π/1 s)³ ≈ 2.5e-8 rad/s, rounding ~1e-16/h; rates are
+// O(1 rad/s).
+TEST(GaitPlan, OrderRatesAreTheOrdersDerivative) {
+  GaitParams g = Tripod(0.1, 0.3);
+  g.yaw_rate = 0.05;
+  HexapodParams p = Walk(g);
+  p.ground = StepGroundParams{0.05, 0.3, 0.0, 0.0};  // a step up 0.3 m ahead
+  const HexapodParts parts(p);
+  const GaitCommander& commander = CommanderOf(parts);
+  const GaitPlan& plan = commander.plan();
+  const ResolvedGait& r = plan.gait();
+  const double h = 1e-5;
+  int checked = 0;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    LegState free;  // a foot that lifted off at its start foothold
+    free.landed = true;
+    free.pin = plan.Foothold(leg, 0);
+    for (double t = 0.013; t < r.start_time + r.ramp_time + 2.0 * r.cycle_time; t += 0.0517) {
+      // Away from corners: the phase the same at t ± 2h.
+      const LegPhase before = plan.Phase(leg, plan.Progress(t - 2 * h));
+      const LegPhase after = plan.Phase(leg, plan.Progress(t + 2 * h));
+      if (before.transfer != after.transfer || before.step != after.step) continue;
+      if (!before.transfer && before.step > 0) {
+        // A free foot in support reaches down at the descent speed up to
+        // 2 step heights: a corner where it gets there.
+        const double descent = 2 * r.step_height / ((1 - r.duty_factor) * r.cycle_time);
+        const double reach_time = 2 * r.step_height / descent;
+        const double since = plan.Progress(t) - plan.Landing(leg, before.step);
+        if (std::abs(since - reach_time) < 4 * h) continue;
+      }
+      const Vector3d rates = commander.OrderRates(leg, t, free);
+      const Vector3d difference =
+          (commander.Orders(leg, t + h, free) - commander.Orders(leg, t - h, free)) / (2 * h);
+      EXPECT_LT((difference - rates).cwiseAbs().maxCoeff(), 1e-7)
+          << "leg " << leg << " t " << t << " transfer " << before.transfer;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 6 * 100);
+}
+
 // --- walks -------------------------------------------------------------------
 
 struct Walked {

@@ -37,6 +37,12 @@ class Commander {
   virtual Eigen::Vector3d Orders(int leg, double t, const LegState& now) const = 0;
   virtual Eigen::Vector3d OrderRates(int leg, double t, const LegState& now) const = 0;
   virtual ContactIntent Intent(int, double) const { return ContactIntent::kAny; }
+  // Where the orders put leg n's foot in the body frame, if the commander
+  // has it (orders from the inverse kinematics of a planned foot): a free
+  // foot is there, without the forward kinematics of the orders.
+  virtual std::optional<Eigen::Vector3d> OrderedFoot(int, double, const LegState&) const {
+    return std::nullopt;
+  }
   // Whether the orders change with time (not a stance held).
   virtual bool OrdersDependOnTime() const { return true; }
   // A name of the commander's kind (its metrics are the same for every

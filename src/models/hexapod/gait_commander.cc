@@ -17,8 +17,6 @@
 namespace aquasim::hexapod {
 namespace {
 
-constexpr double kRateStep = 1e-6;  // [s], the forward difference's step
-
 std::array<Eigen::Vector3d, kLegs> StancePoints(const std::array<LegGeometry, kLegs>& legs,
                                                 const Eigen::Vector3d& angles) {
   std::array<Eigen::Vector3d, kLegs> points;
@@ -37,12 +35,17 @@ GaitCommander::GaitCommander(const ResolvedGait& gait, const std::array<LegGeome
             ForwardKinematics(legs[0], stance_angles)[2]),
       command_(std::move(command)) {}
 
-Eigen::Vector3d GaitCommander::TargetFoot(int leg, double t, const LegState& now) const {
+Eigen::Vector3d GaitCommander::TargetFoot(int leg, double t, const LegState& now,
+                                          Eigen::Vector3d* velocity) const {
   const double s = plan_.Progress(t);
+  const double s_rate = plan_.ProgressRate(t);
   const LegPhase phase = plan_.Phase(leg, s);
+  if (velocity != nullptr) velocity->setZero();
   if (now.pinned && (!phase.transfer || phase.fraction >= 0.5)) return now.pin;
   if (phase.transfer) {
-    return plan_.TransferFoot(leg, phase, now.landed ? now.pin : plan_.Foothold(leg, 0));
+    const Eigen::Vector3d from = now.landed ? now.pin : plan_.Foothold(leg, 0);
+    if (velocity != nullptr) *velocity = s_rate * plan_.TransferFootRate(leg, phase, from);
+    return plan_.TransferFoot(leg, phase, from);
   }
   Eigen::Vector3d foot = plan_.Foothold(leg, phase.step);
   if (phase.step > 0 && !now.pinned) {
@@ -50,7 +53,9 @@ Eigen::Vector3d GaitCommander::TargetFoot(int leg, double t, const LegState& now
     // transfer time.
     const ResolvedGait& g = plan_.gait();
     const double descent = 2.0 * g.step_height / ((1.0 - g.duty_factor) * g.cycle_time);
-    foot[2] += std::min(descent * (s - plan_.Landing(leg, phase.step)), 2.0 * g.step_height);
+    const double reach = descent * (s - plan_.Landing(leg, phase.step));
+    foot[2] += std::min(reach, 2.0 * g.step_height);
+    if (velocity != nullptr && reach < 2.0 * g.step_height) (*velocity)[2] = descent * s_rate;
   }
   return foot;
 }
@@ -65,9 +70,14 @@ std::optional<Eigen::Vector3d> GaitCommander::PlannedAngles(int leg, double t, c
     memo.pinned = now.pinned;
     memo.landed = now.landed;
     memo.pin = now.pin;
-    memo.foot = plan_.InBody(t, TargetFoot(leg, t, now));
+    memo.foot = plan_.InBody(t, TargetFoot(leg, t, now, &memo.velocity));
     memo.why.clear();
-    memo.angles = InverseKinematics(legs_[static_cast<std::size_t>(leg)], memo.foot, &memo.why);
+    memo.angles.reset();
+    if (const auto solution = InverseKinematicsWithJacobian(legs_[static_cast<std::size_t>(leg)],
+                                                            memo.foot, &memo.why)) {
+      memo.angles = solution->theta;
+      memo.jacobian = solution->jacobian;
+    }
   }
   if (why != nullptr) *why = memo.why;
   return memo.angles;
@@ -80,14 +90,16 @@ Eigen::Vector3d GaitCommander::Orders(int leg, double t, const LegState& now) co
 }
 
 Eigen::Vector3d GaitCommander::OrderRates(int leg, double t, const LegState& now) const {
-  const auto angles = PlannedAngles(leg, t, now, nullptr);
-  if (!angles) return Eigen::Vector3d::Zero();
-  // Forward: the leg as it is now goes on into the next phase (a lifted
-  // foot into its transfer), not back into the last.
-  const Eigen::Vector3d ahead = plan_.InBody(t + kRateStep, TargetFoot(leg, t + kRateStep, now));
-  const Eigen::Vector3d& here = angles_[static_cast<std::size_t>(leg)].foot;  // at t, as now
-  const Eigen::Matrix3d jacobian = Jacobian(legs_[static_cast<std::size_t>(leg)], *angles);
-  return jacobian.partialPivLu().solve((ahead - here) / kRateStep);
+  if (!PlannedAngles(leg, t, now, nullptr)) return Eigen::Vector3d::Zero();
+  // θ̇ = J⁻¹·ḃ, ḃ the rate of the target foot in the planned body frame.
+  const AnglesMemo& memo = angles_[static_cast<std::size_t>(leg)];
+  return memo.jacobian.partialPivLu().solve(plan_.VelocityInBody(t, memo.foot, memo.velocity));
+}
+
+std::optional<Eigen::Vector3d> GaitCommander::OrderedFoot(int leg, double t,
+                                                          const LegState& now) const {
+  if (!PlannedAngles(leg, t, now, nullptr)) return std::nullopt;  // ordered to the stance
+  return angles_[static_cast<std::size_t>(leg)].foot;
 }
 
 ContactIntent GaitCommander::Intent(int leg, double t) const {

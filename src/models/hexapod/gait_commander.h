@@ -48,6 +48,7 @@ class GaitCommander final : public Commander {
   Eigen::Vector3d Orders(int leg, double t, const LegState& now) const override;
   Eigen::Vector3d OrderRates(int leg, double t, const LegState& now) const override;
   ContactIntent Intent(int leg, double t) const override;
+  std::optional<Eigen::Vector3d> OrderedFoot(int leg, double t, const LegState& now) const override;
   std::string Kind() const override { return "gait"; }
   std::optional<double> TouchdownLateness(int leg, double t) const override;
   // Also the support lost: the body more than a step height (at least
@@ -69,7 +70,9 @@ class GaitCommander final : public Commander {
   // lands, early or on time); a lifted one flies from where it lifted off
   // to its next foothold; a foot late for its foothold reaches down for
   // the ground at the transfer's descent speed (up to 2 step heights).
-  Eigen::Vector3d TargetFoot(int leg, double t, const LegState& now) const;
+  // With `velocity`, also its rate (world, m/s).
+  Eigen::Vector3d TargetFoot(int leg, double t, const LegState& now,
+                             Eigen::Vector3d* velocity = nullptr) const;
   // Leg n's joint angles for its target foot at t, or nothing (`why`).
   std::optional<Eigen::Vector3d> PlannedAngles(int leg, double t, const LegState& now,
                                                std::string* why) const;
@@ -89,8 +92,10 @@ class GaitCommander final : public Commander {
     double t = 0.0;
     bool pinned = false, landed = false;
     Eigen::Vector3d pin = Eigen::Vector3d::Zero();
-    Eigen::Vector3d foot = Eigen::Vector3d::Zero();  // in the planned body frame
+    Eigen::Vector3d foot = Eigen::Vector3d::Zero();      // in the planned body frame
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // the target's, world
     std::optional<Eigen::Vector3d> angles;
+    Eigen::Matrix3d jacobian = Eigen::Matrix3d::Zero();  // at the angles
     std::string why;
   };
   mutable std::array<AnglesMemo, kLegs> angles_{};

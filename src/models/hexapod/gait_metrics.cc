@@ -8,7 +8,6 @@
 
 #include "common/units.h"
 #include "models/hexapod/hexapod_signals.h"
-#include "models/joint_actuator/brush_drop.h"
 
 namespace aquasim::hexapod {
 namespace {
@@ -144,10 +143,10 @@ void GaitMetrics::AddDrives(const double* y, double dt) {
       const ServoJointParams& p = joints.Joint(static_cast<int>(j));
       const ServoMotorParams& m = p.motor;
       const double speed = p.bevel_ratio * rate;  // harmonic output [rad/s]
-      joint_actuator::MotorParams brush;
-      brush.brush_drop_max = m.brush_drop_max;
-      brush.brush_drop_half_voltage = m.brush_drop_half_voltage;
-      const double applied = joint_actuator::AppliedVoltage(brush, voltage);
+      // The armature's voltage from its circuit, V_a = R·I_a + K_b·ω (the
+      // current is the one the circuit gave at this rate): the brushes took
+      // the rest of V_s.
+      const double applied = m.armature_resistance * current + m.BackEmf() * speed;
       const double friction =
           m.ViscousFriction() * speed +
           m.CoulombFriction() * std::clamp(speed / joints.friction_smoothing, -1.0, 1.0);

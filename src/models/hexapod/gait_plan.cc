@@ -206,29 +206,57 @@ Eigen::Vector3d GaitPlan::Foot(int leg, double s) const {
   return TransferFoot(leg, phase, Foothold(leg, phase.step - 1));
 }
 
+double GaitPlan::Cycloid(double u) {
+  return u - std::sin(2.0 * units::kPi * u) / (2.0 * units::kPi);
+}
+
+double GaitPlan::CycloidRate(double u) { return 1.0 - std::cos(2.0 * units::kPi * u); }
+
 Eigen::Vector3d GaitPlan::TransferFoot(int leg, const LegPhase& phase,
                                        const Eigen::Vector3d& from) const {
   const Eigen::Vector3d to = Foothold(leg, phase.step);
   const double u = phase.fraction;
-  const double c = u - std::sin(2.0 * units::kPi * u) / (2.0 * units::kPi);
+  const double c = Cycloid(u);
   Eigen::Vector3d foot = from + (to - from) * c;
   foot[2] -= gait_.step_height * 0.5 * (1.0 - std::cos(2.0 * units::kPi * u));  // z down
   return foot;
 }
 
-double GaitPlan::MeanGroundZ(double s) const {
-  double sum = 0.0;
+double GaitPlan::MeanGroundZ(double s, double* rate) const {
+  double sum = 0.0, sum_rate = 0.0;
   for (int n = 0; n < kLegs; ++n) {
     const LegPhase phase = Phase(n, s);
     if (!phase.transfer) {
       sum += Foothold(n, phase.step)[2];
       continue;
     }
-    const double u = phase.fraction;
-    const double c = u - std::sin(2.0 * units::kPi * u) / (2.0 * units::kPi);
-    sum += (1.0 - c) * Foothold(n, phase.step - 1)[2] + c * Foothold(n, phase.step)[2];
+    const double c = Cycloid(phase.fraction);
+    const double from = Foothold(n, phase.step - 1)[2], to = Foothold(n, phase.step)[2];
+    sum += (1.0 - c) * from + c * to;
+    if (rate != nullptr) sum_rate += CycloidRate(phase.fraction) * TransferRate() * (to - from);
   }
+  if (rate != nullptr) *rate = sum_rate / kLegs;
   return sum / kLegs;
+}
+
+Eigen::Vector3d GaitPlan::TransferFootRate(int leg, const LegPhase& phase,
+                                           const Eigen::Vector3d& from) const {
+  const double u = phase.fraction;
+  Eigen::Vector3d rate = (Foothold(leg, phase.step) - from) * CycloidRate(u);
+  rate[2] -= gait_.step_height * units::kPi * std::sin(2.0 * units::kPi * u);
+  return rate * TransferRate();
+}
+
+Eigen::Vector3d GaitPlan::BodyVelocity(double t) const { return PoseAt(t).velocity; }
+
+Eigen::Vector3d GaitPlan::VelocityInBody(double t, const Eigen::Vector3d& in_body,
+                                         const Eigen::Vector3d& velocity) const {
+  // b = Rz(ψ)ᵀ(w − p): ḃ = Rz(ψ)ᵀ(ẇ − ṗ) − ψ̇ ẑ × b.
+  const Pose& pose = PoseAt(t);
+  const Eigen::Vector3d relative = velocity - pose.velocity;
+  const double c = pose.cos_yaw, s = pose.sin_yaw;
+  return {c * relative[0] + s * relative[1] + pose.yaw_rate * in_body[1],
+          -s * relative[0] + c * relative[1] - pose.yaw_rate * in_body[0], relative[2]};
 }
 
 const GaitPlan::Pose& GaitPlan::PoseAt(double t) const {
@@ -246,16 +274,30 @@ GaitPlan::Pose GaitPlan::ComputePose(double t) const {
   Pose pose;
   pose.t = t;
   const double s = Progress(t);
+  const double s_rate = ProgressRate(t);
   pose.yaw = start_yaw_ + gait_.yaw_rate * s;
+  pose.yaw_rate = gait_.yaw_rate * s_rate;
   pose.cos_yaw = std::cos(pose.yaw);
   pose.sin_yaw = std::sin(pose.yaw);
   const Eigen::Vector2d planar = PlanarPosition(s);
+  // The height: the ground under the feet, and the offset ramped from the
+  // start's to the target's, offset + (target − offset)·Smooth(τ).
   const double start_offset = start_[2] - start_ground_z_;
   const double since = t - gait_.start_time;
   const double tau = gait_.ramp_time > 0.0 ? std::clamp(since / gait_.ramp_time, 0.0, 1.0)
                                            : (since > 0.0 ? 1.0 : 0.0);
   const double offset = start_offset + (target_offset_ - start_offset) * Smooth(tau);
-  pose.position = Eigen::Vector3d(planar[0], planar[1], MeanGroundZ(s) + offset);
+  double ground_rate = 0.0;
+  pose.position = Eigen::Vector3d(planar[0], planar[1], MeanGroundZ(s, &ground_rate) + offset);
+  // Its velocity: ṡ·Rz(ψ)·v along the path; dSmooth/dτ = 6τ(1 − τ).
+  const double offset_rate =
+      gait_.ramp_time > 0.0 && tau > 0.0 && tau < 1.0
+          ? (target_offset_ - start_offset) * 6.0 * tau * (1.0 - tau) / gait_.ramp_time
+          : 0.0;
+  const Eigen::Vector2d v = gait_.velocity;
+  const double c = pose.cos_yaw, sn = pose.sin_yaw;
+  pose.velocity = Eigen::Vector3d(s_rate * (c * v[0] - sn * v[1]), s_rate * (sn * v[0] + c * v[1]),
+                                  s_rate * ground_rate + offset_rate);
   return pose;
 }
 

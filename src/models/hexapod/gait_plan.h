@@ -75,6 +75,14 @@ class GaitPlan {
   // world point in it.
   Eigen::Vector3d FootInBody(int leg, double t) const;
   Eigen::Vector3d InBody(double t, const Eigen::Vector3d& world) const;
+  // Rates of the plan, d/ds of a transfer foot (world, per unit progress)
+  // and d/dt of the body's position (world); and d/dt of InBody(t, w(t))
+  // for a world point w at `in_body` (InBody(t, w)) moving at `velocity`.
+  Eigen::Vector3d TransferFootRate(int leg, const LegPhase& phase,
+                                   const Eigen::Vector3d& from) const;
+  Eigen::Vector3d BodyVelocity(double t) const;
+  Eigen::Vector3d VelocityInBody(double t, const Eigen::Vector3d& in_body,
+                                 const Eigen::Vector3d& velocity) const;
   // Progress at which the transfer to foothold k of leg n ends (k ≥ 1).
   double Landing(int leg, int k) const;
   const ResolvedGait& gait() const { return gait_; }
@@ -84,20 +92,27 @@ class GaitPlan {
   struct Pose {
     double t = 0.0;
     Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // world [m/s]
     double yaw = 0.0, cos_yaw = 1.0, sin_yaw = 0.0;
+    double yaw_rate = 0.0;  // [rad/s]
   };
   const Pose& PoseAt(double t) const;
   Pose ComputePose(double t) const;
   // The body's planned horizontal position and yaw at progress s.
   Eigen::Vector2d PlanarPosition(double s) const;
   Eigen::Vector3d ComputeFoothold(int leg, int k) const;
-  // The feet's mean base height (footholds interpolated, no lift) at s.
-  double MeanGroundZ(double s) const;
+  // The feet's mean base height (footholds interpolated, no lift) at s,
+  // and its d/ds (into `rate`).
+  double MeanGroundZ(double s, double* rate = nullptr) const;
+  // The cycloid's advance c(u) and dc/du, and du/ds in a transfer.
+  static double Cycloid(double u);
+  static double CycloidRate(double u);
+  double TransferRate() const { return 1.0 / ((1.0 - gait_.duty_factor) * gait_.cycle_time); }
 
   // Memos of pure functions of their arguments (the last poses asked for,
   // a few footholds per leg): an update asks for the same pose and
-  // footholds for every leg, and for the order rates at t ± 1 µs. Values
-  // are the same with or without them; one plan serves one run.
+  // footholds for every leg. Values are the same with or without them; one
+  // plan serves one run.
   struct FootholdMemo {
     std::array<int, 3> step{-1, -1, -1};
     std::array<Eigen::Vector3d, 3> at{};

@@ -89,6 +89,9 @@ double HexapodParts::TouchingBodyZ() const {
 
 Eigen::Vector3d HexapodParts::FreeFoot(int leg, const LegState& state, const Eigen::VectorXd& x,
                                        double t) const {
+  if (const auto foot = commander->OrderedFoot(leg, t, state)) {
+    return x.segment<3>(RigidBody::kPosition) + RigidBody::Attitude(x) * *foot;
+  }
   return FootInWorld(legs[static_cast<std::size_t>(leg)], commander->Orders(leg, t, state), x);
 }
 
@@ -102,7 +105,7 @@ void HexapodParts::HoldFree(int leg, LegState& state, const Eigen::VectorXd& x, 
   state.theta = commander->Orders(leg, t, state);
   state.torque.setZero();
   state.force_world.setZero();
-  state.foot = FootInWorld(legs[static_cast<std::size_t>(leg)], state.theta, x);
+  state.foot = FreeFoot(leg, state, x, t);
 }
 
 bool HexapodParts::Pinned(int leg, const LegState& state, const Eigen::VectorXd& x,

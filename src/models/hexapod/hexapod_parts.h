@@ -53,7 +53,8 @@ struct HexapodParts {
   // The stance body z at which the level feet at the default angles just
   // touch the plane z = 0 (−0.8002 m).
   double TouchingBodyZ() const;
-  // A free leg's foot at its ordered angles at time t, in world coordinates.
+  // A free leg's foot at its ordered angles at time t, in world coordinates
+  // (the commander's ordered foot when it has it: Commander::OrderedFoot).
   Eigen::Vector3d FreeFoot(int leg, const LegState& state, const Eigen::VectorXd& x,
                            double t) const;
   // A free leg's drive at an update: its controllers follow the orders.

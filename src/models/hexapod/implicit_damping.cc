@@ -11,7 +11,7 @@ void ImplicitDamping::AddPinnedLeg(int leg, const PinnedLeg& pinned, const Drive
   Eigen::Matrix<double, 3, 6> velocity_map;
   velocity_map.leftCols<3>() = -Eigen::Matrix3d::Identity();
   velocity_map.rightCols<3>() << 0.0, -r[2], r[1], r[2], 0.0, -r[0], -r[1], r[0], 0.0;
-  const Eigen::Matrix<double, 3, 6> a = pinned.jacobian.inverse() * velocity_map;
+  const Eigen::Matrix<double, 3, 6> a = pinned.jacobian_inverse * velocity_map;
   const Eigen::Vector3d slope = drive_.RateSensitivity(leg, pinned, drive);
   damping_.noalias() += a.transpose() * slope.asDiagonal() * a;
 }
@@ -27,7 +27,8 @@ void ImplicitDamping::Finish(const Eigen::VectorXd& x, Eigen::Vector3d& force,
   momentum_change = period_ * inertia.cwiseProduct(momentum_change);
   Eigen::Matrix<double, 6, 6> system = -period_ * damping_;
   system.diagonal() += inertia;
-  const Eigen::Matrix<double, 6, 1> change = system.ldlt().solve(momentum_change);
+  // M − h·C is symmetric positive definite (C ≤ 0): Cholesky.
+  const Eigen::Matrix<double, 6, 1> change = system.llt().solve(momentum_change);
   const Eigen::Matrix<double, 6, 1> extra = damping_ * change;
   force += extra.head<3>();
   moment += extra.tail<3>();
