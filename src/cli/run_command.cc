@@ -166,6 +166,8 @@ class CheckpointBatches {
   void Finish() {
     if (batch_) Commit();
   }
+  // Drops the batch in progress (its runs are in a streamed output).
+  void Abandon() { batch_.reset(); }
   // Whether runs `range` fit the first batch (which then becomes the output).
   bool OneBatch(const RunRange& range) const { return range.size() <= batch_size_; }
 
@@ -270,6 +272,14 @@ RunOutcome RunCheckpointed(const RunContext& context) {
     if (streamed) streamed->WriteRun(record);
     batches.Store(std::move(record));
   });
+  if (streamed && !counts.stopped) {
+    // Every run is in the output: the batch in progress is not needed (a
+    // kill before the output is in place loses its runs, as any kill does).
+    batches.Abandon();
+    streamed->Commit();
+    journal.Remove();
+    return RunOutcome{counts.runs, counts.ok, counts.failed, counts.incomplete, false, 0};
+  }
   batches.Finish();
 
   RunOutcome outcome;
@@ -278,11 +288,6 @@ RunOutcome RunCheckpointed(const RunContext& context) {
     outcome.ok += part.statuses.ok;
     outcome.failed += part.statuses.failed;
     outcome.incomplete += part.statuses.incomplete;
-  }
-  if (!counts.stopped && streamed) {
-    streamed->Commit();
-    journal.Remove();
-    return outcome;
   }
   if (counts.stopped || !BuildOutput(context, journal)) {
     outcome.interrupted = true;
