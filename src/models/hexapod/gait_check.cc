@@ -74,7 +74,10 @@ void CheckGaitReach(const GaitCommander& commander, const ServoJoints& joints) {
   const ResolvedGait& gait = plan.gait();
   CheckStance(commander.legs(), commander.stance_angles(), joints, gait.body_height);
   const double horizon = gait.start_time + gait.ramp_time + 2.0 * gait.cycle_time;
-  const double dt = std::min(0.01, gait.cycle_time / 400.0);
+  // Samples 1/200 of a cycle apart (at most 20 ms): the secant rates
+  // between them are within (2π/200/(1 − β))²/24 ≈ 2e-4 of the peak rate
+  // of a cycloid transfer at β = ½.
+  const double dt = std::min(0.02, gait.cycle_time / 200.0);
   const long long steps = static_cast<long long>(std::ceil(horizon / dt));
   std::array<Eigen::Vector3d, kLegs> previous{};
   for (long long k = 0; k <= steps; ++k) {
