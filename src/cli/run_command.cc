@@ -157,16 +157,22 @@ class CheckpointBatches {
         fixed_(context.options.checkpoint_every > 0),
         batch_size_(fixed_ ? context.options.checkpoint_every : 16) {}
 
+  // `record` into its batch; a full batch is committed, except the last
+  // one of a run whose output is streamed (`Abandon` drops it).
   void Store(io::RunRecord&& record) {
     if (!batch_) Open(record.index);
     batch_->WriteRun(record);
-    if (batch_->rows_written() == batch_runs_) Commit();
+    ++stored_;
+    const bool last = stored_ == remaining_.size();
+    if (batch_->rows_written() == batch_runs_ && !(last && streamed_)) Commit();
   }
   // Commits a batch cut short by a stop.
   void Finish() {
     if (batch_) Commit();
   }
-  // Drops the batch in progress (its runs are in a streamed output).
+  // The output is written next to the batches: the last one need not be.
+  void StreamOutput() { streamed_ = true; }
+  // Drops the batch in progress (its runs are in the streamed output).
   void Abandon() { batch_.reset(); }
   // Whether runs `range` fit the first batch (which then becomes the output).
   bool OneBatch(const RunRange& range) const { return range.size() <= batch_size_; }
@@ -211,6 +217,8 @@ class CheckpointBatches {
   std::string path_;
   std::size_t batch_runs_ = 0;
   std::chrono::steady_clock::time_point started_;
+  std::uint64_t stored_ = 0;  // runs stored so far
+  bool streamed_ = false;
 };
 
 runner::ResumeMode ResumeModeOf(const RunOptions& options) {
@@ -267,6 +275,7 @@ RunOutcome RunCheckpointed(const RunContext& context) {
   std::unique_ptr<io::ResultsWriter> streamed;
   if (done.empty() && !batches.OneBatch(range)) {
     streamed = std::make_unique<io::ResultsWriter>(context.output_path, context.header);
+    batches.StreamOutput();
   }
   const runner::SweepCounts counts = RunIndices(context, remaining, [&](io::RunRecord&& record) {
     if (streamed) streamed->WriteRun(record);
