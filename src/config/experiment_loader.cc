@@ -46,6 +46,21 @@ std::vector<std::string> ChannelNames(const ExperimentConfig& config) {
   return names;
 }
 
+// "file:line:column" of a place in the input.
+std::string PlaceOf(const SourceLocation& where) {
+  std::string text = where.file;
+  if (where.line > 0) {
+    text.append(":").append(std::to_string(where.line));
+    text.append(":").append(std::to_string(where.column));
+  }
+  return text;
+}
+
+// Whether key path `path` names key `key` or a key inside it.
+bool KeyPathWithin(const std::string& path, const std::string& key) {
+  return path == key || path.rfind(key + ".", 0) == 0;
+}
+
 // A run longer than kMaxTicksWithoutAllowLong ticks, unless allowed.
 void CheckTickBudget(const ExperimentConfig& config, const YamlReader& reader) {
   const long long ticks = StopTicks(config);
@@ -185,6 +200,20 @@ void Experiment::ReadSweep(const YAML::Node& sweep, const LoadOptions& options) 
                      "the sweep expands to " + std::to_string(sweep_.RunCount()) +
                          " runs, more than " + std::to_string(kMaxRunsWithoutAllowLarge) +
                          "; pass --allow-large to run it anyway");
+  }
+  // A --set of a key the sweep sets (or of a key inside one) would be
+  // recorded in the merged document but used by no run: refused, with both
+  // places. (A section set around a swept key is used, the sweep's key
+  // then set inside it.)
+  for (const std::string& set : sets_) {
+    const std::string path = set.substr(0, set.find('='));
+    for (const SweptKey& key : sweep_.keys()) {
+      if (!KeyPathWithin(path, key.path)) continue;
+      throw InputError(SourceLocation{"--set " + set, 0, 0}, path,
+                       "the sweep sets '" + key.path + "' in every run (" + PlaceOf(key.where) +
+                           "): this value would be recorded but never used; change the sweep's "
+                           "values in the file instead");
+    }
   }
   // What is recorded is shared by every run of the results file.
   for (const SweptKey& key : sweep_.keys()) {

@@ -236,6 +236,26 @@ TEST(Sweep, TheErrorOfTheLowestFailingRunWhateverTheCheckingThreads) {
     EXPECT_EQ(one.LoadRun(i).id, many.LoadRun(i).id);
 }
 
+TEST(Sweep, ASetOfASweptKeyIsRefusedWithBothPlaces) {
+  const std::string spec = "sweep:\n  grid:\n    model.driver.velocity_gain: [3, 5]\n";
+  LoadOptions options;
+  options.sets = {"model.driver.velocity_gain=4"};
+  try {
+    Load(spec, options);
+    ADD_FAILURE() << "a --set the runs would not use was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, "--set model.driver.velocity_gain=4") << e.what();
+    EXPECT_EQ(e.key_path(), "model.driver.velocity_gain") << e.what();
+    EXPECT_NE(e.message().find("sweep.yaml:6:5"), std::string::npos) << e.what();
+    EXPECT_NE(e.message().find("never used"), std::string::npos) << e.what();
+  }
+  // Other keys, and the sweep itself, can be set.
+  options.sets = {"model.driver.error_gain=120", "sweep.grid={model.driver.current_gain: [0, 1]}"};
+  const Experiment e = Load(spec, options);
+  EXPECT_EQ(e.RunCount(), 2u);
+  EXPECT_EQ(e.sweep().keys().front().path, "model.driver.current_gain");
+}
+
 TEST(Sweep, LargeSweepsNeedAllowLarge) {
   // 1001 × 1000 runs: refused before any run is expanded.
   const std::string spec =
