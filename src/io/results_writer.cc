@@ -198,7 +198,15 @@ void ResultsWriter::Abandon() noexcept {
        {&runs_, &events_, &wall_time_, &parameters_, &metrics_, &item_metrics_}) {
     table->Discard();
   }
-  if (file_.valid() && H5Fclose(file_.Release()) < 0) NoteFailedFileClose();
+  // Its contents emptied first: on a full disk (the usual reason to
+  // abandon a file, with a second one open) HDF5's closing flush then finds
+  // the space, and its close does not fail half-way (which leaks).
+  if (file_.valid()) {
+    if (::truncate(temp_path_.c_str(), 0) != 0) {
+      // Nothing to free: the close below may still succeed.
+    }
+    if (H5Fclose(file_.Release()) < 0) NoteFailedFileClose();
+  }
   std::remove(temp_path_.c_str());
 }
 
@@ -556,6 +564,14 @@ void ResultsWriter::Commit() {
       table->Close();
     }
     WriteContentChecksums(file_.get(), temp_path_);
+    // Everything to disk before the close: a flush that fails (a full
+    // disk) leaves the file to Abandon, whose close then succeeds; a close
+    // that fails half-way leaks HDF5's state.
+    if (H5Fflush(file_.get(), H5F_SCOPE_LOCAL) < 0) {
+      const std::string reason = Hdf5FailureReason();
+      throw IoError("cannot finish writing '" + temp_path_ + "'" +
+                    (reason.empty() ? std::string() : ": " + reason));
+    }
   } catch (const IoError&) {
     Abandon();
     throw;
