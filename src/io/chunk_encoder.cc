@@ -46,7 +46,9 @@ class Deflater {
     stream_.next_out = out.data();
     stream_.avail_out = static_cast<uInt>(out.size());
     AQUASIM_DEMAND(deflate(&stream_, Z_FINISH) == Z_STREAM_END);
-    out.resize(out.size() - stream_.avail_out);
+    // The bytes written since the reset (total_out restarts at 0 there).
+    AQUASIM_DEMAND(stream_.total_out <= out.size());
+    out.resize(static_cast<std::size_t>(stream_.total_out));
   }
 
  private:
