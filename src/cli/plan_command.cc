@@ -1,8 +1,6 @@
 // `aquasim plan`: list the runs a sweep expands to, without simulating.
-#include <algorithm>
 #include <cstdio>
 #include <iostream>
-#include <thread>
 
 #include "cli/commands.h"
 #include "common/errors.h"
@@ -24,7 +22,7 @@ int Plan(const PlanOptions& options) {
   load.sets = options.sets;
   load.allow_large = options.allow_large;
   load.allow_long = options.allow_long;
-  load.check_threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  load.check_threads = Threads(0);
   const config::Experiment experiment = config::Experiment::Load(options.experiment, load);
   const auto& keys = experiment.sweep().keys();
   if (!options.count_only) {

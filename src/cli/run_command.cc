@@ -199,11 +199,9 @@ class CheckpointBatches {
     // 8-fold, so one slow run in a fast first batch cannot balloon it);
     // each costs the writer a file's creation, checksums and check.
     if (seconds < 2.0) {
-      const double factor = std::min(8.0, 3.0 / std::max(seconds, 1e-3));
+      const double factor = std::clamp(3.0 / std::max(seconds, 1e-3), 2.0, 8.0);
       batch_size_ = std::min<std::uint64_t>(
-          65536, std::max<std::uint64_t>(
-                     batch_size_ * 2,
-                     static_cast<std::uint64_t>(static_cast<double>(batch_size_) * factor)));
+          65536, static_cast<std::uint64_t>(static_cast<double>(batch_size_) * factor));
     }
     if (seconds > 20.0 && batch_size_ > 1) batch_size_ /= 2;
   }
@@ -314,9 +312,7 @@ int Run(const RunOptions& options, const std::string& command_line) {
   load.sets = options.sets;
   load.allow_large = options.allow_large;
   load.allow_long = options.allow_long;
-  const int jobs = options.jobs > 0
-                       ? options.jobs
-                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = Threads(options.jobs);
   load.check_threads = jobs;
   const config::Experiment experiment = config::Experiment::Load(options.experiment, load);
   const runner::Shard shard =

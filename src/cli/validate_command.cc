@@ -1,7 +1,6 @@
 // `aquasim validate`: check experiment files without running them.
 #include <algorithm>
 #include <iostream>
-#include <thread>
 
 #include "cli/commands.h"
 #include "common/errors.h"
@@ -22,7 +21,7 @@ int Validate(const ValidateOptions& options) {
   load.sets = options.sets;
   load.allow_large = options.allow_large;
   load.allow_long = options.allow_long;
-  load.check_threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  load.check_threads = Threads(0);
   int exit_code = kExitOk;
   for (const std::string& file : options.files) {
     try {

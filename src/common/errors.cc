@@ -3,8 +3,7 @@
 
 namespace aquasim {
 
-std::string FormatLocated(const SourceLocation& where, const std::string& key_path,
-                          const std::string& message) {
+std::string FormatPlace(const SourceLocation& where) {
   // Appends rather than operator+ chains: GCC 12 warns falsely (-Wrestrict,
   // GCC bug 105329) on the latter.
   std::string text;
@@ -13,6 +12,12 @@ std::string FormatLocated(const SourceLocation& where, const std::string& key_pa
     text.append(":").append(std::to_string(where.line));
     text.append(":").append(std::to_string(where.column));
   }
+  return text;
+}
+
+std::string FormatLocated(const SourceLocation& where, const std::string& key_path,
+                          const std::string& message) {
+  std::string text = FormatPlace(where);
   text.append(": ");
   if (!key_path.empty()) text.append(key_path).append(": ");
   text.append(message);

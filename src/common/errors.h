@@ -29,6 +29,8 @@ struct SourceLocation {
   int column = 0;
 };
 
+// "file:line:column" (line and column left out when 0).
+std::string FormatPlace(const SourceLocation& where);
 // "file:line:column: key.path: message" (line and column left out when 0).
 std::string FormatLocated(const SourceLocation& where, const std::string& key_path,
                           const std::string& message);

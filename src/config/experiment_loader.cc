@@ -46,16 +46,6 @@ std::vector<std::string> ChannelNames(const ExperimentConfig& config) {
   return names;
 }
 
-// "file:line:column" of a place in the input.
-std::string PlaceOf(const SourceLocation& where) {
-  std::string text = where.file;
-  if (where.line > 0) {
-    text.append(":").append(std::to_string(where.line));
-    text.append(":").append(std::to_string(where.column));
-  }
-  return text;
-}
-
 // Whether key path `path` names key `key` or a key inside it.
 bool KeyPathWithin(const std::string& path, const std::string& key) {
   return path == key || path.rfind(key + ".", 0) == 0;
@@ -210,7 +200,7 @@ void Experiment::ReadSweep(const YAML::Node& sweep, const LoadOptions& options) 
     for (const SweptKey& key : sweep_.keys()) {
       if (!KeyPathWithin(path, key.path)) continue;
       throw InputError(SourceLocation{"--set " + set, 0, 0}, path,
-                       "the sweep sets '" + key.path + "' in every run (" + PlaceOf(key.where) +
+                       "the sweep sets '" + key.path + "' in every run (" + FormatPlace(key.where) +
                            "): this value would be recorded but never used; change the sweep's "
                            "values in the file instead");
     }

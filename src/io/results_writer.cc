@@ -202,9 +202,7 @@ void ResultsWriter::Abandon() noexcept {
   // abandon a file, with a second one open) HDF5's closing flush then finds
   // the space, and its close does not fail half-way (which leaks).
   if (file_.valid()) {
-    if (::truncate(temp_path_.c_str(), 0) != 0) {
-      // Nothing to free: the close below may still succeed.
-    }
+    [[maybe_unused]] const int emptied = ::truncate(temp_path_.c_str(), 0);  // best effort
     if (H5Fclose(file_.Release()) < 0) NoteFailedFileClose();
   }
   std::remove(temp_path_.c_str());

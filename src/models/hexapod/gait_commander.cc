@@ -44,8 +44,9 @@ Eigen::Vector3d GaitCommander::TargetFoot(int leg, double t, const LegState& now
   if (now.pinned && (!phase.transfer || phase.fraction >= 0.5)) return now.pin;
   if (phase.transfer) {
     const Eigen::Vector3d from = now.landed ? now.pin : plan_.Foothold(leg, 0);
-    if (velocity != nullptr) *velocity = s_rate * plan_.TransferFootRate(leg, phase, from);
-    return plan_.TransferFoot(leg, phase, from);
+    const Eigen::Vector3d foot = plan_.TransferFoot(leg, phase, from, velocity);
+    if (velocity != nullptr) *velocity *= s_rate;
+    return foot;
   }
   Eigen::Vector3d foot = plan_.Foothold(leg, phase.step);
   if (phase.step > 0 && !now.pinned) {

@@ -212,13 +212,18 @@ double GaitPlan::Cycloid(double u) {
 
 double GaitPlan::CycloidRate(double u) { return 1.0 - std::cos(2.0 * units::kPi * u); }
 
-Eigen::Vector3d GaitPlan::TransferFoot(int leg, const LegPhase& phase,
-                                       const Eigen::Vector3d& from) const {
+Eigen::Vector3d GaitPlan::TransferFoot(int leg, const LegPhase& phase, const Eigen::Vector3d& from,
+                                       Eigen::Vector3d* rate) const {
   const Eigen::Vector3d to = Foothold(leg, phase.step);
   const double u = phase.fraction;
-  const double c = Cycloid(u);
-  Eigen::Vector3d foot = from + (to - from) * c;
-  foot[2] -= gait_.step_height * 0.5 * (1.0 - std::cos(2.0 * units::kPi * u));  // z down
+  const double sine = std::sin(2.0 * units::kPi * u), cosine = std::cos(2.0 * units::kPi * u);
+  Eigen::Vector3d foot = from + (to - from) * (u - sine / (2.0 * units::kPi));  // Cycloid(u)
+  foot[2] -= gait_.step_height * 0.5 * (1.0 - cosine);                          // z down
+  if (rate != nullptr) {
+    *rate = (to - from) * (1.0 - cosine);  // CycloidRate(u)
+    (*rate)[2] -= gait_.step_height * units::kPi * sine;
+    *rate *= TransferRate();
+  }
   return foot;
 }
 
@@ -238,16 +243,6 @@ double GaitPlan::MeanGroundZ(double s, double* rate) const {
   if (rate != nullptr) *rate = sum_rate / kLegs;
   return sum / kLegs;
 }
-
-Eigen::Vector3d GaitPlan::TransferFootRate(int leg, const LegPhase& phase,
-                                           const Eigen::Vector3d& from) const {
-  const double u = phase.fraction;
-  Eigen::Vector3d rate = (Foothold(leg, phase.step) - from) * CycloidRate(u);
-  rate[2] -= gait_.step_height * units::kPi * std::sin(2.0 * units::kPi * u);
-  return rate * TransferRate();
-}
-
-Eigen::Vector3d GaitPlan::BodyVelocity(double t) const { return PoseAt(t).velocity; }
 
 Eigen::Vector3d GaitPlan::VelocityInBody(double t, const Eigen::Vector3d& in_body,
                                          const Eigen::Vector3d& velocity) const {

@@ -66,8 +66,10 @@ class GaitPlan {
   // The planned foot of leg n at progress s (world), and its k-th foothold.
   Eigen::Vector3d Foot(int leg, double s) const;
   Eigen::Vector3d Foothold(int leg, int k) const;
-  // The foot of a leg in transfer `phase`, lifted off at `from` (world).
-  Eigen::Vector3d TransferFoot(int leg, const LegPhase& phase, const Eigen::Vector3d& from) const;
+  // The foot of a leg in transfer `phase`, lifted off at `from` (world);
+  // with `rate`, also its d/ds (world, per unit progress).
+  Eigen::Vector3d TransferFoot(int leg, const LegPhase& phase, const Eigen::Vector3d& from,
+                               Eigen::Vector3d* rate = nullptr) const;
   // The planned body position (world) and yaw at time t.
   Eigen::Vector3d BodyPosition(double t) const;
   double BodyYaw(double t) const { return start_yaw_ + gait_.yaw_rate * Progress(t); }
@@ -75,12 +77,8 @@ class GaitPlan {
   // world point in it.
   Eigen::Vector3d FootInBody(int leg, double t) const;
   Eigen::Vector3d InBody(double t, const Eigen::Vector3d& world) const;
-  // Rates of the plan, d/ds of a transfer foot (world, per unit progress)
-  // and d/dt of the body's position (world); and d/dt of InBody(t, w(t))
-  // for a world point w at `in_body` (InBody(t, w)) moving at `velocity`.
-  Eigen::Vector3d TransferFootRate(int leg, const LegPhase& phase,
-                                   const Eigen::Vector3d& from) const;
-  Eigen::Vector3d BodyVelocity(double t) const;
+  // d/dt of InBody(t, w(t)) for a world point w at `in_body` (InBody(t,
+  // w)) moving at `velocity`.
   Eigen::Vector3d VelocityInBody(double t, const Eigen::Vector3d& in_body,
                                  const Eigen::Vector3d& velocity) const;
   // Progress at which the transfer to foothold k of leg n ends (k ≥ 1).

@@ -43,10 +43,6 @@ bool ServoActuator::Tick(ServoState& s, double ordered, double theta, double rat
   return overflow;
 }
 
-void ServoActuator::Follow(ServoState& s, double rate) const {
-  FollowFrom(s, rate, joint_actuator::SourceVoltageFor(brush_, FollowingArmatureVoltage(rate)));
-}
-
 void ServoActuator::FollowLeg(const std::array<ServoActuator, 3>& types,
                               const std::array<ServoState*, 3>& states,
                               const Eigen::Vector3d& rates) {

@@ -40,14 +40,12 @@ class ServoActuator {
   // The controller's update at a tick; true if the counter is beyond its
   // range (overflow).
   bool Tick(ServoState& s, double ordered, double theta, double rate) const;
-  // A free (unloaded) joint following its order at `rate`: the state the
-  // loop settles to when it carries no load — the current that overcomes
-  // the friction alone, the V_s that gives it at that speed, and the count
-  // the driver needs for that V_s. So a foot that touches down keeps
-  // driving the way it moved, as a real servo does.
-  void Follow(ServoState& s, double rate) const;
-  // Follow for the three joints of a leg at once (the same states bit for
-  // bit; the three brush-drop inverses overlap).
+  // The three free (unloaded) joints of a leg following their orders at
+  // `rates`: the state each loop settles to when it carries no load — the
+  // current that overcomes the friction alone, the V_s that gives it at
+  // that speed, and the count the driver needs for that V_s. So a foot that
+  // touches down keeps driving the way it moved, as a real servo does. (The
+  // three brush-drop inverses run as one interleaved Newton.)
   static void FollowLeg(const std::array<ServoActuator, 3>& types,
                         const std::array<ServoState*, 3>& states, const Eigen::Vector3d& rates);
   // Joint torque [N·m] at joint rate `rate` [rad/s] with the held V_s.
@@ -62,14 +60,16 @@ class ServoActuator {
   double MotorTorque(const ServoState& s, double rate) const {
     return torque_constant_ * Current(s, rate);
   }
-  // Follow's two halves: the armature voltage that drives the friction's
-  // current at `rate`, and the state from the source voltage giving it.
-  double FollowingArmatureVoltage(double rate) const;
-  void FollowFrom(ServoState& s, double rate, double source) const;
   // Pulses per joint radian.
   double pulses_per_rad() const { return pulses_per_rad_; }
 
  private:
+  // FollowLeg's two halves: the armature voltage that drives the
+  // friction's current at `rate`, and the state from the source voltage
+  // giving it.
+  double FollowingArmatureVoltage(double rate) const;
+  void FollowFrom(ServoState& s, double rate, double source) const;
+
   ServoJointParams joint_;
   double pulses_per_rad_, counter_limit_, da_gain_, da_limit_, fv_gain_, fv_limit_;
   double voltage_limit_, smoothing_;

@@ -67,9 +67,4 @@ std::array<double, N> SourceVoltagesFor(const std::array<const MotorParams*, N>&
   return source;
 }
 
-// The source voltage V_s whose armature voltage is `applied` [V].
-inline double SourceVoltageFor(const MotorParams& motor, double applied) {
-  return SourceVoltagesFor<1>({&motor}, {applied})[0];
-}
-
 }  // namespace aquasim::joint_actuator
