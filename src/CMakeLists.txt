@@ -50,6 +50,7 @@ add_library(aquasim_core STATIC
   models/hexapod/pinned_leg.cc
   models/hexapod/rigid_body.cc
   models/hexapod/servo_actuator.cc
+  models/hexapod/rotor_inertia.cc
   models/hexapod/servo_drive.cc
   models/joint_actuator/analog_controller.cc
   models/joint_actuator/joint_actuator.cc

@@ -96,9 +96,10 @@ class HybridModel : public integrators::ContinuousSystem {
   virtual double ControlPeriod() const = 0;
   // Whether the command can complete (an open-loop run cannot).
   virtual bool HasCompletion() const = 0;
-  // The sampled controller at time t with the state at that time.
-  virtual TickReport ControlTick(double t, const Eigen::VectorXd& x,
-                                 std::vector<Event>& events) = 0;
+  // The sampled controller at time t with the state at that time. It may
+  // change the state (a jump at the tick: a touchdown's plastic impact);
+  // a solver then restarts from the changed state.
+  virtual TickReport ControlTick(double t, Eigen::VectorXd& x, std::vector<Event>& events) = 0;
   virtual const std::vector<Channel>& Channels() const = 0;
   // Output values, in Channels() order, just after the tick at time t (not
   // const: computing them may warm-start a solver the model uses inside).

@@ -33,9 +33,7 @@ class Growth final : public HybridModel {
   std::vector<std::string> StateNames() const override { return {"x"}; }
   double ControlPeriod() const override { return 0.01; }
   bool HasCompletion() const override { return false; }
-  TickReport ControlTick(double, const Eigen::VectorXd&, std::vector<Event>&) override {
-    return {};
-  }
+  TickReport ControlTick(double, Eigen::VectorXd&, std::vector<Event>&) override { return {}; }
   const std::vector<Channel>& Channels() const override {
     static const std::vector<Channel> channels{{"x", "1", "state"}};
     return channels;

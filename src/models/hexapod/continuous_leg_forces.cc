@@ -20,11 +20,16 @@ ContinuousLegForces::ContinuousLegForces(const HexapodParts& parts, HexapodState
             Touchdown(n, t, x);
             return true;
           }
+          if (parts_.rotors) {
+            const Coupling& c = CoupledAt(x);
+            Release(n, t, c.ok ? c.legs[static_cast<std::size_t>(n)].force_world[2] : 0.0, x);
+            return true;
+          }
           std::string why;
           PinnedLeg pinned;
           const bool ok = parts_.Pinned(n, state_.legs[static_cast<std::size_t>(n)], x,
                                         state_.drive, pinned, &why);
-          Release(n, t, ok ? pinned.force_world[2] : 0.0);
+          Release(n, t, ok ? pinned.force_world[2] : 0.0, x);
           return true;
         });
   }
@@ -35,10 +40,57 @@ std::unique_ptr<integrators::Integrator> ContinuousLegForces::MakeFixedStepInteg
   return std::make_unique<integrators::ExplicitEuler>(substeps);
 }
 
+const ContinuousLegForces::Coupling& ContinuousLegForces::CoupledAt(
+    const Eigen::VectorXd& x) const {
+  Coupling& c = coupling_;
+  if (c.valid && c.x.size() == x.size() && c.x == x) return c;
+  c.x = x;
+  c.valid = true;
+  c.ok = false;
+  c.problem.clear();
+  std::array<PinnedLeg*, kLegs> in_contact{};
+  for (int n = 0; n < kLegs; ++n) {
+    const auto k = static_cast<std::size_t>(n);
+    if (!state_.legs[k].pinned) continue;
+    // The motors' torques first; the coupling takes the rotors' share.
+    if (!parts_.Pinned(n, state_.legs[k], x, state_.drive, c.legs[k], &c.problem)) return c;
+    in_contact[k] = &c.legs[k];
+  }
+  c.rotors = state_.rotors;
+  parts_.CoupleRotors(x, in_contact, c.rotors, c.force, c.moment);
+  c.ok = true;
+  return c;
+}
+
+void ContinuousLegForces::RotorDerivatives(const Eigen::VectorXd& x, const Coupling& c,
+                                           Eigen::VectorXd& xdot) const {
+  for (int n = 0; n < kLegs; ++n) {
+    const auto k = static_cast<std::size_t>(n);
+    const bool pinned = state_.legs[k].pinned;
+    // A pinned leg's rotors move with the body; a free one's under its motors.
+    const Vector3d rates = pinned ? c.legs[k].rates : Vector3d(RotorInertia::Rates(x, n));
+    const Vector3d acceleration =
+        pinned ? c.rotors.acceleration[k] : parts_.FreeRotorAcceleration(n, x, state_.drive);
+    xdot.segment<3>(RotorInertia::kRates + 3 * n) = acceleration;
+    xdot.segment<3>(RotorInertia::kAngles + 3 * n) = rates;
+  }
+}
+
 void ContinuousLegForces::Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) {
+  state_.evaluation_problem.clear();
+  if (parts_.rotors) {
+    const Coupling& c = CoupledAt(x);
+    if (!c.ok) {
+      state_.evaluation_problem = c.problem;
+      xdot.setConstant(std::numeric_limits<double>::quiet_NaN());
+      return;
+    }
+    parts_.body.Derivatives(x, c.force, c.moment, xdot);
+    RotorDerivatives(x, c, xdot);
+    return;
+  }
   // The pinned legs' forces at this very state.
   Vector3d force = Vector3d::Zero(), moment = Vector3d::Zero();
-  state_.evaluation_problem.clear();
   for (int n = 0; n < kLegs; ++n) {
     const LegState& leg = state_.legs[static_cast<std::size_t>(n)];
     if (!leg.pinned) continue;
@@ -61,6 +113,10 @@ double ContinuousLegForces::ContactGuard(int n, double t, const Eigen::VectorXd&
     const Vector3d foot = parts_.FreeFoot(n, state_.legs[static_cast<std::size_t>(n)], x, t);
     return foot[2] - parts_.ground->SurfaceZ(foot[0], foot[1]);  // > 0: in the ground
   }
+  if (parts_.rotors) {
+    const Coupling& c = CoupledAt(x);
+    return c.ok ? c.legs[static_cast<std::size_t>(n)].force_world[2] : -1.0;
+  }
   std::string why;
   PinnedLeg pinned;
   // Out of reach: no sign change to locate (the update reports it).
@@ -68,21 +124,32 @@ double ContinuousLegForces::ContactGuard(int n, double t, const Eigen::VectorXd&
                                                               : -1.0;  // > 0: pulling down
 }
 
-void ContinuousLegForces::Touchdown(int n, double t, const Eigen::VectorXd& x) {
+void ContinuousLegForces::Touchdown(int n, double t, Eigen::VectorXd& x) {
   LegState& leg = state_.legs[static_cast<std::size_t>(n)];
   const Vector3d foot = parts_.FreeFoot(n, state_.legs[static_cast<std::size_t>(n)], x, t);
   leg.pinned = true;
   leg.landed = true;
   leg.pin = Vector3d(foot[0], foot[1], parts_.ground->SurfaceZ(foot[0], foot[1]));
   parts_.TouchdownEvents(n, t, leg.pin, state_.pending_events);
+  if (!parts_.rotors) return;
+  coupling_.valid = false;
+  std::array<bool, kLegs> touching{};
+  touching[static_cast<std::size_t>(n)] = true;
+  // Out of reach at the impact: the evaluation after it reports it.
+  (void)parts_.TouchdownImpact(x, state_.legs, touching, state_.rotors);
 }
 
-void ContinuousLegForces::Release(int n, double t, double vertical_force) {
-  state_.legs[static_cast<std::size_t>(n)].pinned = false;
+void ContinuousLegForces::Release(int n, double t, double vertical_force, Eigen::VectorXd& x) {
+  LegState& leg = state_.legs[static_cast<std::size_t>(n)];
+  if (parts_.rotors) {
+    parts_.ReleaseRotors(n, leg, x);
+    coupling_.valid = false;
+  }
+  leg.pinned = false;
   state_.pending_events.push_back(sim::Event::Release(t, n + 1, vertical_force));
 }
 
-bool ContinuousLegForces::CatchUpTouchdowns(double t, const Eigen::VectorXd& x) {
+bool ContinuousLegForces::CatchUpTouchdowns(double t, Eigen::VectorXd& x) {
   bool changed = false;
   for (int n = 0; n < kLegs; ++n) {
     // A free foot on or in the ground touches down (the listing's test is
@@ -101,8 +168,9 @@ bool ContinuousLegForces::CatchUpTouchdowns(double t, const Eigen::VectorXd& x) 
   return changed;
 }
 
-bool ContinuousLegForces::CatchUpReleases(double t, const Eigen::VectorXd& x,
-                                          const std::array<bool, kLegs>& was_pinned) {
+bool ContinuousLegForces::CatchUpReleases(double t, Eigen::VectorXd& x,
+                                          const std::array<bool, kLegs>& was_pinned,
+                                          std::vector<sim::Event>& events) {
   bool changed = false;
   for (int n = 0; n < kLegs; ++n) {
     LegState& leg = state_.legs[static_cast<std::size_t>(n)];
@@ -115,13 +183,17 @@ bool ContinuousLegForces::CatchUpReleases(double t, const Eigen::VectorXd& x,
       continue;
     }
     if (lifted) {
+      if (parts_.rotors) {
+        parts_.ReleaseRotors(n, leg, x);
+        coupling_.valid = false;
+      }
       leg.pinned = false;
       state_.pending_events.push_back(sim::Event::LiftOff(t, n + 1, leg.force_world[2]));
     } else {
-      Release(n, t, leg.force_world[2]);
+      Release(n, t, leg.force_world[2], x);
     }
     parts_.HoldFree(n, leg, x, t);
-    if (lifted) parts_.UpdateFreeDrive(n, leg, t, state_.drive);
+    if (lifted) parts_.UpdateFreeDrive(n, leg, t, state_.drive, x, events);
     changed = true;
   }
   return changed;
@@ -129,18 +201,35 @@ bool ContinuousLegForces::CatchUpReleases(double t, const Eigen::VectorXd& x,
 
 std::optional<std::string> ContinuousLegForces::UpdateLegOutputs(double t, const Eigen::VectorXd& x,
                                                                  std::vector<sim::Event>& events) {
+  std::array<PinnedLeg, kLegs> legs;
+  std::array<PinnedLeg*, kLegs> in_contact{};
   for (int n = 0; n < kLegs; ++n) {
     LegState& leg = state_.legs[static_cast<std::size_t>(n)];
     if (!leg.pinned) {
       parts_.HoldFree(n, leg, x, t);
-      parts_.UpdateFreeDrive(n, leg, t, state_.drive);
+      parts_.UpdateFreeDrive(n, leg, t, state_.drive, x, events);
+      if (parts_.rotors) {
+        state_.rotors.acceleration[static_cast<std::size_t>(n)] =
+            parts_.FreeRotorAcceleration(n, x, state_.drive);
+      }
       continue;
     }
     std::string why;
-    PinnedLeg pinned;
+    PinnedLeg& pinned = legs[static_cast<std::size_t>(n)];
     if (!parts_.PinnedAtUpdate(n, leg, x, t, state_.drive, pinned, &why, events)) {
       return "leg " + std::to_string(n + 1) + ": " + why;
     }
+    in_contact[static_cast<std::size_t>(n)] = &pinned;
+  }
+  // With rotors, the legs' outputs are the coupled ones.
+  if (parts_.rotors) {
+    Vector3d force, moment;
+    parts_.CoupleRotors(x, in_contact, state_.rotors, force, moment);
+  }
+  for (int n = 0; n < kLegs; ++n) {
+    if (in_contact[static_cast<std::size_t>(n)] == nullptr) continue;
+    LegState& leg = state_.legs[static_cast<std::size_t>(n)];
+    const PinnedLeg& pinned = legs[static_cast<std::size_t>(n)];
     leg.theta = pinned.theta;
     leg.rates = pinned.rates;
     leg.torque = pinned.torque;
@@ -150,11 +239,12 @@ std::optional<std::string> ContinuousLegForces::UpdateLegOutputs(double t, const
   return std::nullopt;
 }
 
-sim::TickReport ContinuousLegForces::Update(double t, const Eigen::VectorXd& x,
+sim::TickReport ContinuousLegForces::Update(double t, Eigen::VectorXd& x,
                                             std::vector<sim::Event>& events) {
   sim::TickReport report;
   // The drive's sampled controllers change V_s: the right-hand side changes.
   report.rhs_changed = parts_.drive->BeginUpdate(t, state_.drive);
+  coupling_.valid = false;
   if (auto problem = parts_.UpdateProblem(t, x, state_.legs)) {
     report.failure = std::move(problem);
     return report;
@@ -171,7 +261,7 @@ sim::TickReport ContinuousLegForces::Update(double t, const Eigen::VectorXd& x,
   };
   flush();
   report.failure = UpdateLegOutputs(t, x, events);
-  if (!report.failure && CatchUpReleases(t, x, was_pinned)) report.rhs_changed = true;
+  if (!report.failure && CatchUpReleases(t, x, was_pinned, events)) report.rhs_changed = true;
   flush();
   if (!report.failure && state_.drive.failure) report.failure = state_.drive.failure;
   return report;

@@ -21,9 +21,9 @@ class ForceScheme {
  public:
   virtual ~ForceScheme() = default;
   virtual bool HeldOverIntervals() const = 0;
-  // The update at time t (the model's control tick).
-  virtual sim::TickReport Update(double t, const Eigen::VectorXd& x,
-                                 std::vector<sim::Event>& events) = 0;
+  // The update at time t (the model's control tick); it may change x (a
+  // touchdown's impact with rotor inertia).
+  virtual sim::TickReport Update(double t, Eigen::VectorXd& x, std::vector<sim::Event>& events) = 0;
   virtual void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) = 0;
   virtual const std::vector<integrators::Guard*>& Guards() = 0;
   virtual std::unique_ptr<integrators::Integrator> MakeFixedStepIntegrator(int substeps) = 0;

@@ -10,6 +10,7 @@
 
 #include "models/hexapod/hexapod_state.h"
 #include "models/hexapod/pinned_leg.h"
+#include "models/hexapod/rotor_inertia.h"
 
 namespace aquasim::hexapod {
 
@@ -20,8 +21,14 @@ class HeldForceRule {
   virtual void Begin() {}
   // A leg that stays pinned over the update, with its forces applied.
   virtual void AddPinnedLeg(int, const PinnedLeg&, const DriveState&) {}
+  // With rotor inertia: the body's mass matrix with the pinned legs'
+  // added mass at this update (before Finish).
+  virtual void SetAddedMass(const Matrix6d&) {}
   // The held force and moment (body frame), from their sums at the update.
   virtual void Finish(const Eigen::VectorXd&, Eigen::Vector3d&, Eigen::Vector3d&) const {}
+  // The period over which rate-dependent torques are taken implicitly
+  // (0: explicitly, as the listing): a free rotor's too.
+  virtual double ImplicitPeriod() const { return 0.0; }
 };
 
 // The listing's rule: the sums at the update, held as they are.

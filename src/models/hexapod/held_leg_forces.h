@@ -9,6 +9,13 @@
 // the joints' damping implicit: held_force_rule.h). Fixed step: the
 // semi-implicit update (semi_implicit_euler.h): accelerations from the held
 // forces, then the velocities, then the pose with the new velocities.
+// With rotor inertia (rotor_inertia.h): the update first pins every free
+// foot in the ground and takes the touchdowns' impact, then the pinned
+// legs' torques are coupled through the rotors' inertia (the release test
+// on the coupled forces, the coupling redone without a released leg); the
+// pinned rotors' accelerations are held, the free rotors' follow their
+// motors at every step (their damping implicit over the update with
+// held_implicit).
 #pragma once
 
 #include <memory>
@@ -27,8 +34,7 @@ class HeldLegForces final : public ForceScheme, public integrators::MechanicalSy
       : parts_(parts), state_(state), rule_(std::move(rule)) {}
 
   bool HeldOverIntervals() const override { return true; }
-  sim::TickReport Update(double t, const Eigen::VectorXd& x,
-                         std::vector<sim::Event>& events) override;
+  sim::TickReport Update(double t, Eigen::VectorXd& x, std::vector<sim::Event>& events) override;
   void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
     parts_.body.Derivatives(x, state_.force, state_.moment, xdot);
   }
@@ -39,20 +45,30 @@ class HeldLegForces final : public ForceScheme, public integrators::MechanicalSy
   double ProjectionTolerance() const override { return 0.0; }
 
   int VelocityOffset() const override { return RigidBody::kVelocity; }
-  int VelocityCount() const override { return 6; }
+  int VelocityCount() const override { return parts_.rotors ? 6 + kJoints : 6; }
   void VelocityRates(double t, const Eigen::VectorXd& x, double* rates) override;
-  void MoveConfiguration(double h, Eigen::VectorXd& x) const override { RigidBody::MovePose(h, x); }
+  void MoveConfiguration(double h, Eigen::VectorXd& x) const override;
 
  private:
   // One leg at the update: its contact, outputs and its share of F and M;
   // the failure, if it cannot be evaluated.
-  std::optional<std::string> UpdateLeg(int n, double t, const Eigen::VectorXd& x,
+  std::optional<std::string> UpdateLeg(int n, double t, Eigen::VectorXd& x,
                                        std::vector<sim::Event>& events);
+  // With rotors: the free feet in the ground pinned, and their impact.
+  std::optional<std::string> Touchdowns(double t, Eigen::VectorXd& x,
+                                        std::vector<sim::Event>& events);
+  // With rotors: the pinned legs coupled, released if they pull, summed.
+  void CoupleRotors(double t, Eigen::VectorXd& x, std::vector<sim::Event>& events);
+  // A pinned leg leaving the ground at t (pulling, or lifted).
+  void Free(int n, double t, const PinnedLeg& pinned, bool lifted, Eigen::VectorXd& x,
+            std::vector<sim::Event>& events);
 
   const HexapodParts& parts_;
   HexapodState& state_;
   std::unique_ptr<HeldForceRule> rule_;
   std::vector<integrators::Guard*> no_guards_;
+  std::array<PinnedLeg, kLegs> pinned_;  // with rotors: this update's pinned legs
+  std::array<bool, kLegs> coupled_{};    // and which of them stay pinned
 };
 
 }  // namespace aquasim::hexapod

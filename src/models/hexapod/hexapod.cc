@@ -51,8 +51,35 @@ const sim::MetricsLayout& Hexapod::MetricsFor(const HexapodParams& params) {
 }
 
 Eigen::VectorXd Hexapod::InitialState() const {
-  return parts_.body.InitialState(parts_.TouchingBodyZ() - parts_.params.initial.drop_height,
-                                  parts_.params.initial);
+  const Eigen::VectorXd body = parts_.body.InitialState(
+      parts_.TouchingBodyZ() - parts_.params.initial.drop_height, parts_.params.initial);
+  if (!parts_.rotors) return body;
+  // The rotors at rest at the legs' first orders.
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(RotorInertia::kStateSize);
+  x.head<RigidBody::kStateSize>() = body;
+  for (int n = 0; n < kLegs; ++n) {
+    RotorInertia::SetRotors(x, n, state_.legs[static_cast<std::size_t>(n)].theta,
+                            Eigen::Vector3d::Zero());
+  }
+  return x;
+}
+
+std::vector<std::string> Hexapod::StateNames() const {
+  std::vector<std::string> names = RigidBody::StateNames();
+  if (parts_.rotors) {
+    const std::vector<std::string> rotors = RotorInertia::StateNames();
+    names.insert(names.end(), rotors.begin(), rotors.end());
+  }
+  return names;
+}
+
+std::vector<integrators::StateQuantity> Hexapod::StateQuantities() const {
+  std::vector<integrators::StateQuantity> q = RigidBody::StateQuantities();
+  if (parts_.rotors) {
+    const std::vector<integrators::StateQuantity> rotors = RotorInertia::StateQuantities();
+    q.insert(q.end(), rotors.begin(), rotors.end());
+  }
+  return q;
 }
 
 void Hexapod::Outputs(double t, const Eigen::VectorXd& x, double* y) {
@@ -89,7 +116,23 @@ void Hexapod::Outputs(double t, const Eigen::VectorXd& x, double* y) {
 }
 
 double Hexapod::Energy(const Eigen::VectorXd& x) const {
-  return parts_.drive->AddStoredEnergy(parts_.body.Energy(x), state_.legs);
+  double energy = parts_.body.Energy(x);
+  if (parts_.rotors) {
+    // A pinned leg's rotors turn with the body (its kinematics at x), a
+    // free leg's as their states say.
+    for (int n = 0; n < kLegs; ++n) {
+      const LegState& leg = state_.legs[static_cast<std::size_t>(n)];
+      Eigen::Vector3d rates = RotorInertia::Rates(x, n);
+      PinnedLeg pinned;
+      std::string why;
+      if (leg.pinned && PinnedKinematics(parts_.legs[static_cast<std::size_t>(n)], leg.pin, x,
+                                         parts_.omega_cross_r, pinned, &why)) {
+        rates = pinned.rates;
+      }
+      energy += parts_.rotors->KineticEnergy(rates);
+    }
+  }
+  return parts_.drive->AddStoredEnergy(energy, state_.legs);
 }
 
 std::optional<double> Hexapod::EnergyBound(const Eigen::VectorXd& initial) const {

@@ -35,12 +35,13 @@ class Hexapod final : public sim::HybridModel {
   static const std::vector<sim::Channel>& ChannelsFor(const HexapodParams& params);
   static const sim::MetricsLayout& MetricsFor(const HexapodParams& params);
 
-  int StateSize() const override { return RigidBody::kStateSize; }
-  Eigen::VectorXd InitialState() const override;
-  std::vector<std::string> StateNames() const override { return RigidBody::StateNames(); }
-  std::vector<integrators::StateQuantity> StateQuantities() const override {
-    return RigidBody::StateQuantities();
+  // The body's 18; with rotor inertia the rotors' 36 after them.
+  int StateSize() const override {
+    return parts_.rotors ? RotorInertia::kStateSize : RigidBody::kStateSize;
   }
+  Eigen::VectorXd InitialState() const override;
+  std::vector<std::string> StateNames() const override;
+  std::vector<integrators::StateQuantity> StateQuantities() const override;
   double ControlPeriod() const override { return parts_.params.update_period; }
   bool HasCompletion() const override { return false; }
   bool HeldOverIntervals() const override { return scheme_->HeldOverIntervals(); }
@@ -59,7 +60,7 @@ class Hexapod final : public sim::HybridModel {
   void Project(Eigen::VectorXd& x) const override {
     RigidBody::Project(x, scheme_->ProjectionTolerance());
   }
-  sim::TickReport ControlTick(double t, const Eigen::VectorXd& x,
+  sim::TickReport ControlTick(double t, Eigen::VectorXd& x,
                               std::vector<sim::Event>& events) override {
     return scheme_->Update(t, x, events);
   }
@@ -67,7 +68,8 @@ class Hexapod final : public sim::HybridModel {
   void Outputs(double t, const Eigen::VectorXd& x, double* y) override;
   std::string Progress() const override { return "drop test"; }
   std::unique_ptr<sim::MetricsObserver> MakeMetricsObserver() const override;
-  // Energy [J]: kinetic, potential (height above z = 0), the drive's stored.
+  // Energy [J]: kinetic (the body's and the rotors'), potential (height
+  // above z = 0), the drive's stored.
   double Energy(const Eigen::VectorXd& x) const override;
   // The robot is passive after release (springs store, dampers dissipate):
   // its energy cannot rise above the initial one. Bound: the initial energy

@@ -65,6 +65,7 @@ HexapodParts::HexapodParts(const HexapodParams& p, std::unique_ptr<JointDrive> d
       ground(std::move(g)),
       commander(std::move(c)),
       omega_cross_r(drive->OmegaCrossR()) {
+  if (const auto inertia = drive->RotorInertias()) rotors.emplace(*inertia, body);
   for (int i = 0; i < kLegs; ++i) {
     legs[static_cast<std::size_t>(i)] =
         LegGeometry{i * units::kPi / 3.0, p.legs.l0, p.legs.l1, p.legs.l2, p.legs.l3};
@@ -89,20 +90,89 @@ double HexapodParts::TouchingBodyZ() const {
 
 Eigen::Vector3d HexapodParts::FreeFoot(int leg, const LegState& state, const Eigen::VectorXd& x,
                                        double t) const {
+  if (rotors) {
+    return FootInWorld(legs[static_cast<std::size_t>(leg)], RotorInertia::Angles(x, leg), x);
+  }
   if (const auto foot = commander->OrderedFoot(leg, t, state)) {
     return x.segment<3>(RigidBody::kPosition) + RigidBody::Attitude(x) * *foot;
   }
   return FootInWorld(legs[static_cast<std::size_t>(leg)], commander->Orders(leg, t, state), x);
 }
 
-void HexapodParts::UpdateFreeDrive(int leg, LegState& state, double t, DriveState& d) const {
+void HexapodParts::UpdateFreeDrive(int leg, LegState& state, double t, DriveState& d,
+                                   const Eigen::VectorXd& x,
+                                   std::vector<sim::Event>& events) const {
+  if (rotors) {
+    // The drivers sample the rotors as they sample a pinned leg's joints.
+    state.rates = RotorInertia::Rates(x, leg);
+    if (!d.sampling) return;
+    PinnedLeg joints;
+    joints.theta = RotorInertia::Angles(x, leg);
+    joints.rates = state.rates;
+    drive->UpdatePinned(leg, t, commander->Orders(leg, t, state), joints, d, events);
+    return;
+  }
   if (!d.sampling) return;
   state.rates = commander->OrderRates(leg, t, state);
   drive->UpdateFree(leg, state.rates, d);
 }
 
+Eigen::Vector3d HexapodParts::FreeRotorAcceleration(int leg, const Eigen::VectorXd& x,
+                                                    const DriveState& d,
+                                                    double implicit_period) const {
+  PinnedLeg joints;
+  joints.theta = RotorInertia::Angles(x, leg);
+  joints.rates = RotorInertia::Rates(x, leg);
+  const Eigen::Vector3d torque = drive->Torques(leg, joints, d);
+  if (implicit_period <= 0.0) return torque.cwiseQuotient(rotors->inertia());
+  const Eigen::Vector3d slope = drive->RateSensitivity(leg, joints, d);
+  return torque.cwiseQuotient(rotors->inertia() - implicit_period * slope);
+}
+
+Vector6d HexapodParts::CoupleRotors(const Eigen::VectorXd& x,
+                                    const std::array<PinnedLeg*, kLegs>& pinned,
+                                    RotorState& rotor_state, Eigen::Vector3d& force,
+                                    Eigen::Vector3d& moment, Matrix6d* mass) const {
+  std::array<PinnedMotion, kLegs> motions;
+  for (std::size_t n = 0; n < kLegs; ++n) {
+    if (pinned[n] != nullptr) motions[n] = RotorInertia::Motion(legs[n], *pinned[n], x);
+  }
+  return rotors->Couple(body, x, pinned, motions, rotor_state.acceleration, force, moment, mass);
+}
+
+std::optional<std::string> HexapodParts::TouchdownImpact(Eigen::VectorXd& x,
+                                                         const std::array<LegState, kLegs>& states,
+                                                         const std::array<bool, kLegs>& touching,
+                                                         RotorState& rotor_state) const {
+  std::array<PinnedLeg, kLegs> pinned;
+  std::array<const PinnedLeg*, kLegs> in_contact{};
+  std::array<PinnedMotion, kLegs> motions;
+  for (std::size_t n = 0; n < kLegs; ++n) {
+    if (!states[n].pinned) continue;
+    std::string why;
+    if (!PinnedKinematics(legs[n], states[n].pin, x, omega_cross_r, pinned[n], &why)) {
+      return "leg " + std::to_string(n + 1) + " at touchdown: " + why;
+    }
+    motions[n] = RotorInertia::Motion(legs[n], pinned[n], x);
+    in_contact[n] = &pinned[n];
+  }
+  rotor_state.impact_energy += rotors->Impact(x, in_contact, motions, touching);
+  return std::nullopt;
+}
+
+void HexapodParts::ReleaseRotors(int leg, const LegState& state, Eigen::VectorXd& x) const {
+  PinnedLeg pinned;
+  std::string why;
+  // Out of reach: the rotors keep their states.
+  if (PinnedKinematics(legs[static_cast<std::size_t>(leg)], state.pin, x, omega_cross_r, pinned,
+                       &why)) {
+    RotorInertia::SetRotors(x, leg, pinned.theta, pinned.rates);
+  }
+}
+
 void HexapodParts::HoldFree(int leg, LegState& state, const Eigen::VectorXd& x, double t) const {
-  state.theta = commander->Orders(leg, t, state);
+  state.theta =
+      rotors ? Eigen::Vector3d(RotorInertia::Angles(x, leg)) : commander->Orders(leg, t, state);
   state.torque.setZero();
   state.force_world.setZero();
   state.foot = FreeFoot(leg, state, x, t);

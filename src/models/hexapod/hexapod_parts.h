@@ -18,6 +18,7 @@
 #include "models/hexapod/leg_kinematics.h"
 #include "models/hexapod/pinned_leg.h"
 #include "models/hexapod/rigid_body.h"
+#include "models/hexapod/rotor_inertia.h"
 
 namespace aquasim::hexapod {
 
@@ -49,19 +50,49 @@ struct HexapodParts {
   std::unique_ptr<Ground> ground;
   std::unique_ptr<Commander> commander;
   bool omega_cross_r;  // the drive's (eq 5.22's ω×r term)
+  // The rotors' inertia, when the drive has it: the state then carries the
+  // joints' rotors (rotor_inertia.h).
+  std::optional<RotorInertia> rotors;
 
   // The stance body z at which the level feet at the default angles just
   // touch the plane z = 0 (−0.8002 m).
   double TouchingBodyZ() const;
   // A free leg's foot at its ordered angles at time t, in world coordinates
-  // (the commander's ordered foot when it has it: Commander::OrderedFoot).
+  // (the commander's ordered foot when it has it: Commander::OrderedFoot);
+  // with rotors, at the rotors' angles in x.
   Eigen::Vector3d FreeFoot(int leg, const LegState& state, const Eigen::VectorXd& x,
                            double t) const;
   // A free leg's drive at an update: its controllers follow the orders.
-  // Its rates are then its orders'.
-  void UpdateFreeDrive(int leg, LegState& state, double t, DriveState& drive) const;
-  // A free leg's outputs at time t: its ordered angles, no torque or
-  // force, the foot where those angles put it.
+  // Its rates are then its orders'. With rotors: its controllers sample
+  // the rotors (x) against the orders, and its rates are the rotors'.
+  void UpdateFreeDrive(int leg, LegState& state, double t, DriveState& drive,
+                       const Eigen::VectorXd& x, std::vector<sim::Event>& events) const;
+  // A free leg's rotor accelerations [rad/s²] at x: I·θ̈ = τ_motor(θ̇);
+  // with `implicit_period` h > 0, the rate-dependent torque taken
+  // implicitly over h: θ̈ = τ/(I − h·∂τ/∂θ̇).
+  Eigen::Vector3d FreeRotorAcceleration(int leg, const Eigen::VectorXd& x, const DriveState& drive,
+                                        double implicit_period = 0.0) const;
+  // The pinned legs (pinned[n] non-null) coupled through the rotors'
+  // inertia at x (RotorInertia::Couple): their torques and forces less
+  // the rotors' inertial torques, the accelerations into `rotor_state`,
+  // the sums into `force`, `moment`. False with `why` when a leg's
+  // kinematics cannot be had.
+  Vector6d CoupleRotors(const Eigen::VectorXd& x, const std::array<PinnedLeg*, kLegs>& pinned,
+                        RotorState& rotor_state, Eigen::Vector3d& force, Eigen::Vector3d& moment,
+                        Matrix6d* mass = nullptr) const;
+  // The touchdown impact of the legs in `touching` (already pinned in
+  // `legs`) at x: x's velocities and pinned rotors jump
+  // (RotorInertia::Impact), the energy absorbed is added to `rotor_state`.
+  // The failure if a pinned leg's kinematics cannot be had.
+  std::optional<std::string> TouchdownImpact(Eigen::VectorXd& x,
+                                             const std::array<LegState, kLegs>& legs,
+                                             const std::array<bool, kLegs>& touching,
+                                             RotorState& rotor_state) const;
+  // The rotors of a leg that leaves the ground start from its pinned
+  // motion: its angles and joint rates at x.
+  void ReleaseRotors(int leg, const LegState& state, Eigen::VectorXd& x) const;
+  // A free leg's outputs at time t: its ordered angles (with rotors: the
+  // rotors'), no torque or force, the foot where those angles put it.
   void HoldFree(int leg, LegState& state, const Eigen::VectorXd& x, double t) const;
   // A pinned leg at state x, into `out`: its kinematics and the drive's
   // torques; false with `why` when it cannot be (out of reach, singular).

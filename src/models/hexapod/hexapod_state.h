@@ -44,11 +44,20 @@ struct DriveState {
   bool sampling = true;                    // the controllers update at this tick
 };
 
+// The rotors' part (rotor_inertia.h; unused without rotor inertia): each
+// joint's acceleration at the last update or evaluation, and the kinetic
+// energy the touchdowns' plastic impacts absorbed so far.
+struct RotorState {
+  std::array<Eigen::Vector3d, kLegs> acceleration{};  // θ̈ [rad/s²]
+  double impact_energy = 0.0;                         // [J]
+};
+
 struct HexapodState {
   std::array<LegState, kLegs> legs;
   Eigen::Vector3d force = Eigen::Vector3d::Zero();   // held F, body frame [N]
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // held M, body frame [N·m]
   DriveState drive;
+  RotorState rotors;
   std::vector<sim::Event> pending_events;  // located since the last tick
   std::string evaluation_problem;          // why the last evaluation failed
 };

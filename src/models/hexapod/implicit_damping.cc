@@ -18,6 +18,10 @@ void ImplicitDamping::AddPinnedLeg(int leg, const PinnedLeg& pinned, const Drive
 
 void ImplicitDamping::Finish(const Eigen::VectorXd& x, Eigen::Vector3d& force,
                              Eigen::Vector3d& moment) const {
+  if (coupled_mass_) {
+    FinishCoupled(x, force, moment);
+    return;
+  }
   Eigen::Vector3d angular;
   const Eigen::Vector3d linear = body_.Acceleration(x, force, moment, angular);
   Eigen::Matrix<double, 6, 1> inertia;
@@ -30,6 +34,22 @@ void ImplicitDamping::Finish(const Eigen::VectorXd& x, Eigen::Vector3d& force,
   // M − h·C is symmetric positive definite (C ≤ 0): Cholesky.
   const Eigen::Matrix<double, 6, 1> change = system.llt().solve(momentum_change);
   const Eigen::Matrix<double, 6, 1> extra = damping_ * change;
+  force += extra.head<3>();
+  moment += extra.tail<3>();
+}
+
+void ImplicitDamping::FinishCoupled(const Eigen::VectorXd& x, Eigen::Vector3d& force,
+                                    Eigen::Vector3d& moment) const {
+  Eigen::Vector3d angular;
+  const Eigen::Vector3d linear = body_.Acceleration(x, force, moment, angular);
+  Vector6d coupled;  // a₀: the coupled accelerations the wrench gives
+  coupled << linear, angular;
+  // (M + M_a − h·C)·Δν = h·(M + M_a)·a₀, symmetric positive definite.
+  const Matrix6d system = *coupled_mass_ - period_ * damping_;
+  const Vector6d change = system.llt().solve(period_ * (*coupled_mass_ * coupled));
+  Vector6d inertia;
+  inertia << Eigen::Vector3d::Constant(body_.mass()), body_.inertia();
+  const Vector6d extra = inertia.cwiseProduct(change / period_ - coupled);
   force += extra.head<3>();
   moment += extra.tail<3>();
 }

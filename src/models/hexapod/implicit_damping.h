@@ -12,11 +12,16 @@
 // semidefinite). The velocity change over the update h solves
 //   (M − h·C)·Δν = h·M·a₀,   a₀ the accelerations under W₀,
 // and the rule holds W₀ + C·Δν: the velocities the semi-implicit step then
-// reaches are those of a backward-Euler step in the damping. Unconditionally
+// reaches are those of a backward-Euler step in the damping. With rotor
+// inertia M is the body's with the pinned legs' added mass, M_a
+// (rotor_inertia.h), a₀ the coupled accelerations, and the rule holds
+// W₀ + M_body·(Δν/h − a₀): the wrench that gives the bare body Δν/h.
+// Unconditionally
 // stable in it; first order like the listing; equal to the listing as h → 0.
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 
 #include "models/hexapod/held_force_rule.h"
 #include "models/hexapod/joint_drive.h"
@@ -28,7 +33,12 @@ class ImplicitDamping final : public HeldForceRule {
  public:
   ImplicitDamping(const RigidBody& body, const JointDrive& drive, double period)
       : body_(body), drive_(drive), period_(period) {}
-  void Begin() override { damping_.setZero(); }
+  void Begin() override {
+    damping_.setZero();
+    coupled_mass_.reset();
+  }
+  void SetAddedMass(const Matrix6d& mass) override { coupled_mass_ = mass; }
+  double ImplicitPeriod() const override { return period_; }
   void AddPinnedLeg(int leg, const PinnedLeg& pinned, const DriveState& drive) override;
   void Finish(const Eigen::VectorXd& x, Eigen::Vector3d& force,
               Eigen::Vector3d& moment) const override;
@@ -37,7 +47,12 @@ class ImplicitDamping final : public HeldForceRule {
   const RigidBody& body_;
   const JointDrive& drive_;
   double period_;
+  // Finish with the rotors' added mass.
+  void FinishCoupled(const Eigen::VectorXd& x, Eigen::Vector3d& force,
+                     Eigen::Vector3d& moment) const;
+
   Eigen::Matrix<double, 6, 6> damping_ = Eigen::Matrix<double, 6, 6>::Zero();  // C
+  std::optional<Matrix6d> coupled_mass_;  // M + M_a, with rotor inertia
 };
 
 }  // namespace aquasim::hexapod

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -73,6 +74,11 @@ class JointDrive {
   virtual std::unique_ptr<PartMetrics> MakeMetrics(const std::vector<sim::Channel>&) const {
     return std::make_unique<PartMetrics>();
   }
+  // The rotors' inertia reflected to the joints of types shoulder, knee1,
+  // knee2 [kg·m²], when the drive has it (rotor_inertia.h): then a free
+  // leg's joints are states the drive turns (UpdatePinned and Torques at
+  // the rotors' angles and rates), not its orders.
+  virtual std::optional<Eigen::Vector3d> RotorInertias() const { return std::nullopt; }
   // Energy stored in the pinned legs' joints [J] (springs), added to
   // `energy` leg by leg.
   virtual double AddStoredEnergy(double energy, const std::array<LegState, kLegs>&) const {

@@ -16,6 +16,24 @@ Eigen::Vector3d ForwardKinematics(const LegGeometry& leg, const Eigen::Vector3d&
           -leg.l2 * std::sin(theta[1]) - leg.l3 * std::sin(t23)};
 }
 
+Eigen::Vector3d FootAccelerationBias(const LegGeometry& leg, const Eigen::Vector3d& theta,
+                                     const Eigen::Vector3d& rates) {
+  // foot = (l0·ca + ρ·cos a, l0·sa + ρ·sin a, −l2·sin θ2 − l3·sin θ23),
+  // a = θ_leg + θ1, ρ = l1 + l2·cos θ2 + l3·cos θ23: differentiated twice
+  // along θ̇ (d1 = θ̇1, d2 = θ̇2, d23 = θ̇2 + θ̇3).
+  const double a = leg.attachment + theta[0], t23 = theta[1] + theta[2];
+  const double d1 = rates[0], d2 = rates[1], d23 = rates[1] + rates[2];
+  const double c2 = std::cos(theta[1]), s2 = std::sin(theta[1]);
+  const double c23 = std::cos(t23), s23 = std::sin(t23);
+  const double ca = std::cos(a), sa = std::sin(a);
+  const double rho = leg.l1 + leg.l2 * c2 + leg.l3 * c23;
+  const double rho1 = -leg.l2 * s2 * d2 - leg.l3 * s23 * d23;
+  const double rho2 = -leg.l2 * c2 * d2 * d2 - leg.l3 * c23 * d23 * d23;
+  return {rho2 * ca - 2.0 * rho1 * sa * d1 - rho * ca * d1 * d1,
+          rho2 * sa + 2.0 * rho1 * ca * d1 - rho * sa * d1 * d1,
+          leg.l2 * s2 * d2 * d2 + leg.l3 * s23 * d23 * d23};
+}
+
 namespace {
 
 // The inverse kinematics' plane geometry of a foot (body frame), shared by

@@ -42,6 +42,12 @@ Eigen::Matrix3d Jacobian(const LegGeometry& leg, const Eigen::Vector3d& theta);
 Eigen::Matrix3d JacobianFromTrig(const LegGeometry& leg, double c01, double s01, double c2,
                                  double s2, double c23, double s23);
 
+// J̇·θ̇ (body frame) at angles θ and rates θ̇: the foot's acceleration at
+// θ̈ = 0, the second derivative of the forward kinematics along θ̇ (the
+// velocity term of a pinned leg's joint accelerations).
+Eigen::Vector3d FootAccelerationBias(const LegGeometry& leg, const Eigen::Vector3d& theta,
+                                     const Eigen::Vector3d& rates);
+
 // The inverse kinematics with the Jacobian at its angles, the latter from
 // the solution's own triangle (its sines and cosines without evaluating
 // them again): equal to Jacobian(leg, θ) to rounding.

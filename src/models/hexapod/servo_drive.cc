@@ -60,6 +60,36 @@ class ServoDriverMetrics final : public PartMetrics {
   int overflows_ = 0;
 };
 
+// With rotor inertia: the servos' metrics and the rotors'.
+class RotorDriverMetrics final : public PartMetrics {
+ public:
+  RotorDriverMetrics(const std::vector<sim::Channel>& channels, double voltage_limit)
+      : servos_(channels, voltage_limit),
+        impact_energy_(sim::RequireSignal(channels, "impact_energy", "rotor metrics")) {
+    for (int n = 0; n < kLegs; ++n) {
+      for (int j = 0; j < 3; ++j) {
+        inertial_[static_cast<std::size_t>(3 * n + j)] = sim::RequireSignal(
+            channels, LegSignalName(n, "inertial_torque" + std::to_string(j + 1)), "rotor metrics");
+      }
+    }
+  }
+  void OnTick(double t, const double* y, const sim::Event* events, std::size_t count) override {
+    servos_.OnTick(t, y, events, count);
+    impact_energy_value_ = y[impact_energy_];
+    for (const int k : inertial_) peak_inertial_ = std::max(peak_inertial_, std::abs(y[k]));
+  }
+  void AppendRunMetrics(std::vector<double>& run) const override {
+    servos_.AppendRunMetrics(run);
+    run.insert(run.end(), {impact_energy_value_, peak_inertial_});
+  }
+
+ private:
+  ServoDriverMetrics servos_;
+  int impact_energy_;
+  std::array<int, 3 * kLegs> inertial_{};
+  double impact_energy_value_ = 0.0, peak_inertial_ = 0.0;
+};
+
 }  // namespace
 
 ServoDrive::ServoDrive(const ServoJoints& joints, double update_period)
@@ -81,9 +111,24 @@ std::vector<int> ServoDrive::DeclareSignals(sim::SignalLayout& layout) const {
       at.push_back(layout.Add(leg + "_current" + k, "A", "armature current I_a"));
       at.push_back(layout.Add(leg + "_motor_torque" + k, "N*m",
                               "developed torque K_t*I_a at the harmonic gear's output"));
+      if (!joints_.rotor_inertia) continue;
+      at.push_back(layout.Add(leg + "_rotor_rate" + k, "rad/s",
+                              "joint rate (the rotor's, reflected to the joint)"));
+      at.push_back(layout.Add(leg + "_inertial_torque" + k, "N*m",
+                              "the rotor's inertial torque I*theta_ddot at the joint"));
     }
   }
+  if (joints_.rotor_inertia) {
+    at.push_back(layout.Add("impact_energy", "J",
+                            "kinetic energy the touchdowns' plastic impacts absorbed so far"));
+  }
   return at;
+}
+
+std::optional<Eigen::Vector3d> ServoDrive::RotorInertias() const {
+  if (!joints_.rotor_inertia) return std::nullopt;
+  return Eigen::Vector3d(joints_.JointRotorInertia(0), joints_.JointRotorInertia(1),
+                         joints_.JointRotorInertia(2));
 }
 
 void ServoDrive::WriteSignals(double t, const Commander& commander, const HexapodState& state,
@@ -99,8 +144,13 @@ void ServoDrive::WriteSignals(double t, const Commander& commander, const Hexapo
       y[at[i++]] = servo.source_voltage;
       y[at[i++]] = servo.saved_current;
       y[at[i++]] = servo.saved_current * joints_.Joint(j).motor.torque_constant;
+      if (!joints_.rotor_inertia) continue;
+      const auto leg = static_cast<std::size_t>(n);
+      y[at[i++]] = state.legs[leg].rates[j];
+      y[at[i++]] = joints_.JointRotorInertia(j) * state.rotors.acceleration[leg][j];
     }
   }
+  if (joints_.rotor_inertia) y[at[i++]] = state.rotors.impact_energy;
 }
 
 bool ServoDrive::BeginUpdate(double t, DriveState& drive) const {
@@ -174,10 +224,24 @@ void ServoDrive::DeclareMetrics(sim::MetricsLayout& layout) const {
         layout.signals.push_back(LegSignalName(n, what + std::to_string(j)));
     }
   }
+  if (!joints_.rotor_inertia) return;
+  layout.run.push_back(
+      {"impact_energy", "J", "kinetic energy absorbed by the touchdowns' plastic impacts"});
+  layout.run.push_back(
+      {"peak_inertial_torque", "N*m", "largest |I*theta_ddot| of the 18 rotors at the joints"});
+  layout.signals.push_back("impact_energy");
+  for (int n = 0; n < kLegs; ++n) {
+    for (int j = 1; j <= 3; ++j) {
+      layout.signals.push_back(LegSignalName(n, "inertial_torque" + std::to_string(j)));
+    }
+  }
 }
 
 std::unique_ptr<PartMetrics> ServoDrive::MakeMetrics(
     const std::vector<sim::Channel>& channels) const {
+  if (joints_.rotor_inertia) {
+    return std::make_unique<RotorDriverMetrics>(channels, joints_.voltage_limit);
+  }
   return std::make_unique<ServoDriverMetrics>(channels, joints_.voltage_limit);
 }
 

@@ -6,7 +6,11 @@
 // unloaded. A counter beyond its range is a counter_overflow event (and with
 // overflow_fails the run's failure). Signals per leg n and joint j:
 // legN_orderedJ rad, legN_countJ pulses, legN_voltageJ V (V_s), legN_currentJ
-// A and legN_motor_torqueJ N·m (K_t·I_a at the harmonic output).
+// A and legN_motor_torqueJ N·m (K_t·I_a at the harmonic output). With
+// rotor inertia (`joints.rotor_inertia`, rotor_inertia.h) also
+// legN_rotor_rateJ rad/s (the joint's rate, its rotor's reflected to the
+// joint), legN_inertial_torqueJ N·m (I·θ̈, the rotor's share of the motor's
+// torque) and impact_energy J (absorbed by the touchdowns so far).
 #pragma once
 
 #include <array>
@@ -22,7 +26,10 @@ class ServoDrive final : public JointDrive {
  public:
   ServoDrive(const ServoJoints& joints, double update_period);
 
-  std::string Kind() const override { return "servo"; }
+  std::string Kind() const override {
+    return joints_.rotor_inertia.has_value() ? "servo_rotors" : "servo";
+  }
+  std::optional<Eigen::Vector3d> RotorInertias() const override;
   std::vector<int> DeclareSignals(sim::SignalLayout& layout) const override;
   void WriteSignals(double t, const Commander& commander, const HexapodState& state,
                     const std::vector<int>& at, double* y) const override;
@@ -35,7 +42,9 @@ class ServoDrive final : public JointDrive {
                                   const DriveState& drive) const override;
   // Metrics: peak |I_a| and |V_s| over the 18 drivers, the fraction of
   // driver updates at the clip, counter overflows, and the RMS and largest
-  // tracking error (ordered − actual joint angle) over all joints.
+  // tracking error (ordered − actual joint angle) over all joints; with
+  // rotor inertia the touchdowns' absorbed energy and the largest
+  // inertial torque.
   void DeclareMetrics(sim::MetricsLayout& layout) const override;
   std::unique_ptr<PartMetrics> MakeMetrics(
       const std::vector<sim::Channel>& channels) const override;

@@ -117,6 +117,50 @@ struct ServoJointParams {
   double TotalRatio() const { return harmonic_ratio * bevel_ratio; }
 };
 
+// Where a rotor inertia is given: at the motor shaft, at the harmonic
+// gear's output, or at the joint (after the bevel gear). It is reflected to
+// the joint by the square of the ratios in between.
+enum class InertiaAt { kMotor, kHarmonic, kJoint };
+
+// The rotors' inertia of the three joint types (the rotor with the gears'
+// own), given at `at`, times `scale` (rotor_inertia.h). No spec sheet of
+// the Aquarobot gives it; the defaults are the NPS Aquarobot model's in the
+// DynaMechs simulator (McMillan 1997, nps_aquarobot_motors.dm): 5.3 kg·m²
+// at the RA-20's output and 16.5 at the RH-25's, which at the joints are
+// 5.3, 148.5 (bevel 3:1) and 66 (bevel 2:1) kg·m².
+struct RotorInertiaParams {
+  double shoulder = 5.3;  // [kg·m²] at `at`
+  double knee1 = 16.5;
+  double knee2 = 16.5;
+  InertiaAt at = InertiaAt::kHarmonic;
+  double scale = 1.0;
+
+  template <class A>
+  void Visit(A& a) {
+    const auto inertia = [&](const char* name, double& value, const char* doc) {
+      a.Number(name, value,
+               {.doc = doc, .unit = "kg*m^2", .min = 0.0, .max = 1e6, .min_exclusive = true});
+    };
+    inertia("shoulder", shoulder, "joint 1's rotor inertia at `at` (NPS model: 5.3 at the RA-20)");
+    inertia("knee1", knee1, "joint 2's rotor inertia at `at` (NPS model: 16.5 at the RH-25)");
+    inertia("knee2", knee2, "joint 3's rotor inertia at `at` (NPS model: 16.5 at the RH-25)");
+    a.Choice("at", at,
+             {{InertiaAt::kMotor, "motor"},
+              {InertiaAt::kHarmonic, "harmonic"},
+              {InertiaAt::kJoint, "joint"}},
+             {.doc = "where the inertias are given: at the motor shaft (reflected to the "
+                     "joint by (harmonic_ratio*bevel_ratio)^2), at the harmonic gear's output "
+                     "(by bevel_ratio^2), or at the joint"});
+    a.Number("scale", scale,
+             {.doc = "factor on all three inertias (a study's one key for the inertia)",
+              .min = 0.0,
+              .max = 1e3,
+              .min_exclusive = true});
+  }
+  // Joint type j's inertia reflected to the joint [kg·m²], with the scale.
+  double AtJoint(int j, const ServoJointParams& joint) const;
+};
+
 // Joint-angle orders: piecewise-linear in time through the keyframes, for
 // the legs listed (the others hold the stance); before the first keyframe
 // the stance, after the last the last keyframe.
@@ -184,6 +228,7 @@ struct ServoJoints {
   double control_period = 0.001;     // the drivers' sampling period [s]
   double friction_smoothing = 0.05;  // Coulomb friction regularised below this [rad/s]
   bool overflow_fails = false;
+  std::optional<RotorInertiaParams> rotor_inertia;  // none: inertialess
   ServoTrajectory trajectory;
   std::optional<GaitParams> gait;  // a walking gait instead of the trajectory
 
@@ -232,6 +277,12 @@ struct ServoJoints {
     a.Boolean("overflow_fails", overflow_fails,
               {.doc = "a pulse counter overflow ends the run as failed (otherwise it is "
                       "recorded as an event and the count saturates)"});
+    a.OptionalSection("rotor_inertia", rotor_inertia,
+                      {.doc = "the rotors' inertia reflected through the gears (Chapter VII.B's "
+                              "added mass; docs/model.md, Rotor inertia): a pinned leg's rotors "
+                              "add to the body's mass matrix, a free leg's joints turn as their "
+                              "motors drive them, a touchdown is a plastic impact (default: "
+                              "none, the inertialess servos; {} for the NPS model's values)"});
     a.Section("trajectory", trajectory,
               {.doc = "joint-angle orders (default: hold the stance at the default angles)"});
     a.OptionalSection("gait", gait,
@@ -242,10 +293,26 @@ struct ServoJoints {
   const ServoJointParams& Joint(int j) const {
     return j == 0 ? shoulder : (j == 1 ? knee1 : knee2);
   }
+  // Joint type j's rotor inertia reflected to the joint [kg·m²] (with
+  // rotor_inertia given).
+  double JointRotorInertia(int j) const { return rotor_inertia->AtJoint(j, Joint(j)); }
   // The cross-field checks: the drivers' period a whole multiple of the
   // model's update period, the trajectory's keyframes well formed and
   // within each joint type's limits. Throws InvalidParameter.
   void Validate(double update_period) const;
 };
+
+inline double RotorInertiaParams::AtJoint(int j, const ServoJointParams& joint) const {
+  const double given = scale * (j == 0 ? shoulder : (j == 1 ? knee1 : knee2));
+  switch (at) {
+    case InertiaAt::kMotor:
+      return given * joint.TotalRatio() * joint.TotalRatio();
+    case InertiaAt::kHarmonic:
+      return given * joint.bevel_ratio * joint.bevel_ratio;
+    case InertiaAt::kJoint:
+      break;
+  }
+  return given;
+}
 
 }  // namespace aquasim::hexapod

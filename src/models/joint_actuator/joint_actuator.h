@@ -53,7 +53,7 @@ class JointActuatorWith final : public sim::HybridModel {
   void AtStepEnd(double, double t, const Eigen::VectorXd& before, Eigen::VectorXd& after) override {
     controller_.AtStepEnd(t, before, after);
   }
-  sim::TickReport ControlTick(double t, const Eigen::VectorXd& x,
+  sim::TickReport ControlTick(double t, Eigen::VectorXd& x,
                               std::vector<sim::Event>& events) override {
     return controller_.Tick(t, x, events);
   }
