@@ -119,7 +119,7 @@ DROP_STUDIES := $(filter-out $(INTEGRATOR_STUDIES),$(basename $(notdir $(wildcar
 STUDY_FIGURES := $(foreach n,$(DROP_STUDIES),figures/studies/$(n)_runs.png) \
                  $(foreach n,$(filter-out $(UNSWEPT_STUDIES),$(DROP_STUDIES)),figures/studies/$(n).png) \
                  $(foreach n,$(INTEGRATOR_STUDIES),figures/studies/$(n).png) \
-                 figures/studies/joint_models.png
+                 figures/studies/joint_models.png figures/studies/rotor_inertia.png
 
 studies: build
 	@$(MAKE) --no-print-directory study-figures walking-figures
@@ -139,6 +139,12 @@ figures/studies/%_runs.png: results/studies/%.h5 analysis/plot_droptest.py analy
 figures/studies/joint_models.png: results/studies/servo_drop_height.h5 results/studies/spring_damper_drops.h5 analysis/plot_joint_models.py analysis/aquasim_results.py
 	@mkdir -p figures/studies
 	$(PYTHON) analysis/plot_joint_models.py results/studies/servo_drop_height.h5 results/studies/spring_damper_drops.h5 -o $@ >/dev/null
+
+# The servo robot with and without its rotors' inertia (issue 17).
+ROTOR_STUDIES := results/studies/servo_drop_height.h5 results/studies/servo_rotor_drops.h5 results/studies/servo_rotor_inertia.h5
+figures/studies/rotor_inertia.png: $(ROTOR_STUDIES) analysis/plot_rotor_inertia.py analysis/aquasim_results.py
+	@mkdir -p figures/studies
+	$(PYTHON) analysis/plot_rotor_inertia.py $(ROTOR_STUDIES) -o $@ >/dev/null
 
 $(foreach n,$(INTEGRATOR_STUDIES),figures/studies/$(n).png): figures/studies/%.png: results/studies/%.h5 analysis/plot_work_precision.py analysis/aquasim_results.py
 	@mkdir -p figures/studies

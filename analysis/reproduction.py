@@ -105,6 +105,13 @@ def drop_table(f):
                       f"{int(metrics['counter_overflows'][run])}",
                       f"{metrics['tracking_max'][run]:.3g}"]
             lines.append("| " + " | ".join(values) + " |")
+    if "impact_energy" in metrics:  # rotor inertia: the rotors' side
+        header = ["energy absorbed at touchdown [J]", "peak inertial torque [N*m]"]
+        lines += ["", "| " + " | ".join(header) + " |", "|" + " --- |" * len(header)]
+        for run in range(len(runs)):
+            values = [f"{metrics['impact_energy'][run]:.4g}",
+                      f"{metrics['peak_inertial_torque'][run]:.4g}"]
+            lines.append("| " + " | ".join(values) + " |")
     return "\n".join(lines) + "\n"
 
 

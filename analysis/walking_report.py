@@ -133,7 +133,36 @@ def terrain(f, key, label):
                        "cost of transport"], rows)
 
 
+def rotor_walks(f):
+    """The walks with rotor inertia against the same walks without
+    (tripod_flat.h5 and wave_5cms.h5 next to this file)."""
+    m, _ = table(f, "metrics")
+    folder = os.path.dirname(f.filename)
+    rows = []
+    for run, (gait, name) in enumerate((("tripod 10 cm/s", "tripod_flat"),
+                                        ("wave 5 cm/s", "wave_5cms"))):
+        with open_results(os.path.join(folder, f"{name}.h5")) as g:
+            bare, _ = table(g, "metrics")
+        for label, source, k, impact in (("none", bare, 0, "0"),
+                                         ("NPS", m, run, f"{m['impact_energy'][run]:.0f}")):
+            rows.append([gait, label,
+                         f"{source['mean_speed'][k] * 100:.3f}",
+                         f"{source['min_stability_margin'][k]:.3f}",
+                         f"{source['heave_pp'][k] * 1000:.2f}",
+                         f"{source['peak_current'][k]:.1f}",
+                         f"{source['rms_current_knee1'][k]:.2f}",
+                         f"{source['tracking_rms'][k] * 1000:.2f}",
+                         f"{source['late_touchdowns'][k]:.0f} / {source['lift_offs'][k]:.0f}",
+                         f"{source['contact_changes'][k]:.0f}", impact,
+                         f"{source['cost_of_transport'][k]:.2f}"])
+    return rows_table(["gait", "rotor inertia", "v reached [cm/s]", "min margin [m]",
+                       "heave p-p [mm]", "peak current [A]", "knee 1 RMS [A]",
+                       "tracking RMS [mrad]", "late touchdowns / steps", "contact changes",
+                       "impact energy [J]", "cost of transport"], rows)
+
+
 TABLES = {
+    "rotor_walks": rotor_walks,
     "tripod_flat": single_walk,
     "wave_5cms": single_walk,
     "rough_terrain": single_walk,

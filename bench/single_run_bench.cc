@@ -186,6 +186,17 @@ BENCHMARK(BM_DropTestContinuousCvode)
     ->Args({0, 1})
     ->Unit(benchmark::kMillisecond);
 
+// Runs `config` once per iteration, counting simulated seconds per wall second.
+void RunCountingSimulatedTime(benchmark::State& state, const config::ExperimentConfig& config) {
+  double simulated = 0.0;
+  for (auto _ : state) {
+    const sim::RunResult result = runner::RunExperiment(config);
+    simulated += result.end_time;
+    benchmark::DoNotOptimize(result.columns.data());
+  }
+  state.counters["sim s per wall s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+
 // The servo robot walking (experiments/walking/tripod_flat.yaml: tripod,
 // 10 cm/s, drivers and leg forces every 1 ms, joints' damping implicit),
 // 20 s, every signal every 0.1 s; metrics at every update. Target
@@ -195,16 +206,25 @@ void BM_Walk(benchmark::State& state) {
   options.sets = {"output.sample_period=0.1"};
   const config::Experiment experiment = config::Experiment::Load(
       std::string(AQUASIM_SOURCE_DIR) + "/experiments/walking/tripod_flat.yaml", options);
-  const config::ExperimentConfig config = experiment.first();
-  double simulated = 0.0;
-  for (auto _ : state) {
-    const sim::RunResult result = runner::RunExperiment(config);
-    simulated += result.end_time;
-    benchmark::DoNotOptimize(result.columns.data());
-  }
-  state.counters["sim s per wall s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  RunCountingSimulatedTime(state, experiment.first());
 }
 BENCHMARK(BM_Walk)->Unit(benchmark::kMillisecond);
+
+// A 10 s servo drop (0.1 m, the servo studies' stance and gains) with the
+// drivers and leg forces every 1 ms, the joints' damping implicit
+// (held_implicit: the inertialess servos' held forces diverge at 1 ms),
+// inertialess (range(0) = 0) or with the rotors' inertia (1), every signal
+// every 10 ms. Target (issue 17): the rotors at most 3x the inertialess.
+void BM_ServoDrop(benchmark::State& state) {
+  config::LoadOptions options;
+  options.sets = {"model.update_period=0.001", "model.joints.control_period=0.001",
+                  "model.leg_forces=held_implicit", "stop.time=10"};
+  if (state.range(0) == 1) options.sets.push_back("model.joints.rotor_inertia={}");
+  const config::Experiment experiment = config::Experiment::Load(
+      std::string(AQUASIM_SOURCE_DIR) + "/experiments/studies/base/servo_droptest.yaml", options);
+  RunCountingSimulatedTime(state, experiment.first());
+}
+BENCHMARK(BM_ServoDrop)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

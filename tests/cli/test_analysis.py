@@ -68,6 +68,42 @@ class PlotJointModels(unittest.TestCase):
         self.assertIn("error:", bad.stderr)
 
 
+class PlotRotorInertia(unittest.TestCase):
+    def test_the_rotors_against_the_inertialess_servos(self):
+        # The three rotor-inertia studies of docs/reproduction.md run and are
+        # drawn; with rotors the touchdown absorbs energy and the peak force
+        # falls (the inertialess robot absorbs nothing: no impact).
+        directory = temp_dir(self)
+        files = []
+        for name in ("servo_drop_height", "servo_rotor_drops", "servo_rotor_inertia"):
+            path = os.path.join(directory, f"{name}.h5")
+            run = aquasim("run", experiment("studies", f"{name}.yaml"), "-o", path, "-q")
+            self.assertEqual(run.returncode, 0, run.stderr)
+            files.append(path)
+        with h5py.File(files[0]) as bare, h5py.File(files[1]) as rotors:
+            self.assertNotIn("impact_energy", bare["metrics"].dtype.names)
+            drop = bare["parameters"]["model.initial.drop_height"][:]
+            self.assertEqual(list(drop), list(rotors["parameters"]["model.initial.drop_height"][:]))
+            for run in range(1, len(drop)):  # every drop from above the ground
+                fall = 500 * 9.8 * drop[run]
+                self.assertGreater(rotors["metrics"]["impact_energy"][run], 0.5 * fall)
+                self.assertLess(rotors["metrics"]["impact_energy"][run], fall)
+                self.assertLess(rotors["metrics"]["peak_vertical_force"][run],
+                                bare["metrics"]["peak_vertical_force"][run])
+        figure = os.path.join(directory, "rotor_inertia.png")
+        script = os.path.join(ANALYSIS, "plot_rotor_inertia.py")
+        result = subprocess.run([PYTHON, script, *files, "-o", figure],
+                                capture_output=True, text=True, timeout=300)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(figure, "rb") as f:
+            self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+        # The studies in the wrong places are refused with a message.
+        bad = subprocess.run([PYTHON, script, files[2], files[1], files[0], "-o", figure],
+                             capture_output=True, text=True, timeout=300)
+        self.assertEqual(bad.returncode, 1)
+        self.assertIn("error:", bad.stderr)
+
+
 class PlotJointResponse(unittest.TestCase):
     def test_draws_the_four_trace_view(self):
         directory = temp_dir(self)

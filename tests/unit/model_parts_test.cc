@@ -151,6 +151,15 @@ TEST(ModelState, AHexapodRestoredMidRunContinuesExactly) {
   walk.leg_forces = hexapod::LegForces::kHeldImplicit;
   hexapod::Hexapod walker(walk);
   ExpectRestoredRunIsTheSame(walker, 2600, 2000, FixedStep(walker));
+  // With rotor inertia (the rotors' states, the impacts' energy, the
+  // continuous scheme's coupling kept between evaluations): the tilted
+  // servo drop under CVODE, and the walk.
+  std::get<hexapod::ServoJoints>(servo.joints).rotor_inertia.emplace();
+  hexapod::Hexapod rotors_cvode(servo);
+  ExpectRestoredRunIsTheSame(rotors_cvode, 1500, 500, Cvode());
+  std::get<hexapod::ServoJoints>(walk.joints).rotor_inertia.emplace();
+  hexapod::Hexapod rotor_walker(walk);
+  ExpectRestoredRunIsTheSame(rotor_walker, 2600, 2000, FixedStep(rotor_walker));
 }
 
 TEST(ModelState, AJointActuatorRestoredMidMoveContinuesExactly) {

@@ -434,5 +434,26 @@ TEST(RotorHexapod, CvodeAgreesWithTheListingScheme) {
   EXPECT_NEAR(last(a, held, "height"), last(b, continuous, "height"), 1e-5);
 }
 
+TEST(RotorHexapod, HeldImplicitConvergesToTheListingScheme) {
+  // The same 10 cm drop with the joints' damping implicit over the update
+  // (the coupled mass in the implicit solve): its difference from the
+  // listing's explicit hold, in the height over the first 0.5 s, falls at
+  // first order with the update (2e-4 ... 5e-5 s; fitted 1 ± 0.25).
+  std::vector<double> log_step, log_error;
+  for (const double dt : {2e-4, 1e-4, 5e-5}) {
+    const HexapodParams held = RotorParams(0.1, dt);
+    HexapodParams implicit = held;
+    implicit.leg_forces = LegForces::kHeldImplicit;
+    const sim::RunResult a = RunRobot(held, 0.5, nullptr);
+    const sim::RunResult b = RunRobot(implicit, 0.5, nullptr);
+    ASSERT_EQ(a.status, sim::RunStatus::kOk) << a.message;
+    ASSERT_EQ(b.status, sim::RunStatus::kOk) << b.message;
+    const auto height = static_cast<std::size_t>(ChannelOf(held, "height"));
+    log_step.push_back(std::log(dt));
+    log_error.push_back(std::log(testing::LargestDifference(a.columns[height], b.columns[height])));
+  }
+  EXPECT_NEAR(testing::FittedSlope(log_step, log_error), 1.0, 0.25);
+}
+
 }  // namespace
 }  // namespace aquasim::hexapod

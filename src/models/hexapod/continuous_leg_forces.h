@@ -34,6 +34,7 @@ class ContinuousLegForces final : public ForceScheme {
   std::unique_ptr<integrators::Integrator> MakeFixedStepIntegrator(int substeps) override;
   // Only past 1e-7: a projection restarts CVODE.
   double ProjectionTolerance() const override { return 1e-7; }
+  void StateRestored() override { coupling_.valid = false; }
 
  private:
   // A leg's guard at (t, x): foot depth while free, vertical force pinned.

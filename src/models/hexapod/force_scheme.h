@@ -31,6 +31,9 @@ class ForceScheme {
   // after an interval (0: always; a projection restarts a variable-step
   // solver that steps through the ticks).
   virtual double ProjectionTolerance() const = 0;
+  // The run's state was restored (HybridModel::RestoreState): anything the
+  // scheme keeps from evaluations at the old state is stale.
+  virtual void StateRestored() {}
 };
 
 }  // namespace aquasim::hexapod

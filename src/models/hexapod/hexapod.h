@@ -80,6 +80,7 @@ class Hexapod final : public sim::HybridModel {
   }
   void RestoreState(const sim::ModelState& state) override {
     state_ = sim::StateOf<HexapodState>(state);
+    scheme_->StateRestored();
   }
 
   const HexapodParams& params() const { return parts_.params; }
