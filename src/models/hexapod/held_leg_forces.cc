@@ -160,10 +160,12 @@ void HeldLegForces::CoupleRotors(double t, Eigen::VectorXd& x, std::vector<sim::
   Matrix6d mass;
   for (;;) {
     // The coupling changes the torques: from the motors' each time.
-    std::array<PinnedLeg, kLegs> coupled = pinned_;
+    std::array<PinnedLeg, kLegs> coupled;
     std::array<PinnedLeg*, kLegs> in_contact{};
     for (std::size_t n = 0; n < kLegs; ++n) {
-      if (coupled_[n]) in_contact[n] = &coupled[n];
+      if (!coupled_[n]) continue;
+      coupled[n] = pinned_[n];
+      in_contact[n] = &coupled[n];
     }
     parts_.CoupleRotors(x, in_contact, state_.rotors, state_.force, state_.moment, &mass);
     bool released = false;

@@ -48,8 +48,9 @@ struct DriveState {
 // joint's acceleration at the last update or evaluation, and the kinetic
 // energy the touchdowns' plastic impacts absorbed so far.
 struct RotorState {
-  std::array<Eigen::Vector3d, kLegs> acceleration{};  // θ̈ [rad/s²]
-  double impact_energy = 0.0;                         // [J]
+  RotorState() { acceleration.fill(Eigen::Vector3d::Zero()); }
+  std::array<Eigen::Vector3d, kLegs> acceleration;  // θ̈ [rad/s²]
+  double impact_energy = 0.0;                       // [J]
 };
 
 struct HexapodState {
