@@ -187,6 +187,7 @@ reproduction: figures
 schema: build
 	$(AQUASIM) schema -o schemas/experiment.schema.json
 	$(AQUASIM) schema --format markdown -o docs/experiment-keys.md
+	$(AQUASIM) schema --format signals -o docs/signals.md
 
 format:
 	@clang-format -i $$(git ls-files 'src/*.h' 'src/*.cc' 'tests/*.cc' 'tests/*.h')

@@ -11,6 +11,7 @@ add_library(aquasim_core STATIC
   config/number_text.cc
   config/provenance.cc
   config/schema_writer.cc
+  config/signal_reference.cc
   config/sweep.cc
   config/yaml_reader.cc
   config/yaml_shape.cc

@@ -8,6 +8,7 @@
 #include "config/experiment_config.h"
 #include "config/markdown_writer.h"
 #include "config/schema_writer.h"
+#include "config/signal_reference.h"
 
 namespace aquasim::cli {
 
@@ -37,15 +38,19 @@ void AddSchemaCommand(CLI::App& app, int& exit_code) {
                          "from the declaration the loader uses; schemas/experiment.schema.json\n"
                          "is this output, checked in.\n\n"
                          "  aquasim schema -o schemas/experiment.schema.json\n"
-                         "  aquasim schema --format markdown -o docs/experiment-keys.md");
+                         "  aquasim schema --format markdown -o docs/experiment-keys.md\n"
+                         "  aquasim schema --format signals -o docs/signals.md");
   schema->add_option("-o,--output", *output, "write to this file instead of stdout");
   schema
       ->add_option("-f,--format", *format,
-                   "json: the JSON Schema; markdown: the key reference of docs/experiment-keys.md")
-      ->check(CLI::IsMember({"json", "markdown"}))
+                   "json: the JSON Schema; markdown: the key reference of docs/experiment-keys.md; "
+                   "signals: every model's signals and metrics, docs/signals.md")
+      ->check(CLI::IsMember({"json", "markdown", "signals"}))
       ->capture_default_str();
   schema->callback([output, format, &exit_code] {
-    const std::string text = *format == "json" ? ExperimentSchemaText() : ExperimentKeysText();
+    const std::string text = *format == "json"       ? ExperimentSchemaText()
+                             : *format == "markdown" ? ExperimentKeysText()
+                                                     : config::SignalReferenceText();
     if (output->empty()) {
       std::cout << text;
     } else {

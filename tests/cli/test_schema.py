@@ -1,14 +1,18 @@
 """The checked-in schema is exactly what `aquasim schema` generates from the
-loader's declaration, and every shipped experiment validates against it."""
+loader's declaration, and every shipped experiment validates against it;
+the signal reference is what `aquasim schema --format signals` generates and
+names every signal and metric the models record."""
 import glob
 import json
 import os
+import re
 import unittest
 
+import h5py
 import jsonschema
 import yaml
 
-from aquasim_test_support import SOURCE_DIR, aquasim, experiment
+from aquasim_test_support import SOURCE_DIR, aquasim, experiment, temp_dir
 
 SCHEMA_PATH = os.path.join(SOURCE_DIR, "schemas", "experiment.schema.json")
 
@@ -57,6 +61,34 @@ class Schema(unittest.TestCase):
         with open(os.path.join(SOURCE_DIR, "docs", "experiment-keys.md")) as f:
             self.assertEqual(result.stdout, f.read(),
                              "docs/experiment-keys.md is stale: run `make schema`")
+
+    def test_checked_in_signal_reference_is_the_generated_one(self):
+        result = aquasim("schema", "--format", "signals")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(os.path.join(SOURCE_DIR, "docs", "signals.md")) as f:
+            self.assertEqual(result.stdout, f.read(), "docs/signals.md is stale: run `make schema`")
+
+    def test_signal_reference_names_every_recorded_signal(self):
+        # Every signal a shipped experiment records (folded to legN_...J) and
+        # every metric column is in the reference, with its unit.
+        reference = aquasim("schema", "--format", "signals").stdout
+        directory = temp_dir(self)
+        for folder, name in (("thesis", "fig6_5b"), ("thesis", "droptest_servo_rotors"),
+                             ("walking", "tripod_flat"), ("studies", "drop_height")):
+            path = os.path.join(directory, f"{name}.h5")
+            run = aquasim("run", experiment(folder, f"{name}.yaml"), "-o", path, "-q",
+                          "--set", "stop.time=0.2")
+            self.assertIn(run.returncode, (0, 1), run.stderr)  # 1: a move cut short
+            with h5py.File(path) as f:
+                for signal in f["signals"]:
+                    folded = re.sub(r"^leg[1-6]_(.*?)([1-3])?$",
+                                    lambda m: "legN_" + m[1] + ("J" if m[2] else ""), signal)
+                    unit = f["signals"][signal].attrs["unit"]
+                    unit = unit.decode() if isinstance(unit, bytes) else unit
+                    self.assertIn(f"| `{folded}` | {unit} |", reference, f"{name}: {signal}")
+                for column in f["metrics"].dtype.names:
+                    if column != "run":
+                        self.assertIn(f"| `{column}` |", reference, f"{name}: {column}")
 
     def test_schema_is_valid_draft7(self):
         jsonschema.Draft7Validator.check_schema(self.schema)
