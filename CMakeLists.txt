@@ -57,3 +57,35 @@ if(AQUASIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Installation (`cmake --install build --prefix P`, `make install PREFIX=P`):
+# the program and the analysis launcher in P/bin, the analysis scripts, the
+# schema and the shipped experiments in P/share/aquasim, the documents in
+# P/share/doc/aquasim, the bash completion where bash-completion looks.
+include(GNUInstallDirs)
+install(TARGETS aquasim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS scripts/aquasim-analysis DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY analysis/ DESTINATION ${CMAKE_INSTALL_DATADIR}/aquasim/analysis
+        FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
+install(FILES schemas/experiment.schema.json DESTINATION ${CMAKE_INSTALL_DATADIR}/aquasim/schemas)
+install(DIRECTORY experiments/ DESTINATION ${CMAKE_INSTALL_DATADIR}/aquasim/experiments)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} FILES_MATCHING PATTERN "*.md")
+install(FILES scripts/aquasim-completion.bash
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME aquasim)
+
+# A Debian package (`make deb`: build/aquasim_VERSION_ARCH.deb): the
+# libraries' packages found by dpkg-shlibdeps, the analysis scripts' Python
+# packages named.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME aquasim)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "batch experiment runner for the Aquarobot thesis's actuator and hexapod models")
+set(CPACK_PACKAGE_CONTACT "aquasim maintainers <aquasim@localhost>")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-h5py, python3-numpy, python3-matplotlib")
+set(CPACK_STRIP_FILES ON)
+include(CPack)

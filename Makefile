@@ -9,7 +9,7 @@ DEMO    ?= experiments/thesis/fig6_5b.yaml
 DEMO_NAME := $(basename $(notdir $(DEMO)))
 
 .PHONY: all demo test check test-packages asan-build sanitizers tsan fuzz build configure bootstrap schema format clean figures thesis-figures \
-        reproduction studies study-figures walking walking-figures
+        reproduction studies study-figures walking walking-figures install deb
 
 # Every thesis experiment -> results/NAME.h5 -> figures/NAME.png (the
 # four-trace view, one panel per run) and figures/NAME_metrics.png.
@@ -33,6 +33,19 @@ configure: bootstrap
 
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
+
+# Installs the program, the analysis launcher (aquasim-analysis), the
+# analysis scripts, schema, experiments, documents and bash completion under
+# PREFIX (bin, share/aquasim, share/doc/aquasim); DESTDIR stages it.
+PREFIX ?= /usr/local
+install: build
+	DESTDIR=$(DESTDIR) cmake --install $(BUILD) --prefix $(PREFIX)
+
+# A Debian package of the same, $(BUILD)/aquasim_VERSION_ARCH.deb:
+# `apt install ./build/aquasim_*.deb` pulls its libraries and Python packages.
+deb: build
+	cd $(BUILD) && cpack -G DEB
+	@ls $(BUILD)/aquasim_*.deb
 
 demo: build
 	@mkdir -p results figures

@@ -54,11 +54,12 @@ if(NOT find_python_rc EQUAL 0)
 endif()
 message(STATUS "Python for analysis and CLI tests: ${AQUASIM_PYTHON}")
 
-foreach(suite cli sweep bad_inputs schema docs analysis reproduction walking slurm scale_out hardening)
+foreach(suite cli sweep bad_inputs schema docs analysis reproduction walking slurm scale_out hardening
+              install)
   add_test(NAME cli.${suite}
            COMMAND ${AQUASIM_PYTHON} -m unittest -v test_${suite}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cli)
   set_tests_properties(cli.${suite} PROPERTIES
-    ENVIRONMENT "AQUASIM=$<TARGET_FILE:aquasim>;AQUASIM_SOURCE_DIR=${CMAKE_SOURCE_DIR};AQUASIM_PYTHON=${AQUASIM_PYTHON}"
+    ENVIRONMENT "AQUASIM=$<TARGET_FILE:aquasim>;AQUASIM_SOURCE_DIR=${CMAKE_SOURCE_DIR};AQUASIM_PYTHON=${AQUASIM_PYTHON};AQUASIM_BUILD_DIR=${CMAKE_BINARY_DIR}"
     TIMEOUT 600)
 endforeach()

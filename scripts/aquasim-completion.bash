@@ -1,0 +1,39 @@
+# Bash completion for aquasim (installed to
+# PREFIX/share/bash-completion/completions/aquasim; from a source tree:
+# `source scripts/aquasim-completion.bash`). Completes the subcommands, each
+# one's options (tests/cli/test_install.py checks them against --help),
+# experiment files (*.yaml) and results files (*.h5).
+_aquasim() {
+  local cur prev sub options
+  cur="${COMP_WORDS[COMP_CWORD]}"
+  prev="${COMP_WORDS[COMP_CWORD-1]}"
+  sub="${COMP_WORDS[1]:-}"
+  if [ "$COMP_CWORD" -eq 1 ]; then
+    COMPREPLY=($(compgen -W "run plan validate info merge schema --help --version" -- "$cur"))
+    return
+  fi
+  case "$sub" in
+    run) options="-h --help -o --output -j --jobs --set --allow-large --allow-long
+                  --progress-every --depfile -q --quiet --shard --resume --resume-or-restart
+                  --checkpoint-every --no-checkpoint" ;;
+    plan) options="-h --help --set --allow-large --allow-long --count" ;;
+    validate) options="-h --help --set --allow-large --allow-long" ;;
+    info) options="-h --help -e --experiment --verify" ;;
+    merge) options="-h --help -o --output -q --quiet" ;;
+    schema) options="-h --help -o --output -f --format" ;;
+    *) return ;;
+  esac
+  case "$prev" in
+    -o|--output|--depfile) COMPREPLY=($(compgen -f -- "$cur")); return ;;
+    -f|--format) COMPREPLY=($(compgen -W "json markdown signals" -- "$cur")); return ;;
+    -j|--jobs|--set|--shard|--progress-every|--checkpoint-every) return ;;
+  esac
+  if [[ "$cur" == -* ]]; then
+    COMPREPLY=($(compgen -W "$options" -- "$cur"))
+  elif [ "$sub" = "info" ] || [ "$sub" = "merge" ]; then
+    COMPREPLY=($(compgen -f -X '!*.h5' -- "$cur") $(compgen -d -- "$cur"))
+  else
+    COMPREPLY=($(compgen -f -X '!*.yaml' -- "$cur") $(compgen -d -- "$cur"))
+  fi
+}
+complete -o filenames -F _aquasim aquasim

@@ -1,0 +1,116 @@
+"""An installed aquasim works from its prefix alone: `cmake --install` into a
+temporary prefix, then an experiment shipped in PREFIX/share/aquasim run by
+PREFIX/bin/aquasim and its figure drawn by PREFIX/bin/aquasim-analysis; the
+bash completion offers exactly the options each subcommand's --help lists;
+the Debian package (`make deb`'s cpack) holds the same files, names its
+libraries' and Python's packages, and its program runs."""
+import os
+import re
+import subprocess
+import tempfile
+import unittest
+
+from aquasim_test_support import AQUASIM, PYTHON, SOURCE_DIR, temp_dir
+
+BUILD_DIR = os.environ.get("AQUASIM_BUILD_DIR",
+                           os.path.dirname(os.path.dirname(os.path.abspath(AQUASIM))))
+SUBCOMMANDS = ("run", "plan", "validate", "info", "merge", "schema")
+
+
+def run(*args, env=None, cwd=None):
+    return subprocess.run(list(args), capture_output=True, text=True, timeout=300, env=env,
+                          cwd=cwd)
+
+
+class Installed(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        directory = tempfile.TemporaryDirectory(prefix="aquasim-test-")
+        cls.addClassCleanup(directory.cleanup)
+        cls.prefix = directory.name
+        result = run("cmake", "--install", BUILD_DIR, "--prefix", cls.prefix)
+        if result.returncode != 0:
+            raise RuntimeError(f"cmake --install failed: {result.stderr}")
+
+    def test_an_experiment_and_its_figure_from_the_prefix(self):
+        directory = temp_dir(self)
+        program = os.path.join(self.prefix, "bin", "aquasim")
+        experiment = os.path.join(self.prefix, "share", "aquasim", "experiments", "thesis",
+                                  "fig6_5b.yaml")
+        results = os.path.join(directory, "fig6_5b.h5")
+        # Run from elsewhere, with nothing of the source tree on the paths.
+        env = {"PATH": os.path.join(self.prefix, "bin") + ":/usr/bin:/bin",
+               "AQUASIM_PYTHON": PYTHON}
+        result = run(program, "run", experiment, "-o", results, "-q", env=env, cwd=directory)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        figure = os.path.join(directory, "fig6_5b.png")
+        result = run("aquasim-analysis", "plot_joint_response", results, "-o", figure, env=env,
+                     cwd=directory)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(figure, "rb") as f:
+            self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+        listed = run("aquasim-analysis", "--list", env=env).stdout.split()
+        self.assertIn("plot_metrics", listed)
+        self.assertNotIn("aquasim_results", listed)
+        unknown = run("aquasim-analysis", "plot_nothing", env=env)
+        self.assertEqual(unknown.returncode, 2)
+        self.assertIn("no analysis script 'plot_nothing'", unknown.stderr)
+        for part in (("share", "aquasim", "schemas", "experiment.schema.json"),
+                     ("share", "doc", "aquasim", "README.md"),
+                     ("share", "doc", "aquasim", "signals.md"),
+                     ("share", "bash-completion", "completions", "aquasim")):
+            self.assertTrue(os.path.isfile(os.path.join(self.prefix, *part)), part)
+
+    def test_the_completion_offers_each_subcommands_options(self):
+        completion = os.path.join(self.prefix, "share", "bash-completion", "completions",
+                                  "aquasim")
+        for sub in SUBCOMMANDS:
+            with self.subTest(subcommand=sub):
+                helped = set()
+                for line in run(AQUASIM, sub, "--help").stdout.splitlines():
+                    match = re.match(r"^\s+((?:-\w,)?--[\w-]+)", line)
+                    if match:
+                        helped.update(match.group(1).split(","))
+                script = (f"source {completion}; COMP_WORDS=(aquasim {sub} -); COMP_CWORD=2; "
+                          "_aquasim; printf '%s\\n' \"${COMPREPLY[@]}\"")
+                offered = set(run("bash", "-c", script).stdout.split())
+                self.assertEqual(offered, helped)
+        script = (f"source {completion}; COMP_WORDS=(aquasim ''); COMP_CWORD=1; _aquasim; "
+                  "printf '%s\\n' \"${COMPREPLY[@]}\"")
+        offered = set(run("bash", "-c", script).stdout.split())
+        self.assertTrue(set(SUBCOMMANDS) <= offered, offered)
+
+
+class DebianPackage(unittest.TestCase):
+    def test_the_package_holds_the_install_and_names_its_dependencies(self):
+        directory = temp_dir(self)
+        config = os.path.join(BUILD_DIR, "CPackConfig.cmake")
+        result = run("cpack", "-G", "DEB", "--config", config, "-B", directory)
+        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+        packages = [n for n in os.listdir(directory) if re.match(r"aquasim_.*\.deb$", n)]
+        self.assertEqual(len(packages), 1, os.listdir(directory))
+        deb = os.path.join(directory, packages[0])
+        fields = run("dpkg-deb", "-f", deb, "Package", "Depends").stdout
+        self.assertIn("Package: aquasim", fields)
+        for needed in ("libhdf5", "libsundials-cvode", "libyaml-cpp", "python3-h5py",
+                       "python3-matplotlib", "python3-numpy"):
+            self.assertIn(needed, fields)
+        contents = run("dpkg-deb", "-c", deb).stdout
+        for path in ("./usr/bin/aquasim", "./usr/bin/aquasim-analysis",
+                     "./usr/share/aquasim/analysis/plot_metrics.py",
+                     "./usr/share/aquasim/experiments/thesis/fig6_5b.yaml",
+                     "./usr/share/bash-completion/completions/aquasim"):
+            self.assertIn(path, contents)
+        # Unpacked, its program runs and knows its experiments' keys.
+        root = os.path.join(directory, "root")
+        self.assertEqual(run("dpkg-deb", "-x", deb, root).returncode, 0)
+        program = os.path.join(root, "usr", "bin", "aquasim")
+        version = run(program, "--version")
+        self.assertEqual(version.returncode, 0, version.stderr)
+        shipped = os.path.join(root, "usr", "share", "aquasim", "experiments", "thesis",
+                               "fig6_5b.yaml")
+        self.assertEqual(run(program, "validate", shipped).returncode, 0)
+
+
+if __name__ == "__main__":
+    unittest.main()
