@@ -67,6 +67,10 @@ install(TARGETS aquasim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS scripts/aquasim-analysis DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY analysis/ DESTINATION ${CMAKE_INSTALL_DATADIR}/aquasim/analysis
         FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
+# The results package for users' own Python (import aquasim): on Python's
+# path for the prefix /usr (the Debian package), else PYTHONPATH.
+install(DIRECTORY analysis/aquasim DESTINATION lib/python3/dist-packages
+        FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
 install(FILES schemas/experiment.schema.json DESTINATION ${CMAKE_INSTALL_DATADIR}/aquasim/schemas)
 install(DIRECTORY experiments/ DESTINATION ${CMAKE_INSTALL_DATADIR}/aquasim/experiments)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
@@ -86,6 +90,7 @@ set(CPACK_PACKAGE_CONTACT "aquasim maintainers <aquasim@localhost>")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-h5py, python3-numpy, python3-matplotlib")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS
+    "python3, python3-h5py, python3-numpy, python3-matplotlib, python3-pandas, python3-xarray")
 set(CPACK_STRIP_FILES ON)
 include(CPack)

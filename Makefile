@@ -20,10 +20,16 @@ DROPTEST_NAMES := $(filter droptest_%,$(THESIS_NAMES))
 THESIS_FIGURES := $(foreach n,$(THESIS_NAMES),figures/$(n).png) \
                   $(foreach n,$(filter-out fig6_1_no_load,$(JOINT_NAMES)),figures/$(n)_metrics.png)
 PYTHON = $$(scripts/find-python.sh)
+# The analysis package every figure script imports.
+ANALYSIS_PACKAGE := $(wildcard analysis/aquasim/*.py)
 # Threads per experiment; with `make -j N figures` set e.g. AQUASIM_JOBS=1.
 AQUASIM_JOBS ?= 0
 
 all: build
+
+# A recipe that fails leaves no half-written target behind (a figure, a
+# results file of a run that exits 2 or 3; exit 1, failed runs, is a result).
+.DELETE_ON_ERROR:
 
 bootstrap:
 	@scripts/bootstrap.sh
@@ -49,7 +55,7 @@ deb: build
 
 demo: build
 	@mkdir -p results figures
-	$(AQUASIM) run $(DEMO) -o results/$(DEMO_NAME).h5
+	$(AQUASIM) run $(DEMO) -o results/$(DEMO_NAME).h5 --depfile results/$(DEMO_NAME).d
 	$$(scripts/find-python.sh) analysis/plot_joint_response.py results/$(DEMO_NAME).h5 -o figures/$(DEMO_NAME).png
 	@echo
 	@echo "results: results/$(DEMO_NAME).h5   (aquasim info results/$(DEMO_NAME).h5)"
@@ -107,16 +113,16 @@ results/%.h5: experiments/thesis/%.yaml $(AQUASIM)
 	@# Exit code 1 (some run failed) still leaves a complete results file.
 	$(AQUASIM) run $< -o $@ --depfile results/$*.d --quiet --resume-or-restart $(if $(filter-out 0,$(AQUASIM_JOBS)),-j $(AQUASIM_JOBS)) || [ $$? -eq 1 ]
 
-figures/%_metrics.png: results/%.h5 analysis/plot_metrics.py analysis/aquasim_results.py
+figures/%_metrics.png: results/%.h5 analysis/plot_metrics.py $(ANALYSIS_PACKAGE)
 	@mkdir -p figures
 	$(PYTHON) analysis/plot_metrics.py $< -o $@ >/dev/null
 
 # Hexapod drop tests (droptest_*) get their own time plots.
-$(foreach n,$(DROPTEST_NAMES),figures/$(n).png): figures/%.png: results/%.h5 analysis/plot_droptest.py analysis/aquasim_results.py
+$(foreach n,$(DROPTEST_NAMES),figures/$(n).png): figures/%.png: results/%.h5 analysis/plot_droptest.py $(ANALYSIS_PACKAGE)
 	@mkdir -p figures
 	$(PYTHON) analysis/plot_droptest.py $< -o $@ >/dev/null
 
-$(foreach n,$(JOINT_NAMES),figures/$(n).png): figures/%.png: results/%.h5 analysis/plot_joint_response.py analysis/aquasim_results.py
+$(foreach n,$(JOINT_NAMES),figures/$(n).png): figures/%.png: results/%.h5 analysis/plot_joint_response.py $(ANALYSIS_PACKAGE)
 	@mkdir -p figures
 	$(PYTHON) analysis/plot_joint_response.py $< -o $@ --thesis-scales >/dev/null
 
@@ -144,26 +150,26 @@ results/studies/%.h5: experiments/studies/%.yaml $(AQUASIM)
 	@mkdir -p results/studies
 	$(AQUASIM) run $< -o $@ --depfile results/studies/$*.d --quiet --resume-or-restart $(if $(filter-out 0,$(AQUASIM_JOBS)),-j $(AQUASIM_JOBS)) || [ $$? -eq 1 ]
 
-figures/studies/%_runs.png: results/studies/%.h5 analysis/plot_droptest.py analysis/aquasim_results.py
+figures/studies/%_runs.png: results/studies/%.h5 analysis/plot_droptest.py $(ANALYSIS_PACKAGE)
 	@mkdir -p figures/studies
 	$(PYTHON) analysis/plot_droptest.py $< -o $@ >/dev/null
 
 # Servo against spring-damper joints under the same drops (issue 8).
-figures/studies/joint_models.png: results/studies/servo_drop_height.h5 results/studies/spring_damper_drops.h5 analysis/plot_joint_models.py analysis/aquasim_results.py
+figures/studies/joint_models.png: results/studies/servo_drop_height.h5 results/studies/spring_damper_drops.h5 analysis/plot_joint_models.py $(ANALYSIS_PACKAGE)
 	@mkdir -p figures/studies
 	$(PYTHON) analysis/plot_joint_models.py results/studies/servo_drop_height.h5 results/studies/spring_damper_drops.h5 -o $@ >/dev/null
 
 # The servo robot with and without its rotors' inertia (issue 17).
 ROTOR_STUDIES := results/studies/servo_drop_height.h5 results/studies/servo_rotor_drops.h5 results/studies/servo_rotor_inertia.h5
-figures/studies/rotor_inertia.png: $(ROTOR_STUDIES) analysis/plot_rotor_inertia.py analysis/aquasim_results.py
+figures/studies/rotor_inertia.png: $(ROTOR_STUDIES) analysis/plot_rotor_inertia.py $(ANALYSIS_PACKAGE)
 	@mkdir -p figures/studies
 	$(PYTHON) analysis/plot_rotor_inertia.py $(ROTOR_STUDIES) -o $@ >/dev/null
 
-$(foreach n,$(INTEGRATOR_STUDIES),figures/studies/$(n).png): figures/studies/%.png: results/studies/%.h5 analysis/plot_work_precision.py analysis/aquasim_results.py
+$(foreach n,$(INTEGRATOR_STUDIES),figures/studies/$(n).png): figures/studies/%.png: results/studies/%.h5 analysis/plot_work_precision.py $(ANALYSIS_PACKAGE)
 	@mkdir -p figures/studies
 	$(PYTHON) analysis/plot_work_precision.py $< -o $@ >/dev/null
 
-$(foreach n,$(DROP_STUDIES),figures/studies/$(n).png): figures/studies/%.png: results/studies/%.h5 analysis/plot_drop_study.py analysis/aquasim_results.py
+$(foreach n,$(DROP_STUDIES),figures/studies/$(n).png): figures/studies/%.png: results/studies/%.h5 analysis/plot_drop_study.py $(ANALYSIS_PACKAGE)
 	@mkdir -p figures/studies
 	$(PYTHON) analysis/plot_drop_study.py $< -o $@ >/dev/null
 
@@ -186,7 +192,7 @@ results/walking/%.h5: experiments/walking/%.yaml $(AQUASIM)
 	@mkdir -p results/walking
 	$(AQUASIM) run $< -o $@ --depfile results/walking/$*.d --quiet --resume-or-restart $(if $(filter-out 0,$(AQUASIM_JOBS)),-j $(AQUASIM_JOBS)) || [ $$? -eq 1 ]
 
-figures/walking/%.png: results/walking/%.h5 analysis/plot_walk.py analysis/aquasim_results.py
+figures/walking/%.png: results/walking/%.h5 analysis/plot_walk.py $(ANALYSIS_PACKAGE)
 	@mkdir -p figures/walking
 	$(PYTHON) analysis/plot_walk.py $< -o $@ --max-runs 4 >/dev/null
 

@@ -6,8 +6,6 @@ marked.
 
     plot_drop_study.py results.h5 -o study.png
 """
-import os
-import sys
 
 import matplotlib
 
@@ -15,8 +13,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from aquasim_results import (fail, open_or_fail, script_arguments, swept_parameters,  # noqa: E402
+from aquasim import (fail, open_or_fail, script_arguments, swept_parameters,  # noqa: E402
                              table, text)
 
 LINES = [("sag", "final sag below the stance"), ("peak_vertical_force", "peak vertical force"),

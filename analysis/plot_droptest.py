@@ -5,8 +5,6 @@ leg's vertical ground force with its contact, for every run in the file.
     plot_droptest.py results.h5 -o figure.png
 """
 import math
-import os
-import sys
 
 import matplotlib
 
@@ -14,8 +12,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from aquasim_results import (ResultsError, fail, open_or_fail, runs,  # noqa: E402
+from aquasim import (ResultsError, fail, open_or_fail, runs,  # noqa: E402
                              script_arguments, signal, spread, swept_parameters, text)
 
 DEG = 180 / math.pi

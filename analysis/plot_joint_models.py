@@ -8,16 +8,13 @@ against the drop height, one line per joint model.
     plot_joint_models.py SERVO.h5 SPRINGS.h5 -o joint_models.png
 """
 import argparse
-import os
-import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from aquasim_results import fail, open_or_fail, swept_parameters, table, text  # noqa: E402
+from aquasim import fail, open_or_fail, swept_parameters, table, text  # noqa: E402
 
 KEY = "model.initial.drop_height"
 PANELS = (("sag", "sag [m]", "linear"), ("settling_time", "settling time [s]", "linear"),

@@ -11,8 +11,6 @@ speed axes at +-4000 / +-40 RPM.
     plot_joint_response.py results.h5 -o figure.png
 """
 import math
-import os
-import sys
 
 import matplotlib
 
@@ -20,8 +18,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from aquasim_results import (ResultsError, fail, open_or_fail, runs,  # noqa: E402
+from aquasim import (ResultsError, fail, open_or_fail, runs,  # noqa: E402
                              script_arguments, signal, spread, swept_parameters, text)
 
 RAD_PER_REV = 2 * math.pi

@@ -8,8 +8,6 @@ parameter, one line per move. For a single run: the per-move metrics as bars.
 
     plot_metrics.py results.h5 -o summary.png
 """
-import os
-import sys
 
 import matplotlib
 
@@ -17,8 +15,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from aquasim_results import (fail, open_or_fail, script_arguments,  # noqa: E402
+from aquasim import (fail, open_or_fail, script_arguments,  # noqa: E402
                              swept_parameters, table, text)
 
 RUN_METRICS = [("sequence_time", "time to finish the moves"), ("clipped_fraction", "driver clipped"),

@@ -12,8 +12,6 @@ kinetic energy the touchdowns absorb.
     plot_rotor_inertia.py INERTIALESS.h5 ROTORS.h5 SWEEP.h5 -o rotor_inertia.png
 """
 import argparse
-import os
-import sys
 
 import matplotlib
 
@@ -21,8 +19,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from aquasim_results import fail, open_or_fail, swept_parameters, table  # noqa: E402
+from aquasim import fail, open_or_fail, swept_parameters, table  # noqa: E402
 
 HEIGHT = "model.initial.drop_height"
 SCALE = "model.joints.rotor_inertia.scale"

@@ -8,8 +8,6 @@ currents of the three joint types (each type's six motors).
     plot_walk.py results.h5 -o figure.png [--max-runs N]
 """
 import math
-import os
-import sys
 
 import matplotlib
 
@@ -17,8 +15,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from aquasim_results import (ResultsError, fail, open_or_fail, runs,  # noqa: E402
+from aquasim import (ResultsError, fail, open_or_fail, runs,  # noqa: E402
                              script_arguments, signal, spread, swept_parameters, text)
 
 DEG = 180 / math.pi

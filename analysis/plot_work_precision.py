@@ -9,9 +9,7 @@ and its right-hand-side evaluations, Euler and CVODE as separate series.
 The signal defaults to joint_position (joint actuator) or height (hexapod);
 --table also prints the numbers as a Markdown table (docs/performance.md).
 """
-import os
 import re
-import sys
 
 import matplotlib
 
@@ -19,8 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from aquasim_results import fail, open_or_fail, script_arguments, signal, text  # noqa: E402
+from aquasim import fail, open_or_fail, script_arguments, signal, text  # noqa: E402
 
 
 def label(setting):

@@ -19,8 +19,7 @@ import sys
 import numpy as np
 import yaml
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from aquasim_results import (ResultsError, fail, open_results, swept_parameters,  # noqa: E402
+from aquasim import (ResultsError, fail, open_results, swept_parameters,  # noqa: E402
                              table, text)
 
 RPM = math.pi / 30

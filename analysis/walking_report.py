@@ -16,8 +16,7 @@ import os
 import re
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from aquasim_results import ResultsError, fail, open_results, table, text  # noqa: E402
+from aquasim import ResultsError, fail, open_results, table, text  # noqa: E402
 
 BLOCK = re.compile(r"(<!-- generated: (\w+) -->\n)(.*?)(<!-- end generated -->)", re.S)
 DEG = 180 / math.pi

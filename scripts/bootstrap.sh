@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libsundials-dev libyaml-cpp-dev libcli11-dev libhdf5-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-h5py python3-numpy python3-matplotlib python3-jsonschema python3-yaml
+  python3-pandas python3-xarray
 )
 
 # Extra packages for optional targets (make fuzz: clang and its runtime).

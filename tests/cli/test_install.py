@@ -10,7 +10,7 @@ import subprocess
 import tempfile
 import unittest
 
-from aquasim_test_support import AQUASIM, PYTHON, SOURCE_DIR, temp_dir
+from aquasim_test_support import AQUASIM, PYTHON, temp_dir
 
 BUILD_DIR = os.environ.get("AQUASIM_BUILD_DIR",
                            os.path.dirname(os.path.dirname(os.path.abspath(AQUASIM))))
@@ -51,7 +51,19 @@ class Installed(unittest.TestCase):
             self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
         listed = run("aquasim-analysis", "--list", env=env).stdout.split()
         self.assertIn("plot_metrics", listed)
-        self.assertNotIn("aquasim_results", listed)
+        self.assertIn("export", listed)
+        # The run table for spreadsheets, and the package in the user's own
+        # Python from the installed copy alone.
+        exported = run("aquasim-analysis", "export", results, env=env, cwd=directory)
+        self.assertEqual(exported.returncode, 0, exported.stderr)
+        self.assertIn("sequence_time [s]", exported.stdout.splitlines()[0])
+        packages = os.path.join(self.prefix, "lib", "python3", "dist-packages")
+        code = ("import aquasim, sys; r = aquasim.Results(sys.argv[1]); "
+                "print(aquasim.__file__); print(r.runs()['status'][0])")
+        own = run(PYTHON, "-c", code, results, env=dict(env, PYTHONPATH=packages), cwd=directory)
+        self.assertEqual(own.returncode, 0, own.stderr)
+        self.assertTrue(own.stdout.startswith(packages), own.stdout)
+        self.assertEqual(own.stdout.split()[-1], "ok")
         unknown = run("aquasim-analysis", "plot_nothing", env=env)
         self.assertEqual(unknown.returncode, 2)
         self.assertIn("no analysis script 'plot_nothing'", unknown.stderr)

@@ -1,7 +1,7 @@
-"""Reading aquasim results files (layout version 1, see README.md).
-
-Shared by the analysis scripts: opens a file, checks it is an aquasim
-results file, and yields each run's samples with their units.
+"""Opening aquasim results files (layout version 1, README.md "Results
+files") with h5py: the check that a file is one, a signal's samples for one
+run, the runs, a table as columns with its units, the swept numeric keys, and
+the command line and error exit the figure scripts share.
 """
 import sys
 
