@@ -13,8 +13,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from aquasim import (fail, open_or_fail, script_arguments, swept_parameters,  # noqa: E402
-                             table, text)
+from aquasim import (fail, open_or_fail, script_arguments, style,  # noqa: E402
+                     swept_parameters, table, text)
 
 LINES = [("sag", "final sag below the stance"), ("peak_vertical_force", "peak vertical force"),
          ("settling_time", "settling time"), ("lowest_height", "lowest body height")]
@@ -22,6 +22,7 @@ MAPS = [("settling_time", "settling time"), ("sag", "final sag")]
 
 
 def main():
+    style.use()
     args = script_arguments(__doc__, "aquasim results file of a hexapod sweep").parse_args()
     with open_or_fail(args.results) as f:
         metrics, units = table(f, "metrics")
@@ -43,12 +44,19 @@ def main():
                 if ok[i]:
                     grid[np.searchsorted(ys, y[i]), np.searchsorted(xs, x[i])] = metrics[metric][i]
             image = ax.pcolormesh(xs, ys, grid, shading="nearest", cmap="viridis")
-            fig.colorbar(image, ax=ax, label=f"{metric} [{units.get(metric, '')}]")
+            fig.colorbar(image, ax=ax, label=style.metric_label(metric, units))
+            # Each cell's value, legible on the colour map.
+            if grid.size <= 200:
+                middle = np.nanmean(grid) if np.isfinite(grid).any() else 0.0
+                for (row, col), value in np.ndenumerate(grid):
+                    if np.isfinite(value):
+                        ax.text(xs[col], ys[row], f"{value:.3g}", ha="center", va="center",
+                                fontsize=6, color="white" if value < middle else "black")
             for i in np.flatnonzero(~ok):
                 ax.plot(x[i], y[i], "rx")
-            ax.set_xlabel(kx.split(".")[-1])
-            ax.set_ylabel(ky.split(".")[-1])
-            ax.set_title(f"{title} (x: failed run)", fontsize=9)
+            ax.set_xlabel(style.parameter_label(kx))
+            ax.set_ylabel(style.parameter_label(ky))
+            ax.set_title(f"{title} (x: failed run)")
     else:
         key, x = parameters[0]
         order = np.argsort(x)
@@ -58,14 +66,12 @@ def main():
             ax.plot(x[order], y[order], "o-")
             if (~ok).any():
                 ax.plot(x[~ok], np.nan_to_num(y[~ok]), "rx", label="failed run")
-                ax.legend(fontsize=7)
-            ax.set_xlabel(key.split(".")[-1])
-            ax.set_ylabel(f"{metric} [{units.get(metric, '')}]")
-            ax.set_title(title, fontsize=9)
-            ax.grid(True, ls=":", lw=0.5)
+                ax.legend()
+            ax.set_xlabel(style.parameter_label(key))
+            ax.set_ylabel(style.metric_label(metric, units))
+            ax.set_title(title)
     fig.suptitle(name)
-    fig.tight_layout()
-    fig.savefig(args.output, dpi=110)
+    fig.savefig(args.output)
     print(args.output)
 
 

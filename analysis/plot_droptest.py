@@ -13,16 +13,20 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from aquasim import (ResultsError, fail, open_or_fail, runs,  # noqa: E402
-                             script_arguments, signal, spread, swept_parameters, text)
+                     script_arguments, signal, style, swept_parameters, text)
 
 DEG = 180 / math.pi
 
 
 def main():
+    style.use()
     args = script_arguments(__doc__, "aquasim results file of a hexapod experiment",
                             max_runs=True).parse_args()
     with open_or_fail(args.results) as f:
-        all_runs = spread(list(runs(f)), args.max_runs)
+        try:
+            all_runs = style.choose_runs(list(runs(f)), args.runs, args.max_runs)
+        except ValueError as e:
+            fail(f"{args.results}: {e}")
         parameters = swept_parameters(f)
         fig, axes = plt.subplots(len(all_runs), 3, figsize=(14, 3.2 * len(all_runs)), squeeze=False)
         try:
@@ -32,15 +36,18 @@ def main():
                 height, _ = signal(f, "height", index, "m")
                 roll, _ = signal(f, "roll", index, "rad")
                 pitch, _ = signal(f, "pitch", index, "rad")
-                swept = ", ".join(f"{key.split('.')[-1]} = {v[index]:g}" for key, v in parameters)
-                title = f"{swept + ' - ' if swept else ''}run {index}: {status}" + (f" ({message})" if message else "")
+                title = style.run_setting(parameters, index) or f"run {index}"
+                if status != "ok":
+                    title += f" - {status}" + (f": {message}" if message else "")
                 axes[k][0].plot(t, height, color="tab:blue")
                 axes[k][0].set_ylabel("body height [m]")
-                axes[k][0].set_title(title, fontsize=8)
+                axes[k][0].set_title(title)
                 axes[k][1].plot(t, roll * DEG, label="roll")
                 axes[k][1].plot(t, pitch * DEG, label="pitch")
                 axes[k][1].set_ylabel("attitude [deg]")
-                axes[k][1].legend(fontsize=7)
+                axes[k][1].legend()
+                # A level drop's 1e-15 deg of rounding is not motion.
+                style.least_span(axes[k][1], np.concatenate((roll, pitch)) * DEG, 0.2)
                 for leg in range(1, 7):
                     fz, _ = signal(f, f"leg{leg}_force_z", index, "N")
                     contact, _ = signal(f, f"leg{leg}_contact", index, "1")
@@ -50,12 +57,10 @@ def main():
                 axes[k][2].legend(fontsize=6, ncol=3)
                 for ax in axes[k]:
                     ax.set_xlabel("time [s]")
-                    ax.grid(True, ls=":", lw=0.5)
         except ResultsError as e:
             fail(f"{args.results}: {e}")
         fig.suptitle(text(f["experiment"].attrs["name"]))
-        fig.tight_layout()
-        fig.savefig(args.output, dpi=110)
+        fig.savefig(args.output)
     print(args.output)
 
 

@@ -14,7 +14,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from aquasim import fail, open_or_fail, swept_parameters, table, text  # noqa: E402
+from aquasim import style, fail, open_or_fail, swept_parameters, table, text  # noqa: E402
 
 KEY = "model.initial.drop_height"
 PANELS = (("sag", "sag [m]", "linear"), ("settling_time", "settling time [s]", "linear"),
@@ -35,6 +35,7 @@ def series(path):
 
 
 def main():
+    style.use()
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("results", nargs=2, help="the two studies' results files")
     parser.add_argument("-o", "--output", required=True, help="figure file")
@@ -50,8 +51,7 @@ def main():
         ax.grid(True, ls=":", lw=0.5)
     axes[0].legend(fontsize=8)
     fig.suptitle("Hexapod drop tests: servo joints against spring-damper joints")
-    fig.tight_layout()
-    fig.savefig(args.output, dpi=110)
+    fig.savefig(args.output)
     print(args.output)
 
 

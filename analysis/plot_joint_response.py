@@ -19,7 +19,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from aquasim import (ResultsError, fail, open_or_fail, runs,  # noqa: E402
-                             script_arguments, signal, spread, swept_parameters, text)
+                     script_arguments, signal, style, swept_parameters, text)
 
 RAD_PER_REV = 2 * math.pi
 RAD_S_PER_RPM = math.pi / 30
@@ -42,29 +42,50 @@ def draw_run(axes, f, run, label, thesis_scales):
         motor_rev, joint_rev = wrap(motor_rev, 1000.0), wrap(joint_rev, 1.0)
 
     top, bottom = axes
-    top.plot(t, motor_rev, color="tab:red", lw=1, label="motor position")
-    top.set_ylabel("motor position [rev]", color="tab:red")
+    # The motor's trace is n times the joint's: on scales n apart they lie
+    # on each other, so the joint's is drawn dashed and thicker beneath it.
     top_right = top.twinx()
-    top_right.plot(t, joint_rev, color="tab:blue", lw=1, ls="--", label="joint position")
-    top_right.set_ylabel("joint position [rev]", color="tab:blue")
-    top.set_title(label, fontsize=9)
+    top_right.plot(t, joint_rev, color="tab:blue", lw=2.2, ls="--", alpha=0.7,
+                   label="joint θ_L (right)")
+    top.plot(t, motor_rev, color="tab:red", lw=1, label="motor θ_m (left)")
+    top.set_ylabel("motor position θ_m [rev]", color="tab:red")
+    top_right.set_ylabel("joint position θ_L [rev]", color="tab:blue")
+    top.set_title(label)
+    lines = top.get_lines() + top_right.get_lines()
+    top.legend(lines, [line.get_label() for line in lines], loc="upper left")
 
-    bottom.plot(t, motor_speed / RAD_S_PER_RPM, color="tab:red", lw=1)
-    bottom.set_ylabel("motor speed [RPM]", color="tab:red")
     bottom_right = bottom.twinx()
-    bottom_right.plot(t, joint_speed / RAD_S_PER_RPM, color="tab:blue", lw=1, ls="--")
-    bottom_right.set_ylabel("joint speed [RPM]", color="tab:blue")
+    bottom_right.plot(t, joint_speed / RAD_S_PER_RPM, color="tab:blue", lw=2.2, ls="--",
+                      alpha=0.7)
+    bottom.plot(t, motor_speed / RAD_S_PER_RPM, color="tab:red", lw=1)
+    bottom.set_ylabel("motor speed ω_m [RPM]", color="tab:red")
+    bottom_right.set_ylabel("joint speed ω_L [RPM]", color="tab:blue")
     bottom.set_xlabel("time [s]")
     if thesis_scales:
         top.set_ylim(-1000, 1000)
         top_right.set_ylim(-1, 1)
         bottom.set_ylim(-4000, 4000)
         bottom_right.set_ylim(-40, 40)
-    for axis in (top, bottom):
-        axis.grid(True, ls=":", lw=0.5)
+    top_right.grid(False)
+    bottom_right.grid(False)
+
+
+def gains(f):
+    """'G_e = 150, G_v = 5, G_i = 0.5 V/A' of run 0's driver (not swept keys)."""
+    import yaml
+    try:
+        driver = yaml.safe_load(text(f["experiment/resolved"][()]))["model"]["driver"]
+    except (KeyError, TypeError, yaml.YAMLError):
+        return ""
+    swept = {key for key, _ in swept_parameters(f)}
+    parts = [style.setting(f"model.driver.{name}", driver[name])
+             for name in ("error_gain", "velocity_gain", "current_gain")
+             if name in driver and f"model.driver.{name}" not in swept]
+    return ", ".join(parts)
 
 
 def main():
+    style.use()
     parser = script_arguments(__doc__, max_runs=True)
     parser.add_argument("--thesis-scales", action="store_true",
                         help="wrap positions and fix speed axes as the thesis's display")
@@ -74,26 +95,25 @@ def main():
         all_runs = list(runs(f))
         if not all_runs:
             fail(f"{args.results}: no runs")
-        all_runs = spread(all_runs, args.max_runs)
+        try:
+            all_runs = style.choose_runs(all_runs, args.runs, args.max_runs)
+        except ValueError as e:
+            fail(f"{args.results}: {e}")
         fig, axes = plt.subplots(2 * len(all_runs), 1, sharex=True,
                                  figsize=(8, 4.2 * len(all_runs)), squeeze=False)
         parameters = swept_parameters(f)
         try:
             for k, (index, run_id, status, message) in enumerate(all_runs):
-                label = f"run {index} ({run_id}): {status}"
-                swept = ", ".join(f"{key.split('.')[-1]} = {values[index]:g}"
-                                  for key, values in parameters)
-                if swept:
-                    label = f"{swept} - {label}"
-                if message:
-                    label += f" - {message}"
+                label = style.run_setting(parameters, index) or f"run {index}"
+                if status != "ok":
+                    label += f" - {status}" + (f": {message}" if message else "")
                 draw_run(axes[2 * k: 2 * k + 2, 0], f, index, label, args.thesis_scales)
         except ResultsError as e:
             fail(f"{args.results}: {e}")
         name = text(f["experiment"].attrs["name"])
-        fig.suptitle(args.title or name)
-        fig.tight_layout()
-        fig.savefig(args.output, dpi=120)
+        driver = gains(f)
+        fig.suptitle(args.title or (f"{name}: {driver}" if driver else name))
+        fig.savefig(args.output)
     print(args.output)
 
 

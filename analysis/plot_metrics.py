@@ -16,7 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from aquasim import (fail, open_or_fail, script_arguments,  # noqa: E402
-                             swept_parameters, table, text)
+                     style, swept_parameters, table, text)
 
 RUN_METRICS = [("sequence_time", "time to finish the moves"), ("clipped_fraction", "driver clipped"),
                ("peak_current", "peak |I_a|"), ("rms_error", "RMS position error")]
@@ -25,11 +25,11 @@ MOVE_METRICS = [("overshoot_percent", "overshoot"), ("completion_time", "complet
 
 
 def label(name, units):
-    unit = units.get(name, "")
-    return f"{name} [{unit}]" if unit else name
+    return style.metric_label(name, units)
 
 
 def main():
+    style.use()
     args = script_arguments(__doc__).parse_args()
     with open_or_fail(args.results) as f:
         run_metrics, run_units = table(f, "metrics")
@@ -44,7 +44,7 @@ def main():
     fig, axes = plt.subplots(2, 4, figsize=(15, 6.5))
     if parameters:
         key, x = parameters[0]
-        xlabel = key.split(".")[-1]
+        xlabel = style.parameter_label(key)
         order = np.argsort(x)
         ok = np.array([s == "ok" for s in status])
         for ax, (metric, title) in zip(axes[0], RUN_METRICS):
@@ -52,8 +52,8 @@ def main():
             ax.plot(x[order], y[order], "o-", color="tab:blue")
             if (~ok).any():
                 ax.plot(x[~ok], np.nan_to_num(y[~ok]), "x", color="tab:red", label="failed run")
-                ax.legend(fontsize=7)
-            ax.set_title(title, fontsize=9)
+                ax.legend()
+            ax.set_title(title)
             ax.set_xlabel(xlabel)
             ax.set_ylabel(label(metric, run_units))
         for ax, (metric, title) in zip(axes[1], MOVE_METRICS):
@@ -64,10 +64,10 @@ def main():
                 xs = x[runs]
                 o = np.argsort(xs)
                 ax.plot(xs[o], moves[metric][rows][o], "o-", lw=1, ms=3, label=f"{size:+g} rev")
-            ax.set_title(f"{title} per move", fontsize=9)
+            ax.set_title(f"{title} per move")
             ax.set_xlabel(xlabel)
             ax.set_ylabel(label(metric, move_units))
-        axes[1][0].legend(fontsize=7)
+        axes[1][0].legend(title="move")
     else:
         for ax in axes[0]:
             ax.axis("off")
@@ -77,13 +77,13 @@ def main():
         labels = [f"{s:+g}" for s in moves["size"]]
         for ax, (metric, title) in zip(axes[1], MOVE_METRICS):
             ax.bar(range(len(labels)), moves[metric], tick_label=labels, color="tab:blue")
-            ax.set_title(f"{title} per move", fontsize=9)
+            ax.set_title(f"{title} per move")
             ax.set_xlabel("move [rev]")
             ax.set_ylabel(label(metric, move_units))
     axes[1][3].axis("off")
-    fig.suptitle(f"{name}: metrics" + (f" against {parameters[0][0]}" if parameters else ""))
-    fig.tight_layout()
-    fig.savefig(args.output, dpi=110)
+    fig.suptitle(f"{name}: metrics" +
+                 (f" against {style.parameter_symbol(parameters[0][0])[0]}" if parameters else ""))
+    fig.savefig(args.output)
     print(args.output)
 
 

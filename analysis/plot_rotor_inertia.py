@@ -19,7 +19,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from aquasim import fail, open_or_fail, swept_parameters, table  # noqa: E402
+from aquasim import style, fail, open_or_fail, swept_parameters, table  # noqa: E402
 
 HEIGHT = "model.initial.drop_height"
 SCALE = "model.joints.rotor_inertia.scale"
@@ -51,6 +51,7 @@ def study(path, key):
 
 
 def main():
+    style.use()
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("inertialess", help="servo_drop_height results")
     parser.add_argument("rotors", help="servo_rotor_drops results")
@@ -63,7 +64,7 @@ def main():
     at = np.flatnonzero(np.isclose(bare_h, SWEEP_DROP))
     if at.size == 0:
         fail(f"{args.inertialess}: no {SWEEP_DROP} m drop for the sweep's scale 0")
-    fig, axes = plt.subplots(2, len(PANELS), figsize=(15, 7), constrained_layout=True)
+    fig, axes = plt.subplots(2, len(PANELS), figsize=(15, 7))
     for col, (metric, label, scale) in enumerate(PANELS):
         top, bottom = axes[0, col], axes[1, col]
         top.plot(bare_h, bare[metric], "o-", label="inertialess servos")
@@ -81,7 +82,7 @@ def main():
     axes[0, 0].legend(fontsize=8)
     axes[1, 0].legend(fontsize=8)
     fig.suptitle("Servo hexapod drops: what the rotors' reflected inertia changes")
-    fig.savefig(args.output, dpi=110)
+    fig.savefig(args.output)
     print(args.output)
 
 

@@ -15,7 +15,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from aquasim import (ResultsError, fail, open_or_fail, runs,  # noqa: E402
+from aquasim import (style, ResultsError, fail, open_or_fail, runs,  # noqa: E402
                              script_arguments, signal, spread, swept_parameters, text)
 
 DEG = 180 / math.pi
@@ -90,6 +90,7 @@ def title_of(f, index, status, message, parameters):
 
 
 def main():
+    style.use()
     args = script_arguments(__doc__, "aquasim results file of a hexapod gait experiment",
                             max_runs=True).parse_args()
     with open_or_fail(args.results) as f:
@@ -115,8 +116,7 @@ def main():
         except ResultsError as e:
             fail(f"{args.results}: {e}")
         fig.suptitle(text(f["experiment"].attrs["name"]))
-        fig.tight_layout(rect=(0, 0, 1, 0.97))
-        fig.savefig(args.output, dpi=100)
+        fig.savefig(args.output)
     print(args.output)
 
 

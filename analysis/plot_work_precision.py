@@ -17,7 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from aquasim import fail, open_or_fail, script_arguments, signal, text  # noqa: E402
+from aquasim import style, fail, open_or_fail, script_arguments, signal, text  # noqa: E402
 
 
 def label(setting):
@@ -31,6 +31,7 @@ def label(setting):
 
 
 def main():
+    style.use()
     parser = script_arguments(__doc__)
     parser.add_argument("--signal", help="signal compared (default: joint_position or height)")
     parser.add_argument("--table", action="store_true", help="print a Markdown table too")
@@ -75,8 +76,7 @@ def main():
         ax.grid(True, which="both", ls=":", lw=0.5)
         ax.legend()
     fig.suptitle(f"{name}: work-precision (reference: {label(settings[-1])[1]})")
-    fig.tight_layout()
-    fig.savefig(args.output, dpi=110)
+    fig.savefig(args.output)
     print(args.output)
 
 

@@ -17,6 +17,8 @@ signal() xarray (Debian: python3-pandas, python3-xarray).
 from .files import (LAYOUT_VERSION, ResultsError, fail, open_or_fail, open_results, runs,
                     script_arguments, signal, spread, swept_parameters, table, text)
 from .frames import Results
+from . import style
 
 __all__ = ["LAYOUT_VERSION", "Results", "ResultsError", "fail", "open_or_fail", "open_results",
-           "runs", "script_arguments", "signal", "spread", "swept_parameters", "table", "text"]
+           "runs", "script_arguments", "signal", "spread", "style", "swept_parameters", "table",
+           "text"]

@@ -90,7 +90,9 @@ def script_arguments(doc, results_help="aquasim results file (HDF5)", max_runs=F
     parser.add_argument("-o", "--output", required=True, help="figure file (.png, .pdf, .svg)")
     if max_runs:
         parser.add_argument("--max-runs", type=int, default=12,
-                            help="draw at most this many runs, spread over the file (default 12)")
+                            help="draw at most this many runs, spread over the file (default 12;"
+                                 " a note says when runs are left out)")
+        parser.add_argument("--runs", help="draw these runs (indices, e.g. 0,3,5)")
     return parser
 
 

@@ -44,6 +44,57 @@ class StudyPlots(unittest.TestCase):
 
 
 
+class FigureStyle(unittest.TestCase):
+    def test_runs_are_chosen_or_announced_and_vector_output_works(self):
+        # tilt.yaml has 18 runs: by default 12 are drawn with a note saying
+        # so; --runs draws those asked for (and refuses one not in the file);
+        # .svg and .pdf outputs are vector files.
+        directory = temp_dir(self)
+        results = os.path.join(directory, "tilt.h5")
+        run = aquasim("run", experiment("studies", "tilt.yaml"), "-o", results, "-q",
+                      "--set", "stop.time=0.3")
+        self.assertEqual(run.returncode, 0, run.stderr)
+        script = os.path.join(ANALYSIS, "plot_droptest.py")
+        default = subprocess.run([PYTHON, script, results, "-o", os.path.join(directory, "a.png")],
+                                 capture_output=True, text=True, timeout=300)
+        self.assertEqual(default.returncode, 0, default.stderr)
+        self.assertIn("note: drawing 12 of 18 runs", default.stderr)
+        chosen = subprocess.run([PYTHON, script, results, "--runs", "0,17", "-o",
+                                 os.path.join(directory, "b.svg")],
+                                capture_output=True, text=True, timeout=300)
+        self.assertEqual(chosen.returncode, 0, chosen.stderr)
+        self.assertNotIn("note:", chosen.stderr)
+        with open(os.path.join(directory, "b.svg")) as f:
+            svg = f.read()
+        self.assertTrue(svg.startswith("<?xml"))
+        # The panel titles name the swept settings by symbol, no run hashes.
+        self.assertIn("initial roll", svg)
+        missing = subprocess.run([PYTHON, script, results, "--runs", "18", "-o",
+                                  os.path.join(directory, "c.png")],
+                                 capture_output=True, text=True, timeout=300)
+        self.assertEqual(missing.returncode, 1)
+        self.assertIn("no run 18", missing.stderr)
+        pdf = os.path.join(directory, "study.pdf")
+        study = subprocess.run([PYTHON, os.path.join(ANALYSIS, "plot_drop_study.py"), results,
+                                "-o", pdf], capture_output=True, text=True, timeout=300)
+        self.assertEqual(study.returncode, 0, study.stderr)
+        with open(pdf, "rb") as f:
+            self.assertEqual(f.read(5), b"%PDF-")
+
+    def test_symbols_and_units_of_settings_and_metrics(self):
+        import sys
+        sys.path.insert(0, ANALYSIS)
+        from aquasim import style
+        self.assertEqual(style.parameter_label("model.driver.velocity_gain"), "G_v")
+        self.assertEqual(style.setting("model.driver.current_gain", 0.5), "G_i = 0.5 V/A")
+        self.assertEqual(style.parameter_label("model.joints.knee1.error_gain"), "G_e (knee 1)")
+        self.assertEqual(style.parameter_label("model.initial.drop_height"), "drop height [m]")
+        self.assertEqual(style.metric_label("overshoot_percent", {"overshoot_percent": "%"}),
+                         "overshoot [%]")
+        self.assertEqual(style.metric_label("clipped_fraction", {"clipped_fraction": "1"}),
+                         "fraction of ticks clipped")
+
+
 class PlotJointModels(unittest.TestCase):
     def test_servo_against_springs_side_by_side(self):
         directory = temp_dir(self)

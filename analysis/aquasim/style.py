@@ -1,0 +1,134 @@
+"""One look for every figure the analysis scripts draw: swept settings and
+metrics named by their symbols with units (G_e, G_v, G_i; K, D; drop height
+[m]) instead of key paths and column names, panel titles from the swept
+setting (never a run's hash), constrained layout (no title overlapping a
+panel), a sensible least span for axes of near-constant signals, every run
+drawn or an explicit selection announced, and vector output by the file's
+extension (.pdf, .svg) as well as .png.
+"""
+import sys
+
+import numpy as np
+
+# Swept keys by their symbols: key path (or its last part) -> (symbol, unit).
+_SYMBOLS = {
+    "error_gain": ("G_e", ""),
+    "velocity_gain": ("G_v", ""),
+    "current_gain": ("G_i", "V/A"),
+    "drop_height": ("drop height", "m"),
+    "stiffness": ("K", "N·m/rad"),
+    "damping": ("D", "N·m·s/rad"),
+    "update_period": ("Δt", "s"),
+    "control_period": ("T_c", "s"),
+    "roll_deg": ("initial roll", "deg"),
+    "pitch_deg": ("initial pitch", "deg"),
+    "roll_rate": ("initial roll rate", "rad/s"),
+    "pitch_rate": ("initial pitch rate", "rad/s"),
+    "yaw_rate": ("initial yaw rate", "rad/s"),
+    "model.joints.rotor_inertia.scale": ("rotor inertia / NPS model's", ""),
+    "model.ground.angle_deg": ("slope", "deg"),
+    "model.ground.height": ("step height", "m"),
+    "forward_speed": ("v", "m/s"),
+    "duty_factor": ("β", ""),
+    "substeps": ("substeps", ""),
+    "rtol": ("rtol", ""),
+}
+# Where a key sits, when it says more than the symbol (a knee's gain).
+_PLACES = {"shoulder": "shoulder", "knee1": "knee 1", "knee2": "knee 2"}
+
+# Metric columns by their names in words (unit from the file).
+_METRICS = {
+    "sequence_time": "time to finish the moves",
+    "clipped_fraction": "fraction of ticks clipped",
+    "peak_current": "peak |I_a|",
+    "rms_error": "RMS position error",
+    "overshoot_percent": "overshoot",
+    "completion_time": "completion time",
+    "settling_time": "settling time",
+    "sag": "sag below the stance",
+    "peak_vertical_force": "peak vertical force",
+    "lowest_height": "lowest body height",
+    "final_height": "final body height",
+    "peak_source_voltage": "peak |V_s|",
+    "tracking_rms": "RMS tracking error",
+    "impact_energy": "energy absorbed at touchdown",
+}
+
+
+def use():
+    """The shared matplotlib settings (call before making figures)."""
+    import matplotlib
+    matplotlib.rcParams.update({
+        "figure.constrained_layout.use": True,
+        "font.size": 9, "axes.titlesize": 9, "axes.labelsize": 9, "legend.fontsize": 7,
+        "xtick.labelsize": 8, "ytick.labelsize": 8,
+        "axes.grid": True, "grid.linestyle": ":", "grid.linewidth": 0.5,
+        "savefig.dpi": 120, "lines.linewidth": 1.2,
+    })
+
+
+def parameter_symbol(key):
+    """(symbol, unit) of a swept key path."""
+    last = key.split(".")[-1]
+    symbol, unit = _SYMBOLS.get(key) or _SYMBOLS.get(last) or (last.replace("_", " "), "")
+    for part, words in _PLACES.items():
+        if f".{part}." in key:
+            symbol = f"{symbol} ({words})"
+    return symbol, unit
+
+
+def parameter_label(key):
+    """An axis label for a swept key: 'G_v', 'drop height [m]'."""
+    symbol, unit = parameter_symbol(key)
+    return f"{symbol} [{unit}]" if unit else symbol
+
+
+def setting(key, value):
+    """'G_v = 5', 'drop height = 0.3 m'."""
+    symbol, unit = parameter_symbol(key)
+    number = f"{value:g}" if isinstance(value, (float, int, np.floating, np.integer)) else value
+    return f"{symbol} = {number}" + (f" {unit}" if unit else "")
+
+
+def run_setting(parameters, index):
+    """The swept settings of run `index` ('G_e = 150, G_v = 5'), '' without a sweep."""
+    return ", ".join(setting(key, values[index]) for key, values in parameters)
+
+
+def metric_label(name, units):
+    """An axis label for a metric column: 'overshoot [%]', 'sag below the stance [m]'."""
+    unit = units.get(name, "") if isinstance(units, dict) else units
+    words = _METRICS.get(name, name.replace("_", " "))
+    return f"{words} [{unit}]" if unit and unit != "1" else words
+
+
+def least_span(ax, values, span):
+    """Widen the y axis to at least `span` around the data, so numerical
+    noise of 1e-15 does not fill the panel."""
+    finite = np.asarray(values)[np.isfinite(values)]
+    if finite.size == 0:
+        return
+    low, high = finite.min(), finite.max()
+    if high - low < span:
+        middle = 0.5 * (high + low)
+        ax.set_ylim(middle - span / 2, middle + span / 2)
+
+
+def choose_runs(all_runs, selection, most):
+    """The runs to draw: those listed in `selection` ('0,3,5'), else all when
+    at most `most`, else `most` spread over the file with a note on stderr."""
+    if selection:
+        wanted = [int(x) for x in selection.split(",") if x.strip()]
+        chosen = [r for r in all_runs if r[0] in wanted]
+        missing = sorted(set(wanted) - {r[0] for r in chosen})
+        if missing:
+            raise ValueError(f"no run {', '.join(map(str, missing))} in the file "
+                             f"(runs {all_runs[0][0]}-{all_runs[-1][0]})")
+        return chosen
+    if len(all_runs) <= most:
+        return all_runs
+    from .files import spread
+    chosen = spread(all_runs, most)
+    print(f"note: drawing {len(chosen)} of {len(all_runs)} runs, spread over the file "
+          f"(--runs A,B,... to choose, --max-runs N for more)", file=sys.stderr)
+    return chosen
