@@ -381,7 +381,14 @@ bool YamlReader::BeginVariant(std::string_view name, const FieldDoc& doc,
              Describe(node));
   }
   PushContext(node, path, Where(node, path));
-  const YAML::Node type = Lookup("type", !patch_);
+  const YAML::Node type = Lookup("type", false);
+  if (!type.IsDefined() && !patch_) {
+    // Its other keys depend on which alternative it is (a --set or a sweep
+    // of one of them into a section the base lacks).
+    throw InputError(Where(node, path), path + ".type",
+                     "missing required key 'type': " + path + " is one of " + JoinChoices(types) +
+                         " and its other keys depend on which: give " + path + ".type too");
+  }
   if (type.IsDefined()) selected = ReadKeyword(type, path + ".type", types);
   return true;
 }

@@ -71,6 +71,26 @@ class BadInputCorpus(unittest.TestCase):
                 self.assertIn(fragment, result.stderr)
                 self.assertEqual(os.listdir(directory), [])
 
+    def test_a_key_of_a_section_with_alternatives_needs_its_type(self):
+        # --set and a sweep into a section the base lacks say the same: which
+        # alternatives there are and that the type comes first.
+        walk = os.path.join(SOURCE_DIR, "experiments", "walking", "tripod_flat.yaml")
+        directory = temp_dir(self)
+        swept = os.path.join(directory, "swept.yaml")
+        with open(swept, "w") as f:
+            f.write(f"extends: {walk}\nname: swept\nsweep:\n  grid:\n"
+                    "    model.ground.angle_deg: [1, 2]\n")
+        expected = ("model.ground.type: missing required key 'type': model.ground is one of "
+                    "flat, slope, step, height_map")
+        for args in (("run", walk, "--set", "model.ground.angle_deg=5"), ("run", swept)):
+            with self.subTest(args=args):
+                result = aquasim(*args, "-o", os.path.join(directory, "x.h5"))
+                self.assertEqual(result.returncode, 2, result.stderr)
+                self.assertIn(expected, result.stderr)
+        self.assertEqual(sorted(os.listdir(directory)), ["swept.yaml"])
+        fixed = aquasim("validate", walk, "--set", "model.ground={type: slope, angle_deg: 5}")
+        self.assertEqual(fixed.returncode, 0, fixed.stderr)
+
     def test_bad_command_lines(self):
         good = os.path.join(SOURCE_DIR, "experiments", "thesis", "fig6_5b.yaml")
         for args in (["run", good, "-o", "x.h5", "-j", "0"], ["run", good, "-o", "x.h5", "-j", "x"],
