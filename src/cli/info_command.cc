@@ -4,9 +4,14 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "cli/commands.h"
 #include "common/errors.h"
+#include "config/number_format.h"
 #include "io/content_checksum.h"
 #include "io/results_file.h"
 #include "io/results_reader.h"
@@ -14,18 +19,65 @@
 namespace aquasim::cli {
 namespace {
 
-// Runs shown in full before the listing is cut.
+// Runs shown in full before the listing is cut (without --runs).
 constexpr std::size_t kRunsShown = 20;
 
+// Which runs `info` lists: those of --runs ("0-4,7"), else the first 20.
+class RunSelection {
+ public:
+  // Parses "A,B,C-D"; throws std::invalid_argument naming the bad part.
+  explicit RunSelection(const std::string& text) {
+    if (text.empty()) return;
+    chosen_ = true;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+      const std::size_t comma = std::min(text.find(',', start), text.size());
+      const std::string part = text.substr(start, comma - start);
+      const std::size_t dash = part.find('-');
+      const std::uint64_t first = Index(part.substr(0, dash), text);
+      const std::uint64_t last =
+          dash == std::string::npos ? first : Index(part.substr(dash + 1), text);
+      if (last < first)
+        throw std::invalid_argument("--runs " + text + ": range '" + part + "' runs backwards");
+      ranges_.push_back({first, last});
+      start = comma + 1;
+    }
+  }
+  bool chosen() const { return chosen_; }
+  // Whether run `index` (the k-th listed) is shown.
+  bool Shows(std::uint64_t index, std::size_t k) const {
+    if (!chosen_) return k < kRunsShown;
+    return std::any_of(ranges_.begin(), ranges_.end(),
+                       [&](const auto& r) { return index >= r.first && index <= r.second; });
+  }
+
+ private:
+  static std::uint64_t Index(const std::string& digits, const std::string& text) {
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos ||
+        digits.size() > 18) {
+      throw std::invalid_argument("--runs " + text + ": expected run indices like 0,3,5-9, got '" +
+                                  digits + "'");
+    }
+    return std::stoull(digits);
+  }
+  bool chosen_ = false;
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> ranges_;
+};
+
+// A table cell: text as it is, numbers in their shortest round-trip form.
 std::string Cell(const io::TableColumn& column, std::size_t row) {
   if (!column.numeric) return column.texts[row];
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.6g", column.numbers[row]);
-  return buffer;
+  return config::FormatNumber(column.numbers[row]);
+}
+
+// The run index of row r of a per-run table (its run column, else r).
+std::uint64_t RunOfRow(const io::Table& table, std::size_t r) {
+  const io::TableColumn* run = table.Find("run");
+  return run == nullptr ? r : static_cast<std::uint64_t>(run->numbers[r]);
 }
 
 // One line per run: swept values, then the run metrics that apply.
-void PrintParametersAndMetrics(const io::ResultsSummary& s) {
+void PrintParametersAndMetrics(const io::ResultsSummary& s, const RunSelection& selection) {
   const std::size_t runs = s.metrics.rows;
   if (runs == 0) return;
   std::printf("  metrics      per run (units: ");
@@ -36,8 +88,12 @@ void PrintParametersAndMetrics(const io::ResultsSummary& s) {
     first = false;
   }
   std::printf(")\n");
-  for (std::size_t r = 0; r < std::min(runs, kRunsShown); ++r) {
-    std::printf("    run %zu:", r);
+  std::size_t shown = 0;
+  for (std::size_t r = 0; r < runs; ++r) {
+    const std::uint64_t index = RunOfRow(s.metrics, r);
+    if (!selection.Shows(index, r)) continue;
+    ++shown;
+    std::printf("    run %llu:", static_cast<unsigned long long>(index));
     if (r < s.parameters.rows) {
       for (const auto& column : s.parameters.columns) {
         std::printf(" %s=%s", column.name.c_str(), Cell(column, r).c_str());
@@ -50,7 +106,10 @@ void PrintParametersAndMetrics(const io::ResultsSummary& s) {
     }
     std::printf("\n");
   }
-  if (runs > kRunsShown) std::printf("    ... %zu more runs\n", runs - kRunsShown);
+  if (shown < runs) {
+    std::printf("    ... %zu more runs%s\n", runs - shown,
+                selection.chosen() ? "" : " (--runs A,B-C lists others)");
+  }
 
   // Per-move metrics, for the runs shown.
   const io::Table& items = s.item_metrics;
@@ -65,8 +124,11 @@ void PrintParametersAndMetrics(const io::ResultsSummary& s) {
     if (column.name != "run") std::printf(" %18s", ("[" + column.unit + "]").c_str());
   }
   std::printf("\n");
+  std::map<std::uint64_t, std::size_t> rank;  // a run's place among the listed ones
+  for (std::size_t r = 0; r < runs; ++r) rank[RunOfRow(s.metrics, r)] = r;
   for (std::size_t r = 0; r < items.rows; ++r) {
-    if (run_column->numbers[r] >= static_cast<double>(kRunsShown)) break;
+    const auto index = static_cast<std::uint64_t>(run_column->numbers[r]);
+    if (!selection.Shows(index, rank.count(index) ? rank[index] : r)) continue;
     std::printf("    %4.0f", run_column->numbers[r]);
     for (const auto& column : items.columns) {
       if (column.name != "run") std::printf(" %18s", Cell(column, r).c_str());
@@ -75,8 +137,19 @@ void PrintParametersAndMetrics(const io::ResultsSummary& s) {
   }
 }
 
-void PrintSummary(const io::ResultsSummary& s, const std::string& path, bool show_experiment) {
+struct InfoOptions {
+  bool show_experiment = false;
+  bool metrics_only = false;
+  RunSelection runs{""};
+};
+
+void PrintSummary(const io::ResultsSummary& s, const std::string& path,
+                  const InfoOptions& options) {
   std::printf("%s: aquasim results, layout version %d\n", path.c_str(), s.layout_version);
+  if (options.metrics_only) {
+    PrintParametersAndMetrics(s, options.runs);
+    return;
+  }
   std::printf("  experiment   %s (from %s)\n", s.experiment_name.c_str(), s.source_path.c_str());
   std::printf("  written by   aquasim %s, git %s, %s\n", s.program_version.c_str(),
               s.git_revision.c_str(), s.created_utc.c_str());
@@ -98,14 +171,17 @@ void PrintSummary(const io::ResultsSummary& s, const std::string& path, bool sho
   std::printf("\n");
   std::printf("  %6s  %-16s  %-10s  %8s  %10s  %10s  %9s  %s\n", "index", "id", "status", "samples",
               "end [s]", "steps", "wall [s]", "message");
+  std::size_t listed = 0;
   for (const auto& run : s.runs) {
+    if (options.runs.chosen() && !options.runs.Shows(run.index, listed)) continue;
+    ++listed;
     std::printf("  %6llu  %-16s  %-10s  %8llu  %10.4g  %10llu  %9.3g  %s\n",
                 static_cast<unsigned long long>(run.index), run.id.c_str(), run.status.c_str(),
                 static_cast<unsigned long long>(run.samples), run.end_time,
                 static_cast<unsigned long long>(run.steps), run.wall_time, run.message.c_str());
   }
 
-  PrintParametersAndMetrics(s);
+  PrintParametersAndMetrics(s, options.runs);
 
   std::printf("  signals      %zu, up to %zu samples per run\n", s.signals.size(),
               s.samples_per_run);
@@ -116,12 +192,14 @@ void PrintSummary(const io::ResultsSummary& s, const std::string& path, bool sho
 
   std::printf("  events       %zu\n", s.events.size());
   for (const auto& event : s.events) {
-    if (event.run >= kRunsShown) break;
+    if (options.runs.chosen() ? !options.runs.Shows(event.run, 0) : event.run >= kRunsShown) {
+      continue;
+    }
     std::printf("    run %llu  t = %10.4f s  %-18s index %3d  value %.6g\n",
                 static_cast<unsigned long long>(event.run), event.time, event.kind.c_str(),
                 event.index, event.value);
   }
-  if (show_experiment) {
+  if (options.show_experiment) {
     std::printf("  resolved experiment:\n");
     std::string line;
     for (const char c : s.resolved_text) {
@@ -141,13 +219,18 @@ void AddInfoCommand(CLI::App& app, int& exit_code) {
   auto files = std::make_shared<std::vector<std::string>>();
   auto show_experiment = std::make_shared<bool>(false);
   auto verify = std::make_shared<bool>(false);
+  auto metrics_only = std::make_shared<bool>(false);
+  auto runs = std::make_shared<std::string>();
   CLI::App* info = app.add_subcommand(
       "info",
       "Print the summary of results files: provenance, the run table with\n"
       "status and solver step counts, the signals with their units, events.\n\n"
       "  aquasim info fig6_5b.h5\n"
       "  aquasim info --experiment fig6_5b.h5   # also the resolved experiment\n"
-      "  aquasim info --verify study.h5         # also read every chunk (checksums)\n\n"
+      "  aquasim info --verify study.h5         # also read every chunk (checksums)\n"
+      "  aquasim info --runs 3,10-12 study.h5   # only these runs (default: the first 20)\n"
+      "  aquasim info --metrics-only study.h5   # only the swept values and metrics\n\n"
+      "Numbers print in their shortest round-trip form (the file's values exactly).\n\n"
       "Exit codes: 0 ok, 3 a file is missing, truncated, corrupted, not an\n"
       "aquasim results file, or of a newer layout.");
   info->add_option("results", *files, "results files (HDF5)")->required();
@@ -155,10 +238,28 @@ void AddInfoCommand(CLI::App& app, int& exit_code) {
   info->add_flag("--verify", *verify,
                  "read every signal chunk and table through its Fletcher-32 checksum, and "
                  "check every content checksum (strings, /time, attributes) and row count");
-  info->callback([files, show_experiment, verify, &exit_code] {
+  info->add_option("--runs", *runs,
+                   "list only these runs (indices and ranges: 0,3,5-9); default the first 20")
+      ->check(
+          [](const std::string& text) {
+            try {
+              RunSelection{text};
+            } catch (const std::invalid_argument& e) {
+              return std::string(e.what());
+            }
+            return std::string();
+          },
+          "RUNS");
+  info->add_flag("--metrics-only", *metrics_only,
+                 "print only each run's swept values and metrics, and the per-item metrics");
+  info->callback([files, show_experiment, verify, metrics_only, runs, &exit_code] {
     exit_code = kExitOk;
+    InfoOptions options;
+    options.show_experiment = *show_experiment;
+    options.metrics_only = *metrics_only;
+    options.runs = RunSelection(*runs);
     for (const std::string& file : *files) {
-      PrintSummary(io::ReadResultsSummary(file), file, *show_experiment);
+      PrintSummary(io::ReadResultsSummary(file), file, options);
       if (*verify) {
         const io::OpenResults results = io::OpenResultsFile(file);
         const std::uint64_t chunks = io::VerifyResultsData(results.file.get(), file);

@@ -110,6 +110,36 @@ class ThesisExperiments(unittest.TestCase):
         with_experiment = aquasim("info", "--experiment", self.fig65b)
         self.assertIn("error_gain: 150", with_experiment.stdout)
 
+    def test_info_selects_runs_and_metrics_and_prints_exact_numbers(self):
+        # A 4-run sweep: --runs lists only those asked for (table, metrics,
+        # items, events), --metrics-only only the metrics; numbers are the
+        # file's exactly (shortest round-trip), not rounded to 6 digits.
+        directory = temp_dir(self)
+        out = os.path.join(directory, "fig6_3.h5")
+        self.assertEqual(aquasim("run", experiment("thesis", "fig6_3.yaml"), "-o", out,
+                                 "-q").returncode, 0)
+        chosen = aquasim("info", "--runs", "1-2", out)
+        self.assertEqual(chosen.returncode, 0, chosen.stderr)
+        self.assertIn("    run 1:", chosen.stdout)
+        self.assertIn("    run 2:", chosen.stdout)
+        self.assertNotIn("    run 0:", chosen.stdout)
+        self.assertNotIn("    run 3:", chosen.stdout)
+        self.assertIn("... 2 more runs", chosen.stdout)
+        self.assertNotIn("run 0  t =", chosen.stdout)
+        with h5py.File(out) as f:
+            exact = repr(float(f["metrics"]["sequence_time"][1]))
+            first_id = f["runs"]["id"][0].decode()
+        self.assertIn(f"sequence_time={exact}", chosen.stdout)
+        self.assertNotIn(first_id, chosen.stdout)
+        metrics = aquasim("info", "--metrics-only", out)
+        self.assertEqual(metrics.returncode, 0, metrics.stderr)
+        self.assertIn("move_metrics", metrics.stdout)
+        for absent in ("signals", "events", "written by", first_id):
+            self.assertNotIn(absent, metrics.stdout)
+        bad = aquasim("info", "--runs", "3-1", out)
+        self.assertEqual(bad.returncode, 2)
+        self.assertIn("runs backwards", bad.stderr)
+
     def test_selected_signals_only(self):
         directory = temp_dir(self)
         path = os.path.join(directory, "two_signals.yaml")
