@@ -65,7 +65,7 @@ int Main(int argc, char** argv) {
     app.exit(e);
     return aquasim::kExitBadInput;
   } catch (const aquasim::InputError& e) {
-    std::cerr << "aquasim: error: " << e.what() << "\n";
+    aquasim::PrintInputError(std::cerr, e);
     return aquasim::kExitBadInput;
   } catch (const aquasim::IoError& e) {
     std::cerr << "aquasim: error: " << e.what() << "\n";

@@ -29,7 +29,7 @@ int Validate(const ValidateOptions& options) {
       std::cout << file << ": ok (" << experiment.name() << ", " << experiment.RunCount()
                 << (experiment.RunCount() == 1 ? " run" : " runs") << ")\n";
     } catch (const InputError& e) {
-      std::cerr << "aquasim: error: " << e.what() << "\n";
+      PrintInputError(std::cerr, e);
       exit_code = std::max<int>(exit_code, kExitBadInput);
     } catch (const IoError& e) {
       std::cerr << "aquasim: error: " << e.what() << "\n";

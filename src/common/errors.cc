@@ -30,4 +30,21 @@ InputError::InputError(SourceLocation where, std::string key_path, std::string m
       key_path_(std::move(key_path)),
       message_(std::move(message)) {}
 
+InputErrors::InputErrors(std::vector<InputError> errors)
+    : InputError(errors.front().where(), errors.front().key_path(), errors.front().message()),
+      errors_(std::move(errors)) {
+  for (const InputError& e : errors_) {
+    if (!text_.empty()) text_ += '\n';
+    text_.append(e.what());
+  }
+}
+
+void PrintInputError(std::ostream& out, const InputError& e) {
+  if (const auto* many = dynamic_cast<const InputErrors*>(&e)) {
+    for (const InputError& one : many->errors()) out << "aquasim: error: " << one.what() << "\n";
+    return;
+  }
+  out << "aquasim: error: " << e.what() << "\n";
+}
+
 }  // namespace aquasim

@@ -9,8 +9,10 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <ostream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace aquasim {
 
@@ -48,6 +50,25 @@ class InputError : public std::runtime_error {
   std::string key_path_;
   std::string message_;
 };
+
+// Several input errors of one file: the loader goes on past an error in
+// one top-level section (model, command, output, ...) to report those of
+// the others, up to kMaxInputErrors. where(), key_path() and message() are
+// the first's; what() lists them all, a line each.
+inline constexpr std::size_t kMaxInputErrors = 20;
+class InputErrors : public InputError {
+ public:
+  explicit InputErrors(std::vector<InputError> errors);
+  const std::vector<InputError>& errors() const { return errors_; }
+  const char* what() const noexcept override { return text_.c_str(); }
+
+ private:
+  std::vector<InputError> errors_;
+  std::string text_;
+};
+
+// "aquasim: error: LINE\n" for each error `e` holds (one, or InputErrors').
+void PrintInputError(std::ostream& out, const InputError& e);
 
 // A parameter rejected by a model's validate(): the key path is relative to
 // the parameter struct that was validated; the loader adds the location.

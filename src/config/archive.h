@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -180,7 +181,7 @@ class Archive {
   template <class T>
   void Section(std::string_view name, T& section, const FieldDoc& doc) {
     if (BeginSection(name, doc)) {
-      section.Visit(*this);
+      ReadBody([&] { section.Visit(*this); });
       EndSection();
     }
   }
@@ -201,12 +202,16 @@ class Archive {
           Emplace<0, Ts...>(value, i);
         }
       }
-      std::visit([&](auto& alternative) { VisitAlternative(alternative); }, value);
+      ReadBody(
+          [&] { std::visit([&](auto& alternative) { VisitAlternative(alternative); }, value); });
     }
     EndVariant();
   }
 
  protected:
+  // The body of a section or variant (its keys): a reader may go on past
+  // an error in it, to report several.
+  virtual void ReadBody(const std::function<void()>& body) { body(); }
   // Returns false when the section is to be skipped.
   virtual bool BeginSection(std::string_view name, const FieldDoc& doc) = 0;
   // The same for a section that may be absent: skipped when it is.

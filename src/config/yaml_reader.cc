@@ -139,9 +139,48 @@ void YamlReader::PushContext(YAML::Node map, std::string path, SourceLocation wh
   stack_.push_back(Context{map, std::move(path), std::move(where), {}});
 }
 
+void YamlReader::ReadBody(const std::function<void()>& body) {
+  // A section of a complete document (root and at least this one open).
+  const std::size_t depth = stack_.size();
+  if (patch_ || depth < 2) {
+    body();
+    return;
+  }
+  try {
+    body();
+  } catch (const InputError& e) {
+    Collect(e);
+    stack_.resize(depth);  // the contexts the error left open
+    stack_.back().abandoned = true;
+  }
+}
+
+void YamlReader::Leaf(const std::function<void()>& read) {
+  // A key's error leaves no context open: the next keys are read on.
+  if (patch_) {
+    read();
+    return;
+  }
+  try {
+    read();
+  } catch (const InputError& e) {
+    Collect(e);
+  }
+}
+
+void YamlReader::Collect(const InputError& e) {
+  if (errors_.size() < kMaxInputErrors) errors_.push_back(e);
+}
+
+void YamlReader::ThrowCollected() const {
+  if (errors_.empty()) return;
+  if (errors_.size() == 1) throw errors_.front();
+  throw InputErrors(errors_);
+}
+
 void YamlReader::FinishContext() {
   Context& context = stack_.back();
-  if (context.map.IsDefined() && context.map.IsMap()) {
+  if (context.map.IsDefined() && context.map.IsMap() && !context.abandoned) {
     for (const auto& entry : context.map) {
       const std::string& key = entry.first.Scalar();
       if (std::find(context.declared.begin(), context.declared.end(), key) !=
@@ -153,7 +192,8 @@ void YamlReader::FinishContext() {
       std::string message = "unknown key '" + key + "'";
       message += guess.empty() ? "; expected one of: " + JoinChoices(context.declared)
                                : "; did you mean '" + guess + "'?";
-      Fail(entry.first, key_path, message);
+      // Every unknown key of the mapping, with the other errors.
+      Leaf([&] { Fail(entry.first, key_path, message); });
     }
   }
   stack_.pop_back();
@@ -202,76 +242,90 @@ double YamlReader::ReadNumber(const YAML::Node& node, const std::string& path,
 }
 
 void YamlReader::Number(std::string_view name, double& value, const NumberSpec& spec) {
-  const YAML::Node node = Lookup(name, spec.required);
-  if (node.IsDefined()) value = ReadNumber(node, PathOf(name), spec);
+  Leaf([&] {
+    const YAML::Node node = Lookup(name, spec.required);
+    if (node.IsDefined()) value = ReadNumber(node, PathOf(name), spec);
+  });
 }
 
 void YamlReader::Integer(std::string_view name, int& value, const IntegerSpec& spec) {
-  const YAML::Node node = Lookup(name, spec.required);
-  if (!node.IsDefined()) return;
-  const std::string path = PathOf(name);
-  long long parsed = 0;
-  if (IsPlainScalar(node)) {
-    const std::string problem = NumberTextProblem(node.Scalar());
-    if (!problem.empty()) Fail(node, path, problem);
-  }
-  if (!IsPlainScalar(node) || !YAML::convert<long long>::decode(node, parsed)) {
-    Fail(node, path, "expected a whole number, got " + Describe(node));
-  }
-  if (parsed < spec.min || parsed > spec.max) {
-    Fail(node, path,
-         "value " + std::to_string(parsed) + " is out of range: must be >= " +
-             std::to_string(spec.min) + " and <= " + std::to_string(spec.max));
-  }
-  value = static_cast<int>(parsed);
+  Leaf([&] {
+    const YAML::Node node = Lookup(name, spec.required);
+    if (!node.IsDefined()) return;
+    const std::string path = PathOf(name);
+    long long parsed = 0;
+    if (IsPlainScalar(node)) {
+      const std::string problem = NumberTextProblem(node.Scalar());
+      if (!problem.empty()) Fail(node, path, problem);
+    }
+    if (!IsPlainScalar(node) || !YAML::convert<long long>::decode(node, parsed)) {
+      Fail(node, path, "expected a whole number, got " + Describe(node));
+    }
+    if (parsed < spec.min || parsed > spec.max) {
+      Fail(node, path,
+           "value " + std::to_string(parsed) + " is out of range: must be >= " +
+               std::to_string(spec.min) + " and <= " + std::to_string(spec.max));
+    }
+    value = static_cast<int>(parsed);
+  });
 }
 
 void YamlReader::Unsigned(std::string_view name, std::uint64_t& value, const UnsignedSpec& spec) {
-  const YAML::Node node = Lookup(name, spec.required);
-  if (!node.IsDefined()) return;
-  const std::string path = PathOf(name);
-  if (IsPlainScalar(node)) {
-    const std::string problem = NumberTextProblem(node.Scalar());
-    if (!problem.empty()) Fail(node, path, problem);
-  }
-  const bool negative = node.IsScalar() && !node.Scalar().empty() && node.Scalar()[0] == '-';
-  if (!IsPlainScalar(node) || negative || !YAML::convert<std::uint64_t>::decode(node, value)) {
-    Fail(node, path, "expected a whole number >= 0, got " + Describe(node));
-  }
+  Leaf([&] {
+    const YAML::Node node = Lookup(name, spec.required);
+    if (!node.IsDefined()) return;
+    const std::string path = PathOf(name);
+    if (IsPlainScalar(node)) {
+      const std::string problem = NumberTextProblem(node.Scalar());
+      if (!problem.empty()) Fail(node, path, problem);
+    }
+    const bool negative = node.IsScalar() && !node.Scalar().empty() && node.Scalar()[0] == '-';
+    if (!IsPlainScalar(node) || negative || !YAML::convert<std::uint64_t>::decode(node, value)) {
+      Fail(node, path, "expected a whole number >= 0, got " + Describe(node));
+    }
+  });
 }
 
 void YamlReader::KeyedMap(std::string_view name, const KeyedMapSpec& spec) {
-  const YAML::Node node = Lookup(name, spec.required);
-  if (node.IsDefined() && !node.IsMap()) {
-    Fail(node, PathOf(name),
-         std::string("expected a mapping of key paths to ") +
-             (spec.values == KeyedValues::kInterval ? "[low, high]" : "values") + ", got " +
-             Describe(node));
-  }
+  Leaf([&] {
+    const YAML::Node node = Lookup(name, spec.required);
+    if (node.IsDefined() && !node.IsMap()) {
+      Fail(node, PathOf(name),
+           std::string("expected a mapping of key paths to ") +
+               (spec.values == KeyedValues::kInterval ? "[low, high]" : "values") + ", got " +
+               Describe(node));
+    }
+  });
 }
 
 void YamlReader::MappingList(std::string_view name, const FieldDoc& doc) {
-  const YAML::Node node = Lookup(name, doc.required);
-  if (node.IsDefined() && (!node.IsSequence() || node.size() == 0)) {
-    Fail(node, PathOf(name), "expected a non-empty list of {key.path: value} sets");
-  }
+  Leaf([&] {
+    const YAML::Node node = Lookup(name, doc.required);
+    if (node.IsDefined() && (!node.IsSequence() || node.size() == 0)) {
+      Fail(node, PathOf(name), "expected a non-empty list of {key.path: value} sets");
+    }
+  });
 }
 
 void YamlReader::Boolean(std::string_view name, bool& value, const FieldDoc& doc) {
-  const YAML::Node node = Lookup(name, doc.required);
-  if (!node.IsDefined()) return;
-  if (!IsPlainScalar(node) || !YAML::convert<bool>::decode(node, value)) {
-    Fail(node, PathOf(name), "expected true or false, got " + Describe(node));
-  }
+  Leaf([&] {
+    const YAML::Node node = Lookup(name, doc.required);
+    if (!node.IsDefined()) return;
+    if (!IsPlainScalar(node) || !YAML::convert<bool>::decode(node, value)) {
+      Fail(node, PathOf(name), "expected true or false, got " + Describe(node));
+    }
+  });
 }
 
 void YamlReader::Text(std::string_view name, std::string& value, const FieldDoc& doc) {
-  const YAML::Node node = Lookup(name, doc.required);
-  if (!node.IsDefined()) return;
-  if (!node.IsScalar()) {
-    Fail(node, PathOf(name), "expected text, got " + Describe(node));
-  }
-  value = node.Scalar();
+  Leaf([&] {
+    const YAML::Node node = Lookup(name, doc.required);
+    if (!node.IsDefined()) return;
+    if (!node.IsScalar()) {
+      Fail(node, PathOf(name), "expected text, got " + Describe(node));
+    }
+    value = node.Scalar();
+  });
 }
 
 std::string YamlReader::ReadKeyword(const YAML::Node& node, const std::string& path,
@@ -291,52 +345,58 @@ std::string YamlReader::ReadKeyword(const YAML::Node& node, const std::string& p
 
 void YamlReader::Keyword(std::string_view name, std::string& value,
                          const std::vector<std::string>& choices, const FieldDoc& doc) {
-  const YAML::Node node = Lookup(name, doc.required);
-  if (node.IsDefined()) value = ReadKeyword(node, PathOf(name), choices);
+  Leaf([&] {
+    const YAML::Node node = Lookup(name, doc.required);
+    if (node.IsDefined()) value = ReadKeyword(node, PathOf(name), choices);
+  });
 }
 
 void YamlReader::NumberList(std::string_view name, std::vector<double>& value,
                             const NumberListSpec& spec) {
-  const YAML::Node node = Lookup(name, spec.required);
-  if (!node.IsDefined()) return;
-  const std::string path = PathOf(name);
-  if (!node.IsSequence()) {
-    Fail(node, path, "expected a list of numbers, got " + Describe(node));
-  }
-  if (node.size() < spec.min_items || node.size() > spec.max_items) {
-    Fail(node, path,
-         "expected between " + std::to_string(spec.min_items) + " and " +
-             std::to_string(spec.max_items) + " numbers, got " + std::to_string(node.size()));
-  }
-  NumberSpec element{.doc = spec.doc, .unit = spec.unit, .min = spec.min, .max = spec.max};
-  std::vector<double> parsed;
-  for (std::size_t i = 0; i < node.size(); ++i) {
-    const std::string element_path = path + "[" + std::to_string(i) + "]";
-    parsed.push_back(ReadNumber(node[i], element_path, element));
-    locations_[element_path] = Where(node[i], element_path);
-  }
-  value = std::move(parsed);
+  Leaf([&] {
+    const YAML::Node node = Lookup(name, spec.required);
+    if (!node.IsDefined()) return;
+    const std::string path = PathOf(name);
+    if (!node.IsSequence()) {
+      Fail(node, path, "expected a list of numbers, got " + Describe(node));
+    }
+    if (node.size() < spec.min_items || node.size() > spec.max_items) {
+      Fail(node, path,
+           "expected between " + std::to_string(spec.min_items) + " and " +
+               std::to_string(spec.max_items) + " numbers, got " + std::to_string(node.size()));
+    }
+    NumberSpec element{.doc = spec.doc, .unit = spec.unit, .min = spec.min, .max = spec.max};
+    std::vector<double> parsed;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const std::string element_path = path + "[" + std::to_string(i) + "]";
+      parsed.push_back(ReadNumber(node[i], element_path, element));
+      locations_[element_path] = Where(node[i], element_path);
+    }
+    value = std::move(parsed);
+  });
 }
 
 void YamlReader::KeywordList(std::string_view name, std::vector<std::string>& value,
                              const KeywordListSpec& spec) {
-  const YAML::Node node = Lookup(name, spec.required);
-  if (!node.IsDefined()) return;
-  const std::string path = PathOf(name);
-  if (!node.IsSequence()) {
-    Fail(node, path, "expected a list, got " + Describe(node));
-  }
-  std::vector<std::string> parsed;
-  for (std::size_t i = 0; i < node.size(); ++i) {
-    const std::string element_path = path + "[" + std::to_string(i) + "]";
-    std::string word = ReadKeyword(node[i], element_path, spec.choices);
-    if (std::find(parsed.begin(), parsed.end(), word) != parsed.end()) {
-      Fail(node[i], element_path, "'" + word + "' is listed twice");
+  Leaf([&] {
+    const YAML::Node node = Lookup(name, spec.required);
+    if (!node.IsDefined()) return;
+    const std::string path = PathOf(name);
+    if (!node.IsSequence()) {
+      Fail(node, path, "expected a list, got " + Describe(node));
     }
-    locations_[element_path] = Where(node[i], element_path);
-    parsed.push_back(std::move(word));
-  }
-  value = std::move(parsed);
+    std::vector<std::string> parsed;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const std::string element_path = path + "[" + std::to_string(i) + "]";
+      std::string word = ReadKeyword(node[i], element_path, spec.choices);
+      if (std::find(parsed.begin(), parsed.end(), word) != parsed.end()) {
+        Fail(node[i], element_path, "'" + word + "' is listed twice");
+      }
+      locations_[element_path] = Where(node[i], element_path);
+      parsed.push_back(std::move(word));
+    }
+    value = std::move(parsed);
+  });
 }
 
 bool YamlReader::BeginSection(std::string_view name, const FieldDoc& doc) {

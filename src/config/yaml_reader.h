@@ -29,10 +29,19 @@ class YamlReader final : public Archive {
   YamlReader(Provenance provenance, YAML::Node root, bool patch = false);
 
   // Reads the whole document into `root`, then rejects unknown root keys.
+  // An error in one key or section does not stop the rest being read:
+  // every error found (up to kMaxInputErrors) is thrown together, one
+  // alone as itself, several as InputErrors (a section whose reading an
+  // error stopped is not checked for unknown keys).
   template <class T>
   void ReadRoot(T& root) {
-    root.Visit(*this);
-    FinishContext();
+    try {
+      root.Visit(*this);
+      FinishContext();
+    } catch (const InputError& e) {
+      Collect(e);
+    }
+    ThrowCollected();
   }
 
   // The location of a key path, or of its nearest enclosing key.
@@ -56,6 +65,7 @@ class YamlReader final : public Archive {
   void MappingList(std::string_view name, const FieldDoc& doc) override;
 
  protected:
+  void ReadBody(const std::function<void()>& body) override;
   bool BeginSection(std::string_view name, const FieldDoc& doc) override;
   bool BeginOptionalSection(std::string_view name, const FieldDoc& doc) override;
   bool VisitsOptional(std::string_view name, bool present) override;
@@ -73,6 +83,7 @@ class YamlReader final : public Archive {
     std::string path;
     SourceLocation where;
     std::vector<std::string> declared;
+    bool abandoned = false;  // an error stopped its reading: its keys are not checked
   };
 
   // The value of key `name` in the current mapping (declares the key);
@@ -89,11 +100,17 @@ class YamlReader final : public Archive {
   void PushContext(YAML::Node map, std::string path, SourceLocation where);
   // Rejects keys of the current mapping that nothing declared; pops it.
   void FinishContext();
+  // Reads one key's value, keeping its error to report with the others.
+  void Leaf(const std::function<void()>& read);
+  // Keeps an error to report with the others (up to kMaxInputErrors).
+  void Collect(const InputError& e);
+  void ThrowCollected() const;
 
   Provenance provenance_;
   bool patch_ = false;
   std::vector<Context> stack_;
   std::map<std::string, SourceLocation> locations_;
+  std::vector<InputError> errors_;
 };
 
 // Levenshtein distance, for did-you-mean suggestions.

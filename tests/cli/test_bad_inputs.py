@@ -71,6 +71,30 @@ class BadInputCorpus(unittest.TestCase):
                 self.assertIn(fragment, result.stderr)
                 self.assertEqual(os.listdir(directory), [])
 
+    def test_every_error_of_a_file_is_reported_a_line_each(self):
+        directory = temp_dir(self)
+        path = os.path.join(directory, "several.yaml")
+        with open(path, "w") as f:
+            f.write("model:\n  type: joint_actuator\n  driver: {error_gain: -5, velocty_gain: 3}\n"
+                    "command: {type: move_list, moves_rev: [0.25, x]}\n"
+                    "stop: {time: -1}\noutput: {signalz: [a]}\n")
+        for command in ("run", "validate"):
+            with self.subTest(command=command):
+                args = [command, path] + (["-o", os.path.join(directory, "x.h5")]
+                                          if command == "run" else [])
+                result = aquasim(*args)
+                self.assertEqual(result.returncode, 2, result.stderr)
+                lines = result.stderr.splitlines()
+                self.assertEqual(len(lines), 5, result.stderr)
+                for line, fragment in zip(lines, ("3:24: model.driver.error_gain",
+                                                  "3:28: model.driver.velocty_gain",
+                                                  "4:46: command.moves_rev[1]",
+                                                  "5:14: stop.time",
+                                                  "6:10: output.signalz")):
+                    self.assertTrue(line.startswith(f"aquasim: error: {path}:"), line)
+                    self.assertIn(fragment, line)
+        self.assertEqual(os.listdir(directory), ["several.yaml"])
+
     def test_a_key_of_a_section_with_alternatives_needs_its_type(self):
         # --set and a sweep into a section the base lacks say the same: which
         # alternatives there are and that the type comes first.

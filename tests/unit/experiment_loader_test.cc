@@ -54,6 +54,52 @@ TEST(ExperimentLoader, AcceptsTheValidFile) {
   EXPECT_EQ(TicksPerSample(loaded.config), 10);
 }
 
+TEST(ExperimentLoader, ReportsEveryErrorOfAFileInOrder) {
+  // Three bad keys in three places: all three, in the file's order, each
+  // with its own place; the first is the error's own place.
+  std::string text = Replace(kValid, "    error_gain: 150", "    error_gain: -1\n    gian: 2");
+  text = Replace(text, "[0.25, 0.5]", "[0.25, x]");
+  text = Replace(text, "  time: 10", "  time: -3");
+  try {
+    LoadExperimentText(text, "bad.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const aquasim::InputErrors& e) {
+    ASSERT_EQ(e.errors().size(), 4u) << e.what();
+    const std::vector<std::pair<int, std::string>> expected = {
+        {4, "model.driver.error_gain"},
+        {5, "model.driver.gian"},
+        {8, "command.moves_rev[1]"},
+        {10, "stop.time"}};
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      EXPECT_EQ(e.errors()[i].where().line, expected[i].first) << e.what();
+      EXPECT_EQ(e.errors()[i].key_path(), expected[i].second) << e.what();
+    }
+    EXPECT_EQ(e.key_path(), "model.driver.error_gain");
+    EXPECT_NE(std::string(e.what()).find("bad.yaml:10:"), std::string::npos) << e.what();
+  }
+  // One error alone is still an InputError of its own, not a list.
+  try {
+    LoadExperimentText(Replace(kValid, "  time: 10", "  time: -3"), "bad.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const aquasim::InputErrors& e) {
+    ADD_FAILURE() << "one error as a list: " << e.what();
+  } catch (const aquasim::InputError& e) {
+    EXPECT_EQ(e.key_path(), "stop.time");
+  }
+}
+
+TEST(ExperimentLoader, ReportsAtMostTheLimitOfErrors) {
+  std::string text = "model:\n  type: joint_actuator\n  driver:\n";
+  for (int i = 0; i < 30; ++i) text += "    bad_key_" + std::to_string(i) + ": 1\n";
+  text += "command: {type: move_list, moves_rev: [0.25]}\nstop: {time: 1}\n";
+  try {
+    LoadExperimentText(text, "bad.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const aquasim::InputErrors& e) {
+    EXPECT_EQ(e.errors().size(), aquasim::kMaxInputErrors);
+  }
+}
+
 TEST(ExperimentLoader, UnknownKeyWithDidYouMean) {
   ExpectError(Replace(kValid, "    error_gain", "    eror_gain"),
               {4, 5, "model.driver.eror_gain", "did you mean 'error_gain'?"});
