@@ -334,6 +334,13 @@ int Run(const RunOptions& options, const std::string& command_line) {
   context.header.run_count = context.range.size();
   if (!shard.whole()) context.header.shard = shard.Text();
   context.jobs = jobs;
+  if (context.range.size() == 0 && experiment.RunCount() > 0) {
+    // Allowed (a cluster array of a fixed size over a smaller sweep), but
+    // said: the file will hold no runs.
+    std::cerr << experiment.name() << ": note: shard " << shard.Text() << " of a "
+              << experiment.RunCount() << "-run sweep holds no runs (more shards than runs); "
+              << options.output << " is an empty results file that merges as such\n";
+  }
 
   const runner::InterruptGuard interrupts;
   RunOutcome outcome;
