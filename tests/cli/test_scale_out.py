@@ -124,9 +124,9 @@ class Shards(unittest.TestCase):
         self.assertEqual(datasets(merged), self.reference)
         # An empty shard is allowed (a fixed-size cluster array) but said.
         empty = aquasim("run", GAIN_SWEEP, "-o", os.path.join(directory, "empty.h5"),
-                        "--shard", "30/30", "-q")
+                        "--shard", "1/30", "-q")
         self.assertEqual(empty.returncode, 0, empty.stderr)
-        self.assertIn("shard 30/30 of a 24-run sweep holds no runs", empty.stderr)
+        self.assertIn("shard 1/30 of a 24-run sweep holds no runs", empty.stderr)
 
     def test_merge_names_missing_and_duplicated_runs_and_writes_nothing(self):
         directory = os.path.join(self.directory, "bad")
