@@ -12,9 +12,9 @@
 namespace aquasim::config {
 namespace {
 
-// A name, unit and meaning, with legN_…J folded.
+// A name, unit and meaning, with legN_…J folded; a metric's NaN case.
 struct Entry {
-  std::string name, unit, description;
+  std::string name, unit, description, nan_when;
 };
 
 // "leg3_current2" → "legN_currentJ", "leg3_contact" → "legN_contact"
@@ -31,20 +31,22 @@ std::vector<Entry> Fold(const std::vector<Entry>& entries) {
   std::set<std::string> seen;
   for (const Entry& e : entries) {
     const std::string name = Folded(e.name);
-    if (seen.insert(name).second) out.push_back({name, e.unit, e.description});
+    if (seen.insert(name).second) out.push_back({name, e.unit, e.description, e.nan_when});
   }
   return out;
 }
 
 std::vector<Entry> SignalsOf(const std::vector<sim::Channel>& channels) {
   std::vector<Entry> out;
-  for (const sim::Channel& c : channels) out.push_back({c.name, c.unit, c.description});
+  for (const sim::Channel& c : channels) out.push_back({c.name, c.unit, c.description, ""});
   return Fold(out);
 }
 
 std::vector<Entry> MetricsOf(const std::vector<sim::MetricColumn>& columns) {
   std::vector<Entry> out;
-  for (const sim::MetricColumn& c : columns) out.push_back({c.name, c.unit, c.description});
+  for (const sim::MetricColumn& c : columns) {
+    out.push_back({c.name, c.unit, c.description, c.nan_when.empty() ? "never" : c.nan_when});
+  }
   return out;
 }
 
@@ -68,13 +70,17 @@ std::string Escaped(const std::string& text) {
   return out;
 }
 
+// A table of signals (name, unit, meaning) or metrics (also when NaN).
 void Table(std::ostringstream& out, const char* title, const char* meaning,
            const std::vector<Entry>& entries) {
   if (entries.empty()) return;
-  out << "**" << title << "**\n\n| name | unit | " << meaning << " |\n| --- | --- | --- |\n";
+  const bool metrics = !entries.front().nan_when.empty();
+  out << "**" << title << "**\n\n| name | unit | " << meaning
+      << (metrics ? " | NaN when |\n| --- | --- | --- | --- |\n" : " |\n| --- | --- | --- |\n");
   for (const Entry& e : entries) {
-    out << "| `" << e.name << "` | " << Escaped(e.unit) << " | " << Escaped(e.description)
-        << " |\n";
+    out << "| `" << e.name << "` | " << Escaped(e.unit) << " | " << Escaped(e.description);
+    if (metrics) out << " | " << Escaped(e.nan_when);
+    out << " |\n";
   }
   out << "\n";
 }
@@ -124,7 +130,7 @@ std::string SignalReferenceText() {
          "stands for the six legs (N = 1-6) and a trailing `J` for the three joints (1 shoulder,\n"
          "2 and 3 the knees). Metrics are measured at every control tick (update), not only at\n"
          "the recorded samples; a metric is NaN when the run never reached what it measures\n"
-         "(the definition says when). The model equations: [model.md](model.md).\n\n";
+         "(the tables say when). The model equations: [model.md](model.md).\n\n";
   const Variant actuator =
       Describe("Joint actuator (`model.type: joint_actuator`)",
                "The thesis's DC-servo joint actuator on its bench (Chapter IV): moves, no-load "

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/hybrid_model.h"
@@ -12,9 +13,18 @@
 namespace aquasim::sim {
 
 struct MetricColumn {
+  MetricColumn() = default;
+  MetricColumn(std::string name_, std::string unit_, std::string description_,
+               std::string nan_when_ = {})
+      : name(std::move(name_)),
+        unit(std::move(unit_)),
+        description(std::move(description_)),
+        nan_when(std::move(nan_when_)) {}
+
   std::string name;
   std::string unit;  // "1" for dimensionless
   std::string description;
+  std::string nan_when;  // when it is NaN (empty: never), for docs/signals.md
 };
 
 // The metrics a model reports: run columns, and an item table.

@@ -36,35 +36,46 @@ void GaitMetrics::PathMeter::Add(double t, const Eigen::Vector2d& position) {
 
 void GaitMetrics::Declare(sim::MetricsLayout& layout) {
   auto& run = layout.run;
+  const char* no_walk = "the run ended before the gait started";
+  const char* no_steady = "the run ended before the steady state (one cycle after the ramp)";
   run.push_back({"walk_distance", "m",
                  "horizontal distance the body centre travelled, start "
-                 "of the gait to the end"});
+                 "of the gait to the end",
+                 no_walk});
   run.push_back({"planned_distance", "m", "the plan's horizontal distance over the same time"});
   run.push_back({"mean_speed", "m/s",
                  "horizontal speed in the steady state (from one cycle "
-                 "after the ramp)"});
+                 "after the ramp)",
+                 no_steady});
   run.push_back({"commanded_speed", "m/s", "the gait's body speed"});
-  run.push_back({"speed_error", "1", "mean_speed / commanded_speed - 1"});
-  run.push_back({"heading_drift", "rad", "final yaw minus the plan's"});
-  run.push_back({"lateral_drift", "m", "final position off the plan's, across its heading"});
+  run.push_back({"speed_error", "1", "mean_speed / commanded_speed - 1",
+                 "no steady state, or a gait that does not go forward (commanded speed 0)"});
+  run.push_back({"heading_drift", "rad", "final yaw minus the plan's", no_walk});
   run.push_back(
-      {"heave_pp", "m", "peak-to-peak of the body height less the plan's, in the steady state"});
-  run.push_back({"roll_pp", "rad", "peak-to-peak roll in the steady state"});
-  run.push_back({"pitch_pp", "rad", "peak-to-peak pitch in the steady state"});
-  run.push_back({"min_stability_margin", "m", "smallest static stability margin in the walk"});
+      {"lateral_drift", "m", "final position off the plan's, across its heading", no_walk});
+  run.push_back({"heave_pp", "m",
+                 "peak-to-peak of the body height less the plan's, in the steady state",
+                 no_steady});
+  run.push_back({"roll_pp", "rad", "peak-to-peak roll in the steady state", no_steady});
+  run.push_back({"pitch_pp", "rad", "peak-to-peak pitch in the steady state", no_steady});
+  run.push_back({"min_stability_margin", "m", "smallest static stability margin in the walk",
+                 "no margin was measured in the walk"});
   run.push_back(
       {"negative_margin_time", "s", "time in the walk with a negative margin or no foot down"});
   for (const char* type : kTypes) {
     const std::string t = type;
     run.push_back({"peak_current_" + t, "A", "largest |I_a| of the " + t + " motors in the walk"});
-    run.push_back({"rms_current_" + t, "A", "RMS I_a of the " + t + " motors in the walk"});
+    run.push_back(
+        {"rms_current_" + t, "A", "RMS I_a of the " + t + " motors in the walk", no_walk});
     run.push_back({"peak_voltage_" + t, "V", "largest |V_s| of the " + t + " drivers in the walk"});
-    run.push_back({"rms_voltage_" + t, "V", "RMS V_s of the " + t + " drivers in the walk"});
+    run.push_back(
+        {"rms_voltage_" + t, "V", "RMS V_s of the " + t + " drivers in the walk", no_walk});
   }
   run.push_back({"electrical_energy", "J",
                  "energy the 18 drivers delivered in the walk, "
                  "integral of sum V_s*I_a"});
-  run.push_back({"cost_of_transport", "1", "electrical_energy / (m g walk_distance)"});
+  run.push_back(
+      {"cost_of_transport", "1", "electrical_energy / (m g walk_distance)", "no distance walked"});
   run.push_back({"copper_loss", "J", "integral of sum I_a^2 R_a in the walk"});
   run.push_back({"brush_loss", "J", "integral of sum (V_s - V_a) I_a in the walk"});
   run.push_back({"friction_loss", "J", "motor friction's share, integral of sum friction*w_h"});
@@ -75,8 +86,9 @@ void GaitMetrics::Declare(sim::MetricsLayout& layout) {
   run.push_back({"lift_offs", "1", "feet the gait lifted"});
   run.push_back({"early_touchdowns", "1", "touchdowns before the plan's (beyond its tolerance)"});
   run.push_back({"late_touchdowns", "1", "touchdowns after the plan's (beyond its tolerance)"});
-  layout.item.push_back(
-      {"duty_factor", "1", "fraction of the steady state's whole cycles the foot was pinned"});
+  layout.item.push_back({"duty_factor", "1",
+                         "fraction of the steady state's whole cycles the foot was pinned",
+                         "the run ended before a whole cycle of the steady state"});
   layout.item.push_back({"lift_offs", "1", "times the gait lifted the foot"});
   layout.item.push_back({"early_touchdowns", "1", "touchdowns before the plan's"});
   layout.item.push_back({"late_touchdowns", "1", "touchdowns after the plan's"});

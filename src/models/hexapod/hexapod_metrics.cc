@@ -29,7 +29,7 @@ std::vector<std::string> RequiredSignals() {
 // The drop test's own columns and signals.
 sim::MetricsLayout DropTestLayout() {
   return {{
-              {"first_touchdown_time", "s", "time of the first touchdown"},
+              {"first_touchdown_time", "s", "time of the first touchdown", "no foot touched down"},
               {"peak_vertical_force", "N", "largest total upward ground force"},
               {"lowest_height", "m", "lowest height of the body centre"},
               {"final_height", "m", "height of the body centre at the end"},
@@ -39,7 +39,8 @@ sim::MetricsLayout DropTestLayout() {
               {"final_roll", "rad", "roll at the end"},
               {"final_pitch", "rad", "pitch at the end"},
               {"roll_decay_ratio", "1",
-               "largest |roll| in the last quarter over the largest after first touchdown"},
+               "largest |roll| in the last quarter over the largest after first touchdown",
+               "no roll after the first touchdown (a level drop), or no touchdown"},
               {"contact_changes", "1", "touchdowns plus releases"},
               {"energy_dissipated", "J",
                "initial minus final total energy (kinetic, potential, springs)"},
