@@ -18,7 +18,7 @@ _aquasim() {
                   --checkpoint-every --no-checkpoint" ;;
     plan) options="-h --help --set --allow-large --allow-long --count" ;;
     validate) options="-h --help --set --allow-large --allow-long" ;;
-    info) options="-h --help -e --experiment --verify" ;;
+    info) options="-h --help -e --experiment --verify --runs --metrics-only" ;;
     merge) options="-h --help -o --output -q --quiet" ;;
     schema) options="-h --help -o --output -f --format" ;;
     *) return ;;
@@ -26,7 +26,7 @@ _aquasim() {
   case "$prev" in
     -o|--output|--depfile) COMPREPLY=($(compgen -f -- "$cur")); return ;;
     -f|--format) COMPREPLY=($(compgen -W "json markdown signals" -- "$cur")); return ;;
-    -j|--jobs|--set|--shard|--progress-every|--checkpoint-every) return ;;
+    -j|--jobs|--set|--shard|--progress-every|--checkpoint-every|--runs) return ;;
   esac
   if [[ "$cur" == -* ]]; then
     COMPREPLY=($(compgen -W "$options" -- "$cur"))

@@ -6,6 +6,7 @@ the Debian package (`make deb`'s cpack) holds the same files, names its
 libraries' and Python's packages, and its program runs."""
 import os
 import re
+import shutil
 import subprocess
 import tempfile
 import unittest
@@ -113,6 +114,12 @@ class DebianPackage(unittest.TestCase):
                      "./usr/share/aquasim/experiments/thesis/fig6_5b.yaml",
                      "./usr/share/bash-completion/completions/aquasim"):
             self.assertIn(path, contents)
+        # apt accepts it: every dependency resolves against the archive
+        # (simulated; on a fresh Debian `apt install ./aquasim_*.deb` pulls them).
+        if shutil.which("apt-get"):
+            simulated = run("apt-get", "install", "-s", deb)
+            self.assertEqual(simulated.returncode, 0, simulated.stdout + simulated.stderr)
+            self.assertIn("Inst aquasim", simulated.stdout)
         # Unpacked, its program runs and knows its experiments' keys.
         root = os.path.join(directory, "root")
         self.assertEqual(run("dpkg-deb", "-x", deb, root).returncode, 0)
