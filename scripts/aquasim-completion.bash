@@ -14,7 +14,8 @@ _aquasim() {
   fi
   case "$sub" in
     run) options="-h --help -o --output -j --jobs --set --allow-large --allow-long
-                  --progress-every --depfile -q --quiet --shard --resume --resume-or-restart
+                  --progress-every --depfile -q --quiet --shard --allow-empty-shard --resume
+                  --resume-or-restart
                   --checkpoint-every --no-checkpoint" ;;
     plan) options="-h --help --set --allow-large --allow-long --count" ;;
     validate) options="-h --help --set --allow-large --allow-long" ;;

@@ -22,7 +22,7 @@ $(OUT): $(SHARD_FILES)
 	$(AQUASIM) merge $^ -o $@ -q
 
 $(SHARD_DIR)/shard-%-of-$(SHARDS).h5: $(EXPERIMENT) | $(SHARD_DIR)
-	$(AQUASIM) run $(EXPERIMENT) -o $@ --shard $*/$(SHARDS) -j 1 --resume-or-restart -q || test $$? -eq 1
+	$(AQUASIM) run $(EXPERIMENT) -o $@ --shard $*/$(SHARDS) --allow-empty-shard -j 1 --resume-or-restart -q || test $$? -eq 1
 
 $(SHARD_DIR):
 	mkdir -p $@

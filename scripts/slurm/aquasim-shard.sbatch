@@ -31,4 +31,4 @@ if ((shard < 1 || shard > count)); then
 fi
 mkdir -p "$outdir"
 exec "${AQUASIM:-aquasim}" run "$experiment" -o "$outdir/shard-$shard-of-$count.h5" \
-  --shard "$shard/$count" -j "${SLURM_CPUS_PER_TASK:-1}" --resume -q "$@"
+  --shard "$shard/$count" --allow-empty-shard -j "${SLURM_CPUS_PER_TASK:-1}" --resume -q "$@"

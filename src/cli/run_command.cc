@@ -39,6 +39,7 @@ struct RunOptions {
   bool quiet = false;
   std::string shard;
   bool shard_given = false;
+  bool allow_empty_shard = false;  // a shard beyond the runs writes an empty file
   bool resume = false;
   bool resume_or_restart = false;
   bool no_checkpoint = false;
@@ -335,11 +336,19 @@ int Run(const RunOptions& options, const std::string& command_line) {
   if (!shard.whole()) context.header.shard = shard.Text();
   context.jobs = jobs;
   if (context.range.size() == 0 && experiment.RunCount() > 0) {
-    // Allowed (a cluster array of a fixed size over a smaller sweep), but
-    // said: the file will hold no runs.
-    std::cerr << experiment.name() << ": note: shard " << shard.Text() << " of a "
-              << experiment.RunCount() << "-run sweep holds no runs (more shards than runs); "
-              << options.output << " is an empty results file that merges as such\n";
+    // Refused unless asked for (a cluster array of a fixed size over a
+    // smaller sweep), and then said: the file will hold no runs.
+    const std::string what = "shard " + shard.Text() + " of a " +
+                             std::to_string(experiment.RunCount()) +
+                             "-run sweep holds no runs (more shards than runs)";
+    if (!options.allow_empty_shard) {
+      throw InputError(SourceLocation{"--shard " + options.shard, 0, 0}, "",
+                       what + ": use at most " + std::to_string(experiment.RunCount()) +
+                           " shards, or --allow-empty-shard to write an empty results file "
+                           "(for a fixed-size cluster array)");
+    }
+    std::cerr << experiment.name() << ": note: " << what << "; " << options.output
+              << " is an empty results file that merges as such\n";
   }
 
   const runner::InterruptGuard interrupts;
@@ -429,6 +438,9 @@ void AddRunCommand(CLI::App& app, int& exit_code, const std::string& command_lin
   CLI::Option* shard =
       run->add_option("--shard", options->shard,
                       "run only shard K of N (K/N, 1-based): a contiguous block of the runs");
+  run->add_flag("--allow-empty-shard", options->allow_empty_shard,
+                "with more shards than runs, write an empty results file for a shard beyond "
+                "the runs instead of refusing it (a fixed-size cluster array; it merges)");
   run->add_flag("--resume", options->resume,
                 "keep the checkpoints of an interrupted run of this OUTPUT and run the rest");
   run->add_flag("--resume-or-restart", options->resume_or_restart,

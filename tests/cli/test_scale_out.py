@@ -80,7 +80,8 @@ class Shards(unittest.TestCase):
         files = []
         for k in range(1, n + 1):
             path = os.path.join(directory, f"part-{k}.h5")
-            run = aquasim("run", GAIN_SWEEP, "-o", path, "--shard", f"{k}/{n}", "-q", "-j", "1")
+            run = aquasim("run", GAIN_SWEEP, "-o", path, "--shard", f"{k}/{n}", "-q", "-j", "1",
+                          "--allow-empty-shard")
             self.assertEqual(run.returncode, 0, run.stderr)
             files.append(path)
         return files
@@ -122,9 +123,16 @@ class Shards(unittest.TestCase):
         merged = os.path.join(directory, "merged.h5")
         self.assertEqual(aquasim("merge", *files, "-o", merged, "-q").returncode, 0)
         self.assertEqual(datasets(merged), self.reference)
-        # An empty shard is allowed (a fixed-size cluster array) but said.
-        empty = aquasim("run", GAIN_SWEEP, "-o", os.path.join(directory, "empty.h5"),
-                        "--shard", "1/30", "-q")
+        # An empty shard is refused unless asked for (a fixed-size cluster
+        # array), and then said.
+        out = os.path.join(directory, "empty.h5")
+        refused = aquasim("run", GAIN_SWEEP, "-o", out, "--shard", "1/30", "-q")
+        self.assertEqual(refused.returncode, 2, refused.stderr)
+        self.assertIn("--shard 1/30: shard 1/30 of a 24-run sweep holds no runs", refused.stderr)
+        self.assertIn("use at most 24 shards, or --allow-empty-shard", refused.stderr)
+        self.assertFalse(os.path.exists(out))
+        empty = aquasim("run", GAIN_SWEEP, "-o", out, "--shard", "1/30", "-q",
+                        "--allow-empty-shard")
         self.assertEqual(empty.returncode, 0, empty.stderr)
         self.assertIn("shard 1/30 of a 24-run sweep holds no runs", empty.stderr)
 
