@@ -21,8 +21,9 @@ std::string Range(const std::optional<double>& min, const std::optional<double>&
   return Join(parts, ", ");
 }
 
-// A table cell: a '|' in the text would end the cell.
-std::string Cell(const std::string& text) {
+}  // namespace
+
+std::string MarkdownCell(const std::string& text) {
   std::string cell;
   for (const char c : text) {
     if (c == '|') cell += '\\';
@@ -30,8 +31,6 @@ std::string Cell(const std::string& text) {
   }
   return cell;
 }
-
-}  // namespace
 
 std::string MarkdownWriter::Path(std::string_view name) const {
   std::vector<std::string> parts = path_;
@@ -150,7 +149,7 @@ std::string MarkdownWriter::Render(const char* title, const char* introduction) 
     out += "| --- | --- | --- | --- | --- | --- |\n";
     for (const Row& row : section.rows) {
       out += Concat({"| ", row.key, " | ", row.type, " | ", row.unit, " | ", row.default_value,
-                     " | ", row.range, " | ", Cell(row.description), " |\n"});
+                     " | ", row.range, " | ", MarkdownCell(row.description), " |\n"});
     }
   }
   return out;

@@ -11,6 +11,9 @@
 
 namespace aquasim::config {
 
+// A markdown table cell's text: a '|' in it would end the cell.
+std::string MarkdownCell(const std::string& text);
+
 class MarkdownWriter final : public Archive {
  public:
   template <class T>

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "config/experiment_config.h"
+#include "config/markdown_writer.h"
 
 namespace aquasim::config {
 namespace {
@@ -61,15 +62,6 @@ std::vector<Entry> Added(const std::vector<Entry>& entries, const std::vector<En
   return out;
 }
 
-std::string Escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    if (c == '|') out += "\\";
-    out += c;
-  }
-  return out;
-}
-
 // A table of signals (name, unit, meaning) or metrics (also when NaN).
 void Table(std::ostringstream& out, const char* title, const char* meaning,
            const std::vector<Entry>& entries) {
@@ -78,8 +70,9 @@ void Table(std::ostringstream& out, const char* title, const char* meaning,
   out << "**" << title << "**\n\n| name | unit | " << meaning
       << (metrics ? " | NaN when |\n| --- | --- | --- | --- |\n" : " |\n| --- | --- | --- |\n");
   for (const Entry& e : entries) {
-    out << "| `" << e.name << "` | " << Escaped(e.unit) << " | " << Escaped(e.description);
-    if (metrics) out << " | " << Escaped(e.nan_when);
+    out << "| `" << e.name << "` | " << MarkdownCell(e.unit) << " | "
+        << MarkdownCell(e.description);
+    if (metrics) out << " | " << MarkdownCell(e.nan_when);
     out << " |\n";
   }
   out << "\n";

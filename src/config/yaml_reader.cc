@@ -140,31 +140,31 @@ void YamlReader::PushContext(YAML::Node map, std::string path, SourceLocation wh
 }
 
 void YamlReader::ReadBody(const std::function<void()>& body) {
-  // A section of a complete document (root and at least this one open).
+  // A section of a complete document (root and at least this one open):
+  // after an error in it, the contexts the error left open are closed and
+  // its own is not checked for unknown keys.
   const std::size_t depth = stack_.size();
-  if (patch_ || depth < 2) {
+  if (depth < 2) {
     body();
     return;
   }
-  try {
-    body();
-  } catch (const InputError& e) {
-    Collect(e);
-    stack_.resize(depth);  // the contexts the error left open
+  if (!Leaf(body)) {
+    stack_.resize(depth);
     stack_.back().abandoned = true;
   }
 }
 
-void YamlReader::Leaf(const std::function<void()>& read) {
-  // A key's error leaves no context open: the next keys are read on.
+bool YamlReader::Leaf(const std::function<void()>& read) {
   if (patch_) {
     read();
-    return;
+    return true;
   }
   try {
     read();
+    return true;
   } catch (const InputError& e) {
     Collect(e);
+    return false;
   }
 }
 

@@ -100,8 +100,9 @@ class YamlReader final : public Archive {
   void PushContext(YAML::Node map, std::string path, SourceLocation where);
   // Rejects keys of the current mapping that nothing declared; pops it.
   void FinishContext();
-  // Reads one key's value, keeping its error to report with the others.
-  void Leaf(const std::function<void()>& read);
+  // Reads one key's value (or a section's body), keeping its error to
+  // report with the others; false if it had one (a patch reader throws it).
+  bool Leaf(const std::function<void()>& read);
   // Keeps an error to report with the others (up to kMaxInputErrors).
   void Collect(const InputError& e);
   void ThrowCollected() const;

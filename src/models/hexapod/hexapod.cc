@@ -64,22 +64,25 @@ Eigen::VectorXd Hexapod::InitialState() const {
   return x;
 }
 
+namespace {
+
+// The body's entries, then (with rotor inertia) the rotors'.
+template <class T>
+std::vector<T> BodyThenRotors(std::vector<T> body, bool rotors, const std::vector<T>& rotor) {
+  if (rotors) body.insert(body.end(), rotor.begin(), rotor.end());
+  return body;
+}
+
+}  // namespace
+
 std::vector<std::string> Hexapod::StateNames() const {
-  std::vector<std::string> names = RigidBody::StateNames();
-  if (parts_.rotors) {
-    const std::vector<std::string> rotors = RotorInertia::StateNames();
-    names.insert(names.end(), rotors.begin(), rotors.end());
-  }
-  return names;
+  return BodyThenRotors(RigidBody::StateNames(), parts_.rotors.has_value(),
+                        RotorInertia::StateNames());
 }
 
 std::vector<integrators::StateQuantity> Hexapod::StateQuantities() const {
-  std::vector<integrators::StateQuantity> q = RigidBody::StateQuantities();
-  if (parts_.rotors) {
-    const std::vector<integrators::StateQuantity> rotors = RotorInertia::StateQuantities();
-    q.insert(q.end(), rotors.begin(), rotors.end());
-  }
-  return q;
+  return BodyThenRotors(RigidBody::StateQuantities(), parts_.rotors.has_value(),
+                        RotorInertia::StateQuantities());
 }
 
 void Hexapod::Outputs(double t, const Eigen::VectorXd& x, double* y) {
