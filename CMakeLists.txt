@@ -22,6 +22,18 @@ aquasim_require_package(yaml-cpp libyaml-cpp-dev CONFIG)
 aquasim_require_package(CLI11 libcli11-dev CONFIG)
 aquasim_require_package(HDF5 libhdf5-dev MODULE COMPONENTS C)
 aquasim_require_package(ZLIB zlib1g-dev MODULE)
+# NLopt's C++ build, through pkg-config (its CMake config directory,
+# nlopt_cxx, is shadowed by the C library's, nlopt).
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(NLOPT_CXX QUIET IMPORTED_TARGET nlopt_cxx)
+endif()
+if(NOT TARGET PkgConfig::NLOPT_CXX)
+  message(FATAL_ERROR
+    "aquasim needs NLopt's C++ library, which was not found. Install the Debian packages "
+    "'libnlopt-cxx-dev' and 'pkg-config', or run scripts/bootstrap.sh, which installs every "
+    "missing dependency.")
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(AQUASIM_WERROR)

@@ -11,6 +11,7 @@ add_library(aquasim_core STATIC
   config/number_text.cc
   config/provenance.cc
   config/schema_writer.cc
+  config/search_spec.cc
   config/signal_reference.cc
   config/sweep.cc
   config/yaml_reader.cc
@@ -30,6 +31,7 @@ add_library(aquasim_core STATIC
   io/results_merge.cc
   io/results_reader.cc
   io/results_writer.cc
+  io/search_tables.cc
   models/hexapod/continuous_leg_forces.cc
   models/hexapod/ground_registry.cc
   models/hexapod/gait_check.cc
@@ -54,6 +56,11 @@ add_library(aquasim_core STATIC
   models/hexapod/rotor_inertia.cc
   models/hexapod/servo_drive.cc
   models/joint_actuator/analog_controller.cc
+  search/bisection.cc
+  search/criterion.cc
+  search/minimization.cc
+  search/optimizer_start.cc
+  search/search_plan.cc
   models/joint_actuator/joint_actuator.cc
   models/joint_actuator/joint_actuator_metrics.cc
   models/joint_actuator/joint_actuator_params.cc
@@ -66,6 +73,7 @@ add_library(aquasim_core STATIC
   runner/results_header.cc
   runner/run_experiment.cc
   runner/run_journal.cc
+  runner/search_runner.cc
   runner/shard.cc
   runner/sweep_runner.cc
   sim/hybrid_model.cc
@@ -77,12 +85,13 @@ target_include_directories(aquasim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(aquasim_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(aquasim_core PUBLIC
   Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES} ZLIB::ZLIB SUNDIALS::cvode_shared
-  SUNDIALS::nvecserial_shared)
+  SUNDIALS::nvecserial_shared PkgConfig::NLOPT_CXX)
 target_compile_definitions(aquasim_core PUBLIC ${HDF5_DEFINITIONS})
 
 add_executable(aquasim
   cli/main.cc
   cli/run_command.cc
+  cli/run_search.cc
   cli/plan_command.cc
   cli/validate_command.cc
   cli/schema_command.cc

@@ -143,6 +143,34 @@ struct InfoOptions {
   RunSelection runs{""};
 };
 
+// A table's rows, every column (a search's evaluations and answers).
+void PrintTable(const io::Table& table, const char* indent) {
+  std::printf("%s", indent);
+  for (const auto& column : table.columns) std::printf("  %s", column.name.c_str());
+  std::printf("\n");
+  for (std::size_t r = 0; r < table.rows; ++r) {
+    std::printf("%s", indent);
+    for (const auto& column : table.columns) std::printf("  %s", Cell(column, r).c_str());
+    std::printf("\n");
+  }
+}
+
+// The answer of each search, then how it was reached.
+void PrintSearch(const io::ResultsSummary& s) {
+  if (s.search_kind.empty()) return;
+  std::printf("  search       %s: %s\n", s.search_kind.c_str(), s.search_criterion.c_str());
+  std::string plan = s.search_plan;
+  for (std::size_t at = 0; (at = plan.find('\n', at)) != std::string::npos && at + 1 < plan.size();
+       at += 2) {
+    plan.insert(at + 1, "    ");
+  }
+  std::printf("    %s", plan.c_str());
+  std::printf("  answers\n");
+  PrintTable(s.search_answers, "   ");
+  std::printf("  evaluations (in order; run = the /runs index)\n");
+  PrintTable(s.search_evaluations, "   ");
+}
+
 void PrintSummary(const io::ResultsSummary& s, const std::string& path,
                   const InfoOptions& options) {
   std::printf("%s: aquasim results, layout version %d\n", path.c_str(), s.layout_version);
@@ -182,6 +210,7 @@ void PrintSummary(const io::ResultsSummary& s, const std::string& path,
   }
 
   PrintParametersAndMetrics(s, options.runs);
+  PrintSearch(s);
 
   std::printf("  signals      %zu, up to %zu samples per run\n", s.signals.size(),
               s.samples_per_run);

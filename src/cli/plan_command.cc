@@ -5,6 +5,8 @@
 #include "cli/commands.h"
 #include "common/errors.h"
 #include "config/experiment_loader.h"
+#include "runner/run_experiment.h"
+#include "search/search_plan.h"
 
 namespace aquasim::cli {
 namespace {
@@ -16,6 +18,27 @@ struct PlanOptions {
   bool allow_long = false;
   bool count_only = false;
 };
+
+// A search: what each search does, and its worst case.
+int PlanSearch(const config::Experiment& experiment, const PlanOptions& options) {
+  const config::SearchSpec& spec = *experiment.search();
+  const int threads = Threads(0);
+  const int per_round = search::PointsPerRound(spec, threads);
+  const search::SearchCost cost = search::WorstCase(spec, per_round);
+  const std::uint64_t searches = experiment.RunCount();
+  if (!options.count_only) {
+    std::printf("%s",
+                search::DescribeSearch(spec, runner::MetricsLayoutOf(experiment.first()), per_round)
+                    .c_str());
+    if (spec.kind == config::SearchSpec::Kind::kBisect && spec.points_per_round == 0) {
+      std::printf("  (points_per_round 0: %d, the threads of this machine; -j decides)\n", threads);
+    }
+  }
+  std::printf("%s: %llu search%s (one per run of the sweep above), at most %llu runs\n",
+              experiment.name().c_str(), static_cast<unsigned long long>(searches),
+              searches == 1 ? "" : "es", static_cast<unsigned long long>(cost.runs * searches));
+  return kExitOk;
+}
 
 int Plan(const PlanOptions& options) {
   config::LoadOptions load;
@@ -32,10 +55,13 @@ int Plan(const PlanOptions& options) {
     for (std::uint64_t i = 0; i < experiment.RunCount(); ++i) {
       const config::LoadedRun run = experiment.LoadRun(i);
       std::printf("%8llu  %-16s", static_cast<unsigned long long>(i), run.id.c_str());
-      for (const auto& value : run.swept_values) std::printf("  %s", value.c_str());
+      // (A search's keys follow the sweep's: their values are the search's to choose.)
+      for (std::size_t k = 0; k < keys.size(); ++k)
+        std::printf("  %s", run.swept_values[k].c_str());
       std::printf("\n");
     }
   }
+  if (experiment.search()) return PlanSearch(experiment, options);
   std::printf("%s: %llu run%s\n", experiment.name().c_str(),
               static_cast<unsigned long long>(experiment.RunCount()),
               experiment.RunCount() == 1 ? "" : "s");
@@ -50,7 +76,8 @@ void AddPlanCommand(CLI::App& app, int& exit_code) {
       "plan",
       "List the runs an experiment's sweep expands to (index, run id, the swept\n"
       "values) and their count, without simulating. Every run is checked as\n"
-      "`aquasim run` would check it.\n\n"
+      "`aquasim run` would check it. For a search: what it does (bracket, grid,\n"
+      "criterion; or method, box, budget) and the most runs it can take.\n\n"
       "  aquasim plan experiments/thesis/fig6_3.yaml\n"
       "  aquasim plan --count study.yaml --set sweep.random.count=500\n\n"
       "Exit codes: 0 ok, 2 bad input.");

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "cli/commands.h"
+#include "cli/run_search.h"
 #include "common/errors.h"
 #include "config/experiment_loader.h"
 #include "io/output_paths.h"
@@ -306,6 +307,33 @@ RunOutcome RunCheckpointed(const RunContext& context) {
   return outcome;
 }
 
+// An experiment with a search: one job (its rounds depend on each other),
+// checkpointed a round at a time.
+int RunSearch(const RunContext& context, const runner::Shard& shard) {
+  const RunOptions& options = context.options;
+  const auto refuse = [](const std::string& option, const std::string& why) {
+    throw InputError(SourceLocation{option, 0, 0}, "", why);
+  };
+  if (!shard.whole()) {
+    refuse("--shard " + options.shard,
+           "a search's rounds depend on each other's results: it runs as one job (--shard "
+           "splits sweeps; a sweep around the search runs its searches in parallel)");
+  }
+  if (options.no_checkpoint) {
+    refuse("--no-checkpoint", "a search checkpoints every round (that is how --resume goes on)");
+  }
+  if (options.checkpoint_every > 0) {
+    refuse("--checkpoint-every", "a search checkpoints every round, whatever its size");
+  }
+  const SearchRunRequest request{options.output, context.output_path, context.jobs, options.quiet,
+                                 ResumeModeOf(options)};
+  const int code = RunSearchExperiment(context.experiment, context.header, request);
+  if ((code == kExitOk || code == kExitRunsFailed) && options.depfile_given) {
+    WriteDepfile(context.depfile_path, options.output, context.experiment.files());
+  }
+  return code;
+}
+
 int Run(const RunOptions& options, const std::string& command_line) {
   // Everything about the input is checked, every run of the sweep included,
   // before any file is created.
@@ -335,6 +363,7 @@ int Run(const RunOptions& options, const std::string& command_line) {
   context.header.run_count = context.range.size();
   if (!shard.whole()) context.header.shard = shard.Text();
   context.jobs = jobs;
+  if (experiment.search()) return RunSearch(context, shard);
   if (context.range.size() == 0 && experiment.RunCount() > 0) {
     // Refused unless asked for (a cluster array of a fixed size over a
     // smaller sweep), and then said: the file will hold no runs.

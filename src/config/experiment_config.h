@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "config/search_config.h"
 #include "config/sweep_config.h"
 #include "integrators/cvode_integrator.h"
 #include "integrators/explicit_euler.h"
@@ -175,6 +176,10 @@ struct ExperimentConfig {
     a.template Grammar<SweepConfig>(
         "sweep", {.doc = "parameter sweep: cases x zip x grid x random, keys are dotted key "
                          "paths (one run when absent; see docs/experiment-format.md)"});
+    a.template Grammar<SearchConfig>(
+        "search", {.doc = "a search (bisection to a boundary, or minimisation) instead of "
+                          "a fixed list of runs; with a sweep, one search per run of the "
+                          "sweep (see docs/searches.md)"});
   }
 };
 

@@ -158,6 +158,8 @@ std::size_t SampleCount(const ExperimentConfig& config) {
   return static_cast<std::size_t>(StopTicks(config) / TicksPerSample(config)) + 1;
 }
 
+std::size_t MaxSampleCount(const ExperimentConfig& config) { return SampleCount(config); }
+
 Experiment::Experiment(const std::string& path, const TextSource& source,
                        const LoadOptions& options)
     : sets_(options.sets), allow_long_(options.allow_long) {
@@ -177,9 +179,12 @@ Experiment::Experiment(const std::string& path, const TextSource& source,
   merged_text_ = std::string(merged.c_str()) + "\n";
 
   if (const YAML::Node sweep = document_.root["sweep"]) ReadSweep(sweep, options);
+  recorded_keys_ = sweep_.keys();
+  if (const YAML::Node search = document_.root["search"]) ReadSearch(search);
   ReadBase();
   CheckEveryRun(options.check_threads);
   runs_checked_ = true;
+  if (search_) CheckSearch();
   name_ = first_.config.name;
 }
 
@@ -212,6 +217,60 @@ void Experiment::ReadSweep(const YAML::Node& sweep, const LoadOptions& options) 
                        "'" + key.path +
                            "' cannot be swept: the output settings are shared by all "
                            "runs of a results file");
+    }
+  }
+}
+
+void Experiment::ReadSearch(const YAML::Node& search) {
+  search_ = ParseSearch(search, document_.provenance);
+  for (const SearchParameter& parameter : search_->parameters) {
+    for (const SweptKey& key : recorded_keys_) {
+      if (KeyPathWithin(parameter.path, key.path) || KeyPathWithin(key.path, parameter.path)) {
+        throw InputError(parameter.where, parameter.path,
+                         "'" + parameter.path + "' is both searched and set by " + key.group +
+                             " (" + FormatPlace(key.where) +
+                             "): a key takes its values from one of them");
+      }
+    }
+    if (parameter.path == "output" || parameter.path.rfind("output.", 0) == 0) {
+      throw InputError(parameter.where, parameter.path,
+                       "'" + parameter.path +
+                           "' cannot be searched: the output settings are shared by all runs "
+                           "of a results file");
+    }
+    recorded_keys_.push_back({parameter.path, true, parameter.where, "search"});
+  }
+}
+
+// The search's metrics exist; every corner of its box (a bracket's two
+// ends) is a valid run of every run of the sweep, and the longest of them
+// sets the file's sample count.
+void Experiment::CheckSearch() {
+  search_->Resolve(
+      std::visit([](const auto& model) -> const sim::MetricsLayout& { return model.Metrics(); },
+                 first_.config.model));
+  const std::size_t n = search_->parameters.size();
+  for (std::uint64_t index = 0; index < RunCount(); ++index) {
+    for (std::uint64_t corner = 0; corner < (std::uint64_t{1} << n); ++corner) {
+      std::vector<double> values;
+      for (std::size_t k = 0; k < n; ++k) {
+        const SearchParameter& p = search_->parameters[k];
+        values.push_back((corner >> k) & 1 ? p.high : p.low);
+      }
+      try {
+        const LoadedRun run = LoadPoint(index, values);
+        max_samples_ = std::max(max_samples_, MaxSampleCount(run.config));
+      } catch (const InputError& e) {
+        std::string at;
+        for (std::size_t k = 0; k < n; ++k) {
+          at += (k ? ", " : "") + search_->parameters[k].path + " = " + FormatNumber(values[k]);
+        }
+        throw InputError(
+            search_->parameters.front().where, search_->parameters.front().path,
+            "the search's corner " + at +
+                (RunCount() > 1 ? " (sweep run " + std::to_string(index) + ")" : "") +
+                " is not a valid run: " + FormatLocated(e.where(), e.key_path(), e.message()));
+      }
     }
   }
 }
@@ -322,12 +381,12 @@ std::vector<Override> Experiment::OwnOverrides(std::uint64_t index) const {
   return overrides;
 }
 
-LoadedRun Experiment::Finish(ExperimentConfig config, const YamlReader& reader,
-                             bool patched) const {
+LoadedRun Experiment::Finish(ExperimentConfig config, const YamlReader& reader, bool patched,
+                             bool check) const {
   LoadedRun run;
   run.config = std::move(config);
   const std::string files = ReadModelFiles(run.config, source_path(), reader);
-  if (!runs_checked_) {
+  if (check) {
     CheckExperiment(run.config, reader, patched && base_has_command_, allow_long_);
   }
   if (run.config.name.empty()) {
@@ -339,7 +398,7 @@ LoadedRun Experiment::Finish(ExperimentConfig config, const YamlReader& reader,
   // Swept keys' values as resolved (defaults included); a key that is a
   // whole section shows its resolved keys.
   const std::map<std::string, std::string> resolved = FlatValues::Collect(run.config);
-  for (const SweptKey& key : sweep_.keys()) {
+  for (const SweptKey& key : recorded_keys_) {
     const auto it = resolved.find(key.path);
     if (it != resolved.end()) {
       run.swept_values.push_back(it->second);
@@ -357,23 +416,30 @@ LoadedRun Experiment::Finish(ExperimentConfig config, const YamlReader& reader,
 }
 
 LoadedRun Experiment::LoadRunFromDocument(std::uint64_t index) const {
+  return ReadDocumentWith(OwnOverrides(index), !runs_checked_);
+}
+
+// Read from the whole document: every key keeps its location for errors.
+LoadedRun Experiment::ReadDocumentWith(const std::vector<Override>& overrides, bool check) const {
   ExperimentDocument document = Reassemble();
   YAML::Node root = document.root;
   root.remove("sweep");
-  for (const Override& o : OwnOverrides(index)) {
+  root.remove("search");
+  for (const Override& o : overrides) {
     SetPath(root, o.path, o.value, o.where, document.provenance);
   }
   ExperimentConfig config;
   YamlReader reader(document.provenance, root);
   reader.ReadRoot(config);
-  return Finish(std::move(config), reader, /*patched=*/false);
+  return Finish(std::move(config), reader, /*patched=*/false, check);
 }
 
-LoadedRun Experiment::LoadRun(std::uint64_t index) const {
+LoadedRun Experiment::LoadWith(std::uint64_t index, std::vector<Override> extra, bool check) const {
   // A run that only sets values is the base configuration patched with them
   // (no YAML parsing); one that switches a `type` or sets a whole mapping
   // is read from its document.
-  const std::vector<Override> overrides = OwnOverrides(index);
+  std::vector<Override> overrides = OwnOverrides(index);
+  for (Override& o : extra) overrides.push_back(std::move(o));
   const bool patchable =
       base_config_ && std::none_of(overrides.begin(), overrides.end(), [](const Override& o) {
         return o.value.IsMap() || o.path == "type" || o.path.ends_with(".type") ||
@@ -387,14 +453,27 @@ LoadedRun Experiment::LoadRun(std::uint64_t index) const {
       ExperimentConfig config = *base_config_;
       YamlReader reader(provenance, patch, /*patch=*/true);
       reader.ReadRoot(config);
-      LoadedRun run = Finish(std::move(config), reader, /*patched=*/true);
+      LoadedRun run = Finish(std::move(config), reader, /*patched=*/true, check);
       run.read_as_patch = true;
       return run;
     } catch (const InputError&) {
       // Reported from the whole document, where every key has its location.
     }
   }
-  return LoadRunFromDocument(index);
+  return ReadDocumentWith(overrides, check);
+}
+
+LoadedRun Experiment::LoadRun(std::uint64_t index) const {
+  return LoadWith(index, {}, !runs_checked_);
+}
+
+LoadedRun Experiment::LoadPoint(std::uint64_t index, const std::vector<double>& values) const {
+  std::vector<Override> extra;
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    const SearchParameter& parameter = search_->parameters[k];
+    extra.push_back({parameter.path, YAML::Node(values[k]), parameter.where});
+  }
+  return LoadWith(index, std::move(extra), /*check=*/true);
 }
 
 Experiment Experiment::Load(const std::string& path, const LoadOptions& options) {

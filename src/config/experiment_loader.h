@@ -14,6 +14,7 @@
 
 #include "config/document.h"
 #include "config/experiment_config.h"
+#include "config/search_spec.h"
 #include "config/sweep.h"
 #include "config/yaml_reader.h"
 
@@ -58,6 +59,15 @@ class Experiment {
   LoadedRun LoadRun(std::uint64_t index) const;
   // Run `index` read from its whole document (the reference LoadRun agrees with).
   LoadedRun LoadRunFromDocument(std::uint64_t index) const;
+  // A search's point: run `index` of the sweep with the searched parameters
+  // set to `values` (search().parameters order), checked as a run at load is.
+  LoadedRun LoadPoint(std::uint64_t index, const std::vector<double>& values) const;
+
+  // The search, if the experiment has one (RunCount() is then the number
+  // of searches: one per run of the sweep).
+  const std::optional<SearchSpec>& search() const { return search_; }
+  // The keys whose values each run records: the sweep's, then the search's.
+  const std::vector<SweptKey>& recorded_keys() const { return recorded_keys_; }
 
   const std::string& name() const { return name_; }
   const std::string& source_path() const { return document_.files.front(); }
@@ -78,6 +88,12 @@ class Experiment {
   // its limits, the base without the sweep, every run.
   void ReadSweep(const YAML::Node& sweep, const LoadOptions& options);
   void ReadBase();
+  // The search's parameters, metrics and bracket ends (every run of the sweep).
+  void ReadSearch(const YAML::Node& search);
+  void CheckSearch();
+  // Run `index`'s overrides and `extra` ones, read and finished.
+  LoadedRun LoadWith(std::uint64_t index, std::vector<Override> extra, bool check) const;
+  LoadedRun ReadDocumentWith(const std::vector<Override>& overrides, bool check) const;
   void CheckEveryRun(int threads);
   [[noreturn]] void ThrowOtherRecording(std::uint64_t index) const;
   // The document again, parsed from the texts read at load.
@@ -85,13 +101,16 @@ class Experiment {
   // The sweep's overrides of run `index`, with values this thread owns.
   std::vector<Override> OwnOverrides(std::uint64_t index) const;
   // Everything after reading: cross-key checks, name, text, id, swept values.
-  LoadedRun Finish(ExperimentConfig config, const YamlReader& reader, bool patched) const;
+  LoadedRun Finish(ExperimentConfig config, const YamlReader& reader, bool patched,
+                   bool check) const;
 
   std::map<std::string, std::string> texts_;  // every file read, by path
   std::vector<std::string> sets_;
   bool allow_long_ = false;
   ExperimentDocument document_;
   Sweep sweep_;
+  std::optional<SearchSpec> search_;
+  std::vector<SweptKey> recorded_keys_;
   // The document without its sweep, read, when it is complete on its own.
   std::optional<ExperimentConfig> base_config_;
   bool base_has_command_ = false;
@@ -119,5 +138,8 @@ long long TicksPerSample(const ExperimentConfig& config);
 double ControlPeriod(const ExperimentConfig& config);
 // Samples a run records if it runs to its stop time.
 std::size_t SampleCount(const ExperimentConfig& config);
+// The most samples a run of this configuration with other values of its
+// periods could record (SampleCount on the exact grid).
+std::size_t MaxSampleCount(const ExperimentConfig& config);
 
 }  // namespace aquasim::config

@@ -4,8 +4,11 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <tuple>
 
 #include "common/concat.h"
+#include "common/split_mix64.h"
+#include "config/node_reader.h"
 #include "config/number_format.h"
 #include "config/number_text.h"
 #include "config/provenance.h"
@@ -13,37 +16,6 @@
 #include "config/yaml_reader.h"
 
 namespace aquasim::config {
-namespace {
-
-// Deterministic 64-bit generator (SplitMix64): the same draws on every
-// platform and standard library, unlike std::uniform_real_distribution.
-class SplitMix64 {
- public:
-  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t Next() {
-    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  // Uniform in [0, 1) with 53 random bits.
-  double Uniform() { return static_cast<double>(Next() >> 11) * 0x1.0p-53; }
-  // Uniform in [0, 1) of draw `d` (0-based) from `seed`, without the draws
-  // before it: SplitMix64's state after d + 1 steps is seed + (d + 1)·γ.
-  static double UniformAt(std::uint64_t seed, std::uint64_t d) {
-    SplitMix64 generator(seed + d * 0x9e3779b97f4a7c15ull);
-    return generator.Uniform();
-  }
-  // Uniform integer in [0, n).
-  std::uint64_t Below(std::uint64_t n) {
-    return static_cast<std::uint64_t>(Uniform() * static_cast<double>(n));
-  }
-
- private:
-  std::uint64_t state_;
-};
-
-}  // namespace
 
 namespace {
 
@@ -58,56 +30,10 @@ struct SweepDocument {
 
 }  // namespace
 
-// Reads the parts of a `sweep` node; locations are the file's, or the
-// --set's that placed the value (its marks are in the --set's own text).
-class SweepParser {
+// Reads the parts of a `sweep` node (node_reader.h) and the values of its keys.
+class SweepParser : public NodeReader {
  public:
-  SweepParser(std::string file, const Provenance* provenance)
-      : file_(std::move(file)), provenance_(provenance) {}
-
-  SourceLocation At(const YAML::Node& node, const std::string& path) const {
-    if (provenance_ != nullptr) {
-      if (const auto placed = provenance_->OverrideOf(path)) return *placed;
-    }
-    const YAML::Mark mark = node.Mark();
-    if (mark.is_null()) return {file_, 0, 0};
-    return {file_, mark.line + 1, mark.column + 1};
-  }
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& path,
-                         const std::string& message) const {
-    throw InputError(At(node, path), path, message);
-  }
-
-  // A plain scalar's number-text problem (hexadecimal, overflow), if any.
-  void CheckNumberText(const YAML::Node& node, const std::string& path) const {
-    if (!node.IsScalar() || node.Tag() == "!") return;
-    const std::string problem = NumberTextProblem(node.Scalar());
-    if (!problem.empty()) Fail(node, path, problem);
-  }
-
-  double Number(const YAML::Node& node, const std::string& path) const {
-    CheckNumberText(node, path);
-    double value = 0.0;
-    if (!node.IsScalar() || node.Tag() == "!" || !YAML::convert<double>::decode(node, value) ||
-        !std::isfinite(value)) {
-      Fail(node, path, "expected a finite number");
-    }
-    return value;
-  }
-
-  long long Count(const YAML::Node& node, const std::string& path, long long max) const {
-    CheckNumberText(node, path);
-    long long value = 0;
-    if (!node.IsScalar() || node.Tag() == "!" || !YAML::convert<long long>::decode(node, value) ||
-        value < 1 || value > max) {
-      Fail(node, path, Concat({"expected a whole number from 1 to ", std::to_string(max)}));
-    }
-    return value;
-  }
-
-  void RequireMap(const YAML::Node& node, const std::string& path) const {
-    if (!node.IsMap()) Fail(node, path, "expected a mapping");
-  }
+  using NodeReader::NodeReader;
 
   // The values a grid or zip key takes: a list (the document's nodes), or
   // {linspace|logspace: [a, b, n]} (generated on demand).
@@ -160,10 +86,6 @@ class SweepParser {
     }
     Fail(node, path, "expected a list of values or {linspace: [first, last, count]}");
   }
-
- private:
-  std::string file_;
-  const Provenance* provenance_;
 };
 
 double Sweep::Generated::Value(std::uint64_t i) const {
@@ -338,15 +260,10 @@ void Sweep::ParseRandom(const SweepParser& parse, const YAML::Node& random,
   for (const auto& entry : parameters) {
     const std::string key = entry.first.Scalar();
     const std::string path = "sweep.random.parameters." + key;
-    if (!entry.second.IsSequence() || entry.second.size() != 2) {
-      parse.Fail(entry.second, path, "expected [low, high]");
-    }
     Generated generated;
     generated.path = key;
+    std::tie(generated.first, generated.last) = parse.Interval(entry.second, path);
     generated.where = parse.At(entry.second, path);
-    generated.first = parse.Number(entry.second[0], path + "[0]");
-    generated.last = parse.Number(entry.second[1], path + "[1]");
-    if (!(generated.first < generated.last)) parse.Fail(entry.second, path, "expected low < high");
     generated.size = axis.size;
     if (uniform) {
       generated.kind = Generated::Kind::kUniform;

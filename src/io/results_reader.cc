@@ -144,6 +144,15 @@ void ReadParametersAndMetrics(hid_t f, const std::string& path, ResultsSummary& 
     item_table = StringAttribute(metrics.get(), "item_table");
   }
   if (!item_table.empty()) summary.item_metrics = ReadCompoundTable(f, item_table.c_str(), path);
+  if (H5Lexists(f, "search", H5P_DEFAULT) > 0) {
+    const H5Handle search(H5Gopen2(f, "search", H5P_DEFAULT), H5Gclose);
+    CheckH5(search.get(), path, "group open");
+    summary.search_kind = StringAttribute(search.get(), "kind");
+    summary.search_criterion = StringAttribute(search.get(), "criterion");
+    summary.search_plan = StringAttribute(search.get(), "plan");
+    summary.search_evaluations = ReadCompoundTable(search.get(), "evaluations", path);
+    summary.search_answers = ReadCompoundTable(search.get(), "answers", path);
+  }
 }
 
 // The signals with their units, and the samples per run.

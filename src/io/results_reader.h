@@ -69,6 +69,12 @@ struct ResultsSummary {
   Table metrics;       // [run]
   Table item_metrics;  // e.g. move_metrics [row]
   std::size_t samples_per_run = 0;
+  // A search's tables (io/search_tables.h), empty without one.
+  std::string search_kind;
+  std::string search_criterion;
+  std::string search_plan;
+  Table search_evaluations;
+  Table search_answers;
 };
 
 // Throws IoError for a file that cannot be opened, is not an aquasim results

@@ -371,6 +371,25 @@ void ResultsWriter::CreateParameterAndMetricTables(const ResultsHeader& header) 
   }
 }
 
+void ResultsWriter::WriteSearch(const SearchTables& tables) {
+  const H5Handle group_plist = NoTimesPlist(H5P_GROUP_CREATE);
+  const H5Handle group(
+      H5Gcreate2(file_.get(), "search", H5P_DEFAULT, group_plist.get(), H5P_DEFAULT), H5Gclose);
+  CheckH5(group.get(), final_path_, "group create");
+  for (const auto& [key, value] : tables.attributes) {
+    WriteStringAttribute(group.get(), key.c_str(), value);
+  }
+  PackedRows evaluations = PackEvaluations(tables);
+  AppendableTable evaluation_table(group.get(), "evaluations", std::move(evaluations.type), 256,
+                                   final_path_);
+  if (evaluations.rows > 0) evaluation_table.Append(evaluations.bytes.data(), evaluations.rows);
+  evaluation_table.Close();
+  PackedRows answers = PackAnswers(tables, string_type_.get());
+  AppendableTable answer_table(group.get(), "answers", std::move(answers.type), 64, final_path_);
+  if (answers.rows > 0) answer_table.Append(answers.bytes.data(), answers.rows);
+  answer_table.Close();
+}
+
 void ResultsWriter::CreateSignals(const ResultsHeader& header) {
   // One [run, sample] dataset per signal, NaN-filled, chunked by run.
   const H5Handle group_plist = NoTimesPlist(H5P_GROUP_CREATE);

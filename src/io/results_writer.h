@@ -12,6 +12,7 @@
 #include "config/sweep.h"
 #include "io/chunk_encoder.h"
 #include "io/hdf5_handle.h"
+#include "io/search_tables.h"
 #include "sim/metrics.h"
 #include "sim/simulator.h"
 
@@ -109,6 +110,8 @@ class ResultsWriter {
 
   // Appends a run (the next row of the file).
   void WriteRun(const RunRecord& record);
+  // Writes a search's tables (search_tables.h); once, before Commit.
+  void WriteSearch(const SearchTables& tables);
   // Closes the file and moves it to the final path. A file that received
   // fewer runs than the header announced is cut to the runs it has.
   void Commit();

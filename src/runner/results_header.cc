@@ -16,7 +16,7 @@ io::ResultsHeader MakeResultsHeader(const config::Experiment& experiment,
   header.resolved_text = experiment.LoadRun(0).resolved_text;
   header.command_line = command_line;
   header.channels = RecordedChannels(first);
-  header.swept_keys = experiment.sweep().keys();
+  header.swept_keys = experiment.recorded_keys();
   header.metrics = MetricsLayoutOf(first);
   header.run_count = experiment.RunCount();
   header.total_runs = experiment.RunCount();

@@ -19,9 +19,9 @@ namespace {
 // the caller's thread writes finished records in order.
 class SweepPool {
  public:
-  SweepPool(const config::Experiment& experiment, const RunRanges& runs, std::size_t workers,
+  SweepPool(const RunLoader& load, const RunRanges& runs, std::size_t workers,
             const SweepCallbacks& callbacks)
-      : experiment_(experiment),
+      : load_(load),
         runs_(runs),
         total_(runs.size()),
         window_(4 * workers + 4),
@@ -50,7 +50,7 @@ class SweepPool {
   bool StopAsked();
   double InFlightFraction() const;
 
-  const config::Experiment& experiment_;
+  const RunLoader& load_;
   const RunRanges& runs_;
   const std::size_t total_;
   const std::size_t window_;  // finished runs waiting: at most this far ahead
@@ -110,7 +110,7 @@ void SweepPool::Work(std::size_t worker) {
     }
     io::RunRecord record;
     try {
-      const config::LoadedRun run = experiment_.LoadRun(index);
+      const config::LoadedRun run = load_(index);
       record.index = index;
       record.id = run.id;
       record.seed = run.seed;
@@ -178,9 +178,15 @@ SweepCounts SweepPool::Write() {
 
 SweepCounts RunSweep(const config::Experiment& experiment, const RunRanges& runs, int jobs,
                      const SweepCallbacks& callbacks) {
+  const RunLoader load = [&experiment](std::uint64_t index) { return experiment.LoadRun(index); };
+  return RunSweep(load, runs, jobs, callbacks);
+}
+
+SweepCounts RunSweep(const RunLoader& load, const RunRanges& runs, int jobs,
+                     const SweepCallbacks& callbacks) {
   const std::size_t workers =
       std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(jobs), runs.size()));
-  SweepPool pool(experiment, runs, workers, callbacks);
+  SweepPool pool(load, runs, workers, callbacks);
   std::vector<std::thread> threads;
   for (std::size_t w = 0; w < workers; ++w) threads.emplace_back([&pool, w] { pool.Work(w); });
   const SweepCounts counts = pool.Write();

@@ -38,8 +38,15 @@ struct SweepCallbacks {
   std::function<void(double)> in_flight;
 };
 
+// Resolves run `index` (called on the worker threads).
+using RunLoader = std::function<config::LoadedRun(std::uint64_t)>;
+
 // Runs the runs of `runs` (ascending) with `jobs` threads.
 SweepCounts RunSweep(const config::Experiment& experiment, const RunRanges& runs, int jobs,
+                     const SweepCallbacks& callbacks);
+
+// The same for runs that `load` resolves (a search's points).
+SweepCounts RunSweep(const RunLoader& load, const RunRanges& runs, int jobs,
                      const SweepCallbacks& callbacks);
 
 // The same with positional callbacks (write, prepare, stop).
