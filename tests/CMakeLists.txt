@@ -25,6 +25,7 @@ add_executable(aquasim_unit_tests
   unit/simulator_test.cc
   unit/small_vector_ops_test.cc
   unit/sweep_runner_test.cc
+  unit/search_test.cc
   unit/sweep_test.cc
   unit/yaml_reader_test.cc
   unit/yaml_writer_test.cc

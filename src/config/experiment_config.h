@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -104,10 +105,29 @@ struct StopConfig {
   }
 };
 
+// How a run's stop time and samples fall on its control ticks.
+struct TimeGridConfig {
+  enum class Rounding { kExact, kNearest };
+  Rounding rounding = Rounding::kNearest;
+
+  template <class A>
+  void Visit(A& a) {
+    a.Choice("rounding", rounding, {{Rounding::kExact, "exact"}, {Rounding::kNearest, "nearest"}},
+             {.doc = "nearest: a run stops on the tick nearest to stop.time and samples every "
+                     "round(sample_period / period) ticks (at least 1), so the periods need not "
+                     "divide them; each run's own sample times are recorded as the signal "
+                     "`time`. exact: as without the section"});
+  }
+};
+
 struct OutputConfig {
   double sample_period = 0.01;
   std::vector<std::string> signals;
   int compression = 1;
+  std::optional<TimeGridConfig> time_grid;
+  bool NearestTicks() const {
+    return time_grid && time_grid->rounding == TimeGridConfig::Rounding::kNearest;
+  }
 
   template <class A>
   void Visit(A& a) {
@@ -123,6 +143,10 @@ struct OutputConfig {
                           "model); see docs/experiment-format.md"});
     a.Integer("compression", compression,
               {.doc = "gzip level of the time-series datasets (0: none)", .min = 0, .max = 9});
+    a.OptionalSection("time_grid", time_grid,
+                      {.doc = "let the stop time and the sample period fall on the nearest "
+                              "control tick (a sweep or search over a period: default, none: "
+                              "they must be whole numbers of control periods)"});
   }
 };
 

@@ -90,12 +90,14 @@ void CheckExperiment(const ExperimentConfig& config, const YamlReader& reader,
   }
   // Stop time and sampling on the control grid.
   const double period = ControlPeriod(config);
-  if (WholeRatio(config.stop.time, period) < 0) {
+  if (config.output.NearestTicks()) {
+    // Any stop time and sample period: they round to the nearest tick.
+  } else if (WholeRatio(config.stop.time, period) < 0) {
     fail("stop.time", "stop time " + FormatNumber(config.stop.time) +
                           " s is not a whole number of control periods (" + FormatNumber(period) +
                           " s)");
   }
-  if (WholeRatio(config.output.sample_period, period) < 0) {
+  if (!config.output.NearestTicks() && WholeRatio(config.output.sample_period, period) < 0) {
     fail("output.sample_period", "sample period " + FormatNumber(config.output.sample_period) +
                                      " s is not a whole number of control periods (" +
                                      FormatNumber(period) + " s)");
@@ -147,18 +149,33 @@ double ControlPeriod(const ExperimentConfig& config) {
 }
 
 long long StopTicks(const ExperimentConfig& config) {
-  return WholeRatio(config.stop.time, ControlPeriod(config));
+  const double period = ControlPeriod(config);
+  if (config.output.NearestTicks()) {
+    return std::max(1LL, std::llround(config.stop.time / period));
+  }
+  return WholeRatio(config.stop.time, period);
 }
 
 long long TicksPerSample(const ExperimentConfig& config) {
-  return WholeRatio(config.output.sample_period, ControlPeriod(config));
+  const double period = ControlPeriod(config);
+  if (config.output.NearestTicks()) {
+    return std::max(1LL, std::llround(config.output.sample_period / period));
+  }
+  return WholeRatio(config.output.sample_period, period);
 }
 
 std::size_t SampleCount(const ExperimentConfig& config) {
   return static_cast<std::size_t>(StopTicks(config) / TicksPerSample(config)) + 1;
 }
 
-std::size_t MaxSampleCount(const ExperimentConfig& config) { return SampleCount(config); }
+std::size_t MaxSampleCount(const ExperimentConfig& config) {
+  if (!config.output.NearestTicks()) return SampleCount(config);
+  // With n = round(T/p) ticks and round(s/p) >= 1 a sample, at most
+  // (T/p + 1/2) / round(s/p) <= 1.5 T/s + 1/2 sample intervals, whatever p.
+  const double bound =
+      std::floor(1.5 * config.stop.time / config.output.sample_period + 0.5) + 1.0;
+  return std::max(SampleCount(config), static_cast<std::size_t>(bound));
+}
 
 Experiment::Experiment(const std::string& path, const TextSource& source,
                        const LoadOptions& options)

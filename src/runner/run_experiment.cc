@@ -39,6 +39,11 @@ std::vector<sim::Channel> RecordedChannels(const config::ExperimentConfig& confi
   for (const int i : ChannelSelection(config, all)) {
     recorded.push_back(all[static_cast<std::size_t>(i)]);
   }
+  if (config.output.NearestTicks()) {
+    recorded.push_back({"time", "s",
+                        "the run's own sample times (output.time_grid nearest: each run samples "
+                        "on its own ticks; /time is the nominal grid)"});
+  }
   return recorded;
 }
 
@@ -56,7 +61,18 @@ sim::RunResult RunExperiment(const config::ExperimentConfig& config, sim::RunMon
   settings.sample_every = config::TicksPerSample(config);
   settings.stop_at_completion = config.stop.at_completion;
   settings.monitor = monitor;
-  return sim::Simulate(*model, *integrator, settings, ChannelSelection(config, model->Channels()));
+  sim::RunResult result =
+      sim::Simulate(*model, *integrator, settings, ChannelSelection(config, model->Channels()));
+  if (config.output.NearestTicks()) {
+    // Sample j is tick j·sample_every, at the time the simulation gave it.
+    std::vector<double> times(result.samples);
+    const double period = model->ControlPeriod();
+    for (std::size_t j = 0; j < times.size(); ++j) {
+      times[j] = static_cast<double>(static_cast<long long>(j) * settings.sample_every) * period;
+    }
+    result.columns.push_back(std::move(times));
+  }
+  return result;
 }
 
 }  // namespace aquasim::runner

@@ -1,6 +1,7 @@
 // Drop-test metrics (see hexapod_metrics.h).
 #include "models/hexapod/hexapod_metrics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -44,6 +45,11 @@ sim::MetricsLayout DropTestLayout() {
               {"contact_changes", "1", "touchdowns plus releases"},
               {"energy_dissipated", "J",
                "initial minus final total energy (kinetic, potential, springs)"},
+              {"energy_rise", "J",
+               "largest rise of the total energy above its lowest value since the first "
+               "touchdown: in a passive robot (springs and dampers) the energy can only fall "
+               "after touchdown, so a rise is energy the integration injected",
+               "no foot touched down"},
           },
           "leg_metrics",
           "leg",
@@ -146,6 +152,15 @@ void HexapodMetrics::OnTick(double t, const double* y, const sim::Event* events,
     initial_energy_ = last_energy_;
     first_ = false;
   }
+  // The energy's rise over its running minimum, from the first touchdown on.
+  if (first_touchdown_ >= 0.0) {
+    if (energy_rise_ < 0.0) {
+      lowest_energy_since_touchdown_ = last_energy_;
+      energy_rise_ = 0.0;
+    }
+    lowest_energy_since_touchdown_ = std::min(lowest_energy_since_touchdown_, last_energy_);
+    energy_rise_ = std::max(energy_rise_, last_energy_ - lowest_energy_since_touchdown_);
+  }
   times_.push_back(t);
   heights_.push_back(y[height_]);
   rolls_.push_back(y[roll_]);
@@ -183,6 +198,7 @@ sim::RunMetrics HexapodMetrics::Finish() {
       after > 1e-12 ? late / after : kNaN,
       static_cast<double>(contact_changes_),
       initial_energy_ - last_energy_,
+      energy_rise_ >= 0.0 ? energy_rise_ : kNaN,
   };
   drive_->AppendRunMetrics(metrics.run);
   commander_->AppendRunMetrics(metrics.run);

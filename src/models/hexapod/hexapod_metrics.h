@@ -54,6 +54,8 @@ class HexapodMetrics final : public sim::MetricsObserver {
   int contact_changes_ = 0;
   double initial_energy_ = 0.0;
   double last_energy_ = 0.0;
+  double lowest_energy_since_touchdown_ = 0.0;
+  double energy_rise_ = -1.0;  // < 0: no touchdown yet
   bool first_ = true;
   std::vector<double> times_, heights_, rolls_;  // per update, for the final-value metrics
   double final_pitch_ = 0.0;
