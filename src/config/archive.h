@@ -72,8 +72,8 @@ struct UnsignedSpec {
 
 // What the values of a mapping from key paths are (the sweep's grammar):
 // a list of values, or {linspace|logspace: [first, last, count]}; or an
-// interval [low, high].
-enum class KeyedValues { kSweptValues, kInterval };
+// interval [low, high]; or one number.
+enum class KeyedValues { kSweptValues, kInterval, kNumber };
 struct KeyedMapSpec {
   const char* doc = "";
   bool required = false;

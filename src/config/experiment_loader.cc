@@ -172,8 +172,7 @@ std::size_t MaxSampleCount(const ExperimentConfig& config) {
   if (!config.output.NearestTicks()) return SampleCount(config);
   // With n = round(T/p) ticks and round(s/p) >= 1 a sample, at most
   // (T/p + 1/2) / round(s/p) <= 1.5 T/s + 1/2 sample intervals, whatever p.
-  const double bound =
-      std::floor(1.5 * config.stop.time / config.output.sample_period + 0.5) + 1.0;
+  const double bound = std::floor(1.5 * config.stop.time / config.output.sample_period + 0.5) + 1.0;
   return std::max(SampleCount(config), static_cast<std::size_t>(bound));
 }
 

@@ -101,8 +101,9 @@ void MarkdownWriter::Unsigned(std::string_view name, std::uint64_t& value,
 
 void MarkdownWriter::KeyedMap(std::string_view name, const KeyedMapSpec& spec) {
   AddRow(name, "mapping", "", "none",
-         spec.values == KeyedValues::kInterval
-             ? "key path: [low, high]"
+         spec.values == KeyedValues::kInterval ? "key path: [low, high]"
+         : spec.values == KeyedValues::kNumber
+             ? "key path: number"
              : "key path: [values] or {linspace: [first, last, count]} or {logspace: ...}",
          spec.doc, spec.required);
 }

@@ -168,8 +168,14 @@ void SchemaWriter::KeyedMap(std::string_view name, const KeyedMapSpec& spec) {
   Json schema = Described(spec.doc, "");
   schema["type"] = "object";
   schema["minProperties"] = 1;
-  schema["additionalProperties"] =
-      spec.values == KeyedValues::kInterval ? IntervalSchema() : SweptValuesSchema();
+  if (spec.values == KeyedValues::kNumber) {
+    Json number = Json::MakeObject();
+    number["type"] = "number";
+    schema["additionalProperties"] = std::move(number);
+  } else {
+    schema["additionalProperties"] =
+        spec.values == KeyedValues::kInterval ? IntervalSchema() : SweptValuesSchema();
+  }
   Add(name, spec.required, std::move(schema));
 }
 

@@ -92,7 +92,7 @@ struct MinimizeConfig {
                               .required = true,
                               .values = KeyedValues::kInterval});
     a.KeyedMap("start", {.doc = "key path: value, the first start (default: the box's centre)",
-                         .values = KeyedValues::kInterval});
+                         .values = KeyedValues::kNumber});
     a.MappingList("constraints",
                   {.doc = "criteria every accepted point meets (as bisect's accept), e.g. "
                           "{metric: overshoot_percent, at_most: 0}"});

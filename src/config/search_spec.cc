@@ -29,15 +29,13 @@ struct CriterionDocument {
 };
 
 // The criterion `config` read at key path `path` (its keys located by `reader`).
-CriterionSpec MakeCriterion(const CriterionConfig& config, const YamlReader& reader,
-                            const std::string& path) {
+// `node` is the criterion's mapping (which keys it gives).
+CriterionSpec MakeCriterion(const CriterionConfig& config, const YAML::Node& node,
+                            const YamlReader& reader, const std::string& path) {
   CriterionSpec spec;
   spec.path = path;
   spec.where = reader.Locate(path);
-  const auto given = [&](const char* key) {
-    const SourceLocation at = reader.Locate(path + "." + key);
-    return at.line != spec.where.line || at.column != spec.where.column;
-  };
+  const auto given = [&](const char* key) { return node.IsMap() && node[key].IsDefined(); };
   const bool at_most = given("at_most"), at_least = given("at_least");
   if (!config.status.empty()) {
     if (!config.metric.empty() || at_most || at_least || given("item")) {
@@ -102,7 +100,8 @@ void ReadStart(const NodeReader& read, const YAML::Node& node, const std::string
   }
 }
 
-void ReadBisect(const BisectConfig& config, const YamlReader& reader, SearchSpec& spec) {
+void ReadBisect(const BisectConfig& config, const YAML::Node& node, const YamlReader& reader,
+                SearchSpec& spec) {
   const std::string path = "search.bisect";
   SearchParameter parameter;
   parameter.path = config.parameter;
@@ -120,7 +119,7 @@ void ReadBisect(const BisectConfig& config, const YamlReader& reader, SearchSpec
                          FormatNumber(parameter.high - parameter.low) + " wide)");
   }
   spec.parameters = {parameter};
-  spec.accept = MakeCriterion(config.accept, reader, path + ".accept");
+  spec.accept = MakeCriterion(config.accept, node["accept"], reader, path + ".accept");
   spec.tolerance = config.tolerance;
   spec.points_per_round = config.points_per_round;
 }
@@ -143,7 +142,7 @@ void ReadMinimize(const SearchConfig& config, const YamlReader& reader, const No
       YamlReader constraint_reader(provenance, root);
       constraint_reader.ReadRoot(document);
       spec.constraints.push_back(
-          MakeCriterion(document.criterion, constraint_reader, document.name));
+          MakeCriterion(document.criterion, constraints[i], constraint_reader, document.name));
     }
   }
   if (spec.config.method == MinimizeConfig::Method::kBobyqa && !spec.constraints.empty()) {
@@ -170,7 +169,7 @@ SearchSpec ParseSearch(const YAML::Node& node, const Provenance& provenance) {
   }
   if (bisect) {
     spec.kind = SearchSpec::Kind::kBisect;
-    ReadBisect(document.search.bisect, reader, spec);
+    ReadBisect(document.search.bisect, node["bisect"], reader, spec);
   } else {
     spec.kind = SearchSpec::Kind::kMinimize;
     ReadMinimize(document.search, reader, read, node["minimize"], spec, provenance);

@@ -292,8 +292,10 @@ void YamlReader::KeyedMap(std::string_view name, const KeyedMapSpec& spec) {
     if (node.IsDefined() && !node.IsMap()) {
       Fail(node, PathOf(name),
            std::string("expected a mapping of key paths to ") +
-               (spec.values == KeyedValues::kInterval ? "[low, high]" : "values") + ", got " +
-               Describe(node));
+               (spec.values == KeyedValues::kInterval ? "[low, high]"
+                : spec.values == KeyedValues::kNumber ? "numbers"
+                                                      : "values") +
+               ", got " + Describe(node));
     }
   });
 }

@@ -56,7 +56,8 @@ Trace Drive(Search& search, F f, G g) {
     std::vector<Evaluation> evaluations;
     for (const Point& x : points) {
       Evaluation e;
-      e.run = {f(x), g(x)};
+      e.run.push_back(f(x));
+      e.run.push_back(g(x));
       evaluations.push_back(e);
     }
     for (SearchRow& row : search.Report(evaluations)) trace.rows.push_back(row);
@@ -72,8 +73,8 @@ TEST(Bisection, ConvergesToTheBoundaryInThePredictedRounds) {
   Bisection bisection(spec, layout, 1);
   // 2^10 cells of 1/1024 <= 1e-3: round 0 (both ends), then 10 halvings.
   ASSERT_EQ(bisection.levels(), 10);
-  const Trace trace = Drive(bisection, [](const Point& x) { return x[0]; },
-                            [](const Point&) { return 0.0; });
+  const Trace trace = Drive(
+      bisection, [](const Point& x) { return x[0]; }, [](const Point&) { return 0.0; });
   ASSERT_TRUE(trace.answer.found) << trace.answer.outcome;
   EXPECT_EQ(trace.answer.rounds, 11);
   EXPECT_EQ(trace.answer.evaluations, 12);
@@ -93,12 +94,12 @@ TEST(Bisection, KSectionGivesTheSameAnswerInFewerRounds) {
   const config::SearchSpec spec = BisectSpec(2.0, 7.0, 0.01, 5.55);
   const sim::MetricsLayout layout = TestLayout();
   Bisection one(spec, layout, 1);
-  const Trace reference =
-      Drive(one, [](const Point& x) { return x[0]; }, [](const Point&) { return 0.0; });
+  const Trace reference = Drive(
+      one, [](const Point& x) { return x[0]; }, [](const Point&) { return 0.0; });
   for (const int k : {2, 3, 7}) {
     Bisection bisection(spec, layout, k);
-    const Trace trace =
-        Drive(bisection, [](const Point& x) { return x[0]; }, [](const Point&) { return 0.0; });
+    const Trace trace = Drive(
+        bisection, [](const Point& x) { return x[0]; }, [](const Point&) { return 0.0; });
     ASSERT_TRUE(trace.answer.found);
     EXPECT_EQ(trace.answer.values, reference.answer.values) << "k = " << k;
     EXPECT_EQ(trace.answer.high, reference.answer.high) << "k = " << k;
@@ -113,8 +114,8 @@ TEST(Bisection, TheAcceptedEndMayBeTheHighOne) {
   config::SearchSpec spec = BisectSpec(0.0, 1.0, 1e-4, -0.6);
   const sim::MetricsLayout layout = TestLayout();
   Bisection bisection(spec, layout, 1);
-  const Trace trace =
-      Drive(bisection, [](const Point& x) { return -x[0]; }, [](const Point&) { return 0.0; });
+  const Trace trace = Drive(
+      bisection, [](const Point& x) { return -x[0]; }, [](const Point&) { return 0.0; });
   ASSERT_TRUE(trace.answer.found);
   EXPECT_GE(trace.answer.values[0], 0.6);
   EXPECT_LT(trace.answer.values[0] - 0.6, 1e-4);
@@ -125,8 +126,8 @@ TEST(Bisection, ACriterionThatHoldsAtBothEndsHasNoAnswer) {
   const config::SearchSpec spec = BisectSpec(0.0, 1.0, 1e-3, 5.0);
   const sim::MetricsLayout layout = TestLayout();
   Bisection bisection(spec, layout, 1);
-  const Trace trace =
-      Drive(bisection, [](const Point& x) { return x[0]; }, [](const Point&) { return 0.0; });
+  const Trace trace = Drive(
+      bisection, [](const Point& x) { return x[0]; }, [](const Point&) { return 0.0; });
   EXPECT_FALSE(trace.answer.found);
   EXPECT_EQ(trace.answer.evaluations, 2);
   EXPECT_NE(trace.answer.outcome.find("holds at both ends"), std::string::npos);
@@ -138,8 +139,9 @@ TEST(Bisection, AFailedRunNeverMeetsAMetricCriterion) {
   Bisection bisection(spec, layout, 1);
   bisection.NextRound();
   Evaluation ok, failed;
-  ok.run = {0.1, 0.0};
-  failed.run = {0.1, 0.0};
+  ok.run.resize(2, 0.0);
+  ok.run[0] = 0.1;
+  failed.run = ok.run;
   failed.status = sim::RunStatus::kFailed;
   const std::vector<SearchRow> rows = bisection.Report({ok, failed});
   EXPECT_TRUE(rows[0].accepted);
@@ -162,10 +164,9 @@ double Bowl(const Point& p) {
 
 TEST(Minimization, FindsTheMinimumOfAQuadratic) {
   const sim::MetricsLayout layout = TestLayout();
-  for (const auto method : {config::MinimizeConfig::Method::kCobyla,
-                            config::MinimizeConfig::Method::kSubplex,
-                            config::MinimizeConfig::Method::kNelderMead,
-                            config::MinimizeConfig::Method::kBobyqa}) {
+  for (const auto method :
+       {config::MinimizeConfig::Method::kCobyla, config::MinimizeConfig::Method::kSubplex,
+        config::MinimizeConfig::Method::kNelderMead, config::MinimizeConfig::Method::kBobyqa}) {
     config::SearchSpec spec = MinimizeSpec();
     spec.config.method = method;
     Minimization minimization(spec, layout);
@@ -192,8 +193,7 @@ TEST(Minimization, FindsTheMinimumOnAnActiveConstraint) {
     spec.config.method = method;
     spec.config.budget = 2000;
     Minimization minimization(spec, layout);
-    const Trace trace =
-        Drive(minimization, Bowl, [](const Point& p) { return p[0] + 0.1 * p[1]; });
+    const Trace trace = Drive(minimization, Bowl, [](const Point& p) { return p[0] + 0.1 * p[1]; });
     ASSERT_TRUE(trace.answer.found) << trace.answer.outcome;
     EXPECT_NEAR(trace.answer.values[0], 0.05, 1e-3) << static_cast<int>(method);
     EXPECT_NEAR(trace.answer.values[1], 4.5, 1e-2) << static_cast<int>(method);
