@@ -106,10 +106,7 @@ bool StopRequested() { return runner::InterruptGuard::Received() != 0; }
 void ReportRun(const RunContext& context, const io::RunRecord& record, bool single) {
   const bool ok = record.result.status == sim::RunStatus::kOk;
   if (ok && (!single || context.options.quiet)) return;
-  std::cerr << context.experiment.name() << ": run " << record.index << " (" << record.id << ") "
-            << sim::StatusName(record.result.status);
-  if (!record.result.message.empty()) std::cerr << ": " << record.result.message;
-  std::cerr << "\n";
+  std::cerr << RunReportLine(context.experiment.name(), record);
 }
 
 // Runs `indices` and hands each finished run to `store` (in index order).

@@ -33,6 +33,13 @@ std::string AnswerLine(const config::SearchSpec& spec, const search::SearchAnswe
 
 }  // namespace
 
+std::string RunReportLine(const std::string& experiment, const io::RunRecord& record) {
+  std::string line = experiment + ": run " + std::to_string(record.index) + " (" + record.id +
+                     ") " + sim::StatusName(record.result.status);
+  if (!record.result.message.empty()) line += ": " + record.result.message;
+  return line + "\n";
+}
+
 int RunSearchExperiment(const config::Experiment& experiment, const io::ResultsHeader& header,
                         const SearchRunRequest& request) {
   runner::SearchRunSettings settings;
@@ -44,8 +51,7 @@ int RunSearchExperiment(const config::Experiment& experiment, const io::ResultsH
   settings.prepare = [&encoder](io::RunRecord& record) { encoder.Encode(record); };
   settings.on_run = [&](const io::RunRecord& record) {
     if (request.quiet || record.result.status == sim::RunStatus::kOk) return;
-    std::cerr << experiment.name() << ": run " << record.index << " (" << record.id << ") "
-              << sim::StatusName(record.result.status) << ": " << record.result.message << "\n";
+    std::cerr << RunReportLine(experiment.name(), record);
   };
   const runner::InterruptGuard interrupts;
   const runner::SearchRunOutcome outcome =

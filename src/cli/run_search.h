@@ -19,6 +19,9 @@ struct SearchRunRequest {
   runner::ResumeMode resume = runner::ResumeMode::kRefuse;
 };
 
+// "NAME: run I (ID) STATUS[: MESSAGE]", the line reporting a run on stderr.
+std::string RunReportLine(const std::string& experiment, const io::RunRecord& record);
+
 // Returns the exit code (130/143 after a signal, checkpoints kept).
 int RunSearchExperiment(const config::Experiment& experiment, const io::ResultsHeader& header,
                         const SearchRunRequest& request);
