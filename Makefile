@@ -9,7 +9,7 @@ DEMO    ?= experiments/thesis/fig6_5b.yaml
 DEMO_NAME := $(basename $(notdir $(DEMO)))
 
 .PHONY: all demo test check test-packages asan-build sanitizers tsan fuzz build configure bootstrap schema format clean figures thesis-figures \
-        reproduction studies study-figures walking walking-figures install deb
+        reproduction studies study-figures walking walking-figures searches search-figures install deb
 
 # Every thesis experiment -> results/NAME.h5 -> figures/NAME.png (the
 # four-trace view, one panel per run) and figures/NAME_metrics.png.
@@ -141,7 +141,7 @@ STUDY_FIGURES := $(foreach n,$(DROP_STUDIES),figures/studies/$(n)_runs.png) \
                  figures/studies/joint_models.png figures/studies/rotor_inertia.png
 
 studies: build
-	@$(MAKE) --no-print-directory study-figures walking-figures
+	@$(MAKE) --no-print-directory study-figures walking-figures search-figures
 
 study-figures: $(STUDY_FIGURES)
 
@@ -175,6 +175,29 @@ $(foreach n,$(DROP_STUDIES),figures/studies/$(n).png): figures/studies/%.png: re
 
 -include $(wildcard results/studies/*.d)
 
+# The searches: experiments/searches/*.yaml -> results/searches/ ->
+# figures/searches/NAME.png (how each bisection reached its boundary, the
+# boundary across a sweep, the optimiser's progress). A search that does not
+# answer exits 1 and keeps its runs; the figure still shows why.
+SEARCH_NAMES := $(basename $(notdir $(wildcard experiments/searches/*.yaml)))
+SEARCH_FIGURES := $(foreach n,$(SEARCH_NAMES),figures/searches/$(n).png)
+
+searches: build
+	@$(MAKE) --no-print-directory search-figures
+
+search-figures: $(SEARCH_FIGURES)
+
+.PRECIOUS: results/searches/%.h5
+results/searches/%.h5: experiments/searches/%.yaml $(AQUASIM)
+	@mkdir -p results/searches
+	$(AQUASIM) run $< -o $@ --depfile results/searches/$*.d --quiet --resume-or-restart $(if $(filter-out 0,$(AQUASIM_JOBS)),-j $(AQUASIM_JOBS)) || [ $$? -eq 1 ]
+
+figures/searches/%.png: results/searches/%.h5 analysis/plot_search.py $(ANALYSIS_PACKAGE)
+	@mkdir -p figures/searches
+	$(PYTHON) analysis/plot_search.py $< -o $@ >/dev/null
+
+-include $(wildcard results/searches/*.d)
+
 # The walking experiments: experiments/walking/*.yaml -> results/walking/ ->
 # figures/walking/NAME.png (footfall diagram, path, attitude, stability
 # margin, currents); `make walking` also rewrites docs/walking.md's tables.
@@ -200,6 +223,7 @@ figures/walking/%.png: results/walking/%.h5 analysis/plot_walk.py $(ANALYSIS_PAC
 
 # Rewrites the generated tables of docs/reproduction.md from fresh results.
 reproduction: figures
+	@$(MAKE) --no-print-directory search-figures
 	$(PYTHON) analysis/reproduction.py --results results --update docs/reproduction.md
 
 # Regenerates the checked-in schema from the loader's declaration.

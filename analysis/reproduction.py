@@ -3,7 +3,9 @@
 results files.
 
 Each table of the document sits between `<!-- generated: NAME -->` and
-`<!-- end generated -->`, and is made here from results/NAME.h5. --check
+`<!-- end generated -->`, and is made here from results/NAME.h5 (a NAME with
+a directory, `searches/error_gain_no_overshoot`, from that file under the
+results directory: a search's answers and evaluations). --check
 exits 1 (and says which table) when the document's tables differ from what
 the current results give; --update rewrites them.
 
@@ -19,11 +21,11 @@ import sys
 import numpy as np
 import yaml
 
-from aquasim import (ResultsError, fail, open_results, swept_parameters,  # noqa: E402
-                             table, text)
+from aquasim import (ResultsError, fail, open_results, search_tables,  # noqa: E402
+                     style, swept_parameters, table, text)
 
 RPM = math.pi / 30
-BLOCK = re.compile(r"(<!-- generated: (\w+) -->\n)(.*?)(<!-- end generated -->)", re.S)
+BLOCK = re.compile(r"(<!-- generated: ([\w/]+) -->\n)(.*?)(<!-- end generated -->)", re.S)
 
 
 def no_load_table(f):
@@ -114,6 +116,65 @@ def drop_table(f):
     return "\n".join(lines) + "\n"
 
 
+def markdown(header, rows):
+    lines = ["| " + " | ".join(header) + " |", "|" + " --- |" * len(header)]
+    return "\n".join(lines + ["| " + " | ".join(row) + " |" for row in rows]) + "\n"
+
+
+def number(value, digits=5):
+    return f"{value:.{digits}g}" if np.isfinite(value) else "-"
+
+
+def bisection_table(f, search):
+    """A bisection (one row per search: the swept settings, the answer, the
+    final bracket, the runs it took)."""
+    parameter = search["parameters"][0]
+    answers = search["answers"]
+    swept = [(k, v) for k, v in swept_parameters(f) if k != parameter]
+    symbol = style.parameter_label(parameter)
+    header = [style.parameter_label(k) for k, _ in swept] + [
+        f"answer {symbol}", "final bracket", "criterion value", "runs", "rounds", "outcome"]
+    rows = []
+    for i in range(len(answers["search"])):
+        run = int(answers["run"][i])
+        rows.append([f"{v[run]:g}" for _, v in swept] + [
+            number(answers[parameter][i]),
+            f"[{number(answers['bracket_low'][i])}, {number(answers['bracket_high'][i])}]",
+            number(answers["value"][i], 3), str(int(answers["evaluations"][i])),
+            str(int(answers["rounds"][i])), text(answers["outcome"][i])])
+    return f"Criterion: `{search['criterion']}`.\n\n" + markdown(header, rows)
+
+
+def minimisation_table(f, search):
+    """A minimisation: each start's first point and its best feasible point,
+    then the answer."""
+    parameters = search["parameters"]
+    e, answers = search["evaluations"], search["answers"]
+    symbols = [style.parameter_symbol(p)[0] for p in parameters]
+    objective = search["criterion"].split()[1]  # 'minimise METRIC subject to ...'
+    unit = next((u[objective] for u in (table(f, "metrics")[1], table(f, "move_metrics")[1])
+                 if objective in u), "")
+    header = ["start", "from (" + ", ".join(symbols) + ")", f"{objective} there [{unit}]",
+              "best feasible (" + ", ".join(symbols) + ")", f"its {objective} [{unit}]", "runs"]
+    rows = []
+    for start in np.unique(e["start"][e["search"] == 0]):
+        mine = np.flatnonzero((e["search"] == 0) & (e["start"] == start))
+        first = mine[0]
+        feasible = mine[e["violation"][mine] <= 0]
+        best = feasible[np.argmin(e["value"][feasible])] if feasible.size else None
+        at = lambda i: ", ".join(number(e[p][i], 4) for p in parameters)  # noqa: E731
+        rows.append([str(int(start)), at(first), number(e["value"][first]),
+                     at(best) if best is not None else "none",
+                     number(e["value"][best]) if best is not None else "-", str(mine.size)])
+    found = bool(answers["found"][0])
+    words = ("Answer: " + ", ".join(f"{s} {answers[p][0]:.4g}" for s, p in zip(symbols, parameters))
+             + f" at {answers['value'][0]:.5g} {unit} (run {int(answers['run'][0])}, "
+             f"{int(answers['evaluations'][0])} runs in {int(answers['rounds'][0])} rounds)"
+             if found else "No feasible point found")
+    return (f"Objective and constraints: {search['criterion']}.\n\n" + markdown(header, rows)
+            + f"\n{words}.\n")
+
+
 def generate(results, name):
     path = os.path.join(results, f"{name}.h5")
     try:
@@ -121,6 +182,10 @@ def generate(results, name):
     except ResultsError as e:
         fail(str(e))
     with f:
+        search = search_tables(f)
+        if search is not None:
+            draw = bisection_table if search["kind"] == "bisect" else minimisation_table
+            return draw(f, search)
         if name == "fig6_1_no_load":
             return no_load_table(f)
         if name.startswith("droptest"):

@@ -15,10 +15,10 @@ installed scripts. Needs h5py and numpy; runs() and the tables need pandas,
 signal() xarray (Debian: python3-pandas, python3-xarray).
 """
 from .files import (LAYOUT_VERSION, ResultsError, fail, open_or_fail, open_results, runs,
-                    script_arguments, signal, spread, swept_parameters, table, text)
+                    script_arguments, search_tables, signal, spread, swept_parameters, table, text)
 from .frames import Results
 from . import style
 
 __all__ = ["LAYOUT_VERSION", "Results", "ResultsError", "fail", "open_or_fail", "open_results",
-           "runs", "script_arguments", "signal", "spread", "style", "swept_parameters", "table",
-           "text"]
+           "runs", "script_arguments", "search_tables", "signal", "spread", "style",
+           "swept_parameters", "table", "text"]

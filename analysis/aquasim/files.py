@@ -80,6 +80,24 @@ def swept_parameters(f):
     return [(field, data[field]) for field in data.dtype.names if data[field].dtype.kind == "f"]
 
 
+def search_tables(f):
+    """The /search group of a search's results file as a dict: kind
+    ('bisect' | 'minimize'), criterion (its words), parameters (searched key
+    paths), plan, evaluations and answers ({column: array}); None for a file
+    without a search."""
+    if "search" not in f:
+        return None
+    group = f["search"]
+    return {
+        "kind": text(group.attrs["kind"]),
+        "criterion": text(group.attrs["criterion"]),
+        "parameters": [p for p in text(group.attrs["parameters"]).split(",") if p],
+        "plan": text(group.attrs.get("plan", "")),
+        "evaluations": table(f, "search/evaluations")[0],
+        "answers": table(f, "search/answers")[0],
+    }
+
+
 def script_arguments(doc, results_help="aquasim results file (HDF5)", max_runs=False):
     """The command line every figure script takes: RESULTS -o FIGURE
     [--max-runs N]. Returns (args, open results file); exits 1 on a file that

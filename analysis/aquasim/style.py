@@ -52,6 +52,7 @@ _METRICS = {
     "peak_source_voltage": "peak |V_s|",
     "tracking_rms": "RMS tracking error",
     "impact_energy": "energy absorbed at touchdown",
+    "energy_rise": "energy rise after touchdown",
 }
 
 

@@ -155,6 +155,46 @@ class PlotRotorInertia(unittest.TestCase):
         self.assertIn("error:", bad.stderr)
 
 
+class PlotSearch(unittest.TestCase):
+    """plot_search.py draws a bisection, a boundary across a sweep and a
+    minimisation from their /search tables, and refuses a file without."""
+
+    def draw(self, results):
+        figure = os.path.join(os.path.dirname(results), "search.png")
+        result = subprocess.run([PYTHON, os.path.join(ANALYSIS, "plot_search.py"), results,
+                                 "-o", figure], capture_output=True, text=True, timeout=300)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(figure, "rb") as f:
+            self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+        os.remove(figure)
+        return result
+
+    def search(self, name, *settings):
+        out = os.path.join(temp_dir(self), f"{name}.h5")
+        run = aquasim("run", experiment("searches", f"{name}.yaml"), "-o", out, "-q",
+                      *[a for s in settings for a in ("--set", s)])
+        self.assertEqual(run.returncode, 0, run.stderr)
+        return out
+
+    def test_a_bisection_a_boundary_and_a_minimisation(self):
+        self.draw(self.search("droptest_update_period"))
+        self.draw(self.search("update_period_vs_stiffness",
+                              "sweep.grid={model.joints.stiffness: [300, 900]}"))
+        self.draw(self.search("fig6_5b_gains", "search.minimize.starts=2",
+                              "search.minimize.budget=12"))
+
+    def test_a_file_without_a_search_is_refused(self):
+        directory = temp_dir(self)
+        out = os.path.join(directory, "plain.h5")
+        aquasim("run", experiment("thesis", "fig6_1_no_load.yaml"), "-o", out, "-q")
+        result = subprocess.run([PYTHON, os.path.join(ANALYSIS, "plot_search.py"), out, "-o",
+                                 os.path.join(directory, "x.png")],
+                                capture_output=True, text=True, timeout=300)
+        self.assertEqual(result.returncode, 1)
+        self.assertIn("no /search tables", result.stderr)
+        self.assertFalse(os.path.exists(os.path.join(directory, "x.png")))
+
+
 class PlotJointResponse(unittest.TestCase):
     def test_draws_the_four_trace_view(self):
         directory = temp_dir(self)

@@ -1,5 +1,5 @@
 """docs/reproduction.md's tables are the numbers the current code gives:
-run every thesis experiment, regenerate the tables, compare."""
+run every thesis experiment and search, regenerate the tables, compare."""
 import re
 import os
 import subprocess
@@ -15,10 +15,13 @@ class Reproduction(unittest.TestCase):
     def test_document_tables_match_the_current_results(self):
         directory = temp_dir(self)
         with open(DOC) as f:
-            names = re.findall(r"<!-- generated: (\w+) -->", f.read())
-        self.assertGreaterEqual(len(names), 7)
+            names = re.findall(r"<!-- generated: ([\w/]+) -->", f.read())
+        self.assertGreaterEqual(len(names), 11)
         for name in names:
-            path = experiment("thesis", f"{name}.yaml")
+            # A thesis experiment by its name; a search by searches/NAME.
+            folder, base = os.path.split(name)
+            path = experiment(folder or "thesis", f"{base}.yaml")
+            os.makedirs(os.path.join(directory, folder), exist_ok=True)
             result = aquasim("run", path, "-o", os.path.join(directory, f"{name}.h5"), "-q")
             # Exit 1 (a run that failed) is a result too: the C++ droptest fails.
             self.assertIn(result.returncode, (0, 1), f"{name}: {result.stderr}")
