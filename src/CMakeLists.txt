@@ -13,6 +13,7 @@ add_library(aquasim_core STATIC
   config/schema_writer.cc
   config/search_spec.cc
   config/signal_reference.cc
+  config/signal_selection.cc
   config/sweep.cc
   config/yaml_reader.cc
   config/yaml_shape.cc

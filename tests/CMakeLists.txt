@@ -26,6 +26,7 @@ add_executable(aquasim_unit_tests
   unit/small_vector_ops_test.cc
   unit/sweep_runner_test.cc
   unit/search_test.cc
+  unit/signal_selection_test.cc
   unit/sweep_test.cc
   unit/yaml_reader_test.cc
   unit/yaml_writer_test.cc

@@ -139,7 +139,9 @@ struct OutputConfig {
               .max = 1e6,
               .min_exclusive = true});
     a.KeywordList("signals", signals,
-                  {.doc = "signals to record (empty: every signal of the "
+                  {.doc = "signals to record, by name or glob pattern (leg*_force_z, "
+                          "body_*: * any characters, ? one; quote a pattern that starts "
+                          "with *), in the model's order (empty: every signal of the "
                           "model); see docs/experiment-format.md"});
     a.Integer("compression", compression,
               {.doc = "gzip level of the time-series datasets (0: none)", .min = 0, .max = 9});

@@ -19,6 +19,7 @@
 #include "config/flat_values.h"
 #include "config/model_files.h"
 #include "config/number_format.h"
+#include "config/signal_selection.h"
 #include "config/yaml_reader.h"
 #include "config/yaml_writer.h"
 #include "sim/signal_layout.h"
@@ -119,21 +120,10 @@ void CheckExperiment(const ExperimentConfig& config, const YamlReader& reader,
   }
   // Recorded signals exist, and the recording fits in memory.
   const std::vector<std::string> names = ChannelNames(config);
-  for (std::size_t i = 0; i < config.output.signals.size(); ++i) {
-    const std::string& signal = config.output.signals[i];
-    if (std::find(names.begin(), names.end(), signal) == names.end()) {
-      const std::string guess = ClosestMatch(signal, names);
-      std::string list;
-      for (const auto& name : names) list += (list.empty() ? "" : ", ") + name;
-      fail("output.signals[" + std::to_string(i) + "]",
-           "unknown signal '" + signal + "'" +
-               (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
-               " This model records: " + list);
-    }
+  if (const auto problem = SelectionProblemOf(config.output.signals, names)) {
+    fail("output.signals[" + std::to_string(problem->entry) + "]", problem->message);
   }
-  const double channels = config.output.signals.empty()
-                              ? static_cast<double>(names.size())
-                              : static_cast<double>(config.output.signals.size());
+  const double channels = static_cast<double>(SelectSignals(config.output.signals, names).size());
   const double samples = static_cast<double>(StopTicks(config) / TicksPerSample(config) + 1);
   if (samples * channels > kMaxRecordedValues) {
     fail("output.sample_period", "a run would record " + FormatNumber(samples * channels) +

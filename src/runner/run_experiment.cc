@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "config/experiment_loader.h"
+#include "config/signal_selection.h"
 
 namespace aquasim::runner {
 namespace {
@@ -12,15 +13,15 @@ std::unique_ptr<sim::HybridModel> BuildModel(const config::ExperimentConfig& con
   return std::visit([&](const auto& model) { return model.Build(config); }, config.model);
 }
 
-// Indices into the model's channels of the recorded signals.
+// Indices into the model's channels of the recorded signals (names and
+// patterns, in the model's order).
 std::vector<int> ChannelSelection(const config::ExperimentConfig& config,
                                   const std::vector<sim::Channel>& all) {
+  std::vector<std::string> names;
+  for (const auto& channel : all) names.push_back(channel.name);
   std::vector<int> selection;
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    const bool wanted = config.output.signals.empty() ||
-                        std::find(config.output.signals.begin(), config.output.signals.end(),
-                                  all[i].name) != config.output.signals.end();
-    if (wanted) selection.push_back(static_cast<int>(i));
+  for (const std::size_t i : config::SelectSignals(config.output.signals, names)) {
+    selection.push_back(static_cast<int>(i));
   }
   return selection;
 }
