@@ -120,11 +120,32 @@ struct TimeGridConfig {
   }
 };
 
+// How the signal datasets store their samples (optional, so that files
+// without it keep their resolved text and run ids).
+struct StorageConfig {
+  enum class Samples { kFloat64, kFloat32 };
+  Samples samples = Samples::kFloat64;
+
+  template <class A>
+  void Visit(A& a) {
+    a.Choice("samples", samples, {{Samples::kFloat64, "float64"}, {Samples::kFloat32, "float32"}},
+             {.doc = "float32: each sample rounded to the nearest single-precision value "
+                     "(about 7 significant digits, relative error at most 6e-8), half the "
+                     "size before compression; readers see float32 datasets (h5py and "
+                     "numpy read them unchanged). The metrics and events are computed from "
+                     "the full-precision run either way"});
+  }
+};
+
 struct OutputConfig {
   double sample_period = 0.01;
   std::vector<std::string> signals;
   int compression = 1;
   std::optional<TimeGridConfig> time_grid;
+  std::optional<StorageConfig> storage;
+  bool Float32Samples() const {
+    return storage && storage->samples == StorageConfig::Samples::kFloat32;
+  }
   bool NearestTicks() const {
     return time_grid && time_grid->rounding == TimeGridConfig::Rounding::kNearest;
   }
@@ -141,7 +162,7 @@ struct OutputConfig {
     a.KeywordList("signals", signals,
                   {.doc = "signals to record, by name or glob pattern (leg*_force_z, "
                           "body_*: * any characters, ? one; quote a pattern that starts "
-                          "with *), in the model's order (empty: every signal of the "
+                          "with * or holds a ?), in the model's order (empty: every signal of the "
                           "model); see docs/experiment-format.md"});
     a.Integer("compression", compression,
               {.doc = "gzip level of the time-series datasets (0: none)", .min = 0, .max = 9});
@@ -149,6 +170,8 @@ struct OutputConfig {
                       {.doc = "let the stop time and the sample period fall on the nearest "
                               "control tick (a sweep or search over a period: default, none: "
                               "they must be whole numbers of control periods)"});
+    a.OptionalSection("storage", storage,
+                      {.doc = "how the signal datasets store samples (default, none: float64)"});
   }
 };
 

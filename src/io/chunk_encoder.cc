@@ -94,23 +94,30 @@ bool VerifyFletcher32(const unsigned char* chunk, std::size_t size) {
   return value == sum;
 }
 
+template <class Stored>
+void ChunkEncoder::Shuffle(const std::vector<double>& samples, std::size_t first, std::size_t count,
+                           std::vector<unsigned char>& shuffled) const {
+  // The chunk's values, NaN past the end of the run (the fill value).
+  std::vector<Stored> chunk(chunk_samples_, std::numeric_limits<Stored>::quiet_NaN());
+  for (std::size_t i = 0; i < count; ++i) chunk[i] = static_cast<Stored>(samples[first + i]);
+  shuffled.resize(chunk_samples_ * sizeof(Stored));
+  const auto* bytes = reinterpret_cast<const unsigned char*>(chunk.data());
+  for (std::size_t i = 0; i < chunk_samples_; ++i) {
+    for (std::size_t k = 0; k < sizeof(Stored); ++k) {
+      shuffled[k * chunk_samples_ + i] = bytes[i * sizeof(Stored) + k];
+    }
+  }
+}
+
 std::vector<EncodedChunk> ChunkEncoder::Encode(const std::vector<double>& samples) const {
   std::vector<EncodedChunk> chunks;
-  std::vector<double> chunk(chunk_samples_);
-  std::vector<unsigned char> shuffled(chunk_samples_ * sizeof(double));
+  std::vector<unsigned char> shuffled;
   for (std::size_t first = 0; first < samples.size(); first += chunk_samples_) {
-    // The chunk's values, NaN past the end of the run (the fill value).
     const std::size_t count = std::min(chunk_samples_, samples.size() - first);
-    std::copy(samples.begin() + static_cast<std::ptrdiff_t>(first),
-              samples.begin() + static_cast<std::ptrdiff_t>(first + count), chunk.begin());
-    std::fill(chunk.begin() + static_cast<std::ptrdiff_t>(count), chunk.end(),
-              std::numeric_limits<double>::quiet_NaN());
-    // Shuffle: byte k of element i goes to k·n + i.
-    const auto* bytes = reinterpret_cast<const unsigned char*>(chunk.data());
-    for (std::size_t i = 0; i < chunk_samples_; ++i) {
-      for (std::size_t k = 0; k < sizeof(double); ++k) {
-        shuffled[k * chunk_samples_ + i] = bytes[i * sizeof(double) + k];
-      }
+    if (samples_ == Samples::kFloat32) {
+      Shuffle<float>(samples, first, count, shuffled);
+    } else {
+      Shuffle<double>(samples, first, count, shuffled);
     }
     // Deflate.
     EncodedChunk encoded;

@@ -25,17 +25,28 @@ bool VerifyFletcher32(const unsigned char* chunk, std::size_t size);
 
 class ChunkEncoder {
  public:
+  // The stored type: little-endian doubles, or floats (each sample rounded
+  // to nearest, as HDF5's own conversion of a double to a float).
+  enum class Samples { kFloat64, kFloat32 };
+
   // `chunk_samples` per chunk, gzip `level` 1-9.
-  ChunkEncoder(std::size_t chunk_samples, int level)
-      : chunk_samples_(chunk_samples), level_(level) {}
+  ChunkEncoder(std::size_t chunk_samples, int level, Samples samples = Samples::kFloat64)
+      : chunk_samples_(chunk_samples), level_(level), samples_(samples) {}
 
   // The chunks holding `samples` values (the rest of the last chunk is the
   // dataset's NaN fill).
   std::vector<EncodedChunk> Encode(const std::vector<double>& samples) const;
 
  private:
+  // The chunk's `count` samples from `first` (NaN after them) in the stored
+  // type, shuffled: byte k of element i goes to k·n + i.
+  template <class Stored>
+  void Shuffle(const std::vector<double>& samples, std::size_t first, std::size_t count,
+               std::vector<unsigned char>& shuffled) const;
+
   std::size_t chunk_samples_;
   int level_;
+  Samples samples_;
 };
 
 }  // namespace aquasim::io

@@ -178,7 +178,8 @@ struct StoredSignal {
 // `chunk_samples`.
 std::vector<StoredSignal> OpenStoredSignals(hid_t f, const std::string& path,
                                             const std::vector<std::string>& names, std::size_t runs,
-                                            hsize_t& samples, hsize_t& chunk_samples) {
+                                            std::size_t sample_bytes, hsize_t& samples,
+                                            hsize_t& chunk_samples) {
   const H5Handle signals(H5Gopen2(f, "signals", H5P_DEFAULT), H5Gclose);
   CheckH5(signals.get(), path, "/signals open");
   std::vector<StoredSignal> stored;
@@ -198,6 +199,12 @@ std::vector<StoredSignal> OpenStoredSignals(hid_t f, const std::string& path,
                     std::to_string(runs) + " runs (corrupted)");
     }
     samples = dims[1];
+    const H5Handle type(H5Dget_type(dataset.get()), H5Tclose);
+    if (H5Tget_size(type.get()) != sample_bytes) {
+      throw IoError(path + ": /signals/" + name + " stores " +
+                    std::to_string(8 * H5Tget_size(type.get())) + "-bit samples, the output " +
+                    std::to_string(8 * sample_bytes) + "-bit (output.storage differs)");
+    }
     const H5Handle plist(H5Dget_create_plist(dataset.get()), H5Pclose);
     hsize_t chunk[2] = {1, 1};
     if (H5Pget_layout(plist.get()) != H5D_CHUNKED || H5Pget_chunk(plist.get(), 2, chunk) != 2) {
@@ -286,8 +293,8 @@ bool CopyRuns(const ResultsPart& part, ResultsWriter& writer, const std::functio
   // The signals, chunk by chunk, as stored.
   hsize_t samples = 0;
   hsize_t chunk_samples = 1;
-  const std::vector<StoredSignal> signals =
-      OpenStoredSignals(f, path, writer.signal_names(), runs, samples, chunk_samples);
+  const std::vector<StoredSignal> signals = OpenStoredSignals(
+      f, path, writer.signal_names(), runs, writer.sample_bytes(), samples, chunk_samples);
   std::vector<unsigned char> bytes;
   for (std::size_t row = 0; row < runs; ++row) {
     if (stop && row % 64 == 0 && stop()) return false;

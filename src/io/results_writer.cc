@@ -149,13 +149,17 @@ std::size_t ChunkSamples(std::size_t max_samples) {
 }
 
 RunEncoder::RunEncoder(const ResultsHeader& header)
-    : chunk_samples_(ChunkSamples(header.max_samples)), compression_(header.compression) {}
+    : chunk_samples_(ChunkSamples(header.max_samples)),
+      compression_(header.compression),
+      float32_samples_(header.float32_samples) {}
 
 void RunEncoder::Encode(RunRecord& record) const {
-  // The chunk bytes are the file's (little-endian doubles): on other hosts,
-  // and without compression, HDF5 converts and stores them itself.
+  // The chunk bytes are the file's (little-endian doubles or floats): on
+  // other hosts, and without compression, HDF5 converts and stores them.
   if (compression_ == 0 || std::endian::native != std::endian::little) return;
-  const ChunkEncoder encoder(chunk_samples_, compression_);
+  const ChunkEncoder encoder(
+      chunk_samples_, compression_,
+      float32_samples_ ? ChunkEncoder::Samples::kFloat32 : ChunkEncoder::Samples::kFloat64);
   record.encoded.clear();
   for (std::vector<double>& column : record.result.columns) {
     record.encoded.push_back(encoder.Encode(column));
@@ -403,15 +407,17 @@ void ResultsWriter::CreateSignals(const ResultsHeader& header) {
   const H5Handle plist = NoTimesPlist(H5P_DATASET_CREATE);
   H5Pset_chunk(plist.get(), 2, chunk);
   const double fill = std::numeric_limits<double>::quiet_NaN();
-  H5Pset_fill_value(plist.get(), H5T_NATIVE_DOUBLE, &fill);
+  H5Pset_fill_value(plist.get(), H5T_NATIVE_DOUBLE, &fill);  // converted to the file's type
   if (header.compression > 0) {
     H5Pset_shuffle(plist.get());
     H5Pset_deflate(plist.get(), static_cast<unsigned>(header.compression));
   }
   H5Pset_fletcher32(plist.get());  // last: the checksum of the stored bytes
-  const H5Handle access = OneChunkCache(sizeof(double) * chunk[1]);
+  sample_bytes_ = header.float32_samples ? sizeof(float) : sizeof(double);
+  const hid_t file_type = header.float32_samples ? H5T_IEEE_F32LE : H5T_IEEE_F64LE;
+  const H5Handle access = OneChunkCache(sample_bytes_ * chunk[1]);
   for (const sim::Channel& channel : header.channels) {
-    H5Handle dataset(H5Dcreate2(signals.get(), channel.name.c_str(), H5T_IEEE_F64LE, space.get(),
+    H5Handle dataset(H5Dcreate2(signals.get(), channel.name.c_str(), file_type, space.get(),
                                 H5P_DEFAULT, plist.get(), access.get()),
                      H5Dclose);
     CheckH5(dataset.get(), final_path_, "signal dataset create");

@@ -34,6 +34,7 @@ struct ResultsHeader {
   std::size_t max_samples = 0;
   double sample_period = 0.0;  // [s]
   int compression = 1;
+  bool float32_samples = false;  // signal datasets in single precision
 };
 
 // One finished run, as the writer stores it.
@@ -61,6 +62,7 @@ class RunEncoder {
  private:
   std::size_t chunk_samples_;
   int compression_;
+  bool float32_samples_;
 };
 
 // The tables of a results file, for copying rows between files (merge).
@@ -125,8 +127,10 @@ class ResultsWriter {
                         std::uint32_t filter_mask, const void* bytes, std::size_t size);
   void AddCopiedRuns(std::size_t count) { rows_written_ += count; }
   std::size_t rows_written() const { return rows_written_; }
-  // The signal datasets' names, in the file's order.
+  // The signal datasets' names, in the file's order, and the bytes of one
+  // stored sample (8, or 4 for float32 storage).
   const std::vector<std::string>& signal_names() const { return signal_names_; }
+  std::size_t sample_bytes() const { return sample_bytes_; }
 
  private:
   // Closes every object and the file, and deletes the temporary file.
@@ -163,6 +167,7 @@ class ResultsWriter {
   AppendableTable item_metrics_;
   std::vector<H5Handle> signals_;
   std::vector<std::string> signal_names_;
+  std::size_t sample_bytes_ = sizeof(double);
 };
 
 }  // namespace aquasim::io

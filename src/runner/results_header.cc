@@ -23,6 +23,7 @@ io::ResultsHeader MakeResultsHeader(const config::Experiment& experiment,
   header.max_samples = experiment.max_samples();
   header.sample_period = first.output.sample_period;
   header.compression = first.output.compression;
+  header.float32_samples = first.output.Float32Samples();
   return header;
 }
 

@@ -1,5 +1,6 @@
 // The worker-side chunk encoder produces exactly the bytes HDF5's own
-// shuffle + deflate + Fletcher-32 filters store, and chunks written directly
+// shuffle + deflate + Fletcher-32 filters store (for float64 and float32
+// datasets), and chunks written directly
 // read back as the original values (NaN-padded); a flipped byte is caught by
 // the checksum, both by HDF5's reader and by VerifyFletcher32.
 #include "io/chunk_encoder.h"
@@ -21,7 +22,7 @@ std::vector<double> Samples(std::size_t n) {
   return v;
 }
 
-hid_t CreateDataset(hid_t file, const char* name, hsize_t chunk, int level) {
+hid_t CreateDataset(hid_t file, const char* name, hsize_t chunk, int level, hid_t type) {
   const hsize_t dims[2] = {2, chunk};
   const hid_t space = H5Screate_simple(2, dims, nullptr);
   const hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
@@ -32,14 +33,20 @@ hid_t CreateDataset(hid_t file, const char* name, hsize_t chunk, int level) {
   H5Pset_shuffle(plist);
   H5Pset_deflate(plist, static_cast<unsigned>(level));
   H5Pset_fletcher32(plist);
-  const hid_t dataset =
-      H5Dcreate2(file, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, plist, H5P_DEFAULT);
+  const hid_t dataset = H5Dcreate2(file, name, type, space, H5P_DEFAULT, plist, H5P_DEFAULT);
   H5Pclose(plist);
   H5Sclose(space);
   return dataset;
 }
 
-TEST(ChunkEncoder, MatchesHdf5sOwnFiltersByteForByte) {
+// Doubles, and floats (HDF5 converting the doubles it is given to the
+// file's float32 as the encoder rounds them).
+class ChunkEncoderTypes : public ::testing::TestWithParam<ChunkEncoder::Samples> {};
+
+TEST_P(ChunkEncoderTypes, MatchesHdf5sOwnFiltersByteForByte) {
+  const bool single = GetParam() == ChunkEncoder::Samples::kFloat32;
+  const hid_t type = single ? H5T_IEEE_F32LE : H5T_IEEE_F64LE;
+  const auto stored_value = [&](double v) { return single ? double(static_cast<float>(v)) : v; };
   const std::string path =
       (std::filesystem::temp_directory_path() / "aquasim_chunk_test.h5").string();
   const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
@@ -48,9 +55,9 @@ TEST(ChunkEncoder, MatchesHdf5sOwnFiltersByteForByte) {
   const std::vector<double> partial = Samples(640);  // a run that ends early
   for (const int level : {1, 4, 9}) {
     const std::string name = "level" + std::to_string(level);
-    const hid_t by_hdf5 = CreateDataset(file, (name + "_hdf5").c_str(), chunk, level);
-    const hid_t direct = CreateDataset(file, (name + "_direct").c_str(), chunk, level);
-    const ChunkEncoder encoder(chunk, level);
+    const hid_t by_hdf5 = CreateDataset(file, (name + "_hdf5").c_str(), chunk, level, type);
+    const hid_t direct = CreateDataset(file, (name + "_direct").c_str(), chunk, level, type);
+    const ChunkEncoder encoder(chunk, level, GetParam());
     for (hsize_t row = 0; row < 2; ++row) {
       const std::vector<double>& values = row == 0 ? full : partial;
       // HDF5 filters a NaN-padded row...
@@ -83,9 +90,9 @@ TEST(ChunkEncoder, MatchesHdf5sOwnFiltersByteForByte) {
     std::vector<double> back(2 * chunk);
     ASSERT_GE(H5Dread(direct, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, back.data()), 0);
     for (std::size_t i = 0; i < chunk; ++i) {
-      ASSERT_EQ(back[i], full[i]);
+      ASSERT_EQ(back[i], stored_value(full[i]));
       if (i < partial.size()) {
-        ASSERT_EQ(back[chunk + i], partial[i]);
+        ASSERT_EQ(back[chunk + i], stored_value(partial[i]));
       } else {
         ASSERT_TRUE(std::isnan(back[chunk + i]));
       }
@@ -97,12 +104,16 @@ TEST(ChunkEncoder, MatchesHdf5sOwnFiltersByteForByte) {
   std::remove(path.c_str());
 }
 
+INSTANTIATE_TEST_SUITE_P(StoredTypes, ChunkEncoderTypes,
+                         ::testing::Values(ChunkEncoder::Samples::kFloat64,
+                                           ChunkEncoder::Samples::kFloat32));
+
 TEST(ChunkEncoder, ACorruptedChunkFailsItsChecksum) {
   const std::string path =
       (std::filesystem::temp_directory_path() / "aquasim_chunk_corrupt.h5").string();
   const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   const std::size_t chunk = 500;
-  const hid_t dataset = CreateDataset(file, "signal", chunk, 1);
+  const hid_t dataset = CreateDataset(file, "signal", chunk, 1, H5T_IEEE_F64LE);
   std::vector<EncodedChunk> encoded = ChunkEncoder(chunk, 1).Encode(Samples(chunk));
   std::vector<unsigned char>& bytes = encoded[0].bytes;
   EXPECT_TRUE(VerifyFletcher32(bytes.data(), bytes.size()));
