@@ -84,7 +84,7 @@ void AddDatasetValues(Fnv1a64Stream& hash, hid_t dataset, const std::string& pat
       memory_space = H5Handle(H5Screate_simple(1, &count, nullptr), H5Sclose);
     }
     if (H5Dread(dataset, memory.get(), memory_space.get(), rank == 1 ? space.get() : H5S_ALL,
-                H5P_DEFAULT, buffer.data()) < 0) {
+                SmallConversionBuffer().get(), buffer.data()) < 0) {
       throw IoError(path + ": /" + name + " cannot be read (corrupted)");
     }
     AddRows(hash, fields, buffer.data(), count, row_size);

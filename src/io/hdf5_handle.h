@@ -60,6 +60,18 @@ inline H5Handle VariableString() {
   return type;
 }
 
+// A dataset transfer property list with a 64 KiB type-conversion buffer.
+// HDF5's default is 1 MiB, allocated zeroed for every H5Dread and H5Dwrite
+// that converts (variable-length strings, compound tables, doubles to
+// floats): a one-run experiment's 24 such calls cost 24 MB of memset and
+// most of its page faults. HDF5 converts in strips of the buffer's size,
+// so the values are the same; every row type here is far smaller.
+inline H5Handle SmallConversionBuffer() {
+  H5Handle plist(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
+  H5Pset_buffer(plist.get(), 64 * 1024, nullptr, nullptr);
+  return plist;
+}
+
 // Process-wide HDF5 settings, before any file is opened: automatic error
 // stack printing off (errors are reported through IoError instead) and the
 // library's free lists bounded.

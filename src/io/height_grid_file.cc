@@ -82,7 +82,7 @@ hexapod::HeightGrid ReadHdf5(const std::string& path, const std::string& name) {
   grid.columns = dims[1];
   grid.heights.resize(grid.rows * grid.columns);
   if (grid.heights.empty() || H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL,
-                                      H5P_DEFAULT, grid.heights.data()) < 0) {
+                                      SmallConversionBuffer().get(), grid.heights.data()) < 0) {
     throw HeightGridError("dataset '" + name + "' could not be read as numbers");
   }
   for (const double h : grid.heights) {

@@ -29,7 +29,8 @@ std::string ReadStringDataset(hid_t parent, const char* name) {
   if (!dataset.valid()) return "";
   const H5Handle type = VariableString();
   char* value = nullptr;
-  if (H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &value) < 0 ||
+  if (H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, SmallConversionBuffer().get(), &value) <
+          0 ||
       value == nullptr) {
     return "";
   }
@@ -211,8 +212,8 @@ void ForEachIndex(hid_t file, const std::string& table, const char* column, cons
     block.resize(count);
     H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, &first, nullptr, &count, nullptr);
     const H5Handle memory_space(H5Screate_simple(1, &count, nullptr), H5Sclose);
-    if (H5Dread(dataset.get(), memory.get(), memory_space.get(), file_space.get(), H5P_DEFAULT,
-                block.data()) < 0) {
+    if (H5Dread(dataset.get(), memory.get(), memory_space.get(), file_space.get(),
+                SmallConversionBuffer().get(), block.data()) < 0) {
       throw IoError(path + ": /" + table + " cannot be read (corrupted)");
     }
     for (hsize_t i = 0; i < count; ++i) visit(first + i, block[i]);
@@ -268,7 +269,8 @@ std::uint64_t VerifyResultsData(hid_t file, const std::string& path) {
     const H5Handle space(H5Dget_space(dataset.get()), H5Sclose);
     std::vector<unsigned char> buffer(DatasetLength(dataset.get()) * H5Tget_size(memory.get()));
     if (buffer.empty()) continue;
-    if (H5Dread(dataset.get(), memory.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()) < 0) {
+    if (H5Dread(dataset.get(), memory.get(), H5S_ALL, H5S_ALL, SmallConversionBuffer().get(),
+                buffer.data()) < 0) {
       throw IoError(path + ": /" + table + " is corrupted (checksum or decoding failed)");
     }
     H5Dvlen_reclaim(memory.get(), space.get(), H5P_DEFAULT, buffer.data());
@@ -300,8 +302,8 @@ std::uint64_t VerifySignalChunks(hid_t file, const std::string& path) {
     for (hsize_t r = 0; r < dims[0] && dims[1] > 0; ++r) {
       const hsize_t start[2] = {r, 0};
       H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr);
-      if (H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, memory.get(), space.get(), H5P_DEFAULT,
-                  row.data()) < 0) {
+      if (H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, memory.get(), space.get(),
+                  SmallConversionBuffer().get(), row.data()) < 0) {
         throw IoError(path + ": /signals/" + name + " is corrupted at run row " +
                       std::to_string(r) + " (checksum or decoding failed)");
       }
@@ -319,8 +321,8 @@ StatusCounts ReadStatusCounts(hid_t file, const std::string& path) {
   const H5Handle memory(H5Tcreate(H5T_COMPOUND, sizeof(char*)), H5Tclose);
   H5Tinsert(memory.get(), "status", 0, text.get());
   std::vector<char*> values(rows, nullptr);
-  if (rows > 0 &&
-      H5Dread(dataset.get(), memory.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0) {
+  if (rows > 0 && H5Dread(dataset.get(), memory.get(), H5S_ALL, H5S_ALL,
+                          SmallConversionBuffer().get(), values.data()) < 0) {
     throw IoError(path + ": /runs cannot be read (corrupted)");
   }
   StatusCounts counts;

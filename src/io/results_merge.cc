@@ -59,8 +59,8 @@ void CopyTable(hid_t input, const char* name, const std::string& path, ResultsTa
     buffer.assign(count * row_size, 0);
     H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, &first, nullptr, &count, nullptr);
     const H5Handle memory_space(H5Screate_simple(1, &count, nullptr), H5Sclose);
-    if (H5Dread(dataset.get(), memory.get(), memory_space.get(), file_space.get(), H5P_DEFAULT,
-                buffer.data()) < 0) {
+    if (H5Dread(dataset.get(), memory.get(), memory_space.get(), file_space.get(),
+                SmallConversionBuffer().get(), buffer.data()) < 0) {
       throw IoError(path + ": /" + name + " cannot be read (corrupted)");
     }
     writer.AppendRows(table, memory.get(), buffer.data(), count);

@@ -44,8 +44,8 @@ Table ReadCompoundTable(hid_t file, const char* name, const std::string& path) {
       H5Tinsert(memory.get(), column.name.c_str(), 0, H5T_NATIVE_DOUBLE);
       column.numbers.resize(table.rows);
       if (table.rows > 0) {
-        CheckH5(H5Dread(dataset.get(), memory.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT,
-                        column.numbers.data()),
+        CheckH5(H5Dread(dataset.get(), memory.get(), H5S_ALL, H5S_ALL,
+                        SmallConversionBuffer().get(), column.numbers.data()),
                 path, "table read");
       }
     } else {
@@ -54,7 +54,8 @@ Table ReadCompoundTable(hid_t file, const char* name, const std::string& path) {
       H5Tinsert(memory.get(), column.name.c_str(), 0, text.get());
       std::vector<char*> values(table.rows, nullptr);
       if (table.rows > 0) {
-        CheckH5(H5Dread(dataset.get(), memory.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+        CheckH5(H5Dread(dataset.get(), memory.get(), H5S_ALL, H5S_ALL,
+                        SmallConversionBuffer().get(), values.data()),
                 path, "table read");
       }
       for (char* value : values) {
@@ -116,8 +117,8 @@ void ReadRuns(hid_t f, const std::string& path, ResultsSummary& summary) {
   const H5Handle dataset(H5Dopen2(f, "timing/wall_time", H5P_DEFAULT), H5Dclose);
   if (dataset.valid() && Length(dataset.get()) == summary.runs.size() && !summary.runs.empty()) {
     std::vector<double> wall(summary.runs.size());
-    if (H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, wall.data()) >=
-        0) {
+    if (H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, SmallConversionBuffer().get(),
+                wall.data()) >= 0) {
       for (std::size_t i = 0; i < wall.size(); ++i) summary.runs[i].wall_time = wall[i];
     }
   }

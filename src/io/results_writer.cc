@@ -119,8 +119,8 @@ void AppendableTable::Store(hid_t memory_type, const void* rows, hsize_t count) 
   const hsize_t counts[1] = {count};
   H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, counts, nullptr);
   const H5Handle memory_space(H5Screate_simple(1, counts, nullptr), H5Sclose);
-  CheckH5(H5Dwrite(dataset_.get(), memory_type, memory_space.get(), file_space.get(), H5P_DEFAULT,
-                   rows),
+  CheckH5(H5Dwrite(dataset_.get(), memory_type, memory_space.get(), file_space.get(),
+                   SmallConversionBuffer().get(), rows),
           file_, "table write");
   rows_ += count;
 }
@@ -231,7 +231,7 @@ void ResultsWriter::WriteStringDataset(hid_t parent, const char* key, const std:
                    H5Dclose);
   const char* data = value.c_str();
   CheckH5(H5Dwrite(CheckH5(dataset.get(), final_path_, "dataset create"), string_type_.get(),
-                   H5S_ALL, H5S_ALL, H5P_DEFAULT, &data),
+                   H5S_ALL, H5S_ALL, SmallConversionBuffer().get(), &data),
           final_path_, "dataset write");
 }
 
@@ -286,7 +286,7 @@ void ResultsWriter::WriteHeader(const ResultsHeader& header) {
     times[k] = static_cast<double>(k) * header.sample_period;
   }
   CheckH5(H5Dwrite(CheckH5(time.get(), final_path_, "dataset create"), H5T_NATIVE_DOUBLE, H5S_ALL,
-                   H5S_ALL, H5P_DEFAULT, times.data()),
+                   H5S_ALL, SmallConversionBuffer().get(), times.data()),
           final_path_, "dataset write");
   WriteStringAttribute(time.get(), "unit", "s");
   WriteStringAttribute(time.get(), "description", "sample times");
@@ -566,7 +566,7 @@ void ResultsWriter::WriteSignals(const RunRecord& record, hsize_t file_row) {
     const H5Handle file_space(H5Dget_space(signals_[c].get()), H5Sclose);
     H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr);
     CheckH5(H5Dwrite(signals_[c].get(), H5T_NATIVE_DOUBLE, memory_space.get(), file_space.get(),
-                     H5P_DEFAULT, result.columns[c].data()),
+                     SmallConversionBuffer().get(), result.columns[c].data()),
             final_path_, "signal write");
   }
 }
