@@ -21,12 +21,19 @@ aquasim_require_package(SUNDIALS libsundials-dev CONFIG COMPONENTS cvode nvecser
 aquasim_require_package(yaml-cpp libyaml-cpp-dev CONFIG)
 aquasim_require_package(CLI11 libcli11-dev CONFIG)
 aquasim_require_package(HDF5 libhdf5-dev MODULE COMPONENTS C)
+# zlib: the unit tests inflate stored chunks to check their layout.
 aquasim_require_package(ZLIB zlib1g-dev MODULE)
 # NLopt's C++ build, through pkg-config (its CMake config directory,
 # nlopt_cxx, is shadowed by the C library's, nlopt).
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
   pkg_check_modules(NLOPT_CXX QUIET IMPORTED_TARGET nlopt_cxx)
+  pkg_check_modules(LIBDEFLATE QUIET IMPORTED_TARGET libdeflate)
+endif()
+if(NOT TARGET PkgConfig::LIBDEFLATE)
+  message(FATAL_ERROR
+    "aquasim needs libdeflate (the signal chunks' compressor), which was not found. Install "
+    "the Debian packages 'libdeflate-dev' and 'pkg-config', or run scripts/bootstrap.sh.")
 endif()
 if(NOT TARGET PkgConfig::NLOPT_CXX)
   message(FATAL_ERROR

@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   libeigen3-dev libsundials-dev libyaml-cpp-dev libcli11-dev libhdf5-dev zlib1g-dev
-  libnlopt-cxx-dev
+  libnlopt-cxx-dev libdeflate-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-h5py python3-numpy python3-matplotlib python3-jsonschema python3-yaml
   python3-pandas python3-xarray

@@ -85,8 +85,8 @@ add_dependencies(aquasim_core aquasim_version)
 target_include_directories(aquasim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(aquasim_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(aquasim_core PUBLIC
-  Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES} ZLIB::ZLIB SUNDIALS::cvode_shared
-  SUNDIALS::nvecserial_shared PkgConfig::NLOPT_CXX)
+  Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES} SUNDIALS::cvode_shared
+  SUNDIALS::nvecserial_shared PkgConfig::NLOPT_CXX PkgConfig::LIBDEFLATE)
 target_compile_definitions(aquasim_core PUBLIC ${HDF5_DEFINITIONS})
 
 add_executable(aquasim

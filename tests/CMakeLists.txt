@@ -36,7 +36,7 @@ add_executable(aquasim_unit_tests
   unit/euler_cvode_test.cc
   unit/experiment_loader_test.cc
 )
-target_link_libraries(aquasim_unit_tests PRIVATE aquasim_core GTest::gtest_main)
+target_link_libraries(aquasim_unit_tests PRIVATE aquasim_core GTest::gtest_main ZLIB::ZLIB)
 target_compile_definitions(aquasim_unit_tests PRIVATE
   AQUASIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(aquasim_unit_tests DISCOVERY_TIMEOUT 60)

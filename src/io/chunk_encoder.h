@@ -1,8 +1,10 @@
-// Encodes a run's signal rows into the results file's chunks exactly as
-// HDF5's shuffle + deflate + Fletcher-32 filters would, so that the costly
-// compression runs on the worker threads and the single writer only stores
-// finished chunks (H5Dwrite_chunk). Readers see ordinary filtered datasets,
-// and HDF5 (or VerifyFletcher32) detects a corrupted chunk by its checksum.
+// Encodes a run's signal rows into the results file's chunks in the layout
+// of HDF5's shuffle + deflate + Fletcher-32 filters (the deflate stream made
+// by libdeflate rather than zlib: other bytes, the same values), so that the
+// costly compression runs on the worker threads and the single writer only
+// stores finished chunks (H5Dwrite_chunk). Readers see ordinary filtered
+// datasets, and HDF5 (or VerifyFletcher32) detects a corrupted chunk by its
+// checksum.
 #pragma once
 
 #include <cstdint>

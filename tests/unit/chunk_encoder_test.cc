@@ -1,12 +1,15 @@
-// The worker-side chunk encoder produces exactly the bytes HDF5's own
-// shuffle + deflate + Fletcher-32 filters store (for float64 and float32
-// datasets), and chunks written directly
-// read back as the original values (NaN-padded); a flipped byte is caught by
-// the checksum, both by HDF5's reader and by VerifyFletcher32.
+// The worker-side chunk encoder stores what HDF5's own shuffle + deflate +
+// Fletcher-32 filters would (for float64 and float32 datasets): the same
+// shuffled bytes once inflated (its deflate stream is libdeflate's, not
+// zlib's, so the compressed bytes differ), a checksum HDF5 accepts, and
+// chunks written directly read back as the original values (NaN-padded); a
+// flipped byte is caught by the checksum, both by HDF5's reader and by
+// VerifyFletcher32.
 #include "io/chunk_encoder.h"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <zlib.h>
 
 #include <cmath>
 #include <cstdio>
@@ -20,6 +23,16 @@ std::vector<double> Samples(std::size_t n) {
   std::vector<double> v(n);
   for (std::size_t i = 0; i < n; ++i) v[i] = std::sin(0.01 * static_cast<double>(i)) * 1e3;
   return v;
+}
+
+// A stored chunk's filtered payload: the checksum dropped, inflated (zlib).
+std::vector<unsigned char> Inflated(const std::vector<unsigned char>& chunk, std::size_t size) {
+  std::vector<unsigned char> out(size + 1);
+  uLongf length = static_cast<uLongf>(out.size());
+  EXPECT_EQ(uncompress(out.data(), &length, chunk.data(), static_cast<uLong>(chunk.size() - 4)),
+            Z_OK);
+  out.resize(length);
+  return out;
 }
 
 hid_t CreateDataset(hid_t file, const char* name, hsize_t chunk, int level, hid_t type) {
@@ -43,7 +56,7 @@ hid_t CreateDataset(hid_t file, const char* name, hsize_t chunk, int level, hid_
 // file's float32 as the encoder rounds them).
 class ChunkEncoderTypes : public ::testing::TestWithParam<ChunkEncoder::Samples> {};
 
-TEST_P(ChunkEncoderTypes, MatchesHdf5sOwnFiltersByteForByte) {
+TEST_P(ChunkEncoderTypes, StoresWhatHdf5sOwnFiltersWould) {
   const bool single = GetParam() == ChunkEncoder::Samples::kFloat32;
   const hid_t type = single ? H5T_IEEE_F32LE : H5T_IEEE_F64LE;
   const auto stored_value = [&](double v) { return single ? double(static_cast<float>(v)) : v; };
@@ -78,13 +91,17 @@ TEST_P(ChunkEncoderTypes, MatchesHdf5sOwnFiltersByteForByte) {
       ASSERT_GE(H5Dwrite_chunk(direct, H5P_DEFAULT, 0, start, encoded[0].bytes.size(),
                                encoded[0].bytes.data()),
                 0);
-      // The stored bytes are the same.
+      // The stored payloads are the same once inflated, and both checksums
+      // hold.
       hsize_t stored_size = 0;
       ASSERT_GE(H5Dget_chunk_storage_size(by_hdf5, start, &stored_size), 0);
       std::vector<unsigned char> stored(stored_size);
       std::uint32_t filters = 0;
       ASSERT_GE(H5Dread_chunk(by_hdf5, H5P_DEFAULT, start, &filters, stored.data()), 0);
-      EXPECT_EQ(stored, encoded[0].bytes) << "level " << level << " row " << row;
+      const std::size_t payload = chunk * (single ? sizeof(float) : sizeof(double));
+      EXPECT_EQ(Inflated(stored, payload), Inflated(encoded[0].bytes, payload))
+          << "level " << level << " row " << row;
+      EXPECT_TRUE(VerifyFletcher32(encoded[0].bytes.data(), encoded[0].bytes.size()));
     }
     // The directly written chunks read back as the values, NaN past the end.
     std::vector<double> back(2 * chunk);
