@@ -83,7 +83,7 @@ def bracket_by_round(ax, rows, parameter):
     ax.legend()
 
 
-def plot_bisection(f, search, path):
+def plot_bisection(f, search):
     parameter = search["parameters"][0]
     metric, _, threshold = criterion_parts(search["criterion"])
     ylabel = style.metric_label(metric, metric_unit(f, metric)) if metric else "status"
@@ -186,7 +186,7 @@ def start_paths(ax, rows, parameter, box):
     ax.set_title(f"{style.parameter_symbol(parameter)[0]} of each start")
 
 
-def plot_minimisation(f, search, path):
+def plot_minimisation(f, search):
     merged = yaml.safe_load(text(f["experiment/merged"][()]))
     spec = merged["search"]["minimize"]
     objective = spec["metric"]
@@ -235,7 +235,7 @@ def main():
         if not len(search["evaluations"].get("run", [])):
             fail(f"{args.results}: the search has no evaluations")
         draw = plot_bisection if search["kind"] == "bisect" else plot_minimisation
-        fig = draw(f, search, args.results)
+        fig = draw(f, search)
     fig.savefig(args.output)
     print(args.output)
 
