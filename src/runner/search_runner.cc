@@ -92,7 +92,6 @@ class SearchRounds {
   io::ResultsHeader header_;
   std::string output_;
   const SearchRunSettings& settings_;
-  std::ostream& notes_;
   int points_per_round_;
   RunJournal journal_;
   std::map<std::uint64_t, KeptRun> kept_;
@@ -119,7 +118,6 @@ SearchRounds::SearchRounds(const config::Experiment& experiment, io::ResultsHead
       header_(std::move(header)),
       output_(output),
       settings_(settings),
-      notes_(notes),
       points_per_round_(search::PointsPerRound(spec_, settings.jobs)),
       journal_(output, ManifestOf(experiment, points_per_round_), settings.resume, notes) {
   kept_ = ReadKeptRuns(journal_, layout_);
