@@ -108,10 +108,16 @@ thesis-figures: $(THESIS_FIGURES)
 # Results are kept, not deleted as intermediates of the figure chain.
 .PRECIOUS: results/%.h5
 
+# One experiment file -> its results file and depfile, next to each other
+# (the recipe of every results/ rule). Exit code 1 (some run failed, or a
+# search did not answer) still leaves a complete results file.
+define RUN_EXPERIMENT
+@mkdir -p $(@D)
+$(AQUASIM) run $< -o $@ --depfile $(basename $@).d --quiet --resume-or-restart $(if $(filter-out 0,$(AQUASIM_JOBS)),-j $(AQUASIM_JOBS)) || [ $$? -eq 1 ]
+endef
+
 results/%.h5: experiments/thesis/%.yaml $(AQUASIM)
-	@mkdir -p results
-	@# Exit code 1 (some run failed) still leaves a complete results file.
-	$(AQUASIM) run $< -o $@ --depfile results/$*.d --quiet --resume-or-restart $(if $(filter-out 0,$(AQUASIM_JOBS)),-j $(AQUASIM_JOBS)) || [ $$? -eq 1 ]
+	$(RUN_EXPERIMENT)
 
 figures/%_metrics.png: results/%.h5 analysis/plot_metrics.py $(ANALYSIS_PACKAGE)
 	@mkdir -p figures
@@ -147,8 +153,7 @@ study-figures: $(STUDY_FIGURES)
 
 .PRECIOUS: results/studies/%.h5
 results/studies/%.h5: experiments/studies/%.yaml $(AQUASIM)
-	@mkdir -p results/studies
-	$(AQUASIM) run $< -o $@ --depfile results/studies/$*.d --quiet --resume-or-restart $(if $(filter-out 0,$(AQUASIM_JOBS)),-j $(AQUASIM_JOBS)) || [ $$? -eq 1 ]
+	$(RUN_EXPERIMENT)
 
 figures/studies/%_runs.png: results/studies/%.h5 analysis/plot_droptest.py $(ANALYSIS_PACKAGE)
 	@mkdir -p figures/studies
@@ -189,8 +194,7 @@ search-figures: $(SEARCH_FIGURES)
 
 .PRECIOUS: results/searches/%.h5
 results/searches/%.h5: experiments/searches/%.yaml $(AQUASIM)
-	@mkdir -p results/searches
-	$(AQUASIM) run $< -o $@ --depfile results/searches/$*.d --quiet --resume-or-restart $(if $(filter-out 0,$(AQUASIM_JOBS)),-j $(AQUASIM_JOBS)) || [ $$? -eq 1 ]
+	$(RUN_EXPERIMENT)
 
 figures/searches/%.png: results/searches/%.h5 analysis/plot_search.py $(ANALYSIS_PACKAGE)
 	@mkdir -p figures/searches
@@ -212,8 +216,7 @@ walking-figures: $(WALKING_FIGURES)
 
 .PRECIOUS: results/walking/%.h5
 results/walking/%.h5: experiments/walking/%.yaml $(AQUASIM)
-	@mkdir -p results/walking
-	$(AQUASIM) run $< -o $@ --depfile results/walking/$*.d --quiet --resume-or-restart $(if $(filter-out 0,$(AQUASIM_JOBS)),-j $(AQUASIM_JOBS)) || [ $$? -eq 1 ]
+	$(RUN_EXPERIMENT)
 
 figures/walking/%.png: results/walking/%.h5 analysis/plot_walk.py $(ANALYSIS_PACKAGE)
 	@mkdir -p figures/walking
