@@ -7,7 +7,7 @@ how long and by which program and command line a file was made (created_utc,
 command_line, program_version, git_revision, /timing) and the content
 checksums (new in the second program, or covering those root attributes).
 
-    scripts/compare_builds.py OLD_AQUASIM NEW_AQUASIM [EXPERIMENT...] [-j N]
+    scripts/compare_builds.py OLD_AQUASIM NEW_AQUASIM [EXPERIMENT...] [-j N] [--all-names]
 
 Exit code 0 when every experiment gives the same datasets, 1 otherwise (the
 differing datasets are named). Build the old program from a worktree:
@@ -78,6 +78,8 @@ def main():
     parser.add_argument("new")
     parser.add_argument("experiments", nargs="*")
     parser.add_argument("-j", "--jobs", type=int, default=2)
+    parser.add_argument("--all-names", action="store_true",
+                        help="name every differing dataset (default: the first 10)")
     args = parser.parse_args()
     experiments = args.experiments or sorted(
         glob.glob(os.path.join(ROOT, "experiments", "thesis", "*.yaml")) +
@@ -95,7 +97,10 @@ def main():
             changed = sorted(k for k in a.keys() | b.keys() if a.get(k) != b.get(k))
             if changed:
                 differing += 1
-                print(f"DIFFERENT {name}: {', '.join(changed[:10])}")
+                shown = changed if args.all_names else changed[:10]
+                more = len(changed) - len(shown)
+                print(f"DIFFERENT {name} ({len(changed)}): {', '.join(shown)}"
+                      + (f" and {more} more" if more else ""))
             else:
                 print(f"identical {name} ({len(a)} datasets and attributes)")
             os.remove(old)

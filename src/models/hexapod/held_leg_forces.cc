@@ -125,6 +125,9 @@ void HeldLegForces::Free(int n, double t, const PinnedLeg& pinned, bool lifted, 
   } else {
     leg.theta = parts_.commander->Orders(n, t, leg);
   }
+  // Its foot is where those angles put it: the recorded foot is always the
+  // forward kinematics of the recorded angles.
+  leg.foot = parts_.FreeFoot(n, leg, x, t);
   leg.torque.setZero();
   leg.force_world.setZero();
   events.push_back(lifted ? sim::Event::LiftOff(t, n + 1, pinned.force_world[2])
