@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Installs the Debian packages aquasim needs to build, test and draw figures.
+# Installs the Debian packages aquasim needs to build, test and draw figures,
+# then the replay viewer's npm packages (viewer/node_modules, `npm ci` from
+# viewer/package-lock.json: three.js, uPlot, esbuild, playwright-core).
 # Does nothing when all of them are present. Needs root (or sudo) only when
-# something is missing. Usage: scripts/bootstrap.sh [--check]
+# a Debian package is missing. Usage: scripts/bootstrap.sh [--check]
 set -euo pipefail
 
 packages=(
@@ -11,7 +13,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-h5py python3-numpy python3-matplotlib python3-jsonschema python3-yaml
   python3-pandas python3-xarray
+  nodejs chromium ffmpeg
 )
+# npm: Debian's package, unless the installed nodejs brings its own.
+if ! command -v npm >/dev/null 2>&1; then packages+=(npm); fi
 
 # Extra packages for optional targets (make fuzz: clang and its runtime).
 if [ -n "${AQUASIM_EXTRA_PACKAGES:-}" ]; then
@@ -26,7 +31,27 @@ for p in "${packages[@]}"; do
   fi
 done
 
+# The viewer's npm packages are current when npm's record of the installed
+# tree (node_modules/.package-lock.json) is newer than the lockfile.
+viewer="$(cd "$(dirname "$0")/../viewer" && pwd)"
+viewer_current() {
+  [ -f "$viewer/node_modules/.package-lock.json" ] &&
+    [ "$viewer/node_modules/.package-lock.json" -nt "$viewer/package-lock.json" ]
+}
+
+install_viewer_packages() {
+  if viewer_current; then return 0; fi
+  echo "bootstrap: installing the viewer's npm packages (npm ci in viewer/)"
+  (cd "$viewer" && npm ci --no-audit --no-fund --loglevel=error)
+}
+
 if [ ${#missing[@]} -eq 0 ]; then
+  if [ "${1:-}" = "--check" ]; then
+    viewer_current || { echo "bootstrap: viewer/node_modules missing or older than its lockfile" >&2; exit 1; }
+    echo "bootstrap: all ${#packages[@]} Debian packages and the viewer's npm packages present"
+    exit 0
+  fi
+  install_viewer_packages
   echo "bootstrap: all ${#packages[@]} Debian packages present"
   exit 0
 fi
@@ -47,4 +72,5 @@ fi
 export DEBIAN_FRONTEND=noninteractive
 "${sudo_cmd[@]}" apt-get update -q
 "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+install_viewer_packages
 echo "bootstrap: done"
