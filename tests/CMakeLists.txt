@@ -65,3 +65,12 @@ foreach(suite cli sweep bad_inputs schema docs analysis reproduction walking slu
     ENVIRONMENT "AQUASIM=$<TARGET_FILE:aquasim>;AQUASIM_SOURCE_DIR=${CMAKE_SOURCE_DIR};AQUASIM_PYTHON=${AQUASIM_PYTHON};AQUASIM_BUILD_DIR=${CMAKE_BINARY_DIR}"
     TIMEOUT 600)
 endforeach()
+
+# The replay page in headless Chromium (needs the bundled viewer).
+if(AQUASIM_BUILD_VIEWER)
+  add_test(NAME cli.viewer COMMAND ${AQUASIM_PYTHON} -m unittest -v test_viewer
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+  set_tests_properties(cli.viewer PROPERTIES
+    ENVIRONMENT "AQUASIM=$<TARGET_FILE:aquasim>;AQUASIM_SOURCE_DIR=${CMAKE_SOURCE_DIR};AQUASIM_PYTHON=${AQUASIM_PYTHON};AQUASIM_BUILD_DIR=${CMAKE_BINARY_DIR};AQUASIM_VIEWER_JS=${CMAKE_BINARY_DIR}/viewer/aquasim-viewer.js"
+    TIMEOUT 900)
+endif()

@@ -65,6 +65,19 @@ class Installed(unittest.TestCase):
         self.assertEqual(own.returncode, 0, own.stderr)
         self.assertTrue(own.stdout.startswith(packages), own.stdout)
         self.assertEqual(own.stdout.split()[-1], "ok")
+        # The 3D replay from the installed copy: its bundled viewer is
+        # installed next to view.py (no Node.js, no build tree).
+        drop = os.path.join(directory, "drop.h5")
+        shipped = os.path.join(self.prefix, "share", "aquasim", "experiments", "thesis",
+                               "droptest_lisp.yaml")
+        result = run(program, "run", shipped, "-o", drop, "-q", "--set", "stop.time=0.2",
+                     env=env, cwd=directory)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        page = os.path.join(directory, "drop.html")
+        result = run("aquasim-analysis", "view", drop, "-o", page, env=env, cwd=directory)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(page, encoding="utf-8") as f:
+            self.assertIn("aquasimReplay", f.read())
         unknown = run("aquasim-analysis", "plot_nothing", env=env)
         self.assertEqual(unknown.returncode, 2)
         self.assertIn("no analysis script 'plot_nothing'", unknown.stderr)
@@ -111,6 +124,7 @@ class DebianPackage(unittest.TestCase):
         contents = run("dpkg-deb", "-c", deb).stdout
         for path in ("./usr/bin/aquasim", "./usr/bin/aquasim-analysis",
                      "./usr/share/aquasim/analysis/plot_metrics.py",
+                     "./usr/share/aquasim/analysis/viewer/aquasim-viewer.js",
                      "./usr/share/aquasim/experiments/thesis/fig6_5b.yaml",
                      "./usr/share/bash-completion/completions/aquasim"):
             self.assertIn(path, contents)
