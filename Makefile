@@ -8,7 +8,7 @@ AQUASIM := $(BUILD)/src/aquasim
 DEMO    ?= experiments/thesis/fig6_5b.yaml
 DEMO_NAME := $(basename $(notdir $(DEMO)))
 
-.PHONY: all demo test check test-packages asan-build sanitizers tsan fuzz build configure bootstrap schema format clean figures thesis-figures \
+.PHONY: view video study-videos all demo test check test-packages asan-build sanitizers tsan fuzz build configure bootstrap schema format clean figures thesis-figures \
         reproduction studies study-figures walking walking-figures searches search-figures install deb
 
 # Every thesis experiment -> results/NAME.h5 -> figures/NAME.png (the
@@ -89,7 +89,7 @@ asan-build:
 	@AQUASIM_EXTRA_PACKAGES="$(CLANG_PACKAGES)" scripts/bootstrap.sh
 	@CC=clang CXX=clang++ cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DAQUASIM_BUILD_BENCHMARKS=OFF \
-	  -DAQUASIM_BUILD_FUZZERS=ON -DCMAKE_CXX_FLAGS="$(SANITIZE)" \
+	  -DAQUASIM_BUILD_FUZZERS=ON -DAQUASIM_BUILD_VIEWER=OFF -DCMAKE_CXX_FLAGS="$(SANITIZE)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE)" >/dev/null
 	@cmake --build $(ASAN_BUILD) -j $(JOBS)
 
@@ -147,7 +147,7 @@ STUDY_FIGURES := $(foreach n,$(DROP_STUDIES),figures/studies/$(n)_runs.png) \
                  figures/studies/joint_models.png figures/studies/rotor_inertia.png
 
 studies: build
-	@$(MAKE) --no-print-directory study-figures walking-figures search-figures
+	@$(MAKE) --no-print-directory study-figures walking-figures search-figures study-videos
 
 study-figures: $(STUDY_FIGURES)
 
@@ -224,6 +224,53 @@ figures/walking/%.png: results/walking/%.h5 analysis/plot_walk.py $(ANALYSIS_PAC
 
 -include $(wildcard results/walking/*.d)
 
+# The 3D replay in the browser (analysis/view.py, docs/viewer.md) and its
+# video (viewer/tools/record.mjs: headless Chromium frame by frame, ffmpeg):
+#   make view  RESULTS=F.h5 [RUN=N | RUNS=A,B] [VIEW_ARGS=...]  -> figures/views/
+#   make video RESULTS=F.h5 [RUN=N] [FPS=30] [SIZE=1280x720] [SPEED=1]
+#              [START=T] [END=T] [CAMERA=oblique|side|front|top] [VIDEO=OUT.mp4]
+# VIEW_ARGS passes view.py options (--experiment-dir DIR for a height map).
+RUN ?= 0
+FPS ?= 30
+SIZE ?= 1280x720
+SPEED ?= 1
+CAMERA ?= oblique
+VIEW_NAME = $(basename $(notdir $(RESULTS)))_$(if $(RUNS),runs$(subst $(comma),_,$(RUNS)),run$(RUN))
+VIDEO ?= figures/videos/$(VIEW_NAME).mp4
+comma := ,
+VIEWER_DEPS := $(BUILD)/viewer/aquasim-viewer.js analysis/view.py analysis/aquasim/replay.py \
+               analysis/aquasim/ground.py viewer/tools/record.mjs viewer/tools/browser.mjs
+RECORD_OPTIONS = --fps $(FPS) --width $(word 1,$(subst x, ,$(SIZE))) --height $(word 2,$(subst x, ,$(SIZE))) \
+                 --speed $(SPEED) --camera $(CAMERA) $(if $(START),--start $(START)) $(if $(END),--end $(END))
+
+view: build
+	@test -n "$(RESULTS)" || { echo "make view: give RESULTS=FILE.h5 [RUN=N | RUNS=A,B]" >&2; exit 2; }
+	@mkdir -p figures/views
+	$(PYTHON) analysis/view.py $(RESULTS) $(if $(RUNS),--runs $(RUNS),--run $(RUN)) -o figures/views/$(VIEW_NAME).html $(VIEW_ARGS)
+
+video: build
+	@test -n "$(RESULTS)" || { echo "make video: give RESULTS=FILE.h5 [RUN=N] [FPS=] [SIZE=WxH] [SPEED=]" >&2; exit 2; }
+	@mkdir -p $(dir $(VIDEO))
+	$(PYTHON) analysis/view.py $(RESULTS) --run $(RUN) -o $(basename $(VIDEO)).html $(VIEW_ARGS)
+	node viewer/tools/record.mjs $(basename $(VIDEO)).html $(VIDEO) $(RECORD_OPTIONS)
+
+# `make studies` adds three short videos: the C++ droptest (its 50 ms
+# update fails at 1.95 s), a tilted drop at the Lisp prototype's 10 ms
+# update (tilt.yaml run 17: roll 20°, pitch 10°) and the tripod walk.
+STUDY_VIDEOS := figures/videos/droptest_cpp.mp4 figures/videos/tilted_drop.mp4 figures/videos/tripod_walk.mp4
+define RECORD_VIDEO
+@mkdir -p $(@D)
+$(PYTHON) analysis/view.py $< --run $(1) -o $(basename $@).html >/dev/null
+node viewer/tools/record.mjs $(basename $@).html $@ --fps 30 --width 1280 --height 720 $(2)
+endef
+study-videos: $(STUDY_VIDEOS)
+figures/videos/droptest_cpp.mp4: results/droptest_cpp.h5 $(VIEWER_DEPS)
+	$(call RECORD_VIDEO,0,--camera oblique)
+figures/videos/tilted_drop.mp4: results/studies/tilt.h5 $(VIEWER_DEPS)
+	$(call RECORD_VIDEO,17,--camera front --end 6)
+figures/videos/tripod_walk.mp4: results/walking/tripod_flat.h5 $(VIEWER_DEPS)
+	$(call RECORD_VIDEO,0,--camera oblique --speed 2)
+
 # Rewrites the generated tables of docs/reproduction.md from fresh results.
 reproduction: figures
 	@$(MAKE) --no-print-directory search-figures
@@ -247,7 +294,7 @@ TSAN_BUILD ?= build-tsan
 TSAN := -fsanitize=thread
 tsan: bootstrap
 	@cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-	  -DAQUASIM_BUILD_BENCHMARKS=OFF -DCMAKE_CXX_FLAGS="$(TSAN)" -DCMAKE_EXE_LINKER_FLAGS="$(TSAN)" >/dev/null
+	  -DAQUASIM_BUILD_BENCHMARKS=OFF -DAQUASIM_BUILD_VIEWER=OFF -DCMAKE_CXX_FLAGS="$(TSAN)" -DCMAKE_EXE_LINKER_FLAGS="$(TSAN)" >/dev/null
 	@cmake --build $(TSAN_BUILD) -j $(JOBS) --target aquasim aquasim_runner_tests
 	TSAN_OPTIONS=halt_on_error=1 $(TSAN_BUILD)/tests/aquasim_runner_tests
 	@tmp=$$(mktemp -d) && TSAN_OPTIONS=halt_on_error=1 $(TSAN_BUILD)/src/aquasim run \
