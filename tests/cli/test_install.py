@@ -15,6 +15,11 @@ from aquasim_test_support import AQUASIM, PYTHON, temp_dir
 
 BUILD_DIR = os.environ.get("AQUASIM_BUILD_DIR",
                            os.path.dirname(os.path.dirname(os.path.abspath(AQUASIM))))
+# Whether this build bundled the 3D replay's viewer (CTest says; by hand,
+# whether the bundle is there).
+VIEWER_BUILT = os.environ.get(
+    "AQUASIM_VIEWER_BUILT",
+    "1" if os.path.isfile(os.path.join(BUILD_DIR, "viewer", "aquasim-viewer.js")) else "0") == "1"
 SUBCOMMANDS = ("run", "plan", "validate", "info", "merge", "schema")
 
 
@@ -75,9 +80,14 @@ class Installed(unittest.TestCase):
         self.assertEqual(result.returncode, 0, result.stderr)
         page = os.path.join(directory, "drop.html")
         result = run("aquasim-analysis", "view", drop, "-o", page, env=env, cwd=directory)
-        self.assertEqual(result.returncode, 0, result.stderr)
-        with open(page, encoding="utf-8") as f:
-            self.assertIn("aquasimReplay", f.read())
+        if VIEWER_BUILT:
+            self.assertEqual(result.returncode, 0, result.stderr)
+            with open(page, encoding="utf-8") as f:
+                self.assertIn("aquasimReplay", f.read())
+        else:  # a build without the viewer (-DAQUASIM_BUILD_VIEWER=OFF) says so
+            self.assertEqual(result.returncode, 1)
+            self.assertIn("the viewer is not built", result.stderr)
+            self.assertFalse(os.path.exists(page))
         unknown = run("aquasim-analysis", "plot_nothing", env=env)
         self.assertEqual(unknown.returncode, 2)
         self.assertIn("no analysis script 'plot_nothing'", unknown.stderr)
@@ -122,9 +132,10 @@ class DebianPackage(unittest.TestCase):
                        "python3-matplotlib", "python3-numpy"):
             self.assertIn(needed, fields)
         contents = run("dpkg-deb", "-c", deb).stdout
+        if VIEWER_BUILT:
+            self.assertIn("./usr/share/aquasim/analysis/viewer/aquasim-viewer.js", contents)
         for path in ("./usr/bin/aquasim", "./usr/bin/aquasim-analysis",
                      "./usr/share/aquasim/analysis/plot_metrics.py",
-                     "./usr/share/aquasim/analysis/viewer/aquasim-viewer.js",
                      "./usr/share/aquasim/experiments/thesis/fig6_5b.yaml",
                      "./usr/share/bash-completion/completions/aquasim"):
             self.assertIn(path, contents)
