@@ -42,7 +42,7 @@ class Replay {
     this.playing = false;
     this.options = { forces: true, footprints: true, trail: true, forceScale: payload.forceScale };
     this.layout = 'side';
-    this.follow = !videoMode;
+    this.follow = true;  // the camera keeps its offset from run 0's body (videos too)
     this.frames = 0;
     this.buildScene(doc.getElementById('stage'));
     this.controls = new Controls(doc, this);
