@@ -184,6 +184,9 @@ class MarksControlsPixels(ViewerCase):
             {"click": "#play"}, {"wait": 1000}, {"click": "#play"}, {"call": "time"},
             {"slider": 12.5}, {"call": "playing"},
             {"call": "cameraPosition"}, {"click": "[data-camera=top]"}, {"call": "cameraPosition"},
+            {"press": "ArrowRight"}, {"press": "ArrowRight"}, {"press": "ArrowLeft"},
+            {"call": "setTime", "args": [3.005]}, {"press": "ArrowLeft"}, {"press": "End"},
+            {"press": "Home"}, {"press": " "}, {"call": "playing"},
         ])
         start, after_1x, speed, after_4x, slid, playing, before, top = (
             r[0], r[4], r[6], r[10], r[11], r[12], r[13], r[15])
@@ -196,6 +199,13 @@ class MarksControlsPixels(ViewerCase):
         self.assertAlmostEqual(slid, 12.5)
         self.assertFalse(playing)
         self.assertGreater(top[1], before[1], "the top view is not above")
+        # The keys step sample by sample (10 ms here), from between two
+        # samples to the one before, and jump to the ends; space plays.
+        right, right2, left, _, between_left, end, home, _, playing = r[16:25]
+        self.assertEqual((right, right2, left), (12.51, 12.52, 12.51))
+        self.assertEqual(between_left, 3.0)
+        self.assertEqual((end, home), (20.0, 0.0))
+        self.assertTrue(playing)
 
     def test_screenshots_show_the_robot(self):
         import matplotlib.image

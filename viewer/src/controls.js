@@ -36,17 +36,36 @@ export class Controls {
       () => replay.setLayout(b.dataset.layout)));
     doc.querySelectorAll('[data-option]').forEach((c) => c.addEventListener('change',
       () => replay.setOption(c.dataset.option, c.checked)));
-    doc.addEventListener('keydown', (e) => {
-      if (e.key === ' ' && e.target.tagName !== 'INPUT') {
-        e.preventDefault();
-        this.playButton.click();
-      }
-    });
+    doc.addEventListener('keydown', (e) => this.key(e));
     if (replay.runs.length < 2) $('layout-group').hidden = true;
     doc.querySelectorAll('.run-key').forEach((k) => {
       k.querySelector('.swatch').style.background = colourText(replay.views[Number(k.dataset.run)].colour);
     });
     this.drawMarks($('marks'));
+  }
+
+  // Space: play/pause; ← →: the previous/next sample of the first run
+  // (paused); Home, End: the start and the end.
+  key(e) {
+    if (e.target.tagName === 'INPUT' && e.target.type !== 'range') return;
+    const replay = this.replay;
+    const run = replay.runs[0];
+    const k = run.sampleAt(replay.t);
+    const moves = {
+      ArrowLeft: () => run.time[run.time[k] < replay.t ? k : Math.max(k - 1, 0)],
+      ArrowRight: () => run.time[Math.min(k + 1, run.samples - 1)],
+      Home: () => replay.start,
+      End: () => replay.end,
+    };
+    if (e.key === ' ') {
+      this.playButton.click();
+    } else if (e.key in moves) {
+      replay.pause();
+      replay.setTime(moves[e.key]());
+    } else {
+      return;
+    }
+    e.preventDefault();
   }
 
   drawMarks(box) {

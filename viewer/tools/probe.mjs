@@ -4,6 +4,7 @@
 //   node probe.mjs PAGE PLAN.json [--width W --height H]
 // Steps: {"call": NAME, "args": [...]} (window.aquasimReplay[NAME]),
 // {"click": SELECTOR}, {"select": [SELECTOR, VALUE]}, {"slider": T},
+// {"press": KEY} (its result: the replay time after it),
 // {"wait": MS}, {"screenshot": FILE} (the scene), {"page_screenshot": FILE}
 // (the whole page), {"eval": EXPRESSION}.
 import fs from 'node:fs';
@@ -36,6 +37,9 @@ try {
         s.dispatchEvent(new Event('input', { bubbles: true }));
         return window.aquasimReplay.time();
       }, step.slider));
+    } else if (step.press) {
+      await tab.keyboard.press(step.press);
+      results.push(await tab.evaluate(() => window.aquasimReplay.time()));
     } else if (step.wait) {
       await tab.waitForTimeout(step.wait);
       results.push(null);
