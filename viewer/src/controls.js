@@ -26,7 +26,8 @@ export class Controls {
     this.clock = $('clock');
     this.slider.min = String(replay.start);
     this.slider.max = String(replay.end);
-    this.playButton.addEventListener('click', () => (replay.playing ? replay.pause() : replay.play()));
+    this.playButton.addEventListener('click',
+      () => (replay.playing ? replay.pause() : replay.play()));
     $('speed').addEventListener('change', (e) => replay.setSpeed(Number(e.target.value)));
     this.slider.addEventListener('input', () => replay.setTime(Number(this.slider.value)));
     doc.querySelectorAll('[data-camera]').forEach((b) => b.addEventListener('click',
@@ -39,7 +40,8 @@ export class Controls {
     doc.addEventListener('keydown', (e) => this.key(e));
     if (replay.runs.length < 2) $('layout-group').hidden = true;
     doc.querySelectorAll('.run-key').forEach((k) => {
-      k.querySelector('.swatch').style.background = colourText(replay.views[Number(k.dataset.run)].colour);
+      const colour = replay.views[Number(k.dataset.run)].colour;
+      k.querySelector('.swatch').style.background = colourText(colour);
     });
     this.drawMarks($('marks'));
   }
@@ -82,7 +84,9 @@ export class Controls {
         mark.style.background = MARK_COLOURS[e.kind];
         Object.assign(mark.dataset, { run: String(r), time: String(e.time), kind: e.kind,
           leg: String(e.leg) });
-        mark.title = `run ${run.index}: ${e.kind.replace(/_/g, ' ')}${e.leg ? `, leg ${e.leg}` : ''} at ${e.time.toFixed(3)} s`;
+        const leg = e.leg ? `, leg ${e.leg}` : '';
+        const kind = e.kind.replace(/_/g, ' ');
+        mark.title = `run ${run.index}: ${kind}${leg} at ${e.time.toFixed(3)} s`;
         mark.addEventListener('click', () => this.replay.setTime(e.time));
         box.appendChild(mark);
       }

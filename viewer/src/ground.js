@@ -71,5 +71,6 @@ export function groundHeight(ground, x, y) {
   const j = Math.min(Math.floor(u), nx - 2), i = Math.min(Math.floor(v), ny - 2);
   const fu = u - j, fv = v - i;
   const h = (ii, jj) => values[ii * nx + jj];
-  return (1 - fv) * ((1 - fu) * h(i, j) + fu * h(i, j + 1)) + fv * ((1 - fu) * h(i + 1, j) + fu * h(i + 1, j + 1));
+  return (1 - fv) * ((1 - fu) * h(i, j) + fu * h(i, j + 1)) +
+    fv * ((1 - fu) * h(i + 1, j) + fu * h(i + 1, j + 1));
 }

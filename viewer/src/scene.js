@@ -120,7 +120,8 @@ function footprintsOf(run) {
       const t = run.time[k];
       const pose = robotAt(run, t).pose;
       const s = (j) => run.signals[`leg${leg}_theta${j}`][k];
-      prints.push({ time: t, leg, position: toWorld(pose, legPoints(run.geometry, leg, s(1), s(2), s(3))[3]) });
+      const foot = legPoints(run.geometry, leg, s(1), s(2), s(3))[3];
+      prints.push({ time: t, leg, position: toWorld(pose, foot) });
     }
   }
   return prints.sort((a, b) => a.time - b.time);
