@@ -248,28 +248,30 @@ view: build
 	@mkdir -p figures/views
 	$(PYTHON) analysis/view.py $(RESULTS) $(if $(RUNS),--runs $(RUNS),--run $(RUN)) -o figures/views/$(VIEW_NAME).html $(VIEW_ARGS)
 
+# One page and its video: $(1) results file, $(2) run, $(3) the .mp4 (its
+# page beside it), $(4) record.mjs options.
+define RECORD_VIDEO
+@mkdir -p $(dir $(3))
+$(PYTHON) analysis/view.py $(1) --run $(2) -o $(basename $(3)).html $(VIEW_ARGS)
+node viewer/tools/record.mjs $(basename $(3)).html $(3) $(4)
+endef
+
 video: build
 	@test -n "$(RESULTS)" || { echo "make video: give RESULTS=FILE.h5 [RUN=N] [FPS=] [SIZE=WxH] [SPEED=]" >&2; exit 2; }
-	@mkdir -p $(dir $(VIDEO))
-	$(PYTHON) analysis/view.py $(RESULTS) --run $(RUN) -o $(basename $(VIDEO)).html $(VIEW_ARGS)
-	node viewer/tools/record.mjs $(basename $(VIDEO)).html $(VIDEO) $(RECORD_OPTIONS)
+	$(call RECORD_VIDEO,$(RESULTS),$(RUN),$(VIDEO),$(RECORD_OPTIONS))
 
 # `make studies` adds three short videos: the C++ droptest (its 50 ms
 # update fails at 1.95 s), a tilted drop at the Lisp prototype's 10 ms
 # update (tilt.yaml run 17: roll 20°, pitch 10°) and the tripod walk.
 STUDY_VIDEOS := figures/videos/droptest_cpp.mp4 figures/videos/tilted_drop.mp4 figures/videos/tripod_walk.mp4
-define RECORD_VIDEO
-@mkdir -p $(@D)
-$(PYTHON) analysis/view.py $< --run $(1) -o $(basename $@).html >/dev/null
-node viewer/tools/record.mjs $(basename $@).html $@ --fps 30 --width 1280 --height 720 $(2)
-endef
+STUDY_VIDEO_OPTIONS := --fps 30 --width 1280 --height 720
 study-videos: $(STUDY_VIDEOS)
 figures/videos/droptest_cpp.mp4: results/droptest_cpp.h5 $(VIEWER_DEPS)
-	$(call RECORD_VIDEO,0,--camera oblique)
+	$(call RECORD_VIDEO,$<,0,$@,$(STUDY_VIDEO_OPTIONS) --camera oblique)
 figures/videos/tilted_drop.mp4: results/studies/tilt.h5 $(VIEWER_DEPS)
-	$(call RECORD_VIDEO,17,--camera front --end 6)
+	$(call RECORD_VIDEO,$<,17,$@,$(STUDY_VIDEO_OPTIONS) --camera front --end 6)
 figures/videos/tripod_walk.mp4: results/walking/tripod_flat.h5 $(VIEWER_DEPS)
-	$(call RECORD_VIDEO,0,--camera oblique --speed 2)
+	$(call RECORD_VIDEO,$<,0,$@,$(STUDY_VIDEO_OPTIONS) --camera oblique --speed 2)
 
 # Rewrites the generated tables of docs/reproduction.md from fresh results.
 reproduction: figures

@@ -11,7 +11,7 @@ import os
 
 import numpy as np
 
-from .files import ResultsError, text
+from .files import ResultsError, signal, text
 from .ground import Ground, find_model_file, read_height_map
 
 LEGS = range(1, 7)
@@ -137,12 +137,10 @@ def run_payload(f, path, experiment, run, wanted, search_dirs):
     body = model.get("body") or {}
     time = f["time"]
     times = time[run, :n] if time.ndim == 2 else time[:n]
-    signals = {}
-    units = {}
+    signals, units = {}, {}
     for name in wanted:
         if name in f["signals"]:
-            signals[name] = np.asarray(f["signals"][name][run, :n], dtype=float)
-            units[name] = text(f["signals"][name].attrs.get("unit", ""))
+            signals[name], units[name] = signal(f, name, run)
     extent = _extent(signals, geometry)
     return {
         "index": run, "id": text(f["runs"]["id"][run]), "status": status, "message": message,

@@ -55,13 +55,19 @@ export function toWorld(pose, p) {
   ];
 }
 
-// The pose and the legs' world points of a run at time t.
-export function robotAt(run, t) {
+// The body's pose of a run at time t.
+export function poseAt(run, t) {
   const v = (name) => run.value(name, t);
-  const pose = {
+  return {
     position: [v('body_x'), v('body_y'), v('body_z')],
     rotation: rotationZYX(v('yaw'), v('pitch'), v('roll')),
   };
+}
+
+// The pose and the legs' world points of a run at time t.
+export function robotAt(run, t) {
+  const v = (name) => run.value(name, t);
+  const pose = poseAt(run, t);
   const legs = [];
   for (let leg = 1; leg <= LEGS; ++leg) {
     const points = legPoints(run.geometry, leg, v(`leg${leg}_theta1`), v(`leg${leg}_theta2`),

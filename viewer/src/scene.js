@@ -6,7 +6,7 @@
 // down) maps to the renderer's y-up frame as (x, −z, y), a rotation.
 import * as THREE from 'three';
 
-import { LEGS, robotAt, toWorld, legPoints } from './kinematics.js';
+import { LEGS, poseAt, robotAt, toWorld, legPoints } from './kinematics.js';
 import { buildGround } from './ground.js';
 
 export const CONTACT_COLOURS = { pinned: 0x00a651, free: 0xb8b8b8 };
@@ -118,7 +118,7 @@ function footprintsOf(run) {
     for (let k = 0; k < run.samples; ++k) {
       if (!(contact[k] > 0.5) || (k > 0 && contact[k - 1] > 0.5)) continue;
       const t = run.time[k];
-      const pose = robotAt(run, t).pose;
+      const pose = poseAt(run, t);
       const s = (j) => run.signals[`leg${leg}_theta${j}`][k];
       const foot = legPoints(run.geometry, leg, s(1), s(2), s(3))[3];
       prints.push({ time: t, leg, position: toWorld(pose, foot) });
