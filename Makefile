@@ -304,13 +304,15 @@ tsan: bootstrap
 	  rm -rf $$tmp && echo "tsan: no reports"
 
 # libFuzzer on the experiment loader and sweep expansion for FUZZ_SECONDS
-# (seeds: every experiment and bad input; dictionary: fuzz/yaml.dict, YAML
-# anchors, aliases and tags among it), in the sanitizer build. A crash
+# (seeds: every experiment and bad input, and fuzz/seeds/: a height map
+# sweep and "#x" inputs the harness expands into flow lists of 10^5 scalars;
+# dictionary: fuzz/yaml.dict, YAML anchors, aliases, tags and the harness's
+# height maps among it), in the sanitizer build. A crash
 # stops with exit 1 and leaves the reproducer in $(ASAN_BUILD)/.
 FUZZ_SECONDS ?= 60
 fuzz: asan-build
 	@rm -rf $(ASAN_BUILD)/corpus && mkdir -p $(ASAN_BUILD)/corpus && \
-	  for f in $$(find experiments tests/data/bad -name '*.yaml'); do \
+	  for f in $$(find experiments tests/data/bad -name '*.yaml') fuzz/seeds/*; do \
 	    cp "$$f" "$(ASAN_BUILD)/corpus/$$(echo "$$f" | tr / _)"; done
 	cd $(ASAN_BUILD) && ./fuzz/aquasim_fuzz_experiment -max_total_time=$(FUZZ_SECONDS) \
 	  -dict=$(CURDIR)/fuzz/yaml.dict -max_len=4096 -timeout=30 -rss_limit_mb=4096 \

@@ -1,5 +1,6 @@
 # The aquasim library (everything but main) and the aquasim executable.
 add_library(aquasim_core STATIC
+  common/bounded_file.cc
   common/errors.cc
   config/document.cc
   config/experiment_loader.cc
@@ -70,6 +71,7 @@ add_library(aquasim_core STATIC
   models/joint_actuator/ramped_order_sequencer.cc
   models/joint_actuator/sampled_controller.cc
   runner/interrupt.cc
+  runner/output_lock.cc
   runner/progress.cc
   runner/results_header.cc
   runner/run_experiment.cc

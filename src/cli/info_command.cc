@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -44,6 +45,20 @@ class RunSelection {
     }
   }
   bool chosen() const { return chosen_; }
+  // The first chosen index that is not among `present` (sorted), if any.
+  std::optional<std::uint64_t> FirstMissing(const std::vector<std::uint64_t>& present) const {
+    for (const auto& [first, last] : ranges_) {
+      const auto begin = std::lower_bound(present.begin(), present.end(), first);
+      const auto end = std::upper_bound(present.begin(), present.end(), last);
+      // The range is whole when it holds last - first + 1 present indices.
+      std::uint64_t expected = first;
+      for (auto it = begin; it != end; ++it, ++expected) {
+        if (*it != expected) return expected;
+      }
+      if (expected <= last) return expected;
+    }
+    return std::nullopt;
+  }
   // Whether run `index` (the k-th listed) is shown.
   bool Shows(std::uint64_t index, std::size_t k) const {
     if (!chosen_) return k < kRunsShown;
@@ -242,6 +257,24 @@ void PrintSummary(const io::ResultsSummary& s, const std::string& path,
   }
 }
 
+// --runs naming a run the file does not hold is refused (it would list
+// nothing, silently).
+void CheckRunsPresent(const io::ResultsSummary& summary, const std::string& file,
+                      const RunSelection& selection, const std::string& text) {
+  if (!selection.chosen()) return;
+  std::vector<std::uint64_t> present;
+  for (const auto& run : summary.runs) present.push_back(run.index);
+  std::sort(present.begin(), present.end());
+  const auto missing = selection.FirstMissing(present);
+  if (!missing) return;
+  const std::string held = present.empty() ? std::string("no runs")
+                                           : "runs " + std::to_string(present.front()) + "-" +
+                                                 std::to_string(present.back());
+  throw InputError(
+      SourceLocation{"--runs " + text, 0, 0}, "",
+      "'" + file + "' holds no run " + std::to_string(*missing) + " (it holds " + held + ")");
+}
+
 }  // namespace
 
 void AddInfoCommand(CLI::App& app, int& exit_code) {
@@ -288,7 +321,9 @@ void AddInfoCommand(CLI::App& app, int& exit_code) {
     options.metrics_only = *metrics_only;
     options.runs = RunSelection(*runs);
     for (const std::string& file : *files) {
-      PrintSummary(io::ReadResultsSummary(file), file, options);
+      const io::ResultsSummary summary = io::ReadResultsSummary(file);
+      CheckRunsPresent(summary, file, options.runs, *runs);
+      PrintSummary(summary, file, options);
       if (*verify) {
         const io::OpenResults results = io::OpenResultsFile(file);
         const std::uint64_t chunks = io::VerifyResultsData(results.file.get(), file);

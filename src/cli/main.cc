@@ -3,6 +3,7 @@
 // the documented exit codes (0 ok, 1 runs failed, 2 bad input, 3 I/O,
 // 130/143 signals).
 #include <iostream>
+#include <new>
 #include <string>
 
 #include "cli/commands.h"
@@ -69,6 +70,10 @@ int Main(int argc, char** argv) {
     return aquasim::kExitBadInput;
   } catch (const aquasim::IoError& e) {
     std::cerr << "aquasim: error: " << e.what() << "\n";
+    return aquasim::kExitIoError;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "aquasim: error: out of memory (the process's limit, e.g. ulimit -v, or the "
+                 "machine's)\n";
     return aquasim::kExitIoError;
   }
   return exit_code;

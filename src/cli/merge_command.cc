@@ -8,6 +8,7 @@
 #include "io/output_paths.h"
 #include "io/results_merge.h"
 #include "runner/interrupt.h"
+#include "runner/output_lock.h"
 #include "runner/results_header.h"
 #include "runner/run_journal.h"
 
@@ -33,6 +34,11 @@ int Merge(const MergeOptions& options, const std::string& command_line) {
   load.allow_long = true;
   const config::Experiment experiment =
       config::Experiment::LoadText(identity.merged_text, identity.source_path, load);
+  if (experiment.search()) {
+    throw InputError(SourceLocation{parts.front().path, 0, 0}, "",
+                     "it holds a search, which runs as one job and is never split into shards: "
+                     "there is nothing to merge (use the file as it is)");
+  }
   if (experiment.RunCount() != identity.total_runs ||
       experiment.LoadRun(0).resolved_text != identity.resolved_text) {
     throw InputError(SourceLocation{parts.front().path, 0, 0}, "",
@@ -42,7 +48,9 @@ int Merge(const MergeOptions& options, const std::string& command_line) {
   header.experiment_name = identity.experiment_name;
   header.source_path = identity.source_path;
   header.source_text = identity.source_text;
+  header.model_files = identity.model_files;  // what the parts' runs read
 
+  const runner::OutputLock lock(output);
   runner::RemoveStaleTemporaries(output);
   const runner::InterruptGuard interrupts;
   io::ResultsWriter writer(output, header);

@@ -46,6 +46,7 @@ int Plan(const PlanOptions& options) {
   load.allow_large = options.allow_large;
   load.allow_long = options.allow_long;
   load.check_threads = Threads(0);
+  load.check_first_run_only = options.count_only;
   const config::Experiment experiment = config::Experiment::Load(options.experiment, load);
   const auto& keys = experiment.sweep().keys();
   if (!options.count_only) {
@@ -86,7 +87,8 @@ void AddPlanCommand(CLI::App& app, int& exit_code) {
   plan->add_flag("--allow-large", options->allow_large, "allow sweeps of more than 1000000 runs");
   plan->add_flag("--allow-long", options->allow_long,
                  "allow runs of more than 100000000 control ticks");
-  plan->add_flag("--count", options->count_only, "print only the number of runs");
+  plan->add_flag("--count", options->count_only,
+                 "print only the number of runs (the sweep's structure; only run 0 is checked)");
   plan->callback([options, &exit_code] { exit_code = Plan(*options); });
 }
 

@@ -20,6 +20,7 @@
 #include "io/results_merge.h"
 #include "io/results_writer.h"
 #include "runner/interrupt.h"
+#include "runner/output_lock.h"
 #include "runner/progress.h"
 #include "runner/results_header.h"
 #include "runner/run_journal.h"
@@ -134,6 +135,7 @@ runner::SweepCounts RunIndices(const RunContext& context, const RunRanges& indic
 
 // --no-checkpoint: straight into the output's temporary file.
 RunOutcome RunDirect(const RunContext& context, const RunRanges& indices) {
+  const runner::OutputLock lock(context.output_path);
   io::ResultsWriter writer(context.output_path, context.header);
   const runner::SweepCounts counts =
       RunIndices(context, indices, [&](io::RunRecord&& record) { writer.WriteRun(record); });
@@ -251,6 +253,7 @@ RunOutcome RunCheckpointed(const RunContext& context) {
   const RunRange range = context.range;
   runner::RunJournal journal(context.output_path,
                              runner::JournalManifest(context.experiment.merged_text(),
+                                                     context.experiment.model_files_text(),
                                                      context.header.shard, range.first, range.end),
                              ResumeModeOf(context.options), std::cerr);
 

@@ -1,19 +1,13 @@
 // Experiment document assembly: extends chains, deep merge, --set (see document.h).
 #include "config/document.h"
 
-#include <sys/stat.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <system_error>
 
+#include "common/bounded_file.h"
 #include "common/concat.h"
-#include "common/file_kind.h"
 #include "config/yaml_shape.h"
 
 namespace aquasim::config {
@@ -144,46 +138,24 @@ YAML::Node Parse(const std::string& text, const std::string& label) {
 std::string ReadTextFile(const std::string& path, const SourceLocation& asked_from,
                          const std::string& key) {
   const SourceLocation where = asked_from.line > 0 ? asked_from : SourceLocation{path, 0, 0};
-  const auto unreadable = [&] {
-    return UnreadableInput(where, key,
-                           Concat({"cannot read '", path, "': ", std::strerror(errno)}));
-  };
-  // Only regular files: a device (/dev/zero) never ends and a FIFO blocks;
-  // their stat size says nothing of what a read would bring.
-  struct stat info {};
-  if (::stat(path.c_str(), &info) != 0) {
-    throw unreadable();
+  try {
+    return ReadBoundedFile(path, kMaxFileBytes);
+  } catch (const BoundedFileError& e) {
+    switch (e.reason()) {
+      case BoundedFileError::Reason::kNotRegular:
+        throw InputError(where, key,
+                         Concat({"'", path, "' is ", e.what(),
+                                 ", not a regular file: experiment files are read from regular "
+                                 "files only"}));
+      case BoundedFileError::Reason::kTooLarge:
+        throw InputError(asked_from.line > 0 ? asked_from : SourceLocation{path, 1, 1}, key,
+                         Concat({"'", path, "' is ", e.what(), "; experiment files are limited to ",
+                                 std::to_string(kMaxFileBytes >> 20), " MiB"}));
+      case BoundedFileError::Reason::kUnreadable:
+        break;
+    }
+    throw UnreadableInput(where, key, Concat({"cannot read '", path, "': ", e.what()}));
   }
-  if (!S_ISREG(info.st_mode)) {
-    throw InputError(where, key,
-                     Concat({"'", path, "' is ", FileKind(info.st_mode),
-                             ", not a regular file: experiment files are read from regular "
-                             "files only"}));
-  }
-  const auto too_large = [&](std::uintmax_t bytes) {
-    const SourceLocation at = asked_from.line > 0 ? asked_from : SourceLocation{path, 1, 1};
-    return InputError(at, key,
-                      Concat({"'", path, "' is ", std::to_string(bytes >> 20),
-                              " MiB; experiment files are limited to ",
-                              std::to_string(kMaxFileBytes >> 20), " MiB"}));
-  };
-  if (static_cast<std::uintmax_t>(info.st_size) > kMaxFileBytes) {
-    throw too_large(static_cast<std::uintmax_t>(info.st_size));
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw unreadable();
-  // At most one byte past the limit, whatever the size said (a file that
-  // grows while it is read).
-  std::string text;
-  char block[1 << 16];
-  while (text.size() <= kMaxFileBytes && in.read(block, sizeof(block)).gcount() > 0) {
-    text.append(block, static_cast<std::size_t>(in.gcount()));
-  }
-  if (in.bad()) {
-    throw unreadable();
-  }
-  if (text.size() > kMaxFileBytes) throw too_large(text.size());
-  return text;
 }
 
 namespace {

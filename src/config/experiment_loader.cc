@@ -10,6 +10,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <new>
 #include <optional>
 #include <sstream>
 #include <system_error>
@@ -52,6 +53,22 @@ bool KeyPathWithin(const std::string& path, const std::string& key) {
   return path == key || path.rfind(key + ".", 0) == 0;
 }
 
+// A --set of `key` (or of a key inside it), which the `owner` (sweep,
+// search) sets in every run at `where`, would be recorded in the merged
+// document but used by no run: refused, with both places.
+void RefuseSetsWithin(const std::vector<std::string>& sets, const std::string& key,
+                      const SourceLocation& where, const std::string& owner,
+                      const std::string& what) {
+  for (const std::string& set : sets) {
+    const std::string path = set.substr(0, set.find('='));
+    if (!KeyPathWithin(path, key)) continue;
+    throw InputError(SourceLocation{"--set " + set, 0, 0}, path,
+                     "the " + owner + " sets '" + key + "' in every run (" + FormatPlace(where) +
+                         "): this value would be recorded but never used; change the " + owner +
+                         "'s " + what + " in the file instead");
+  }
+}
+
 // A run longer than kMaxTicksWithoutAllowLong ticks, unless allowed.
 void CheckTickBudget(const ExperimentConfig& config, const YamlReader& reader) {
   const long long ticks = StopTicks(config);
@@ -76,7 +93,16 @@ void CheckExperiment(const ExperimentConfig& config, const YamlReader& reader,
 
   // The model's own cross-parameter checks.
   try {
-    std::visit([](const auto& model) { model.Validate(); }, config.model);
+    // (A model whose checks follow time looks no further than the run.)
+    std::visit(
+        [&](const auto& model) {
+          if constexpr (requires { model.Validate(config.stop.time); }) {
+            model.Validate(config.stop.time);
+          } else {
+            model.Validate();
+          }
+        },
+        config.model);
   } catch (const InvalidParameter& e) {
     fail("model." + e.key_path(), e.what());
   }
@@ -188,8 +214,8 @@ Experiment::Experiment(const std::string& path, const TextSource& source,
   recorded_keys_ = sweep_.keys();
   if (const YAML::Node search = document_.root["search"]) ReadSearch(search);
   ReadBase();
-  CheckEveryRun(options.check_threads);
-  runs_checked_ = true;
+  CheckEveryRun(options.check_threads, options.check_first_run_only);
+  runs_checked_ = !options.check_first_run_only;
   if (search_) CheckSearch();
   name_ = first_.config.name;
 }
@@ -206,15 +232,8 @@ void Experiment::ReadSweep(const YAML::Node& sweep, const LoadOptions& options) 
   // recorded in the merged document but used by no run: refused, with both
   // places. (A section set around a swept key is used, the sweep's key
   // then set inside it.)
-  for (const std::string& set : sets_) {
-    const std::string path = set.substr(0, set.find('='));
-    for (const SweptKey& key : sweep_.keys()) {
-      if (!KeyPathWithin(path, key.path)) continue;
-      throw InputError(SourceLocation{"--set " + set, 0, 0}, path,
-                       "the sweep sets '" + key.path + "' in every run (" + FormatPlace(key.where) +
-                           "): this value would be recorded but never used; change the sweep's "
-                           "values in the file instead");
-    }
+  for (const SweptKey& key : sweep_.keys()) {
+    RefuseSetsWithin(sets_, key.path, key.where, "sweep", "values");
   }
   // What is recorded is shared by every run of the results file.
   for (const SweptKey& key : sweep_.keys()) {
@@ -244,6 +263,7 @@ void Experiment::ReadSearch(const YAML::Node& search) {
                            "' cannot be searched: the output settings are shared by all runs "
                            "of a results file");
     }
+    RefuseSetsWithin(sets_, parameter.path, parameter.where, "search", "range");
     recorded_keys_.push_back({parameter.path, true, parameter.where, "search"});
   }
 }
@@ -303,7 +323,7 @@ void Experiment::ReadBase() {
 // in index order would). A results file has one set of signals and
 // metrics: a sweep must not change them (e.g. by switching the hexapod's
 // joint model).
-void Experiment::CheckEveryRun(int threads) {
+void Experiment::CheckEveryRun(int threads, bool first_only) {
   const auto recorded = [](const ExperimentConfig& config) {
     return std::visit(
         [](const auto& model) { return std::make_pair(&model.Channels(), &model.Metrics()); },
@@ -311,8 +331,16 @@ void Experiment::CheckEveryRun(int threads) {
   };
   first_ = LoadRun(0);
   max_samples_ = SampleCount(first_.config);
+  // Every run's model files: where read -> (as named, digest).
+  std::map<std::string, std::pair<std::string, std::string>> model_files;
+  const auto add_files = [&model_files](const LoadedRun& run) {
+    for (const ModelFile& file : run.model_files) {
+      model_files[file.path] = {file.named, file.digest};
+    }
+  };
+  add_files(first_);
   const auto reference = recorded(first_.config);
-  const std::uint64_t count = RunCount();
+  const std::uint64_t count = first_only ? 1 : RunCount();
   std::atomic<std::uint64_t> next{1};
   std::mutex mutex;
   std::uint64_t failed_at = count;  // the lowest failing run so far
@@ -330,6 +358,7 @@ void Experiment::CheckEveryRun(int threads) {
         if (recorded(run.config) != reference) ThrowOtherRecording(i);
         const std::lock_guard<std::mutex> lock(mutex);
         max_samples_ = std::max<std::size_t>(max_samples_, SampleCount(run.config));
+        add_files(run);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(mutex);
         if (i < failed_at) {
@@ -347,6 +376,13 @@ void Experiment::CheckEveryRun(int threads) {
   check_runs();
   for (std::thread& thread : pool) thread.join();
   if (failure) std::rethrow_exception(failure);
+  files_ = document_.files;
+  std::map<std::string, std::string> named;  // in an order that is the same from any folder
+  for (const auto& [path, file] : model_files) {
+    files_.push_back(path);
+    named[file.first] = file.second;
+  }
+  for (const auto& [name, digest] : named) model_files_text_ += name + " " + digest + "\n";
 }
 
 // Run `index` records other signals than run 0: the swept key that
@@ -391,7 +427,7 @@ LoadedRun Experiment::Finish(ExperimentConfig config, const YamlReader& reader, 
                              bool check) const {
   LoadedRun run;
   run.config = std::move(config);
-  const std::string files = ReadModelFiles(run.config, source_path(), reader);
+  run.model_files = ReadModelFiles(run.config, source_path(), reader);
   if (check) {
     CheckExperiment(run.config, reader, patched && base_has_command_, allow_long_);
   }
@@ -399,7 +435,7 @@ LoadedRun Experiment::Finish(ExperimentConfig config, const YamlReader& reader, 
     run.config.name = std::filesystem::path(source_path()).stem().string();
   }
   run.resolved_text = YamlWriter::Write(run.config);
-  run.id = HexId(Fnv1a64(run.resolved_text + files));
+  run.id = HexId(Fnv1a64(run.resolved_text + ModelFilesIdText(run.model_files)));
   run.seed = Fnv1a64(run.id);
   // Swept keys' values as resolved (defaults included); a key that is a
   // whole section shows its resolved keys.
@@ -482,18 +518,37 @@ LoadedRun Experiment::LoadPoint(std::uint64_t index, const std::vector<double>& 
   return LoadWith(index, std::move(extra), /*check=*/true);
 }
 
+namespace {
+
+// The experiment built by `load`, with an allocation failure (a file whose
+// nodes exceed the memory the process may use) as bad input at its file.
+template <class Load>
+Experiment LoadWithin(const std::string& path, Load load) {
+  try {
+    return load();
+  } catch (const std::bad_alloc&) {
+    throw InputError(SourceLocation{path, 0, 0}, "",
+                     "out of memory while reading the experiment: its YAML (or its sweep) is "
+                     "larger than this process may hold");
+  }
+}
+
+}  // namespace
+
 Experiment Experiment::Load(const std::string& path, const LoadOptions& options) {
-  return Experiment(path, ReadTextFile, options);
+  return LoadWithin(path, [&] { return Experiment(path, ReadTextFile, options); });
 }
 
 Experiment Experiment::LoadText(const std::string& text, const std::string& label,
                                 const LoadOptions& options) {
-  return Experiment(
-      label,
-      [&](const std::string& file, const SourceLocation& asked_from, const std::string& key) {
-        return file == label ? text : ReadTextFile(file, asked_from, key);
-      },
-      options);
+  return LoadWithin(label, [&] {
+    return Experiment(
+        label,
+        [&](const std::string& file, const SourceLocation& asked_from, const std::string& key) {
+          return file == label ? text : ReadTextFile(file, asked_from, key);
+        },
+        options);
+  });
 }
 
 LoadedExperiment LoadExperimentText(const std::string& text, const std::string& label) {

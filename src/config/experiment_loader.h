@@ -14,6 +14,7 @@
 
 #include "config/document.h"
 #include "config/experiment_config.h"
+#include "config/model_files.h"
 #include "config/search_spec.h"
 #include "config/sweep.h"
 #include "config/yaml_reader.h"
@@ -29,6 +30,9 @@ struct LoadOptions {
   // The outcome is the same whatever the count: the error of the lowest
   // failing run.
   int check_threads = 1;
+  // Check run 0 alone (the count of a sweep is its structure's: `plan
+  // --count` of a million runs answers at once); nothing may be run then.
+  bool check_first_run_only = false;
 };
 
 // Control ticks a run may take without --allow-long: at 1-3 µs a tick, a
@@ -43,6 +47,7 @@ struct LoadedRun {
   std::uint64_t seed = 0;                 // for any randomness inside the run, from the id
   std::vector<std::string> swept_values;  // text of each swept key's value
   bool read_as_patch = false;             // the fast path of LoadRun was taken
+  std::vector<ModelFile> model_files;     // the files its model read (a height map)
 };
 
 class Experiment {
@@ -74,8 +79,13 @@ class Experiment {
   const std::string& source_text() const { return document_.main_text; }
   // The merged document with the sweep, which reruns the whole experiment.
   const std::string& merged_text() const { return merged_text_; }
-  // Every file read (the main file first), for --depfile.
-  const std::vector<std::string>& files() const { return document_.files; }
+  // Every file read: the experiment and its bases (the main file first),
+  // then the files the runs' models read (a height map), in path order.
+  // For --depfile and the outputs' input check.
+  const std::vector<std::string>& files() const { return files_; }
+  // The models' files of every run, by path, with their digests ("" when
+  // none): what a resume or a merge must find unchanged.
+  const std::string& model_files_text() const { return model_files_text_; }
   const Sweep& sweep() const { return sweep_; }
   // Run 0's configuration (the sweep's structure is the same in every run).
   const ExperimentConfig& first() const { return first_.config; }
@@ -94,7 +104,7 @@ class Experiment {
   // Run `index`'s overrides and `extra` ones, read and finished.
   LoadedRun LoadWith(std::uint64_t index, std::vector<Override> extra, bool check) const;
   LoadedRun ReadDocumentWith(const std::vector<Override>& overrides, bool check) const;
-  void CheckEveryRun(int threads);
+  void CheckEveryRun(int threads, bool first_only);
   [[noreturn]] void ThrowOtherRecording(std::uint64_t index) const;
   // The document again, parsed from the texts read at load.
   ExperimentDocument Reassemble() const;
@@ -116,6 +126,8 @@ class Experiment {
   bool base_has_command_ = false;
   std::string name_;
   std::string merged_text_;
+  std::vector<std::string> files_;
+  std::string model_files_text_;
   LoadedRun first_;
   std::size_t max_samples_ = 0;
   // Every run passed its checks at load: LoadRun does not repeat them.

@@ -14,6 +14,8 @@
 namespace aquasim::config {
 namespace {
 
+namespace fs = std::filesystem;
+
 struct GridCache {
   std::mutex mutex;
   std::map<std::string, std::shared_ptr<const hexapod::HeightGrid>> grids;
@@ -24,11 +26,11 @@ struct GridCache {
 std::shared_ptr<const hexapod::HeightGrid> LoadGrid(const std::string& path,
                                                     const std::string& dataset) {
   std::error_code error;
-  const auto size = std::filesystem::file_size(path, error);
-  const auto modified = std::filesystem::last_write_time(path, error);
-  if (error) throw io::HeightGridError("cannot be read: " + error.message());
+  const auto size = fs::file_size(path, error);
+  const auto modified = fs::last_write_time(path, error);
   static GridCache cache;
   const std::lock_guard<std::mutex> lock(cache.mutex);
+  if (error) return std::make_shared<const hexapod::HeightGrid>(io::ReadHeightGrid(path, dataset));
   auto& grid = cache.grids[path + "\n" + dataset + "\n" + std::to_string(size) + "\n" +
                            std::to_string(modified.time_since_epoch().count())];
   if (!grid) grid = std::make_shared<const hexapod::HeightGrid>(io::ReadHeightGrid(path, dataset));
@@ -43,25 +45,47 @@ std::string Digest(const hexapod::HeightGrid& grid) {
   return HexId(hash.value());
 }
 
+// The folder a relative path at `key` is resolved from: that of the file
+// the key was written in, or the experiment file's (a --set, a default).
+fs::path FolderOf(const std::string& key, const std::string& experiment_path,
+                  const YamlReader& reader) {
+  const SourceLocation where = reader.Locate(key);
+  const std::string& file = where.line > 0 ? where.file : experiment_path;
+  return fs::path(file).parent_path();
+}
+
 }  // namespace
 
-std::string ReadModelFiles(ExperimentConfig& config, const std::string& experiment_path,
-                           const YamlReader& reader) {
+std::vector<ModelFile> ReadModelFiles(ExperimentConfig& config, const std::string& experiment_path,
+                                      const YamlReader& reader) {
   auto* hexapod = std::get_if<HexapodModel>(&config.model);
-  if (hexapod == nullptr || !hexapod->ground) return "";
+  if (hexapod == nullptr || !hexapod->ground) return {};
   auto* map = std::get_if<hexapod::HeightMapGroundParams>(&*hexapod->ground);
-  if (map == nullptr) return "";
-  const std::filesystem::path file(map->file);
-  const std::filesystem::path found =
-      file.is_absolute() ? file : std::filesystem::path(experiment_path).parent_path() / file;
-  map->resolved_file = found.lexically_normal().string();
+  if (map == nullptr) return {};
+  const std::string key = "model.ground.file";
+  const fs::path file(map->file);
+  if (!file.is_absolute()) {
+    const fs::path top = fs::path(experiment_path).parent_path();
+    const fs::path found = (FolderOf(key, experiment_path, reader) / file).lexically_normal();
+    map->resolved_file = found.string();
+    const fs::path from_top = top.empty() ? found : found.lexically_relative(top);
+    if (!from_top.empty()) map->file = from_top.string();
+  } else {
+    map->resolved_file = file.lexically_normal().string();
+  }
   try {
     map->grid = LoadGrid(map->resolved_file, map->dataset);
   } catch (const io::HeightGridError& e) {
-    throw InputError(reader.Locate("model.ground.file"), "model.ground.file",
+    throw InputError(reader.Locate(key), key,
                      "height map '" + map->resolved_file + "' " + e.what());
   }
-  return "\nheight_map " + Digest(*map->grid);
+  return {ModelFile{key, map->file, map->resolved_file, Digest(*map->grid)}};
+}
+
+std::string ModelFilesIdText(const std::vector<ModelFile>& files) {
+  std::string text;
+  for (const ModelFile& file : files) text += "\nheight_map " + file.digest;
+  return text;
 }
 
 }  // namespace aquasim::config

@@ -56,6 +56,23 @@ std::string NumberTextProblem(const std::string& text) {
   }
   bool nonzero = false;
   if (!IsDecimal(text, nonzero)) return "";
+  if (text.size() > sign + 1 && text[sign] == '0' &&
+      std::isdigit(static_cast<unsigned char>(text[sign + 1])) &&
+      text.find('.') == std::string::npos) {
+    // YAML 1.1 readers (PyYAML among them) take 0120 as octal 80 (and
+    // 012e3 as text), YAML 1.2 as decimal 120: a file that means one
+    // thing to every reader writes neither. (With a point, 00.5, they
+    // agree.)
+    const std::size_t first = text.find_first_not_of('0', sign);
+    const bool digit_follows =
+        first < text.size() && std::isdigit(static_cast<unsigned char>(text[first]));
+    const std::string plain = Concat({text.substr(0, sign), digit_follows ? "" : "0",
+                                      first < text.size() ? text.substr(first) : ""});
+    return Concat({"'", text,
+                   "' has a leading zero, which YAML 1.1 readers take for octal and "
+                   "YAML 1.2 readers for decimal: write ",
+                   plain});
+  }
   errno = 0;
   const double value = std::strtod(text.c_str(), nullptr);
   if (errno == ERANGE && std::isinf(value)) {

@@ -233,7 +233,10 @@ double YamlReader::ReadNumber(const YAML::Node& node, const std::string& path,
   const bool below = spec.min && (spec.min_exclusive ? value <= *spec.min : value < *spec.min);
   const bool above = spec.max && (spec.max_exclusive ? value >= *spec.max : value > *spec.max);
   if (below || above) {
-    std::string unit = spec.unit[0] != '\0' ? std::string(" ") + spec.unit : "";
+    // (A dimensionless value's unit "1" is not written: "value 1 1".)
+    const std::string unit = spec.unit[0] != '\0' && std::string_view(spec.unit) != "1"
+                                 ? std::string(" ") + spec.unit
+                                 : "";
     Fail(node, path,
          "value " + FormatNumber(value) + unit + " is out of range: must be " + RangeText(spec) +
              unit);
@@ -333,7 +336,10 @@ void YamlReader::Text(std::string_view name, std::string& value, const FieldDoc&
 std::string YamlReader::ReadKeyword(const YAML::Node& node, const std::string& path,
                                     const std::vector<std::string>& choices) const {
   if (!node.IsScalar()) {
-    Fail(node, path, "expected one of " + JoinChoices(choices) + ", got " + Describe(node));
+    Fail(node, path,
+         (choices.empty() ? std::string("expected a name")
+                          : "expected one of " + JoinChoices(choices)) +
+             ", got " + Describe(node));
   }
   const std::string& word = node.Scalar();
   if (choices.empty() || std::find(choices.begin(), choices.end(), word) != choices.end()) {

@@ -106,6 +106,13 @@ class ShapeCheck final : public YAML::EventHandler {
 
   // A node of `expansion` at the current depth, added to its parent.
   void Place(const YAML::Mark& mark, const Expansion& expansion) {
+    nodes_ += expansion.nodes;
+    if (nodes_ > kMaxYamlNodes) {
+      Fail(mark,
+           Concat({"more than ", std::to_string(kMaxYamlNodes), " YAML nodes (the limit): an ",
+                   "experiment describes its runs; for many values use a sweep range (",
+                   "linspace, logspace) or several files"}));
+    }
     const int depth = static_cast<int>(open_.size()) + 1 + expansion.height;
     if (depth > kMaxYamlDepth) {
       Fail(mark, Concat({"nesting deeper than ", std::to_string(kMaxYamlDepth),
@@ -149,6 +156,7 @@ class ShapeCheck final : public YAML::EventHandler {
   std::map<YAML::anchor_t, std::string> names_;
   std::string pending_name_;
   std::uint64_t alias_nodes_ = 0;
+  std::uint64_t nodes_ = 0;  // placed so far, aliases expanded
 };
 
 // yaml-cpp's "illegal map value" for a key longer than YAML's 1024

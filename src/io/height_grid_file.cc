@@ -4,11 +4,10 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
+#include "common/bounded_file.h"
 #include "io/hdf5_handle.h"
 
 namespace aquasim::io {
@@ -41,9 +40,37 @@ std::vector<double> ParseRow(const std::string& line, std::size_t line_number) {
   return row;
 }
 
+// The reason a bounded read failed, worded for a height map.
+[[noreturn]] void ThrowUnreadable(const BoundedFileError& e) {
+  switch (e.reason()) {
+    case BoundedFileError::Reason::kNotRegular:
+      throw HeightGridError(std::string("is ") + e.what() +
+                            ", not a regular file: height maps are read from regular files only");
+    case BoundedFileError::Reason::kTooLarge:
+      throw HeightGridError(std::string("is ") + e.what() + "; height map files are limited to " +
+                            std::to_string(kMaxHeightMapBytes >> 20) + " MiB");
+    case BoundedFileError::Reason::kUnreadable:
+      break;
+  }
+  throw HeightGridError(std::string("cannot be read: ") + e.what());
+}
+
+void CheckCells(std::uintmax_t rows, std::uintmax_t columns) {
+  // (The product checked by division: 2^32 + 1 rows by 2^32 columns wraps.)
+  if (rows != 0 && columns > kMaxHeightMapCells / rows) {
+    throw HeightGridError("holds a grid of " + std::to_string(rows) + " x " +
+                          std::to_string(columns) + " heights; height maps are limited to " +
+                          std::to_string(kMaxHeightMapCells) + " heights");
+  }
+}
+
 hexapod::HeightGrid ReadCsv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw HeightGridError("cannot be read: " + std::string(std::strerror(errno)));
+  std::istringstream in;
+  try {
+    in.str(ReadBoundedFile(path, kMaxHeightMapBytes));
+  } catch (const BoundedFileError& e) {
+    ThrowUnreadable(e);
+  }
   hexapod::HeightGrid grid;
   std::string line;
   std::size_t line_number = 0;
@@ -57,6 +84,7 @@ hexapod::HeightGrid ReadCsv(const std::string& path) {
                             std::to_string(row.size()) + " heights, the first row " +
                             std::to_string(grid.columns));
     }
+    CheckCells(grid.rows + 1, grid.columns);
     grid.heights.insert(grid.heights.end(), row.begin(), row.end());
     ++grid.rows;
   }
@@ -65,6 +93,11 @@ hexapod::HeightGrid ReadCsv(const std::string& path) {
 }
 
 hexapod::HeightGrid ReadHdf5(const std::string& path, const std::string& name) {
+  try {
+    CheckBoundedFile(path, kMaxHeightMapBytes);
+  } catch (const BoundedFileError& e) {
+    ThrowUnreadable(e);
+  }
   H5Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!file.valid()) throw HeightGridError("is not a readable HDF5 file");
   if (H5Lexists(file.get(), name.c_str(), H5P_DEFAULT) <= 0) {
@@ -77,6 +110,7 @@ hexapod::HeightGrid ReadHdf5(const std::string& path, const std::string& name) {
   }
   hsize_t dims[2] = {0, 0};
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  CheckCells(dims[0], dims[1]);
   hexapod::HeightGrid grid;
   grid.rows = dims[0];
   grid.columns = dims[1];

@@ -56,6 +56,18 @@ std::string OutputClaims::Claim(const std::string& option, const std::string& pa
     return InputError(SourceLocation{option, 0, 0}, "", message);
   };
   if (path.empty()) throw refuse("the path is empty: name the file to write");
+  const auto not_regular = [&](mode_t mode) {
+    return refuse(Concat({"'", path, "' is ", FileKind(mode),
+                          ": aquasim writes a complete file and renames it into place, and never "
+                          "replaces a directory, device, FIFO or socket; give a regular file's "
+                          "path"}));
+  };
+  // What the path reaches, as the system follows its links (/dev/stdout
+  // on a pipe ends at a pipe that has no name to follow by hand).
+  struct stat reached {};
+  if (::stat(path.c_str(), &reached) == 0 && !S_ISREG(reached.st_mode)) {
+    throw not_regular(reached.st_mode);
+  }
   const std::string resolved = FollowLinks(option, path);
   const fs::path target(resolved);
   const fs::path directory = target.has_parent_path() ? target.parent_path() : fs::path(".");
@@ -66,11 +78,16 @@ std::string OutputClaims::Claim(const std::string& option, const std::string& pa
   }
   struct stat info {};
   const bool exists = ::stat(resolved.c_str(), &info) == 0;
-  if (exists && !S_ISREG(info.st_mode)) {
-    throw refuse(Concat({"'", path, "' is ", FileKind(info.st_mode),
-                         ": aquasim writes a complete file and renames it into place, and never "
-                         "replaces a directory, device, FIFO or socket; give a regular file's "
-                         "path"}));
+  if (exists && !S_ISREG(info.st_mode)) throw not_regular(info.st_mode);
+  // The name must fit the file system (found before any run, not at the
+  // final rename); the names made next to it are shortened to fit.
+  const std::string name = target.filename().string();
+  long longest = ::pathconf(directory.c_str(), _PC_NAME_MAX);
+  if (longest <= 0) longest = NAME_MAX;
+  if (name.size() > static_cast<std::size_t>(longest)) {
+    throw refuse(Concat({"the file name '", name, "' is ", std::to_string(name.size()),
+                         " bytes long; this file system allows ", std::to_string(longest),
+                         ": choose a shorter name"}));
   }
   for (const std::string& input : inputs_) {
     struct stat input_info {};

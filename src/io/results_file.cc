@@ -129,6 +129,7 @@ OpenResults OpenResultsFile(const std::string& path) {
   id.source_text = ReadStringDataset(group.get(), "source");
   id.merged_text = ReadStringDataset(group.get(), "merged");
   id.resolved_text = ReadStringDataset(group.get(), "resolved");
+  id.model_files = ReadStringAttribute(group.get(), "model_files");
   for (const char* required : {"runs", "metrics", "events", "time", "signals", "timing"}) {
     if (H5Lexists(f, required, H5P_DEFAULT) <= 0) {
       throw IoError(path + ": an aquasim results file without /" + required + " (corrupted)");

@@ -28,6 +28,7 @@ struct ResultsIdentity {
   std::string source_text;
   std::string merged_text;
   std::string resolved_text;
+  std::string model_files;  // lines "NAME DIGEST" ("" without model files)
 };
 
 // An open results file with its identity checked.

@@ -32,6 +32,10 @@ void CheckSameSweep(const ResultsPart& reference, const ResultsPart& part) {
   if (a.merged_text != b.merged_text || a.resolved_text != b.resolved_text) {
     throw differs("it comes from a different experiment (or other --set values)");
   }
+  if (a.model_files != b.model_files) {
+    throw differs("its runs read other model files (a height map's contents differ):\n" +
+                  b.model_files + "the other's:\n" + a.model_files);
+  }
   if (a.total_runs != b.total_runs) {
     throw differs("its sweep has " + std::to_string(b.total_runs) + " runs, the other's " +
                   std::to_string(a.total_runs));

@@ -273,6 +273,9 @@ void ResultsWriter::WriteHeader(const ResultsHeader& header) {
   WriteStringDataset(group.get(), "source", header.source_text);
   WriteStringDataset(group.get(), "merged", header.merged_text);
   WriteStringDataset(group.get(), "resolved", header.resolved_text);
+  if (!header.model_files.empty()) {
+    WriteStringAttribute(group.get(), "model_files", header.model_files);
+  }
 
   // The shared sample times.
   const hsize_t dims[1] = {static_cast<hsize_t>(header.max_samples)};

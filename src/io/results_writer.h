@@ -24,6 +24,7 @@ struct ResultsHeader {
   std::string source_text;
   std::string merged_text;    // extends merged, --set applied, sweep kept
   std::string resolved_text;  // run 0 with every key
+  std::string model_files;    // lines "NAME DIGEST": the files the runs' models read
   std::string command_line;
   std::vector<sim::Channel> channels;
   std::vector<config::SweptKey> swept_keys;

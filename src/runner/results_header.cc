@@ -14,6 +14,7 @@ io::ResultsHeader MakeResultsHeader(const config::Experiment& experiment,
   header.source_text = experiment.source_text();
   header.merged_text = experiment.merged_text();
   header.resolved_text = experiment.LoadRun(0).resolved_text;
+  header.model_files = experiment.model_files_text();
   header.command_line = command_line;
   header.channels = RecordedChannels(first);
   header.swept_keys = experiment.recorded_keys();

@@ -41,14 +41,26 @@ bool IsBatchName(const std::string& name) {
 
 }  // namespace
 
-std::string JournalManifest(const std::string& merged_text, const std::string& shard,
-                            std::uint64_t first, std::uint64_t end) {
+std::string JournalManifest(const std::string& merged_text, const std::string& model_files,
+                            const std::string& shard, std::uint64_t first, std::uint64_t end) {
   std::string text = "aquasim checkpoint journal\n";
   text += "program: " + std::string(ProgramVersion()) + " " + GitRevision() + "\n";
   text += "experiment: " + HexId(Fnv1a64(merged_text)) + "\n";
+  std::size_t line = 0;
+  while (line < model_files.size()) {
+    const std::size_t end_of_line = model_files.find('\n', line);
+    text += "model file: " + model_files.substr(line, end_of_line - line) + "\n";
+    line = end_of_line == std::string::npos ? model_files.size() : end_of_line + 1;
+  }
   text += "shard: " + (shard.empty() ? std::string("1/1") : shard) + "\n";
   text += "runs: " + std::to_string(first) + "-" + std::to_string(end) + "\n";
   return text;
+}
+
+std::string ExistingManifest(const std::string& output) {
+  const fs::path path = fs::path(io::SiblingPath(output, "", ".partial")) / kManifest;
+  std::error_code error;
+  return fs::is_regular_file(path, error) ? ReadText(path) : "";
 }
 
 void RemoveStaleTemporaries(const std::string& output) {
@@ -127,7 +139,7 @@ RunJournal::RunJournal(const std::string& output, const std::string& manifest, R
   const std::string old = fs::exists(manifest_path, error) ? ReadText(manifest_path) : "";
   if (!batches.empty() && old != manifest && mode == ResumeMode::kResumeOrRestart) {
     notes << "aquasim: note: discarding the checkpoints in '" << directory_
-          << "': they were made by another program version, experiment or shard\n";
+          << "': they were made by another program version, experiment, model file or shard\n";
     for (const std::string& batch : batches) fs::remove(batch, error);
     batches.clear();
   }
@@ -188,12 +200,13 @@ void RunJournal::KeepBatches(const std::string& output, const std::vector<std::s
                          "directory to start over");
   }
   if (old != manifest) {
-    throw InputError(SourceLocation{output, 0, 0}, "",
-                     "cannot resume: the checkpoints in '" + directory_ +
-                         "' were made by another program version, experiment or shard:\n" + old +
-                         "now:\n" + manifest +
-                         "remove that directory to start over (or pass --resume-or-restart), or "
-                         "write to another output");
+    throw InputError(
+        SourceLocation{output, 0, 0}, "",
+        "cannot resume: the checkpoints in '" + directory_ +
+            "' were made by another program version, experiment, model file or shard:\n" + old +
+            "now:\n" + manifest +
+            "remove that directory to start over (or pass --resume-or-restart), or "
+            "write to another output");
   }
   std::error_code error;
   for (const std::string& batch : batches) {

@@ -66,9 +66,14 @@ class RunJournal {
 };
 
 // The manifest text of a run: program, experiment (a hash of its merged
-// text) and the runs it covers.
-std::string JournalManifest(const std::string& merged_text, const std::string& shard,
-                            std::uint64_t first, std::uint64_t end);
+// text), the files its models read with their digests (lines "NAME
+// DIGEST", Experiment::model_files_text()) and the runs it covers.
+std::string JournalManifest(const std::string& merged_text, const std::string& model_files,
+                            const std::string& shard, std::uint64_t first, std::uint64_t end);
+
+// The manifest of the journal of `output` as an earlier run left it ("" when
+// there is none).
+std::string ExistingManifest(const std::string& output);
 
 // Removes temporary files left next to `output` by aquasim processes that
 // were killed (".NAME.tmp-PID" whose PID is gone).

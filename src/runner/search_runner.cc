@@ -1,6 +1,7 @@
 // Rounds of searches on the worker pool (see search_runner.h).
 #include "runner/search_runner.h"
 
+#include <cstdlib>
 #include <map>
 #include <memory>
 
@@ -103,10 +104,31 @@ class SearchRounds {
   int round_number_ = 0;
 };
 
+constexpr const char* kPointsLine = "search points a round: ";
+
 std::string ManifestOf(const config::Experiment& experiment, int points_per_round) {
-  return JournalManifest(
-      experiment.merged_text() + "\nsearch points a round: " + std::to_string(points_per_round),
-      "search", 0, 0);
+  return JournalManifest(experiment.merged_text(), experiment.model_files_text(), "search", 0, 0) +
+         kPointsLine + std::to_string(points_per_round) + "\n";
+}
+
+// Points a round: the spec's; with points_per_round 0 the threads', unless
+// a resume finds checkpoints made with another count — then theirs, so
+// that the resumed search is the one that was started (-j then decides
+// only how many run at once).
+int PointsPerRoundOf(const config::SearchSpec& spec, const std::string& output,
+                     const SearchRunSettings& settings, std::ostream& notes) {
+  const int threads = search::PointsPerRound(spec, settings.jobs);
+  if (spec.points_per_round > 0 || settings.resume == ResumeMode::kRefuse) return threads;
+  const std::string manifest = ExistingManifest(output);
+  const std::size_t at = manifest.find(kPointsLine);
+  if (at == std::string::npos) return threads;
+  const int kept = std::atoi(manifest.c_str() + at + std::string(kPointsLine).size());
+  if (kept < 1 || kept == threads) return threads;
+  notes << "aquasim: note: resuming the search with " << kept
+        << " points a round, as its checkpoints were made (points_per_round 0 took the -j of "
+           "the first run; this -j "
+        << settings.jobs << " sets only how many run at once)\n";
+  return kept;
 }
 
 SearchRounds::SearchRounds(const config::Experiment& experiment, io::ResultsHeader header,
@@ -118,7 +140,7 @@ SearchRounds::SearchRounds(const config::Experiment& experiment, io::ResultsHead
       header_(std::move(header)),
       output_(output),
       settings_(settings),
-      points_per_round_(search::PointsPerRound(spec_, settings.jobs)),
+      points_per_round_(PointsPerRoundOf(spec_, output, settings, notes)),
       journal_(output, ManifestOf(experiment, points_per_round_), settings.resume, notes) {
   kept_ = ReadKeptRuns(journal_, layout_);
   for (std::uint64_t s = 0; s < experiment.RunCount(); ++s) {

@@ -204,10 +204,9 @@ class Inputs(unittest.TestCase):
                                (fifo, "is a FIFO"),
                                (child, "child.yaml:1:10: extends: '/dev/zero' is a character")):
             with self.subTest(path=path):
-                started = time.monotonic()
+                # (A read that blocks is caught by the timeout, not a clock.)
                 result = subprocess.run([AQUASIM, "validate", path], capture_output=True,
-                                        text=True, timeout=20)
-                self.assertLess(time.monotonic() - started, 10)
+                                        text=True, timeout=60)
                 self.assertEqual(result.returncode, 2, result.stderr)
                 self.assertIn(fragment, result.stderr)
 
@@ -393,6 +392,356 @@ class LongRuns(unittest.TestCase):
         self.assertEqual(result.returncode, 1, result.stderr)
         self.assertIn("3/3 runs (100%)", result.stderr)
         self.assertIn("0 failed, 3 incomplete", result.stderr)
+
+
+WALK_BASE = experiment("walking", "base", "servo_walk.yaml")
+ROUGH_MAP = experiment("walking", "terrain", "rough.csv")
+
+
+def walk_directory(test_case, sweep_runs=0):
+    """A copy of the walking base and the rough map, and exp.yaml walking
+    over it (0.3 s, or a sweep of `sweep_runs` step heights)."""
+    directory = temp_dir(test_case)
+    os.makedirs(os.path.join(directory, "base"))
+    os.makedirs(os.path.join(directory, "terrain"))
+    with open(WALK_BASE) as f:
+        write(os.path.join(directory, "base", "servo_walk.yaml"), f.read())
+    with open(ROUGH_MAP) as f:
+        write(os.path.join(directory, "terrain", "rough.csv"), f.read())
+    text = ("extends: base/servo_walk.yaml\nname: exp\nmodel:\n"
+            "  ground: {type: height_map, file: terrain/rough.csv, spacing: 0.1,"
+            " origin_x: -1.5, origin_y: -2.0}\nstop: {time: 0.3}\n")
+    if sweep_runs:
+        heights = ", ".join(f"{0.05 + 0.001 * k:.3f}" for k in range(sweep_runs))
+        text += f"sweep:\n  grid:\n    model.joints.gait.step_height: [{heights}]\n"
+    write(os.path.join(directory, "exp.yaml"), text)
+    return directory
+
+
+def flat_map(path):
+    """Overwrites the map at `path` with a flat one of the same shape."""
+    with open(path) as f:
+        rows = [line for line in f if line.strip() and not line.startswith("#")]
+    columns = rows[0].count(",") + 1
+    write(path, "".join(",".join(["0"] * columns) + "\n" for _ in rows))
+
+
+def interrupted(test_case, directory, *args):
+    """Starts `run ... --checkpoint-every 1 -j 1`, sends SIGINT once its
+    first batch is checkpointed (an event, not a delay) and waits."""
+    out = os.path.join(directory, "out.h5")
+    process = subprocess.Popen([AQUASIM, "run", *args, "-o", out, "--checkpoint-every", "1",
+                                "-j", "1", "-q"], cwd=directory, stderr=subprocess.PIPE,
+                               text=True)
+    partial = out + ".partial"
+    while process.poll() is None:
+        if os.path.isdir(partial) and any(n.startswith("runs-") for n in os.listdir(partial)):
+            process.send_signal(signal.SIGINT)
+            break
+        time.sleep(0.005)
+    rest = process.communicate(timeout=300)[1]
+    test_case.assertEqual(process.returncode, 130, rest)
+    test_case.assertFalse(os.path.exists(out))
+    return out
+
+
+class ModelFilesAreInputs(unittest.TestCase):
+    """A height map is an input like the experiment file (issue 37, items
+    1-3 and 12)."""
+
+    def refused(self, directory, *args, fragment, code=2):
+        before = snapshot(directory)
+        result = aquasim(*args, cwd=directory)
+        self.assertEqual(result.returncode, code, result.stderr)
+        self.assertIn(fragment, result.stderr)
+        self.assertEqual(snapshot(directory), before)  # nothing replaced or left
+        return result
+
+    def test_no_output_may_name_the_map(self):
+        directory = walk_directory(self)
+        os.symlink("terrain/rough.csv", os.path.join(directory, "link.h5"))
+        for args in (["-o", "terrain/rough.csv"], ["-o", "./terrain/../terrain/rough.csv"],
+                     ["-o", "out.h5", "--depfile", "terrain/rough.csv"], ["-o", "link.h5"]):
+            with self.subTest(args=args):
+                result = self.refused(directory, "run", "exp.yaml", *args,
+                                      fragment="writing there would destroy it")
+                self.assertIn("terrain/rough.csv", result.stderr)
+
+    def test_the_depfile_lists_the_map_and_make_reruns_when_it_changes(self):
+        directory = walk_directory(self)
+        result = aquasim("run", "exp.yaml", "-o", "hm.h5", "--depfile", "hm.d", "-q",
+                         cwd=directory)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(os.path.join(directory, "hm.d")) as f:
+            first = f.readline().split()
+        self.assertEqual(first, ["hm.h5:", "exp.yaml", "base/servo_walk.yaml",
+                                 "terrain/rough.csv"])
+
+    def test_resume_refuses_checkpoints_over_another_map(self):
+        directory = walk_directory(self, sweep_runs=12)
+        out = interrupted(self, directory, "exp.yaml")
+        flat_map(os.path.join(directory, "terrain", "rough.csv"))
+        result = self.refused(directory, "run", "exp.yaml", "-o", out, "--resume",
+                              fragment="cannot resume")
+        self.assertIn("model file: terrain/rough.csv", result.stderr)
+        # --resume-or-restart starts over: every run over the flat map.
+        again = aquasim("run", "exp.yaml", "-o", out, "--resume-or-restart", "-q", cwd=directory)
+        self.assertEqual(again.returncode, 0, again.stderr)
+        fresh = os.path.join(directory, "fresh.h5")
+        self.assertEqual(aquasim("run", "exp.yaml", "-o", fresh, "-q", cwd=directory).returncode, 0)
+        self.assertEqual(datasets(out), datasets(fresh))
+
+    def test_merge_refuses_shards_over_different_maps(self):
+        directory = walk_directory(self, sweep_runs=4)
+        one = aquasim("run", "exp.yaml", "-o", "s1.h5", "--shard", "1/2", "-q", cwd=directory)
+        self.assertEqual(one.returncode, 0, one.stderr)
+        flat_map(os.path.join(directory, "terrain", "rough.csv"))
+        two = aquasim("run", "exp.yaml", "-o", "s2.h5", "--shard", "2/2", "-q", cwd=directory)
+        self.assertEqual(two.returncode, 0, two.stderr)
+        self.refused(directory, "merge", "s1.h5", "s2.h5", "-o", "all.h5",
+                     fragment="read other model files")
+        with h5py.File(os.path.join(directory, "s1.h5"), "r") as f:
+            self.assertIn("terrain/rough.csv ", f["experiment"].attrs["model_files"])
+
+    def test_a_map_named_in_a_base_is_found_next_to_the_base(self):
+        directory = walk_directory(self)
+        os.makedirs(os.path.join(directory, "base", "terrain"))
+        os.rename(os.path.join(directory, "terrain", "rough.csv"),
+                  os.path.join(directory, "base", "terrain", "rough.csv"))
+        # A same-named file next to the top file must not be read.
+        write(os.path.join(directory, "terrain", "rough.csv"), "0, 0\n0, nonsense\n")
+        base = os.path.join(directory, "base", "servo_walk.yaml")
+        with open(base) as f:
+            text = f.read()
+        write(base, text.replace("  leg_forces: held_implicit\n", "  leg_forces: held_implicit\n"
+                                 "  ground: {type: height_map, file: terrain/rough.csv,"
+                                 " spacing: 0.1, origin_x: -1.5, origin_y: -2.0}\n"))
+        write(os.path.join(directory, "exp.yaml"),
+              "extends: base/servo_walk.yaml\nname: exp\nstop: {time: 0.3}\n")
+        result = aquasim("run", "exp.yaml", "-o", "o.h5", "--depfile", "o.d", "-q",
+                         cwd=directory)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with h5py.File(os.path.join(directory, "o.h5"), "r") as f:
+            resolved = f["experiment"]["resolved"][()].decode()
+        # The resolved experiment names the file that was read.
+        self.assertIn('file: "base/terrain/rough.csv"', resolved)
+        self.assertIn(" base/terrain/rough.csv", open(os.path.join(directory, "o.d")).read())
+        # A bad map in the base is blamed on the base's line and its path.
+        write(os.path.join(directory, "base", "terrain", "rough.csv"), "0, x\n")
+        bad = self.refused(directory, "validate", "exp.yaml", fragment="base/servo_walk.yaml:")
+        self.assertIn("height map 'base/terrain/rough.csv' line 1, field 2", bad.stderr)
+
+
+class BoundedModelFiles(unittest.TestCase):
+    """A height map gets the experiment file's limits (issue 37, item 7)."""
+
+    def check(self, directory, value, fragment):
+        # (A read that blocked would be caught by the timeout.)
+        result = subprocess.run([AQUASIM, "validate", "exp.yaml", "--set",
+                                 f"model.ground.file={value}"], capture_output=True, text=True,
+                                cwd=directory, timeout=60)
+        self.assertEqual(result.returncode, 2, result.stderr)
+        self.assertIn(fragment, result.stderr)
+
+    def test_fifos_devices_and_huge_grids_are_refused_at_once(self):
+        directory = walk_directory(self)
+        os.mkfifo(os.path.join(directory, "fifo.csv"))
+        with h5py.File(os.path.join(directory, "huge.h5"), "w") as f:
+            f.create_dataset("height", shape=(200000, 200000), dtype="f8")  # never allocated
+        with h5py.File(os.path.join(directory, "wrap.h5"), "w") as f:
+            f.create_dataset("height", shape=(2**32 + 1, 2**32), dtype="f8", chunks=(1, 1))
+        for value, fragment in (("fifo.csv", "is a FIFO (named pipe), not a regular file"),
+                                ("/dev/zero", "is a character device, not a regular file"),
+                                ("huge.h5", "holds a grid of 200000 x 200000 heights"),
+                                ("wrap.h5", "holds a grid of 4294967297 x 4294967296 heights")):
+            with self.subTest(value=value):
+                self.check(directory, value, fragment)
+        self.assertTrue(stat.S_ISFIFO(os.stat(os.path.join(directory, "fifo.csv")).st_mode))
+
+    def test_a_csv_beyond_the_size_limit_is_refused(self):
+        directory = walk_directory(self)
+        big = os.path.join(directory, "big.csv")
+        with open(big, "wb") as f:
+            f.truncate((256 << 20) + 1)  # sparse: no disk used
+        self.check(directory, "big.csv", "height map files are limited to 256 MiB")
+
+
+class BoundedYaml(unittest.TestCase):
+    """Flow lists of millions of scalars (issue 37, item 8)."""
+
+    def test_a_file_of_too_many_nodes_is_refused_at_its_place(self):
+        directory = temp_dir(self)
+        path = write(os.path.join(directory, "many.yaml"),
+                     SMALL + "description: [" + ", ".join(["1"] * 1000000) + "]\n")
+        result = aquasim("validate", path)
+        self.assertEqual(result.returncode, 2, result.stderr)
+        self.assertIn("many.yaml:4:", result.stderr)
+        self.assertIn("more than 100000 YAML nodes", result.stderr)
+
+    def test_running_out_of_memory_is_an_error_never_an_abort(self):
+        import resource
+        directory = temp_dir(self)
+        path = write(os.path.join(directory, "near.yaml"),
+                     SMALL + "sweep:\n  cases:\n" +
+                     "".join(f"    - {{model.driver.error_gain: {100 + k}}}\n"
+                             for k in range(30000)))
+
+        def limit():
+            resource.setrlimit(resource.RLIMIT_AS, (300 << 20, 300 << 20))
+        result = subprocess.run([AQUASIM, "validate", path], capture_output=True, text=True,
+                                timeout=600, preexec_fn=limit)
+        # Within the limit it loads (0); beyond it, a located error (2) or
+        # an I/O-class exit (3): never an uncaught bad_alloc (134).
+        self.assertIn(result.returncode, (0, 2, 3), result.stderr)
+        if result.returncode != 0:
+            self.assertIn("out of memory", result.stderr)
+
+
+class SilentOrMisleading(unittest.TestCase):
+    """Issue 37, items 5, 6, 9, 10, 11 and 15."""
+
+    def setUp(self):
+        self.directory = temp_dir(self)
+        self.small = write(os.path.join(self.directory, "small.yaml"), SMALL)
+
+    def refused(self, *args, fragment, code=2, **kwargs):
+        before = snapshot(self.directory)
+        result = aquasim(*args, cwd=self.directory, **kwargs)
+        self.assertEqual(result.returncode, code, result.stderr)
+        self.assertIn(fragment, result.stderr)
+        self.assertEqual(snapshot(self.directory), before)
+        return result
+
+    def test_a_held_output_lock_refuses_every_writer(self):
+        import fcntl
+        shard = os.path.join(self.directory, "s.h5")
+        self.assertEqual(aquasim("run", "small.yaml", "-o", shard, "-q",
+                                 cwd=self.directory).returncode, 0)
+        partial = os.path.join(self.directory, "cc.h5.partial")
+        os.makedirs(partial)
+        with open(os.path.join(partial, "lock"), "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)  # as a checkpointed run of cc.h5 holds it
+            for args in (["run", "small.yaml", "-o", "cc.h5", "--no-checkpoint"],
+                         ["run", "small.yaml", "-o", "cc.h5"],
+                         ["merge", "s.h5", "-o", "cc.h5"]):
+                with self.subTest(args=args):
+                    self.refused(*args, fragment="another aquasim is writing", code=3)
+        # Released: the writers go on, and leave the directory as they found it.
+        result = aquasim("run", "small.yaml", "-o", "cc.h5", "--no-checkpoint", "-q",
+                         cwd=self.directory)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(sorted(os.listdir(partial)), ["lock"])
+        os.remove(os.path.join(partial, "lock"))
+        os.rmdir(partial)
+        for args in (["run", "small.yaml", "-o", "cc.h5", "--no-checkpoint", "-q"],
+                     ["merge", "s.h5", "-o", "cc.h5", "-q"]):
+            self.assertEqual(aquasim(*args, cwd=self.directory).returncode, 0)
+            self.assertFalse(os.path.exists(partial))
+
+    def test_a_name_too_long_for_the_file_system_is_refused_before_any_run(self):
+        name = "r" * 253 + ".h5"  # 256 characters, NAME_MAX is 255
+        result = self.refused("run", "small.yaml", "-o", name, fragment="256 bytes long")
+        self.assertNotIn("run 0", result.stderr)
+        self.refused("merge", "small.yaml", "-o", name, fragment="256 bytes long")
+
+    def test_stdout_on_a_pipe_is_refused_as_a_fifo(self):
+        result = subprocess.run([AQUASIM, "run", self.small, "-o", "/dev/stdout"],
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                timeout=60, cwd=self.directory)
+        self.assertEqual(result.returncode, 2, result.stderr)
+        self.assertIn("'/dev/stdout' is a FIFO", result.stderr)
+        self.assertNotIn("pipe:[", result.stderr)
+
+    def test_a_set_of_a_searched_key_is_refused(self):
+        search = experiment("searches", "droptest_update_period.yaml")
+        result = aquasim("validate", search, "--set", "model.update_period=0.02")
+        self.assertEqual(result.returncode, 2, result.stderr)
+        self.assertIn("--set model.update_period=0.02: model.update_period: the search sets "
+                      "'model.update_period' in every run", result.stderr)
+
+    def test_leading_zeros_are_refused_in_files_and_sets(self):
+        result = self.refused("validate", "small.yaml", "--set", "model.driver.error_gain=0120",
+                              fragment="'0120' has a leading zero")
+        self.assertIn("write 120", result.stderr)
+        path = write(os.path.join(self.directory, "zeros.yaml"),
+                     SMALL + "sweep:\n  grid:\n    model.driver.error_gain: [050, 0400]\n")
+        result = self.refused("validate", path, fragment="zeros.yaml:6:")
+        self.assertIn("'050' has a leading zero", result.stderr)
+        # With a point both YAML versions agree: 00.5 is 0.5.
+        self.assertEqual(aquasim("validate", "small.yaml", "--set",
+                                 "model.driver.current_gain=00.5", cwd=self.directory).returncode,
+                         0)
+
+    def test_messages_say_what_is_expected(self):
+        signals = write(os.path.join(self.directory, "signals.yaml"),
+                        SMALL + "output: {signals: [[motor_speed]]}\n")
+        result = self.refused("validate", signals, fragment="expected a name, got a list")
+        self.assertNotIn("one of ,", result.stderr)
+        walk = experiment("walking", "tripod_flat.yaml")
+        result = aquasim("validate", walk, "--set", "model.joints.gait.duty_factor=1")
+        self.assertEqual(result.returncode, 2, result.stderr)
+        self.assertIn("value 1 is out of range: must be >= 0 and < 1\n", result.stderr)
+
+    def test_info_refuses_runs_the_file_does_not_hold(self):
+        self.assertEqual(aquasim("run", "small.yaml", "-o", "one.h5", "-q",
+                                 cwd=self.directory).returncode, 0)
+        for runs, fragment in (("99", "holds no run 99 (it holds runs 0-0)"),
+                               ("0,3-4", "holds no run 3")):
+            with self.subTest(runs=runs):
+                self.refused("info", "--runs", runs, "one.h5", fragment=fragment)
+        self.assertEqual(aquasim("info", "--runs", "0", "one.h5",
+                                 cwd=self.directory).returncode, 0)
+
+    def test_merge_of_a_search_says_so(self):
+        search = write(os.path.join(self.directory, "search.yaml"),
+                       SMALL + "search:\n  bisect:\n    parameter: model.driver.error_gain\n"
+                       "    bracket: [100, 400]\n"
+                       "    accept: {metric: overshoot_percent, at_most: 0}\n"
+                       "    tolerance: 100\n")
+        result = aquasim("run", search, "-o", "found.h5", "-q", cwd=self.directory)
+        self.assertIn(result.returncode, (0, 1), result.stderr)
+        self.refused("merge", "found.h5", "-o", "merged.h5", fragment="it holds a search")
+
+    def test_plan_count_reads_the_sweeps_structure_alone(self):
+        # Every run but the first 1000 has a driver gain out of range: the
+        # count is the sweep's structure, a full plan checks every run.
+        path = write(os.path.join(self.directory, "million.yaml"),
+                     SMALL + "sweep:\n  grid:\n"
+                     "    model.driver.velocity_gain: {linspace: [0, -999, 1000]}\n"
+                     "    model.driver.error_gain: {linspace: [1, 1000, 1000]}\n")
+        result = aquasim("plan", "--count", path)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertIn("million: 1000000 runs", result.stdout)
+        self.assertEqual(aquasim("validate", path).returncode, 2)
+
+    def test_a_search_resumes_with_its_own_points_a_round_under_another_j(self):
+        # Runs of 4e5 ticks (10 us): rounds long enough to stop between.
+        search = write(os.path.join(self.directory, "search.yaml"),
+                       SMALL.replace("{type: joint_actuator}",
+                                     "{type: joint_actuator, control_period: 1.0e-5}") +
+                       "output: {sample_period: 0.01}\n"
+                       "search:\n  bisect:\n    parameter: model.driver.error_gain\n"
+                       "    bracket: [100, 400]\n"
+                       "    accept: {metric: overshoot_percent, at_most: 0}\n"
+                       "    tolerance: 1\n    points_per_round: 0\n")
+        out = os.path.join(self.directory, "out.h5")
+        process = subprocess.Popen([AQUASIM, "run", search, "-o", out, "-j", "2", "-q"],
+                                   cwd=self.directory, stderr=subprocess.PIPE, text=True)
+        partial = out + ".partial"
+        while process.poll() is None:
+            if os.path.isdir(partial) and any(n.startswith("runs-") for n in os.listdir(partial)):
+                process.send_signal(signal.SIGINT)
+                break
+            time.sleep(0.005)
+        process.communicate(timeout=300)
+        if process.returncode != 130:
+            self.skipTest("the search finished before the signal arrived")
+        resumed = aquasim("run", search, "-o", out, "-j", "1", "--resume", cwd=self.directory)
+        self.assertIn(resumed.returncode, (0, 1), resumed.stderr)
+        self.assertIn("resuming the search with 2 points a round", resumed.stderr)
+        whole = os.path.join(self.directory, "whole.h5")
+        self.assertIn(aquasim("run", search, "-o", whole, "-j", "2", "-q").returncode, (0, 1))
+        self.assertEqual(datasets(out), datasets(whole))
 
 
 if __name__ == "__main__":

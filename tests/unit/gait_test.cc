@@ -16,6 +16,7 @@
 #include "common/errors.h"
 #include "common/units.h"
 #include "config/experiment_loader.h"
+#include "config/number_format.h"
 #include "convergence.h"
 #include "integrators/cvode_integrator.h"
 #include "integrators/explicit_euler.h"
@@ -386,21 +387,28 @@ std::string LoadError(const std::string& text) {
   return "";
 }
 
-std::string WalkYaml(const std::string& gait) {
+std::string WalkYaml(const std::string& gait, double stop_time = 10.0) {
   return "name: walk\nmodel:\n  type: hexapod\n  joints:\n    type: servo\n"
          "    control_period: 0.001\n    gait: " +
-         gait + "\n  update_period: 0.001\n  leg_forces: held_implicit\nstop: {time: 10}\n";
+         gait + "\n  update_period: 0.001\n  leg_forces: held_implicit\nstop: {time: " +
+         config::FormatNumber(stop_time) + "}\n";
 }
 
 TEST(Walk, GaitsTheLegsCannotWalkAreRefusedAtLoad) {
   // A reachable gait loads.
   EXPECT_EQ(LoadError(WalkYaml("{pattern: tripod, stride_length: 0.2}")), "");
   // A stride beyond the working volume: the stroke takes the foot out of
-  // reach (or the shoulder beyond its ±60°).
-  const std::string far = LoadError(WalkYaml("{pattern: tripod, stride_length: 3.0}"));
+  // reach (or the shoulder beyond its ±60°) in the first cycle (60 s).
+  const std::string far = LoadError(WalkYaml("{pattern: tripod, stride_length: 3.0}", 130.0));
   EXPECT_NE(far.find("walk.yaml:7:"), std::string::npos) << far;
   EXPECT_NE(far.find("model.joints.gait.stride_length"), std::string::npos) << far;
   EXPECT_NE(far.find("cannot be walked"), std::string::npos) << far;
+  // The check looks no further than the run: in 10 s the same stride's
+  // stroke is still within reach, and a walk that starts after the run
+  // ends is never walked (the check does not step through the standing).
+  EXPECT_EQ(LoadError(WalkYaml("{pattern: tripod, stride_length: 3.0}")), "");
+  EXPECT_EQ(LoadError(WalkYaml("{pattern: tripod, stride_length: 3.0, start_time: 1000000}", 3.0)),
+            "");
   // A body height out of range: the legs reach 0.32 to 1.54 m from joint 2.
   const std::string high =
       LoadError(WalkYaml("{pattern: tripod, stride_length: 0.2, body_height: 1.6}"));

@@ -68,20 +68,24 @@ void CheckStance(const std::array<LegGeometry, kLegs>& legs, const Eigen::Vector
 
 }  // namespace
 
-void CheckGaitReach(const GaitCommander& commander, const ServoJoints& joints) {
+void CheckGaitReach(const GaitCommander& commander, const ServoJoints& joints, double run_time) {
   const GaitParams& params = *joints.gait;
   const GaitPlan& plan = commander.plan();
   const ResolvedGait& gait = plan.gait();
   CheckStance(commander.legs(), commander.stance_angles(), joints, gait.body_height);
-  const double horizon = gait.start_time + gait.ramp_time + 2.0 * gait.cycle_time;
+  // From the start of the ramp (standing before it, the plan stands still)
+  // over the ramp and two cycles, or until the run ends.
+  const double horizon =
+      std::min(gait.start_time + gait.ramp_time + 2.0 * gait.cycle_time, run_time);
   // Samples 1/200 of a cycle apart (at most 20 ms): the secant rates
   // between them are within (2π/200/(1 − β))²/24 ≈ 2e-4 of the peak rate
   // of a cycloid transfer at β = ½.
   const double dt = std::min(0.02, gait.cycle_time / 200.0);
-  const long long steps = static_cast<long long>(std::ceil(horizon / dt));
+  const long long steps =
+      static_cast<long long>(std::ceil(std::max(horizon - gait.start_time, 0.0) / dt));
   std::array<Eigen::Vector3d, kLegs> previous{};
   for (long long k = 0; k <= steps; ++k) {
-    const double t = static_cast<double>(k) * dt;
+    const double t = gait.start_time + static_cast<double>(k) * dt;
     for (int n = 0; n < kLegs; ++n) {
       std::string why;
       const auto theta = InverseKinematics(commander.legs()[static_cast<std::size_t>(n)],

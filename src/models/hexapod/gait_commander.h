@@ -106,6 +106,6 @@ class GaitCommander final : public Commander {
 // faster than their motors can (the voltage limit over the back-EMF), over
 // the ramp and two cycles after it. InvalidParameter naming the key (under
 // joints.gait) and the limit broken.
-void CheckGaitReach(const GaitCommander& commander, const ServoJoints& joints);
+void CheckGaitReach(const GaitCommander& commander, const ServoJoints& joints, double run_time);
 
 }  // namespace aquasim::hexapod

@@ -98,7 +98,7 @@ struct HeightMapGroundParams {
   static constexpr const char* kDoc =
       "heights on a square grid from a file (CSV: one row of the grid per line; HDF5: a 2-D "
       "dataset), bilinear between the samples, the edge's beyond the grid";
-  std::string file;  // relative to the experiment file
+  std::string file;  // relative to the experiment file's folder, once read
   std::string dataset = "height";
   double spacing = 0.1;   // [m]
   double origin_x = 0.0;  // [m], world x of column 0
@@ -111,8 +111,9 @@ struct HeightMapGroundParams {
   void Visit(A& a) {
     a.Text("file", file,
            {.doc = "the grid: .csv (rows of comma-separated heights, row i at y = origin_y + "
-                   "i*spacing) or .h5/.hdf5 (dataset `dataset`, rows by columns); relative to "
-                   "the experiment file",
+                   "i*spacing) or .h5/.hdf5 (dataset `dataset`, rows by columns); a regular file "
+                   "of at most 256 MiB and 2^24 heights; relative to the file that sets it "
+                   "(a --set: to the experiment file)",
             .required = true});
     a.Text("dataset", dataset, {.doc = "the HDF5 dataset holding the heights (HDF5 files only)"});
     a.Number("spacing", spacing,

@@ -11,13 +11,13 @@
 
 namespace aquasim::hexapod {
 
-void HexapodParams::Validate() const {
+void HexapodParams::Validate(double run_time) const {
   const double lowest_reach = std::abs(legs.l2 - legs.l3);
   if (lowest_reach < 1e-9) {
     throw InvalidParameter("legs.l3", "l2 and l3 must differ (the knee would be singular)");
   }
   std::visit([&](const auto& drive) { drive.Validate(update_period); }, joints);
-  CheckCommand(*this);
+  CheckCommand(*this, run_time);
 }
 
 }  // namespace aquasim::hexapod

@@ -205,7 +205,9 @@ struct HexapodParams {
                       {.doc = "the ground the feet stand on (default: the flat plane z = 0)"});
   }
 
-  void Validate() const;
+  // `run_time`: how long the run lasts [s]; a check of what happens in
+  // time (a gait's reach) looks no further.
+  void Validate(double run_time = std::numeric_limits<double>::infinity()) const;
 
   // Principal inertias of the cylinder [kg·m²].
   double Ixx() const {

@@ -73,7 +73,7 @@ HexapodParts::HexapodParts(const HexapodParams& p, std::unique_ptr<JointDrive> d
   if (!commander) commander = MakeCommander(*this);
 }
 
-void CheckCommand(const HexapodParams& params) {
+void CheckCommand(const HexapodParams& params, double run_time) {
   const auto* servo = std::get_if<ServoJoints>(&params.joints);
   if (servo == nullptr || !servo->gait) return;
   // The gait on the flat plane: what the legs can do at all (terrain a
@@ -81,7 +81,7 @@ void CheckCommand(const HexapodParams& params) {
   HexapodParams flat = params;
   flat.ground.reset();
   const HexapodParts parts(flat);
-  CheckGaitReach(static_cast<const GaitCommander&>(*parts.commander), *servo);
+  CheckGaitReach(static_cast<const GaitCommander&>(*parts.commander), *servo, run_time);
 }
 
 double HexapodParts::TouchingBodyZ() const {

@@ -31,7 +31,7 @@ std::unique_ptr<Ground> MakeGround(const HexapodParams& params);
 
 // The load-time checks of the command against the robot (a gait the legs
 // cannot walk): InvalidParameter naming the key.
-void CheckCommand(const HexapodParams& params);
+void CheckCommand(const HexapodParams& params, double run_time);
 
 struct HexapodParts {
   // The parts the experiment's parameters select: the joint drive its
