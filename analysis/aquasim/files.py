@@ -28,7 +28,83 @@ def open_results(path):
         f.close()
         raise ResultsError(
             f"{path}: layout version {version}, this script reads {LAYOUT_VERSION}")
+    try:
+        check_runs_agree(f, path)
+    except BaseException:
+        f.close()
+        raise
     return f
+
+
+# Tables with a row per run, in /runs order (/parameters only with a sweep).
+RUN_TABLES = ("metrics", "timing/wall_time", "parameters")
+REQUIRED = ("runs", "metrics", "events", "time", "signals", "timing/wall_time")
+
+
+def _length(f, path, name):
+    dataset = f[name]
+    if not isinstance(dataset, h5py.Dataset) or dataset.ndim != 1:
+        raise ResultsError(f"{path}: /{name} is not a table (corrupted)")
+    return dataset.shape[0]
+
+
+def _column(f, path, name, column):
+    try:
+        return f[name][column]
+    except (OSError, ValueError, KeyError) as e:
+        raise ResultsError(f"{path}: /{name} has no readable '{column}' column ({e})") from e
+
+
+def check_runs_agree(f, path):
+    """Refuses (ResultsError) a file whose tables and signals disagree on
+    the runs, as the program's reader does (src/io/results_file.cc): /metrics,
+    /timing/wall_time and /parameters have a row per run of /runs, every
+    signal is [runs, samples of /time], /metrics' run column is /runs' index
+    row for row, the per-item table and the events name the file's runs in
+    ascending order, and no run has more samples than /time."""
+    for name in REQUIRED:
+        if name not in f:
+            raise ResultsError(f"{path}: an aquasim results file without /{name} (corrupted)")
+    runs = _length(f, path, "runs")
+    for name in RUN_TABLES:
+        if name in f:
+            rows = _length(f, path, name)
+            if rows != runs:
+                raise ResultsError(f"{path}: /{name} has {rows} rows for {runs} runs "
+                                   "(corrupted: a table was cut or extended)")
+    samples = _length(f, path, "time")
+    for name, dataset in f["signals"].items():
+        shape = getattr(dataset, "shape", None)
+        if shape is None or len(shape) != 2:
+            raise ResultsError(f"{path}: /signals/{name} is not a [run, sample] dataset "
+                               "(corrupted)")
+        if shape != (runs, samples):
+            raise ResultsError(f"{path}: /signals/{name} is {shape[0]} x {shape[1]} for {runs} "
+                               f"runs of {samples} samples (corrupted)")
+    index = np.asarray(_column(f, path, "runs", "index"))
+    recorded = np.asarray(_column(f, path, "runs", "samples"))
+    if runs and int(recorded.max()) > samples:
+        run = int(index[int(np.argmax(recorded))])
+        raise ResultsError(f"{path}: /runs says run {run} recorded {int(recorded.max())} "
+                           f"samples, /time holds {samples} (corrupted)")
+    metrics = np.asarray(_column(f, path, "metrics", "run"))
+    if not np.array_equal(metrics, index):
+        row = int(np.flatnonzero(metrics != index)[0])
+        raise ResultsError(f"{path}: /metrics row {row} is of run {int(metrics[row])}, /runs "
+                           f"row {row} of run {int(index[row])} (corrupted)")
+    item_table = text(f["metrics"].attrs.get("item_table", ""))
+    for name in ["events"] + ([item_table] if item_table else []):
+        if name not in f:
+            raise ResultsError(f"{path}: /{name} is missing (corrupted)")
+        if _length(f, path, name) == 0:
+            continue
+        named = np.asarray(_column(f, path, name, "run"))
+        bad = ~np.isin(named, index)
+        bad[1:] |= named[1:] < named[:-1]
+        if bad.any():
+            row = int(np.flatnonzero(bad)[0])
+            raise ResultsError(f"{path}: /{name} row {row} names run {int(named[row])}, which "
+                               "the file does not hold in that place (corrupted)")
 
 
 def text(value):
