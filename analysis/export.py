@@ -13,7 +13,7 @@ import json
 import math
 import sys
 
-from aquasim import Results, ResultsError, fail
+from aquasim import Results, ResultsError, checked_output, fail, write_or_fail
 
 
 def rows_of(results, which):
@@ -40,6 +40,8 @@ def main():
     parser.add_argument("--table", choices=("runs", "items", "events"), default="runs",
                         help="runs (default), the per-item metrics, or the events")
     args = parser.parse_args()
+    if args.output is not None:
+        checked_output("--output", args.output, [args.results])
     try:
         with Results(args.results) as results:
             frame = rows_of(results, args.table)
@@ -56,9 +58,8 @@ def main():
         frame = frame.rename(columns={c: f"{c} [{units[c]}]" for c in frame.columns
                                       if units.get(c)})
         text = frame.to_csv(index=False, lineterminator="\n")
-    if args.output:
-        with open(args.output, "w") as f:
-            f.write(text)
+    if args.output is not None:
+        write_or_fail("--output", args.output, text, [args.results])
     else:
         sys.stdout.write(text)
 

@@ -13,8 +13,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from aquasim import (fail, open_or_fail, script_arguments, style,  # noqa: E402
-                     swept_parameters, table, text)
+from aquasim import (checked_output, fail, open_or_fail, save_figure,  # noqa: E402
+                     script_arguments, style, swept_parameters, table, text)
 
 LINES = [("sag", "final sag below the stance"), ("peak_vertical_force", "peak vertical force"),
          ("settling_time", "settling time"), ("lowest_height", "lowest body height")]
@@ -24,6 +24,8 @@ MAPS = [("settling_time", "settling time"), ("sag", "final sag")]
 def main():
     style.use()
     args = script_arguments(__doc__, "aquasim results file of a hexapod sweep").parse_args()
+    inputs = [args.results]
+    checked_output("--output", args.output, inputs, figure=True)
     with open_or_fail(args.results) as f:
         metrics, units = table(f, "metrics")
         if "sag" not in metrics:
@@ -71,7 +73,7 @@ def main():
             ax.set_ylabel(style.metric_label(metric, units))
             ax.set_title(title)
     fig.suptitle(name)
-    fig.savefig(args.output)
+    save_figure(fig, "--output", args.output, inputs)
     print(args.output)
 
 

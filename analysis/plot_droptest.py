@@ -12,8 +12,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from aquasim import (ResultsError, fail, open_or_fail, runs,  # noqa: E402
-                     script_arguments, signal, style, swept_parameters, text)
+from aquasim import (ResultsError, checked_output, fail, open_or_fail, runs,  # noqa: E402
+                     save_figure, script_arguments, signal, style, swept_parameters, text)
 
 DEG = 180 / math.pi
 
@@ -22,6 +22,8 @@ def main():
     style.use()
     args = script_arguments(__doc__, "aquasim results file of a hexapod experiment",
                             max_runs=True).parse_args()
+    inputs = [args.results]
+    checked_output("--output", args.output, inputs, figure=True)
     with open_or_fail(args.results) as f:
         try:
             all_runs = style.choose_runs(list(runs(f)), args.runs, args.max_runs)
@@ -60,7 +62,7 @@ def main():
         except ResultsError as e:
             fail(f"{args.results}: {e}")
         fig.suptitle(text(f["experiment"].attrs["name"]))
-        fig.savefig(args.output)
+        save_figure(fig, "--output", args.output, inputs)
     print(args.output)
 
 

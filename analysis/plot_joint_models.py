@@ -14,7 +14,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from aquasim import style, fail, open_or_fail, swept_parameters, table, text  # noqa: E402
+from aquasim import (checked_output, fail, open_or_fail, save_figure, style,  # noqa: E402
+                     swept_parameters, table, text)
 
 KEY = "model.initial.drop_height"
 PANELS = (("sag", "sag [m]", "linear"), ("settling_time", "settling time [s]", "linear"),
@@ -40,6 +41,8 @@ def main():
     parser.add_argument("results", nargs=2, help="the two studies' results files")
     parser.add_argument("-o", "--output", required=True, help="figure file")
     args = parser.parse_args()
+    inputs = args.results
+    checked_output("--output", args.output, inputs, figure=True)
     lines = [series(path) for path in args.results]
     fig, axes = plt.subplots(1, len(PANELS), figsize=(13, 3.8))
     for ax, (metric, ylabel, scale) in zip(axes, PANELS):
@@ -51,7 +54,7 @@ def main():
         ax.grid(True, ls=":", lw=0.5)
     axes[0].legend(fontsize=8)
     fig.suptitle("Hexapod drop tests: servo joints against spring-damper joints")
-    fig.savefig(args.output)
+    save_figure(fig, "--output", args.output, inputs)
     print(args.output)
 
 

@@ -18,8 +18,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from aquasim import (ResultsError, fail, open_or_fail, runs,  # noqa: E402
-                     script_arguments, signal, style, swept_parameters, text)
+from aquasim import (ResultsError, checked_output, fail, open_or_fail, runs,  # noqa: E402
+                     save_figure, script_arguments, signal, style, swept_parameters, text)
 
 RAD_PER_REV = 2 * math.pi
 RAD_S_PER_RPM = math.pi / 30
@@ -91,6 +91,8 @@ def main():
                         help="wrap positions and fix speed axes as the thesis's display")
     parser.add_argument("--title", help="figure title (default: the experiment name)")
     args = parser.parse_args()
+    inputs = [args.results]
+    checked_output("--output", args.output, inputs, figure=True)
     with open_or_fail(args.results) as f:
         all_runs = list(runs(f))
         if not all_runs:
@@ -113,7 +115,7 @@ def main():
         name = text(f["experiment"].attrs["name"])
         driver = gains(f)
         fig.suptitle(args.title or (f"{name}: {driver}" if driver else name))
-        fig.savefig(args.output)
+        save_figure(fig, "--output", args.output, inputs)
     print(args.output)
 
 

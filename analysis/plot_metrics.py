@@ -15,8 +15,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from aquasim import (fail, open_or_fail, script_arguments,  # noqa: E402
-                     style, swept_parameters, table, text)
+from aquasim import (checked_output, fail, open_or_fail, save_figure,  # noqa: E402
+                     script_arguments, style, swept_parameters, table, text)
 
 RUN_METRICS = [("sequence_time", "time to finish the moves"), ("clipped_fraction", "driver clipped"),
                ("peak_current", "peak |I_a|"), ("rms_error", "RMS position error")]
@@ -31,6 +31,8 @@ def label(name, units):
 def main():
     style.use()
     args = script_arguments(__doc__).parse_args()
+    inputs = [args.results]
+    checked_output("--output", args.output, inputs, figure=True)
     with open_or_fail(args.results) as f:
         run_metrics, run_units = table(f, "metrics")
         moves, move_units = table(f, "move_metrics")
@@ -83,7 +85,7 @@ def main():
     axes[1][3].axis("off")
     fig.suptitle(f"{name}: metrics" +
                  (f" against {style.parameter_symbol(parameters[0][0])[0]}" if parameters else ""))
-    fig.savefig(args.output)
+    save_figure(fig, "--output", args.output, inputs)
     print(args.output)
 
 

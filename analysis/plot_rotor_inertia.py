@@ -19,7 +19,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from aquasim import style, fail, open_or_fail, swept_parameters, table  # noqa: E402
+from aquasim import (checked_output, fail, open_or_fail, save_figure, style,  # noqa: E402
+                     swept_parameters, table)
 
 HEIGHT = "model.initial.drop_height"
 SCALE = "model.joints.rotor_inertia.scale"
@@ -58,6 +59,8 @@ def main():
     parser.add_argument("sweep", help="servo_rotor_inertia results")
     parser.add_argument("-o", "--output", required=True, help="figure file")
     args = parser.parse_args()
+    inputs = [args.inertialess, args.rotors, args.sweep]
+    checked_output("--output", args.output, inputs, figure=True)
     bare_h, bare = study(args.inertialess, HEIGHT)
     rot_h, rot = study(args.rotors, HEIGHT)
     scales, swept = study(args.sweep, SCALE)
@@ -82,7 +85,7 @@ def main():
     axes[0, 0].legend(fontsize=8)
     axes[1, 0].legend(fontsize=8)
     fig.suptitle("Servo hexapod drops: what the rotors' reflected inertia changes")
-    fig.savefig(args.output)
+    save_figure(fig, "--output", args.output, inputs)
     print(args.output)
 
 

@@ -21,8 +21,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
-from aquasim import (fail, open_or_fail, script_arguments, search_tables,  # noqa: E402
-                     style, swept_parameters, table, text)
+from aquasim import (checked_output, fail, open_or_fail, save_figure,  # noqa: E402
+                     script_arguments, search_tables, style, swept_parameters, table, text)
 
 ACCEPTED = dict(marker="o", color="tab:green", ls="none", ms=4)
 REJECTED = dict(marker="x", color="tab:red", ls="none", ms=5)
@@ -228,6 +228,8 @@ def answer_words(search, answers, objective):
 def main():
     style.use()
     args = script_arguments(__doc__).parse_args()
+    inputs = [args.results]
+    checked_output("--output", args.output, inputs, figure=True)
     with open_or_fail(args.results) as f:
         search = search_tables(f)
         if search is None:
@@ -236,7 +238,7 @@ def main():
             fail(f"{args.results}: the search has no evaluations")
         draw = plot_bisection if search["kind"] == "bisect" else plot_minimisation
         fig = draw(f, search)
-    fig.savefig(args.output)
+    save_figure(fig, "--output", args.output, inputs)
     print(args.output)
 
 

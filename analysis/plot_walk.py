@@ -15,8 +15,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from aquasim import (style, ResultsError, fail, open_or_fail, runs,  # noqa: E402
-                             script_arguments, signal, spread, swept_parameters, text)
+from aquasim import (ResultsError, checked_output, fail, open_or_fail, runs,  # noqa: E402
+                     save_figure, script_arguments, signal, spread, style, swept_parameters, text)
 
 DEG = 180 / math.pi
 JOINT_TYPES = {1: "shoulder", 2: "knee 1", 3: "knee 2"}
@@ -93,6 +93,8 @@ def main():
     style.use()
     args = script_arguments(__doc__, "aquasim results file of a hexapod gait experiment",
                             max_runs=True).parse_args()
+    inputs = [args.results]
+    checked_output("--output", args.output, inputs, figure=True)
     with open_or_fail(args.results) as f:
         chosen = spread(list(runs(f)), min(args.max_runs, 6))
         parameters = swept_parameters(f)
@@ -116,7 +118,7 @@ def main():
         except ResultsError as e:
             fail(f"{args.results}: {e}")
         fig.suptitle(text(f["experiment"].attrs["name"]))
-        fig.savefig(args.output)
+        save_figure(fig, "--output", args.output, inputs)
     print(args.output)
 
 

@@ -17,7 +17,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from aquasim import style, fail, open_or_fail, script_arguments, signal, text  # noqa: E402
+from aquasim import (checked_output, fail, open_or_fail, save_figure,  # noqa: E402
+                     script_arguments, signal, style, text)
 
 
 def label(setting):
@@ -36,6 +37,8 @@ def main():
     parser.add_argument("--signal", help="signal compared (default: joint_position or height)")
     parser.add_argument("--table", action="store_true", help="print a Markdown table too")
     args = parser.parse_args()
+    inputs = [args.results]
+    checked_output("--output", args.output, inputs, figure=True)
     with open_or_fail(args.results) as f:
         if args.signal is None:
             names = set(f["signals"].keys()) if "signals" in f else set()
@@ -76,7 +79,7 @@ def main():
         ax.grid(True, which="both", ls=":", lw=0.5)
         ax.legend()
     fig.suptitle(f"{name}: work-precision (reference: {label(settings[-1])[1]})")
-    fig.savefig(args.output)
+    save_figure(fig, "--output", args.output, inputs)
     print(args.output)
 
 

@@ -21,8 +21,8 @@ import sys
 import numpy as np
 import yaml
 
-from aquasim import (ResultsError, fail, open_results, search_tables,  # noqa: E402
-                     style, swept_parameters, table, text)
+from aquasim import (ResultsError, checked_output, fail, open_results,  # noqa: E402
+                     search_tables, style, swept_parameters, table, text, write_or_fail)
 
 RPM = math.pi / 30
 BLOCK = re.compile(r"(<!-- generated: ([\w/]+) -->\n)(.*?)(<!-- end generated -->)", re.S)
@@ -175,22 +175,23 @@ def minimisation_table(f, search):
             + f"\n{words}.\n")
 
 
-def generate(results, name):
+def generate(results, name, read):
+    """The table NAME from RESULTS/NAME.h5 (its path appended to `read`)."""
     path = os.path.join(results, f"{name}.h5")
+    read.append(path)
     try:
-        f = open_results(path)
+        with open_results(path) as f:
+            search = search_tables(f)
+            if search is not None:
+                draw = bisection_table if search["kind"] == "bisect" else minimisation_table
+                return draw(f, search)
+            if name == "fig6_1_no_load":
+                return no_load_table(f)
+            if name.startswith("droptest"):
+                return drop_table(f)
+            return study_table(f)
     except ResultsError as e:
         fail(str(e))
-    with f:
-        search = search_tables(f)
-        if search is not None:
-            draw = bisection_table if search["kind"] == "bisect" else minimisation_table
-            return draw(f, search)
-        if name == "fig6_1_no_load":
-            return no_load_table(f)
-        if name.startswith("droptest"):
-            return drop_table(f)
-        return study_table(f)
 
 
 def main():
@@ -201,12 +202,16 @@ def main():
     action.add_argument("--update", metavar="DOC")
     args = parser.parse_args()
     document = args.check or args.update
+    if args.update:
+        # Rewritten in place, so read too; never a device, FIFO or directory.
+        checked_output("--update", document)
     with open(document) as f:
         old = f.read()
     stale = []
+    read = []
 
     def replace(match):
-        fresh = generate(args.results, match.group(2))
+        fresh = generate(args.results, match.group(2), read)
         if fresh != match.group(3):
             stale.append(match.group(2))
         return match.group(1) + fresh + match.group(4)
@@ -215,8 +220,7 @@ def main():
     if not BLOCK.search(old):
         fail(f"{document}: no generated tables")
     if args.update:
-        with open(document, "w") as f:
-            f.write(new)
+        write_or_fail("--update", document, new, read)
         print(f"{document}: {len(stale)} table(s) updated")
     elif stale:
         print(f"{document}: tables differ from the current results: {', '.join(stale)} "

@@ -13,15 +13,17 @@ plots height, roll and pitch, leg N's vertical force and (servo joints) its
 armature currents. A height map is read from its file, relative to the
 experiment file: --experiment-dir gives that folder when it is not the
 current directory's. Exit 1 on a file that is not hexapod results, a run
-not in it, or a missing height map; the output is then not written.
+not in it, a missing height map, or an output that names an input (the
+results file, the viewer, a height map) or is not a regular file (a
+directory, /dev/null, a FIFO); the output is then not written
+(aquasim/outputs.py).
 """
 import argparse
 import json
 import os
 import sys
-import tempfile
 
-from aquasim import ResultsError, fail, open_results
+from aquasim import ResultsError, checked_output, fail, open_results, write_or_fail
 from aquasim.replay import default_plots, replay_payload
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -39,7 +41,7 @@ def viewer_script():
     for path in candidates:
         if os.path.isfile(path):
             with open(path, encoding="utf-8") as f:
-                return f.read()
+                return path, f.read()
     fail("the viewer is not built (looked for " + ", ".join(candidates) + "): build it with "
          "`make build` (needs Node.js, npm and viewer/node_modules: scripts/bootstrap.sh) or "
          "set AQUASIM_VIEWER_JS")
@@ -74,21 +76,6 @@ def page(payload, script):
             f"<script>{script}</script>\n</body></html>\n")
 
 
-def write_atomically(path, content):
-    folder = os.path.dirname(os.path.abspath(path))
-    fd, temporary = tempfile.mkstemp(dir=folder, prefix=".view-", suffix=".tmp")
-    umask = os.umask(0)
-    os.umask(umask)
-    try:
-        os.chmod(temporary, 0o666 & ~umask)  # as open() would make it, not mkstemp's 0600
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(content)
-        os.replace(temporary, path)
-    except BaseException:
-        os.unlink(temporary)
-        raise
-
-
 def arguments():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("results", help="aquasim results file (HDF5) of a hexapod experiment")
@@ -112,17 +99,20 @@ def main():
     if not args.force_scale > 0:
         fail(f"--force-scale {args.force_scale}: must be > 0")
     runs = parse_runs(args.runs, "--runs") if args.runs else [args.run or 0]
-    script = viewer_script()
+    script_path, script = viewer_script()
+    inputs = [args.results, script_path]
+    checked_output("--output", args.output, inputs)
     try:
         with open_results(args.results) as f:
             plots = ([p.split(",") for p in args.plot] if args.plot
                      else default_plots(f, args.leg))
             search = args.experiment_dir + [os.getcwd()]
-            payload = replay_payload(f, args.results, runs, plots, args.force_scale, search)
+            payload = replay_payload(f, args.results, runs, plots, args.force_scale, search,
+                                     read=inputs)
     except ResultsError as e:
         fail(str(e))
-    write_atomically(args.output, page(payload, script))
-    size = os.path.getsize(args.output)
+    written = write_or_fail("--output", args.output, page(payload, script), inputs)
+    size = os.path.getsize(written)
     print(f"{args.output}: {len(runs)} run(s), {size / 1e6:.2f} MB", file=sys.stderr)
 
 

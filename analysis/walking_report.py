@@ -16,10 +16,17 @@ import os
 import re
 import sys
 
-from aquasim import ResultsError, fail, open_results, table, text  # noqa: E402
+from aquasim import (ResultsError, checked_output, fail, open_results, table,  # noqa: E402
+                     text, write_or_fail)
 
 BLOCK = re.compile(r"(<!-- generated: (\w+) -->\n)(.*?)(<!-- end generated -->)", re.S)
 DEG = 180 / math.pi
+READ = []  # the results files the tables were made from
+
+
+def opened(path):
+    READ.append(path)
+    return open_results(path)
 
 
 def parameter(f, run, key):
@@ -140,7 +147,7 @@ def rotor_walks(f):
     rows = []
     for run, (gait, name) in enumerate((("tripod 10 cm/s", "tripod_flat"),
                                         ("wave 5 cm/s", "wave_5cms"))):
-        with open_results(os.path.join(folder, f"{name}.h5")) as g:
+        with opened(os.path.join(folder, f"{name}.h5")) as g:
             bare, _ = table(g, "metrics")
         for label, source, k, impact in (("none", bare, 0, "0"),
                                          ("NPS", m, run, f"{m['impact_energy'][run]:.0f}")):
@@ -176,7 +183,7 @@ TABLES = {
 def make(name, results):
     path = os.path.join(results, f"{name}.h5")
     try:
-        with open_results(path) as f:
+        with opened(path) as f:
             return TABLES[name](f)
     except (ResultsError, KeyError) as e:
         fail(f"{path}: {e}")
@@ -190,6 +197,9 @@ def main():
     mode.add_argument("--update", metavar="DOC", help="rewrite DOC's tables")
     args = parser.parse_args()
     document = args.check or args.update
+    if args.update:
+        # Rewritten in place, so read too; never a device, FIFO or directory.
+        checked_output("--update", document)
     with open(document, encoding="utf-8") as stream:
         original = stream.read()
     stale = []
@@ -210,8 +220,7 @@ def main():
             sys.exit(1)
         print(f"{document}: every table matches")
         return
-    with open(document, "w", encoding="utf-8") as stream:
-        stream.write(updated)
+    write_or_fail("--update", document, updated, READ)
     print(f"{document}: {len(stale)} table(s) updated" if stale else f"{document}: up to date")
 
 

@@ -13,12 +13,22 @@ as their neighbour); installed, it is in PREFIX/lib/python3/dist-packages
 (on Python's path for PREFIX /usr, the Debian package's) and next to the
 installed scripts. Needs h5py and numpy; runs() and the tables need pandas,
 signal() xarray (Debian: python3-pandas, python3-xarray).
+
+Opening a file checks that its tables agree on the runs (/runs, /metrics,
+/parameters, /timing/wall_time and every signal have a row per run; the
+per-item tables and the events name the file's runs) and raises
+ResultsError naming the table and the counts otherwise. Writing goes
+through write_output() (outputs.py): never over an input or a device, and
+atomically.
 """
 from .files import (LAYOUT_VERSION, ResultsError, fail, open_or_fail, open_results, runs,
                     script_arguments, search_tables, signal, spread, swept_parameters, table, text)
 from .frames import Results
+from .outputs import (OutputError, checked_output, claim_output, save_figure, write_or_fail,
+                      write_output)
 from . import style
 
-__all__ = ["LAYOUT_VERSION", "Results", "ResultsError", "fail", "open_or_fail", "open_results",
-           "runs", "script_arguments", "search_tables", "signal", "spread", "style",
-           "swept_parameters", "table", "text"]
+__all__ = ["LAYOUT_VERSION", "OutputError", "Results", "ResultsError", "checked_output",
+           "claim_output", "fail", "open_or_fail", "open_results", "runs", "save_figure",
+           "script_arguments", "search_tables", "signal", "spread", "style", "swept_parameters",
+           "table", "text", "write_or_fail", "write_output"]

@@ -86,7 +86,7 @@ def _extent(signals, geometry, margin=0.6):
             float(np.min(y)) - reach, float(np.max(y)) + reach)
 
 
-def ground_payload(model, extent, search_dirs):
+def ground_payload(model, extent, search_dirs, read):
     spec = dict(model.get("ground") or {"type": "flat"})
     kind = spec.get("type", "flat")
     grid = None
@@ -97,6 +97,7 @@ def ground_payload(model, extent, search_dirs):
                 f"the height map '{spec['file']}' (model.ground.file, relative to the experiment "
                 f"file) is not in {', '.join(search_dirs) or 'any folder'}; give its folder "
                 "with --experiment-dir")
+        read.append(found)
         grid = read_height_map(found, spec.get("dataset", "height"))
     ground = Ground(spec, grid)
     out = {"type": kind, "description": ", ".join(f"{k} {v}" for k, v in spec.items()),
@@ -124,7 +125,7 @@ def _events(f, run):
     return out
 
 
-def run_payload(f, path, experiment, run, wanted, search_dirs):
+def run_payload(f, path, experiment, run, wanted, search_dirs, read):
     status = text(f["runs"]["status"][run])
     message = text(f["runs"]["message"][run])
     n = int(f["runs"]["samples"][run])
@@ -146,7 +147,7 @@ def run_payload(f, path, experiment, run, wanted, search_dirs):
         "index": run, "id": text(f["runs"]["id"][run]), "status": status, "message": message,
         "samples": n, "label": ", ".join(label), "time": _b64(times),
         "geometry": {**geometry, **{k: float(body.get(k, v)) for k, v in BODY_DEFAULTS.items()}},
-        "ground": ground_payload(model, extent, search_dirs),
+        "ground": ground_payload(model, extent, search_dirs, read),
         "units": units, "signals": {k: _b64(v) for k, v in signals.items()},
         "events": _events(f, run),
     }
@@ -187,7 +188,10 @@ def plot_specs(f, path, plots):
     return specs
 
 
-def replay_payload(f, path, runs, plots, force_scale, search_dirs):
+def replay_payload(f, path, runs, plots, force_scale, search_dirs, read=None):
+    """The page's data; the files it reads besides the results (height
+    maps) are appended to `read`."""
+    read = [] if read is None else read
     experiment = resolved_experiment(f, path)
     require_hexapod(f, path, experiment)
     total = len(f["runs"])
@@ -203,5 +207,5 @@ def replay_payload(f, path, runs, plots, force_scale, search_dirs):
                    "git_revision": text(f.attrs.get("git_revision", "")),
                    "created_utc": text(f.attrs.get("created_utc", ""))},
         "force_scale": force_scale, "plots": specs,
-        "runs": [run_payload(f, path, experiment, r, wanted, search_dirs) for r in runs],
+        "runs": [run_payload(f, path, experiment, r, wanted, search_dirs, read) for r in runs],
     }
