@@ -20,6 +20,7 @@ import numpy as np  # noqa: E402
 
 from aquasim import (ResultsError, checked_output, fail, open_or_fail, runs,  # noqa: E402
                      save_figure, script_arguments, signal, style, swept_parameters, text)
+from aquasim.yaml_text import experiment_text  # noqa: E402
 
 RAD_PER_REV = 2 * math.pi
 RAD_S_PER_RPM = math.pi / 30
@@ -70,12 +71,11 @@ def draw_run(axes, f, run, label, thesis_scales):
     bottom_right.grid(False)
 
 
-def gains(f):
+def gains(f, path):
     """'G_e = 150, G_v = 5, G_i = 0.5 V/A' of run 0's driver (not swept keys)."""
-    import yaml
     try:
-        driver = yaml.safe_load(text(f["experiment/resolved"][()]))["model"]["driver"]
-    except (KeyError, TypeError, yaml.YAMLError):
+        driver = experiment_text(f, path)["model"]["driver"]
+    except (KeyError, TypeError, ResultsError):
         return ""
     swept = {key for key, _ in swept_parameters(f)}
     parts = [style.setting(f"model.driver.{name}", driver[name])
@@ -113,7 +113,7 @@ def main():
         except ResultsError as e:
             fail(f"{args.results}: {e}")
         name = text(f["experiment"].attrs["name"])
-        driver = gains(f)
+        driver = gains(f, args.results)
         fig.suptitle(args.title or (f"{name}: {driver}" if driver else name))
         save_figure(fig, "--output", args.output, inputs)
     print(args.output)

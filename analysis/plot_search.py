@@ -19,7 +19,6 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-import yaml  # noqa: E402
 
 from aquasim import (checked_output, fail, open_or_fail, save_figure,  # noqa: E402
                      script_arguments, search_tables, style, swept_parameters, table, text)
@@ -175,6 +174,21 @@ def minimisation_progress(ax, rows, objective, unit):
     ax.legend(ncol=2)
 
 
+def search_box(search, rows):
+    """{parameter: (low, high)}: the box the minimisation searched, from the
+    program's own numbers in its plan ('over P in [LOW, HIGH] ...'); where
+    the plan does not say, the span of the evaluated points."""
+    box = {}
+    for parameter in search["parameters"]:
+        match = re.search(re.escape(parameter) + r" in \[([^,\]]+), ([^\]]+)\]", search["plan"])
+        try:
+            box[parameter] = (float(match.group(1)), float(match.group(2)))
+        except (AttributeError, ValueError):
+            values = rows[parameter][np.isfinite(rows[parameter])]
+            box[parameter] = (values.min(), values.max()) if values.size else (0.0, 1.0)
+    return box
+
+
 def start_paths(ax, rows, parameter, box):
     low, high = box
     for start in np.unique(rows["start"]):
@@ -187,11 +201,13 @@ def start_paths(ax, rows, parameter, box):
 
 
 def plot_minimisation(f, search):
-    merged = yaml.safe_load(text(f["experiment/merged"][()]))
-    spec = merged["search"]["minimize"]
-    objective = spec["metric"]
+    # The objective and the box as the program wrote them in /search, not
+    # read again from the experiment's YAML text (where a reader of other
+    # rules could take [050, 0400] for [40, 256]).
+    objective = search["criterion"].split()[1]  # 'minimise METRIC [subject to ...]'
     evaluations, answers = search["evaluations"], search["answers"]
     rows = {k: v[evaluations["search"] == 0] for k, v in evaluations.items()}
+    box = search_box(search, rows)
     parameters = search["parameters"]
     columns = max(3, len(parameters))
     fig, axes = plt.subplots(2, columns, figsize=(4 * columns, 7), squeeze=False)
@@ -208,7 +224,7 @@ def plot_minimisation(f, search):
     for column in range(3, columns):
         axes[0][column].axis("off")
     for column, parameter in enumerate(parameters):
-        start_paths(axes[1][column], rows, parameter, spec["parameters"][parameter])
+        start_paths(axes[1][column], rows, parameter, box[parameter])
     for column in range(len(parameters), columns):
         axes[1][column].axis("off")
     fig.suptitle(f"{text(f['experiment'].attrs['name'])}: {search['criterion']}")

@@ -19,19 +19,19 @@ import re
 import sys
 
 import numpy as np
-import yaml
 
 from aquasim import (ResultsError, checked_output, fail, open_results,  # noqa: E402
                      search_tables, style, swept_parameters, table, text, write_or_fail)
+from aquasim.yaml_text import experiment_text  # noqa: E402
 
 RPM = math.pi / 30
 BLOCK = re.compile(r"(<!-- generated: ([\w/]+) -->\n)(.*?)(<!-- end generated -->)", re.S)
 
 
-def no_load_table(f):
+def no_load_table(f, path):
     """Figure 6.1: the no-load speed against the closed form."""
     metrics, _ = table(f, "metrics")
-    model = yaml.safe_load(text(f["experiment/resolved"][()]))["model"]
+    model = experiment_text(f, path)["model"]
     motor, load, n = model["motor"], model["load"], model["gear"]["ratio"]
     kt, kb, r = motor["torque_constant"], motor["back_emf_constant"], motor["armature_resistance"]
     fc = motor["coulomb_friction"] + load["coulomb_friction"] / n
@@ -186,7 +186,7 @@ def generate(results, name, read):
                 draw = bisection_table if search["kind"] == "bisect" else minimisation_table
                 return draw(f, search)
             if name == "fig6_1_no_load":
-                return no_load_table(f)
+                return no_load_table(f, path)
             if name.startswith("droptest"):
                 return drop_table(f)
             return study_table(f)

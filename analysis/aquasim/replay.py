@@ -13,6 +13,7 @@ import numpy as np
 
 from .files import ResultsError, signal, text
 from .ground import Ground, find_model_file, read_height_map
+from .yaml_text import experiment_text, load
 
 LEGS = range(1, 7)
 BODY_SIGNALS = ["body_x", "body_y", "body_z", "roll", "pitch", "yaw"]
@@ -29,11 +30,7 @@ def _b64(values, dtype="<f8"):
 
 
 def resolved_experiment(f, path):
-    import yaml
-    try:
-        return yaml.safe_load(text(f["experiment/resolved"][()]))
-    except KeyError:
-        raise ResultsError(f"{path}: no /experiment/resolved (not a results file of this layout)")
+    return experiment_text(f, path, "resolved")
 
 
 def require_hexapod(f, path, experiment):
@@ -57,10 +54,9 @@ def _set_path(tree, dotted, value):
     tree[keys[-1]] = value
 
 
-def run_experiment(f, experiment, run):
+def run_experiment(f, path, experiment, run):
     """The experiment of one run: the resolved one with its swept keys."""
     import copy
-    import yaml
     resolved = copy.deepcopy(experiment)
     if "parameters" not in f:
         return resolved, []
@@ -72,7 +68,7 @@ def run_experiment(f, experiment, run):
             value = float(value)
             shown = f"{value:g}"
         else:
-            value = yaml.safe_load(text(value))
+            value = load(value, f"{path}: /parameters '{name}' of run {run}")
             shown = value.get("type", str(value)) if isinstance(value, dict) else str(value)
         _set_path(resolved, name, value)
         label.append(f"{name.split('.')[-1]} {shown}")
@@ -131,7 +127,7 @@ def run_payload(f, path, experiment, run, wanted, search_dirs, read):
     n = int(f["runs"]["samples"][run])
     if n == 0:
         raise ResultsError(f"{path}: run {run} recorded no samples ({status}: {message})")
-    resolved, label = run_experiment(f, experiment, run)
+    resolved, label = run_experiment(f, path, experiment, run)
     model = resolved.get("model") or {}
     legs = model.get("legs") or {}
     geometry = {k: float(legs.get(k, v)) for k, v in GEOMETRY_DEFAULTS.items()}
