@@ -13,14 +13,16 @@ plots height, roll and pitch, leg N's vertical force and (servo joints) its
 armature currents. A height map is read from its file, relative to the
 experiment file: --experiment-dir gives that folder when it is not the
 current directory's. Exit 1 on a file that is not hexapod results, a run
-not in it, a missing height map, or an output that names an input (the
-results file, the viewer, a height map) or is not a regular file (a
-directory, /dev/null, a FIFO); the output is then not written
-(aquasim/outputs.py).
+not in it, a missing height map, a --force-scale that is not a finite
+positive number, or an output that names an input (the results file, the
+viewer, a height map) or is not a regular file (a directory, /dev/null, a
+FIFO); the output is then not written (aquasim/outputs.py).
 """
 import argparse
 import json
+import math
 import os
+import re
 import sys
 
 from aquasim import ResultsError, checked_output, fail, open_results, write_or_fail
@@ -64,11 +66,28 @@ def parse_runs(text, option):
     return list(dict.fromkeys(runs))
 
 
+# Characters that could end or confuse the script element the JSON sits in
+# (`</script>`, `<!--`, `-->`) or a JavaScript reader (U+2028, U+2029), as
+# JSON escapes: JSON.parse gives the same text back.
+JSON_ESCAPES = str.maketrans({"<": "\\u003c", ">": "\\u003e", "&": "\\u0026",
+                              "\u2028": "\\u2028", "\u2029": "\\u2029"})
+
+
+def script_json(payload):
+    """The payload as JSON that is inert inside <script type=application/json>:
+    no <, >, & or line separators, and no NaN or Infinity (not JSON)."""
+    try:
+        data = json.dumps(payload, separators=(",", ":"), allow_nan=False)
+    except ValueError as e:
+        fail(f"the replay data holds a number JSON cannot carry ({e})")
+    return data.translate(JSON_ESCAPES)
+
+
 def page(payload, script):
-    data = json.dumps(payload, separators=(",", ":")).replace("</", "<\\/")
+    data = script_json(payload)
     title = f"aquasim replay: {payload['source']['name']} ({payload['source']['file']})"
     title = title.replace("&", "&amp;").replace("<", "&lt;")
-    script = script.replace("</script", "<\\/script")
+    script = re.sub(r"</(script)", r"<\\/\1", script, flags=re.IGNORECASE)
     return ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
             f"<title>{title}</title><meta name=\"generator\" content=\"aquasim view.py\">"
             "<meta name=\"viewport\" content=\"width=device-width\"></head><body>\n"
@@ -87,7 +106,7 @@ def arguments():
                         help="signals to plot together (one unit), comma-separated; repeatable")
     parser.add_argument("--leg", type=int, default=1, choices=range(1, 7),
                         help="the leg whose force and currents the default plots show (1)")
-    parser.add_argument("--force-scale", type=float, default=1e-3,
+    parser.add_argument("--force-scale", type=float, default=1e-3, metavar="M_PER_N",
                         help="force arrows' length per newton [m/N] (default 1e-3: 1 m per 1000 N)")
     parser.add_argument("--experiment-dir", action="append", default=[],
                         help="folder of the experiment file, where a height map is looked up")
@@ -96,8 +115,8 @@ def arguments():
 
 def main():
     args = arguments()
-    if not args.force_scale > 0:
-        fail(f"--force-scale {args.force_scale}: must be > 0")
+    if not (math.isfinite(args.force_scale) and args.force_scale > 0):
+        fail(f"--force-scale {args.force_scale}: must be a finite number > 0 [m/N]")
     runs = parse_runs(args.runs, "--runs") if args.runs else [args.run or 0]
     script_path, script = viewer_script()
     inputs = [args.results, script_path]

@@ -117,7 +117,8 @@ def _events(f, run):
             continue
         index = int(r["index"])
         leg = index // 10 if kind == "counter_overflow" else index
-        out.append([float(r["time"]), kind, leg, float(r["value"])])
+        value = float(r["value"])
+        out.append([float(r["time"]), kind, leg, value if math.isfinite(value) else None])
     return out
 
 
@@ -199,7 +200,9 @@ def replay_payload(f, path, runs, plots, force_scale, search_dirs, read=None):
         {s for p in specs for s in p["signals"]})
     return {
         "format": "aquasim-replay", "version": 1,
-        "source": {"file": os.path.basename(path), "name": text(experiment.get("name", "")),
+        # The name as the program wrote it (an attribute, no YAML reading).
+        "source": {"file": os.path.basename(path),
+                   "name": text(f["experiment"].attrs.get("name", experiment.get("name", ""))),
                    "git_revision": text(f.attrs.get("git_revision", "")),
                    "created_utc": text(f.attrs.get("created_utc", ""))},
         "force_scale": force_scale, "plots": specs,

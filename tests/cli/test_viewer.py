@@ -30,17 +30,25 @@ def view(results, page, *args, cwd=None):
                           text=True, timeout=300, cwd=cwd)
 
 
-def probe(test, page, plan, width=1280, height=900):
-    """Runs the plan's steps on the page; the steps' results."""
+def run_probe(test, page, plan, width=1280, height=900, virtual_clock=False):
+    """Runs the plan's steps on the page: the steps' results and the
+    problems the page reported (errors, fetches)."""
     plan_file = page + ".plan.json"
     with open(plan_file, "w") as f:
         json.dump(plan, f)
+    clock = ["--virtual-clock"] if virtual_clock else []
     done = subprocess.run(["node", PROBE, page, plan_file, "--width", str(width), "--height",
-                           str(height)], capture_output=True, text=True, timeout=600)
+                           str(height), *clock], capture_output=True, text=True, timeout=600)
     test.assertEqual(done.returncode, 0, done.stderr)
     out = json.loads(done.stdout)
-    test.assertEqual(out["problems"], [], "the page reported errors or fetched something")
-    return out["results"][1:]
+    return out["results"][1:], out["problems"]
+
+
+def probe(test, page, plan, width=1280, height=900, virtual_clock=False):
+    """Runs the plan's steps on the page; the steps' results."""
+    results, problems = run_probe(test, page, plan, width, height, virtual_clock)
+    test.assertEqual(problems, [], "the page reported errors or fetched something")
+    return results
 
 
 def recorded(f, run):
@@ -224,6 +232,50 @@ class MarksControlsPixels(ViewerCase):
         self.assertGreater(robot, 0.01, f"the robot covers {robot:.2%} of the picture")
 
 
+class MarkupInTheData(ViewerCase):
+    NAME = "drop <!--<script> & </script> -->\u2028 end"
+
+    def test_a_name_that_is_markup_replays(self):
+        # The JSON block holds no <, > or &: `<!--<script>` cannot make the
+        # parser swallow the viewer's script, `</script>` cannot end it.
+        results, page = self.make("thesis", "droptest_lisp", "stop.time=0.5",
+                                  "name=" + json.dumps(self.NAME))
+        with open(page, encoding="utf-8") as f:
+            html = f.read()
+        data = html[html.index('id="aquasim-replay">'):html.index("</script>")]
+        for c in "<>&\u2028\u2029":
+            self.assertNotIn(c, data.split(">", 1)[1])
+        r = probe(self, page, [{"call": "info"},
+                               {"eval": "document.querySelector('h1').textContent"},
+                               {"eval": "document.scripts.length"},
+                               {"call": "setTime", "args": [0.25]}])
+        with h5py.File(results, "r") as f:
+            name = f["experiment"].attrs["name"]
+        self.assertIn("<!--<script> & </script> -->\u2028", name)
+        self.assertEqual(r[0]["end"], 0.5)
+        self.assertEqual(r[1], name)
+        self.assertEqual(r[2], 2)
+        self.assertEqual(r[3], 0.25)
+
+    def test_an_error_is_shown_as_text(self):
+        # A page whose data the viewer refuses: the error, which quotes the
+        # data, is shown as text, never parsed as markup.
+        results, page = self.make("thesis", "droptest_lisp", "stop.time=0.2")
+        with open(page, encoding="utf-8") as f:
+            html = f.read()
+        markup = "\\u003cimg id=injected src=x onerror=window.injected=1\\u003e"
+        self.assertIn('"format":"aquasim-replay"', html)
+        with open(page, "w", encoding="utf-8") as f:
+            f.write(html.replace('"format":"aquasim-replay"', f'"format":"{markup}"'))
+        r, problems = run_probe(self, page, [
+            {"eval": "document.getElementById('injected') === null && !window.injected"},
+            {"eval": "document.querySelector('.replay-error').textContent"}])
+        self.assertTrue(r[0], "the error's text was inserted as markup")
+        self.assertIn("replay data of format <img id=injected", r[1])
+        self.assertTrue(problems and all("fetched" not in p for p in problems), problems)
+        self.assertIn("replay error: replay data of format <img", "\n".join(problems))
+
+
 class Overlays(ViewerCase):
     def test_ten_run_overlay(self):
         results, page = self.make("studies", "drop_height", "stop.time=2", runs="0-9")
@@ -311,6 +363,14 @@ class SizeAndRefusals(unittest.TestCase):
         self.refused(drop, "--runs", "0,x", message="expected run indices")
         self.refused(drop, "--plot", "height,roll", message="one plot, one unit")
         self.refused(drop, "--plot", "leg7_force_z", message="'leg7_force_z' was not recorded")
+        # The force scale is a finite positive number (inf would be Infinity
+        # in the JSON, which is not JSON).
+        for scale in ("inf", "nan", "-1", "0"):
+            with self.subTest(scale=scale):
+                before = sorted(os.listdir(directory))
+                self.refused(drop, "--force-scale", scale,
+                             message="must be a finite number > 0 [m/N]")
+                self.assertEqual(sorted(os.listdir(directory)), before)
         few = os.path.join(directory, "few.h5")
         self.assertEqual(aquasim("run", experiment("thesis", "droptest_lisp.yaml"), "-o", few,
                                  "-q", "--set", "stop.time=0.2", "--set",

@@ -223,6 +223,10 @@ try {
   start();
 } catch (e) {
   window.aquasimReplay = { ready: false, error: String(e && e.message ? e.message : e) };
-  document.body.insertAdjacentHTML('beforeend', `<pre class="replay-error">${String(e)}</pre>`);
+  // The error's text may quote the page's data: shown as text, never as markup.
+  const box = document.createElement('pre');
+  box.className = 'replay-error';
+  box.textContent = String(e);
+  document.body.appendChild(box);
   throw e;
 }
