@@ -238,8 +238,8 @@ CAMERA ?= oblique
 VIEW_NAME = $(basename $(notdir $(RESULTS)))_$(if $(RUNS),runs$(subst $(comma),_,$(RUNS)),run$(RUN))
 VIDEO ?= figures/videos/$(VIEW_NAME).mp4
 comma := ,
-VIEWER_DEPS := $(BUILD)/viewer/aquasim-viewer.js analysis/view.py analysis/aquasim/replay.py \
-               analysis/aquasim/ground.py viewer/tools/record.mjs viewer/tools/browser.mjs
+VIEWER_DEPS := $(BUILD)/viewer/aquasim-viewer.js analysis/view.py $(ANALYSIS_PACKAGE) \
+               viewer/tools/record.mjs viewer/tools/browser.mjs
 RECORD_OPTIONS = --fps $(FPS) --width $(word 1,$(subst x, ,$(SIZE))) --height $(word 2,$(subst x, ,$(SIZE))) \
                  --speed $(SPEED) --camera $(CAMERA) $(if $(START),--start $(START)) $(if $(END),--end $(END))
 
@@ -249,11 +249,12 @@ view: build
 	$(PYTHON) analysis/view.py $(RESULTS) $(if $(RUNS),--runs $(RUNS),--run $(RUN)) -o figures/views/$(VIEW_NAME).html $(VIEW_ARGS)
 
 # One page and its video: $(1) results file, $(2) run, $(3) the .mp4 (its
-# page beside it), $(4) record.mjs options.
+# page beside it), $(4) record.mjs options. Neither writes over the results
+# file, the page or a device (--input names the results file to record.mjs).
 define RECORD_VIDEO
 @mkdir -p $(dir $(3))
 $(PYTHON) analysis/view.py $(1) --run $(2) -o $(basename $(3)).html $(VIEW_ARGS)
-node viewer/tools/record.mjs $(basename $(3)).html $(3) $(4)
+node viewer/tools/record.mjs $(basename $(3)).html $(3) --input $(1) $(4)
 endef
 
 video: build
