@@ -184,36 +184,42 @@ class MarksControlsPixels(ViewerCase):
         self.assertEqual(lefts, sorted(lefts), "marks out of time order on the timeline")
 
     def test_controls_change_the_time(self):
+        # On the virtual clock, paused: time moves only by run_for, so a
+        # virtual second of play is exactly a second of replay at 1x and
+        # four at 4x, however slow the machine or the clicks.
         results, page = self.make("thesis", "droptest_lisp")
         r = probe(self, page, [
-            {"call": "time"},
-            {"click": "#play"}, {"wait": 1000}, {"click": "#play"}, {"call": "time"},
+            {"call": "time"}, {"clock": "pause"},
+            {"click": "#play"}, {"run_for": 1000}, {"click": "#play"}, {"call": "time"},
             {"select": ["#speed", "4"]}, {"call": "speed"},
-            {"click": "#play"}, {"wait": 1000}, {"click": "#play"}, {"call": "time"},
+            {"click": "#play"}, {"run_for": 1000}, {"click": "#play"}, {"call": "time"},
             {"slider": 12.5}, {"call": "playing"},
             {"call": "cameraPosition"}, {"click": "[data-camera=top]"}, {"call": "cameraPosition"},
             {"press": "ArrowRight"}, {"press": "ArrowRight"}, {"press": "ArrowLeft"},
             {"call": "setTime", "args": [3.005]}, {"press": "ArrowLeft"}, {"press": "End"},
             {"press": "Home"}, {"press": " "}, {"call": "playing"},
-        ])
+            # Playing (at 4x), the slider moves the replay and play goes on
+            # from there; a change of speed keeps the time reached.
+            {"slider": 10.0}, {"run_for": 500}, {"call": "setSpeed", "args": [0.5]},
+            {"run_for": 2000}, {"call": "pause"}, {"call": "time"},
+        ], virtual_clock=True)
         start, after_1x, speed, after_4x, slid, playing, before, top = (
-            r[0], r[4], r[6], r[10], r[11], r[12], r[13], r[15])
+            r[0], r[5], r[7], r[11], r[12], r[13], r[14], r[16])
         self.assertEqual(start, 0.0)
-        # 1 s of wall time at 1x and at 4x: the replay moved, 4x faster
-        # (bounds wide for the clock of a loaded machine and click latency).
-        self.assertTrue(0.5 < after_1x < 1.6, after_1x)
+        self.assertEqual(after_1x, 1.0)
         self.assertEqual(speed, 4)
-        self.assertTrue(2.0 < after_4x - after_1x < 6.5, after_4x - after_1x)
+        self.assertEqual(after_4x, 5.0)
         self.assertAlmostEqual(slid, 12.5)
         self.assertFalse(playing)
         self.assertGreater(top[1], before[1], "the top view is not above")
         # The keys step sample by sample (10 ms here), from between two
         # samples to the one before, and jump to the ends; space plays.
-        right, right2, left, _, between_left, end, home, _, playing = r[16:25]
+        right, right2, left, _, between_left, end, home, _, playing = r[17:26]
         self.assertEqual((right, right2, left), (12.51, 12.52, 12.51))
         self.assertEqual(between_left, 3.0)
         self.assertEqual((end, home), (20.0, 0.0))
         self.assertTrue(playing)
+        self.assertEqual(r[-1], 13.0)  # 10 s, 0.5 s at 4x, then 2 s at 0.5x
 
     def test_screenshots_show_the_robot(self):
         import matplotlib.image

@@ -40,6 +40,7 @@ class Replay {
     this.t = this.start;
     this.speed = 1;
     this.playing = false;
+    this.anchor = { t: this.t, at: 0 };  // where and when play started (clockTime)
     this.options = { forces: true, footprints: true, trail: true, forceScale: payload.forceScale };
     this.layout = 'side';
     this.follow = true;  // the camera keeps its offset from run 0's body (videos too)
@@ -130,7 +131,15 @@ class Replay {
     this.render();
   }
 
+  // Moves the replay to t (clamped to the runs' span); while playing, play
+  // goes on from there.
   setTime(t) {
+    const shown = this.showAt(t);
+    if (this.playing) this.anchor = { t: shown, at: performance.now() };
+    return shown;
+  }
+
+  showAt(t) {
     const before = this.views[0].state ? this.centre() : null;
     this.t = Math.min(Math.max(t, this.start), this.end);
     for (const v of this.views) v.update(this.t, this.options);
@@ -152,7 +161,15 @@ class Replay {
     return this.t;
   }
 
+  // While playing, the replay time is the page clock's (performance.now(),
+  // which a test may drive virtually) since play or the last change of time
+  // or speed, times the speed: it does not depend on how often frames come.
+  clockTime(now = performance.now()) {
+    return this.anchor.t + (Math.max(now - this.anchor.at, 0) / 1000) * this.speed;
+  }
+
   setSpeed(s) {
+    if (this.playing) this.anchor = { t: this.clockTime(), at: performance.now() };
     this.speed = s;
     this.controls.showSpeed(s);
   }
@@ -160,19 +177,20 @@ class Replay {
   play() {
     if (this.t >= this.end) this.setTime(this.start);
     this.playing = true;
-    this.last = null;
+    this.anchor = { t: this.t, at: performance.now() };
     this.controls.showPlaying(true);
   }
 
   pause() {
+    const t = this.playing ? this.clockTime() : this.t;
     this.playing = false;
     this.controls.showPlaying(false);
-    this.setTime(this.t);
+    this.setTime(t);
   }
 
   setOption(name, on) {
     this.options[name] = on;
-    this.setTime(this.t);
+    this.showAt(this.t);
   }
 
   // Drawn once at the next frame, however often asked.
@@ -188,12 +206,9 @@ class Replay {
 
   frame(now) {
     if (this.playing) {
-      if (this.last != null) {
-        const t = this.t + ((now - this.last) / 1000) * this.speed;
-        this.setTime(t);
-        if (t >= this.end) this.pause();
-      }
-      this.last = now;
+      const t = this.clockTime(now);
+      this.showAt(t);
+      if (t >= this.end) this.pause();
     }
     if (this.needsRender) this.renderNow();
     requestAnimationFrame((n) => this.frame(n));

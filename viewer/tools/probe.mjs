@@ -1,12 +1,16 @@
 // Opens a replay page in headless Chromium and runs a plan of steps on it
 // (JSON, a list), printing a JSON list of their results: the browser tests
 // (tests/cli/test_viewer.py) drive the page through this.
-//   node probe.mjs PAGE PLAN.json [--width W --height H]
+//   node probe.mjs PAGE PLAN.json [--width W --height H] [--virtual-clock]
 // Steps: {"call": NAME, "args": [...]} (window.aquasimReplay[NAME]),
 // {"click": SELECTOR}, {"select": [SELECTOR, VALUE]}, {"slider": T},
 // {"press": KEY} (its result: the replay time after it),
-// {"wait": MS}, {"screenshot": FILE} (the scene), {"page_screenshot": FILE}
-// (the whole page), {"eval": EXPRESSION}.
+// {"screenshot": FILE} (the scene), {"page_screenshot": FILE}
+// (the whole page), {"eval": EXPRESSION}. With --virtual-clock the page's
+// time is Playwright's virtual clock: {"clock": "pause"} stops it (nothing
+// then moves by itself, however slow the machine), {"run_for": MS} moves it
+// on by MS milliseconds, firing the page's animation frames on the way. No
+// step waits for wall-clock time.
 import fs from 'node:fs';
 import { openReplay } from './browser.mjs';
 
@@ -15,10 +19,14 @@ const option = (name, fallback) => {
   const i = rest.indexOf(name);
   return i >= 0 ? Number(rest[i + 1]) : fallback;
 };
+const virtualClock = rest.includes('--virtual-clock');
+// Where {"clock": "pause"} stops the virtual clock (installed at 0): a day
+// on, later than any page load, so the clock never has to go back.
+const PAUSE_AT = 24 * 3600 * 1000;
 const plan = JSON.parse(fs.readFileSync(planFile, 'utf8'));
 const loadStart = Date.now();
 const { browser, tab, problems } = await openReplay(page, { width: option('--width', 1280),
-  height: option('--height', 900) });
+  height: option('--height', 900), clock: virtualClock });
 const results = [{ load_ms: Date.now() - loadStart }];
 try {
   for (const step of plan) {
@@ -40,8 +48,11 @@ try {
     } else if (step.press) {
       await tab.keyboard.press(step.press);
       results.push(await tab.evaluate(() => window.aquasimReplay.time()));
-    } else if (step.wait) {
-      await tab.waitForTimeout(step.wait);
+    } else if (step.clock === 'pause' && virtualClock) {
+      await tab.clock.pauseAt(PAUSE_AT);
+      results.push(null);
+    } else if (step.run_for !== undefined && virtualClock) {
+      await tab.clock.runFor(step.run_for);
       results.push(null);
     } else if (step.screenshot) {
       await tab.evaluate(() => window.aquasimReplay.render());
