@@ -475,15 +475,24 @@ class CrashSafety(unittest.TestCase):
         out = os.path.join(directory, "out.h5")
         process = self.start(out)
         try:
+            # Once the first holds the lock (its manifest is written), it is
+            # stopped while the second tries: a condition, not a race with
+            # the first's end, however fast or slow either is.
             manifest = os.path.join(out + ".partial", "manifest")
-            deadline = time.monotonic() + 30
-            while not os.path.exists(manifest) and time.monotonic() < deadline:
-                time.sleep(0.01)
-            second = aquasim("run", *KILL, "-o", out, "--resume")
+            deadline = time.monotonic() + 120
+            while not os.path.exists(manifest):
+                self.assertIsNone(process.poll(), "the run ended before it wrote its manifest")
+                self.assertLess(time.monotonic(), deadline, f"no {manifest} within 120 s")
+                time.sleep(0.002)
+            process.send_signal(signal.SIGSTOP)
+            try:
+                second = aquasim("run", *KILL, "-o", out, "--resume")
+            finally:
+                process.send_signal(signal.SIGCONT)
             self.assertEqual(second.returncode, 3)
             self.assertIn("another aquasim is writing", second.stderr)
         finally:
-            process.communicate(timeout=120)
+            process.communicate(timeout=300)
         self.assertEqual(process.returncode, 0)
         self.assertEqual(datasets(out), self.reference)
 

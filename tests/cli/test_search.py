@@ -177,6 +177,19 @@ class BadSearches(unittest.TestCase):
         self.assertIn("runs as one job", result.stderr)
 
 
+def wait_for_a_batch(test, process, out):
+    """Waits until the run `process` has committed a checkpoint batch into
+    OUTPUT.partial/ (it must not end first)."""
+    partial = out + ".partial"
+    deadline = time.monotonic() + 300
+    while time.monotonic() < deadline:
+        test.assertIsNone(process.poll(), "the search ended before it checkpointed a batch")
+        if os.path.isdir(partial) and any(n.startswith("runs-") for n in os.listdir(partial)):
+            return
+        time.sleep(0.002)
+    test.fail(f"no checkpoint batch in {partial} within 300 s")
+
+
 class Resume(unittest.TestCase):
     def test_a_search_killed_at_random_moments_resumes_to_identical_datasets(self):
         directory = temp_dir(self)
@@ -192,7 +205,13 @@ class Resume(unittest.TestCase):
             out = os.path.join(directory, f"kill{trial}.h5")
             process = subprocess.Popen([AQUASIM, "run", PERIOD_VS_K, "-o", out, "-j", "2"],
                                        stderr=subprocess.DEVNULL)
-            time.sleep(moments.uniform(0.1, 0.9) * duration)
+            if trial == 0:
+                # Once its first batch is checkpointed (an event, not a
+                # delay): one resume from checkpoints however fast the
+                # machine. The other kills land anywhere.
+                wait_for_a_batch(self, process, out)
+            else:
+                time.sleep(moments.uniform(0.1, 0.9) * duration)
             process.send_signal(signal.SIGKILL)
             process.wait()
             if os.path.exists(out):
