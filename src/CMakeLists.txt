@@ -35,6 +35,7 @@ add_library(aquasim_core STATIC
   io/results_writer.cc
   io/search_tables.cc
   models/hexapod/continuous_leg_forces.cc
+  models/hexapod/energy_balance.cc
   models/hexapod/ground_registry.cc
   models/hexapod/gait_check.cc
   models/hexapod/gait_commander.cc

@@ -199,13 +199,18 @@ void PrintSummary(const io::ResultsSummary& s, const std::string& path,
   std::printf("  command      %s\n", s.command_line.c_str());
 
   std::map<std::string, int> statuses;
-  for (const auto& run : s.runs) ++statuses[run.status];
+  int warned = 0;
+  for (const auto& run : s.runs) {
+    ++statuses[run.status];
+    if (!run.warnings.empty()) ++warned;
+  }
   std::printf("  runs         %zu (", s.runs.size());
   bool first = true;
   for (const auto& [status, count] : statuses) {
     std::printf("%s%d %s", first ? "" : ", ", count, status.c_str());
     first = false;
   }
+  if (warned > 0) std::printf("; %d with warnings", warned);
   std::printf(")");
   if (!s.shard.empty()) {
     std::printf(", shard %s of a %llu-run sweep", s.shard.c_str(),
@@ -218,10 +223,13 @@ void PrintSummary(const io::ResultsSummary& s, const std::string& path,
   for (const auto& run : s.runs) {
     if (options.runs.chosen() && !options.runs.Shows(run.index, listed)) continue;
     ++listed;
+    // A run's warnings after its message (an ok run has none).
+    std::string said = run.message;
+    if (!run.warnings.empty()) said += (said.empty() ? "warning: " : "; warning: ") + run.warnings;
     std::printf("  %6llu  %-16s  %-10s  %8llu  %10.4g  %10llu  %9.3g  %s\n",
                 static_cast<unsigned long long>(run.index), run.id.c_str(), run.status.c_str(),
                 static_cast<unsigned long long>(run.samples), run.end_time,
-                static_cast<unsigned long long>(run.steps), run.wall_time, run.message.c_str());
+                static_cast<unsigned long long>(run.steps), run.wall_time, said.c_str());
   }
 
   PrintParametersAndMetrics(s, options.runs);

@@ -63,13 +63,17 @@ int Merge(const MergeOptions& options, const std::string& command_line) {
     statuses.ok += part.statuses.ok;
     statuses.failed += part.statuses.failed;
     statuses.incomplete += part.statuses.incomplete;
+    statuses.warned += part.statuses.warned;
   }
   writer.Commit();
   if (!options.quiet) {
     std::cerr << identity.experiment_name << ": merged " << ordered.size() << " file"
               << (ordered.size() == 1 ? "" : "s") << ", " << identity.total_runs << " runs ("
               << statuses.ok << " ok, " << statuses.failed << " failed, " << statuses.incomplete
-              << " incomplete) -> " << options.output << "\n";
+              << " incomplete"
+              << (statuses.warned > 0 ? ", " + std::to_string(statuses.warned) + " with warnings"
+                                      : std::string())
+              << ") -> " << options.output << "\n";
   }
   return kExitOk;
 }

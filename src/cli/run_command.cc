@@ -87,7 +87,8 @@ struct RunOutcome {
   std::uint64_t failed = 0;
   std::uint64_t incomplete = 0;
   bool interrupted = false;
-  std::uint64_t kept = 0;  // runs kept for --resume after an interrupt
+  std::uint64_t kept = 0;    // runs kept for --resume after an interrupt
+  std::uint64_t warned = 0;  // of the runs, those with warnings
 };
 
 // Everything one invocation shares: the experiment, its header, the
@@ -104,9 +105,12 @@ struct RunContext {
 
 bool StopRequested() { return runner::InterruptGuard::Received() != 0; }
 
+// A run that failed or warns is said (also with --quiet); a single ok run
+// too, unless quiet.
 void ReportRun(const RunContext& context, const io::RunRecord& record, bool single) {
   const bool ok = record.result.status == sim::RunStatus::kOk;
-  if (ok && (!single || context.options.quiet)) return;
+  const bool warns = !record.result.metrics.warnings.empty();
+  if (ok && !warns && (!single || context.options.quiet)) return;
   std::cerr << RunReportLine(context.experiment.name(), record);
 }
 
@@ -139,7 +143,8 @@ RunOutcome RunDirect(const RunContext& context, const RunRanges& indices) {
   io::ResultsWriter writer(context.output_path, context.header);
   const runner::SweepCounts counts =
       RunIndices(context, indices, [&](io::RunRecord&& record) { writer.WriteRun(record); });
-  RunOutcome outcome{counts.runs, counts.ok, counts.failed, counts.incomplete, counts.stopped, 0};
+  RunOutcome outcome{counts.runs,    counts.ok, counts.failed, counts.incomplete,
+                     counts.stopped, 0,         counts.warned};
   if (!counts.stopped) writer.Commit();
   return outcome;
 }
@@ -287,7 +292,8 @@ RunOutcome RunCheckpointed(const RunContext& context) {
     batches.Abandon();
     streamed->Commit();
     journal.Remove();
-    return RunOutcome{counts.runs, counts.ok, counts.failed, counts.incomplete, false, 0};
+    return RunOutcome{counts.runs, counts.ok, counts.failed, counts.incomplete,
+                      false,       0,         counts.warned};
   }
   batches.Finish();
 
@@ -297,6 +303,7 @@ RunOutcome RunCheckpointed(const RunContext& context) {
     outcome.ok += part.statuses.ok;
     outcome.failed += part.statuses.failed;
     outcome.incomplete += part.statuses.incomplete;
+    outcome.warned += part.statuses.warned;
   }
   if (counts.stopped || !BuildOutput(context, journal)) {
     outcome.interrupted = true;
@@ -407,7 +414,10 @@ int Run(const RunOptions& options, const std::string& command_line) {
   if (!options.quiet) {
     std::cerr << experiment.name() << ": " << outcome.runs << " run"
               << (outcome.runs == 1 ? "" : "s") << ", " << outcome.ok << " ok, " << outcome.failed
-              << " failed, " << outcome.incomplete << " incomplete -> " << options.output;
+              << " failed, " << outcome.incomplete << " incomplete"
+              << (outcome.warned > 0 ? ", " + std::to_string(outcome.warned) + " with warnings"
+                                     : std::string())
+              << " -> " << options.output;
     if (!shard.whole()) {
       std::cerr << " (shard " << shard.Text() << ": runs " << context.range.first << "-"
                 << (context.range.end == 0 ? 0 : context.range.end - 1) << " of "

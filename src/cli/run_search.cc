@@ -37,6 +37,9 @@ std::string RunReportLine(const std::string& experiment, const io::RunRecord& re
   std::string line = experiment + ": run " + std::to_string(record.index) + " (" + record.id +
                      ") " + sim::StatusName(record.result.status);
   if (!record.result.message.empty()) line += ": " + record.result.message;
+  const std::string warnings = sim::WarningsText(record.result.metrics.warnings);
+  if (!warnings.empty())
+    line += (record.result.message.empty() ? ", warning: " : "; warning: ") + warnings;
   return line + "\n";
 }
 
@@ -50,7 +53,11 @@ int RunSearchExperiment(const config::Experiment& experiment, const io::ResultsH
   const io::RunEncoder encoder(header);
   settings.prepare = [&encoder](io::RunRecord& record) { encoder.Encode(record); };
   settings.on_run = [&](const io::RunRecord& record) {
-    if (request.quiet || record.result.status == sim::RunStatus::kOk) return;
+    // (Quiet: none; a search's points fail and warn as it goes.)
+    if (request.quiet ||
+        (record.result.status == sim::RunStatus::kOk && record.result.metrics.warnings.empty())) {
+      return;
+    }
     std::cerr << RunReportLine(experiment.name(), record);
   };
   const runner::InterruptGuard interrupts;

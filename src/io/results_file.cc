@@ -319,21 +319,30 @@ StatusCounts ReadStatusCounts(hid_t file, const std::string& path) {
   CheckH5(dataset.get(), path, "/runs open");
   const hsize_t rows = DatasetLength(dataset.get());
   const H5Handle text = VariableString();
-  const H5Handle memory(H5Tcreate(H5T_COMPOUND, sizeof(char*)), H5Tclose);
+  // Each run's status, and its warnings where the file has them.
+  const H5Handle stored(H5Dget_type(dataset.get()), H5Tclose);
+  const bool warned = H5Tget_member_index(stored.get(), "warnings") >= 0;
+  const std::size_t fields = warned ? 2 : 1;
+  const H5Handle memory(H5Tcreate(H5T_COMPOUND, fields * sizeof(char*)), H5Tclose);
   H5Tinsert(memory.get(), "status", 0, text.get());
-  std::vector<char*> values(rows, nullptr);
+  if (warned) H5Tinsert(memory.get(), "warnings", sizeof(char*), text.get());
+  std::vector<char*> values(rows * fields, nullptr);
   if (rows > 0 && H5Dread(dataset.get(), memory.get(), H5S_ALL, H5S_ALL,
                           SmallConversionBuffer().get(), values.data()) < 0) {
     throw IoError(path + ": /runs cannot be read (corrupted)");
   }
   StatusCounts counts;
-  for (char* value : values) {
+  for (std::size_t r = 0; r < rows; ++r) {
+    const char* value = values[r * fields];
     const std::string status = value != nullptr ? value : "";
     if (status == "ok") ++counts.ok;
     if (status == "failed") ++counts.failed;
     if (status == "incomplete") ++counts.incomplete;
-    H5free_memory(value);
+    if (warned && values[r * fields + 1] != nullptr && values[r * fields + 1][0] != '\0') {
+      ++counts.warned;
+    }
   }
+  for (char* value : values) H5free_memory(value);
   return counts;
 }
 

@@ -70,11 +70,12 @@ std::uint64_t VerifyResultsData(hid_t file, const std::string& path);
 // The signal part of it: every signal chunk, run row by run row.
 std::uint64_t VerifySignalChunks(hid_t file, const std::string& path);
 
-// How many runs of a file have each status.
+// How many runs of a file have each status, and how many have warnings.
 struct StatusCounts {
   std::uint64_t ok = 0;
   std::uint64_t failed = 0;
   std::uint64_t incomplete = 0;
+  std::uint64_t warned = 0;
 };
 StatusCounts ReadStatusCounts(hid_t file, const std::string& path);
 

@@ -10,7 +10,9 @@
 //   /experiment       attrs name, source_path
 //   /experiment/source    the experiment file's text as given
 //   /experiment/resolved  every key with its value (YAML)
-//   /runs             table [run]: index, id, status, message, samples,
+//   /runs             table [run]: index, id, status, message, warnings
+//                     (what an ok run did that its numbers should be read
+//                     with, "; " between them; "" for none), samples,
 //                     end_time [s], steps, rhs_evaluations
 //   /time             [sample] sample times [s] (attr unit)
 //   /signals/<name>   [run, sample] float64, attrs unit, description;

@@ -107,11 +107,13 @@ class ColumnsOf {
 void ReadRuns(hid_t f, const std::string& path, ResultsSummary& summary) {
   const Table runs = ReadCompoundTable(f, "runs", path);
   const ColumnsOf c(runs, path);
+  const bool warned = runs.Find("warnings") != nullptr;
   for (std::size_t r = 0; r < runs.rows; ++r) {
     summary.runs.push_back(
         {static_cast<std::uint64_t>(c.Numbers("index")[r]), c.Texts("id")[r], c.Texts("status")[r],
-         c.Texts("message")[r], static_cast<std::uint64_t>(c.Numbers("samples")[r]),
-         c.Numbers("end_time")[r], static_cast<std::uint64_t>(c.Numbers("steps")[r]),
+         c.Texts("message")[r], warned ? c.Texts("warnings")[r] : std::string(),
+         static_cast<std::uint64_t>(c.Numbers("samples")[r]), c.Numbers("end_time")[r],
+         static_cast<std::uint64_t>(c.Numbers("steps")[r]),
          static_cast<std::uint64_t>(c.Numbers("rhs_evaluations")[r]), 0.0});
   }
   const H5Handle dataset(H5Dopen2(f, "timing/wall_time", H5P_DEFAULT), H5Dclose);

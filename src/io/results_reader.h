@@ -13,6 +13,7 @@ struct RunSummary {
   std::string id;
   std::string status;
   std::string message;
+  std::string warnings;  // "" for none (and in files from before warnings)
   std::uint64_t samples = 0;
   double end_time = 0.0;
   std::uint64_t steps = 0;

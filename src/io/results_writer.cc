@@ -28,6 +28,7 @@ struct RunRow {
   const char* id;
   const char* status;
   const char* message;
+  const char* warnings;
   std::uint64_t samples;
   double end_time;
   std::uint64_t steps;
@@ -304,6 +305,7 @@ void ResultsWriter::CreateTables(const ResultsHeader& header) {
   H5Tinsert(run_type.get(), "id", HOFFSET(RunRow, id), text);
   H5Tinsert(run_type.get(), "status", HOFFSET(RunRow, status), text);
   H5Tinsert(run_type.get(), "message", HOFFSET(RunRow, message), text);
+  H5Tinsert(run_type.get(), "warnings", HOFFSET(RunRow, warnings), text);
   H5Tinsert(run_type.get(), "samples", HOFFSET(RunRow, samples), H5T_NATIVE_UINT64);
   H5Tinsert(run_type.get(), "end_time", HOFFSET(RunRow, end_time), H5T_NATIVE_DOUBLE);
   H5Tinsert(run_type.get(), "steps", HOFFSET(RunRow, steps), H5T_NATIVE_UINT64);
@@ -479,6 +481,7 @@ void ResultsWriter::WriteRun(const RunRecord& record) {
                    runs_.Keep(record.id),
                    sim::StatusName(result.status),
                    runs_.Keep(result.message),
+                   runs_.Keep(sim::WarningsText(result.metrics.warnings)),
                    result.samples,
                    result.end_time,
                    stats.steps,

@@ -151,6 +151,7 @@ SweepCounts SweepPool::Write() {
         record = std::move(finished_.extract(found).mapped());
       }
       const sim::RunStatus status = record.result.status;
+      if (!record.result.metrics.warnings.empty()) ++counts.warned;
       callbacks_.write(std::move(record));
       ++counts.runs;
       if (status == sim::RunStatus::kOk) ++counts.ok;

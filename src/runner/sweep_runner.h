@@ -20,7 +20,8 @@ struct SweepCounts {
   std::uint64_t ok = 0;
   std::uint64_t failed = 0;
   std::uint64_t incomplete = 0;
-  bool stopped = false;  // `stop` asked to end early
+  std::uint64_t warned = 0;  // runs with warnings (RunMetrics::warnings)
+  bool stopped = false;      // `stop` asked to end early
 };
 
 struct SweepCallbacks {

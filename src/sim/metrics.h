@@ -41,7 +41,18 @@ struct MetricsLayout {
 struct RunMetrics {
   std::vector<double> run;                 // one value per layout.run column
   std::vector<std::vector<double>> items;  // one row per item, layout.item columns
+  // What a run that ended ok did that its numbers should be read with
+  // (feet chattering, support lost, drivers clipping...), each with its
+  // reason; the /runs table's `warnings`.
+  std::vector<std::string> warnings;
 };
+
+// A run's warnings as one line, "; " between them ("" for none).
+inline std::string WarningsText(const std::vector<std::string>& warnings) {
+  std::string text;
+  for (const std::string& warning : warnings) text += (text.empty() ? "" : "; ") + warning;
+  return text;
+}
 
 class MetricsObserver {
  public:

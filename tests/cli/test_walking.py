@@ -65,9 +65,14 @@ class Walking(unittest.TestCase):
         out = os.path.join(directory, "out.h5")
         result = aquasim("run", path, "-o", out)
         self.assertEqual(result.returncode, 2, result.stderr)
-        self.assertRegex(result.stderr, r"too_fast\.yaml:5:\d+: model\.joints\.gait\.stride_length: "
+        # The wave's transfers are a sixth of its cycle: their lift turns
+        # knee 1 fastest, and the step height is blamed where it is set (the
+        # base), with the speed at which this gait can be walked.
+        self.assertRegex(result.stderr, r"servo_walk\.yaml:\d+:\d+: model\.joints\.gait\.step_height: "
                                         r"the gait is faster than the joints can turn: .* beyond the "
-                                        r"knee\d's [0-9.]+ rad/s")
+                                        r"knee1's 0\.719 rad/s .* mostly in the transfer's lift; .* "
+                                        r"it can be walked up to 0\.05\d+ m/s; or set "
+                                        r"joints\.gait\.motor_limits: lag")
         self.assertFalse(os.path.exists(out))
 
 

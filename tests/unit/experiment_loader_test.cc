@@ -65,11 +65,10 @@ TEST(ExperimentLoader, ReportsEveryErrorOfAFileInOrder) {
     ADD_FAILURE() << "no error";
   } catch (const aquasim::InputErrors& e) {
     ASSERT_EQ(e.errors().size(), 4u) << e.what();
-    const std::vector<std::pair<int, std::string>> expected = {
-        {4, "model.driver.error_gain"},
-        {5, "model.driver.gian"},
-        {8, "command.moves_rev[1]"},
-        {10, "stop.time"}};
+    const std::vector<std::pair<int, std::string>> expected = {{4, "model.driver.error_gain"},
+                                                               {5, "model.driver.gian"},
+                                                               {8, "command.moves_rev[1]"},
+                                                               {10, "stop.time"}};
     for (std::size_t i = 0; i < expected.size(); ++i) {
       EXPECT_EQ(e.errors()[i].where().line, expected[i].first) << e.what();
       EXPECT_EQ(e.errors()[i].key_path(), expected[i].second) << e.what();

@@ -284,19 +284,20 @@ TEST(Walk, LiftOffsFollowThePhasesAndTheDutyFactorIsRealised) {
     const std::vector<double>& times = lifts[n];
     ASSERT_GE(times.size(), 4u) << "leg " << n + 1;
     for (std::size_t k = 0; k < times.size(); ++k) {
-      // Lifted at the first update at or after the plan's lift-off.
+      // Lifted after the plan's lift-off, once the foot leaves the ground:
+      // the body stands 1.4 mm lower on its servos than planned, and the
+      // transfer's cycloid rises that much in 70 ms (at most 0.1 s).
       const double planned =
           (g.phases[static_cast<std::size_t>(n)] + static_cast<double>(k)) * g.cycle_time;
       EXPECT_GE(plan.Progress(times[k]) + 1e-12, planned) << "leg " << n + 1;
-      EXPECT_LT(plan.Progress(times[k] - 0.001), planned + 1e-12) << "leg " << n + 1;
+      EXPECT_LT(plan.Progress(times[k]), planned + 0.1) << "leg " << n + 1;
     }
-    // The duty factor: the plan's, and longer by the early touchdowns
-    // (the feet meet the ground before the end of their transfers, the
-    // body standing 1.4 mm lower on its servos than planned): at most a
-    // thirtieth of a cycle.
+    // The duty factor: the plan's, and longer by those late lift-offs and
+    // the early touchdowns (the feet meet the ground before the end of
+    // their transfers, for the same reason): at most a twentieth of a cycle.
     const double duty = w.Leg(n, "duty_factor");
     EXPECT_GE(duty, g.duty_factor) << "leg " << n + 1;
-    EXPECT_LT(duty, g.duty_factor + 1.0 / 30.0) << "leg " << n + 1;
+    EXPECT_LT(duty, g.duty_factor + 1.0 / 20.0) << "leg " << n + 1;
   }
 }
 

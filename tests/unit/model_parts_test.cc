@@ -220,9 +220,10 @@ TEST(GroundParts, ARaisedPlaneRaisesTheStanceByItsHeight) {
   EXPECT_THROW(hexapod::MakeGround("quicksand"), std::invalid_argument);
 }
 
-// Holds the stance, lifting leg 1 (raising its knee 20°) from 1 s to 2 s
-// (on five legs the body sinks until the lifted foot would reach the
-// ground: it is not pinned while it is lifted).
+// Holds the stance, lifting leg 1 (raising its knee 20°) from 1 s to 2 s:
+// on five legs the body sinks until the lifted foot meets the ground, where
+// it touches down (a lifted foot never passes below the ground) and, on
+// these springs, which its orders do not move, it stays.
 class LiftLegOne final : public hexapod::Commander {
  public:
   explicit LiftLegOne(const Eigen::Vector3d& stance) : stance_(stance) {}
@@ -258,12 +259,15 @@ TEST(CommanderParts, ALiftIntentReleasesTheFootUnderBothForceSchemes) {
         model.MakeFixedStepIntegrator(forces == hexapod::LegForces::kHeld ? 1 : 10);
     sim::SimulationSettings settings;
     settings.ticks = 3000;
-    std::vector<int> none;
-    const sim::RunResult r = sim::Simulate(model, *integrator, settings, none);
+    const auto& c = model.Channels();
+    const std::vector<int> recorded{*sim::FindSignal(c, "leg1_foot_z"),
+                                    *sim::FindSignal(c, "leg1_contact")};
+    const sim::RunResult r = sim::Simulate(model, *integrator, settings, recorded);
     ASSERT_EQ(r.status, sim::RunStatus::kOk) << r.message;
     // Leg 1: down at the start, lifted off at 1 s by the lift (a lift-off,
-    // not a release by the physics), down again once its orders bring the
-    // foot back to the ground after 2 s.
+    // not a release by the physics), down again 41 ms later as the body
+    // sinks onto it, and no more (it bears on the ground, freed it would
+    // stay in it).
     std::vector<std::pair<sim::EventKind, double>> leg_one;
     for (const sim::Event& e : r.events) {
       if (e.leg == 1) leg_one.emplace_back(e.kind, e.time);
@@ -273,7 +277,16 @@ TEST(CommanderParts, ALiftIntentReleasesTheFootUnderBothForceSchemes) {
     EXPECT_EQ(leg_one[1].first, sim::EventKind::kLiftOff);
     EXPECT_NEAR(leg_one[1].second, 1.0, 1e-9);
     EXPECT_EQ(leg_one[2].first, sim::EventKind::kTouchdown);
-    EXPECT_GE(leg_one[2].second, 2.0);
+    EXPECT_GT(leg_one[2].second, 1.0);
+    EXPECT_LT(leg_one[2].second, 1.1);
+    // Never below the ground while free.
+    const auto& z = r.columns[0];
+    const auto& contact = r.columns[1];
+    for (std::size_t k = 0; k < z.size(); ++k) {
+      if (contact[k] < 0.5) {
+        EXPECT_LE(z[k], 1e-12) << k;
+      }
+    }
   }
 }
 

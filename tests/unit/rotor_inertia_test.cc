@@ -372,8 +372,7 @@ TEST(RotorHexapod, AFreeJointsStepResponseHasTheMechanicalTimeConstant) {
   const double final_rate = joint_actuator::AppliedVoltage(brush, 75.0) / m.BackEmf();
   const double tau =
       servo.JointRotorInertia(0) * m.armature_resistance / (m.torque_constant * m.BackEmf());
-  const std::vector<double>& rate =
-      r.columns[static_cast<std::size_t>(ChannelOf(p, "leg1_rotor_rate1"))];
+  const std::vector<double>& rate = r.columns[static_cast<std::size_t>(ChannelOf(p, "leg1_rate1"))];
   // The step starts at the first update with the new order (0.0101 s);
   // fit log(1 − ω/ω∞) against t over 1-4 τ.
   std::vector<double> t, y;

@@ -20,16 +20,20 @@ ContinuousLegForces::ContinuousLegForces(const HexapodParts& parts, HexapodState
             Touchdown(n, t, x);
             return true;
           }
+          // Pulling: released if the foot leaves the ground (else it bears
+          // on it still, and the update looks again).
+          const LegState& leg = state_.legs[static_cast<std::size_t>(n)];
+          PinnedLeg pinned;
           if (parts_.rotors) {
             const Coupling& c = CoupledAt(x);
-            Release(n, t, c.ok ? c.legs[static_cast<std::size_t>(n)].force_world[2] : 0.0, x);
-            return true;
+            if (!c.ok) return false;
+            pinned = c.legs[static_cast<std::size_t>(n)];
+          } else {
+            std::string why;
+            if (!parts_.Pinned(n, leg, x, state_.drive, pinned, &why)) return false;
           }
-          std::string why;
-          PinnedLeg pinned;
-          const bool ok = parts_.Pinned(n, state_.legs[static_cast<std::size_t>(n)], x,
-                                        state_.drive, pinned, &why);
-          Release(n, t, ok ? pinned.force_world[2] : 0.0, x);
+          if (!Separates(n, t, x, pinned, false)) return false;
+          Release(n, t, pinned.force_world[2], x);
           return true;
         });
   }
@@ -108,8 +112,7 @@ void ContinuousLegForces::Derivatives(double, const Eigen::VectorXd& x, Eigen::V
 double ContinuousLegForces::ContactGuard(int n, double t, const Eigen::VectorXd& x) const {
   const LegState& leg = state_.legs[static_cast<std::size_t>(n)];
   if (!leg.pinned) {
-    // A foot the commander lifts does not touch down.
-    if (parts_.commander->Intent(n, t) == ContactIntent::kLift) return -1.0;
+    // (Also a foot the commander lifts: meeting the ground, it touches down.)
     const Vector3d foot = parts_.FreeFoot(n, state_.legs[static_cast<std::size_t>(n)], x, t);
     return foot[2] - parts_.ground->SurfaceZ(foot[0], foot[1]);  // > 0: in the ground
   }
@@ -124,13 +127,42 @@ double ContinuousLegForces::ContactGuard(int n, double t, const Eigen::VectorXd&
                                                               : -1.0;  // > 0: pulling down
 }
 
+bool ContinuousLegForces::Separates(int n, double t, const Eigen::VectorXd& x,
+                                    const PinnedLeg& pinned, bool lifted) const {
+  if (!lifted && parts_.drive->Release() == ReleaseRule::kListing) return true;
+  // The body's accelerations at x under the other pinned legs.
+  std::array<PinnedLeg, kLegs> others;
+  std::array<PinnedLeg*, kLegs> in_contact{};
+  Vector3d force = Vector3d::Zero(), moment = Vector3d::Zero();
+  for (int m = 0; m < kLegs; ++m) {
+    const auto k = static_cast<std::size_t>(m);
+    std::string why;
+    if (m == n || !state_.legs[k].pinned ||
+        !parts_.Pinned(m, state_.legs[k], x, state_.drive, others[k], &why)) {
+      continue;
+    }
+    in_contact[k] = &others[k];
+    force += others[k].force_body;
+    moment += others[k].foot_body.cross(others[k].force_body);
+  }
+  Vector6d acceleration;
+  if (parts_.rotors) {
+    RotorState rotors = state_.rotors;
+    acceleration = parts_.CoupleRotors(x, in_contact, rotors, force, moment);
+  } else {
+    Vector3d angular;
+    const Vector3d linear = parts_.body.Acceleration(x, force, moment, angular);
+    acceleration << linear, angular;
+  }
+  return parts_.Separates(n, state_.legs[static_cast<std::size_t>(n)], pinned,
+                          parts_.BodyStepOn(x, acceleration), t, state_.drive, 0.0);
+}
+
 void ContinuousLegForces::Touchdown(int n, double t, Eigen::VectorXd& x) {
   LegState& leg = state_.legs[static_cast<std::size_t>(n)];
   const Vector3d foot = parts_.FreeFoot(n, state_.legs[static_cast<std::size_t>(n)], x, t);
-  leg.pinned = true;
-  leg.landed = true;
-  leg.pin = Vector3d(foot[0], foot[1], parts_.ground->SurfaceZ(foot[0], foot[1]));
-  parts_.TouchdownEvents(n, t, leg.pin, state_.pending_events);
+  parts_.TouchDown(n, leg, Vector3d(foot[0], foot[1], parts_.ground->SurfaceZ(foot[0], foot[1])), t,
+                   state_.pending_events);
   if (!parts_.rotors) return;
   coupling_.valid = false;
   std::array<bool, kLegs> touching{};
@@ -155,10 +187,7 @@ bool ContinuousLegForces::CatchUpTouchdowns(double t, Eigen::VectorXd& x) {
     // A free foot on or in the ground touches down (the listing's test is
     // depth > 0; at 0 exactly, a foot that starts on the ground, the
     // crossing lies at the start where no root function can see it).
-    if (state_.legs[static_cast<std::size_t>(n)].pinned ||
-        parts_.commander->Intent(n, t) == ContactIntent::kLift) {
-      continue;
-    }
+    if (state_.legs[static_cast<std::size_t>(n)].pinned) continue;
     const Vector3d foot = parts_.FreeFoot(n, state_.legs[static_cast<std::size_t>(n)], x, t);
     if (foot[2] >= parts_.ground->SurfaceZ(foot[0], foot[1])) {
       Touchdown(n, t, x);
@@ -176,10 +205,18 @@ bool ContinuousLegForces::CatchUpReleases(double t, Eigen::VectorXd& x,
     LegState& leg = state_.legs[static_cast<std::size_t>(n)];
     // A foot pinned since before this update that pulls (its force from
     // UpdateLegOutputs, at this state) and that no root saw, or that the
-    // commander lifts: released now.
+    // commander lifts: released now, if it leaves the ground.
     const bool lifted = parts_.commander->Intent(n, t) == ContactIntent::kLift;
+    // (Complementary: a lifted foot that still bears on the ground stays.)
+    const bool listing = parts_.drive->Release() == ReleaseRule::kListing;
     if (!leg.pinned || !was_pinned[static_cast<std::size_t>(n)] ||
-        !(leg.force_world[2] > 0.0 || lifted)) {
+        !(leg.force_world[2] > 0.0 || (lifted && listing))) {
+      continue;
+    }
+    PinnedLeg pinned;
+    std::string why;
+    if (!parts_.Pinned(n, leg, x, state_.drive, pinned, &why) ||
+        !Separates(n, t, x, pinned, lifted)) {
       continue;
     }
     if (lifted) {
@@ -188,12 +225,18 @@ bool ContinuousLegForces::CatchUpReleases(double t, Eigen::VectorXd& x,
         coupling_.valid = false;
       }
       leg.pinned = false;
+      leg.lifted_off = true;
       state_.pending_events.push_back(sim::Event::LiftOff(t, n + 1, leg.force_world[2]));
     } else {
       Release(n, t, leg.force_world[2], x);
     }
     parts_.HoldFree(n, leg, x, t);
-    if (lifted) parts_.UpdateFreeDrive(n, leg, t, state_.drive, x, events);
+    parts_.UpdateFreeDrive(n, leg, t, state_.drive, x, events);
+    // At this instant it is where it stood (see HeldLegForces::Free).
+    if (lifted || parts_.drive->Release() == ReleaseRule::kComplementary) {
+      leg.theta = pinned.theta;
+      leg.foot = leg.pin;
+    }
     changed = true;
   }
   return changed;

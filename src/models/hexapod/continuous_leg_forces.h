@@ -42,6 +42,11 @@ class ContinuousLegForces final : public ForceScheme {
   // Pins a free leg (touchdown) or frees a pinned one (release) at time t,
   // keeping the event until the next update.
   void Touchdown(int n, double t, Eigen::VectorXd& x);
+  // Whether pinned leg n (`pinned` at x) leaves the ground if freed at t,
+  // the body moving on under the other pinned legs (HexapodParts::Separates;
+  // under the listing's rule a pulling foot always does, JointDrive::Release).
+  bool Separates(int n, double t, const Eigen::VectorXd& x, const PinnedLeg& pinned,
+                 bool lifted) const;
   void Release(int n, double t, double vertical_force, Eigen::VectorXd& x);
   // At an update: contact changes no root located; true if a leg changed.
   bool CatchUpTouchdowns(double t, Eigen::VectorXd& x);

@@ -1,32 +1,58 @@
 // The load-time check of a gait against the servo joints (see
 // gait_commander.h): the standing stance at the gait's body height, then
-// the whole plan over the ramp and two cycles, sampled, for reach, angle
-// limits and joint speed.
+// the whole plan from the ramp's start over the ramp and two cycles (or to
+// the run's end), sampled, for reach, angle limits and joint speed. A joint
+// faster than its motor's top rate (ServoActuator::TopRate: unloaded, the
+// driver at its clip, against the joint's friction) refuses the gait, unless
+// `motor_limits: lag`: the refusal names the key whose motion turns the joint
+// (the transfer's lift: step_height; the feet's stroke: the body's speed, or
+// the transfer speed) and the fastest speed at which this gait, all else
+// kept, stays within the motors.
+#include "models/hexapod/gait_check.h"
+
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
+#include <variant>
 
 #include "common/errors.h"
 #include "common/text_format.h"
 #include "common/units.h"
 #include "models/hexapod/gait_commander.h"
+#include "models/hexapod/hexapod_parts.h"
+#include "models/hexapod/servo_actuator.h"
 
 namespace aquasim::hexapod {
 namespace {
 
 constexpr const char* kJointTypes[3] = {"shoulder", "knee1", "knee2"};
 
-// The fastest joint j turns unloaded: the driver's clip less the brush drop
-// over the back-EMF, at the joint [rad/s].
-double TopSpeed(const ServoJoints& joints, int j) {
-  const ServoJointParams& p = joints.Joint(j);
-  return (joints.voltage_limit - p.motor.brush_drop_max) / p.motor.BackEmf() / p.bevel_ratio;
-}
+// The fastest joint rate of a plan against the motors' top rates.
+struct PeakRate {
+  double ratio = 0.0;  // largest |rate| / top rate over the joints and samples
+  double t = 0.0;
+  int leg = 0, joint = 0;
+  double rate = 0.0, top = 0.0;  // [rad/s]
+  bool transfer = false;         // the leg is in transfer then
+  bool lift = false;             // the foot's vertical motion turns the joint most
+};
 
-// The key a stride's limit is blamed on: the one the file sets.
+// The key a stride's reach is blamed on: the one the file sets.
 std::string StrideKey(const GaitParams& params) {
   return params.stride_length > 0.0 ? "joints.gait.stride_length" : "joints.gait.cycle_time";
+}
+
+// The key whose motion turns the joint at its peak rate.
+std::string SpeedKey(const GaitParams& params, const PeakRate& peak) {
+  if (peak.transfer && peak.lift) return "joints.gait.step_height";
+  if (peak.transfer && params.transfer_speed > 0.0) return "joints.gait.transfer_speed";
+  if (params.forward_speed == 0.0 && params.sideways_speed == 0.0 && params.yaw_rate != 0.0) {
+    return "joints.gait.yaw_rate";
+  }
+  return "joints.gait.forward_speed";
 }
 
 // Angle limits of joint types at the angles θ; the first broken, or "".
@@ -66,9 +92,19 @@ void CheckStance(const std::array<LegGeometry, kLegs>& legs, const Eigen::Vector
   }
 }
 
-}  // namespace
+// Whether the vertical part of the foot's motion `step` (body frame) turns
+// joint j more than its horizontal part, through the leg's Jacobian.
+bool LiftTurnsMost(const Eigen::Matrix3d& jacobian, const Eigen::Vector3d& step, int j) {
+  const Eigen::PartialPivLU<Eigen::Matrix3d> lu(jacobian);
+  const Eigen::Vector3d vertical = lu.solve(Eigen::Vector3d(0.0, 0.0, step[2]));
+  const Eigen::Vector3d horizontal = lu.solve(Eigen::Vector3d(step[0], step[1], 0.0));
+  return std::abs(vertical[j]) > std::abs(horizontal[j]);
+}
 
-void CheckGaitReach(const GaitCommander& commander, const ServoJoints& joints, double run_time) {
+// Samples the plan for reach and angle limits (InvalidParameter at the key
+// to blame) and returns its peak joint rate against `top`.
+PeakRate WalkPlan(const GaitCommander& commander, const ServoJoints& joints, double run_time,
+                  const Eigen::Vector3d& top) {
   const GaitParams& params = *joints.gait;
   const GaitPlan& plan = commander.plan();
   const ResolvedGait& gait = plan.gait();
@@ -83,48 +119,127 @@ void CheckGaitReach(const GaitCommander& commander, const ServoJoints& joints, d
   const double dt = std::min(0.02, gait.cycle_time / 200.0);
   const long long steps =
       static_cast<long long>(std::ceil(std::max(horizon - gait.start_time, 0.0) / dt));
-  std::array<Eigen::Vector3d, kLegs> previous{};
+  std::array<Eigen::Vector3d, kLegs> previous{}, previous_foot{};
+  PeakRate peak;
   for (long long k = 0; k <= steps; ++k) {
     const double t = gait.start_time + static_cast<double>(k) * dt;
     for (int n = 0; n < kLegs; ++n) {
+      const auto leg = static_cast<std::size_t>(n);
       std::string why;
-      const auto theta = InverseKinematics(commander.legs()[static_cast<std::size_t>(n)],
-                                           commander.plan().FootInBody(n, t), &why);
+      const Eigen::Vector3d foot = plan.FootInBody(n, t);
+      const auto solution = InverseKinematicsWithJacobian(commander.legs()[leg], foot, &why);
       const bool standing = t <= gait.start_time;
       const std::string key = standing ? "joints.gait.body_height" : StrideKey(params);
-      if (!theta) {
+      if (!solution) {
         throw InvalidParameter(key, FormatText("the gait cannot be walked: at t = %.3f s leg %d's "
                                                "planned foot is out of reach (",
                                                t, n + 1) +
                                         why + ")");
       }
-      const std::string angle = AngleProblem(joints, *theta);
+      const std::string angle = AngleProblem(joints, solution->theta);
       if (!angle.empty()) {
         throw InvalidParameter(key, FormatText("the gait cannot be walked: at t = %.3f s leg %d "
                                                "needs ",
                                                t, n + 1) +
                                         angle);
       }
-      if (k > 0) {
-        for (int j = 0; j < 3; ++j) {
-          const double rate = std::abs((*theta)[j] - previous[static_cast<std::size_t>(n)][j]) / dt;
-          const double top = TopSpeed(joints, j);
-          if (rate > top) {
-            throw InvalidParameter(
-                StrideKey(params),
-                FormatText("the gait is faster than the joints can turn: at t = %.3f s leg %d "
-                           "joint %d turns at %.3g rad/s, beyond the ",
-                           t, n + 1, j + 1, rate) +
-                    kJointTypes[j] +
-                    FormatText("'s %.3g rad/s (voltage limit less brush drop over the back-EMF); "
-                               "a longer cycle, a shorter stride or a higher duty factor",
-                               top));
-          }
-        }
+      for (int j = 0; k > 0 && j < 3; ++j) {
+        const double rate = std::abs(solution->theta[j] - previous[leg][j]) / dt;
+        if (rate / top[j] <= peak.ratio) continue;
+        peak = PeakRate{rate / top[j],
+                        t,
+                        n,
+                        j,
+                        rate,
+                        top[j],
+                        plan.Phase(n, plan.Progress(t)).transfer,
+                        LiftTurnsMost(solution->jacobian, foot - previous_foot[leg], j)};
       }
-      previous[static_cast<std::size_t>(n)] = *theta;
+      previous[leg] = solution->theta;
+      previous_foot[leg] = foot;
     }
   }
+  return peak;
+}
+
+// The motors' top joint rates, shoulder, knee1, knee2 [rad/s].
+Eigen::Vector3d TopRates(const ServoJoints& joints) {
+  Eigen::Vector3d top;
+  for (int j = 0; j < 3; ++j) top[j] = ServoActuator(joints, j).TopRate(1.0);
+  return top;
+}
+
+// The peak rate of the gait of `flat` with its speeds scaled by `factor`,
+// or nothing when that gait cannot be walked at all.
+std::optional<PeakRate> ScaledPeak(const HexapodParams& flat, double factor, double run_time) {
+  HexapodParams scaled = flat;
+  ServoJoints& joints = std::get<ServoJoints>(scaled.joints);
+  GaitParams& gait = *joints.gait;
+  gait.forward_speed *= factor;
+  gait.sideways_speed *= factor;
+  gait.yaw_rate *= factor;
+  try {
+    const HexapodParts parts(scaled);
+    return WalkPlan(static_cast<const GaitCommander&>(*parts.commander), joints, run_time,
+                    TopRates(joints));
+  } catch (const InvalidParameter&) {
+    return std::nullopt;
+  }
+}
+
+// The largest factor of the gait's speeds that keeps every joint within
+// its top rate (bisection: the rates grow with the speeds), or 0.
+double FastestSpeedFactor(const HexapodParams& flat, double run_time) {
+  double low = 0.0, high = 1.0;
+  for (int i = 0; i < 20; ++i) {
+    const double middle = 0.5 * (low + high);
+    const auto peak = ScaledPeak(flat, middle, run_time);
+    (peak && peak->ratio <= 1.0 ? low : high) = middle;
+  }
+  return low;
+}
+
+[[noreturn]] void RefuseSpeed(const HexapodParams& flat, const PeakRate& peak, double run_time) {
+  const ServoJoints& joints = std::get<ServoJoints>(flat.joints);
+  const GaitParams& params = *joints.gait;
+  std::string message =
+      FormatText(
+          "the gait is faster than the joints can turn: at t = %.3f s leg %d joint %d "
+          "turns at %.3g rad/s, beyond the ",
+          peak.t, peak.leg + 1, peak.joint + 1, peak.rate) +
+      kJointTypes[peak.joint] +
+      FormatText(
+          "'s %.3g rad/s (its motor unloaded at the %g V clip, against its friction), "
+          "mostly in the ",
+          peak.top, joints.voltage_limit) +
+      (peak.transfer ? (peak.lift ? "transfer's lift" : "transfer's stroke") : "support stroke");
+  const double factor = FastestSpeedFactor(flat, run_time);
+  const double speed = std::hypot(params.forward_speed, params.sideways_speed);
+  if (factor > 1e-3 && speed > 0.0) {
+    message += FormatText(
+        "; with its pattern, duty factor, step height and %s kept, it can be "
+        "walked up to %.3g m/s",
+        params.stride_length > 0.0 ? "stride" : "cycle time", factor * speed);
+  } else if (factor > 1e-3) {
+    message += FormatText("; all else kept, it can be walked up to a yaw rate of %.3g rad/s",
+                          factor * params.yaw_rate);
+  } else {
+    message += "; no slower speed helps: lower the step height or lengthen the cycle";
+  }
+  throw InvalidParameter(SpeedKey(params, peak),
+                         message +
+                             "; or set joints.gait.motor_limits: lag to walk it with the "
+                             "legs lagging where their drivers clip");
+}
+
+}  // namespace
+
+void CheckGait(const HexapodParams& flat, double run_time) {
+  const ServoJoints& joints = std::get<ServoJoints>(flat.joints);
+  const HexapodParts parts(flat);
+  const PeakRate peak = WalkPlan(static_cast<const GaitCommander&>(*parts.commander), joints,
+                                 run_time, TopRates(joints));
+  if (peak.ratio > 1.0 && joints.gait->motor_limits != "lag") RefuseSpeed(flat, peak, run_time);
 }
 
 }  // namespace aquasim::hexapod

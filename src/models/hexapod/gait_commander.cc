@@ -150,13 +150,6 @@ std::vector<int> GaitCommander::DeclareSignals(sim::SignalLayout& layout) const 
     at.push_back(layout.Add(LegSignalName(n, "planned_support"), "1",
                             "1 while the gait plans the foot on the ground"));
   }
-  for (int n = 0; n < kLegs; ++n) {
-    for (int j = 1; j <= 3; ++j) {
-      at.push_back(layout.Add(LegSignalName(n, "rate" + std::to_string(j)), "rad/s",
-                              "joint rate at the update (pinned: from the body; free: the "
-                              "orders')"));
-    }
-  }
   return at;
 }
 
@@ -172,14 +165,10 @@ void GaitCommander::WriteSignals(double t, const Eigen::VectorXd& x, const Hexap
   for (int n = 0; n < kLegs; ++n) {
     y[at[static_cast<std::size_t>(n) + 1]] = plan_.Phase(n, s).transfer ? 0.0 : 1.0;
   }
-  std::size_t k = 1 + kLegs;
-  for (const LegState& leg : state.legs) {
-    for (int j = 0; j < 3; ++j) y[at[k++]] = leg.rates[j];
-  }
 }
 
 void GaitCommander::DeclareMetrics(sim::MetricsLayout& layout) const {
-  GaitMetrics::Declare(layout);
+  GaitMetrics::Declare(layout, command_.joints.rotor_inertia.has_value());
 }
 
 std::unique_ptr<PartMetrics> GaitCommander::MakeMetrics(

@@ -14,10 +14,8 @@
 // every phase) through the leg's Jacobian, θ̇ = J⁻¹·ḟ.
 //
 // Signals: `stability_margin` (support_polygon.h, of the pinned feet about
-// the body centre, the centre of mass of the massless-legged robot), per
-// leg `legN_planned_support` (1 while the plan has the foot down) and
-// `legN_rate1..3` (the joint rates the drives saw at the update, for the
-// energy balance).
+// the body centre, the centre of mass of the massless-legged robot) and per
+// leg `legN_planned_support` (1 while the plan has the foot down).
 // Its metrics: gait_metrics.h.
 #pragma once
 
@@ -100,12 +98,5 @@ class GaitCommander final : public Commander {
   };
   mutable std::array<AnglesMemo, kLegs> angles_{};
 };
-
-// The load-time check of a gait on the servo joints: its planned feet
-// reachable, the joints within their types' angle limits and turning no
-// faster than their motors can (the voltage limit over the back-EMF), over
-// the ramp and two cycles after it. InvalidParameter naming the key (under
-// joints.gait) and the limit broken.
-void CheckGaitReach(const GaitCommander& commander, const ServoJoints& joints, double run_time);
 
 }  // namespace aquasim::hexapod

@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "common/text_format.h"
 #include "common/units.h"
 #include "models/hexapod/hexapod_signals.h"
 
@@ -13,6 +14,7 @@ namespace aquasim::hexapod {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr const char* kTypes[3] = {"shoulder", "knee1", "knee2"};
 
 double Wrap(double angle) { return std::remainder(angle, 2.0 * units::kPi); }
@@ -34,7 +36,7 @@ void GaitMetrics::PathMeter::Add(double t, const Eigen::Vector2d& position) {
   last_t = t;
 }
 
-void GaitMetrics::Declare(sim::MetricsLayout& layout) {
+void GaitMetrics::Declare(sim::MetricsLayout& layout, bool rotors) {
   auto& run = layout.run;
   const char* no_walk = "the run ended before the gait started";
   const char* no_steady = "the run ended before the steady state (one cycle after the ramp)";
@@ -58,7 +60,9 @@ void GaitMetrics::Declare(sim::MetricsLayout& layout) {
                  no_steady});
   run.push_back({"roll_pp", "rad", "peak-to-peak roll in the steady state", no_steady});
   run.push_back({"pitch_pp", "rad", "peak-to-peak pitch in the steady state", no_steady});
-  run.push_back({"min_stability_margin", "m", "smallest static stability margin in the walk",
+  run.push_back({"min_stability_margin", "m",
+                 "smallest static stability margin in the walk (-inf: a moment with no foot "
+                 "down)",
                  "no margin was measured in the walk"});
   run.push_back(
       {"negative_margin_time", "s", "time in the walk with a negative margin or no foot down"});
@@ -76,14 +80,9 @@ void GaitMetrics::Declare(sim::MetricsLayout& layout) {
                  "integral of sum V_s*I_a"});
   run.push_back(
       {"cost_of_transport", "1", "electrical_energy / (m g walk_distance)", "no distance walked"});
-  run.push_back({"copper_loss", "J", "integral of sum I_a^2 R_a in the walk"});
-  run.push_back({"brush_loss", "J", "integral of sum (V_s - V_a) I_a in the walk"});
-  run.push_back({"friction_loss", "J", "motor friction's share, integral of sum friction*w_h"});
-  run.push_back({"joint_work", "J", "the joints' work on the body, integral of sum torque*rate"});
-  run.push_back({"emf_constant_difference", "J",
-                 "integral of sum (K_b - K_t) w_h I_a: the spec sheet's back-EMF and torque "
-                 "constants differ"});
+  EnergyBalance::Declare(layout, rotors, "in the walk");
   run.push_back({"lift_offs", "1", "feet the gait lifted"});
+  run.push_back({"unsupported_time", "s", "time in the walk with no foot on the ground"});
   run.push_back({"early_touchdowns", "1", "touchdowns before the plan's (beyond its tolerance)"});
   run.push_back({"late_touchdowns", "1", "touchdowns after the plan's (beyond its tolerance)"});
   layout.item.push_back({"duty_factor", "1",
@@ -99,7 +98,7 @@ void GaitMetrics::Declare(sim::MetricsLayout& layout) {
   for (int n = 0; n < kLegs; ++n) {
     layout.signals.push_back(LegSignalName(n, "contact"));
     for (int j = 1; j <= 3; ++j) {
-      for (const char* what : {"current", "voltage", "torque", "rate"})
+      for (const char* what : {"current", "voltage"})
         layout.signals.push_back(LegSignalName(n, what + std::to_string(j)));
     }
   }
@@ -109,6 +108,7 @@ GaitMetrics::GaitMetrics(const std::vector<sim::Channel>& channels, const GaitPl
                          const GaitCommand& command)
     : plan_(plan),
       command_(command),
+      energy_(channels, command_.joints, "the walking metrics"),
       walk_start_(plan.gait().start_time),
       steady_start_(plan.gait().start_time + plan.gait().ramp_time + plan.gait().cycle_time) {
   walk_path_.interval = steady_path_.interval = plan.gait().cycle_time / 8.0;
@@ -129,8 +129,6 @@ GaitMetrics::GaitMetrics(const std::vector<sim::Channel>& channels, const GaitPl
       const std::string k = std::to_string(j + 1);
       current_[leg][static_cast<std::size_t>(j)] = find(LegSignalName(n, "current" + k));
       voltage_[leg][static_cast<std::size_t>(j)] = find(LegSignalName(n, "voltage" + k));
-      torque_[leg][static_cast<std::size_t>(j)] = find(LegSignalName(n, "torque" + k));
-      rate_[leg][static_cast<std::size_t>(j)] = find(LegSignalName(n, "rate" + k));
     }
   }
 }
@@ -146,33 +144,16 @@ void GaitMetrics::CountEvents(const sim::Event* events, std::size_t event_count)
 }
 
 void GaitMetrics::AddDrives(const double* y, double dt) {
-  const ServoJoints& joints = command_.joints;
+  energy_.Add(y, dt);
   for (std::size_t n = 0; n < kLegs; ++n) {
     for (std::size_t j = 0; j < 3; ++j) {
       const double current = y[current_[n][j]];
       const double voltage = y[voltage_[n][j]];
-      const double rate = y[rate_[n][j]];
-      const ServoJointParams& p = joints.Joint(static_cast<int>(j));
-      const ServoMotorParams& m = p.motor;
-      const double speed = p.bevel_ratio * rate;  // harmonic output [rad/s]
-      // The armature's voltage from its circuit, V_a = R·I_a + K_b·ω (the
-      // current is the one the circuit gave at this rate): the brushes took
-      // the rest of V_s.
-      const double applied = m.armature_resistance * current + m.BackEmf() * speed;
-      const double friction =
-          m.ViscousFriction() * speed +
-          m.CoulombFriction() * std::clamp(speed / joints.friction_smoothing, -1.0, 1.0);
-      copper_ += current * current * m.armature_resistance * dt;
-      brush_ += (voltage - applied) * current * dt;
-      friction_ += friction * speed * dt;
-      work_ += y[torque_[n][j]] * rate * dt;
-      emf_difference_ += (m.BackEmf() - m.torque_constant) * speed * current * dt;
       JointTypeLoad& load = loads_[j];
       load.peak_current = std::max(load.peak_current, std::abs(current));
       load.peak_voltage = std::max(load.peak_voltage, std::abs(voltage));
       load.current_squares += current * current * dt;
       load.voltage_squares += voltage * voltage * dt;
-      electrical_energy_ += voltage * current * dt;
     }
   }
 }
@@ -200,9 +181,11 @@ void GaitMetrics::OnTick(double t, const double* y, const sim::Event* events,
   walk_time_ += dt;
   walk_path_.Add(t, position);
   const double margin = y[margin_];
-  // No foot down (NaN): no margin to take the minimum of, but no support.
-  if (!std::isnan(margin)) min_margin_ = std::min(min_margin_, margin);
+  // No foot down (NaN): no support at all, the margin -inf.
+  min_margin_ = std::min(min_margin_, std::isnan(margin) ? -kInfinity : margin);
+  if (!std::isnan(margin)) min_finite_margin_ = std::min(min_finite_margin_, margin);
   if (!(margin >= 0.0)) negative_margin_time_ += dt;
+  if (std::isnan(margin)) unsupported_time_ += dt;
   AddDrives(y, dt);
   if (t < steady_start_) return;
   steady_path_.Add(t, position);
@@ -257,10 +240,23 @@ void GaitMetrics::AppendRunMetrics(std::vector<double>& run) const {
     early += early_[n];
     late += late_[n];
   }
-  run.insert(run.end(),
-             {electrical_energy_, walked > 0.0 ? electrical_energy_ / (weight * walked) : kNaN,
-              copper_, brush_, friction_, work_, emf_difference_, static_cast<double>(liftoffs),
-              static_cast<double>(early), static_cast<double>(late)});
+  const double electrical = energy_.electrical_energy();
+  run.insert(run.end(), {electrical, walked > 0.0 ? electrical / (weight * walked) : kNaN});
+  energy_.AppendLines(run);
+  run.insert(run.end(), {static_cast<double>(liftoffs), unsupported_time_,
+                         static_cast<double>(early), static_cast<double>(late)});
+}
+
+void GaitMetrics::AppendWarnings(std::vector<std::string>& warnings) const {
+  // (No foot down is the drop-test metrics' "support lost".)
+  const double negative = negative_margin_time_ - unsupported_time_;
+  if (negative > 0.0) {
+    warnings.push_back(
+        FormatText("statically unstable: the body centre was outside the support "
+                   "polygon for %.4g s of the walk (margin down to %.3g m)",
+                   negative, min_finite_margin_));
+  }
+  energy_.AppendWarnings(warnings, "in the walk");
 }
 
 void GaitMetrics::AppendLegMetrics(int leg, std::vector<double>& row) const {

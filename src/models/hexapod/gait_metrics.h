@@ -13,12 +13,7 @@
 // - the drives over the walk: peak and RMS armature current and driver
 //   voltage per joint type, the electrical energy the drivers delivered,
 //   E = ∫ Σ V_s·I_a dt, and the cost of transport E / (m·g·d); where E
-//   went: copper ∫ I_a²R_a, brushes ∫ (V_s − V_a)·I_a, friction
-//   ∫ (Fv·ω_h + Fc·sat(ω_h/ω_ε))·ω_h, the joints' work on the body ∫ τ·θ̇,
-//   and the spec sheet's K_b ≠ K_t, ∫ (K_b − K_t)·ω_h·I_a (ω_h the
-//   harmonic output's speed). Sampled at the updates, the five add up to E
-//   exactly when the drivers are sampled at every update (the held V_s
-//   and the current, torque and rates all of that update);
+//   went and what is left over (energy_balance.h);
 // - lift-offs, and touchdowns off the plan (early, late), per leg and in all.
 // A metric whose window is empty is NaN.
 #pragma once
@@ -26,6 +21,7 @@
 #include <array>
 #include <vector>
 
+#include "models/hexapod/energy_balance.h"
 #include "models/hexapod/gait_commander.h"
 #include "models/hexapod/part_metrics.h"
 
@@ -35,11 +31,13 @@ class GaitMetrics final : public PartMetrics {
  public:
   GaitMetrics(const std::vector<sim::Channel>& channels, const GaitPlan& plan,
               const GaitCommand& command);
-  static void Declare(sim::MetricsLayout& layout);
+  static void Declare(sim::MetricsLayout& layout, bool rotors);
   void OnTick(double t, const double* y, const sim::Event* events,
               std::size_t event_count) override;
   void AppendRunMetrics(std::vector<double>& run) const override;
   void AppendLegMetrics(int leg, std::vector<double>& row) const override;
+  // Statically unstable moments, an energy balance that did not close.
+  void AppendWarnings(std::vector<std::string>& warnings) const override;
 
  private:
   struct Range {
@@ -69,11 +67,12 @@ class GaitMetrics final : public PartMetrics {
 
   const GaitPlan& plan_;
   GaitCommand command_;
+  EnergyBalance energy_;  // (after command_: it reads command_.joints)
   double walk_start_, steady_start_;
   // Where its signals are.
   int body_x_, body_y_, yaw_, height_, roll_, pitch_, margin_;
   std::array<int, kLegs> contact_{};
-  std::array<std::array<int, 3>, kLegs> current_{}, voltage_{}, torque_{}, rate_{};
+  std::array<std::array<int, 3>, kLegs> current_{}, voltage_{};
   // What it has measured.
   bool started_ = false;
   double last_t_ = 0.0, walk_time_ = 0.0, steady_time_ = 0.0;
@@ -81,10 +80,9 @@ class GaitMetrics final : public PartMetrics {
   Eigen::Vector2d last_position_{0.0, 0.0};
   double last_yaw_ = 0.0, unwrapped_yaw_ = 0.0, start_yaw_ = 0.0;
   Range heave_, roll_range_, pitch_range_;
-  double min_margin_ = 1e300, negative_margin_time_ = 0.0;
+  double min_margin_ = 1e300, min_finite_margin_ = 1e300, negative_margin_time_ = 0.0;
+  double unsupported_time_ = 0.0;
   std::array<JointTypeLoad, 3> loads_{};
-  double electrical_energy_ = 0.0;
-  double copper_ = 0.0, brush_ = 0.0, friction_ = 0.0, work_ = 0.0, emf_difference_ = 0.0;
   // Per whole cycle of the steady state: its length and each foot's time
   // pinned (the duty factor over whole cycles only).
   std::vector<double> cycle_time_;

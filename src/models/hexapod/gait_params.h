@@ -20,19 +20,20 @@ namespace aquasim::hexapod {
 
 struct GaitParams {
   std::string pattern = "tripod";
-  double duty_factor = 0.0;        // β; 0: the pattern's (or from transfer_speed)
-  std::vector<double> phases;      // lift-off phase of legs 1-6 [cycles]; empty: the pattern's
-  double transfer_speed = 0.0;     // v_t [m/s]; > 0: β = v_t / (v_t + v_b)
-  double forward_speed = 0.05;     // body x [m/s]
-  double sideways_speed = 0.0;     // body y [m/s]
-  double yaw_rate = 0.0;           // [rad/s]
-  double cycle_time = 0.0;         // [s]; 0: from stride_length
-  double stride_length = 0.0;      // body travel per cycle [m]; 0: from cycle_time
-  double step_height = 0.10;       // foot lift at mid-transfer [m]
-  double body_height = 0.0;        // [m]; 0: the stance's (0.8002 m)
-  double start_time = 0.5;         // standing before the ramp [s]
-  double ramp_time = 1.0;          // ramp from standing to the full gait [s]
-  double timing_tolerance = 0.01;  // a touchdown further off the plan is early/late [s]
+  double duty_factor = 0.0;             // β; 0: the pattern's (or from transfer_speed)
+  std::vector<double> phases;           // lift-off phase of legs 1-6 [cycles]; empty: the pattern's
+  double transfer_speed = 0.0;          // v_t [m/s]; > 0: β = v_t / (v_t + v_b)
+  double forward_speed = 0.05;          // body x [m/s]
+  double sideways_speed = 0.0;          // body y [m/s]
+  double yaw_rate = 0.0;                // [rad/s]
+  double cycle_time = 0.0;              // [s]; 0: from stride_length
+  double stride_length = 0.0;           // body travel per cycle [m]; 0: from cycle_time
+  double step_height = 0.10;            // foot lift at mid-transfer [m]
+  double body_height = 0.0;             // [m]; 0: the stance's (0.8002 m)
+  double start_time = 0.5;              // standing before the ramp [s]
+  double ramp_time = 1.0;               // ramp from standing to the full gait [s]
+  double timing_tolerance = 0.01;       // a touchdown further off the plan is early/late [s]
+  std::string motor_limits = "refuse";  // a gait beyond the motors' top rates: refused, or lag
 
   template <class A>
   void Visit(A& a) {
@@ -87,6 +88,11 @@ struct GaitParams {
               .unit = "s",
               .min = 0.0,
               .max = 1e6});
+    a.Keyword("motor_limits", motor_limits, {"refuse", "lag"},
+              {.doc = "a gait whose joint rates exceed the motors' top rates (unloaded, at the "
+                      "75 V clip, against their friction): refuse it at load, or run it with "
+                      "the legs lagging where their drivers clip (clipped_fraction, "
+                      "tracking_max and the late touchdowns record it)"});
     a.Number("timing_tolerance", timing_tolerance,
              {.doc = "a touchdown further than this from the gait's plan is recorded as early "
                      "or late (touchdown_off_plan events)",

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 
 #include "models/hexapod/hexapod_state.h"
 #include "models/hexapod/pinned_leg.h"
@@ -29,9 +30,17 @@ class HeldForceRule {
   // The period over which rate-dependent torques are taken implicitly
   // (0: explicitly, as the listing): a free rotor's too.
   virtual double ImplicitPeriod() const { return 0.0; }
+  // A rule of the same kind, for trying out what another set of pinned
+  // legs would hold.
+  virtual std::unique_ptr<HeldForceRule> Another() const = 0;
 };
 
 // The listing's rule: the sums at the update, held as they are.
-class ListingHold final : public HeldForceRule {};
+class ListingHold final : public HeldForceRule {
+ public:
+  std::unique_ptr<HeldForceRule> Another() const override {
+    return std::make_unique<ListingHold>();
+  }
+};
 
 }  // namespace aquasim::hexapod

@@ -54,7 +54,11 @@ sim::TickReport HeldLegForces::Update(double t, Eigen::VectorXd& x,
       return report;
     }
   }
-  if (parts_.rotors) CoupleRotors(t, x, events);
+  if (parts_.rotors) {
+    CoupleRotors(t, x, events);
+  } else {
+    ReleaseTogether(t, x, events);
+  }
   rule_->Finish(x, state_.force, state_.moment);
   // The commander's orders for the legs as they now are (after this
   // update's touchdowns and lift-offs).
@@ -69,62 +73,109 @@ sim::TickReport HeldLegForces::Update(double t, Eigen::VectorXd& x,
 std::optional<std::string> HeldLegForces::UpdateLeg(int n, double t, Eigen::VectorXd& x,
                                                     std::vector<sim::Event>& events) {
   LegState& leg = state_.legs[static_cast<std::size_t>(n)];
+  const auto k = static_cast<std::size_t>(n);
   const bool lifted = parts_.commander->Intent(n, t) == ContactIntent::kLift;
-  coupled_[static_cast<std::size_t>(n)] = false;
+  coupled_[k] = false;
+  wishing_[k] = false;
   // update_legs: a free foot follows the body at its ordered angles.
   if (!leg.pinned) {
     parts_.HoldFree(n, leg, x, t);
     // new_contact: in the ground, it is pinned where it is, on the surface
-    // (unless the commander lifts it).
+    // (also a foot the commander lifts: it met the ground early).
     const double surface = parts_.ground->SurfaceZ(leg.foot[0], leg.foot[1]);
-    if (!(leg.foot[2] > surface) || lifted) {
+    if (!(leg.foot[2] > surface)) {
       parts_.UpdateFreeDrive(n, leg, t, state_.drive, x, events);
       return std::nullopt;
     }
-    leg.pinned = true;
-    leg.landed = true;
-    leg.pin = Vector3d(leg.foot[0], leg.foot[1], surface);
-    leg.foot = leg.pin;
-    parts_.TouchdownEvents(n, t, leg.pin, events);
+    parts_.TouchDown(n, leg, Vector3d(leg.foot[0], leg.foot[1], surface), t, events);
   }
   std::string why;
   PinnedLeg& pinned = pinned_[static_cast<std::size_t>(n)];
   if (!parts_.PinnedAtUpdate(n, leg, x, t, state_.drive, pinned, &why, events)) {
     return "leg " + std::to_string(n + 1) + ": " + why;
   }
-  // still_in_contact: a force pulling the body down releases the foot, as
-  // does a commander lifting the leg (with rotors: tested on the coupled
-  // forces, CoupleRotors).
-  if ((!parts_.rotors && pinned.force_world[2] > 0.0) || lifted) {
-    Free(n, t, pinned, lifted, x, events);
+  // still_in_contact: a force pulling the body down releases the foot once
+  // it leaves the ground, decided for all such legs together once every
+  // leg is in (ReleaseTogether; with rotors on the coupled forces,
+  // CoupleRotors); a foot the commander lifts leaves so, once its servos
+  // have unloaded it.
+  const bool pulls = !parts_.rotors && pinned.force_world[2] > 0.0;
+  coupled_[k] = true;
+  if (parts_.drive->Release() == ReleaseRule::kListing) {
+    // The listing's rule: a pulling foot is released at once, in leg order
+    // (a lifted one once it leaves the ground).
+    if (pulls) {
+      Free(n, t, pinned, lifted, x, events);
+      coupled_[k] = false;
+    }
+    wishing_[k] = !pulls && lifted;
     return std::nullopt;
   }
+  // Complementary: a foot that bears on the ground stays, lifted or not
+  // (its servos unload it first); one that pulls leaves if it separates.
+  wishing_[k] = pulls;
+  return std::nullopt;
+}
+
+void HeldLegForces::Bear(int n) {
+  LegState& leg = state_.legs[static_cast<std::size_t>(n)];
+  const PinnedLeg& pinned = pinned_[static_cast<std::size_t>(n)];
   leg.theta = pinned.theta;
   leg.rates = pinned.rates;
   leg.torque = pinned.torque;
   leg.force_world = pinned.force_world;
   leg.foot = leg.pin;
-  if (parts_.rotors) {
-    coupled_[static_cast<std::size_t>(n)] = true;  // summed once coupled
-    return std::nullopt;
-  }
   state_.force += pinned.force_body;
   state_.moment += pinned.foot_body.cross(pinned.force_body);
   rule_->AddPinnedLeg(n, pinned, state_.drive);
-  return std::nullopt;
+}
+
+Vector6d HeldLegForces::HeldAcceleration(const HeldForceRule& rule, const Eigen::VectorXd& x,
+                                         Vector3d force, Vector3d moment) const {
+  rule.Finish(x, force, moment);
+  Vector3d angular;
+  const Vector3d linear = parts_.body.Acceleration(x, force, moment, angular);
+  Vector6d nu_rate;
+  nu_rate << linear, angular;
+  return nu_rate;
+}
+
+void HeldLegForces::ReleaseTogether(double t, Eigen::VectorXd& x, std::vector<sim::Event>& events) {
+  const std::array<bool, kLegs> leaving =
+      parts_.LeavingLegs(wishing_, state_.legs, pinned_, x, t, state_.drive,
+                         rule_->ImplicitPeriod(), [&](const std::array<bool, kLegs>& gone) {
+                           // The body under what the legs that stay would hold.
+                           const std::unique_ptr<HeldForceRule> trial = rule_->Another();
+                           trial->Begin();
+                           Vector3d force = Vector3d::Zero(), moment = Vector3d::Zero();
+                           for (int n = 0; n < kLegs; ++n) {
+                             const auto k = static_cast<std::size_t>(n);
+                             if (!coupled_[k] || gone[k]) continue;
+                             force += pinned_[k].force_body;
+                             moment += pinned_[k].foot_body.cross(pinned_[k].force_body);
+                             trial->AddPinnedLeg(n, pinned_[k], state_.drive);
+                           }
+                           return HeldAcceleration(*trial, x, force, moment);
+                         });
+  for (int n = 0; n < kLegs; ++n) {
+    const auto k = static_cast<std::size_t>(n);
+    if (!coupled_[k]) continue;
+    if (leaving[k]) {
+      Free(n, t, pinned_[k], parts_.commander->Intent(n, t) == ContactIntent::kLift, x, events);
+    } else {
+      Bear(n);
+    }
+  }
 }
 
 void HeldLegForces::Free(int n, double t, const PinnedLeg& pinned, bool lifted, Eigen::VectorXd& x,
                          std::vector<sim::Event>& events) {
   LegState& leg = state_.legs[static_cast<std::size_t>(n)];
   leg.pinned = false;
-  if (parts_.rotors) {
-    // Its rotors go on from the pinned motion.
-    RotorInertia::SetRotors(x, n, pinned.theta, pinned.rates);
-    leg.theta = pinned.theta;
-  } else {
-    leg.theta = parts_.commander->Orders(n, t, leg);
-  }
+  leg.lifted_off = lifted;
+  // With rotors, they go on from the pinned motion.
+  if (parts_.rotors) RotorInertia::SetRotors(x, n, pinned.theta, pinned.rates);
+  leg.theta = parts_.FreeAngles(n, leg, x, t);
   // Its foot is where those angles put it: the recorded foot is always the
   // forward kinematics of the recorded angles.
   leg.foot = parts_.FreeFoot(n, leg, x, t);
@@ -132,9 +183,17 @@ void HeldLegForces::Free(int n, double t, const PinnedLeg& pinned, bool lifted, 
   leg.force_world.setZero();
   events.push_back(lifted ? sim::Event::LiftOff(t, n + 1, pinned.force_world[2])
                           : sim::Event::Release(t, n + 1, pinned.force_world[2]));
-  // Lifted, its drivers follow the transfer from now (the listing's
-  // release keeps the pinned update's until the next one).
-  if (lifted) parts_.UpdateFreeDrive(n, leg, t, state_.drive, x, events);
+  // Its drivers follow its orders from now, unloaded: the pinned update's
+  // V_s held over a leg that no longer bears on the ground would drive no
+  // load with a torque, work that went nowhere.
+  parts_.UpdateFreeDrive(n, leg, t, state_.drive, x, events);
+  // Lifted, or under the complementary rule, it is at this instant where
+  // it stood: its angles the pin's, its foot on the ground; it moves from
+  // the next update. (The listing's released leg is at its orders at once.)
+  if (lifted || parts_.drive->Release() == ReleaseRule::kComplementary) {
+    leg.theta = pinned.theta;
+    leg.foot = leg.pin;
+  }
 }
 
 std::optional<std::string> HeldLegForces::Touchdowns(double t, Eigen::VectorXd& x,
@@ -143,15 +202,11 @@ std::optional<std::string> HeldLegForces::Touchdowns(double t, Eigen::VectorXd& 
   bool any = false;
   for (int n = 0; n < kLegs; ++n) {
     LegState& leg = state_.legs[static_cast<std::size_t>(n)];
-    if (leg.pinned || parts_.commander->Intent(n, t) == ContactIntent::kLift) continue;
+    if (leg.pinned) continue;
     const Vector3d foot = parts_.FreeFoot(n, leg, x, t);
     const double surface = parts_.ground->SurfaceZ(foot[0], foot[1]);
     if (!(foot[2] > surface)) continue;
-    leg.pinned = true;
-    leg.landed = true;
-    leg.pin = Vector3d(foot[0], foot[1], surface);
-    leg.foot = leg.pin;
-    parts_.TouchdownEvents(n, t, leg.pin, events);
+    parts_.TouchDown(n, leg, Vector3d(foot[0], foot[1], surface), t, events);
     touching[static_cast<std::size_t>(n)] = true;
     any = true;
   }
@@ -161,26 +216,56 @@ std::optional<std::string> HeldLegForces::Touchdowns(double t, Eigen::VectorXd& 
 
 void HeldLegForces::CoupleRotors(double t, Eigen::VectorXd& x, std::vector<sim::Event>& events) {
   Matrix6d mass;
-  for (;;) {
-    // The coupling changes the torques: from the motors' each time.
-    std::array<PinnedLeg, kLegs> coupled;
+  // The pinned legs, coupled through the rotors, without those in `gone`:
+  // their torques (from the motors' each time) and forces into `coupled`.
+  std::array<PinnedLeg, kLegs> coupled;
+  const auto couple = [&](const std::array<bool, kLegs>& gone, RotorState& rotors, Vector3d& force,
+                          Vector3d& moment) {
     std::array<PinnedLeg*, kLegs> in_contact{};
     for (std::size_t n = 0; n < kLegs; ++n) {
-      if (!coupled_[n]) continue;
+      if (!coupled_[n] || gone[n]) continue;
       coupled[n] = pinned_[n];
       in_contact[n] = &coupled[n];
     }
-    parts_.CoupleRotors(x, in_contact, state_.rotors, state_.force, state_.moment, &mass);
+    parts_.CoupleRotors(x, in_contact, rotors, force, moment, &mass);
+  };
+  for (;;) {
+    // The legs that pull on the coupled forces, or that the commander
+    // lifts, leave the ground together if they separate.
+    couple({}, state_.rotors, state_.force, state_.moment);
+    std::array<bool, kLegs> wishing{};
+    for (int n = 0; n < kLegs; ++n) {
+      const auto k = static_cast<std::size_t>(n);
+      wishing[k] = coupled_[k] && coupled[k].force_world[2] > 0.0;
+    }
+    const std::array<PinnedLeg, kLegs> at_motors = coupled;
+    const std::array<bool, kLegs> leaving =
+        parts_.LeavingLegs(wishing, state_.legs, at_motors, x, t, state_.drive,
+                           rule_->ImplicitPeriod(), [&](const std::array<bool, kLegs>& gone) {
+                             // The body under what the coupled legs that stay would hold.
+                             RotorState rotors = state_.rotors;
+                             Vector3d force, moment;
+                             couple(gone, rotors, force, moment);
+                             const std::unique_ptr<HeldForceRule> trial = rule_->Another();
+                             trial->Begin();
+                             for (int n = 0; n < kLegs; ++n) {
+                               const auto k = static_cast<std::size_t>(n);
+                               if (coupled_[k] && !gone[k])
+                                 trial->AddPinnedLeg(n, coupled[k], state_.drive);
+                             }
+                             trial->SetAddedMass(mass);
+                             return HeldAcceleration(*trial, x, force, moment);
+                           });
     bool released = false;
     for (int n = 0; n < kLegs; ++n) {
       const auto k = static_cast<std::size_t>(n);
-      if (coupled_[k] && coupled[k].force_world[2] > 0.0) {
-        Free(n, t, coupled[k], false, x, events);
-        coupled_[k] = false;
-        released = true;
-      }
+      if (!leaving[k]) continue;
+      Free(n, t, at_motors[k], parts_.commander->Intent(n, t) == ContactIntent::kLift, x, events);
+      coupled_[k] = false;
+      released = true;
     }
     if (released) continue;
+    couple({}, state_.rotors, state_.force, state_.moment);
     for (int n = 0; n < kLegs; ++n) {
       const auto k = static_cast<std::size_t>(n);
       LegState& leg = state_.legs[k];
@@ -190,8 +275,11 @@ void HeldLegForces::CoupleRotors(double t, Eigen::VectorXd& x, std::vector<sim::
         }
         continue;
       }
+      leg.theta = coupled[k].theta;
+      leg.rates = coupled[k].rates;
       leg.torque = coupled[k].torque;
       leg.force_world = coupled[k].force_world;
+      leg.foot = leg.pin;
       RotorInertia::SetRotors(x, n, coupled[k].theta, coupled[k].rates);
       rule_->AddPinnedLeg(n, coupled[k], state_.drive);
     }

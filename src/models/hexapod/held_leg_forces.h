@@ -59,6 +59,16 @@ class HeldLegForces final : public ForceScheme, public integrators::MechanicalSy
                                         std::vector<sim::Event>& events);
   // With rotors: the pinned legs coupled, released if they pull, summed.
   void CoupleRotors(double t, Eigen::VectorXd& x, std::vector<sim::Event>& events);
+  // Without rotors: the legs that wish to leave the ground leave it if they
+  // separate, decided together (HexapodParts::LeavingLegs); the others bear.
+  void ReleaseTogether(double t, Eigen::VectorXd& x, std::vector<sim::Event>& events);
+  // The body's accelerations over the update under what `rule` holds from
+  // the sums `force`, `moment` (body frame) of its pinned legs.
+  Vector6d HeldAcceleration(const HeldForceRule& rule, const Eigen::VectorXd& x,
+                            Eigen::Vector3d force, Eigen::Vector3d moment) const;
+  // Pinned leg n bears on the ground over the update: its outputs, and its
+  // force and moment into the held sums.
+  void Bear(int n);
   // A pinned leg leaving the ground at t (pulling, or lifted).
   void Free(int n, double t, const PinnedLeg& pinned, bool lifted, Eigen::VectorXd& x,
             std::vector<sim::Event>& events);
@@ -69,6 +79,7 @@ class HeldLegForces final : public ForceScheme, public integrators::MechanicalSy
   std::vector<integrators::Guard*> no_guards_;
   std::array<PinnedLeg, kLegs> pinned_;  // with rotors: this update's pinned legs
   std::array<bool, kLegs> coupled_{};    // and which of them stay pinned
+  std::array<bool, kLegs> wishing_{};    // pinned legs that would leave (ReleaseTogether)
 };
 
 }  // namespace aquasim::hexapod

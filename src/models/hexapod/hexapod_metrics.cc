@@ -8,6 +8,7 @@
 #include <mutex>
 #include <string>
 
+#include "common/text_format.h"
 #include "models/hexapod/hexapod_signals.h"
 #include "models/hexapod/hexapod_state.h"
 #include "sim/signal_layout.h"
@@ -127,10 +128,12 @@ void HexapodMetrics::OnTick(double t, const double* y, const sim::Event* events,
         if (first_touchdown_ < 0) first_touchdown_ = events[e].time;
         ++leg_touchdowns_[static_cast<std::size_t>(events[e].leg - 1)];
         ++contact_changes_;
+        CountChange(events[e].leg - 1, events[e].time);
         break;
       case sim::EventKind::kRelease:
       case sim::EventKind::kLiftOff:
         ++contact_changes_;
+        CountChange(events[e].leg - 1, events[e].time);
         break;
       default:
         break;
@@ -139,12 +142,19 @@ void HexapodMetrics::OnTick(double t, const double* y, const sim::Event* events,
   drive_->OnTick(t, y, events, event_count);
   commander_->OnTick(t, y, events, event_count);
   double total = 0.0;
+  bool supported = false;
   for (std::size_t n = 0; n < kLegs; ++n) {
     const double up = -y[force_z_[n]];  // world z is down
     total += up;
     leg_peak_[n] = std::max(leg_peak_[n], up);
     leg_contact_[n] = y[contact_[n]];
+    supported = supported || leg_contact_[n] > 0.5;
   }
+  // No foot down after the first touchdown: the interval before counts.
+  if (!first_ && first_touchdown_ >= 0.0 && first_touchdown_ < t && !supported) {
+    unsupported_time_ += t - last_t_;
+  }
+  last_t_ = t;
   peak_force_ = std::max(peak_force_, total);
   lowest_height_ = std::min(lowest_height_, y[height_]);
   last_energy_ = Energy(y);
@@ -165,6 +175,39 @@ void HexapodMetrics::OnTick(double t, const double* y, const sim::Event* events,
   heights_.push_back(y[height_]);
   rolls_.push_back(y[roll_]);
   final_pitch_ = y[pitch_];
+}
+
+void HexapodMetrics::CountChange(int leg, double t) {
+  const auto n = static_cast<std::size_t>(leg);
+  // The change kChatterChanges back is the one this one overwrites.
+  double& slot = change_times_[n][static_cast<std::size_t>(changes_[n] % kChatterChanges)];
+  if (changes_[n] >= kChatterChanges && t - slot < kChatterWindow) {
+    if (chatter_moments_++ == 0) {
+      chatter_leg_ = leg + 1;
+      chatter_time_ = t;
+    }
+  }
+  slot = t;
+  ++changes_[n];
+}
+
+std::vector<std::string> HexapodMetrics::Warnings() const {
+  std::vector<std::string> warnings;
+  if (chatter_moments_ > 0) {
+    warnings.push_back(
+        FormatText("chatter: leg %d changed contact %d times within %g s at "
+                   "t = %.4g s (%d such moments in the run)",
+                   chatter_leg_, kChatterChanges, kChatterWindow, chatter_time_, chatter_moments_));
+  }
+  if (unsupported_time_ > 0.0) {
+    warnings.push_back(
+        FormatText("support lost: no foot on the ground for %.4g s after the "
+                   "first touchdown",
+                   unsupported_time_));
+  }
+  drive_->AppendWarnings(warnings);
+  commander_->AppendWarnings(warnings);
+  return warnings;
 }
 
 sim::RunMetrics HexapodMetrics::Finish() {
@@ -209,6 +252,7 @@ sim::RunMetrics HexapodMetrics::Finish() {
     drive_->AppendLegMetrics(n, metrics.items.back());
     commander_->AppendLegMetrics(n, metrics.items.back());
   }
+  metrics.warnings = Warnings();
   return metrics;
 }
 

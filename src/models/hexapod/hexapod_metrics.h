@@ -4,6 +4,9 @@
 // final value), final roll and pitch, roll decay (largest |roll| in the last
 // quarter of the run over the largest after the first touchdown), contact
 // changes and energy dissipated; per leg: peak vertical force, touchdowns.
+// Its warnings: a foot chattering (kChatterChanges contact changes within
+// kChatterWindow), and the robot without a foot on the ground after its
+// first touchdown; the parts add theirs.
 // The joint drive adds its own (part_metrics.h: the springs' stored energy
 // in the energy balance; the servos' currents, voltages, clip, overflows and
 // tracking as further run metrics), and so does the commander (a gait's
@@ -12,6 +15,7 @@
 
 #include <array>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "models/hexapod/commander.h"
@@ -25,6 +29,9 @@ namespace aquasim::hexapod {
 
 class HexapodMetrics final : public sim::MetricsObserver {
  public:
+  static constexpr int kChatterChanges = 5;
+  static constexpr double kChatterWindow = 0.1;  // [s]
+
   // The signals it reads are found by name in `channels`; `stance_height`
   // is the height of the drop-free stance; `drive` adds its part.
   HexapodMetrics(const std::vector<sim::Channel>& channels, const HexapodParams& params,
@@ -39,6 +46,9 @@ class HexapodMetrics final : public sim::MetricsObserver {
 
  private:
   double Energy(const double* y) const;
+  // A contact change of leg n at t, for the chatter warning.
+  void CountChange(int leg, double t);
+  std::vector<std::string> Warnings() const;
 
   // Where its signals are in the outputs.
   int height_, roll_, pitch_;
@@ -62,6 +72,13 @@ class HexapodMetrics final : public sim::MetricsObserver {
   std::vector<double> leg_peak_;
   std::vector<int> leg_touchdowns_;
   std::vector<double> leg_contact_;
+  // Each leg's last contact changes' times (a ring of kChatterChanges), the
+  // moments one chattered, and the time without support after landing.
+  std::array<std::array<double, kChatterChanges>, kLegs> change_times_{};
+  std::array<int, kLegs> changes_{};
+  int chatter_moments_ = 0, chatter_leg_ = 0;
+  double chatter_time_ = 0.0;
+  double last_t_ = 0.0, unsupported_time_ = 0.0;
   std::unique_ptr<PartMetrics> drive_, commander_;
 };
 

@@ -1,11 +1,13 @@
 // The hexapod's parts and their shared leg operations (see hexapod_parts.h).
 #include "models/hexapod/hexapod_parts.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <variant>
 
 #include "models/hexapod/flat_ground.h"
+#include "models/hexapod/gait_check.h"
 #include "models/hexapod/gait_commander.h"
 #include "models/hexapod/ground_registry.h"
 #include "models/hexapod/height_map_ground.h"
@@ -80,8 +82,7 @@ void CheckCommand(const HexapodParams& params, double run_time) {
   // run meets is the run's: it fails with the reason).
   HexapodParams flat = params;
   flat.ground.reset();
-  const HexapodParts parts(flat);
-  CheckGaitReach(static_cast<const GaitCommander&>(*parts.commander), *servo, run_time);
+  CheckGait(flat, run_time);
 }
 
 double HexapodParts::TouchingBodyZ() const {
@@ -90,13 +91,24 @@ double HexapodParts::TouchingBodyZ() const {
 
 Eigen::Vector3d HexapodParts::FreeFoot(int leg, const LegState& state, const Eigen::VectorXd& x,
                                        double t) const {
-  if (rotors) {
-    return FootInWorld(legs[static_cast<std::size_t>(leg)], RotorInertia::Angles(x, leg), x);
+  if (rotors || state.Lagging()) {
+    return FootInWorld(legs[static_cast<std::size_t>(leg)], FreeAngles(leg, state, x, t), x);
   }
   if (const auto foot = commander->OrderedFoot(leg, t, state)) {
     return x.segment<3>(RigidBody::kPosition) + RigidBody::Attitude(x) * *foot;
   }
   return FootInWorld(legs[static_cast<std::size_t>(leg)], commander->Orders(leg, t, state), x);
+}
+
+Eigen::Vector3d HexapodParts::FreeAngles(int leg, const LegState& state, const Eigen::VectorXd& x,
+                                         double t) const {
+  if (rotors) return RotorInertia::Angles(x, leg);
+  Eigen::Vector3d theta = commander->Orders(leg, t, state);
+  for (int j = 0; j < 3; ++j) {
+    if (state.follow[static_cast<std::size_t>(j)] == LegState::Follow::kOrders) continue;
+    theta[j] = state.lag_theta[j] + (t - state.lag_from) * state.rates[j];
+  }
+  return theta;
 }
 
 void HexapodParts::UpdateFreeDrive(int leg, LegState& state, double t, DriveState& d,
@@ -113,8 +125,36 @@ void HexapodParts::UpdateFreeDrive(int leg, LegState& state, double t, DriveStat
     return;
   }
   if (!d.sampling) return;
-  state.rates = commander->OrderRates(leg, t, state);
-  drive->UpdateFree(leg, state.rates, d);
+  // Joints that caught up follow their orders from now on.
+  for (auto& follow : state.follow) {
+    if (follow == LegState::Follow::kCatchingUp) follow = LegState::Follow::kOrders;
+  }
+  const Eigen::Vector3d ordered = commander->Orders(leg, t, state);
+  const Eigen::Vector3d theta = state.Lagging() ? FreeAngles(leg, state, x, t) : ordered;
+  Eigen::Vector3d wanted = commander->OrderRates(leg, t, state);
+  if (state.Lagging()) {
+    // A lagging joint asks for the rate that reaches its order by the next update.
+    const double h = params.update_period;
+    const Eigen::Vector3d next = commander->Orders(leg, t + h, state);
+    for (int j = 0; j < 3; ++j) {
+      if (state.follow[static_cast<std::size_t>(j)] != LegState::Follow::kOrders) {
+        wanted[j] = (next[j] - theta[j]) / h;
+      }
+    }
+  }
+  const Eigen::Vector3d turned = drive->UpdateFree(leg, t, wanted, ordered - theta, d, events);
+  for (int j = 0; j < 3; ++j) {
+    auto& follow = state.follow[static_cast<std::size_t>(j)];
+    if (turned[j] != wanted[j]) {
+      follow = LegState::Follow::kLagging;
+    } else if (follow == LegState::Follow::kLagging) {
+      follow = LegState::Follow::kCatchingUp;
+    }
+  }
+  state.theta = theta;
+  state.rates = turned;
+  state.lag_theta = theta;
+  state.lag_from = t;
 }
 
 Eigen::Vector3d HexapodParts::FreeRotorAcceleration(int leg, const Eigen::VectorXd& x,
@@ -171,8 +211,7 @@ void HexapodParts::ReleaseRotors(int leg, const LegState& state, Eigen::VectorXd
 }
 
 void HexapodParts::HoldFree(int leg, LegState& state, const Eigen::VectorXd& x, double t) const {
-  state.theta =
-      rotors ? Eigen::Vector3d(RotorInertia::Angles(x, leg)) : commander->Orders(leg, t, state);
+  state.theta = FreeAngles(leg, state, x, t);
   state.torque.setZero();
   state.force_world.setZero();
   state.foot = FreeFoot(leg, state, x, t);
@@ -200,9 +239,71 @@ bool HexapodParts::PinnedAtUpdate(int leg, const LegState& state, const Eigen::V
   return true;
 }
 
-void HexapodParts::TouchdownEvents(int leg, double t, const Eigen::Vector3d& pin,
-                                   std::vector<sim::Event>& events) const {
-  events.push_back(sim::Event::Touchdown(t, leg + 1, pin[0]));
+bool HexapodParts::Separates(int leg, const LegState& state, const PinnedLeg& pinned,
+                             const Eigen::VectorXd& next, double t, const DriveState& d,
+                             double implicit_period) const {
+  const double h = params.update_period;
+  LegState freed = state;
+  freed.pinned = false;
+  Eigen::Vector3d theta;
+  if (rotors) {
+    // Its rotors from the pinned motion under their motors, their drivers
+    // sampling them against the free leg's orders (UpdateFreeDrive), as the
+    // step moves them: rates first, then angles.
+    DriveState after = d;
+    std::vector<sim::Event> unused;
+    if (after.sampling)
+      drive->UpdatePinned(leg, t, commander->Orders(leg, t, freed), pinned, after, unused);
+    const Eigen::Vector3d slope = drive->RateSensitivity(leg, pinned, after);
+    const Eigen::Vector3d acceleration =
+        drive->Torques(leg, pinned, after)
+            .cwiseQuotient(rotors->inertia() - implicit_period * slope);
+    theta = pinned.theta + h * (pinned.rates + h * acceleration);
+  } else {
+    theta = commander->Orders(leg, t + h, freed);
+  }
+  const Eigen::Vector3d foot = FootInWorld(legs[static_cast<std::size_t>(leg)], theta, next);
+  return !(foot[2] > ground->SurfaceZ(foot[0], foot[1]));
+}
+
+Eigen::VectorXd HexapodParts::BodyStepOn(const Eigen::VectorXd& x,
+                                         const Vector6d& acceleration) const {
+  Eigen::VectorXd next = x.head<RigidBody::kStateSize>();
+  next.segment<6>(RigidBody::kVelocity) += params.update_period * acceleration;
+  RigidBody::MovePose(params.update_period, next);
+  return next;
+}
+
+std::array<bool, kLegs> HexapodParts::LeavingLegs(
+    const std::array<bool, kLegs>& wishing, const std::array<LegState, kLegs>& states,
+    const std::array<PinnedLeg, kLegs>& pinned, const Eigen::VectorXd& x, double t,
+    const DriveState& d, double implicit_period,
+    const std::function<Vector6d(const std::array<bool, kLegs>&)>& acceleration) const {
+  std::array<bool, kLegs> leaving = wishing;
+  if (std::none_of(wishing.begin(), wishing.end(), [](bool w) { return w; })) return leaving;
+  for (int round = 0; round <= kLegs; ++round) {
+    const Eigen::VectorXd next = BodyStepOn(x, acceleration(leaving));
+    std::array<bool, kLegs> separating{};
+    for (std::size_t n = 0; n < kLegs; ++n) {
+      separating[n] = wishing[n] && Separates(static_cast<int>(n), states[n], pinned[n], next, t, d,
+                                              implicit_period);
+    }
+    if (separating == leaving) break;
+    leaving = separating;
+  }
+  return leaving;
+}
+
+void HexapodParts::TouchDown(int leg, LegState& state, const Eigen::Vector3d& at, double t,
+                             std::vector<sim::Event>& events) const {
+  const bool landing = state.lifted_off;
+  state.PinAt(at);
+  state.foot = state.pin;
+  events.push_back(sim::Event::Touchdown(t, leg + 1, at[0]));
+  // Only a landing is early or late: a foot that touches down again
+  // without having been lifted (released, or in the ground at the start)
+  // stands where it stood.
+  if (!landing) return;
   if (const auto late = commander->TouchdownLateness(leg, t)) {
     events.push_back(sim::Event::TouchdownOffPlan(t, leg + 1, *late));
   }

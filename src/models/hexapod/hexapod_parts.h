@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -57,14 +58,20 @@ struct HexapodParts {
   // The stance body z at which the level feet at the default angles just
   // touch the plane z = 0 (−0.8002 m).
   double TouchingBodyZ() const;
-  // A free leg's foot at its ordered angles at time t, in world coordinates
-  // (the commander's ordered foot when it has it: Commander::OrderedFoot);
-  // with rotors, at the rotors' angles in x.
+  // A free leg's foot at its angles (FreeAngles) at time t, in world
+  // coordinates (at its orders, the commander's ordered foot when it has
+  // it: Commander::OrderedFoot).
   Eigen::Vector3d FreeFoot(int leg, const LegState& state, const Eigen::VectorXd& x,
                            double t) const;
+  // A free leg's joint angles at t: its orders', but for joints that lag
+  // (LegState::follow); with rotors, the rotors' in x.
+  Eigen::Vector3d FreeAngles(int leg, const LegState& state, const Eigen::VectorXd& x,
+                             double t) const;
   // A free leg's drive at an update: its controllers follow the orders.
-  // Its rates are then its orders'. With rotors: its controllers sample
-  // the rotors (x) against the orders, and its rates are the rotors'.
+  // Its rates are then its orders', but where the drive cannot turn a joint
+  // that fast: the joint lags (LegState::follow) at the rate it can. With
+  // rotors: its controllers sample the rotors (x) against the orders, and
+  // its rates are the rotors'.
   void UpdateFreeDrive(int leg, LegState& state, double t, DriveState& drive,
                        const Eigen::VectorXd& x, std::vector<sim::Event>& events) const;
   // A free leg's rotor accelerations [rad/s²] at x: I·θ̈ = τ_motor(θ̇);
@@ -91,8 +98,8 @@ struct HexapodParts {
   // The rotors of a leg that leaves the ground start from its pinned
   // motion: its angles and joint rates at x.
   void ReleaseRotors(int leg, const LegState& state, Eigen::VectorXd& x) const;
-  // A free leg's outputs at time t: its ordered angles (with rotors: the
-  // rotors'), no torque or force, the foot where those angles put it.
+  // A free leg's outputs at time t: its angles (FreeAngles), no torque or
+  // force, the foot where those angles put it.
   void HoldFree(int leg, LegState& state, const Eigen::VectorXd& x, double t) const;
   // A pinned leg at state x, into `out`: its kinematics and the drive's
   // torques; false with `why` when it cannot be (out of reach, singular).
@@ -103,10 +110,36 @@ struct HexapodParts {
   bool PinnedAtUpdate(int leg, const LegState& state, const Eigen::VectorXd& x, double t,
                       DriveState& drive, PinnedLeg& out, std::string* why,
                       std::vector<sim::Event>& events) const;
-  // The events of leg n's foot touching down at t, pinned at `pin`: the
-  // touchdown, and, if the commander plans it otherwise, how far off.
-  void TouchdownEvents(int leg, double t, const Eigen::Vector3d& pin,
-                       std::vector<sim::Event>& events) const;
+  // Whether pinned leg n's foot, freed at t, leaves the ground by the next
+  // update (contact is complementary: a pinned foot bears on the ground, a
+  // freed one leaves it; a foot that would stay in the ground is not
+  // released): its free foot a step on — at its orders then (with rotors:
+  // its rotors from the pinned motion under their motors) with the body
+  // moved on at its velocities — is not in the ground.
+  // `next`: the body a step on (BodyStepOn); `implicit_period`: a free
+  // rotor's rate-dependent torque taken implicitly over it (0: explicitly).
+  bool Separates(int leg, const LegState& state, const PinnedLeg& pinned,
+                 const Eigen::VectorXd& next, double t, const DriveState& drive,
+                 double implicit_period) const;
+  // The body's 18 states a step (the update period) on from x, at the
+  // accelerations ν̇ = (v̇, ω̇): the semi-implicit step, velocities first.
+  Eigen::VectorXd BodyStepOn(const Eigen::VectorXd& x, const Vector6d& acceleration) const;
+  // Which of the `wishing` pinned legs (they pull, or the commander lifts
+  // them) leave the ground at t, decided for all of them together: those
+  // that separate (Separates) with the body a step on under the legs that
+  // stay, `acceleration(staying)` its accelerations with those legs pinned
+  // (`pinned[n]`: leg n's kinematics and torques at x). The set is found by
+  // fixed point from all of them leaving (at most one round a leg).
+  std::array<bool, kLegs> LeavingLegs(
+      const std::array<bool, kLegs>& wishing, const std::array<LegState, kLegs>& states,
+      const std::array<PinnedLeg, kLegs>& pinned, const Eigen::VectorXd& x, double t,
+      const DriveState& drive, double implicit_period,
+      const std::function<Vector6d(const std::array<bool, kLegs>& leaving)>& acceleration) const;
+  // Leg n's foot touching down at t: pinned `at` (world, on the ground),
+  // the touchdown event, and, for a foot landing from a lift-off that the
+  // commander plans otherwise, how far off.
+  void TouchDown(int leg, LegState& state, const Eigen::Vector3d& at, double t,
+                 std::vector<sim::Event>& events) const;
   // Why the update at t cannot go on: the commander's orders cannot be
   // followed, or the body centre went beyond the ground.
   std::optional<std::string> UpdateProblem(double t, const Eigen::VectorXd& x,

@@ -34,6 +34,28 @@ struct LegState {
                                                           // one's its orders' (servos)
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();       // joint torques [N·m]
   Eigen::Vector3d force_world = Eigen::Vector3d::Zero();  // ground force on the body [N]
+  // A free leg's joints (without rotor inertia) follow their orders, but
+  // where the drive cannot turn them as fast: such a joint lags, turning at
+  // `rates` from `lag_theta` at time `lag_from`; caught up (the rate that
+  // reaches the order by the next update), it follows again from then.
+  enum class Follow : unsigned char { kOrders, kLagging, kCatchingUp };
+  std::array<Follow, 3> follow{Follow::kOrders, Follow::kOrders, Follow::kOrders};
+  Eigen::Vector3d lag_theta = Eigen::Vector3d::Zero();  // [rad] at lag_from
+  double lag_from = 0.0;                                // [s]
+  // Touches down at `at` (world, on the ground): pinned there, its joints
+  // the pin's from now.
+  void PinAt(const Eigen::Vector3d& at) {
+    pinned = true;
+    landed = true;
+    lifted_off = false;
+    pin = at;
+    follow.fill(Follow::kOrders);
+  }
+  bool lifted_off = false;  // lifted by the commander since it last touched down
+  bool Lagging() const {
+    return follow[0] != Follow::kOrders || follow[1] != Follow::kOrders ||
+           follow[2] != Follow::kOrders;
+  }
 };
 
 // The joint drive's per-run state: its controllers, per joint at 3·leg + j.

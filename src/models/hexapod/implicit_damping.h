@@ -21,6 +21,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 
 #include "models/hexapod/held_force_rule.h"
@@ -39,6 +40,9 @@ class ImplicitDamping final : public HeldForceRule {
   }
   void SetAddedMass(const Matrix6d& mass) override { coupled_mass_ = mass; }
   double ImplicitPeriod() const override { return period_; }
+  std::unique_ptr<HeldForceRule> Another() const override {
+    return std::make_unique<ImplicitDamping>(body_, drive_, period_);
+  }
   void AddPinnedLeg(int leg, const PinnedLeg& pinned, const DriveState& drive) override;
   void Finish(const Eigen::VectorXd& x, Eigen::Vector3d& force,
               Eigen::Vector3d& moment) const override;

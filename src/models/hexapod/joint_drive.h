@@ -23,6 +23,22 @@
 
 namespace aquasim::hexapod {
 
+// How a foot that pulls the body down is released at an update, chosen
+// with the drive:
+// - kListing, the listing's `still_in_contact` (Appendix D): at once, its
+//   joints at their orders — the thesis's spring-damper robot, as it ran;
+// - kComplementary: contact is complementary, a pinned foot bears on the
+//   ground and a released one leaves it: released only if it separates
+//   (HexapodParts::Separates), decided for all such feet together, and at
+//   the instant of release it is still where it stood — the servo robot,
+//   whose lightly loaded feet would otherwise release at zero load and
+//   touch down again an update later.
+// A foot the commander lifts (no lift is the thesis's) leaves once it
+// separates: under kComplementary once its servos have unloaded it too
+// (a foot bearing on the ground stays, whatever it is ordered to do); under
+// kListing (springs: its orders do not act on a pinned leg) at once then.
+enum class ReleaseRule { kListing, kComplementary };
+
 // What a drive may need of the rest of the robot when it is built.
 struct DriveSetting {
   Eigen::Vector3d default_angles;  // the legs' stance angles [rad]
@@ -39,6 +55,8 @@ class JointDrive {
   // Whether a pinned foot's velocity relative to the body includes ω×r
   // (eq 5.22; false only in the Chapter VII.A ablation of the springs).
   virtual bool OmegaCrossR() const { return true; }
+  // How its feet leave the ground (see ReleaseRule).
+  virtual ReleaseRule Release() const { return ReleaseRule::kComplementary; }
   // Declares the drive's signals (after the body's and the legs'); returns
   // the indices it got, in its own order, for WriteSignals.
   virtual std::vector<int> DeclareSignals(sim::SignalLayout&) const { return {}; }
@@ -47,10 +65,17 @@ class JointDrive {
   // At the update at time t: whether the drive's controllers update now
   // (held inputs change). Sets drive.sampling.
   virtual bool BeginUpdate(double, DriveState&) const { return false; }
-  // A free leg's controllers at an update (it follows its orders, turning
-  // at `order_rates`, unloaded).
-  virtual void UpdateFree(int, const Eigen::Vector3d& order_rates, DriveState&) const {
-    (void)order_rates;
+  // A free leg's controllers at an update at t: it follows its orders,
+  // unloaded, at `rates` (its orders' rates; a lagging joint's, the rate
+  // that catches up by the next update), `lag` behind them (ordered −
+  // actual angles [rad]). Returns the rates its joints turn at: `rates`,
+  // except where the drive cannot turn a joint that fast (a servo at its
+  // clip).
+  virtual Eigen::Vector3d UpdateFree(int, double, const Eigen::Vector3d& rates,
+                                     const Eigen::Vector3d& lag, DriveState&,
+                                     std::vector<sim::Event>&) const {
+    (void)lag;
+    return rates;
   }
   // A pinned leg's controllers at an update, from its ordered angles and
   // its angles and rates.

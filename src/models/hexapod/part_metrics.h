@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "sim/hybrid_model.h"
@@ -32,6 +33,9 @@ class PartMetrics {
   }
   // Appends the part's run metrics, in its declared columns' order.
   virtual void AppendRunMetrics(std::vector<double>& run) const { (void)run; }
+  // Appends what the run did that its numbers should be read with (a
+  // warning each, with its reason).
+  virtual void AppendWarnings(std::vector<std::string>& warnings) const { (void)warnings; }
   // Appends its per-leg metrics to leg n's row (0-5), in its declared
   // item columns' order.
   virtual void AppendLegMetrics(int leg, std::vector<double>& row) const {

@@ -43,9 +43,9 @@ bool ServoActuator::Tick(ServoState& s, double ordered, double theta, double rat
   return overflow;
 }
 
-void ServoActuator::FollowLeg(const std::array<ServoActuator, 3>& types,
-                              const std::array<ServoState*, 3>& states,
-                              const Eigen::Vector3d& rates) {
+Eigen::Vector3d ServoActuator::FollowLeg(const std::array<ServoActuator, 3>& types,
+                                         const std::array<ServoState*, 3>& states,
+                                         const Eigen::Vector3d& rates, const Eigen::Vector3d& lag) {
   std::array<const joint_actuator::MotorParams*, 3> motors{};
   std::array<double, 3> applied{};
   for (std::size_t j = 0; j < 3; ++j) {
@@ -53,9 +53,42 @@ void ServoActuator::FollowLeg(const std::array<ServoActuator, 3>& types,
     applied[j] = types[j].FollowingArmatureVoltage(rates[static_cast<Eigen::Index>(j)]);
   }
   const std::array<double, 3> source = joint_actuator::SourceVoltagesFor(motors, applied);
+  Eigen::Vector3d turned = rates;
   for (std::size_t j = 0; j < 3; ++j) {
-    types[j].FollowFrom(*states[j], rates[static_cast<Eigen::Index>(j)], source[j]);
+    const auto k = static_cast<Eigen::Index>(j);
+    const ServoActuator& type = types[j];
+    if (std::abs(source[j]) > type.voltage_limit_) {
+      // Beyond the clip: as fast as the motor can turn it unloaded.
+      type.Saturate(*states[j], source[j], lag[k]);
+      turned[k] = type.TopRate(source[j]);
+    } else {
+      type.FollowFrom(*states[j], rates[k], source[j]);
+    }
   }
+  return turned;
+}
+
+double ServoActuator::TopRate(double direction) const {
+  const double b = joint_.bevel_ratio;
+  const double applied =
+      joint_actuator::AppliedVoltage(brush_, std::copysign(voltage_limit_, direction));
+  // K_t·(V_a − K_b·ω)/R_a = Fv·ω + Fc·sat(ω/ω_ε), for ω_h: on the branch
+  // beyond ω_ε, and below it where the Coulomb term is linear.
+  const double drive = torque_constant_ * applied * conductance_;
+  const double damping = torque_constant_ * back_emf_ * conductance_ + viscous_;
+  double speed = (drive - std::copysign(coulomb_, direction)) / damping;
+  if (!(std::abs(speed) >= smoothing_) || std::signbit(speed) != std::signbit(direction)) {
+    speed = drive / (damping + coulomb_ / smoothing_);
+  }
+  return speed / b;
+}
+
+void ServoActuator::Saturate(ServoState& s, double direction, double lag) const {
+  // The state of a joint following at its top rate, the count beyond by the lag.
+  FollowFrom(s, TopRate(direction), std::copysign(voltage_limit_, direction));
+  s.clipped = true;
+  s.raw_count += lag * pulses_per_rad_;
+  s.count = std::clamp(s.raw_count, -counter_limit_, counter_limit_);
 }
 
 double ServoActuator::FollowingArmatureVoltage(double rate) const {

@@ -12,6 +12,10 @@
 // Without rotor inertia there is no state to stick with, so the Coulomb term
 // is linear below ω_ε (friction_smoothing); at rest it is zero, which makes
 // the standing equilibrium unique (K_t·I_a carries the whole static torque).
+// A free joint carries no load (the leg is massless): K_t·I_a balances the
+// friction at its rate, which takes V_s; a rate whose V_s would be beyond
+// the clip cannot be had, and the joint turns at its top rate: the rate at
+// which K_t·(V_a(±75 V) − K_b·ω_h)/R_a equals the friction.
 #pragma once
 
 #include <Eigen/Core>
@@ -45,9 +49,18 @@ class ServoActuator {
   // current that overcomes the friction alone, the V_s that gives it at
   // that speed, and the count the driver needs for that V_s. So a foot that
   // touches down keeps driving the way it moved, as a real servo does. (The
-  // three brush-drop inverses run as one interleaved Newton.)
-  static void FollowLeg(const std::array<ServoActuator, 3>& types,
-                        const std::array<ServoState*, 3>& states, const Eigen::Vector3d& rates);
+  // three brush-drop inverses run as one interleaved Newton.) A joint whose
+  // V_s would be beyond the clip turns at its top rate instead (the driver
+  // at ±75 V, its count the one for that V_s plus `lag`·pulses per rad, the
+  // lag being ordered − actual angle [rad]). Returns the rates the joints
+  // turn at.
+  static Eigen::Vector3d FollowLeg(const std::array<ServoActuator, 3>& types,
+                                   const std::array<ServoState*, 3>& states,
+                                   const Eigen::Vector3d& rates, const Eigen::Vector3d& lag);
+  // The fastest an unloaded joint turns [rad/s], in the direction of
+  // `direction`'s sign: with the driver at ±V_max, the rate at which the
+  // motor's torque K_t·I_a equals its friction.
+  double TopRate(double direction) const;
   // Joint torque [N·m] at joint rate `rate` [rad/s] with the held V_s.
   double JointTorque(const ServoState& s, double rate) const;
   // ∂(joint torque)/∂(joint rate) [N·m·s/rad] with V_s held: the back-EMF
@@ -69,6 +82,9 @@ class ServoActuator {
   // giving it.
   double FollowingArmatureVoltage(double rate) const;
   void FollowFrom(ServoState& s, double rate, double source) const;
+  // A free joint at its top rate in `direction` (the driver clipped), `lag`
+  // behind its order [rad].
+  void Saturate(ServoState& s, double direction, double lag) const;
 
   ServoJointParams joint_;
   double pulses_per_rad_, counter_limit_, da_gain_, da_limit_, fv_gain_, fv_limit_;

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <string>
 
+#include "common/text_format.h"
+#include "models/hexapod/energy_balance.h"
 #include "models/hexapod/hexapod_signals.h"
 
 namespace aquasim::hexapod {
@@ -14,8 +16,13 @@ namespace {
 // The servos' part of the drop-test metrics (see ServoDrive::DeclareMetrics).
 class ServoDriverMetrics final : public PartMetrics {
  public:
-  ServoDriverMetrics(const std::vector<sim::Channel>& channels, double voltage_limit)
-      : voltage_limit_(voltage_limit) {
+  // Drivers at their clip in more than this fraction of their updates: a
+  // warning (the legs lag their orders, the tracking is the motors').
+  static constexpr double kClipWarning = 0.01;
+  ServoDriverMetrics(const std::vector<sim::Channel>& channels, const ServoJoints& joints)
+      : voltage_limit_(joints.voltage_limit) {
+    // Without a gait (whose walk has its own), the energy balance of the run.
+    if (!joints.gait) energy_.emplace(channels, joints, "the servos' energy balance");
     for (int n = 0; n < kLegs; ++n) {
       for (int j = 0; j < 3; ++j) {
         const auto k = static_cast<std::size_t>(3 * n + j);
@@ -30,7 +37,11 @@ class ServoDriverMetrics final : public PartMetrics {
       }
     }
   }
-  void OnTick(double, const double* y, const sim::Event* events, std::size_t event_count) override {
+  void OnTick(double t, const double* y, const sim::Event* events,
+              std::size_t event_count) override {
+    if (energy_) energy_->Add(y, ticks_ == 0 ? 0.0 : t - last_t_);
+    last_t_ = t;
+    ++ticks_;
     for (std::size_t e = 0; e < event_count; ++e) {
       if (events[e].kind == sim::EventKind::kCounterOverflow) ++overflows_;
     }
@@ -50,10 +61,32 @@ class ServoDriverMetrics final : public PartMetrics {
         run.end(),
         {peak_current_, peak_voltage_, static_cast<double>(clipped_updates_) / updates,
          static_cast<double>(overflows_), std::sqrt(tracking_squares_ / updates), tracking_max_});
+    if (energy_) {
+      run.push_back(energy_->electrical_energy());
+      energy_->AppendLines(run);
+    }
+  }
+  void AppendWarnings(std::vector<std::string>& warnings) const override {
+    const double fraction =
+        static_cast<double>(clipped_updates_) / static_cast<double>(std::max(driver_updates_, 1LL));
+    if (fraction > kClipWarning) {
+      warnings.push_back(
+          FormatText("clipping: the drivers were at their %g V clip in %.3g %% of "
+                     "their updates (more than %g %%)",
+                     voltage_limit_, 100.0 * fraction, 100.0 * kClipWarning));
+    }
+    if (overflows_ > 0) {
+      warnings.push_back(
+          FormatText("counter overflow: %d pulse counters ran out of range", overflows_));
+    }
+    if (energy_) energy_->AppendWarnings(warnings, "in the run");
   }
 
  private:
   double voltage_limit_;
+  std::optional<EnergyBalance> energy_;
+  double last_t_ = 0.0;
+  long long ticks_ = 0;
   std::array<int, 3 * kLegs> theta_{}, ordered_{}, voltage_{}, current_{};
   double peak_current_ = 0.0, peak_voltage_ = 0.0, tracking_max_ = 0.0, tracking_squares_ = 0.0;
   long long driver_updates_ = 0, clipped_updates_ = 0;
@@ -63,8 +96,8 @@ class ServoDriverMetrics final : public PartMetrics {
 // With rotor inertia: the servos' metrics and the rotors'.
 class RotorDriverMetrics final : public PartMetrics {
  public:
-  RotorDriverMetrics(const std::vector<sim::Channel>& channels, double voltage_limit)
-      : servos_(channels, voltage_limit),
+  RotorDriverMetrics(const std::vector<sim::Channel>& channels, const ServoJoints& joints)
+      : servos_(channels, joints),
         impact_energy_(sim::RequireSignal(channels, "impact_energy", "rotor metrics")) {
     for (int n = 0; n < kLegs; ++n) {
       for (int j = 0; j < 3; ++j) {
@@ -81,6 +114,9 @@ class RotorDriverMetrics final : public PartMetrics {
   void AppendRunMetrics(std::vector<double>& run) const override {
     servos_.AppendRunMetrics(run);
     run.insert(run.end(), {impact_energy_value_, peak_inertial_});
+  }
+  void AppendWarnings(std::vector<std::string>& warnings) const override {
+    servos_.AppendWarnings(warnings);
   }
 
  private:
@@ -111,9 +147,11 @@ std::vector<int> ServoDrive::DeclareSignals(sim::SignalLayout& layout) const {
       at.push_back(layout.Add(leg + "_current" + k, "A", "armature current I_a"));
       at.push_back(layout.Add(leg + "_motor_torque" + k, "N*m",
                               "developed torque K_t*I_a at the harmonic gear's output"));
+      at.push_back(layout.Add(leg + "_rate" + k, "rad/s",
+                              "joint rate the driver saw at the update (pinned: from the body; "
+                              "free: the orders', slower where the driver clips; with rotor "
+                              "inertia the rotor's, reflected to the joint)"));
       if (!joints_.rotor_inertia) continue;
-      at.push_back(layout.Add(leg + "_rotor_rate" + k, "rad/s",
-                              "joint rate (the rotor's, reflected to the joint)"));
       at.push_back(layout.Add(leg + "_inertial_torque" + k, "N*m",
                               "the rotor's inertial torque I*theta_ddot at the joint"));
     }
@@ -136,17 +174,21 @@ void ServoDrive::WriteSignals(double t, const Commander& commander, const Hexapo
   std::size_t i = 0;
   for (int n = 0; n < kLegs; ++n) {
     const Eigen::Vector3d ordered = commander.Orders(n, t, state.legs[static_cast<std::size_t>(n)]);
+    const auto leg = static_cast<std::size_t>(n);
     for (int j = 0; j < 3; ++j) {
       const ServoState& servo = state.drive.servos[static_cast<std::size_t>(3 * n + j)];
-      // The current and torque at the tick's joint rate (the saved current).
+      // The current and torque at the update's joint rate (with the driver
+      // sampled at this update, the saved current; between its samples,
+      // the held V_s against the joint's rate now).
+      const double rate = state.legs[leg].rates[j];
+      const double current = types_[static_cast<std::size_t>(j)].Current(servo, rate);
       y[at[i++]] = ordered[j];
       y[at[i++]] = servo.count;
       y[at[i++]] = servo.source_voltage;
-      y[at[i++]] = servo.saved_current;
-      y[at[i++]] = servo.saved_current * joints_.Joint(j).motor.torque_constant;
+      y[at[i++]] = current;
+      y[at[i++]] = current * joints_.Joint(j).motor.torque_constant;
+      y[at[i++]] = rate;
       if (!joints_.rotor_inertia) continue;
-      const auto leg = static_cast<std::size_t>(n);
-      y[at[i++]] = state.legs[leg].rates[j];
       y[at[i++]] = joints_.JointRotorInertia(j) * state.rotors.acceleration[leg][j];
     }
   }
@@ -159,12 +201,37 @@ bool ServoDrive::BeginUpdate(double t, DriveState& drive) const {
   return drive.sampling;  // V_s changes
 }
 
-void ServoDrive::UpdateFree(int leg, const Eigen::Vector3d& rates, DriveState& drive) const {
-  if (!drive.sampling) return;
+Eigen::Vector3d ServoDrive::UpdateFree(int leg, double t, const Eigen::Vector3d& rates,
+                                       const Eigen::Vector3d& lag, DriveState& drive,
+                                       std::vector<sim::Event>& events) const {
+  if (!drive.sampling) return rates;
   const auto k = static_cast<std::size_t>(3 * leg);
-  ServoActuator::FollowLeg(types_, {&drive.servos[k], &drive.servos[k + 1], &drive.servos[k + 2]},
-                           rates);
-  for (std::size_t j = 0; j < 3; ++j) drive.overflowed[k + j] = false;
+  const Eigen::Vector3d turned = ServoActuator::FollowLeg(
+      types_, {&drive.servos[k], &drive.servos[k + 1], &drive.servos[k + 2]}, rates, lag);
+  for (int j = 0; j < 3; ++j) {
+    // A joint lagging far enough runs its counter out of range.
+    const ServoState& servo = drive.servos[k + static_cast<std::size_t>(j)];
+    CountOverflow(leg, j, t, std::abs(servo.raw_count) > joints_.counter_limit, servo, drive,
+                  events);
+  }
+  return turned;
+}
+
+void ServoDrive::CountOverflow(int leg, int j, double t, bool overflow, const ServoState& servo,
+                               DriveState& drive, std::vector<sim::Event>& events) const {
+  const auto k = static_cast<std::size_t>(3 * leg + j);
+  if (overflow && !drive.overflowed[k]) {
+    events.push_back(sim::Event::CounterOverflow(t, leg + 1, j + 1, servo.raw_count));
+    if (joints_.overflow_fails && !drive.failure) {
+      char buffer[160];
+      std::snprintf(buffer, sizeof(buffer),
+                    "leg %d joint %d: pulse counter overflow (%.0f pulses, range +-%.0f) at "
+                    "t = %.6g s",
+                    leg + 1, j + 1, servo.raw_count, joints_.counter_limit, t);
+      drive.failure = buffer;
+    }
+  }
+  drive.overflowed[k] = overflow;
 }
 
 void ServoDrive::UpdatePinned(int leg, double t, const Eigen::Vector3d& ordered,
@@ -172,22 +239,10 @@ void ServoDrive::UpdatePinned(int leg, double t, const Eigen::Vector3d& ordered,
                               std::vector<sim::Event>& events) const {
   if (!drive.sampling) return;  // between the drivers' samples V_s is held
   for (int j = 0; j < 3; ++j) {
-    const auto k = static_cast<std::size_t>(3 * leg + j);
-    ServoState& servo = drive.servos[k];
+    ServoState& servo = drive.servos[static_cast<std::size_t>(3 * leg + j)];
     const bool overflow = types_[static_cast<std::size_t>(j)].Tick(
         servo, ordered[j], pinned.theta[j], pinned.rates[j]);
-    if (overflow && !drive.overflowed[k]) {
-      events.push_back(sim::Event::CounterOverflow(t, leg + 1, j + 1, servo.raw_count));
-      if (joints_.overflow_fails && !drive.failure) {
-        char buffer[160];
-        std::snprintf(buffer, sizeof(buffer),
-                      "leg %d joint %d: pulse counter overflow (%.0f pulses, range +-%.0f) at "
-                      "t = %.6g s",
-                      leg + 1, j + 1, servo.raw_count, joints_.counter_limit, t);
-        drive.failure = buffer;
-      }
-    }
-    drive.overflowed[k] = overflow;
+    CountOverflow(leg, j, t, overflow, servo, drive, events);
   }
 }
 
@@ -224,6 +279,11 @@ void ServoDrive::DeclareMetrics(sim::MetricsLayout& layout) const {
         layout.signals.push_back(LegSignalName(n, what + std::to_string(j)));
     }
   }
+  if (!joints_.gait) {
+    layout.run.push_back({"electrical_energy", "J",
+                          "energy the 18 drivers delivered in the run, integral of sum V_s*I_a"});
+    EnergyBalance::Declare(layout, joints_.rotor_inertia.has_value(), "in the run");
+  }
   if (!joints_.rotor_inertia) return;
   layout.run.push_back(
       {"impact_energy", "J", "kinetic energy absorbed by the touchdowns' plastic impacts"});
@@ -240,9 +300,9 @@ void ServoDrive::DeclareMetrics(sim::MetricsLayout& layout) const {
 std::unique_ptr<PartMetrics> ServoDrive::MakeMetrics(
     const std::vector<sim::Channel>& channels) const {
   if (joints_.rotor_inertia) {
-    return std::make_unique<RotorDriverMetrics>(channels, joints_.voltage_limit);
+    return std::make_unique<RotorDriverMetrics>(channels, joints_);
   }
-  return std::make_unique<ServoDriverMetrics>(channels, joints_.voltage_limit);
+  return std::make_unique<ServoDriverMetrics>(channels, joints_);
 }
 
 }  // namespace aquasim::hexapod

@@ -6,11 +6,13 @@
 // unloaded. A counter beyond its range is a counter_overflow event (and with
 // overflow_fails the run's failure). Signals per leg n and joint j:
 // legN_orderedJ rad, legN_countJ pulses, legN_voltageJ V (V_s), legN_currentJ
-// A and legN_motor_torqueJ N·m (K_t·I_a at the harmonic output). With
-// rotor inertia (`joints.rotor_inertia`, rotor_inertia.h) also
-// legN_rotor_rateJ rad/s (the joint's rate, its rotor's reflected to the
-// joint), legN_inertial_torqueJ N·m (I·θ̈, the rotor's share of the motor's
-// torque) and impact_energy J (absorbed by the touchdowns so far).
+// A, legN_motor_torqueJ N·m (K_t·I_a at the harmonic output) and legN_rateJ
+// rad/s (the joint's rate at the update; with rotor inertia its rotor's
+// reflected to the joint). With rotor inertia (`joints.rotor_inertia`,
+// rotor_inertia.h) also legN_inertial_torqueJ N·m (I·θ̈, the rotor's share
+// of the motor's torque) and impact_energy J (absorbed by the touchdowns
+// so far). Without a gait, its metrics include the energy balance over the
+// run (energy_balance.h).
 #pragma once
 
 #include <array>
@@ -34,7 +36,9 @@ class ServoDrive final : public JointDrive {
   void WriteSignals(double t, const Commander& commander, const HexapodState& state,
                     const std::vector<int>& at, double* y) const override;
   bool BeginUpdate(double t, DriveState& drive) const override;
-  void UpdateFree(int leg, const Eigen::Vector3d& order_rates, DriveState& drive) const override;
+  Eigen::Vector3d UpdateFree(int leg, double t, const Eigen::Vector3d& rates,
+                             const Eigen::Vector3d& lag, DriveState& drive,
+                             std::vector<sim::Event>& events) const override;
   void UpdatePinned(int leg, double t, const Eigen::Vector3d& ordered, const PinnedLeg& pinned,
                     DriveState& drive, std::vector<sim::Event>& events) const override;
   Eigen::Vector3d Torques(int leg, const PinnedLeg& pinned, const DriveState& drive) const override;
@@ -50,6 +54,11 @@ class ServoDrive final : public JointDrive {
       const std::vector<sim::Channel>& channels) const override;
 
  private:
+  // A counter beyond its range at t: the event when it goes there (and
+  // with overflow_fails, the run's failure).
+  void CountOverflow(int leg, int joint, double t, bool overflow, const ServoState& servo,
+                     DriveState& drive, std::vector<sim::Event>& events) const;
+
   ServoJoints joints_;
   double update_period_;
   long long updates_per_sample_;

@@ -56,6 +56,7 @@ class SpringDamperDrive final : public JointDrive {
 
   std::string Kind() const override { return "spring_damper"; }
   bool OmegaCrossR() const override { return joints_.omega_cross_r; }
+  ReleaseRule Release() const override { return ReleaseRule::kListing; }
   Eigen::Vector3d Torques(int, const PinnedLeg& pinned, const DriveState&) const override {
     return -joints_.stiffness * (pinned.theta - default_angles_) - joints_.damping * pinned.rates;
   }
