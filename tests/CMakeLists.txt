@@ -27,6 +27,7 @@ add_executable(aquasim_unit_tests
   unit/sweep_runner_test.cc
   unit/search_test.cc
   unit/signal_selection_test.cc
+  unit/servo_actuator_test.cc
   unit/sweep_test.cc
   unit/yaml_reader_test.cc
   unit/yaml_writer_test.cc
@@ -57,7 +58,7 @@ endif()
 message(STATUS "Python for analysis and CLI tests: ${AQUASIM_PYTHON}")
 
 foreach(suite cli sweep bad_inputs schema docs analysis reproduction walking slurm scale_out hardening
-              install results_package search output_levers analysis_guards)
+              install results_package search output_levers analysis_guards walking_trust)
   add_test(NAME cli.${suite}
            COMMAND ${AQUASIM_PYTHON} -m unittest -v test_${suite}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cli)

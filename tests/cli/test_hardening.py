@@ -186,8 +186,9 @@ class OutputPaths(unittest.TestCase):
         again = subprocess.run(make, capture_output=True, text=True)
         self.assertEqual(again.returncode, 0, again.stderr)
         self.assertIn("is up to date", again.stdout)
-        time.sleep(1.1)
-        os.utime(os.path.join(tricky, "base", "bench.yaml"))
+        # The base changed (its time set past the output's, not slept for).
+        later = os.stat(os.path.join(self.directory, "out.h5")).st_mtime + 10
+        os.utime(os.path.join(tricky, "base", "bench.yaml"), (later, later))
         rerun = subprocess.run(make, capture_output=True, text=True)
         self.assertEqual(rerun.returncode, 0, rerun.stderr)
         self.assertIn(" run ", rerun.stdout)
@@ -734,8 +735,8 @@ class SilentOrMisleading(unittest.TestCase):
                 break
             time.sleep(0.005)
         process.communicate(timeout=300)
-        if process.returncode != 130:
-            self.skipTest("the search finished before the signal arrived")
+        # (Its rounds of 0.4 s runs are many: the signal comes first.)
+        self.assertEqual(process.returncode, 130)
         resumed = aquasim("run", search, "-o", out, "-j", "1", "--resume", cwd=self.directory)
         self.assertIn(resumed.returncode, (0, 1), resumed.stderr)
         self.assertIn("resuming the search with 2 points a round", resumed.stderr)

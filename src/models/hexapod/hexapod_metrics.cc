@@ -179,9 +179,10 @@ void HexapodMetrics::OnTick(double t, const double* y, const sim::Event* events,
 
 void HexapodMetrics::CountChange(int leg, double t) {
   const auto n = static_cast<std::size_t>(leg);
-  // The change kChatterChanges back is the one this one overwrites.
-  double& slot = change_times_[n][static_cast<std::size_t>(changes_[n] % kChatterChanges)];
-  if (changes_[n] >= kChatterChanges && t - slot < kChatterWindow) {
+  // The change kChatterChanges − 1 back is the one this one overwrites.
+  constexpr int kRing = kChatterChanges - 1;
+  double& slot = change_times_[n][static_cast<std::size_t>(changes_[n] % kRing)];
+  if (changes_[n] >= kRing && t - slot < kChatterWindow) {
     if (chatter_moments_++ == 0) {
       chatter_leg_ = leg + 1;
       chatter_time_ = t;

@@ -72,9 +72,10 @@ class HexapodMetrics final : public sim::MetricsObserver {
   std::vector<double> leg_peak_;
   std::vector<int> leg_touchdowns_;
   std::vector<double> leg_contact_;
-  // Each leg's last contact changes' times (a ring of kChatterChanges), the
-  // moments one chattered, and the time without support after landing.
-  std::array<std::array<double, kChatterChanges>, kLegs> change_times_{};
+  // Each leg's last contact changes' times (a ring of kChatterChanges − 1:
+  // a change and the four before it), the moments one chattered, and the
+  // time without support after landing.
+  std::array<std::array<double, kChatterChanges - 1>, kLegs> change_times_{};
   std::array<int, kLegs> changes_{};
   int chatter_moments_ = 0, chatter_leg_ = 0;
   double chatter_time_ = 0.0;
