@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """Writes a results file's run table (or its per-item table, or its events)
 as CSV or JSON for spreadsheets and other tools: one row per run with its
-index, id, status, message, the swept keys and the metrics (the table
-aquasim.Results.runs() gives); each CSV column named "name [unit]" where it
-has a unit, JSON with the units under "units".
+index, id, status, message, warnings (what the run did that its numbers
+should be read with, several joined by "; ", "" for none and for files
+written before aquasim had warnings), the swept keys and the metrics (the
+table aquasim.Results.runs() gives); each CSV column named "name [unit]"
+where it has a unit, JSON with the units under "units".
 
     export.py fig6_3.h5 -o fig6_3.csv
     export.py fig6_3.h5 --table items --format json -o moves.json

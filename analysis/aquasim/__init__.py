@@ -7,6 +7,10 @@ xarray, and the helpers the analysis scripts share.
         moves = r.items()            # DataFrame: the per-move (per-leg) table, with the run's keys
         speed = r.signal("motor_speed")   # xarray.DataArray (run, time), attrs units
         events = r.events()          # DataFrame: run, time, kind, index, value
+        r.warnings(3)                # run 3's warnings: ["clipping: ...", ...], [] for none
+
+    with aquasim.open_results("slope.h5") as f:   # h5py, as the figure scripts read
+        aquasim.warnings(f, 3)       # the same list; aquasim.warnings_by_run(f): {run: [...]}
 
 From a clone the package is analysis/aquasim (the analysis scripts import it
 as their neighbour); installed, it is in PREFIX/lib/python3/dist-packages
@@ -22,7 +26,8 @@ through write_output() (outputs.py): never over an input or a device, and
 atomically.
 """
 from .files import (LAYOUT_VERSION, ResultsError, fail, open_or_fail, open_results, runs,
-                    script_arguments, search_tables, signal, spread, swept_parameters, table, text)
+                    script_arguments, search_tables, signal, split_warnings, spread,
+                    swept_parameters, table, text, warnings, warnings_by_run)
 from .frames import Results
 from .outputs import (OutputError, checked_output, claim_output, save_figure, write_or_fail,
                       write_output)
@@ -30,5 +35,6 @@ from . import style
 
 __all__ = ["LAYOUT_VERSION", "OutputError", "Results", "ResultsError", "checked_output",
            "claim_output", "fail", "open_or_fail", "open_results", "runs", "save_figure",
-           "script_arguments", "search_tables", "signal", "spread", "style", "swept_parameters",
-           "table", "text", "write_or_fail", "write_output"]
+           "script_arguments", "search_tables", "signal", "split_warnings", "spread", "style",
+           "swept_parameters", "table", "text", "warnings", "warnings_by_run", "write_or_fail",
+           "write_output"]

@@ -1,7 +1,8 @@
 """Opening aquasim results files (layout version 1, README.md "Results
 files") with h5py: the check that a file is one, a signal's samples for one
-run, the runs, a table as columns with its units, the swept numeric keys, and
-the command line and error exit the figure scripts share.
+run, the runs and their warnings, a table as columns with its units, the
+swept numeric keys, and the command line and error exit the figure scripts
+share.
 """
 import sys
 
@@ -9,6 +10,12 @@ import h5py
 import numpy as np
 
 LAYOUT_VERSION = 1
+
+# The /runs column of what a run did that its numbers should be read with
+# (chatter, support lost, clipping, ...), several joined by "; ", "" for
+# none. Files of aquasim versions before it have no such column: no warnings.
+WARNINGS_COLUMN = "warnings"
+WARNINGS_SEPARATOR = "; "
 
 
 class ResultsError(Exception):
@@ -82,6 +89,11 @@ def check_runs_agree(f, path):
             raise ResultsError(f"{path}: /signals/{name} is {shape[0]} x {shape[1]} for {runs} "
                                f"runs of {samples} samples (corrupted)")
     index = np.asarray(_column(f, path, "runs", "index"))
+    # The warnings column is text where there is one (files of aquasim
+    # versions before it have none: no warnings).
+    if WARNINGS_COLUMN in (f["runs"].dtype.names or ()):
+        if f["runs"].dtype[WARNINGS_COLUMN].kind not in "OSU":
+            raise ResultsError(f"{path}: /runs' 'warnings' column is not text (corrupted)")
     recorded = np.asarray(_column(f, path, "runs", "samples"))
     if runs and int(recorded.max()) > samples:
         run = int(index[int(np.argmax(recorded))])
@@ -125,11 +137,45 @@ def signal(f, name, run, expected_unit=None):
 
 
 def runs(f):
-    """(index, id, status, message) for every run in the file."""
+    """(index, id, status, message) for every run in the file (its warnings:
+    warnings(f, index))."""
     table = f["runs"][:]
     for row in table:
         yield (int(row["index"]), text(row["id"]), text(row["status"]),
                text(row["message"]))
+
+
+def split_warnings(line):
+    """The warnings of one /runs `warnings` text, as a list ([] for "")."""
+    line = text(line).strip()
+    return [w.strip() for w in line.split(WARNINGS_SEPARATOR) if w.strip()] if line else []
+
+
+def warnings_by_run(f):
+    """{run index: [warning texts]} of every run in the file ([] for a run
+    without warnings, and for every run of a file without the column)."""
+    dataset = f["runs"]
+    index = [int(i) for i in dataset["index"]]
+    if WARNINGS_COLUMN not in (dataset.dtype.names or ()):
+        return {i: [] for i in index}
+    return {i: split_warnings(line) for i, line in zip(index, dataset[WARNINGS_COLUMN])}
+
+
+def warnings(f, run):
+    """The warnings of run `run` (its /runs index) as a list of texts, e.g.
+    ["clipping: the drivers were at their 75 V clip in 11.7 % of their updates
+    (more than 1 %)"]; [] for none and for a file written before aquasim had
+    warnings."""
+    index = np.asarray(f["runs"]["index"])
+    rows = np.flatnonzero(index == run)
+    if rows.size == 0:
+        raise ResultsError(f"no run {run} in the file"
+                           + (f" (runs {int(index.min())}-{int(index.max())})" if index.size
+                              else " (it holds no runs)"))
+    names = f["runs"].dtype.names or ()
+    if WARNINGS_COLUMN not in names:
+        return []
+    return split_warnings(f["runs"][WARNINGS_COLUMN][int(rows[0])])
 
 
 def fail(message):

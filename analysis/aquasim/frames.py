@@ -1,5 +1,5 @@
 """A results file as pandas tables and xarray arrays (see __init__.py)."""
-from .files import ResultsError, open_results, text
+from .files import WARNINGS_COLUMN, ResultsError, open_results, text, warnings, warnings_by_run
 
 
 def _pandas():
@@ -68,11 +68,15 @@ class Results:
         return units
 
     def runs(self):
-        """One row per run, indexed by run: id, status, message, samples,
-        end_time and the solver's statistics, then the swept keys (named by
-        their key paths), then the run metrics. df.attrs["units"] holds the
-        metrics' units."""
+        """One row per run, indexed by run: id, status, message, warnings
+        (what the run did that its numbers should be read with, several
+        joined by "; ", "" for none; "" for every run of a file written before
+        aquasim had warnings), samples, end_time and the solver's statistics,
+        then the swept keys (named by their key paths), then the run metrics.
+        df.attrs["units"] holds the metrics' units."""
         frame = _frame(self.file["runs"]).rename(columns={"index": "run"}).set_index("run")
+        if WARNINGS_COLUMN not in frame.columns:
+            frame.insert(list(frame.columns).index("message") + 1, WARNINGS_COLUMN, "")
         frame = frame.join(self.parameters())
         if "metrics" in self.file:
             metrics = _frame(self.file["metrics"]).set_index("run")
@@ -80,6 +84,12 @@ class Results:
             frame = frame.join(metrics.rename(columns={c: f"{c} (metric)" for c in clash}))
         frame.attrs["units"] = self.metric_units()
         return frame
+
+    def warnings(self, run=None):
+        """The warnings of run `run` (its index) as a list of texts ([] for
+        none); without `run`, {run: [texts]} for every run. A file written
+        before aquasim had warnings has none."""
+        return warnings_by_run(self.file) if run is None else warnings(self.file, run)
 
     def item_table(self):
         """The per-item table's name (move_metrics, leg_metrics) or None."""
