@@ -2,7 +2,8 @@
 """Study plots of hexapod drop tests: with one swept parameter, sag, peak
 vertical force, settling time and lowest height against it; with two, heat
 maps of settling time and sag over the pair (e.g. K x D). Failed runs are
-marked.
+marked (x), runs with warnings ringed, with the warnings' texts in a
+footnote and on stderr.
 
     plot_drop_study.py results.h5 -o study.png
 """
@@ -14,7 +15,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from aquasim import (checked_output, fail, open_or_fail, save_figure,  # noqa: E402
-                     script_arguments, style, swept_parameters, table, text)
+                     script_arguments, style, swept_parameters, table, text,
+                     warnings_by_run)
 
 LINES = [("sag", "final sag below the stance"), ("peak_vertical_force", "peak vertical force"),
          ("settling_time", "settling time"), ("lowest_height", "lowest body height")]
@@ -33,6 +35,11 @@ def main():
         parameters = swept_parameters(f)
         ok = np.array([text(s) == "ok" for s in f["runs"]["status"]])
         name = text(f["experiment"].attrs["name"])
+        by_run = warnings_by_run(f)  # in /runs order, as the metrics
+    warned = np.array([bool(w) for w in by_run.values()], dtype=bool)
+    notes = style.WarningNotes()
+    for row, (index, texts) in enumerate(by_run.items()):
+        notes.add(style.run_name(parameters, index, row), texts)
     if not parameters:
         fail(f"{args.results}: no numeric swept parameter to plot against")
 
@@ -56,9 +63,10 @@ def main():
                                 fontsize=6, color="white" if value < middle else "black")
             for i in np.flatnonzero(~ok):
                 ax.plot(x[i], y[i], "rx")
+            style.mark_warned(ax, x, y, warned)  # the title names the ring
             ax.set_xlabel(style.parameter_label(kx))
             ax.set_ylabel(style.parameter_label(ky))
-            ax.set_title(f"{title} (x: failed run)")
+            ax.set_title(f"{title} (x: failed run" + (", ring: warning)" if warned.any() else ")"))
     else:
         key, x = parameters[0]
         order = np.argsort(x)
@@ -68,11 +76,13 @@ def main():
             ax.plot(x[order], y[order], "o-")
             if (~ok).any():
                 ax.plot(x[~ok], np.nan_to_num(y[~ok]), "rx", label="failed run")
+            if style.mark_warned(ax, x, y, warned) or (~ok).any():
                 ax.legend()
             ax.set_xlabel(style.parameter_label(key))
             ax.set_ylabel(style.metric_label(metric, units))
             ax.set_title(title)
     fig.suptitle(name)
+    notes.draw(fig)
     save_figure(fig, "--output", args.output, inputs)
     print(args.output)
 

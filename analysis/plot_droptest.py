@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """Time plots of hexapod drop tests: body height, roll and pitch, and each
-leg's vertical ground force with its contact, for every run in the file.
+leg's vertical ground force with its contact, for every run in the file
+(failed runs and runs with warnings marked in their titles, the warnings'
+texts in a footnote).
 
     plot_droptest.py results.h5 -o figure.png
 """
@@ -13,7 +15,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from aquasim import (ResultsError, checked_output, fail, open_or_fail, runs,  # noqa: E402
-                     save_figure, script_arguments, signal, style, swept_parameters, text)
+                     save_figure, script_arguments, signal, style, swept_parameters, text,
+                     warnings_by_run)
 
 DEG = 180 / math.pi
 
@@ -30,6 +33,8 @@ def main():
         except ValueError as e:
             fail(f"{args.results}: {e}")
         parameters = swept_parameters(f)
+        warned = warnings_by_run(f)
+        notes = style.WarningNotes()
         fig, axes = plt.subplots(len(all_runs), 3, figsize=(14, 3.2 * len(all_runs)), squeeze=False)
         try:
             for k, (index, run_id, status, message) in enumerate(all_runs):
@@ -38,9 +43,12 @@ def main():
                 height, _ = signal(f, "height", index, "m")
                 roll, _ = signal(f, "roll", index, "rad")
                 pitch, _ = signal(f, "pitch", index, "rad")
-                title = style.run_setting(parameters, index) or f"run {index}"
+                setting = style.run_setting(parameters, index)
+                title = setting or f"run {index}"
                 if status != "ok":
                     title += f" - {status}" + (f": {message}" if message else "")
+                title = style.warned_label(title, warned[index])
+                notes.add(style.run_name(parameters, index), warned[index])
                 axes[k][0].plot(t, height, color="tab:blue")
                 axes[k][0].set_ylabel("body height [m]")
                 axes[k][0].set_title(title)
@@ -62,6 +70,7 @@ def main():
         except ResultsError as e:
             fail(f"{args.results}: {e}")
         fig.suptitle(text(f["experiment"].attrs["name"]))
+        notes.draw(fig)
         save_figure(fig, "--output", args.output, inputs)
     print(args.output)
 

@@ -19,7 +19,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from aquasim import (ResultsError, checked_output, fail, open_or_fail, runs,  # noqa: E402
-                     save_figure, script_arguments, signal, style, swept_parameters, text)
+                     save_figure, script_arguments, signal, style, swept_parameters, text,
+                     warnings_by_run)
 from aquasim.yaml_text import experiment_text  # noqa: E402
 
 RAD_PER_REV = 2 * math.pi
@@ -104,17 +105,23 @@ def main():
         fig, axes = plt.subplots(2 * len(all_runs), 1, sharex=True,
                                  figsize=(8, 4.2 * len(all_runs)), squeeze=False)
         parameters = swept_parameters(f)
+        warned = warnings_by_run(f)
+        notes = style.WarningNotes()
         try:
             for k, (index, run_id, status, message) in enumerate(all_runs):
-                label = style.run_setting(parameters, index) or f"run {index}"
+                setting = style.run_setting(parameters, index)
+                label = setting or f"run {index}"
                 if status != "ok":
                     label += f" - {status}" + (f": {message}" if message else "")
+                label = style.warned_label(label, warned[index])
+                notes.add(style.run_name(parameters, index), warned[index])
                 draw_run(axes[2 * k: 2 * k + 2, 0], f, index, label, args.thesis_scales)
         except ResultsError as e:
             fail(f"{args.results}: {e}")
         name = text(f["experiment"].attrs["name"])
         driver = gains(f, args.results)
         fig.suptitle(args.title or (f"{name}: {driver}" if driver else name))
+        notes.draw(fig)
         save_figure(fig, "--output", args.output, inputs)
     print(args.output)
 

@@ -8,7 +8,9 @@ swept setting): the boundary itself, the answer with its final bracket
 against the swept key over every evaluated point, and each search's bracket
 width by round. A minimisation: the objective at every evaluation by round,
 start by start (infeasible points apart), the best feasible value so far,
-the constraints' violation, and each start's path through the box.
+the constraints' violation, and each start's path through the box. Runs
+with warnings are ringed, with the warnings' texts in a footnote and on
+stderr.
 
     plot_search.py results/searches/fig6_5b_gains.h5 -o progress.png
 """
@@ -21,7 +23,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from aquasim import (checked_output, fail, open_or_fail, save_figure,  # noqa: E402
-                     script_arguments, search_tables, style, swept_parameters, table, text)
+                     script_arguments, search_tables, style, swept_parameters, table, text,
+                     warnings_by_run)
 
 ACCEPTED = dict(marker="o", color="tab:green", ls="none", ms=4)
 REJECTED = dict(marker="x", color="tab:red", ls="none", ms=5)
@@ -57,6 +60,7 @@ def bisection_points(ax, rows, parameter, ylabel, threshold):
     ok = rows["accepted"].astype(bool)
     ax.plot(x[ok], y[ok], label="criterion holds", **ACCEPTED)
     ax.plot(x[~ok], y[~ok], label="criterion fails", **REJECTED)
+    style.mark_warned(ax, x, y, rows["warned"])
     for xi, yi, r in zip(x, y, rows["round"]):
         ax.annotate(str(int(r)), (xi, yi), textcoords="offset points", xytext=(3, 3), fontsize=6)
     if threshold is not None:
@@ -138,6 +142,7 @@ def plot_boundary(search, parameter, swept, ylabel, threshold):
     ok = evaluations["accepted"].astype(bool)
     ax.plot(x[ok], evaluations[parameter][ok], label="criterion holds", **ACCEPTED)
     ax.plot(x[~ok], evaluations[parameter][~ok], label="criterion fails", **REJECTED)
+    style.mark_warned(ax, x, evaluations[parameter], evaluations["warned"])
     at = per_run[answers["run"].astype(int)]
     order = np.argsort(at)
     ax.fill_between(at[order], answers["bracket_low"][order], answers["bracket_high"][order],
@@ -161,6 +166,7 @@ def minimisation_progress(ax, rows, objective, unit):
         ax.plot(rows["round"][mine], rows["value"][mine], ".", ms=4, label=f"start {start}")
     ax.plot(rows["round"][~feasible], rows["value"][~feasible], "x", color="0.6", ms=3,
             label="infeasible")
+    style.mark_warned(ax, rows["round"], rows["value"], rows["warned"])
     rounds = np.unique(rows["round"])
     best = [np.nanmin(np.where(rows["round"] == r, rows["best"], np.inf)) for r in rounds]
     ax.step(rounds, np.where(np.isfinite(best), best, np.nan), where="post", color="k",
@@ -252,8 +258,18 @@ def main():
             fail(f"{args.results}: no /search tables (not a search's results)")
         if not len(search["evaluations"].get("run", [])):
             fail(f"{args.results}: the search has no evaluations")
+        # The evaluations of runs with warnings, ringed in the panels.
+        by_run = warnings_by_run(f)
+        runs = search["evaluations"]["run"].astype(int)
+        search["evaluations"]["warned"] = np.array([bool(by_run.get(int(r))) for r in runs],
+                                                   dtype=bool)
+        notes = style.WarningNotes()
+        parameters = swept_parameters(f)
+        for row, (index, texts) in enumerate(by_run.items()):
+            notes.add(style.run_name(parameters, index, row), texts)
         draw = plot_bisection if search["kind"] == "bisect" else plot_minimisation
         fig = draw(f, search)
+        notes.draw(fig)
     save_figure(fig, "--output", args.output, inputs)
     print(args.output)
 

@@ -3,7 +3,10 @@
 (gait) diagram, feet pinned (bars) against the plan's support (thin lines);
 the body's path seen from above with the footprints of the pinned feet;
 body height, roll and pitch; the static stability margin; and the armature
-currents of the three joint types (each type's six motors).
+currents of the three joint types (each type's six motors). A run's title
+says its status, and a run with warnings (chatter, support lost, statically
+unstable, clipping, ...) is marked "⚠ warning (KINDS)" there, with the
+warnings' texts in the figure's footnote and on stderr.
 
     plot_walk.py results.h5 -o figure.png [--max-runs N]
 """
@@ -16,7 +19,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from aquasim import (ResultsError, checked_output, fail, open_or_fail, runs,  # noqa: E402
-                     save_figure, script_arguments, signal, spread, style, swept_parameters, text)
+                     save_figure, script_arguments, signal, spread, style, swept_parameters, text,
+                     warnings_by_run)
 
 DEG = 180 / math.pi
 JOINT_TYPES = {1: "shoulder", 2: "knee 1", 3: "knee 2"}
@@ -83,10 +87,11 @@ def currents(ax, f, index, t):
     ax.legend(fontsize=6)
 
 
-def title_of(f, index, status, message, parameters):
+def title_of(f, index, status, message, parameters, run_warnings=()):
     swept = ", ".join(f"{key.split('.')[-1]} = {v[index]:g}" for key, v in parameters)
     head = f"{swept} - " if swept else ""
-    return f"{head}run {index}: {status}" + (f" ({message})" if message else "")
+    title = f"{head}run {index}: {status}" + (f" ({message})" if message else "")
+    return style.warned_label(title, run_warnings)
 
 
 def main():
@@ -98,6 +103,8 @@ def main():
     with open_or_fail(args.results) as f:
         chosen = spread(list(runs(f)), min(args.max_runs, 6))
         parameters = swept_parameters(f)
+        warned = warnings_by_run(f)
+        notes = style.WarningNotes()
         fig, axes = plt.subplots(len(chosen), 5, figsize=(22, 3.6 * len(chosen)), squeeze=False)
         try:
             for k, (index, _, status, message) in enumerate(chosen):
@@ -109,8 +116,9 @@ def main():
                 attitude(row[2], f, index, t)
                 margin(row[3], f, index, t)
                 currents(row[4], f, index, t)
-                row[0].set_title(title_of(f, index, status, message, parameters), fontsize=8,
-                                 loc="left")
+                row[0].set_title(title_of(f, index, status, message, parameters, warned[index]),
+                                 fontsize=8, loc="left")
+                notes.add(style.run_name(parameters, index), warned[index])
                 for ax in (row[0], row[2], row[3], row[4]):
                     ax.set_xlabel("time [s]")
                 for ax in row:
@@ -118,6 +126,7 @@ def main():
         except ResultsError as e:
             fail(f"{args.results}: {e}")
         fig.suptitle(text(f["experiment"].attrs["name"]))
+        notes.draw(fig)
         save_figure(fig, "--output", args.output, inputs)
     print(args.output)
 

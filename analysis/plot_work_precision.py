@@ -8,6 +8,8 @@ and its right-hand-side evaluations, Euler and CVODE as separate series.
 
 The signal defaults to joint_position (joint actuator) or height (hexapod);
 --table also prints the numbers as a Markdown table (docs/performance.md).
+Runs with warnings are ringed and their labels marked ⚠ (in the table too),
+with the warnings' texts in a footnote and on stderr.
 """
 import re
 
@@ -18,7 +20,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from aquasim import (checked_output, fail, open_or_fail, save_figure,  # noqa: E402
-                     script_arguments, signal, style, text)
+                     script_arguments, signal, style, text, warnings_by_run)
 
 
 def label(setting):
@@ -56,12 +58,24 @@ def main():
             errors.append(np.max(np.abs(values[:n] - reference[:n])))
         name = text(f["experiment"].attrs["name"])
         steps = f["runs"]["steps"][:]
+        by_run = warnings_by_run(f)  # in /runs order, as the settings
+    warned = [bool(w) for w in by_run.values()]
+    notes = style.WarningNotes()
+    for row, (index, texts) in enumerate(by_run.items()):
+        kind, what = label(settings[row])
+        notes.add(f"run {index} ({kind} {what})", texts)
+    sign = lambda i: f" {style.WARNING_SIGN}" if warned[i] else ""  # noqa: E731
     if args.table:
         print(f"| integrator | steps | RHS evaluations | wall time [ms] | max error [{unit}] |")
         print("| --- | --- | --- | --- | --- |")
         for i, error in enumerate(errors):
             kind, what = label(settings[i])
-            print(f"| {kind} {what} | {steps[i]} | {rhs[i]} | {1e3 * wall[i]:.2f} | {error:.2e} |")
+            print(f"| {kind} {what}{sign(i)} | {steps[i]} | {rhs[i]} | {1e3 * wall[i]:.2f} | "
+                  f"{error:.2e} |")
+        if notes:
+            print()
+        for line in notes.lines():
+            print(f"- {style.WARNING_SIGN} {line}")
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     for kind, marker in (("euler", "o-"), ("cvode", "s-")):
         rows = [i for i in range(len(errors)) if label(settings[i])[0] == kind]
@@ -71,14 +85,19 @@ def main():
             ax.loglog([cost[i] for i in rows], [max(errors[i], 1e-16) for i in rows], marker,
                       label=kind)
             for i in rows:
-                ax.annotate(label(settings[i])[1], (cost[i], max(errors[i], 1e-16)), fontsize=7)
+                ax.annotate(label(settings[i])[1] + sign(i), (cost[i], max(errors[i], 1e-16)),
+                            fontsize=7)
+            style.mark_warned(ax, [cost[i] for i in rows],
+                              [max(errors[i], 1e-16) for i in rows], [warned[i] for i in rows])
     axes[0].set_xlabel("wall time per run [s]")
     axes[1].set_xlabel("right-hand-side evaluations")
     for ax in axes:
         ax.set_ylabel(f"max |{args.signal} - reference| [{unit}]")
         ax.grid(True, which="both", ls=":", lw=0.5)
         ax.legend()
-    fig.suptitle(f"{name}: work-precision (reference: {label(settings[-1])[1]})")
+    fig.suptitle(f"{name}: work-precision (reference: {label(settings[-1])[1]}"
+                 f"{sign(len(settings) - 1)})")
+    notes.draw(fig)
     save_figure(fig, "--output", args.output, inputs)
     print(args.output)
 

@@ -3,10 +3,13 @@ metrics named by their symbols with units (G_e, G_v, G_i; K, D; drop height
 [m]) instead of key paths and column names, panel titles from the swept
 setting (never a run's hash), constrained layout (no title overlapping a
 panel), a sensible least span for axes of near-constant signals, every run
-drawn or an explicit selection announced, and vector output by the file's
-extension (.pdf, .svg) as well as .png.
+drawn or an explicit selection announced, runs with warnings marked ("⚠
+warning (clipping)" in their label, a ring around their points) with the
+warnings' texts in a footnote of the figure and on stderr, and vector output
+by the file's extension (.pdf, .svg) as well as .png.
 """
 import sys
+import textwrap
 
 import numpy as np
 
@@ -96,6 +99,13 @@ def run_setting(parameters, index):
     return ", ".join(setting(key, values[index]) for key, values in parameters)
 
 
+def run_name(parameters, index, row=None):
+    """'run 3 (G_e = 150, G_v = 5)', 'run 0' without a sweep (the swept
+    values from row `row` of the tables, by default the run's index)."""
+    setting = run_setting(parameters, index if row is None else row)
+    return f"run {index}" + (f" ({setting})" if setting else "")
+
+
 def metric_label(name, units):
     """An axis label for a metric column: 'overshoot [%]', 'sag below the stance [m]'."""
     unit = units.get(name, "") if isinstance(units, dict) else units
@@ -133,3 +143,99 @@ def choose_runs(all_runs, selection, most):
     print(f"note: drawing {len(chosen)} of {len(all_runs)} runs, spread over the file "
           f"(--runs A,B,... to choose, --max-runs N for more)", file=sys.stderr)
     return chosen
+
+
+# Runs with warnings (the /runs `warnings` column: what a run that ended did
+# that its numbers should be read with): a mark in their label, a ring
+# around their points in summary plots, the texts in the figure's footnote.
+WARNING_SIGN = "⚠"
+WARNING_COLOR = "#b35900"  # dark orange: apart from failed runs' red
+WARNED_POINTS = dict(marker="o", ls="none", ms=11, mfc="none", mec=WARNING_COLOR, mew=1.4)
+FOOTNOTE_SIZE = 7
+FOOTNOTE_LINES = 12  # warnings in a footnote; stderr has all
+
+
+def warning_kinds(texts):
+    """The kinds of warnings ('chatter', 'clipping'), each once, in order: a
+    warning's text up to its first colon."""
+    kinds = []
+    for line in texts:
+        kind = line.split(":", 1)[0].strip()
+        if kind and kind not in kinds:
+            kinds.append(kind)
+    return kinds
+
+
+def warning_mark(texts):
+    """'⚠ warning (chatter, support lost)' for a run with warnings, '' without."""
+    if not texts:
+        return ""
+    return f"{WARNING_SIGN} warning ({', '.join(warning_kinds(texts))})"
+
+
+def warned_label(label, texts):
+    """A run's label with its warning mark: 'G_e = 150 ⚠ warning (clipping)'."""
+    mark = warning_mark(texts)
+    return f"{label} {mark}" if mark else label
+
+
+class WarningNotes:
+    """The warnings of the runs a figure draws: add() each run as it is
+    drawn; draw(fig) puts their texts in the figure's footnote (below the
+    panels, inside the layout) and on stderr ("note: run 3 (slope = 15 deg)
+    has a warning: chatter: ..."). Nothing for a figure whose runs have
+    none."""
+
+    def __init__(self):
+        self.entries = []
+
+    def add(self, who, texts):
+        """Records run `who` ('run 3 (slope = 15 deg)') with its warnings;
+        returns whether it has any."""
+        if texts:
+            self.entries.append((who, list(texts)))
+        return bool(texts)
+
+    def __bool__(self):
+        return bool(self.entries)
+
+    def lines(self):
+        return [f"{who}: {line}" for who, texts in self.entries for line in texts]
+
+    def footnote(self, width, most=FOOTNOTE_LINES):
+        """The footnote's text, wrapped to `width` characters: the first
+        `most` warnings, then how many more stderr lists."""
+        runs = len(self.entries)
+        head = (f"{WARNING_SIGN} {runs} run{'s' if runs > 1 else ''} with warnings "
+                "(their numbers should be read with them):")
+        lines = self.lines()
+        body = [textwrap.fill(line, width, subsequent_indent="    ") for line in lines[:most]]
+        if len(lines) > most:
+            body.append(f"... and {len(lines) - most} more warnings (all of them on stderr, and "
+                        "in `aquasim info`)")
+        return "\n".join([head] + body)
+
+    def draw(self, fig):
+        if not self.entries:
+            return None
+        for who, texts in self.entries:
+            for line in texts:
+                print(f"note: {who} has a warning: {line}", file=sys.stderr)
+        # About 0.55 em per character of the footnote's font.
+        width = max(40, int(fig.get_figwidth() * 72 / (0.55 * FOOTNOTE_SIZE)) - 4)
+        return fig.supxlabel(self.footnote(width), x=0.005, ha="left", fontsize=FOOTNOTE_SIZE,
+                             color=WARNING_COLOR, multialignment="left")
+
+
+def mark_warned(ax, x, y, warned):
+    """Rings the points of runs with warnings (boolean mask `warned`),
+    labelled for the legend; returns whether there were any."""
+    warned = np.asarray(warned, dtype=bool)
+    if not warned.any():
+        return False
+    label = f"{WARNING_SIGN} warning (note below)"
+    if label in ax.get_legend_handles_labels()[1]:
+        label = None  # once in the legend
+    ax.plot(np.asarray(x)[warned], np.nan_to_num(np.asarray(y, dtype=float)[warned]),
+            label=label, **WARNED_POINTS)
+    return True
