@@ -1,7 +1,8 @@
 """The data of a 3D replay page (analysis/view.py): for each chosen run of a
 hexapod results file its recorded pose, joint angles, contacts and ground
-forces (float64, base64), its events, its leg geometry and its ground (the
-experiment's, with the run's swept keys applied), plus the plots to draw.
+forces (float64, base64), its events, its warnings (texts, [] for none), its
+leg geometry and its ground (the experiment's, with the run's swept keys
+applied), plus the plots to draw.
 The page (viewer/src) draws the legs from the angles through the model's
 forward kinematics.
 """
@@ -11,7 +12,7 @@ import os
 
 import numpy as np
 
-from .files import ResultsError, signal, text
+from .files import ResultsError, signal, text, warnings
 from .ground import Ground, find_model_file, read_height_map
 from .yaml_text import experiment_text, load
 
@@ -142,7 +143,7 @@ def run_payload(f, path, experiment, run, wanted, search_dirs, read):
     extent = _extent(signals, geometry)
     return {
         "index": run, "id": text(f["runs"]["id"][run]), "status": status, "message": message,
-        "samples": n, "label": ", ".join(label), "time": _b64(times),
+        "warnings": warnings(f, int(f["runs"]["index"][run])), "samples": n, "label": ", ".join(label), "time": _b64(times),
         "geometry": {**geometry, **{k: float(body.get(k, v)) for k, v in BODY_DEFAULTS.items()}},
         "ground": ground_payload(model, extent, search_dirs, read),
         "units": units, "signals": {k: _b64(v) for k, v in signals.items()},

@@ -9,6 +9,7 @@ export function pageHtml(payload, videoMode) {
   const runs = payload.runs.map((r, i) => `<span class="run-key" data-run="${i}">` +
     `<i class="swatch"></i>run ${r.index}${r.label ? ` (${escapeHtml(r.label)})` : ''}` +
     `${r.status !== 'ok' ? ` <b class="failed" title="${escapeHtml(r.message)}">${escapeHtml(r.status)}</b>` : ''}` +
+    `${r.warnings.length ? ` <b class="warned" title="${escapeHtml(r.warnings.join('\n'))}">⚠ warning</b>` : ''}` +
     '</span>').join('');
   const speeds = [0.25, 0.5, 1, 2, 4].map((s) => `<option value="${s}"${s === 1 ? ' selected' : ''}>${s}×</option>`).join('');
   return `
@@ -41,6 +42,7 @@ header h1 { font-size: 16px; margin: 0; }
 .runs { display: flex; gap: 10px; flex-wrap: wrap; }
 .swatch { display: inline-block; width: 10px; height: 10px; margin-right: 4px; border-radius: 2px; }
 .failed { color: #b00; }
+.warned { color: #b35900; }
 #stage { position: relative; height: 58vh; min-height: 260px; }
 #stage canvas { display: block; }
 #clock { position: absolute; left: 10px; top: 8px; font: 15px monospace; background: #fffc; padding: 2px 6px; }

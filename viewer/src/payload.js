@@ -28,6 +28,7 @@ export class RunRecord {
     this.id = raw.id;
     this.status = raw.status;
     this.message = raw.message;
+    this.warnings = raw.warnings || []; // pages of files before warnings: none
     this.label = raw.label;
     this.geometry = raw.geometry;
     this.ground = raw.ground;
