@@ -7,7 +7,10 @@ Each table of the document sits between `<!-- generated: NAME -->` and
 a directory, `searches/error_gain_no_overshoot`, from that file under the
 results directory: a search's answers and evaluations). --check
 exits 1 (and says which table) when the document's tables differ from what
-the current results give; --update rewrites them.
+the current results give; --update rewrites them. A row of a run with
+warnings (the /runs `warnings` column) is marked ⚠N, and the table's
+footnotes say, for each mark, the run and its warnings; a search's table
+notes every evaluated run that warned.
 
     reproduction.py --results results --check docs/reproduction.md
     reproduction.py --results results --update docs/reproduction.md
@@ -21,11 +24,25 @@ import sys
 import numpy as np
 
 from aquasim import (ResultsError, checked_output, fail, open_results,  # noqa: E402
-                     search_tables, style, swept_parameters, table, text, write_or_fail)
+                     search_tables, style, swept_parameters, table, text, warnings_by_run,
+                     write_or_fail)
+from aquasim.doc_tables import TableWarnings  # noqa: E402
 from aquasim.yaml_text import experiment_text  # noqa: E402
 
 RPM = math.pi / 30
 BLOCK = re.compile(r"(<!-- generated: ([\w/]+) -->\n)(.*?)(<!-- end generated -->)", re.S)
+
+
+SEARCH_WARNINGS = "The search's runs with warnings (a mark in a row: that row's run):"
+
+
+def warned(f):
+    """(TableWarnings for the file's tables, [(run index, name, warnings)] in
+    /runs order): each run with its swept settings ('run 3 (G_v = 5)')."""
+    parameters = swept_parameters(f)
+    runs = [(index, style.run_name(parameters, index, row), texts)
+            for row, (index, texts) in enumerate(warnings_by_run(f).items())]
+    return TableWarnings(source=os.path.basename(f.filename)), runs
 
 
 def no_load_table(f, path):
@@ -48,9 +65,11 @@ def no_load_table(f, path):
         ("time to 63 % of it", f"{metrics['time_to_63_percent'][0]:.3f} s", f"{tau:.3f} s (J/(Fv + K_t K_b/R))"),
         ("time to 95 % of it", f"{metrics['time_to_95_percent'][0]:.3f} s", f"{tau * math.log(20):.3f} s"),
     ]
-    lines = ["| quantity | simulated | closed form |", "| --- | --- | --- |"]
+    notes, runs = warned(f)
+    mark = notes.mark(runs[0][1], runs[0][2])
+    lines = [f"| quantity | simulated{mark} | closed form |", "| --- | --- | --- |"]
     lines += [f"| {a} | {b} | {c} |" for a, b, c in rows]
-    return "\n".join(lines) + "\n"
+    return "\n".join(lines) + "\n" + notes.footnotes()
 
 
 def study_table(f):
@@ -62,11 +81,12 @@ def study_table(f):
     header = [key.split(".")[-1] for key, _ in parameters] + [
         "status", "moves done [s]", "max overshoot [%]", "overshoot +1/4 rev [%]",
         "mean completion [s]", "sign changes", "clipped [%]"]
+    notes, runs = warned(f)
     lines = ["| " + " | ".join(header) + " |", "|" + " --- |" * len(header)]
     for run in range(len(status)):
         rows = moves["run"] == run
         values = [f"{values[run]:g}" for _, values in parameters] + [
-            status[run],
+            status[run] + notes.mark(runs[run][1], runs[run][2]),
             f"{metrics['sequence_time'][run]:.3f}",
             f"{np.max(moves['overshoot_percent'][rows]):.2f}",
             f"{moves['overshoot_percent'][rows][0]:.2f}",
@@ -75,7 +95,7 @@ def study_table(f):
             f"{100 * metrics['clipped_fraction'][run]:.1f}",
         ]
         lines.append("| " + " | ".join(values) + " |")
-    return "\n".join(lines) + "\n"
+    return "\n".join(lines) + "\n" + notes.footnotes()
 
 
 def drop_table(f):
@@ -84,10 +104,11 @@ def drop_table(f):
     runs = f["runs"][:]
     header = ["status", "reason", "first touchdown [s]", "lowest height [m]", "final height [m]",
               "sag [m]", "settling [s]", "final roll [deg]", "contact changes"]
+    notes, named = warned(f)
     lines = ["| " + " | ".join(header) + " |", "|" + " --- |" * len(header)]
     for run in range(len(runs)):
         message = text(runs["message"][run]) or "-"
-        values = [text(runs["status"][run]), message,
+        values = [text(runs["status"][run]) + notes.mark(named[run][1], named[run][2]), message,
                   f"{metrics['first_touchdown_time'][run]:.3f}",
                   f"{metrics['lowest_height'][run]:.4f}", f"{metrics['final_height'][run]:.4f}",
                   f"{metrics['sag'][run]:.4f}", f"{metrics['settling_time'][run]:.2f}",
@@ -113,7 +134,7 @@ def drop_table(f):
             values = [f"{metrics['impact_energy'][run]:.4g}",
                       f"{metrics['peak_inertial_torque'][run]:.4g}"]
             lines.append("| " + " | ".join(values) + " |")
-    return "\n".join(lines) + "\n"
+    return "\n".join(lines) + "\n" + notes.footnotes()
 
 
 def markdown(header, rows):
@@ -134,6 +155,8 @@ def bisection_table(f, search):
     symbol = style.parameter_label(parameter)
     header = [style.parameter_label(k) for k, _ in swept] + [
         f"answer {symbol}", "final bracket", "criterion value", "runs", "rounds", "outcome"]
+    notes, runs = warned(f)
+    by_index = {index: (name, texts) for index, name, texts in runs}
     rows = []
     for i in range(len(answers["search"])):
         run = int(answers["run"][i])
@@ -141,8 +164,12 @@ def bisection_table(f, search):
             number(answers[parameter][i]),
             f"[{number(answers['bracket_low'][i])}, {number(answers['bracket_high'][i])}]",
             number(answers["value"][i], 3), str(int(answers["evaluations"][i])),
-            str(int(answers["rounds"][i])), text(answers["outcome"][i])])
-    return f"Criterion: `{search['criterion']}`.\n\n" + markdown(header, rows)
+            str(int(answers["rounds"][i])),
+            text(answers["outcome"][i]) + notes.mark(*by_index.get(run, ("", [])))])
+    for _, name, texts in runs:  # every evaluated run that warned
+        notes.mark(name, texts)
+    return (f"Criterion: `{search['criterion']}`.\n\n" + markdown(header, rows)
+            + notes.footnotes(SEARCH_WARNINGS))
 
 
 def minimisation_table(f, search):
@@ -156,6 +183,9 @@ def minimisation_table(f, search):
                  if objective in u), "")
     header = ["start", "from (" + ", ".join(symbols) + ")", f"{objective} there [{unit}]",
               "best feasible (" + ", ".join(symbols) + ")", f"its {objective} [{unit}]", "runs"]
+    notes, runs = warned(f)
+    by_index = {index: (name, texts) for index, name, texts in runs}
+    mark = lambda i: notes.mark(*by_index.get(int(e["run"][i]), ("", [])))  # noqa: E731
     rows = []
     for start in np.unique(e["start"][e["search"] == 0]):
         mine = np.flatnonzero((e["search"] == 0) & (e["start"] == start))
@@ -163,16 +193,19 @@ def minimisation_table(f, search):
         feasible = mine[e["violation"][mine] <= 0]
         best = feasible[np.argmin(e["value"][feasible])] if feasible.size else None
         at = lambda i: ", ".join(number(e[p][i], 4) for p in parameters)  # noqa: E731
-        rows.append([str(int(start)), at(first), number(e["value"][first]),
-                     at(best) if best is not None else "none",
+        rows.append([str(int(start)), at(first) + mark(first), number(e["value"][first]),
+                     at(best) + mark(best) if best is not None else "none",
                      number(e["value"][best]) if best is not None else "-", str(mine.size)])
     found = bool(answers["found"][0])
     words = ("Answer: " + ", ".join(f"{s} {answers[p][0]:.4g}" for s, p in zip(symbols, parameters))
-             + f" at {answers['value'][0]:.5g} {unit} (run {int(answers['run'][0])}, "
+             + f" at {answers['value'][0]:.5g} {unit} (run {int(answers['run'][0])}"
+             + notes.mark(*by_index.get(int(answers["run"][0]), ("", []))) + ", "
              f"{int(answers['evaluations'][0])} runs in {int(answers['rounds'][0])} rounds)"
              if found else "No feasible point found")
+    for _, name, texts in runs:  # every evaluated run that warned
+        notes.mark(name, texts)
     return (f"Objective and constraints: {search['criterion']}.\n\n" + markdown(header, rows)
-            + f"\n{words}.\n")
+            + f"\n{words}.\n" + notes.footnotes(SEARCH_WARNINGS))
 
 
 def generate(results, name, read):

@@ -5,7 +5,10 @@ results files (experiments/walking/NAME.yaml -> RESULTS/NAME.h5).
 Each table of the document sits between `<!-- generated: NAME -->` and
 `<!-- end generated -->` and is made here from RESULTS/NAME.h5. --check
 exits 1 (and says which table) when the document's tables differ from what
-the current results give; --update rewrites them.
+the current results give; --update rewrites them. A row of a run with
+warnings (the /runs `warnings` column: chatter, support lost, statically
+unstable, clipping, ...) is marked ⚠N, and the table's footnotes say, for
+each mark, the run and its warnings.
 
     walking_report.py --results results/walking --check docs/walking.md
     walking_report.py --results results/walking --update docs/walking.md
@@ -17,7 +20,8 @@ import re
 import sys
 
 from aquasim import (ResultsError, checked_output, fail, open_results, table,  # noqa: E402
-                     text, write_or_fail)
+                     text, warnings, write_or_fail)
+from aquasim.doc_tables import TableWarnings  # noqa: E402
 
 BLOCK = re.compile(r"(<!-- generated: (\w+) -->\n)(.*?)(<!-- end generated -->)", re.S)
 DEG = 180 / math.pi
@@ -37,10 +41,22 @@ def parameter(f, run, key):
     return text(value) if not isinstance(value, float) else f"{value:g}"
 
 
-def status_of(f, run):
-    status = text(f["runs"]["status"][run])
+def status_of(f, run, mark=""):
+    """'ok', 'failed: MESSAGE', with a warning mark after the status word."""
+    status = text(f["runs"]["status"][run]) + mark
     message = text(f["runs"]["message"][run])
     return status if not message else f"{status}: {message}"
+
+
+def run_warnings(f, run):
+    """Row `run`'s warnings ([] for none, and in files without them)."""
+    return warnings(f, int(f["runs"]["index"][run]))
+
+
+def who(f, run, label=""):
+    """'run 3 (15)': the run a footnote is about, with its row's label."""
+    index = int(f["runs"]["index"][run])
+    return f"run {index}" + (f" ({label})" if label else "")
 
 
 def rows_table(header, rows):
@@ -70,7 +86,10 @@ def single_walk(f):
     """A one-run walk: speed, drift, oscillation, margin, cost; energy."""
     m, _ = table(f, "metrics")
     legs, _ = table(f, "leg_metrics")
-    out = rows_table(WALK_HEADER, [walk_row(m, 0)])
+    notes = TableWarnings(source=os.path.basename(f.filename))
+    row = walk_row(m, 0)
+    row[0] += notes.mark(who(f, 0), run_warnings(f, 0))
+    out = rows_table(WALK_HEADER, [row]) + notes.footnotes()
     duty = ", ".join(f"{d:.3f}" for d in legs["duty_factor"])
     energy = m["electrical_energy"][0]
     parts = [("copper", "copper_loss"), ("brushes", "brush_loss"), ("friction", "friction_loss"),
@@ -87,10 +106,13 @@ def single_walk(f):
 def speed_duty(f):
     m, _ = table(f, "metrics")
     legs, _ = table(f, "leg_metrics")
+    notes = TableWarnings(source=os.path.basename(f.filename))
     rows = []
     for run in range(len(m["mean_speed"])):
         duty = legs["duty_factor"][legs["run"] == run]
-        rows.append([parameter(f, run, "model.joints.gait.pattern"),
+        pattern = parameter(f, run, "model.joints.gait.pattern")
+        label = f"{pattern} {m['commanded_speed'][run] * 100:.1f} cm/s"
+        rows.append([pattern + notes.mark(who(f, run, label), run_warnings(f, run)),
                      f"{m['commanded_speed'][run] * 100:.1f}",
                      f"{duty.mean():.3f}",
                      f"{m['speed_error'][run] * 100:+.2f}",
@@ -101,14 +123,16 @@ def speed_duty(f):
                      f"{m['cost_of_transport'][run]:.2f}"])
     return rows_table(["pattern", "v [cm/s]", "duty factor", "speed error [%]", "min margin [m]",
                        "knee 1 peak [A]", "knee 1 RMS [A]", "energy [J]", "cost of transport"],
-                      rows)
+                      rows) + notes.footnotes()
 
 
 def gains(f):
     m, _ = table(f, "metrics")
+    notes = TableWarnings(source=os.path.basename(f.filename))
     rows = []
     for run in range(len(m["mean_speed"])):
-        rows.append([parameter(f, run, "model.joints.knee1.error_gain"),
+        gain = parameter(f, run, "model.joints.knee1.error_gain")
+        rows.append([gain + notes.mark(who(f, run, f"G_e {gain}"), run_warnings(f, run)),
                      f"{m['tracking_rms'][run] * 1000:.2f}",
                      f"{m['tracking_max'][run] * 1000:.2f}",
                      f"{m['peak_current'][run]:.2f}",
@@ -117,17 +141,21 @@ def gains(f):
                      f"{m['electrical_energy'][run]:.0f}",
                      f"{m['speed_error'][run] * 100:+.3f}"])
     return rows_table(["G_e", "tracking RMS [mrad]", "tracking max [mrad]", "peak current [A]",
-                       "peak V_s [V]", "clipped", "energy [J]", "speed error [%]"], rows)
+                       "peak V_s [V]", "clipped", "energy [J]", "speed error [%]"], rows) + \
+        notes.footnotes()
 
 
-def terrain(f, key, label):
+def terrain(f, key, label, words):
     m, _ = table(f, "metrics")
+    notes = TableWarnings(source=os.path.basename(f.filename))
     rows = []
     for run in range(len(m["mean_speed"])):
         value = parameter(f, run, key) or text(f["runs"]["id"][run])
         width = parameter(f, run, "model.ground.width")
-        rows.append([value + (f" (width {width})" if width not in ("", "0") else ""),
-                     status_of(f, run),
+        wide = width not in ("", "0")
+        mark = notes.mark(who(f, run, words.format(value) + (f", width {width} m" if wide else "")),
+                          run_warnings(f, run))
+        rows.append([value + (f" (width {width})" if wide else ""), status_of(f, run, mark),
                      f"{m['walk_distance'][run]:.2f}",
                      f"{m['min_stability_margin'][run]:.3f}",
                      f"{m['negative_margin_time'][run]:.3f}",
@@ -136,7 +164,7 @@ def terrain(f, key, label):
                      f"{m['cost_of_transport'][run]:.2f}"])
     return rows_table([label, "status", "distance [m]", "min margin [m]",
                        "negative margin [s]", "early / late touchdowns", "peak current [A]",
-                       "cost of transport"], rows)
+                       "cost of transport"], rows) + notes.footnotes()
 
 
 def rotor_walks(f):
@@ -144,13 +172,19 @@ def rotor_walks(f):
     (tripod_flat.h5 and wave_5cms.h5 next to this file)."""
     m, _ = table(f, "metrics")
     folder = os.path.dirname(f.filename)
+    notes = TableWarnings()
     rows = []
     for run, (gait, name) in enumerate((("tripod 10 cm/s", "tripod_flat"),
                                         ("wave 5 cm/s", "wave_5cms"))):
         with opened(os.path.join(folder, f"{name}.h5")) as g:
             bare, _ = table(g, "metrics")
-        for label, source, k, impact in (("none", bare, 0, "0"),
-                                         ("NPS", m, run, f"{m['impact_energy'][run]:.0f}")):
+            bare_mark = notes.mark(f"{name}.h5 {who(g, 0, gait + ', no rotor inertia')}",
+                                   run_warnings(g, 0))
+        mark = notes.mark(f"{os.path.basename(f.filename)} {who(f, run, gait + ', NPS rotors')}",
+                          run_warnings(f, run))
+        for label, source, k, impact in (("none" + bare_mark, bare, 0, "0"),
+                                         ("NPS" + mark, m, run,
+                                          f"{m['impact_energy'][run]:.0f}")):
             rows.append([gait, label,
                          f"{source['mean_speed'][k] * 100:.3f}",
                          f"{source['min_stability_margin'][k]:.3f}",
@@ -164,7 +198,7 @@ def rotor_walks(f):
     return rows_table(["gait", "rotor inertia", "v reached [cm/s]", "min margin [m]",
                        "heave p-p [mm]", "peak current [A]", "knee 1 RMS [A]",
                        "tracking RMS [mrad]", "late touchdowns / steps", "contact changes",
-                       "impact energy [J]", "cost of transport"], rows)
+                       "impact energy [J]", "cost of transport"], rows) + notes.footnotes()
 
 
 TABLES = {
@@ -175,8 +209,8 @@ TABLES = {
     "turn": single_walk,
     "speed_duty": speed_duty,
     "gains_walking": gains,
-    "slope": lambda f: terrain(f, "model.ground.angle_deg", "slope [deg]"),
-    "step": lambda f: terrain(f, "model.ground.height", "step [m]"),
+    "slope": lambda f: terrain(f, "model.ground.angle_deg", "slope [deg]", "slope {} deg"),
+    "step": lambda f: terrain(f, "model.ground.height", "step [m]", "step {} m"),
 }
 
 
