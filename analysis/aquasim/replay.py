@@ -143,7 +143,8 @@ def run_payload(f, path, experiment, run, wanted, search_dirs, read):
     extent = _extent(signals, geometry)
     return {
         "index": run, "id": text(f["runs"]["id"][run]), "status": status, "message": message,
-        "warnings": warnings(f, int(f["runs"]["index"][run])), "samples": n, "label": ", ".join(label), "time": _b64(times),
+        "warnings": warnings(f, int(f["runs"]["index"][run])), "samples": n,
+        "label": ", ".join(label), "time": _b64(times),
         "geometry": {**geometry, **{k: float(body.get(k, v)) for k, v in BODY_DEFAULTS.items()}},
         "ground": ground_payload(model, extent, search_dirs, read),
         "units": units, "signals": {k: _b64(v) for k, v in signals.items()},
