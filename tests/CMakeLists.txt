@@ -58,7 +58,8 @@ endif()
 message(STATUS "Python for analysis and CLI tests: ${AQUASIM_PYTHON}")
 
 foreach(suite cli sweep bad_inputs schema docs analysis reproduction walking slurm scale_out hardening
-              install results_package search output_levers analysis_guards walking_trust)
+              install results_package search output_levers analysis_guards walking_trust
+              warnings)
   add_test(NAME cli.${suite}
            COMMAND ${AQUASIM_PYTHON} -m unittest -v test_${suite}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cli)

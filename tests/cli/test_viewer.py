@@ -141,8 +141,20 @@ class FeetAndContacts(ViewerCase):
         # run up to its failure and says it failed.
         results, page = self.make("thesis", "droptest_cpp")
         self.check_feet_and_colours(results, page, [0])
-        status = probe(self, page, [{"eval": "document.querySelector('.failed').textContent"}])
-        self.assertEqual(status, ["failed"])
+        status = probe(self, page, [{"eval": "document.querySelector('.failed').textContent"},
+                                    {"eval": "document.querySelectorAll('.warned').length"}])
+        self.assertEqual(status, ["failed", 0])  # and no warnings
+
+    def test_a_run_with_warnings_is_marked(self):
+        # The crouch's drivers sit at their clip (issue 31): the run's key
+        # says "⚠ warning", its warnings' texts the tooltip.
+        results, page = self.make("studies", "servo_crouch")
+        with h5py.File(results, "r") as f:
+            warnings = f["runs"]["warnings"][0].decode()
+        self.assertIn("clipping:", warnings)
+        mark = probe(self, page, [{"eval": "[...document.querySelectorAll('.run-key .warned')]"
+                                           ".map((e) => [e.textContent, e.title])"}])
+        self.assertEqual(mark, [[["⚠ warning", warnings]]])
 
     def test_rough_ground_is_the_runs_terrain(self):
         # The height map is read from the experiment's folder; the drawn
