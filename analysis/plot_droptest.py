@@ -70,6 +70,7 @@ def main():
         except ResultsError as e:
             fail(f"{args.results}: {e}")
         fig.suptitle(text(f["experiment"].attrs["name"]))
+        notes.not_drawn(warned, [r[0] for r in all_runs])
         notes.draw(fig)
         save_figure(fig, "--output", args.output, inputs)
     print(args.output)

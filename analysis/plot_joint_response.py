@@ -121,6 +121,7 @@ def main():
         name = text(f["experiment"].attrs["name"])
         driver = gains(f, args.results)
         fig.suptitle(args.title or (f"{name}: {driver}" if driver else name))
+        notes.not_drawn(warned, [r[0] for r in all_runs])
         notes.draw(fig)
         save_figure(fig, "--output", args.output, inputs)
     print(args.output)

@@ -8,7 +8,7 @@ says its status, and a run with warnings (chatter, support lost, statically
 unstable, clipping, ...) is marked "⚠ warning (KINDS)" there, with the
 warnings' texts in the figure's footnote and on stderr.
 
-    plot_walk.py results.h5 -o figure.png [--max-runs N]
+    plot_walk.py results.h5 -o figure.png [--max-runs N (at most 6)] [--runs A,B,...]
 """
 import math
 
@@ -19,7 +19,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from aquasim import (ResultsError, checked_output, fail, open_or_fail, runs,  # noqa: E402
-                     save_figure, script_arguments, signal, spread, style, swept_parameters, text,
+                     save_figure, script_arguments, signal, style, swept_parameters, text,
                      warnings_by_run)
 
 DEG = 180 / math.pi
@@ -101,7 +101,10 @@ def main():
     inputs = [args.results]
     checked_output("--output", args.output, inputs, figure=True)
     with open_or_fail(args.results) as f:
-        chosen = spread(list(runs(f)), min(args.max_runs, 6))
+        try:  # at most 6 rows: the figure is 22 inches wide already
+            chosen = style.choose_runs(list(runs(f)), args.runs, args.max_runs, limit=6)
+        except ValueError as e:
+            fail(f"{args.results}: {e}")
         parameters = swept_parameters(f)
         warned = warnings_by_run(f)
         notes = style.WarningNotes()
@@ -126,6 +129,7 @@ def main():
         except ResultsError as e:
             fail(f"{args.results}: {e}")
         fig.suptitle(text(f["experiment"].attrs["name"]))
+        notes.not_drawn(warned, [r[0] for r in chosen])
         notes.draw(fig)
         save_figure(fig, "--output", args.output, inputs)
     print(args.output)

@@ -125,9 +125,12 @@ def least_span(ax, values, span):
         ax.set_ylim(middle - span / 2, middle + span / 2)
 
 
-def choose_runs(all_runs, selection, most):
+def choose_runs(all_runs, selection, most, limit=None):
     """The runs to draw: those listed in `selection` ('0,3,5'), else all when
-    at most `most`, else `most` spread over the file with a note on stderr."""
+    at most `most` (and the figure's own `limit`), else that many spread over
+    the file with a note on stderr."""
+    capped = limit is not None and limit < most
+    most = min(most, limit) if limit is not None else most
     if selection:
         wanted = [int(x) for x in selection.split(",") if x.strip()]
         chosen = [r for r in all_runs if r[0] in wanted]
@@ -140,8 +143,9 @@ def choose_runs(all_runs, selection, most):
         return all_runs
     from .files import spread
     chosen = spread(all_runs, most)
+    more = f"at most {most} in this figure" if capped else "--max-runs N for more"
     print(f"note: drawing {len(chosen)} of {len(all_runs)} runs, spread over the file "
-          f"(--runs A,B,... to choose, --max-runs N for more)", file=sys.stderr)
+          f"(--runs A,B,... to choose, {more})", file=sys.stderr)
     return chosen
 
 
@@ -188,6 +192,13 @@ class WarningNotes:
 
     def __init__(self):
         self.entries = []
+        self.undrawn = []  # runs with warnings the figure leaves out
+
+    def not_drawn(self, by_run, drawn):
+        """Notes the runs of `by_run` ({run: [texts]}) with warnings that are
+        not among the `drawn` runs (indices): the footnote names them."""
+        shown = set(drawn)
+        self.undrawn += [run for run, texts in by_run.items() if texts and run not in shown]
 
     def add(self, who, texts):
         """Records run `who` ('run 3 (slope = 15 deg)') with its warnings;
@@ -197,7 +208,7 @@ class WarningNotes:
         return bool(texts)
 
     def __bool__(self):
-        return bool(self.entries)
+        return bool(self.entries or self.undrawn)
 
     def lines(self):
         return [f"{who}: {line}" for who, texts in self.entries for line in texts]
@@ -206,21 +217,31 @@ class WarningNotes:
         """The footnote's text, wrapped to `width` characters: the first
         `most` warnings, then how many more stderr lists."""
         runs = len(self.entries)
-        head = (f"{WARNING_SIGN} {runs} run{'s' if runs > 1 else ''} with warnings "
-                "(their numbers should be read with them):")
+        head = (f"{WARNING_SIGN} {runs} run{'s' if runs != 1 else ''} with warnings "
+                "(their numbers should be read with them):" if runs else
+                f"{WARNING_SIGN} runs with warnings:")
         lines = self.lines()
         body = [textwrap.fill(line, width, subsequent_indent="    ") for line in lines[:most]]
         if len(lines) > most:
             body.append(f"... and {len(lines) - most} more warnings (all of them on stderr, and "
                         "in `aquasim info`)")
+        if self.undrawn:
+            body.append(textwrap.fill(self.undrawn_words(), width, subsequent_indent="    "))
         return "\n".join([head] + body)
 
+    def undrawn_words(self):
+        runs = ", ".join(str(r) for r in self.undrawn)
+        return (f"runs with warnings not drawn here: {runs} (--runs to draw them; "
+                "`aquasim info` lists their warnings)")
+
     def draw(self, fig):
-        if not self.entries:
+        if not self:
             return None
         for who, texts in self.entries:
             for line in texts:
                 print(f"note: {who} has a warning: {line}", file=sys.stderr)
+        if self.undrawn:
+            print(f"note: {self.undrawn_words()}", file=sys.stderr)
         # About 0.55 em per character of the footnote's font.
         width = max(40, int(fig.get_figwidth() * 72 / (0.55 * FOOTNOTE_SIZE)) - 4)
         return fig.supxlabel(self.footnote(width), x=0.005, ha="left", fontsize=FOOTNOTE_SIZE,

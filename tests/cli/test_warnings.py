@@ -311,6 +311,13 @@ class Warnings(unittest.TestCase):
         title_box = title._left_title.get_window_extent(renderer)
         self.assertLessEqual(title_box.x1, figure_box.x1)
         plt.close(fig)
+        # A warned run left out is named (plot_walk.py honours --runs).
+        fig, stderr = self.drawn("plot_walk", self.slope, "--runs", "0,3")
+        self.assertEqual(notes(stderr), [])
+        self.assertIn("note: runs with warnings not drawn here: 7 (--runs to draw them", stderr)
+        self.assertIn("runs with warnings not drawn here: 7", footnote_of(fig).get_text())
+        self.assertEqual(len(fig.axes), 2 * 5)
+        plt.close(fig)
         # A summary plot rings the warned run's points, named in the legend.
         fig, _ = self.drawn("plot_metrics", self.sweep)
         for ax in fig.axes[:4]:
