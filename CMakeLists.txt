@@ -15,6 +15,8 @@ option(AQUASIM_BUILD_TESTS "Build the test suite" ON)
 option(AQUASIM_BUILD_BENCHMARKS "Build the benchmarks (bench/)" ON)
 option(AQUASIM_BUILD_FUZZERS "Build the libFuzzer targets (fuzz/, clang only)" OFF)
 option(AQUASIM_BUILD_VIEWER "Bundle the 3D replay page's script (viewer/, needs Node.js)" ON)
+option(AQUASIM_PRECOMPILED_HEADERS
+       "Precompile the heavy library headers (CLI11, Eigen, yaml-cpp: most of the build's time)" ON)
 
 include(cmake/RequireDebianPackage.cmake)
 aquasim_require_package(Eigen3 libeigen3-dev CONFIG)

@@ -103,3 +103,10 @@ add_executable(aquasim
   cli/merge_command.cc
 )
 target_link_libraries(aquasim PRIVATE aquasim_core CLI11::CLI11)
+
+# The headers most of the compile time goes to, parsed once per target:
+# CLI11 is header-only (about 12 s in each command's file), Eigen's dense
+# solvers and yaml-cpp are in most of the library's files.
+if(AQUASIM_PRECOMPILED_HEADERS)
+  target_precompile_headers(aquasim PRIVATE <CLI/CLI.hpp> <yaml-cpp/yaml.h> <string> <vector>)
+endif()

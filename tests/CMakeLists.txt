@@ -40,6 +40,10 @@ add_executable(aquasim_unit_tests
 target_link_libraries(aquasim_unit_tests PRIVATE aquasim_core GTest::gtest_main ZLIB::ZLIB)
 target_compile_definitions(aquasim_unit_tests PRIVATE
   AQUASIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+if(AQUASIM_PRECOMPILED_HEADERS)
+  target_precompile_headers(aquasim_unit_tests PRIVATE
+    <gtest/gtest.h> <Eigen/Core> <Eigen/Dense> <yaml-cpp/yaml.h> <string> <vector>)
+endif()
 gtest_discover_tests(aquasim_unit_tests DISCOVERY_TIMEOUT 60)
 
 # The parallel runner's tests alone, for the ThreadSanitizer build (make tsan);

@@ -155,6 +155,23 @@ class Chatter(unittest.TestCase):
         self.assertLess(abs(euler["peak_current_knee2"] / cvode_row["peak_current_knee2"] - 1),
                         0.05)
         self.assertEqual(euler["contact_changes"], cvode_row["contact_changes"])
+        for row in (euler, cvode_row):
+            self.assertLessEqual(abs(row["energy_residual"]), 1e-6 * abs(row["electrical_energy"]))
+
+    def test_the_continuous_scheme_balances_the_rotors_energy_too(self):
+        # (Released between updates, a leg's rotors turn under their motors
+        # alone from the update on: their inertial torque is that.)
+        directory = temp_dir(self)
+        out = os.path.join(directory, "rotors_cvode.h5")
+        run(self, os.path.join(SOURCE_DIR, TRIPOD), out, "-q", "--set",
+            "model.joints.rotor_inertia={}", "--set", "model.leg_forces=continuous", "--set",
+            "integrator={type: cvode, rtol: 1.0e-6}", "--set", "stop.time=8",
+            "--set", "output.signals=[height]", codes=(0,))
+        with h5py.File(out, "r") as f:
+            row = f["metrics"][0]
+            self.assertGreater(row["lift_offs"], 6)
+            self.assertLessEqual(abs(row["energy_residual"]), 1e-6 * abs(row["electrical_energy"]))
+            self.assertEqual(text(f["runs"]["warnings"][0]), "")
 
     @unittest.skipIf(QUICK, "two 13.5 s walks at 0.1 ms (the sanitizer build: the Release one)")
     def test_with_drivers_at_a_tenth_of_a_ms_euler_and_cvode_agree_on_peak_currents(self):

@@ -232,6 +232,11 @@ bool ContinuousLegForces::CatchUpReleases(double t, Eigen::VectorXd& x,
     }
     parts_.HoldFree(n, leg, x, t);
     parts_.UpdateFreeDrive(n, leg, t, state_.drive, x, events);
+    // Its rotors now turn under their motors alone.
+    if (parts_.rotors) {
+      state_.rotors.acceleration[static_cast<std::size_t>(n)] =
+          parts_.FreeRotorAcceleration(n, x, state_.drive);
+    }
     // At this instant it is where it stood (see HeldLegForces::Free).
     if (lifted || parts_.drive->Release() == ReleaseRule::kComplementary) {
       leg.theta = pinned.theta;
