@@ -427,13 +427,11 @@ def flat_map(path):
     write(path, "".join(",".join(["0"] * columns) + "\n" for _ in rows))
 
 
-def interrupted(test_case, directory, *args):
-    """Starts `run ... --checkpoint-every 1 -j 1`, sends SIGINT once its
-    first batch is checkpointed (an event, not a delay) and waits."""
-    out = os.path.join(directory, "out.h5")
-    process = subprocess.Popen([AQUASIM, "run", *args, "-o", out, "--checkpoint-every", "1",
-                                "-j", "1", "-q"], cwd=directory, stderr=subprocess.PIPE,
-                               text=True)
+def stopped_after_a_batch(arguments, out, cwd):
+    """Runs aquasim with `arguments` (writing `out`) and sends SIGINT once
+    its first checkpoint batch is in (an event, not a delay); returns the
+    exit code and stderr."""
+    process = subprocess.Popen([AQUASIM, *arguments], cwd=cwd, stderr=subprocess.PIPE, text=True)
     partial = out + ".partial"
     while process.poll() is None:
         if os.path.isdir(partial) and any(n.startswith("runs-") for n in os.listdir(partial)):
@@ -441,7 +439,15 @@ def interrupted(test_case, directory, *args):
             break
         time.sleep(0.005)
     rest = process.communicate(timeout=300)[1]
-    test_case.assertEqual(process.returncode, 130, rest)
+    return process.returncode, rest
+
+
+def interrupted(test_case, directory, *args):
+    """`run ... --checkpoint-every 1 -j 1`, stopped after its first batch."""
+    out = os.path.join(directory, "out.h5")
+    code, rest = stopped_after_a_batch(
+        ["run", *args, "-o", out, "--checkpoint-every", "1", "-j", "1", "-q"], out, directory)
+    test_case.assertEqual(code, 130, rest)
     test_case.assertFalse(os.path.exists(out))
     return out
 
@@ -726,17 +732,10 @@ class SilentOrMisleading(unittest.TestCase):
                        "    accept: {metric: overshoot_percent, at_most: 0}\n"
                        "    tolerance: 1\n    points_per_round: 0\n")
         out = os.path.join(self.directory, "out.h5")
-        process = subprocess.Popen([AQUASIM, "run", search, "-o", out, "-j", "2", "-q"],
-                                   cwd=self.directory, stderr=subprocess.PIPE, text=True)
-        partial = out + ".partial"
-        while process.poll() is None:
-            if os.path.isdir(partial) and any(n.startswith("runs-") for n in os.listdir(partial)):
-                process.send_signal(signal.SIGINT)
-                break
-            time.sleep(0.005)
-        process.communicate(timeout=300)
         # (Its rounds of 0.4 s runs are many: the signal comes first.)
-        self.assertEqual(process.returncode, 130)
+        code, rest = stopped_after_a_batch(["run", search, "-o", out, "-j", "2", "-q"], out,
+                                           self.directory)
+        self.assertEqual(code, 130, rest)
         resumed = aquasim("run", search, "-o", out, "-j", "1", "--resume", cwd=self.directory)
         self.assertIn(resumed.returncode, (0, 1), resumed.stderr)
         self.assertIn("resuming the search with 2 points a round", resumed.stderr)

@@ -85,6 +85,18 @@ def deepest_free_foot(f, path, index, ground):
     return worst
 
 
+def fastest_free_joints(f, index=0):
+    """{joint: the largest |rate| of a free leg's joint [rad/s]} of a run."""
+    n = int(f["runs"]["samples"][index])
+    fastest = {joint: 0.0 for joint in TOP_RATES}
+    for leg in range(1, 7):
+        free = f["signals"][f"leg{leg}_contact"][index, :n] < 0.5
+        for joint in TOP_RATES:
+            rate = np.abs(f["signals"][f"leg{leg}_rate{joint}"][index, :n][free])
+            fastest[joint] = max(fastest[joint], float(rate.max(initial=0.0)))
+    return fastest
+
+
 class ShippedRuns(unittest.TestCase):
     """Every shipped walking and servo experiment, every run."""
 
@@ -248,14 +260,9 @@ class MotorLimits(unittest.TestCase):
             self.assertLessEqual(abs(row["energy_residual"]),
                                  1e-6 * abs(row["electrical_energy"]))
             self.assertIn("clipping", text(f["runs"]["warnings"][0]))
-            n = int(f["runs"]["samples"][0])
-            fastest = {j: 0.0 for j in TOP_RATES}
-            for leg in range(1, 7):
-                free = f["signals"][f"leg{leg}_contact"][0, :n] < 0.5
-                for joint, top in TOP_RATES.items():
-                    rate = np.abs(f["signals"][f"leg{leg}_rate{joint}"][0, :n][free])
-                    fastest[joint] = max(fastest[joint], float(rate.max()))
-                    self.assertLessEqual(rate.max(), top * 1.0001, f"leg {leg} joint {joint}")
+            fastest = fastest_free_joints(f)
+            for joint, top in TOP_RATES.items():
+                self.assertLessEqual(fastest[joint], top * 1.0001, f"joint {joint}")
             # The knees reach their top rates: that is where the lag comes from.
             self.assertGreater(fastest[2], TOP_RATES[2] * 0.999)
 
@@ -279,12 +286,9 @@ class MotorLimits(unittest.TestCase):
                     self.assertLessEqual(abs(row["energy_residual"]),
                                          1e-6 * abs(row["electrical_energy"]) + 1e-9)
                     # No free joint faster than its motor (48 rad/s before).
-                    n = int(f["runs"]["samples"][0])
-                    for leg in range(1, 7):
-                        free = f["signals"][f"leg{leg}_contact"][0, :n] < 0.5
-                        for joint, top in TOP_RATES.items():
-                            rate = np.abs(f["signals"][f"leg{leg}_rate{joint}"][0, :n][free])
-                            self.assertLessEqual(rate.max(initial=0.0), top * 1.0001)
+                    fastest = fastest_free_joints(f)
+                    for joint, top in TOP_RATES.items():
+                        self.assertLessEqual(fastest[joint], top * 1.0001, f"joint {joint}")
 
 
 class Warnings(unittest.TestCase):
