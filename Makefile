@@ -63,7 +63,9 @@ demo: build
 
 # CI (`.ci/run`): the whole suite in the Release build, again under
 # AddressSanitizer + UndefinedBehaviorSanitizer (build-asan-clang/, leak checks
-# on), the parallel runner under ThreadSanitizer (build-tsan/), and the
+# on; without the suites labelled `scripts`, which test the analysis scripts,
+# documents and install with the same runs as the others), the parallel
+# runner under ThreadSanitizer (build-tsan/), and the
 # loader/sweep fuzzer for FUZZ_SECONDS (in the clang sanitizer build). Any failure,
 # sanitizer report or fuzzer crash fails it. `make check` runs only the
 # first, for quick iteration.
@@ -95,7 +97,7 @@ asan-build:
 
 sanitizers: asan-build test-packages
 	@cd $(ASAN_BUILD) && AQUASIM_QUICK_TESTS=1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS)
+	  ctest --output-on-failure -j $(JOBS) -LE scripts
 
 # `make figures` builds the program first, then (in a sub-make that sees the
 # fresh binary) only what is out of date: touching one experiment, or a base

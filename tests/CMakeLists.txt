@@ -72,6 +72,13 @@ foreach(suite cli sweep bad_inputs schema docs analysis reproduction walking slu
     TIMEOUT 600)
 endforeach()
 
+# Suites that test the analysis scripts, the documents and the package
+# (figures, exports, doc tables, install): their aquasim runs are the same
+# as the other suites', so the sanitizer build (make sanitizers) leaves them
+# to the Release build (ctest -LE scripts).
+set_tests_properties(cli.analysis cli.analysis_guards cli.warnings cli.docs cli.install
+                     PROPERTIES LABELS scripts)
+
 # The replay page in headless Chromium (needs the bundled viewer).
 if(AQUASIM_BUILD_VIEWER)
   add_test(NAME cli.viewer COMMAND ${AQUASIM_PYTHON} -m unittest -v test_viewer

@@ -585,6 +585,9 @@ class BoundedYaml(unittest.TestCase):
         self.assertIn("many.yaml:4:", result.stderr)
         self.assertIn("more than 100000 YAML nodes", result.stderr)
 
+    @unittest.skipIf("ASAN_OPTIONS" in os.environ,
+                     "AddressSanitizer maps terabytes of shadow memory: no address-space limit "
+                     "can be set under it (the Release suite runs this)")
     def test_running_out_of_memory_is_an_error_never_an_abort(self):
         import resource
         directory = temp_dir(self)

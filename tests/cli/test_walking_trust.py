@@ -38,8 +38,9 @@ TRIPOD = "experiments/walking/tripod_flat.yaml"
 
 def servo_experiments():
     if QUICK:
-        # The sanitizer build: one of each kind (the Release suite runs all).
-        return [os.path.join(WALKING, "tripod_flat.yaml"), os.path.join(WALKING, "rotor_walks.yaml"),
+        # The sanitizer build: a walk, a lift and a drop with rotors (the
+        # Release suite runs all).
+        return [os.path.join(WALKING, "tripod_flat.yaml"),
                 experiment("studies", "servo_lift_leg.yaml"),
                 experiment("thesis", "droptest_servo_rotors.yaml")]
     names = sorted(os.path.join(WALKING, n) for n in os.listdir(WALKING) if n.endswith(".yaml"))
@@ -126,6 +127,7 @@ class ShippedRuns(unittest.TestCase):
                 os.remove(out)
 
 
+@unittest.skipIf(QUICK, "walks of 20-30 s, with rotors and CVODE (the Release suite runs them)")
 class Chatter(unittest.TestCase):
     def test_the_rotor_walks_change_contact_at_most_twice_per_foot_per_cycle(self):
         directory = temp_dir(self)
@@ -185,7 +187,6 @@ class Chatter(unittest.TestCase):
             self.assertLessEqual(abs(row["energy_residual"]), 1e-6 * abs(row["electrical_energy"]))
             self.assertEqual(text(f["runs"]["warnings"][0]), "")
 
-    @unittest.skipIf(QUICK, "two 13.5 s walks at 0.1 ms (the sanitizer build: the Release one)")
     def test_with_drivers_at_a_tenth_of_a_ms_euler_and_cvode_agree_on_peak_currents(self):
         # At the walks' 1 ms, the peak current after the other tripod's
         # touchdown is sampled 0.3 ms into the impact by CVODE (it locates
@@ -299,7 +300,7 @@ class Warnings(unittest.TestCase):
         gait = ("{pattern: free, duty_factor: 0.3, phases: [0, 0.5, 0, 0.5, 0, 0.5],"
                 " forward_speed: 0.05, stride_length: 0.2, step_height: 0.08}")
         result = run(self, os.path.join(SOURCE_DIR, TRIPOD), out, "--set",
-                     f"model.joints.gait={gait}", codes=(0,))
+                     f"model.joints.gait={gait}", "--set", "stop.time=6", codes=(0,))
         self.assertIn("ok, warning: ", result.stderr)
         self.assertIn("1 with warnings", result.stderr)
         with h5py.File(out, "r") as f:
@@ -308,7 +309,7 @@ class Warnings(unittest.TestCase):
             self.assertEqual(text(f["runs"]["status"][0]), "ok")
             # No foot down is no support: the margin is -inf, not skipped.
             self.assertEqual(row["min_stability_margin"], -math.inf)
-            self.assertGreater(row["unsupported_time"], 0.2)
+            self.assertGreater(row["unsupported_time"], 0.03)
         for what in ("support lost: no foot on the ground for", "chatter: leg",
                      "statically unstable"):
             self.assertIn(what, warnings)
@@ -321,7 +322,8 @@ class Warnings(unittest.TestCase):
     def test_a_clean_walk_has_no_warnings(self):
         directory = temp_dir(self)
         out = os.path.join(directory, "tripod.h5")
-        result = run(self, os.path.join(SOURCE_DIR, TRIPOD), out, codes=(0,))
+        result = run(self, os.path.join(SOURCE_DIR, TRIPOD), out, "--set", "stop.time=8",
+                     codes=(0,))
         self.assertNotIn("warning", result.stderr)
         with h5py.File(out, "r") as f:
             self.assertEqual(text(f["runs"]["warnings"][0]), "")

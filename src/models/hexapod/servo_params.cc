@@ -13,7 +13,7 @@
 namespace aquasim::hexapod {
 namespace {
 
-std::string Number(double value) { return FormatText("%g", value); }
+std::string PlainNumber(double value) { return FormatText("%g", value); }
 
 }  // namespace
 
@@ -21,10 +21,10 @@ void ServoJoints::Validate(double update_period) const {
   const double ratio = control_period / update_period;
   if (std::round(ratio) < 1.0 || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
     throw InvalidParameter("joints.control_period", "must be a whole multiple of update_period (" +
-                                                        Number(update_period) +
+                                                        PlainNumber(update_period) +
                                                         " s): the drivers are sampled "
                                                         "at updates; got a ratio of " +
-                                                        Number(ratio));
+                                                        PlainNumber(ratio));
   }
   const ServoTrajectory& t = trajectory;
   const std::size_t n = t.times.size();
@@ -69,10 +69,10 @@ void ServoJoints::Validate(double update_period) const {
       const double angle = (*angles[j])[k];
       if (angle < joint.min_angle_deg || angle > joint.max_angle_deg) {
         throw InvalidParameter(std::string("joints.trajectory.") + names[j],
-                               "keyframe " + std::to_string(k + 1) + " orders " + Number(angle) +
+                               "keyframe " + std::to_string(k + 1) + " orders " + PlainNumber(angle) +
                                    " deg, outside the " + types[j] + "'s limits [" +
-                                   Number(joint.min_angle_deg) + ", " +
-                                   Number(joint.max_angle_deg) + "] deg (joints." + types[j] +
+                                   PlainNumber(joint.min_angle_deg) + ", " +
+                                   PlainNumber(joint.max_angle_deg) + "] deg (joints." + types[j] +
                                    ".min_angle_deg/max_angle_deg)");
       }
     }
