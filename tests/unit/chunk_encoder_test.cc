@@ -9,8 +9,10 @@
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <unistd.h>
 #include <zlib.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -33,6 +35,18 @@ std::vector<unsigned char> Inflated(const std::vector<unsigned char>& chunk, std
             Z_OK);
   out.resize(length);
   return out;
+}
+
+// A scratch file of this test alone: named by the test (parameters
+// included) and the process, so tests running side by side (ctest -j, a
+// sanitizer build next to a Release one) never open each other's file.
+std::string ScratchPath(const char* stem) {
+  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = std::string(stem) + "_" + test->name() + "_" + std::to_string(getpid());
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return (std::filesystem::temp_directory_path() / (name + ".h5")).string();
 }
 
 hid_t CreateDataset(hid_t file, const char* name, hsize_t chunk, int level, hid_t type) {
@@ -60,8 +74,7 @@ TEST_P(ChunkEncoderTypes, StoresWhatHdf5sOwnFiltersWould) {
   const bool single = GetParam() == ChunkEncoder::Samples::kFloat32;
   const hid_t type = single ? H5T_IEEE_F32LE : H5T_IEEE_F64LE;
   const auto stored_value = [&](double v) { return single ? double(static_cast<float>(v)) : v; };
-  const std::string path =
-      (std::filesystem::temp_directory_path() / "aquasim_chunk_test.h5").string();
+  const std::string path = ScratchPath("aquasim_chunk_test");
   const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   const std::size_t chunk = 1000;
   const std::vector<double> full = Samples(chunk);
@@ -126,8 +139,7 @@ INSTANTIATE_TEST_SUITE_P(StoredTypes, ChunkEncoderTypes,
                                            ChunkEncoder::Samples::kFloat32));
 
 TEST(ChunkEncoder, ACorruptedChunkFailsItsChecksum) {
-  const std::string path =
-      (std::filesystem::temp_directory_path() / "aquasim_chunk_corrupt.h5").string();
+  const std::string path = ScratchPath("aquasim_chunk_corrupt");
   const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   const std::size_t chunk = 500;
   const hid_t dataset = CreateDataset(file, "signal", chunk, 1, H5T_IEEE_F64LE);
