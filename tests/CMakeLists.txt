@@ -16,6 +16,7 @@ add_executable(aquasim_unit_tests
   unit/integrator_conformance_test.cc
   unit/joint_actuator_test.cc
   unit/joint_command_test.cc
+  unit/limits_test.cc
   unit/metrics_test.cc
   unit/gait_test.cc
   unit/ground_test.cc

@@ -69,19 +69,26 @@ void RefuseSetsWithin(const std::vector<std::string>& sets, const std::string& k
   }
 }
 
+// A CPU time [s] in the unit that suits it: "about 2 min", "about 27.8 h".
+std::string AboutCpuTime(double seconds) {
+  const auto rounded = [](double v) { return FormatNumber(std::round(v * 10.0) / 10.0); };
+  if (seconds < 120.0) return "about " + rounded(seconds) + " s";
+  if (seconds < 7200.0) return "about " + rounded(seconds / 60.0) + " min";
+  return "about " + rounded(seconds / 3600.0) + " h";
+}
+
 // A run longer than kMaxTicksWithoutAllowLong ticks, unless allowed.
 void CheckTickBudget(const ExperimentConfig& config, const YamlReader& reader) {
   const long long ticks = StopTicks(config);
   if (ticks <= kMaxTicksWithoutAllowLong) return;
-  const double hours = static_cast<double>(ticks) * 1e-6 / 3600.0;
   throw InputError(reader.Locate("stop.time"), "stop.time",
                    "a run of " + FormatNumber(static_cast<double>(ticks)) +
                        " control ticks (stop time " + FormatNumber(config.stop.time) +
                        " s at a control period of " + FormatNumber(ControlPeriod(config)) +
                        " s), more than " + FormatNumber(kMaxTicksWithoutAllowLong) +
-                       " without --allow-long: at 1 us a tick about " +
-                       FormatNumber(std::round(hours * 10.0) / 10.0) +
-                       " h of CPU time a run; check the periods, or pass --allow-long");
+                       " without --allow-long: at 1 us a tick " +
+                       AboutCpuTime(static_cast<double>(ticks) * 1e-6) +
+                       " of CPU time a run; check the periods, or pass --allow-long");
 }
 
 // `command_in_base`: a patch reader's runs keep the base's command section.

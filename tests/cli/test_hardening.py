@@ -355,6 +355,21 @@ class LongRuns(unittest.TestCase):
         self.assertEqual(aquasim("validate", path, "--allow-long").returncode, 0)
         self.assertEqual(sorted(os.listdir(directory)), ["long.yaml"])
 
+    def test_the_tick_budget_holds_exactly_at_its_limit(self):
+        # 10^8 ticks of 0.1 us pass; one tick more needs --allow-long.
+        directory = temp_dir(self)
+        for stop, code in (("10", 0), ("10.0000001", 2)):
+            with self.subTest(stop=stop):
+                path = write(os.path.join(directory, "edge.yaml"),
+                             "model: {type: joint_actuator, control_period: 1.0e-7}\n"
+                             "command: {type: move_list, moves_rev: [1]}\n"
+                             f"stop: {{time: {stop}}}\noutput: {{sample_period: 1.0}}\n")
+                result = aquasim("validate", path)
+                self.assertEqual(result.returncode, code, result.stderr)
+                if code:
+                    self.assertIn("a run of 100000001 control ticks", result.stderr)
+                    self.assertIn("at 1 us a tick about 100 s of CPU time", result.stderr)
+
     def test_a_signal_stops_a_run_in_flight_and_resume_finishes_it(self):
         directory = temp_dir(self)
         # One run of 1-2 s (10^7 ticks at 10 us); sanitizers: a tenth.

@@ -31,6 +31,8 @@ SHARD = os.path.join(SOURCE_DIR, "scripts", "slurm", "aquasim-shard.sbatch")
 README = os.path.join(SOURCE_DIR, "README.md")
 PROGRAMS = ("munged", "slurmctld", "slurmd", "sbatch", "squeue", "scancel", "scontrol", "sinfo")
 STUDY = experiment("studies", "drop_height.yaml")  # 11 runs
+ENDED = ("COMPLETED", "FAILED", "CANCELLED", "TIMEOUT", "NODE_FAIL", "OUT_OF_MEMORY",
+         "BOOT_FAIL", "DEADLINE", "PREEMPTED")
 KILL_SWEEP = os.path.join(SOURCE_DIR, "tests", "data", "scale", "kill_sweep_quick.yaml")
 
 
@@ -88,17 +90,43 @@ class SlurmCluster(unittest.TestCase):
             time.sleep(0.2)
         self.fail(f"jobs {jobs} still queued after {seconds} s:\n{queued}")
 
-    def wait_for_state(self, job, state, seconds=300, **fields):
+    def wait_for_state(self, job, state, seconds=300, log=None, **fields):
         """Waits until `job` is in `state` with the given fields (scontrol's
-        view: a job just requeued may be between queue states in squeue's)."""
+        view: a job just requeued may be between queue states in squeue's).
+        A job that ends in another state fails at once, with its own log
+        (`log`) and the daemons' log tails, so the failure explains itself."""
         deadline = time.monotonic() + seconds
         while time.monotonic() < deadline:
-            if (self.job_field(job, "JobState") == state and
-                    all(self.job_field(job, k) == v for k, v in fields.items())):
+            now = self.job_field(job, "JobState")
+            if now == state and all(self.job_field(job, k) == v for k, v in fields.items()):
+                return
+            if now in ENDED and now != state and all(
+                    self.job_field(job, k) == v for k, v in fields.items()):
+                break
+            time.sleep(0.2)
+        self.fail(f"job {job} not {state} {fields} after at most {seconds} s:\n"
+                  f"{self.slurm('scontrol', 'show', 'job', job).stdout}\n{self.logs(log)}")
+
+    def wait_for_node_settled(self, seconds=120):
+        deadline = time.monotonic() + seconds
+        while time.monotonic() < deadline:
+            shown = self.slurm("scontrol", "show", "node").stdout
+            if "COMPLETING" not in shown:
                 return
             time.sleep(0.2)
-        self.fail(f"job {job} not {state} {fields} after {seconds} s: "
-                  f"{self.slurm('scontrol', 'show', 'job', job).stdout}")
+        self.fail(f"the node still completing a job after {seconds} s:\n{shown}\n{self.logs(None)}")
+
+    def logs(self, job_log):
+        """The job's own output and the tails of the daemons' logs."""
+        text = ""
+        for path in ([job_log] if job_log else []) + [
+                os.path.join(self.dir, n) for n in ("slurmctld.log", "slurmd.log")]:
+            try:
+                with open(path, errors="replace") as f:
+                    text += f"--- {path}:\n" + "".join(f.readlines()[-40:])
+            except OSError as error:
+                text += f"--- {path}: {error}\n"
+        return text
 
     def job_field(self, job, field):
         shown = self.slurm("scontrol", "show", "job", job).stdout
@@ -132,9 +160,13 @@ class SlurmCluster(unittest.TestCase):
 
     def test_a_preempted_task_is_requeued_and_resumes_without_losing_or_repeating_a_run(self):
         shards = os.path.join(self.work, "shards")
-        array = self.slurm("sbatch", "--parsable", "--array=1-2", SHARD, KILL_SWEEP, shards,
+        # Each task's output appended across its restarts, kept for a failure.
+        log = os.path.join(self.work, "task-%A_%a.out")
+        array = self.slurm("sbatch", "--parsable", "--array=1-2", f"--output={log}",
+                           "--open-mode=append", SHARD, KILL_SWEEP, shards,
                            "--checkpoint-every", "2").stdout.strip().split(";")[0]
         task = f"{array}_1"
+        log = log.replace("%A", array).replace("%a", "1")
         partial = os.path.join(shards, "shard-1-of-2.h5.partial")
         deadline = time.monotonic() + 120
         while time.monotonic() < deadline:  # running, some runs checkpointed
@@ -148,14 +180,19 @@ class SlurmCluster(unittest.TestCase):
         self.slurm("scancel", "--signal=TERM", "--full", task)
         self.wait_until_done(task)
         # aquasim stops on SIGTERM with the finished runs kept (exit 143).
-        self.assertEqual(self.job_field(task, "ExitCode"), "143:0")
+        self.assertEqual(self.job_field(task, "ExitCode"), "143:0", self.logs(log))
         self.assertFalse(os.path.exists(os.path.join(shards, "shard-1-of-2.h5")))
         self.assertTrue(os.path.isdir(partial))
+        # The node done with the stopped task (its epilog run, no COMPLETING
+        # flag): a task requeued and started before that may be refused by
+        # the node's daemon (a launch failure, exit 1 after 0 s), a Slurm
+        # race that is not the task's.
+        self.wait_for_node_settled()
         self.slurm("scontrol", "requeue", task)
         # A requeued job is held back (BeginTime) for a while to stop a
         # failing job from thrashing the queue; this one may start now.
         self.slurm("scontrol", "update", f"JobId={task}", "StartTime=now")
-        self.wait_for_state(task, "COMPLETED", Restarts="1")
+        self.wait_for_state(task, "COMPLETED", log=log, Restarts="1")
         self.wait_until_done(array)
         merged = os.path.join(self.work, "merged.h5")
         merge = aquasim("merge", os.path.join(shards, "shard-1-of-2.h5"),

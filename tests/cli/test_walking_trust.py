@@ -245,6 +245,31 @@ class MotorLimits(unittest.TestCase):
                 self.refused(gait.replace(f"forward_speed: {speed}",
                                           f"forward_speed: {fastest * 1.02:.6f}"))
 
+    def test_the_fastest_speed_said_is_where_the_drivers_begin_to_clip(self):
+        # The check samples the plan; the run turns real motors. Just below
+        # the speed the refusal names (0.198 m/s), a 6 s walk never clips and
+        # its free knee2 turns within 2 % of its top rate; just above it,
+        # with the legs let lag, the drivers clip.
+        directory = temp_dir(self)
+        message = self.refused("{pattern: tripod, forward_speed: 0.25, stride_length: 0.4, "
+                               "step_height: 0.08}")
+        fastest = float(re.search(r"walked up to ([0-9.e-]+) m/s", message).group(1))
+        clipped = {}
+        for name, factor, lag in (("below", 0.99, ""), ("above", 1.02, ", motor_limits: lag")):
+            out = os.path.join(directory, name + ".h5")
+            run(self, os.path.join(SOURCE_DIR, TRIPOD), out, "--set",
+                f"model.joints.gait={{pattern: tripod, forward_speed: {fastest * factor:.6f}, "
+                f"stride_length: 0.4, step_height: 0.08{lag}}}", "--set", "stop.time=6",
+                "--set", "output.sample_period=0.001", codes=(0,))
+            with h5py.File(out, "r") as f:
+                clipped[name] = float(f["metrics"][0]["clipped_fraction"])
+                if name == "below":
+                    knee2 = fastest_free_joints(f)[3]
+                    self.assertGreater(knee2, 0.98 * TOP_RATES[3])
+                    self.assertLessEqual(knee2, TOP_RATES[3])
+        self.assertEqual(clipped["below"], 0.0)
+        self.assertGreater(clipped["above"], 0.0)
+
     def test_a_gait_beyond_the_motors_runs_with_lagging_legs_when_asked(self):
         directory = temp_dir(self)
         out = os.path.join(directory, "fast.h5")
