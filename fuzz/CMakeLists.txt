@@ -20,3 +20,9 @@ add_executable(aquasim_fuzz_experiment experiment_fuzzer.cc ${AQUASIM_FUZZED_SOU
 target_compile_options(aquasim_fuzz_experiment PRIVATE -fsanitize=fuzzer)
 target_link_options(aquasim_fuzz_experiment PRIVATE -fsanitize=fuzzer)
 target_link_libraries(aquasim_fuzz_experiment PRIVATE aquasim_core)
+# The fuzzed sources' own objects must stand alone for that: out of the
+# unity batches, both here and in aquasim_core (a batch pulled into the link
+# for another file's symbols would bring a second copy of theirs).
+set_target_properties(aquasim_fuzz_experiment PROPERTIES UNITY_BUILD OFF)
+set_source_files_properties(${AQUASIM_FUZZED_SOURCES} DIRECTORY ${PROJECT_SOURCE_DIR}/src
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
