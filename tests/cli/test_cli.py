@@ -3,13 +3,15 @@ experiments' results files read back with h5py (layout and values), exit
 codes, and bad input that must write nothing and clobber nothing."""
 import math
 import os
+import subprocess
+import sys
 import unittest
 
 import h5py
 import numpy as np
 import yaml
 
-from aquasim_test_support import aquasim, experiment, temp_dir
+from aquasim_test_support import SOURCE_DIR, aquasim, experiment, temp_dir
 
 RPM = math.pi / 30
 
@@ -30,6 +32,14 @@ class ThesisExperiments(unittest.TestCase):
     @classmethod
     def tearDownClass(cls):
         cls._dir.cleanup()
+
+    def test_the_mutation_checks_mutants_still_apply(self):
+        # scripts/mutants.py --check: every mutant's text occurs exactly once
+        # in its file, so a refactoring that moves a line says so here.
+        result = subprocess.run([sys.executable, os.path.join(SOURCE_DIR, "scripts", "mutants.py"),
+                                 "--check"], capture_output=True, text=True, timeout=60)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertRegex(result.stdout, r"^\d+ mutants, each applying once to its file")
 
     def test_layout(self):
         with h5py.File(self.fig65b, "r") as f:
