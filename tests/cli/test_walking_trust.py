@@ -187,27 +187,31 @@ class Chatter(unittest.TestCase):
             self.assertLessEqual(abs(row["energy_residual"]), 1e-6 * abs(row["electrical_energy"]))
             self.assertEqual(text(f["runs"]["warnings"][0]), "")
 
-    def test_with_drivers_at_a_tenth_of_a_ms_euler_and_cvode_agree_on_peak_currents(self):
-        # At the walks' 1 ms, the peak current after the other tripod's
-        # touchdown is sampled 0.3 ms into the impact by CVODE (it locates
-        # the touchdown between the drivers' samples) and at its start by
-        # the held scheme: 10.5 against 8.4 A. With the drivers and updates
-        # at 0.1 ms the two agree.
+    def test_euler_converges_to_cvodes_peak_currents_with_the_same_drivers(self):
+        # The drivers stay at the walks' 1 ms. CVODE locates each touchdown
+        # between the drivers' samples; the held scheme finds it at the end
+        # of an update, so at 1 ms updates it lands on a driver's sample,
+        # which answers at once: knee 1's peak 8.39 A against CVODE's 10.50.
+        # The gap closes with the update period (9.66 A at 0.1 ms, 10.31 at
+        # 20 us: first order in the touchdown's timing, not a contact
+        # decision), to within 5 % at 20 us for every joint.
         directory = temp_dir(self)
-        shared = ["--set", "stop.time=13.5", "--set", "output.signals=[height]", "-q",
-                  "--set", "model.update_period=0.0001", "--set",
-                  "model.joints.control_period=0.0001"]
+        shared = ["--set", "stop.time=13.5", "--set", "output.signals=[height]", "-q"]
         cvode = ["--set", "model.leg_forces=continuous", "--set",
                  "integrator={type: cvode, rtol: 1.0e-6}"]
-        rows = []
-        for label, extra in (("euler", []), ("cvode", cvode)):
+        rows = {}
+        for label, extra in (("euler_1ms", []), ("euler_20us", ["--set", "model.update_period=2e-5"]),
+                             ("cvode", cvode)):
             out = os.path.join(directory, label + ".h5")
             run(self, os.path.join(SOURCE_DIR, TRIPOD), out, *shared, *extra, codes=(0,))
             with h5py.File(out, "r") as f:
-                rows.append(f["metrics"][0])
+                rows[label] = f["metrics"][0]
         for joint in ("shoulder", "knee1", "knee2"):
-            ratio = rows[0][f"peak_current_{joint}"] / rows[1][f"peak_current_{joint}"]
-            self.assertLess(abs(ratio - 1), 0.05, joint)
+            key = f"peak_current_{joint}"
+            fine = abs(rows["euler_20us"][key] / rows["cvode"][key] - 1)
+            coarse = abs(rows["euler_1ms"][key] / rows["cvode"][key] - 1)
+            self.assertLess(fine, 0.05, joint)
+            self.assertLessEqual(fine, coarse + 1e-3, joint)  # closer, never farther
 
 
 class MotorLimits(unittest.TestCase):
