@@ -69,9 +69,9 @@ void ServoJoints::Validate(double update_period) const {
       const double angle = (*angles[j])[k];
       if (angle < joint.min_angle_deg || angle > joint.max_angle_deg) {
         throw InvalidParameter(std::string("joints.trajectory.") + names[j],
-                               "keyframe " + std::to_string(k + 1) + " orders " + PlainNumber(angle) +
-                                   " deg, outside the " + types[j] + "'s limits [" +
-                                   PlainNumber(joint.min_angle_deg) + ", " +
+                               "keyframe " + std::to_string(k + 1) + " orders " +
+                                   PlainNumber(angle) + " deg, outside the " + types[j] +
+                                   "'s limits [" + PlainNumber(joint.min_angle_deg) + ", " +
                                    PlainNumber(joint.max_angle_deg) + "] deg (joints." + types[j] +
                                    ".min_angle_deg/max_angle_deg)");
       }
