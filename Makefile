@@ -95,9 +95,14 @@ asan-build:
 	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE)" >/dev/null
 	@cmake --build $(ASAN_BUILD) -j $(JOBS)
 
+# Under the sanitizers, two long numerical checks (100 s of undamped drop
+# for energy drift, Euler's order of convergence to CVODE at steps down to
+# 4 us) are left to the Release build: their code is the drop's and the
+# walk's, which the shorter tests run here too.
+SANITIZER_SKIP := Over100s|EulerConvergesToCvodeAtFirstOrder
 sanitizers: asan-build test-packages
 	@cd $(ASAN_BUILD) && AQUASIM_QUICK_TESTS=1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS) -LE scripts
+	  ctest --output-on-failure -j $(JOBS) -LE scripts -E '$(SANITIZER_SKIP)'
 
 # `make figures` builds the program first, then (in a sub-make that sees the
 # fresh binary) only what is out of date: touching one experiment, or a base

@@ -74,10 +74,11 @@ foreach(suite cli sweep bad_inputs schema docs analysis reproduction walking slu
 endforeach()
 
 # Suites that test the analysis scripts, the documents and the package
-# (figures, exports, doc tables, install): their aquasim runs are the same
+# (figures, exports, the generated doc tables of reproduction.md and the
+# others, install): their aquasim runs are the same
 # as the other suites', so the sanitizer build (make sanitizers) leaves them
 # to the Release build (ctest -LE scripts).
-set_tests_properties(cli.analysis cli.analysis_guards cli.warnings cli.docs cli.install
+set_tests_properties(cli.analysis cli.analysis_guards cli.warnings cli.docs cli.install cli.reproduction
                      PROPERTIES LABELS scripts)
 
 # The replay page in headless Chromium (needs the bundled viewer).
@@ -87,4 +88,13 @@ if(AQUASIM_BUILD_VIEWER)
   set_tests_properties(cli.viewer PROPERTIES
     ENVIRONMENT "AQUASIM=$<TARGET_FILE:aquasim>;AQUASIM_SOURCE_DIR=${CMAKE_SOURCE_DIR};AQUASIM_PYTHON=${AQUASIM_PYTHON};AQUASIM_BUILD_DIR=${CMAKE_BINARY_DIR};AQUASIM_VIEWER_JS=${CMAKE_BINARY_DIR}/viewer/aquasim-viewer.js"
     TIMEOUT 900)
+endif()
+
+# The longest suites first (ctest -j runs tests in decreasing COST): on a
+# fresh clone ctest has no timings of its own yet, and a long suite started
+# last leaves the other core idle while it finishes.
+set_tests_properties(cli.scale_out cli.search cli.reproduction cli.walking_trust cli.analysis
+                     cli.analysis_guards cli.slurm cli.hardening PROPERTIES COST 100)
+if(AQUASIM_BUILD_VIEWER)
+  set_tests_properties(cli.viewer PROPERTIES COST 100)
 endif()
