@@ -111,7 +111,10 @@ install(DIRECTORY analysis/aquasim DESTINATION lib/python3/dist-packages
         FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
 install(FILES schemas/experiment.schema.json DESTINATION ${CMAKE_INSTALL_DATADIR}/aquasim/schemas)
 install(DIRECTORY experiments/ DESTINATION ${CMAKE_INSTALL_DATADIR}/aquasim/experiments)
-install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md LICENSE CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# The licences in Debian's machine-readable format (aquasim's, and the
+# bundled viewer libraries'), where Debian keeps a package's copyright.
+install(FILES packaging/copyright DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} FILES_MATCHING PATTERN "*.md")
 install(FILES scripts/aquasim-completion.bash
         DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME aquasim)
@@ -124,7 +127,29 @@ set(CPACK_PACKAGE_NAME aquasim)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
     "batch experiment runner for the Aquarobot thesis's actuator and hexapod models")
-set(CPACK_PACKAGE_CONTACT "aquasim maintainers <aquasim@localhost>")
+# The package's maintainer, "Name <email>": whoever builds it, as Debian's
+# own tools take it (DEBFULLNAME and DEBEMAIL), else git's user.name and
+# user.email, else -DAQUASIM_MAINTAINER=...; `make deb` refuses to build a
+# package without one.
+set(AQUASIM_MAINTAINER "" CACHE STRING "The Debian package's maintainer, \"Name <email>\"")
+set(aquasim_maintainer "${AQUASIM_MAINTAINER}")
+if(aquasim_maintainer STREQUAL "" AND DEFINED ENV{DEBFULLNAME} AND DEFINED ENV{DEBEMAIL})
+  set(aquasim_maintainer "$ENV{DEBFULLNAME} <$ENV{DEBEMAIL}>")
+endif()
+if(aquasim_maintainer STREQUAL "")
+  find_package(Git QUIET)
+  if(GIT_FOUND)
+    execute_process(COMMAND ${GIT_EXECUTABLE} config user.name WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                    OUTPUT_VARIABLE git_name OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    execute_process(COMMAND ${GIT_EXECUTABLE} config user.email WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                    OUTPUT_VARIABLE git_email OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    if(NOT git_name STREQUAL "" AND NOT git_email STREQUAL "")
+      set(aquasim_maintainer "${git_name} <${git_email}>")
+    endif()
+  endif()
+endif()
+set(CPACK_PACKAGE_CONTACT "${aquasim_maintainer}")
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${aquasim_maintainer}")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)

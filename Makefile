@@ -50,6 +50,10 @@ install: build
 # A Debian package of the same, $(BUILD)/aquasim_VERSION_ARCH.deb:
 # `apt install ./build/aquasim_*.deb` pulls its libraries and Python packages.
 deb: build
+	@grep -q 'CPACK_DEBIAN_PACKAGE_MAINTAINER "[^"]' $(BUILD)/CPackConfig.cmake || { \
+	  echo "make deb: the package needs a maintainer: set DEBFULLNAME and DEBEMAIL (or git's" \
+	       "user.name and user.email) and rerun cmake, or pass" \
+	       "-DAQUASIM_MAINTAINER='Name <email>'" >&2; exit 2; }
 	cd $(BUILD) && cpack -G DEB
 	@ls $(BUILD)/aquasim_*.deb
 

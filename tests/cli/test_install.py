@@ -121,13 +121,18 @@ class DebianPackage(unittest.TestCase):
     def test_the_package_holds_the_install_and_names_its_dependencies(self):
         directory = temp_dir(self)
         config = os.path.join(BUILD_DIR, "CPackConfig.cmake")
-        result = run("cpack", "-G", "DEB", "--config", config, "-B", directory)
+        # The maintainer is whoever builds the package (DEBFULLNAME and
+        # DEBEMAIL or git's user at configure time); here one given to cpack.
+        maintainer = "Test Builder <builder@example.org>"
+        result = run("cpack", "-G", "DEB", "--config", config, "-B", directory,
+                     "-D", f"CPACK_DEBIAN_PACKAGE_MAINTAINER={maintainer}")
         self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
         packages = [n for n in os.listdir(directory) if re.match(r"aquasim_.*\.deb$", n)]
         self.assertEqual(len(packages), 1, os.listdir(directory))
         deb = os.path.join(directory, packages[0])
-        fields = run("dpkg-deb", "-f", deb, "Package", "Depends").stdout
+        fields = run("dpkg-deb", "-f", deb, "Package", "Depends", "Maintainer").stdout
         self.assertIn("Package: aquasim", fields)
+        self.assertIn(f"Maintainer: {maintainer}", fields)
         for needed in ("libhdf5", "libsundials-cvode", "libyaml-cpp", "python3-h5py",
                        "python3-matplotlib", "python3-numpy"):
             self.assertIn(needed, fields)
@@ -137,7 +142,9 @@ class DebianPackage(unittest.TestCase):
         for path in ("./usr/bin/aquasim", "./usr/bin/aquasim-analysis",
                      "./usr/share/aquasim/analysis/plot_metrics.py",
                      "./usr/share/aquasim/experiments/thesis/fig6_5b.yaml",
-                     "./usr/share/bash-completion/completions/aquasim"):
+                     "./usr/share/bash-completion/completions/aquasim",
+                     "./usr/share/doc/aquasim/copyright", "./usr/share/doc/aquasim/LICENSE",
+                     "./usr/share/doc/aquasim/CITATION.cff"):
             self.assertIn(path, contents)
         # apt accepts it: every dependency resolves against the archive
         # (simulated; on a fresh Debian `apt install ./aquasim_*.deb` pulls them).
@@ -148,6 +155,14 @@ class DebianPackage(unittest.TestCase):
         # Unpacked, its program runs and knows its experiments' keys.
         root = os.path.join(directory, "root")
         self.assertEqual(run("dpkg-deb", "-x", deb, root).returncode, 0)
+        # Its copyright in Debian's machine-readable format: aquasim's licence
+        # and the bundled viewer libraries'.
+        with open(os.path.join(root, "usr", "share", "doc", "aquasim", "copyright")) as f:
+            copyright_text = f.read()
+        self.assertTrue(copyright_text.startswith(
+            "Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/\n"))
+        for needed in ("License: BSD-3-Clause\n", "License: MIT\n", "three.js", "uPlot"):
+            self.assertIn(needed, copyright_text)
         program = os.path.join(root, "usr", "bin", "aquasim")
         version = run(program, "--version")
         self.assertEqual(version.returncode, 0, version.stderr)
