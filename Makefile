@@ -8,7 +8,7 @@ AQUASIM := $(BUILD)/src/aquasim
 DEMO    ?= experiments/thesis/fig6_5b.yaml
 DEMO_NAME := $(basename $(notdir $(DEMO)))
 
-.PHONY: view video study-videos all demo test check test-packages asan-build sanitizers tsan fuzz build configure bootstrap schema format clean figures thesis-figures \
+.PHONY: view video study-videos all help demo program docs test check test-packages asan-build sanitizers tsan fuzz build configure bootstrap schema format clean figures thesis-figures \
         reproduction studies study-figures walking walking-figures searches search-figures install deb
 
 # Every thesis experiment -> results/NAME.h5 -> figures/NAME.png (the
@@ -27,6 +27,29 @@ AQUASIM_JOBS ?= 0
 
 all: build
 
+# What each target does, in a line.
+help:
+	@echo "make demo          install missing packages, build the program, run the default"
+	@echo "                   experiment: results/$(DEMO_NAME).h5 and figures/$(DEMO_NAME).png"
+	@echo "make test          everything CI runs: check, sanitizers, tsan, fuzz (~19 min on 2 cores)"
+	@echo "make check         the test suite in the Release build (~8 min)"
+	@echo "make sanitizers    the suite under ASan + UBSan (clang, build-asan-clang/)"
+	@echo "make tsan          the runner under ThreadSanitizer (build-tsan/)"
+	@echo "make fuzz          libFuzzer on the loader for FUZZ_SECONDS (default 60)"
+	@echo "make build         the program, tests, benchmarks and replay bundle (build/)"
+	@echo "make program       the program alone"
+	@echo "make figures       every thesis experiment and its figures (results/, figures/)"
+	@echo "make studies       the parameter studies, walks, searches and videos"
+	@echo "make walking       the walks, their figures and results/walking.md"
+	@echo "make searches      the searches and their figures"
+	@echo "make reproduction  the thesis's claims against the results: results/reproduction.md"
+	@echo "make docs          rewrite docs/walking.md and docs/reproduction.md from fresh results"
+	@echo "make schema        regenerate the schema and the key and signal references"
+	@echo "make view          the 3D replay page of a run: RESULTS=F.h5 [RUN=N | RUNS=A,B]"
+	@echo "make video         a video of a run's replay: RESULTS=F.h5 [RUN=N] [VIDEO=OUT.mp4]"
+	@echo "make install       install under PREFIX (default /usr/local); make deb: a .deb"
+	@echo "make format        clang-format the sources; make clean: remove the build folders"
+
 # A recipe that fails leaves no half-written target behind (a figure, a
 # results file of a run that exits 2 or 3; exit 1, failed runs, is a result).
 .DELETE_ON_ERROR:
@@ -39,6 +62,11 @@ configure: bootstrap
 
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
+
+# The program alone (what the demo and the figure recipes need), without the
+# tests, the benchmarks or the replay page's bundle.
+program: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target aquasim
 
 # Installs the program, the analysis launcher (aquasim-analysis), the
 # analysis scripts, schema, experiments, documents and bash completion under
@@ -57,7 +85,7 @@ deb: build
 	cd $(BUILD) && cpack -G DEB
 	@ls $(BUILD)/aquasim_*.deb
 
-demo: build
+demo: program
 	@mkdir -p results figures
 	$(AQUASIM) run $(DEMO) -o results/$(DEMO_NAME).h5 --depfile results/$(DEMO_NAME).d
 	$$(scripts/find-python.sh) analysis/plot_joint_response.py results/$(DEMO_NAME).h5 -o figures/$(DEMO_NAME).png
@@ -111,7 +139,7 @@ sanitizers: asan-build test-packages
 # `make figures` builds the program first, then (in a sub-make that sees the
 # fresh binary) only what is out of date: touching one experiment, or a base
 # it extends (results/NAME.d), reruns just the experiments that read it.
-figures: build
+figures: program
 	@$(MAKE) --no-print-directory thesis-figures
 
 thesis-figures: $(THESIS_FIGURES)
@@ -198,7 +226,7 @@ $(foreach n,$(DROP_STUDIES),figures/studies/$(n).png): figures/studies/%.png: re
 SEARCH_NAMES := $(basename $(notdir $(wildcard experiments/searches/*.yaml)))
 SEARCH_FIGURES := $(foreach n,$(SEARCH_NAMES),figures/searches/$(n).png)
 
-searches: build
+searches: program
 	@$(MAKE) --no-print-directory search-figures
 
 search-figures: $(SEARCH_FIGURES)
@@ -215,13 +243,17 @@ figures/searches/%.png: results/searches/%.h5 analysis/plot_search.py $(ANALYSIS
 
 # The walking experiments: experiments/walking/*.yaml -> results/walking/ ->
 # figures/walking/NAME.png (footfall diagram, path, attitude, stability
-# margin, currents); `make walking` also rewrites docs/walking.md's tables.
+# margin, currents); `make walking` also writes results/walking.md, the
+# report (docs/walking.md with its tables from these results); `make docs`
+# rewrites the tracked docs/walking.md and docs/reproduction.md.
 WALKING_NAMES := $(basename $(notdir $(wildcard experiments/walking/*.yaml)))
 WALKING_FIGURES := $(foreach n,$(WALKING_NAMES),figures/walking/$(n).png)
 
-walking: build
+walking: program
 	@$(MAKE) --no-print-directory walking-figures
-	$(PYTHON) analysis/walking_report.py --results results/walking --update docs/walking.md
+	@cp docs/walking.md results/walking.md.tmp && \
+	  $(PYTHON) analysis/walking_report.py --results results/walking --update results/walking.md.tmp && \
+	  mv results/walking.md.tmp results/walking.md
 
 walking-figures: $(WALKING_FIGURES)
 
@@ -285,10 +317,20 @@ figures/videos/tilted_drop.mp4: results/studies/tilt.h5 $(VIEWER_DEPS)
 figures/videos/tripod_walk.mp4: results/walking/tripod_flat.h5 $(VIEWER_DEPS)
 	$(call RECORD_VIDEO,$<,0,$@,$(STUDY_VIDEO_OPTIONS) --camera oblique --speed 2)
 
-# Rewrites the generated tables of docs/reproduction.md from fresh results.
+# The generated tables of docs/reproduction.md from fresh results, in
+# results/reproduction.md; `make docs` rewrites the tracked document.
 reproduction: figures
 	@$(MAKE) --no-print-directory search-figures
-	$(PYTHON) analysis/reproduction.py --results results --update docs/reproduction.md
+	@cp docs/reproduction.md results/reproduction.md.tmp && \
+	  $(PYTHON) analysis/reproduction.py --results results --update results/reproduction.md.tmp && \
+	  mv results/reproduction.md.tmp results/reproduction.md
+
+# Rewrites the tracked documents' generated tables (docs/walking.md,
+# docs/reproduction.md) from fresh results: the one recipe that edits docs/.
+docs: walking reproduction
+	cp results/walking.md docs/walking.md
+	cp results/reproduction.md docs/reproduction.md
+	@echo "docs/walking.md and docs/reproduction.md rewritten from results/ (git diff docs/)"
 
 # Regenerates the checked-in schema from the loader's declaration.
 schema: build

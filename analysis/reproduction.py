@@ -257,7 +257,7 @@ def main():
         print(f"{document}: {len(stale)} table(s) updated")
     elif stale:
         print(f"{document}: tables differ from the current results: {', '.join(stale)} "
-              "(make reproduction updates them)", file=sys.stderr)
+              "(make docs updates them)", file=sys.stderr)
         sys.exit(1)
     else:
         print(f"{document}: every table matches the current results")

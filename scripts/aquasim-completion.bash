@@ -1,6 +1,7 @@
 # Bash completion for aquasim (installed to
 # PREFIX/share/bash-completion/completions/aquasim; from a source tree:
-# `source scripts/aquasim-completion.bash`). Completes the subcommands, each
+# `source scripts/aquasim-completion.bash`). Completes the subcommands (and
+# `help CMD`), each
 # one's options (tests/cli/test_install.py checks them against --help),
 # experiment files (*.yaml) and results files (*.h5).
 _aquasim() {
@@ -9,7 +10,11 @@ _aquasim() {
   prev="${COMP_WORDS[COMP_CWORD-1]}"
   sub="${COMP_WORDS[1]:-}"
   if [ "$COMP_CWORD" -eq 1 ]; then
-    COMPREPLY=($(compgen -W "run plan validate info merge schema --help --version" -- "$cur"))
+    COMPREPLY=($(compgen -W "run plan validate info merge schema help --help --version" -- "$cur"))
+    return
+  fi
+  if [ "$sub" = "help" ]; then  # aquasim help CMD
+    [ "$COMP_CWORD" -eq 2 ] && COMPREPLY=($(compgen -W "run plan validate info merge schema" -- "$cur"))
     return
   fi
   case "$sub" in

@@ -94,6 +94,7 @@ target_compile_definitions(aquasim_core PUBLIC ${HDF5_DEFINITIONS})
 
 add_executable(aquasim
   cli/main.cc
+  cli/command_help.cc
   cli/run_command.cc
   cli/run_search.cc
   cli/plan_command.cc

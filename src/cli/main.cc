@@ -3,9 +3,11 @@
 // the documented exit codes (0 ok, 1 runs failed, 2 bad input, 3 I/O,
 // 130/143 signals).
 #include <iostream>
+#include <memory>
 #include <new>
 #include <string>
 
+#include "cli/command_help.h"
 #include "cli/commands.h"
 #include "common/build_info.h"
 #include "common/errors.h"
@@ -39,7 +41,8 @@ int Main(int argc, char** argv) {
       "(the DC-servo joint actuator and the Aquarobot hexapod) from YAML files\n"
       "and writes HDF5 results.\n\n"
       "  aquasim run experiments/thesis/fig6_5b.yaml -o fig6_5b.h5\n"
-      "  aquasim info fig6_5b.h5\n\n"
+      "  aquasim info fig6_5b.h5\n"
+      "  aquasim help run          (or aquasim run --help: a command's options)\n\n"
       "Exit codes: 0 ok, 1 some runs failed or did not complete, 2 bad input\n"
       "or usage, 3 a file could not be read or written (a missing experiment,\n"
       "a full disk), 130/143 stopped by SIGINT/SIGTERM.",
@@ -48,6 +51,7 @@ int Main(int argc, char** argv) {
                                         aquasim::GitRevision() + ")");
   app.require_subcommand(1);
   app.fallthrough(false);
+  app.formatter(std::make_shared<aquasim::cli::CommandListFormatter>());
 
   int exit_code = aquasim::kExitOk;
   const std::string command_line = JoinCommandLine(argc, argv);
@@ -58,6 +62,10 @@ int Main(int argc, char** argv) {
   aquasim::cli::AddInfoCommand(app, exit_code);
   aquasim::cli::AddMergeCommand(app, exit_code, command_line);
 
+  if (const auto answered =
+          aquasim::cli::AnswerHelpOrUnknownCommand(app, argc, argv, std::cout, std::cerr)) {
+    return *answered;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

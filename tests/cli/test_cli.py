@@ -353,6 +353,32 @@ class CommandLine(unittest.TestCase):
         self.assertEqual(top.returncode, 0)
         self.assertIn("Exit codes", top.stdout)
 
+    def test_the_top_level_help_is_short_and_help_cmd_gives_a_commands_help(self):
+        top = aquasim("--help")
+        self.assertLessEqual(len(top.stdout.splitlines()), 30, top.stdout)
+        self.assertEqual(aquasim("help").stdout, top.stdout)
+        listed = top.stdout.split("Subcommands:")[1].splitlines()
+        for sub in ("run", "validate", "schema", "info", "merge", "plan"):
+            with self.subTest(sub=sub):
+                line = [entry for entry in listed if entry.split()[:1] == [sub]]
+                self.assertEqual(len(line), 1, listed)  # a line each
+                self.assertNotIn("Exit codes", line[0])
+                shown = aquasim("help", sub)
+                self.assertEqual(shown.returncode, 0)
+                self.assertEqual(shown.stdout, aquasim(sub, "--help").stdout)
+
+    def test_a_mistyped_command_gets_a_did_you_mean(self):
+        for args, message in (
+                (["runn", "x.yaml"], "unknown command 'runn'; did you mean 'run'?"),
+                (["mrege", "a.h5"], "unknown command 'mrege'; did you mean 'merge'?"),
+                (["help", "inof"], "unknown command 'inof'; did you mean 'info'?"),
+                (["help", "run", "info"], "help takes one command")):
+            with self.subTest(args=args):
+                result = aquasim(*args)
+                self.assertEqual(result.returncode, 2)
+                self.assertIn(message, result.stderr)
+                self.assertEqual(result.stdout, "")
+
 
 if __name__ == "__main__":
     unittest.main()

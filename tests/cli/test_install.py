@@ -114,7 +114,10 @@ class Installed(unittest.TestCase):
         script = (f"source {completion}; COMP_WORDS=(aquasim ''); COMP_CWORD=1; _aquasim; "
                   "printf '%s\\n' \"${COMPREPLY[@]}\"")
         offered = set(run("bash", "-c", script).stdout.split())
-        self.assertTrue(set(SUBCOMMANDS) <= offered, offered)
+        self.assertTrue(set(SUBCOMMANDS) | {"help"} <= offered, offered)
+        script = (f"source {completion}; COMP_WORDS=(aquasim help ''); COMP_CWORD=2; _aquasim; "
+                  "printf '%s\\n' \"${COMPREPLY[@]}\"")
+        self.assertEqual(set(run("bash", "-c", script).stdout.split()), set(SUBCOMMANDS))
 
 
 class DebianPackage(unittest.TestCase):
