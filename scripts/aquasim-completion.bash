@@ -24,7 +24,7 @@ _aquasim() {
                   --checkpoint-every --no-checkpoint" ;;
     plan) options="-h --help --set --allow-large --allow-long --count" ;;
     validate) options="-h --help --set --allow-large --allow-long" ;;
-    info) options="-h --help -e --experiment --verify --runs --metrics-only" ;;
+    info) options="-h --help -e --experiment --verify --runs --metrics-only --exact" ;;
     merge) options="-h --help -o --output -q --quiet" ;;
     schema) options="-h --help -o --output -f --format" ;;
     *) return ;;

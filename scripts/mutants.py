@@ -6,7 +6,8 @@ integrators, the checksums and merge, the loader and the safety limits), one
 at a time, to a scratch copy of the source tree, rebuilds it and runs the
 suite (ctest, stopping at the first failure). A mutant the suite fails on
 is killed; one it passes survived, and a test is missing. Not part of
-`make test` (a full pass takes about an hour on two cores): a habit before
+`make test` (a full pass takes hours on two cores: a mutant in a header
+rebuilds most of the program, 8-10 min for friction.h): a habit before
 a release (docs/design-notes.md, The mutation check).
 
   scripts/mutants.py                  # every mutant, the whole suite
@@ -21,6 +22,7 @@ import argparse
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -270,6 +272,9 @@ def chosen(args):
 
 
 def main():
+    # SIGTERM unwinds like Ctrl-C: the mutated file is restored, the
+    # temporary scratch copy removed.
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
     args = parse_arguments()
     if args.list:
         for m in MUTANTS:

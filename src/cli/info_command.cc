@@ -79,10 +79,18 @@ class RunSelection {
   std::vector<std::pair<std::uint64_t, std::uint64_t>> ranges_;
 };
 
-// A table cell: text as it is, numbers in their shortest round-trip form.
-std::string Cell(const io::TableColumn& column, std::size_t row) {
+// How numbers print: to 6 significant digits (%g), or exactly (the
+// shortest text that reads back as the file's value: --exact).
+enum class Digits { kSix, kExact };
+
+// A table cell: text as it is, numbers as `digits` says.
+std::string Cell(const io::TableColumn& column, std::size_t row, Digits digits) {
   if (!column.numeric) return column.texts[row];
-  return config::FormatNumber(column.numbers[row]);
+  const double value = column.numbers[row];
+  if (digits == Digits::kExact) return config::FormatNumber(value);
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
 }
 
 // The run index of row r of a per-run table (its run column, else r).
@@ -92,7 +100,8 @@ std::uint64_t RunOfRow(const io::Table& table, std::size_t r) {
 }
 
 // One line per run: swept values, then the run metrics that apply.
-void PrintParametersAndMetrics(const io::ResultsSummary& s, const RunSelection& selection) {
+void PrintParametersAndMetrics(const io::ResultsSummary& s, const RunSelection& selection,
+                               Digits digits) {
   const std::size_t runs = s.metrics.rows;
   if (runs == 0) return;
   std::printf("  metrics      per run (units: ");
@@ -111,13 +120,13 @@ void PrintParametersAndMetrics(const io::ResultsSummary& s, const RunSelection& 
     std::printf("    run %llu:", static_cast<unsigned long long>(index));
     if (r < s.parameters.rows) {
       for (const auto& column : s.parameters.columns) {
-        std::printf(" %s=%s", column.name.c_str(), Cell(column, r).c_str());
+        std::printf(" %s=%s", column.name.c_str(), Cell(column, r, digits).c_str());
       }
       std::printf(" |");
     }
     for (const auto& column : s.metrics.columns) {
       if (column.name == "run" || (column.numeric && std::isnan(column.numbers[r]))) continue;
-      std::printf(" %s=%s", column.name.c_str(), Cell(column, r).c_str());
+      std::printf(" %s=%s", column.name.c_str(), Cell(column, r, digits).c_str());
     }
     std::printf("\n");
   }
@@ -146,7 +155,7 @@ void PrintParametersAndMetrics(const io::ResultsSummary& s, const RunSelection& 
     if (!selection.Shows(index, rank.count(index) ? rank[index] : r)) continue;
     std::printf("    %4.0f", run_column->numbers[r]);
     for (const auto& column : items.columns) {
-      if (column.name != "run") std::printf(" %18s", Cell(column, r).c_str());
+      if (column.name != "run") std::printf(" %18s", Cell(column, r, digits).c_str());
     }
     std::printf("\n");
   }
@@ -155,23 +164,26 @@ void PrintParametersAndMetrics(const io::ResultsSummary& s, const RunSelection& 
 struct InfoOptions {
   bool show_experiment = false;
   bool metrics_only = false;
+  Digits digits = Digits::kSix;
   RunSelection runs{""};
 };
 
 // A table's rows, every column (a search's evaluations and answers).
-void PrintTable(const io::Table& table, const char* indent) {
+void PrintTable(const io::Table& table, const char* indent, Digits digits) {
   std::printf("%s", indent);
   for (const auto& column : table.columns) std::printf("  %s", column.name.c_str());
   std::printf("\n");
   for (std::size_t r = 0; r < table.rows; ++r) {
     std::printf("%s", indent);
-    for (const auto& column : table.columns) std::printf("  %s", Cell(column, r).c_str());
+    for (const auto& column : table.columns) {
+      std::printf("  %s", Cell(column, r, digits).c_str());
+    }
     std::printf("\n");
   }
 }
 
 // The answer of each search, then how it was reached.
-void PrintSearch(const io::ResultsSummary& s) {
+void PrintSearch(const io::ResultsSummary& s, Digits digits) {
   if (s.search_kind.empty()) return;
   std::printf("  search       %s: %s\n", s.search_kind.c_str(), s.search_criterion.c_str());
   std::string plan = s.search_plan;
@@ -181,16 +193,16 @@ void PrintSearch(const io::ResultsSummary& s) {
   }
   std::printf("    %s", plan.c_str());
   std::printf("  answers\n");
-  PrintTable(s.search_answers, "   ");
+  PrintTable(s.search_answers, "   ", digits);
   std::printf("  evaluations (in order; run = the /runs index)\n");
-  PrintTable(s.search_evaluations, "   ");
+  PrintTable(s.search_evaluations, "   ", digits);
 }
 
 void PrintSummary(const io::ResultsSummary& s, const std::string& path,
                   const InfoOptions& options) {
   std::printf("%s: aquasim results, layout version %d\n", path.c_str(), s.layout_version);
   if (options.metrics_only) {
-    PrintParametersAndMetrics(s, options.runs);
+    PrintParametersAndMetrics(s, options.runs, options.digits);
     return;
   }
   std::printf("  experiment   %s (from %s)\n", s.experiment_name.c_str(), s.source_path.c_str());
@@ -219,9 +231,9 @@ void PrintSummary(const io::ResultsSummary& s, const std::string& path,
   std::printf("\n");
   std::printf("  %6s  %-16s  %-10s  %8s  %10s  %10s  %9s  %s\n", "index", "id", "status", "samples",
               "end [s]", "steps", "wall [s]", "message");
-  std::size_t listed = 0;
+  std::size_t listed = 0, place = 0;
   for (const auto& run : s.runs) {
-    if (options.runs.chosen() && !options.runs.Shows(run.index, listed)) continue;
+    if (!options.runs.Shows(run.index, place++)) continue;
     ++listed;
     // A run's warnings after its message (an ok run has none).
     std::string said = run.message;
@@ -232,8 +244,13 @@ void PrintSummary(const io::ResultsSummary& s, const std::string& path,
                 static_cast<unsigned long long>(run.steps), run.wall_time, said.c_str());
   }
 
-  PrintParametersAndMetrics(s, options.runs);
-  PrintSearch(s);
+  if (listed < s.runs.size()) {
+    std::printf("  ... %zu more runs%s\n", s.runs.size() - listed,
+                options.runs.chosen() ? "" : " (--runs A,B-C lists others)");
+  }
+
+  PrintParametersAndMetrics(s, options.runs, options.digits);
+  PrintSearch(s, options.digits);
 
   std::printf("  signals      %zu, up to %zu samples per run\n", s.signals.size(),
               s.samples_per_run);
@@ -291,6 +308,7 @@ void AddInfoCommand(CLI::App& app, int& exit_code) {
   auto verify = std::make_shared<bool>(false);
   auto metrics_only = std::make_shared<bool>(false);
   auto runs = std::make_shared<std::string>();
+  auto exact = std::make_shared<bool>(false);
   CLI::App* info = app.add_subcommand(
       "info",
       "Print the summary of results files: provenance, the run table with\n"
@@ -300,7 +318,8 @@ void AddInfoCommand(CLI::App& app, int& exit_code) {
       "  aquasim info --verify study.h5         # also read every chunk (checksums)\n"
       "  aquasim info --runs 3,10-12 study.h5   # only these runs (default: the first 20)\n"
       "  aquasim info --metrics-only study.h5   # only the swept values and metrics\n\n"
-      "Numbers print in their shortest round-trip form (the file's values exactly).\n\n"
+      "Numbers print to 6 significant digits; --exact prints them in their\n"
+      "shortest round-trip form (the file's values exactly).\n\n"
       "Exit codes: 0 ok, 3 a file is missing, truncated, corrupted, not an\n"
       "aquasim results file, or of a newer layout.");
   info->add_option("results", *files, "results files (HDF5)")->required();
@@ -322,11 +341,14 @@ void AddInfoCommand(CLI::App& app, int& exit_code) {
           "RUNS");
   info->add_flag("--metrics-only", *metrics_only,
                  "print only each run's swept values and metrics, and the per-item metrics");
-  info->callback([files, show_experiment, verify, metrics_only, runs, &exit_code] {
+  info->add_flag("--exact", *exact,
+                 "print numbers exactly (shortest round-trip form) instead of to 6 digits");
+  info->callback([files, show_experiment, verify, metrics_only, runs, exact, &exit_code] {
     exit_code = kExitOk;
     InfoOptions options;
     options.show_experiment = *show_experiment;
     options.metrics_only = *metrics_only;
+    options.digits = *exact ? Digits::kExact : Digits::kSix;
     options.runs = RunSelection(*runs);
     for (const std::string& file : *files) {
       const io::ResultsSummary summary = io::ReadResultsSummary(file);

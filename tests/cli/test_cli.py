@@ -122,8 +122,8 @@ class ThesisExperiments(unittest.TestCase):
 
     def test_info_selects_runs_and_metrics_and_prints_exact_numbers(self):
         # A 4-run sweep: --runs lists only those asked for (table, metrics,
-        # items, events), --metrics-only only the metrics; numbers are the
-        # file's exactly (shortest round-trip), not rounded to 6 digits.
+        # items, events), --metrics-only only the metrics; numbers to 6
+        # digits, or with --exact the file's exactly (shortest round-trip).
         directory = temp_dir(self)
         out = os.path.join(directory, "fig6_3.h5")
         self.assertEqual(aquasim("run", experiment("thesis", "fig6_3.yaml"), "-o", out,
@@ -136,16 +136,29 @@ class ThesisExperiments(unittest.TestCase):
         self.assertNotIn("    run 3:", chosen.stdout)
         self.assertIn("... 2 more runs", chosen.stdout)
         self.assertNotIn("run 0  t =", chosen.stdout)
+        self.assertIn("... 2 more runs\n", chosen.stdout.split("  metrics")[0])  # the run table
         with h5py.File(out) as f:
-            exact = repr(float(f["metrics"]["sequence_time"][1]))
+            value = float(f["metrics"]["sequence_time"][1])
             first_id = f["runs"]["id"][0].decode()
-        self.assertIn(f"sequence_time={exact}", chosen.stdout)
+        self.assertIn(f"sequence_time={value:g} ", chosen.stdout)
+        exact = aquasim("info", "--runs", "1-2", "--exact", out)
+        self.assertIn(f"sequence_time={value!r} ", exact.stdout)
         self.assertNotIn(first_id, chosen.stdout)
         metrics = aquasim("info", "--metrics-only", out)
         self.assertEqual(metrics.returncode, 0, metrics.stderr)
         self.assertIn("move_metrics", metrics.stdout)
         for absent in ("signals", "events", "written by", first_id):
             self.assertNotIn(absent, metrics.stdout)
+        # Without --runs, the first 20 runs are listed, and the rest counted.
+        study = os.path.join(directory, "gain_sweep.h5")
+        self.assertEqual(aquasim("run", os.path.join(SOURCE_DIR, "tests", "data", "scale",
+                                                     "gain_sweep.yaml"), "-o", study,
+                                 "-q").returncode, 0)
+        summary = aquasim("info", study).stdout
+        table = summary.split("  metrics")[0]
+        self.assertRegex(table, r"\n\s+19\s+[0-9a-f]{16}\s+ok")
+        self.assertNotRegex(table, r"\n\s+20\s+[0-9a-f]{16}\s+ok")
+        self.assertIn("... 4 more runs (--runs A,B-C lists others)", table)
         bad = aquasim("info", "--runs", "3-1", out)
         self.assertEqual(bad.returncode, 2)
         self.assertIn("runs backwards", bad.stderr)
