@@ -61,8 +61,11 @@ bool StoppedFromOutside(RunMonitor* monitor, long long k, double horizon, RunRes
 bool EndsAtTick(const HybridModel& model, const TickReport& report,
                 const SimulationSettings& settings, long long k, double t, RunResult& result) {
   if (report.failure) {
+    // The model's reason, with the time it failed at.
     result.status = RunStatus::kFailed;
-    result.message = *report.failure;
+    char at[48];
+    std::snprintf(at, sizeof(at), "at t = %g s: ", t);
+    result.message = at + *report.failure;
     return true;
   }
   if (report.complete && settings.stop_at_completion) return true;
