@@ -116,6 +116,21 @@ install(FILES README.md LICENSE CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR}
 # bundled viewer libraries'), where Debian keeps a package's copyright.
 install(FILES packaging/copyright DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} FILES_MATCHING PATTERN "*.md")
+# The man page, aquasim(1), from the program's own help (help2man, from
+# Debian through the bootstrap); without help2man the build says so and
+# installs none.
+find_program(AQUASIM_HELP2MAN help2man)
+if(AQUASIM_HELP2MAN)
+  add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/aquasim.1
+                     COMMAND ${PROJECT_SOURCE_DIR}/scripts/man-page.sh $<TARGET_FILE:aquasim>
+                             ${CMAKE_BINARY_DIR}/aquasim.1
+                     DEPENDS aquasim ${PROJECT_SOURCE_DIR}/scripts/man-page.sh
+                     COMMENT "aquasim.1 from the program's help (help2man)")
+  add_custom_target(aquasim_man_page ALL DEPENDS ${CMAKE_BINARY_DIR}/aquasim.1)
+  install(FILES ${CMAKE_BINARY_DIR}/aquasim.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(STATUS "help2man not found: no man page (Debian: help2man; scripts/bootstrap.sh installs it)")
+endif()
 install(FILES scripts/aquasim-completion.bash
         DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME aquasim)
 

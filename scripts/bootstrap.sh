@@ -13,7 +13,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-h5py python3-numpy python3-matplotlib python3-jsonschema python3-yaml
   python3-pandas python3-xarray
-  nodejs chromium ffmpeg
+  nodejs chromium ffmpeg help2man
 )
 # npm: Debian's package, unless the installed nodejs brings its own.
 if ! command -v npm >/dev/null 2>&1; then packages+=(npm); fi

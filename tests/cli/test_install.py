@@ -97,6 +97,25 @@ class Installed(unittest.TestCase):
                      ("share", "bash-completion", "completions", "aquasim")):
             self.assertTrue(os.path.isfile(os.path.join(self.prefix, *part)), part)
 
+    @unittest.skipUnless(shutil.which("help2man"), "help2man is not installed (make test's "
+                         "bootstrap installs it)")
+    def test_the_man_page_says_what_each_commands_help_says(self):
+        page = os.path.join(self.prefix, "share", "man", "man1", "aquasim.1")
+        self.assertTrue(os.path.isfile(page), "no man page installed")
+        with open(page) as f:
+            text = f.read().replace("\\-", "-").replace("\\e", "\\")
+        self.assertIn(".TH AQUASIM", text)
+        for sub in SUBCOMMANDS:
+            with self.subTest(subcommand=sub):
+                self.assertIn(f'.SS "aquasim {sub}"', text)
+                helped = run(AQUASIM, "help", sub).stdout
+                for line in helped.splitlines():
+                    match = re.match(r"^\s+((?:-\w,)?--[\w-]+)", line)
+                    if match:
+                        self.assertIn(match.group(1), text)
+                # The command's description, word for word.
+                self.assertIn(helped.splitlines()[0], text)
+
     def test_the_completion_offers_each_subcommands_options(self):
         completion = os.path.join(self.prefix, "share", "bash-completion", "completions",
                                   "aquasim")
@@ -142,6 +161,8 @@ class DebianPackage(unittest.TestCase):
         contents = run("dpkg-deb", "-c", deb).stdout
         if VIEWER_BUILT:
             self.assertIn("./usr/share/aquasim/analysis/viewer/aquasim-viewer.js", contents)
+        if shutil.which("help2man"):
+            self.assertIn("./usr/share/man/man1/aquasim.1", contents)
         for path in ("./usr/bin/aquasim", "./usr/bin/aquasim-analysis",
                      "./usr/share/aquasim/analysis/plot_metrics.py",
                      "./usr/share/aquasim/experiments/thesis/fig6_5b.yaml",
