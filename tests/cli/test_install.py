@@ -55,8 +55,12 @@ class Installed(unittest.TestCase):
         self.assertEqual(result.returncode, 0, result.stderr)
         with open(figure, "rb") as f:
             self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
-        listed = run("aquasim-analysis", "--list", env=env).stdout.split()
-        self.assertIn("plot_metrics", listed)
+        # --list: a line per script, its name and its docstring's gist.
+        listed = dict(line.split(None, 1) for line in
+                      run("aquasim-analysis", "--list", env=env).stdout.splitlines())
+        self.assertEqual(listed["plot_metrics"],
+                         "Metrics-versus-parameter summary of a joint-actuator study")
+        self.assertEqual(listed["view"], "A 3D replay of hexapod runs in the browser")
         self.assertIn("export", listed)
         # The run table for spreadsheets, and the package in the user's own
         # Python from the installed copy alone.
