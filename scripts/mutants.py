@@ -91,9 +91,12 @@ MUTANTS = [
            "((inertia_[1] - inertia_[2]) * w[1] * w[2] + moment[0]) / inertia_[0]",
            "(moment[0]) / inertia_[0]",
            "Euler's equations without the gyroscopic term about x"),
-    Mutant("reach_widened", "src/models/hexapod/leg_kinematics.cc",
-           "g.c > l2 + l3 ||", "g.c > 1.01 * (l2 + l3) ||",
-           "a foot 1 % beyond the leg's reach solved"),
+    # (A foot beyond l2 + l3 also fails the knee's cosine check, so widening
+    # that bound alone is an equivalent mutant: no test can tell.)
+    Mutant("gait_angle_limit_open", "src/models/hexapod/gait_check.cc",
+           "if (deg < p.min_angle_deg || deg > p.max_angle_deg) {",
+           "if (deg < p.min_angle_deg - 1.0 || deg > p.max_angle_deg + 1.0) {",
+           "a gait that turns a joint a degree past its limit accepted"),
     # The walk's metrics and warnings.
     Mutant("unsupported_margin_skipped", "src/models/hexapod/gait_metrics.cc",
            "min_margin_ = std::min(min_margin_, std::isnan(margin) ? -kInfinity : margin);",

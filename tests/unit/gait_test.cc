@@ -5,7 +5,8 @@
 // the planned phases and the planned duty factor realised, no drift from a
 // symmetric gait, the commanded speed reached, the electrical energy
 // accounted for, Euler converging to CVODE, gaits the legs cannot walk
-// refused at load, terrain failures with their reasons, early and late
+// refused at load (a body height at knee 1's limit stands, one just below
+// it does not), terrain failures with their reasons, early and late
 // touchdowns recorded.
 #include <gtest/gtest.h>
 
@@ -430,6 +431,36 @@ TEST(Walk, GaitsTheLegsCannotWalkAreRefusedAtLoad) {
                                "phases: [0, 0.5, 0]}"))
                 .find("one phase per leg"),
             std::string::npos);
+}
+
+TEST(Walk, ABodyHeightAtTheKneesLimitStandsAndJustBelowItIsRefused) {
+  // Standing lower bends knee 1 further: at the default stance (0, 25,
+  // -115 deg) its foot is where a body height h puts it, and knee 1 reaches
+  // its 120 deg limit at the h found here from the legs' kinematics alone.
+  const LegGeometry leg(0.0, 0.375, 0.20, 0.52, 1.02);
+  const Vector3d stance =
+      ForwardKinematics(leg, Vector3d(0.0, 25.0 * units::kRadPerDeg, -115.0 * units::kRadPerDeg));
+  const auto knee1_deg = [&](double h) {
+    std::string why;
+    const auto theta = InverseKinematics(leg, Vector3d(stance[0], stance[1], h), &why);
+    EXPECT_TRUE(theta) << why;
+    return (*theta)[1] / units::kRadPerDeg;
+  };
+  double low = 0.2, high = 0.3;  // 139.5 deg at 0.2 m, within at 0.3 m
+  ASSERT_GT(knee1_deg(low), 120.0);
+  ASSERT_LT(knee1_deg(high), 120.0);
+  for (int i = 0; i < 60; ++i) {
+    const double middle = 0.5 * (low + high);
+    (knee1_deg(middle) > 120.0 ? low : high) = middle;
+  }
+  const auto walk = [](double h) {
+    return LoadError(WalkYaml(
+        "{pattern: tripod, stride_length: 0.05, body_height: " + config::FormatNumber(h) + "}"));
+  };
+  const std::string below = walk(low - 1e-4);
+  EXPECT_NE(below.find("model.joints.gait.body_height"), std::string::npos) << below;
+  EXPECT_NE(below.find("outside the knee1's limits [-90, 120] deg"), std::string::npos) << below;
+  EXPECT_EQ(walk(high + 1e-4).find("out of the legs' range"), std::string::npos);
 }
 
 TEST(Walk, TerrainFailuresGiveTheirReasons) {
