@@ -365,7 +365,7 @@ class Warnings(unittest.TestCase):
         self.assertEqual(len(rows), 10)  # the header, its rule and the eight slopes
         self.assertEqual([r for r in rows if "⚠" in r],
                          [r for r in rows if r.startswith("| 35 |")])
-        self.assertIn("| 35 | failed ⚠1: leg 1:", text)
+        self.assertIn("| 35 | failed ⚠1: at t = 29.046 s: leg 1:", text)
         self.assertIn(f"\n- ⚠1 run 7 (slope 35 deg) warns: {OVERFLOW}\n<!-- end generated -->",
                       text)
         self.script("walking_report.py", "--results", results, "--check", doc)
