@@ -90,7 +90,7 @@ demo: program
 	$(AQUASIM) run $(DEMO) -o results/$(DEMO_NAME).h5 --depfile results/$(DEMO_NAME).d
 	$$(scripts/find-python.sh) analysis/plot_joint_response.py results/$(DEMO_NAME).h5 -o figures/$(DEMO_NAME).png
 	@echo
-	@echo "results: results/$(DEMO_NAME).h5   (aquasim info results/$(DEMO_NAME).h5)"
+	@echo "results: results/$(DEMO_NAME).h5   ($(AQUASIM) info results/$(DEMO_NAME).h5)"
 	@echo "figure:  figures/$(DEMO_NAME).png"
 
 # CI (`.ci/run`): the whole suite in the Release build, again under
