@@ -86,6 +86,14 @@ def deepest_free_foot(f, path, index, ground):
     return worst
 
 
+def assert_free_joints_within_their_motors(test_case, f):
+    """No free leg's joint of run 0 faster than its motor turns it unloaded."""
+    fastest = fastest_free_joints(f)
+    for joint, top in TOP_RATES.items():
+        test_case.assertLessEqual(fastest[joint], top * 1.0001, f"joint {joint}")
+    return fastest
+
+
 def fastest_free_joints(f, index=0):
     """{joint: the largest |rate| of a free leg's joint [rad/s]} of a run."""
     n = int(f["runs"]["samples"][index])
@@ -290,9 +298,7 @@ class MotorLimits(unittest.TestCase):
             self.assertLessEqual(abs(row["energy_residual"]),
                                  1e-6 * abs(row["electrical_energy"]))
             self.assertIn("clipping", text(f["runs"]["warnings"][0]))
-            fastest = fastest_free_joints(f)
-            for joint, top in TOP_RATES.items():
-                self.assertLessEqual(fastest[joint], top * 1.0001, f"joint {joint}")
+            fastest = assert_free_joints_within_their_motors(self, f)
             # The knees reach their top rates: that is where the lag comes from.
             self.assertGreater(fastest[2], TOP_RATES[2] * 0.999)
 
@@ -316,9 +322,7 @@ class MotorLimits(unittest.TestCase):
                     self.assertLessEqual(abs(row["energy_residual"]),
                                          1e-6 * abs(row["electrical_energy"]) + 1e-9)
                     # No free joint faster than its motor (48 rad/s before).
-                    fastest = fastest_free_joints(f)
-                    for joint, top in TOP_RATES.items():
-                        self.assertLessEqual(fastest[joint], top * 1.0001, f"joint {joint}")
+                    assert_free_joints_within_their_motors(self, f)
 
 
 class Warnings(unittest.TestCase):

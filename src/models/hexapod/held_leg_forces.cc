@@ -130,9 +130,19 @@ void HeldLegForces::Bear(int n) {
   rule_->AddPinnedLeg(n, pinned, state_.drive);
 }
 
-Vector6d HeldLegForces::HeldAcceleration(const HeldForceRule& rule, const Eigen::VectorXd& x,
-                                         Vector3d force, Vector3d moment) const {
-  rule.Finish(x, force, moment);
+Vector6d HeldLegForces::TrialAcceleration(const std::array<PinnedLeg, kLegs>& legs,
+                                          const std::array<bool, kLegs>& gone,
+                                          const Eigen::VectorXd& x, Vector3d force, Vector3d moment,
+                                          const Matrix6d* added_mass) const {
+  // A rule of this update's kind, holding the legs that stay.
+  const std::unique_ptr<HeldForceRule> rule = rule_->Another();
+  rule->Begin();
+  for (int n = 0; n < kLegs; ++n) {
+    const auto k = static_cast<std::size_t>(n);
+    if (coupled_[k] && !gone[k]) rule->AddPinnedLeg(n, legs[k], state_.drive);
+  }
+  if (added_mass != nullptr) rule->SetAddedMass(*added_mass);
+  rule->Finish(x, force, moment);
   Vector3d angular;
   const Vector3d linear = parts_.body.Acceleration(x, force, moment, angular);
   Vector6d nu_rate;
@@ -145,17 +155,13 @@ void HeldLegForces::ReleaseTogether(double t, Eigen::VectorXd& x, std::vector<si
       parts_.LeavingLegs(wishing_, state_.legs, pinned_, x, t, state_.drive,
                          rule_->ImplicitPeriod(), [&](const std::array<bool, kLegs>& gone) {
                            // The body under what the legs that stay would hold.
-                           const std::unique_ptr<HeldForceRule> trial = rule_->Another();
-                           trial->Begin();
                            Vector3d force = Vector3d::Zero(), moment = Vector3d::Zero();
-                           for (int n = 0; n < kLegs; ++n) {
-                             const auto k = static_cast<std::size_t>(n);
+                           for (std::size_t k = 0; k < kLegs; ++k) {
                              if (!coupled_[k] || gone[k]) continue;
                              force += pinned_[k].force_body;
                              moment += pinned_[k].foot_body.cross(pinned_[k].force_body);
-                             trial->AddPinnedLeg(n, pinned_[k], state_.drive);
                            }
-                           return HeldAcceleration(*trial, x, force, moment);
+                           return TrialAcceleration(pinned_, gone, x, force, moment, nullptr);
                          });
   for (int n = 0; n < kLegs; ++n) {
     const auto k = static_cast<std::size_t>(n);
@@ -246,15 +252,7 @@ void HeldLegForces::CoupleRotors(double t, Eigen::VectorXd& x, std::vector<sim::
                              RotorState rotors = state_.rotors;
                              Vector3d force, moment;
                              couple(gone, rotors, force, moment);
-                             const std::unique_ptr<HeldForceRule> trial = rule_->Another();
-                             trial->Begin();
-                             for (int n = 0; n < kLegs; ++n) {
-                               const auto k = static_cast<std::size_t>(n);
-                               if (coupled_[k] && !gone[k])
-                                 trial->AddPinnedLeg(n, coupled[k], state_.drive);
-                             }
-                             trial->SetAddedMass(mass);
-                             return HeldAcceleration(*trial, x, force, moment);
+                             return TrialAcceleration(coupled, gone, x, force, moment, &mass);
                            });
     bool released = false;
     for (int n = 0; n < kLegs; ++n) {

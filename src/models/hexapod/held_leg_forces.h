@@ -62,10 +62,14 @@ class HeldLegForces final : public ForceScheme, public integrators::MechanicalSy
   // Without rotors: the legs that wish to leave the ground leave it if they
   // separate, decided together (HexapodParts::LeavingLegs); the others bear.
   void ReleaseTogether(double t, Eigen::VectorXd& x, std::vector<sim::Event>& events);
-  // The body's accelerations over the update under what `rule` holds from
-  // the sums `force`, `moment` (body frame) of its pinned legs.
-  Vector6d HeldAcceleration(const HeldForceRule& rule, const Eigen::VectorXd& x,
-                            Eigen::Vector3d force, Eigen::Vector3d moment) const;
+  // The body's accelerations over the update if the legs in `gone` left
+  // the ground: a rule of this update's kind holding the other coupled legs
+  // of `legs` (with the rotors' `added_mass`, if given), from the sums
+  // `force`, `moment` (body frame) of those legs.
+  Vector6d TrialAcceleration(const std::array<PinnedLeg, kLegs>& legs,
+                             const std::array<bool, kLegs>& gone, const Eigen::VectorXd& x,
+                             Eigen::Vector3d force, Eigen::Vector3d moment,
+                             const Matrix6d* added_mass) const;
   // Pinned leg n bears on the ground over the update: its outputs, and its
   // force and moment into the held sums.
   void Bear(int n);
