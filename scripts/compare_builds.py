@@ -10,7 +10,10 @@ checksums (new in the second program, or covering those root attributes).
     scripts/compare_builds.py OLD_AQUASIM NEW_AQUASIM [EXPERIMENT...] [-j N] [--all-names]
 
 Exit code 0 when every experiment gives the same datasets, 1 otherwise (the
-differing datasets are named). Build the old program from a worktree:
+differing datasets and table columns are named, numeric ones with their
+largest difference relative to the old values' largest magnitude). What only
+the new program writes (a dataset, attribute or table column) is listed as
+added, not as a difference. Build the old program from a worktree:
     git worktree add /tmp/base origin/main && cmake -S /tmp/base -B /tmp/base/build \\
       && cmake --build /tmp/base/build --target aquasim
 """
@@ -23,6 +26,7 @@ import tempfile
 
 try:
     import h5py
+    import numpy as np
 except ImportError:
     # A python3 without h5py (a pyenv or venv one): run again under the one
     # scripts/find-python.sh picks ($AQUASIM_PYTHON, then Debian's).
@@ -52,17 +56,42 @@ def content(path):
                 return
             value = obj[()]
             if obj.dtype.names:
-                found[name] = [value[field].tobytes() if value[field].dtype.kind != "O"
-                               else list(value[field]) for field in obj.dtype.names]
+                # A column at a time, so a column a version adds is an addition
+                # and the others still compare.
+                for field in obj.dtype.names:
+                    column = value[field]
+                    found[f"{name}.{field}"] = column if column.dtype.kind != "O" else list(column)
             elif obj.shape == ():
                 found[name] = bytes(value)
             else:
-                found[name] = value.tobytes()
+                found[name] = value
         f.visititems(visit)
         for key, value in f.attrs.items():
             if key not in IGNORED_ROOT:
                 found[f"/@{key}"] = str(value)
     return found
+
+
+def same(a, b):
+    """Bit for bit (arrays: dtype, shape and bytes)."""
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        return (isinstance(a, np.ndarray) and isinstance(b, np.ndarray) and a.dtype == b.dtype
+                and a.shape == b.shape and a.tobytes() == b.tobytes())
+    return a == b
+
+
+def how_far(a, b):
+    """' (max |diff| / max |old| = R)' for numeric arrays of one shape, else ''."""
+    if not (isinstance(a, np.ndarray) and isinstance(b, np.ndarray) and a.shape == b.shape
+            and a.dtype.kind in "fiu" and b.dtype.kind in "fiu"):
+        return ""
+    x, y = a.astype(float), b.astype(float)
+    both = np.isfinite(x) & np.isfinite(y)
+    if not np.array_equal(np.isfinite(x), np.isfinite(y)):
+        return " (finite in one, not the other)"
+    scale = np.max(np.abs(x[both])) if both.any() else 0.0
+    diff = np.max(np.abs(x[both] - y[both])) if both.any() else 0.0
+    return f" ({diff / scale if scale > 0 else diff:.2g})"
 
 
 def run(program, experiment, out, jobs):
@@ -94,12 +123,16 @@ def main():
             run(args.old, experiment, old, args.jobs)
             run(args.new, experiment, new, args.jobs)
             a, b = content(old), content(new)
-            changed = sorted(k for k in a.keys() | b.keys() if a.get(k) != b.get(k))
+            changed = sorted(k for k in a if k not in b or not same(a[k], b[k]))
+            added = sorted(b.keys() - a.keys())
+            if added:
+                print(f"added     {name}: {', '.join(added)}")
             if changed:
                 differing += 1
                 shown = changed if args.all_names else changed[:10]
                 more = len(changed) - len(shown)
-                print(f"DIFFERENT {name} ({len(changed)}): {', '.join(shown)}"
+                print(f"DIFFERENT {name} ({len(changed)}): "
+                      + ", ".join(k + how_far(a[k], b.get(k)) for k in shown)
                       + (f" and {more} more" if more else ""))
             else:
                 print(f"identical {name} ({len(a)} datasets and attributes)")
