@@ -50,6 +50,12 @@ sim::TickReport HeldLegForces::Update(double t, Eigen::VectorXd& x,
   rule_->Begin();
   for (int n = 0; n < kLegs; ++n) {
     if (auto failure = UpdateLeg(n, t, x, events)) {
+      // The failing update's outputs show the legs it got through bearing
+      // as they stood (without rotors; coupled legs are summed only once
+      // all are in).
+      for (std::size_t k = 0; !parts_.rotors && k < static_cast<std::size_t>(n); ++k) {
+        if (coupled_[k]) Bear(static_cast<int>(k));
+      }
       report.failure = std::move(failure);
       return report;
     }
