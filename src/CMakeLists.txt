@@ -102,6 +102,7 @@ add_executable(aquasim
   cli/schema_command.cc
   cli/info_command.cc
   cli/merge_command.cc
+  cli/load_flags.cc
 )
 target_link_libraries(aquasim PRIVATE aquasim_core CLI11::CLI11)
 

@@ -64,7 +64,7 @@ message(STATUS "Python for analysis and CLI tests: ${AQUASIM_PYTHON}")
 
 foreach(suite cli sweep bad_inputs schema docs analysis reproduction walking slurm scale_out hardening
               install results_package search output_levers analysis_guards walking_trust
-              warnings)
+              warnings habits)
   add_test(NAME cli.${suite}
            COMMAND ${AQUASIM_PYTHON} -m unittest -v test_${suite}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cli)
@@ -79,6 +79,7 @@ endforeach()
 # as the other suites', so the sanitizer build (make sanitizers) leaves them
 # to the Release build (ctest -LE scripts).
 set_tests_properties(cli.analysis cli.analysis_guards cli.warnings cli.docs cli.install cli.reproduction
+                     cli.habits
                      PROPERTIES LABELS scripts)
 
 # The replay page in headless Chromium (needs the bundled viewer).

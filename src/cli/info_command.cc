@@ -198,18 +198,8 @@ void PrintSearch(const io::ResultsSummary& s, Digits digits) {
   PrintTable(s.search_evaluations, "   ", digits);
 }
 
-void PrintSummary(const io::ResultsSummary& s, const std::string& path,
-                  const InfoOptions& options) {
-  std::printf("%s: aquasim results, layout version %d\n", path.c_str(), s.layout_version);
-  if (options.metrics_only) {
-    PrintParametersAndMetrics(s, options.runs, options.digits);
-    return;
-  }
-  std::printf("  experiment   %s (from %s)\n", s.experiment_name.c_str(), s.source_path.c_str());
-  std::printf("  written by   aquasim %s, git %s, %s\n", s.program_version.c_str(),
-              s.git_revision.c_str(), s.created_utc.c_str());
-  std::printf("  command      %s\n", s.command_line.c_str());
-
+// The runs: their count by status, and a line each of those --runs shows.
+void PrintRuns(const io::ResultsSummary& s, const InfoOptions& options) {
   std::map<std::string, int> statuses;
   int warned = 0;
   for (const auto& run : s.runs) {
@@ -248,10 +238,10 @@ void PrintSummary(const io::ResultsSummary& s, const std::string& path,
     std::printf("  ... %zu more runs%s\n", s.runs.size() - listed,
                 options.runs.chosen() ? "" : " (--runs A,B-C lists others)");
   }
+}
 
-  PrintParametersAndMetrics(s, options.runs, options.digits);
-  PrintSearch(s, options.digits);
-
+// The recorded signals with their units, and the events of the runs shown.
+void PrintSignalsAndEvents(const io::ResultsSummary& s, const InfoOptions& options) {
   std::printf("  signals      %zu, up to %zu samples per run\n", s.signals.size(),
               s.samples_per_run);
   for (const auto& signal : s.signals) {
@@ -268,6 +258,25 @@ void PrintSummary(const io::ResultsSummary& s, const std::string& path,
                 static_cast<unsigned long long>(event.run), event.time, event.kind.c_str(),
                 event.index, event.value);
   }
+}
+
+void PrintSummary(const io::ResultsSummary& s, const std::string& path,
+                  const InfoOptions& options) {
+  std::printf("%s: aquasim results, layout version %d\n", path.c_str(), s.layout_version);
+  if (options.metrics_only) {
+    PrintParametersAndMetrics(s, options.runs, options.digits);
+    return;
+  }
+  std::printf("  experiment   %s (from %s)\n", s.experiment_name.c_str(), s.source_path.c_str());
+  std::printf("  written by   aquasim %s, git %s, %s\n", s.program_version.c_str(),
+              s.git_revision.c_str(), s.created_utc.c_str());
+  std::printf("  command      %s\n", s.command_line.c_str());
+
+  PrintRuns(s, options);
+  PrintParametersAndMetrics(s, options.runs, options.digits);
+  PrintSearch(s, options.digits);
+
+  PrintSignalsAndEvents(s, options);
   if (options.show_experiment) {
     std::printf("  resolved experiment:\n");
     std::string line;

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/load_flags.h"
 #include "common/errors.h"
 #include "config/experiment_loader.h"
 #include "runner/run_experiment.h"
@@ -13,9 +14,7 @@ namespace {
 
 struct PlanOptions {
   std::string experiment;
-  std::vector<std::string> sets;
-  bool allow_large = false;
-  bool allow_long = false;
+  LoadFlags load;
   bool count_only = false;
 };
 
@@ -41,11 +40,7 @@ int PlanSearch(const config::Experiment& experiment, const PlanOptions& options)
 }
 
 int Plan(const PlanOptions& options) {
-  config::LoadOptions load;
-  load.sets = options.sets;
-  load.allow_large = options.allow_large;
-  load.allow_long = options.allow_long;
-  load.check_threads = Threads(0);
+  config::LoadOptions load = options.load.ToLoadOptions(Threads(0));
   load.check_first_run_only = options.count_only;
   const config::Experiment experiment = config::Experiment::Load(options.experiment, load);
   const auto& keys = experiment.sweep().keys();
@@ -83,10 +78,7 @@ void AddPlanCommand(CLI::App& app, int& exit_code) {
       "  aquasim plan --count study.yaml --set sweep.random.count=500\n\n"
       "Exit codes: 0 ok, 2 bad input.");
   plan->add_option("experiment", options->experiment, "experiment file (YAML)")->required();
-  plan->add_option("--set", options->sets, "override a key: key.path=value, repeatable");
-  plan->add_flag("--allow-large", options->allow_large, "allow sweeps of more than 1000000 runs");
-  plan->add_flag("--allow-long", options->allow_long,
-                 "allow runs of more than 100000000 control ticks");
+  AddLoadFlags(*plan, options->load);
   plan->add_flag("--count", options->count_only,
                  "print only the number of runs (the sweep's structure; only run 0 is checked)");
   plan->callback([options, &exit_code] { exit_code = Plan(*options); });

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "cli/commands.h"
+#include "cli/load_flags.h"
 #include "cli/run_search.h"
 #include "common/errors.h"
 #include "config/experiment_loader.h"
@@ -33,9 +34,8 @@ namespace {
 struct RunOptions {
   std::string experiment;
   std::string output;
-  std::vector<std::string> sets;
+  LoadFlags load;
   int jobs = 0;
-  bool allow_large = false;
   std::string depfile;
   bool depfile_given = false;  // (an empty --depfile is an error, not "none")
   bool quiet = false;
@@ -46,7 +46,6 @@ struct RunOptions {
   bool resume_or_restart = false;
   bool no_checkpoint = false;
   std::uint64_t checkpoint_every = 0;
-  bool allow_long = false;
   double progress_every = 5.0;  // [s] between progress lines in logs
 };
 
@@ -341,16 +340,52 @@ int RunSearch(const RunContext& context, const runner::Shard& shard) {
   return code;
 }
 
+// A shard beyond the sweep's runs: refused unless asked for (a cluster
+// array of a fixed size over a smaller sweep), and then said: the file will
+// hold no runs.
+void RefuseOrNoteEmptyShard(const RunContext& context, const runner::Shard& shard) {
+  const RunOptions& options = context.options;
+  const config::Experiment& experiment = context.experiment;
+  if (context.range.size() != 0 || experiment.RunCount() == 0) return;
+  const std::string what = "shard " + shard.Text() + " of a " +
+                           std::to_string(experiment.RunCount()) +
+                           "-run sweep holds no runs (more shards than runs)";
+  if (!options.allow_empty_shard) {
+    throw InputError(SourceLocation{"--shard " + options.shard, 0, 0}, "",
+                     what + ": use at most " + std::to_string(experiment.RunCount()) +
+                         " shards, or --allow-empty-shard to write an empty results file "
+                         "(for a fixed-size cluster array)");
+  }
+  std::cerr << experiment.name() << ": note: " << what << "; " << options.output
+            << " is an empty results file that merges as such\n";
+}
+
+// The invocation's one-line summary on stderr: runs, ok, failed,
+// incomplete, warned, the output, and the shard's runs.
+void PrintRunSummary(const RunContext& context, const runner::Shard& shard,
+                     const RunOutcome& outcome) {
+  const RunOptions& options = context.options;
+  const config::Experiment& experiment = context.experiment;
+  std::cerr << experiment.name() << ": " << outcome.runs << " run" << (outcome.runs == 1 ? "" : "s")
+            << ", " << outcome.ok << " ok, " << outcome.failed << " failed, " << outcome.incomplete
+            << " incomplete"
+            << (outcome.warned > 0 ? ", " + std::to_string(outcome.warned) + " with warnings"
+                                   : std::string())
+            << " -> " << options.output;
+  if (!shard.whole()) {
+    std::cerr << " (shard " << shard.Text() << ": runs " << context.range.first << "-"
+              << (context.range.end == 0 ? 0 : context.range.end - 1) << " of "
+              << experiment.RunCount() << ")";
+  }
+  std::cerr << "\n";
+}
+
 int Run(const RunOptions& options, const std::string& command_line) {
   // Everything about the input is checked, every run of the sweep included,
   // before any file is created.
-  config::LoadOptions load;
-  load.sets = options.sets;
-  load.allow_large = options.allow_large;
-  load.allow_long = options.allow_long;
   const int jobs = Threads(options.jobs);
-  load.check_threads = jobs;
-  const config::Experiment experiment = config::Experiment::Load(options.experiment, load);
+  const config::Experiment experiment =
+      config::Experiment::Load(options.experiment, options.load.ToLoadOptions(jobs));
   const runner::Shard shard =
       options.shard_given ? runner::ParseShard(options.shard) : runner::Shard{};
   if ((options.resume || options.resume_or_restart) && options.no_checkpoint) {
@@ -371,21 +406,7 @@ int Run(const RunOptions& options, const std::string& command_line) {
   if (!shard.whole()) context.header.shard = shard.Text();
   context.jobs = jobs;
   if (experiment.search()) return RunSearch(context, shard);
-  if (context.range.size() == 0 && experiment.RunCount() > 0) {
-    // Refused unless asked for (a cluster array of a fixed size over a
-    // smaller sweep), and then said: the file will hold no runs.
-    const std::string what = "shard " + shard.Text() + " of a " +
-                             std::to_string(experiment.RunCount()) +
-                             "-run sweep holds no runs (more shards than runs)";
-    if (!options.allow_empty_shard) {
-      throw InputError(SourceLocation{"--shard " + options.shard, 0, 0}, "",
-                       what + ": use at most " + std::to_string(experiment.RunCount()) +
-                           " shards, or --allow-empty-shard to write an empty results file "
-                           "(for a fixed-size cluster array)");
-    }
-    std::cerr << experiment.name() << ": note: " << what << "; " << options.output
-              << " is an empty results file that merges as such\n";
-  }
+  RefuseOrNoteEmptyShard(context, shard);
 
   const runner::InterruptGuard interrupts;
   RunOutcome outcome;
@@ -411,20 +432,7 @@ int Run(const RunOptions& options, const std::string& command_line) {
     WriteDepfile(context.depfile_path, options.output, experiment.files());
   }
 
-  if (!options.quiet) {
-    std::cerr << experiment.name() << ": " << outcome.runs << " run"
-              << (outcome.runs == 1 ? "" : "s") << ", " << outcome.ok << " ok, " << outcome.failed
-              << " failed, " << outcome.incomplete << " incomplete"
-              << (outcome.warned > 0 ? ", " + std::to_string(outcome.warned) + " with warnings"
-                                     : std::string())
-              << " -> " << options.output;
-    if (!shard.whole()) {
-      std::cerr << " (shard " << shard.Text() << ": runs " << context.range.first << "-"
-                << (context.range.end == 0 ? 0 : context.range.end - 1) << " of "
-                << experiment.RunCount() << ")";
-    }
-    std::cerr << "\n";
-  }
+  if (!options.quiet) PrintRunSummary(context, shard, outcome);
   return outcome.ok == outcome.runs ? kExitOk : kExitRunsFailed;
 }
 
@@ -462,11 +470,7 @@ void AddRunCommand(CLI::App& app, int& exit_code, const std::string& command_lin
   run->add_option("-o,--output", options->output, "results file to write (HDF5)")->required();
   run->add_option("-j,--jobs", options->jobs, "worker threads (default: all cores)")
       ->check(CLI::Range(1, 4096));
-  run->add_option("--set", options->sets,
-                  "override a key for every run: key.path=value (YAML value), repeatable");
-  run->add_flag("--allow-large", options->allow_large, "allow sweeps of more than 1000000 runs");
-  run->add_flag("--allow-long", options->allow_long,
-                "allow runs of more than 100000000 control ticks (hours of CPU time each)");
+  AddLoadFlags(*run, options->load);
   run->add_option("--progress-every", options->progress_every,
                   "seconds between progress lines when stderr is not a terminal (default 5)")
       ->check(CLI::Range(0.01, 86400.0));

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/load_flags.h"
 #include "common/errors.h"
 #include "config/experiment_loader.h"
 
@@ -11,17 +12,11 @@ namespace {
 
 struct ValidateOptions {
   std::vector<std::string> files;
-  std::vector<std::string> sets;
-  bool allow_large = false;
-  bool allow_long = false;
+  LoadFlags load;
 };
 
 int Validate(const ValidateOptions& options) {
-  config::LoadOptions load;
-  load.sets = options.sets;
-  load.allow_large = options.allow_large;
-  load.allow_long = options.allow_long;
-  load.check_threads = Threads(0);
+  const config::LoadOptions load = options.load.ToLoadOptions(Threads(0));
   int exit_code = kExitOk;
   for (const std::string& file : options.files) {
     try {
@@ -53,11 +48,7 @@ void AddValidateCommand(CLI::App& app, int& exit_code) {
       "Exit codes: 0 every file is valid, 2 at least one is not, 3 at least one\n"
       "could not be read (missing, no permission).");
   validate->add_option("experiments", options->files, "experiment files (YAML)")->required();
-  validate->add_option("--set", options->sets, "override a key: key.path=value, repeatable");
-  validate->add_flag("--allow-large", options->allow_large,
-                     "allow sweeps of more than 1000000 runs");
-  validate->add_flag("--allow-long", options->allow_long,
-                     "allow runs of more than 100000000 control ticks");
+  AddLoadFlags(*validate, options->load);
   validate->callback([options, &exit_code] { exit_code = Validate(*options); });
 }
 

@@ -80,20 +80,26 @@ struct KeyedMapSpec {
   KeyedValues values = KeyedValues::kSweptValues;
 };
 
+// The field methods, declared once: `AQUASIM_ARCHIVE_FIELDS(virtual, = 0)`
+// in Archive, `AQUASIM_ARCHIVE_FIELDS(, override)` in each archive's class
+// (the definitions are the archive's own).
+#define AQUASIM_ARCHIVE_FIELDS(VIRTUAL, SPECIFIER)                                              \
+  VIRTUAL void Number(std::string_view name, double& value, const NumberSpec& spec) SPECIFIER;  \
+  VIRTUAL void Integer(std::string_view name, int& value, const IntegerSpec& spec) SPECIFIER;   \
+  VIRTUAL void Boolean(std::string_view name, bool& value, const FieldDoc& doc) SPECIFIER;      \
+  VIRTUAL void Text(std::string_view name, std::string& value, const FieldDoc& doc) SPECIFIER;  \
+  VIRTUAL void Keyword(std::string_view name, std::string& value,                               \
+                       const std::vector<std::string>& choices, const FieldDoc& doc) SPECIFIER; \
+  VIRTUAL void NumberList(std::string_view name, std::vector<double>& value,                    \
+                          const NumberListSpec& spec) SPECIFIER;                                \
+  VIRTUAL void KeywordList(std::string_view name, std::vector<std::string>& value,              \
+                           const KeywordListSpec& spec) SPECIFIER;
+
 class Archive {
  public:
   virtual ~Archive() = default;
 
-  virtual void Number(std::string_view name, double& value, const NumberSpec& spec) = 0;
-  virtual void Integer(std::string_view name, int& value, const IntegerSpec& spec) = 0;
-  virtual void Boolean(std::string_view name, bool& value, const FieldDoc& doc) = 0;
-  virtual void Text(std::string_view name, std::string& value, const FieldDoc& doc) = 0;
-  virtual void Keyword(std::string_view name, std::string& value,
-                       const std::vector<std::string>& choices, const FieldDoc& doc) = 0;
-  virtual void NumberList(std::string_view name, std::vector<double>& value,
-                          const NumberListSpec& spec) = 0;
-  virtual void KeywordList(std::string_view name, std::vector<std::string>& value,
-                           const KeywordListSpec& spec) = 0;
+  AQUASIM_ARCHIVE_FIELDS(virtual, = 0)
 
   // A key whose content is not a config struct (`sweep`, `extends`): the
   // loader consumes it before the structs are read; the schema and key

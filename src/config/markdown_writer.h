@@ -26,16 +26,7 @@ class MarkdownWriter final : public Archive {
     return writer.Render(title, introduction);
   }
 
-  void Number(std::string_view name, double& value, const NumberSpec& spec) override;
-  void Integer(std::string_view name, int& value, const IntegerSpec& spec) override;
-  void Boolean(std::string_view name, bool& value, const FieldDoc& doc) override;
-  void Text(std::string_view name, std::string& value, const FieldDoc& doc) override;
-  void Keyword(std::string_view name, std::string& value, const std::vector<std::string>& choices,
-               const FieldDoc& doc) override;
-  void NumberList(std::string_view name, std::vector<double>& value,
-                  const NumberListSpec& spec) override;
-  void KeywordList(std::string_view name, std::vector<std::string>& value,
-                   const KeywordListSpec& spec) override;
+  AQUASIM_ARCHIVE_FIELDS(, override)
   void Extension(std::string_view name, const FieldDoc& doc) override;
   void Unsigned(std::string_view name, std::uint64_t& value, const UnsignedSpec& spec) override;
   void KeyedMap(std::string_view name, const KeyedMapSpec& spec) override;

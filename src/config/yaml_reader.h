@@ -47,16 +47,7 @@ class YamlReader final : public Archive {
   // The location of a key path, or of its nearest enclosing key.
   SourceLocation Locate(const std::string& key_path) const;
 
-  void Number(std::string_view name, double& value, const NumberSpec& spec) override;
-  void Integer(std::string_view name, int& value, const IntegerSpec& spec) override;
-  void Boolean(std::string_view name, bool& value, const FieldDoc& doc) override;
-  void Text(std::string_view name, std::string& value, const FieldDoc& doc) override;
-  void Keyword(std::string_view name, std::string& value, const std::vector<std::string>& choices,
-               const FieldDoc& doc) override;
-  void NumberList(std::string_view name, std::vector<double>& value,
-                  const NumberListSpec& spec) override;
-  void KeywordList(std::string_view name, std::vector<std::string>& value,
-                   const KeywordListSpec& spec) override;
+  AQUASIM_ARCHIVE_FIELDS(, override)
   // Keys the loader consumed before reading (sweep, extends) are known keys.
   void Extension(std::string_view name, const FieldDoc&) override { Lookup(name, false); }
   void Unsigned(std::string_view name, std::uint64_t& value, const UnsignedSpec& spec) override;

@@ -23,16 +23,7 @@ class YamlWriter final : public Archive {
     return writer.out_ + "\n";
   }
 
-  void Number(std::string_view name, double& value, const NumberSpec& spec) override;
-  void Integer(std::string_view name, int& value, const IntegerSpec& spec) override;
-  void Boolean(std::string_view name, bool& value, const FieldDoc& doc) override;
-  void Text(std::string_view name, std::string& value, const FieldDoc& doc) override;
-  void Keyword(std::string_view name, std::string& value, const std::vector<std::string>& choices,
-               const FieldDoc& doc) override;
-  void NumberList(std::string_view name, std::vector<double>& value,
-                  const NumberListSpec& spec) override;
-  void KeywordList(std::string_view name, std::vector<std::string>& value,
-                   const KeywordListSpec& spec) override;
+  AQUASIM_ARCHIVE_FIELDS(, override)
 
  protected:
   bool BeginSection(std::string_view name, const FieldDoc& doc) override;
