@@ -75,10 +75,10 @@ MUTANTS = [
            "return given * joint.TotalRatio();",
            "rotor inertia given at the motor reflected by the ratio, not its square"),
     Mutant("gait_top_speed_loosened", "src/models/hexapod/gait_check.cc",
-           "if (peak.ratio > 1.0 && joints.gait->motor_limits",
-           "if (peak.ratio > 1.1 && joints.gait->motor_limits",
+           "if (peak.ratio > 1.0 && gait.motor_limits",
+           "if (peak.ratio > 1.1 && gait.motor_limits",
            "a gait 10 % beyond the motors' top rates accepted"),
-    Mutant("angle_limit_open", "src/models/hexapod/servo_params.cc",
+    Mutant("angle_limit_open", "src/models/hexapod/servo_joints.cc",
            "if (angle < joint.min_angle_deg || angle > joint.max_angle_deg) {",
            "if (angle < joint.min_angle_deg - 1.0 || angle > joint.max_angle_deg + 1.0) {",
            "a keyframe a degree past a joint's limit accepted"),
@@ -94,8 +94,8 @@ MUTANTS = [
     # (A foot beyond l2 + l3 also fails the knee's cosine check, so widening
     # that bound alone is an equivalent mutant: no test can tell.)
     Mutant("gait_angle_limit_open", "src/models/hexapod/gait_check.cc",
-           "if (deg < p.min_angle_deg || deg > p.max_angle_deg) {",
-           "if (deg < p.min_angle_deg - 1.0 || deg > p.max_angle_deg + 1.0) {",
+           "if (deg < limits.min_angle_deg[k] || deg > limits.max_angle_deg[k]) {",
+           "if (deg < limits.min_angle_deg[k] - 1.0 || deg > limits.max_angle_deg[k] + 1.0) {",
            "a gait that turns a joint a degree past its limit accepted"),
     # The walk's metrics and warnings.
     Mutant("unsupported_margin_skipped", "src/models/hexapod/gait_metrics.cc",

@@ -36,7 +36,6 @@ add_library(aquasim_core STATIC
   io/search_tables.cc
   models/hexapod/continuous_leg_forces.cc
   models/hexapod/energy_balance.cc
-  models/hexapod/ground_registry.cc
   models/hexapod/gait_check.cc
   models/hexapod/gait_commander.cc
   models/hexapod/gait_metrics.cc
@@ -47,7 +46,7 @@ add_library(aquasim_core STATIC
   models/hexapod/hexapod.cc
   models/hexapod/hexapod_metrics.cc
   models/hexapod/hexapod_params.cc
-  models/hexapod/servo_params.cc
+  models/hexapod/servo_joints.cc
   models/hexapod/support_polygon.cc
   models/hexapod/hexapod_parts.cc
   models/hexapod/hexapod_signals.cc

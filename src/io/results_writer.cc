@@ -345,7 +345,7 @@ void ResultsWriter::CreateParameterAndMetricTables(const ResultsHeader& header) 
   if (!header.swept_keys.empty()) {
     H5Handle type(H5Tcreate(H5T_COMPOUND, 8 * header.swept_keys.size()), H5Tclose);
     for (std::size_t i = 0; i < header.swept_keys.size(); ++i) {
-      const config::SweptKey& key = header.swept_keys[i];
+      const RecordedKey& key = header.swept_keys[i];
       H5Tinsert(type.get(), key.path.c_str(), 8 * i, key.numeric ? H5T_NATIVE_DOUBLE : text);
     }
     parameters_ = AppendableTable(file, "parameters", std::move(type), 256, final_path_);

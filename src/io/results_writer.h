@@ -9,7 +9,6 @@
 #include <string>
 #include <vector>
 
-#include "config/sweep.h"
 #include "io/chunk_encoder.h"
 #include "io/hdf5_handle.h"
 #include "io/search_tables.h"
@@ -17,6 +16,13 @@
 #include "sim/simulator.h"
 
 namespace aquasim::io {
+
+// A key the sweep or search sets, as the /runs table records it: a column
+// of numbers, or of text.
+struct RecordedKey {
+  std::string path;
+  bool numeric = true;
+};
 
 struct ResultsHeader {
   std::string experiment_name;
@@ -27,7 +33,7 @@ struct ResultsHeader {
   std::string model_files;    // lines "NAME DIGEST": the files the runs' models read
   std::string command_line;
   std::vector<sim::Channel> channels;
-  std::vector<config::SweptKey> swept_keys;
+  std::vector<RecordedKey> swept_keys;
   sim::MetricsLayout metrics;
   std::size_t run_count = 1;     // runs in this file
   std::uint64_t total_runs = 1;  // runs of the whole sweep
@@ -155,7 +161,7 @@ class ResultsWriter {
   std::size_t max_samples_ = 0;
   std::size_t run_count_ = 0;
   std::size_t rows_written_ = 0;
-  std::vector<config::SweptKey> swept_keys_;
+  std::vector<RecordedKey> swept_keys_;
   std::size_t run_metric_count_ = 0;
   std::size_t item_metric_count_ = 0;
   H5Handle file_;

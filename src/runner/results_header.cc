@@ -17,7 +17,9 @@ io::ResultsHeader MakeResultsHeader(const config::Experiment& experiment,
   header.model_files = experiment.model_files_text();
   header.command_line = command_line;
   header.channels = RecordedChannels(first);
-  header.swept_keys = experiment.recorded_keys();
+  for (const config::SweptKey& key : experiment.recorded_keys()) {
+    header.swept_keys.push_back({key.path, key.numeric});
+  }
   header.metrics = MetricsLayoutOf(first);
   header.run_count = experiment.RunCount();
   header.total_runs = experiment.RunCount();

@@ -3,6 +3,7 @@
 // metrics and a table of per-item metrics (per move, per leg, ...).
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -27,6 +28,12 @@ struct MetricColumn {
   std::string nan_when;  // when it is NaN (empty: never), for docs/signals.md
 };
 
+// A metric's column in its row (the run's, or an item's), as declaring it
+// returned it: the part that declared it writes `row[slot.index]`.
+struct MetricSlot {
+  int index = -1;
+};
+
 // The metrics a model reports: run columns, and an item table.
 struct MetricsLayout {
   std::vector<MetricColumn> run;
@@ -36,9 +43,21 @@ struct MetricsLayout {
   // The signals the metrics read (checked against the model's when an
   // experiment is loaded).
   std::vector<std::string> signals;
+
+  // Declares a run column or an item column; returns its slot.
+  MetricSlot AddRun(MetricColumn column) {
+    run.push_back(std::move(column));
+    return {static_cast<int>(run.size()) - 1};
+  }
+  MetricSlot AddItem(MetricColumn column) {
+    item.push_back(std::move(column));
+    return {static_cast<int>(item.size()) - 1};
+  }
 };
 
 struct RunMetrics {
+  // Rows of `layout`'s sizes, every value NaN until a part writes its slot.
+  static RunMetrics Rows(const MetricsLayout& layout, std::size_t items);
   std::vector<double> run;                 // one value per layout.run column
   std::vector<std::vector<double>> items;  // one row per item, layout.item columns
   // What a run that ended ok did that its numbers should be read with
@@ -46,6 +65,14 @@ struct RunMetrics {
   // reason; the /runs table's `warnings`.
   std::vector<std::string> warnings;
 };
+
+inline RunMetrics RunMetrics::Rows(const MetricsLayout& layout, std::size_t items) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  RunMetrics rows;
+  rows.run.assign(layout.run.size(), kNaN);
+  rows.items.assign(items, std::vector<double>(layout.item.size(), kNaN));
+  return rows;
+}
 
 // A run's warnings as one line, "; " between them ("" for none).
 inline std::string WarningsText(const std::vector<std::string>& warnings) {

@@ -76,6 +76,14 @@ inline int RequireSignal(const std::vector<Channel>& channels, std::string_view 
                       "', which the model does not declare");
 }
 
+// A metric of `layout` reads signal `name` of `channels`: listed in the
+// layout's signals, its index resolved now (MissingSignal naming `who`).
+inline int ReadSignal(const std::vector<Channel>& channels, MetricsLayout& layout,
+                      const std::string& name, std::string_view who) {
+  layout.signals.push_back(name);
+  return RequireSignal(channels, name, who);
+}
+
 // Every signal `layout` reads is one of `channels`; MissingSignal otherwise.
 inline void CheckMetricSignals(const MetricsLayout& layout, const std::vector<Channel>& channels) {
   for (const std::string& name : layout.signals) RequireSignal(channels, name, "the metrics");

@@ -492,8 +492,7 @@ TEST(Walk, EarlyAndLateTouchdownsAreRecorded) {
     auto commander = std::make_unique<GaitCommander>(
         ResolveGait(*std::get<ServoJoints>(p.joints).gait), flat.legs, flat.default_angles,
         *flat.ground, Vector3d(0, 0, flat.TouchingBodyZ()), 0.0,
-        GaitCommand{ResolveGait(*std::get<ServoJoints>(p.joints).gait), 500.0, 9.8,
-                    std::get<ServoJoints>(p.joints)});
+        GaitCommand{ResolveGait(*std::get<ServoJoints>(p.joints).gait), 500.0, 9.8});
     HexapodParts parts(p, MakeJointDrive(p), std::make_unique<StepGround>(step),
                        std::move(commander));
     Hexapod model(std::move(parts), 0.001);

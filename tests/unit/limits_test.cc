@@ -13,7 +13,7 @@
 #include "common/units.h"
 #include "models/hexapod/leg_kinematics.h"
 #include "models/hexapod/servo_actuator.h"
-#include "models/hexapod/servo_params.h"
+#include "models/hexapod/servo_joints.h"
 
 namespace aquasim::hexapod {
 namespace {

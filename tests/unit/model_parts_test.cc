@@ -15,7 +15,7 @@
 
 #include "config/experiment_loader.h"
 #include "integrators/cvode_integrator.h"
-#include "models/hexapod/ground_registry.h"
+#include "models/hexapod/flat_ground.h"
 #include "models/hexapod/hexapod.h"
 #include "models/hexapod/hold_stance.h"
 #include "models/hexapod/spring_damper_drive.h"
@@ -27,7 +27,9 @@ namespace aquasim {
 namespace {
 
 // A ground plane `height` above z = 0 (world z down: at z = −height). The
-// whole of a new part: this class and the registration line below.
+// whole of a new ground as the parts see it: this class, handed to
+// HexapodParts (a shipped kind adds its parameters and one variant entry,
+// ground_params.h, so that experiment files can name it).
 class RaisedPlane final : public hexapod::Ground {
  public:
   explicit RaisedPlane(double height) : height_(height) {}
@@ -36,10 +38,6 @@ class RaisedPlane final : public hexapod::Ground {
  private:
   double height_;
 };
-const bool kRaisedPlane =
-    hexapod::RegisterGround("raised_plane", [](const hexapod::GroundParameters& p) {
-      return std::make_unique<RaisedPlane>(p.at("height"));
-    });
 
 // Every output at every tick of a run of `ticks` ticks from the model's
 // present state x at tick `first`, the integrator made fresh by `make`.
@@ -208,16 +206,14 @@ Stance Settle(std::unique_ptr<hexapod::Ground> ground) {
 }
 
 TEST(GroundParts, ARaisedPlaneRaisesTheStanceByItsHeight) {
-  (void)kRaisedPlane;
-  const Stance flat = Settle(hexapod::MakeGround("flat"));
-  const Stance raised = Settle(hexapod::MakeGround("raised_plane", {{"height", 0.1}}));
+  const Stance flat = Settle(std::make_unique<hexapod::FlatGround>());
+  const Stance raised = Settle(std::make_unique<RaisedPlane>(0.1));
   // The same stance, 0.1 m up: the legs see the same geometry relative to
   // their pins, so the difference is exact up to the run's rounding.
   EXPECT_NEAR(raised.height - flat.height, 0.1, 1e-9);
   EXPECT_EQ(flat.pin_z, 0.0);
   EXPECT_NEAR(raised.pin_z, -0.1, 1e-15);
   EXPECT_NEAR(raised.weight_fraction, 1.0, 1e-9);
-  EXPECT_THROW(hexapod::MakeGround("quicksand"), std::invalid_argument);
 }
 
 // Holds the stance, lifting leg 1 (raising its knee 20°) from 1 s to 2 s:
@@ -253,7 +249,8 @@ TEST(CommanderParts, ALiftIntentReleasesTheFootUnderBothForceSchemes) {
         p,
         std::make_unique<hexapod::SpringDamperDrive>(
             std::get<hexapod::SpringDamperJoints>(p.joints), defaults.default_angles),
-        hexapod::MakeGround("flat"), std::make_unique<LiftLegOne>(defaults.default_angles));
+        std::make_unique<hexapod::FlatGround>(),
+        std::make_unique<LiftLegOne>(defaults.default_angles));
     hexapod::Hexapod model(std::move(parts), 0.001);
     const auto integrator =
         model.MakeFixedStepIntegrator(forces == hexapod::LegForces::kHeld ? 1 : 10);

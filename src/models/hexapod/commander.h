@@ -9,7 +9,10 @@
 // release when the leg pulls on it).
 // A commander may also plan its touchdowns (a gait): then a touchdown off
 // the plan is recorded, and a plan the legs cannot follow ends the run.
-// Implementations: hold_stance.h, joint_trajectories.h, gait_commander.h.
+// Implementations: hold_stance.h, joint_trajectories.h, gait_commander.h,
+// each built from its own parameters (command_params.h) by the
+// `MakeCommander(const ItsParams&, const CommanderSetting&)` its header
+// declares.
 #pragma once
 
 #include <Eigen/Core>
@@ -20,6 +23,7 @@
 #include <vector>
 
 #include "models/hexapod/hexapod_state.h"
+#include "models/hexapod/leg_kinematics.h"
 #include "models/hexapod/part_metrics.h"
 #include "sim/metrics.h"
 #include "sim/signal_layout.h"
@@ -27,6 +31,19 @@
 namespace aquasim::hexapod {
 
 enum class ContactIntent { kAny, kLift };
+
+class Ground;
+
+// What a commander may need of the rest of the robot when it is built.
+struct CommanderSetting {
+  std::array<LegGeometry, kLegs> legs;
+  Eigen::Vector3d default_angles;  // the legs' stance angles [rad]
+  const Ground* ground = nullptr;  // outlives the commander
+  Eigen::Vector3d start;           // the body's position at t = 0, world [m]
+  double start_yaw = 0.0;          // [rad]
+  double mass = 0.0;               // the body's [kg] (a walk's cost of transport)
+  double gravity = 0.0;            // [m/s²]
+};
 
 class Commander {
  public:
@@ -64,6 +81,9 @@ class Commander {
   virtual std::vector<int> DeclareSignals(sim::SignalLayout&) const { return {}; }
   virtual void WriteSignals(double, const Eigen::VectorXd&, const HexapodState&,
                             const std::vector<int>&, double*) const {}
+  // Over which time the parts measure their totals (the whole run; a gait:
+  // its walk).
+  virtual MetricsWindow Window() const { return {}; }
   // Its run-metric columns and signals, after the drive's, and its part
   // of a run's metrics (as JointDrive::DeclareMetrics / MakeMetrics).
   virtual void DeclareMetrics(sim::MetricsLayout&) const {}

@@ -35,8 +35,8 @@ void EnergyBalance::Declare(sim::MetricsLayout& layout, bool rotors, const std::
   }
 }
 
-EnergyBalance::EnergyBalance(const std::vector<sim::Channel>& channels, const ServoJoints& joints,
-                             const char* user)
+EnergyBalance::EnergyBalance(const std::vector<sim::Channel>& channels,
+                             const ServoDriveParams& joints, const char* user)
     : joints_(joints), rotors_(joints.rotor_inertia.has_value()) {
   for (int n = 0; n < kLegs; ++n) {
     const auto leg = static_cast<std::size_t>(n);

@@ -37,7 +37,7 @@ class EnergyBalance {
   static void Declare(sim::MetricsLayout& layout, bool rotors, const std::string& window);
   // The signals found by name in `channels` (`user` names the metrics for
   // a missing one).
-  EnergyBalance(const std::vector<sim::Channel>& channels, const ServoJoints& joints,
+  EnergyBalance(const std::vector<sim::Channel>& channels, const ServoDriveParams& joints,
                 const char* user);
   // The update's outputs y, for the interval dt before it.
   void Add(const double* y, double dt);
@@ -50,7 +50,7 @@ class EnergyBalance {
   void AppendWarnings(std::vector<std::string>& warnings, const std::string& window) const;
 
  private:
-  const ServoJoints& joints_;
+  const ServoDriveParams& joints_;
   bool rotors_;
   std::array<std::array<int, 3>, kLegs> current_{}, voltage_{}, torque_{}, rate_{}, inertial_{};
   double electrical_ = 0.0;

@@ -5,9 +5,15 @@
 #include <memory>
 
 #include "models/hexapod/ground.h"
-#include "models/hexapod/ground_params.h"
 
 namespace aquasim::hexapod {
+
+struct FlatGroundParams {
+  static constexpr const char* kType = "flat";
+  static constexpr const char* kDoc = "the plane z = 0 (the thesis's ground)";
+  template <class A>
+  void Visit(A&) {}
+};
 
 class FlatGround final : public Ground {
  public:

@@ -1,9 +1,9 @@
-// The load-time check of a gait against the servo joints (see
-// gait_commander.h): the standing stance at the gait's body height, then
+// The load-time check of a gait against the joint drive's limits (see
+// gait_check.h; JointDrive::Limits): the standing stance at the gait's body height, then
 // the whole plan from the ramp's start over the ramp and two cycles (or to
 // the run's end), sampled, for reach, angle limits and joint speed. A joint
-// faster than its motor's top rate (ServoActuator::TopRate: unloaded, the
-// driver at its clip, against the joint's friction) refuses the gait, unless
+// faster than its top rate (the servos: ServoActuator::TopRate, unloaded,
+// the driver at its clip, against the joint's friction) refuses the gait, unless
 // `motor_limits: lag`: the refusal names the key whose motion turns the joint
 // (the transfer's lift: step_height; the feet's stroke: the body's speed, or
 // the transfer speed) and the fastest speed at which this gait, all else
@@ -23,7 +23,6 @@
 #include "common/units.h"
 #include "models/hexapod/gait_commander.h"
 #include "models/hexapod/hexapod_parts.h"
-#include "models/hexapod/servo_actuator.h"
 
 namespace aquasim::hexapod {
 namespace {
@@ -56,13 +55,13 @@ std::string SpeedKey(const GaitParams& params, const PeakRate& peak) {
 }
 
 // Angle limits of joint types at the angles θ; the first broken, or "".
-std::string AngleProblem(const ServoJoints& joints, const Eigen::Vector3d& theta) {
+std::string AngleProblem(const JointLimits& limits, const Eigen::Vector3d& theta) {
   for (int j = 0; j < 3; ++j) {
-    const ServoJointParams& p = joints.Joint(j);
+    const auto k = static_cast<std::size_t>(j);
     const double deg = theta[j] / units::kRadPerDeg;
-    if (deg < p.min_angle_deg || deg > p.max_angle_deg) {
+    if (deg < limits.min_angle_deg[k] || deg > limits.max_angle_deg[k]) {
       return FormatText("joint %d at %.1f deg, outside the ", j + 1, deg) + kJointTypes[j] +
-             FormatText("'s limits [%g, %g] deg", p.min_angle_deg, p.max_angle_deg);
+             FormatText("'s limits [%g, %g] deg", limits.min_angle_deg[k], limits.max_angle_deg[k]);
     }
   }
   return "";
@@ -71,7 +70,7 @@ std::string AngleProblem(const ServoJoints& joints, const Eigen::Vector3d& theta
 // The standing stance at the gait's body height: the feet at their stance
 // points, the body that high over them.
 void CheckStance(const std::array<LegGeometry, kLegs>& legs, const Eigen::Vector3d& stance_angles,
-                 const ServoJoints& joints, double body_height) {
+                 const JointLimits& limits, double body_height) {
   if (!(body_height > 0.0)) return;  // the stance's own height
   for (int n = 0; n < kLegs; ++n) {
     const LegGeometry& leg = legs[static_cast<std::size_t>(n)];
@@ -80,7 +79,7 @@ void CheckStance(const std::array<LegGeometry, kLegs>& legs, const Eigen::Vector
     std::string why;
     const auto theta = InverseKinematics(leg, foot, &why);
     const std::string problem =
-        theta ? AngleProblem(joints, *theta) : "its foot out of reach (" + why + ")";
+        theta ? AngleProblem(limits, *theta) : "its foot out of reach (" + why + ")";
     if (!problem.empty()) {
       throw InvalidParameter(
           "joints.gait.body_height",
@@ -102,13 +101,13 @@ bool LiftTurnsMost(const Eigen::Matrix3d& jacobian, const Eigen::Vector3d& step,
 }
 
 // Samples the plan for reach and angle limits (InvalidParameter at the key
-// to blame) and returns its peak joint rate against `top`.
-PeakRate WalkPlan(const GaitCommander& commander, const ServoJoints& joints, double run_time,
-                  const Eigen::Vector3d& top) {
-  const GaitParams& params = *joints.gait;
+// to blame) and returns its peak joint rate against the top rates.
+PeakRate WalkPlan(const GaitCommander& commander, const GaitParams& params,
+                  const JointLimits& limits, double run_time) {
+  const Eigen::Vector3d& top = limits.top_rate;
   const GaitPlan& plan = commander.plan();
   const ResolvedGait& gait = plan.gait();
-  CheckStance(commander.legs(), commander.stance_angles(), joints, gait.body_height);
+  CheckStance(commander.legs(), commander.stance_angles(), limits, gait.body_height);
   // From the start of the ramp (standing before it, the plan stands still)
   // over the ramp and two cycles, or until the run ends.
   const double horizon =
@@ -136,7 +135,7 @@ PeakRate WalkPlan(const GaitCommander& commander, const ServoJoints& joints, dou
                                                t, n + 1) +
                                         why + ")");
       }
-      const std::string angle = AngleProblem(joints, solution->theta);
+      const std::string angle = AngleProblem(limits, solution->theta);
       if (!angle.empty()) {
         throw InvalidParameter(key, FormatText("the gait cannot be walked: at t = %.3f s leg %d "
                                                "needs ",
@@ -162,26 +161,24 @@ PeakRate WalkPlan(const GaitCommander& commander, const ServoJoints& joints, dou
   return peak;
 }
 
-// The motors' top joint rates, shoulder, knee1, knee2 [rad/s].
-Eigen::Vector3d TopRates(const ServoJoints& joints) {
-  Eigen::Vector3d top;
-  for (int j = 0; j < 3; ++j) top[j] = ServoActuator(joints, j).TopRate(1.0);
-  return top;
-}
+// What the check works with: the gait, the robot its commander is built
+// for (on the flat ground) and the drive's limits.
+struct GaitUnderCheck {
+  const GaitParams& gait;
+  const CommanderSetting& setting;
+  const JointLimits& limits;
+  double run_time;
+};
 
-// The peak rate of the gait of `flat` with its speeds scaled by `factor`,
-// or nothing when that gait cannot be walked at all.
-std::optional<PeakRate> ScaledPeak(const HexapodParams& flat, double factor, double run_time) {
-  HexapodParams scaled = flat;
-  ServoJoints& joints = std::get<ServoJoints>(scaled.joints);
-  GaitParams& gait = *joints.gait;
+// The peak rate of the gait with its speeds scaled by `factor`, or
+// nothing when that gait cannot be walked at all.
+std::optional<PeakRate> ScaledPeak(const GaitUnderCheck& check, double factor) {
+  GaitParams gait = check.gait;
   gait.forward_speed *= factor;
   gait.sideways_speed *= factor;
   gait.yaw_rate *= factor;
   try {
-    const HexapodParts parts(scaled);
-    return WalkPlan(static_cast<const GaitCommander&>(*parts.commander), joints, run_time,
-                    TopRates(joints));
+    return WalkPlan(*MakeGaitCommander(gait, check.setting), gait, check.limits, check.run_time);
   } catch (const InvalidParameter&) {
     return std::nullopt;
   }
@@ -189,31 +186,28 @@ std::optional<PeakRate> ScaledPeak(const HexapodParams& flat, double factor, dou
 
 // The largest factor of the gait's speeds that keeps every joint within
 // its top rate (bisection: the rates grow with the speeds), or 0.
-double FastestSpeedFactor(const HexapodParams& flat, double run_time) {
+double FastestSpeedFactor(const GaitUnderCheck& check) {
   double low = 0.0, high = 1.0;
   for (int i = 0; i < 20; ++i) {
     const double middle = 0.5 * (low + high);
-    const auto peak = ScaledPeak(flat, middle, run_time);
+    const auto peak = ScaledPeak(check, middle);
     (peak && peak->ratio <= 1.0 ? low : high) = middle;
   }
   return low;
 }
 
-[[noreturn]] void RefuseSpeed(const HexapodParams& flat, const PeakRate& peak, double run_time) {
-  const ServoJoints& joints = std::get<ServoJoints>(flat.joints);
-  const GaitParams& params = *joints.gait;
+[[noreturn]] void RefuseSpeed(const GaitUnderCheck& check, const PeakRate& peak) {
+  const GaitParams& params = check.gait;
   std::string message =
       FormatText(
           "the gait is faster than the joints can turn: at t = %.3f s leg %d joint %d "
           "turns at %.3g rad/s, beyond the ",
           peak.t, peak.leg + 1, peak.joint + 1, peak.rate) +
       kJointTypes[peak.joint] +
-      FormatText(
-          "'s %.3g rad/s (its motor unloaded at the %g V clip, against its friction), "
-          "mostly in the ",
-          peak.top, joints.voltage_limit) +
+      FormatText("'s %.3g rad/s (%s), mostly in the ", peak.top,
+                 check.limits.top_rate_basis.c_str()) +
       (peak.transfer ? (peak.lift ? "transfer's lift" : "transfer's stroke") : "support stroke");
-  const double factor = FastestSpeedFactor(flat, run_time);
+  const double factor = FastestSpeedFactor(check);
   const double speed = std::hypot(params.forward_speed, params.sideways_speed);
   if (factor > 1e-3 && speed > 0.0) {
     message += FormatText(
@@ -235,11 +229,13 @@ double FastestSpeedFactor(const HexapodParams& flat, double run_time) {
 }  // namespace
 
 void CheckGait(const HexapodParams& flat, double run_time) {
-  const ServoJoints& joints = std::get<ServoJoints>(flat.joints);
-  const HexapodParts parts(flat);
-  const PeakRate peak = WalkPlan(static_cast<const GaitCommander&>(*parts.commander), joints,
-                                 run_time, TopRates(joints));
-  if (peak.ratio > 1.0 && joints.gait->motor_limits != "lag") RefuseSpeed(flat, peak, run_time);
+  const GaitParams gait = std::get<GaitParams>(flat.Command());
+  const JointLimits limits = MakeJointDrive(flat)->Limits();
+  const std::unique_ptr<Ground> ground = MakeGround(flat);
+  const CommanderSetting setting = MakeCommanderSetting(flat, *ground);
+  const GaitUnderCheck check{gait, setting, limits, run_time};
+  const PeakRate peak = WalkPlan(*MakeGaitCommander(gait, setting), gait, limits, run_time);
+  if (peak.ratio > 1.0 && gait.motor_limits != "lag") RefuseSpeed(check, peak);
 }
 
 }  // namespace aquasim::hexapod

@@ -1,4 +1,4 @@
-// The load-time check of a gait on the servo joints (gait_check.cc): its
+// The load-time check of a gait against the joint drive (gait_check.cc): its
 // planned feet reachable, the joints within their types' angle limits and,
 // unless `motor_limits: lag`, turning no faster than their motors can
 // (ServoActuator::TopRate), from the ramp's start over the ramp and two

@@ -26,6 +26,14 @@ std::array<Eigen::Vector3d, kLegs> StancePoints(const std::array<LegGeometry, kL
 
 }  // namespace
 
+std::unique_ptr<GaitCommander> MakeGaitCommander(const GaitParams& gait,
+                                                 const CommanderSetting& setting) {
+  const ResolvedGait resolved = ResolveGait(gait);
+  return std::make_unique<GaitCommander>(resolved, setting.legs, setting.default_angles,
+                                         *setting.ground, setting.start, setting.start_yaw,
+                                         GaitCommand{resolved, setting.mass, setting.gravity});
+}
+
 GaitCommander::GaitCommander(const ResolvedGait& gait, const std::array<LegGeometry, kLegs>& legs,
                              const Eigen::Vector3d& stance_angles, const Ground& ground,
                              const Eigen::Vector3d& start, double start_yaw, GaitCommand command)
@@ -167,8 +175,10 @@ void GaitCommander::WriteSignals(double t, const Eigen::VectorXd& x, const Hexap
   }
 }
 
+MetricsWindow GaitCommander::Window() const { return {plan_.gait().start_time, "in the walk"}; }
+
 void GaitCommander::DeclareMetrics(sim::MetricsLayout& layout) const {
-  GaitMetrics::Declare(layout, command_.joints.rotor_inertia.has_value());
+  GaitMetrics::Declare(layout);
 }
 
 std::unique_ptr<PartMetrics> GaitCommander::MakeMetrics(

@@ -26,7 +26,6 @@
 #include "models/hexapod/commander.h"
 #include "models/hexapod/gait_plan.h"
 #include "models/hexapod/leg_kinematics.h"
-#include "models/hexapod/servo_params.h"
 
 namespace aquasim::hexapod {
 
@@ -34,7 +33,6 @@ namespace aquasim::hexapod {
 struct GaitCommand {
   ResolvedGait gait;
   double mass = 0.0, gravity = 0.0;  // for the cost of transport
-  ServoJoints joints;                // for the energy balance
 };
 
 class GaitCommander final : public Commander {
@@ -48,6 +46,8 @@ class GaitCommander final : public Commander {
   ContactIntent Intent(int leg, double t) const override;
   std::optional<Eigen::Vector3d> OrderedFoot(int leg, double t, const LegState& now) const override;
   std::string Kind() const override { return "gait"; }
+  // The walk: from the gait's start time.
+  MetricsWindow Window() const override;
   std::optional<double> TouchdownLateness(int leg, double t) const override;
   // Also the support lost: the body more than a step height (at least
   // 5 cm) below its planned height.
@@ -98,5 +98,14 @@ class GaitCommander final : public Commander {
   };
   mutable std::array<AnglesMemo, kLegs> angles_{};
 };
+
+// The gait's commander for the robot of `setting` (the gait check builds
+// it alone, the parts through MakeCommander).
+std::unique_ptr<GaitCommander> MakeGaitCommander(const GaitParams& gait,
+                                                 const CommanderSetting& setting);
+inline std::unique_ptr<Commander> MakeCommander(const GaitParams& gait,
+                                                const CommanderSetting& setting) {
+  return MakeGaitCommander(gait, setting);
+}
 
 }  // namespace aquasim::hexapod

@@ -36,7 +36,7 @@ void GaitMetrics::PathMeter::Add(double t, const Eigen::Vector2d& position) {
   last_t = t;
 }
 
-void GaitMetrics::Declare(sim::MetricsLayout& layout, bool rotors) {
+void GaitMetrics::Declare(sim::MetricsLayout& layout) {
   auto& run = layout.run;
   const char* no_walk = "the run ended before the gait started";
   const char* no_steady = "the run ended before the steady state (one cycle after the ramp)";
@@ -75,12 +75,8 @@ void GaitMetrics::Declare(sim::MetricsLayout& layout, bool rotors) {
     run.push_back(
         {"rms_voltage_" + t, "V", "RMS V_s of the " + t + " drivers in the walk", no_walk});
   }
-  run.push_back({"electrical_energy", "J",
-                 "energy the 18 drivers delivered in the walk, "
-                 "integral of sum V_s*I_a"});
   run.push_back(
       {"cost_of_transport", "1", "electrical_energy / (m g walk_distance)", "no distance walked"});
-  EnergyBalance::Declare(layout, rotors, "in the walk");
   run.push_back({"lift_offs", "1", "feet the gait lifted"});
   run.push_back({"unsupported_time", "s", "time in the walk with no foot on the ground"});
   run.push_back({"early_touchdowns", "1", "touchdowns before the plan's (beyond its tolerance)"});
@@ -108,7 +104,6 @@ GaitMetrics::GaitMetrics(const std::vector<sim::Channel>& channels, const GaitPl
                          const GaitCommand& command)
     : plan_(plan),
       command_(command),
-      energy_(channels, command_.joints, "the walking metrics"),
       walk_start_(plan.gait().start_time),
       steady_start_(plan.gait().start_time + plan.gait().ramp_time + plan.gait().cycle_time) {
   walk_path_.interval = steady_path_.interval = plan.gait().cycle_time / 8.0;
@@ -144,7 +139,6 @@ void GaitMetrics::CountEvents(const sim::Event* events, std::size_t event_count)
 }
 
 void GaitMetrics::AddDrives(const double* y, double dt) {
-  energy_.Add(y, dt);
   for (std::size_t n = 0; n < kLegs; ++n) {
     for (std::size_t j = 0; j < 3; ++j) {
       const double current = y[current_[n][j]];
@@ -154,6 +148,7 @@ void GaitMetrics::AddDrives(const double* y, double dt) {
       load.peak_voltage = std::max(load.peak_voltage, std::abs(voltage));
       load.current_squares += current * current * dt;
       load.voltage_squares += voltage * voltage * dt;
+      electrical_ += voltage * current * dt;
     }
   }
 }
@@ -240,9 +235,7 @@ void GaitMetrics::AppendRunMetrics(std::vector<double>& run) const {
     early += early_[n];
     late += late_[n];
   }
-  const double electrical = energy_.electrical_energy();
-  run.insert(run.end(), {electrical, walked > 0.0 ? electrical / (weight * walked) : kNaN});
-  energy_.AppendLines(run);
+  run.push_back(walked > 0.0 ? electrical_ / (weight * walked) : kNaN);
   run.insert(run.end(), {static_cast<double>(liftoffs), unsupported_time_,
                          static_cast<double>(early), static_cast<double>(late)});
 }
@@ -256,7 +249,6 @@ void GaitMetrics::AppendWarnings(std::vector<std::string>& warnings) const {
                    "polygon for %.4g s of the walk (margin down to %.3g m)",
                    negative, min_finite_margin_));
   }
-  energy_.AppendWarnings(warnings, "in the walk");
 }
 
 void GaitMetrics::AppendLegMetrics(int leg, std::vector<double>& row) const {

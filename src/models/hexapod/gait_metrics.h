@@ -11,9 +11,10 @@
 //   realised duty factor (the fraction of the time its foot was pinned,
 //   over the steady state's whole cycles);
 // - the drives over the walk: peak and RMS armature current and driver
-//   voltage per joint type, the electrical energy the drivers delivered,
-//   E = ∫ Σ V_s·I_a dt, and the cost of transport E / (m·g·d); where E
-//   went and what is left over (energy_balance.h);
+//   voltage per joint type, and the cost of transport E / (m·g·d) of the
+//   electrical energy the drivers delivered, E = ∫ Σ V_s·I_a dt (E itself,
+//   where it went and what is left over are the drive's metrics, over the
+//   walk: energy_balance.h);
 // - lift-offs, and touchdowns off the plan (early, late), per leg and in all.
 // A metric whose window is empty is NaN.
 #pragma once
@@ -21,7 +22,6 @@
 #include <array>
 #include <vector>
 
-#include "models/hexapod/energy_balance.h"
 #include "models/hexapod/gait_commander.h"
 #include "models/hexapod/part_metrics.h"
 
@@ -31,12 +31,12 @@ class GaitMetrics final : public PartMetrics {
  public:
   GaitMetrics(const std::vector<sim::Channel>& channels, const GaitPlan& plan,
               const GaitCommand& command);
-  static void Declare(sim::MetricsLayout& layout, bool rotors);
+  static void Declare(sim::MetricsLayout& layout);
   void OnTick(double t, const double* y, const sim::Event* events,
               std::size_t event_count) override;
   void AppendRunMetrics(std::vector<double>& run) const override;
   void AppendLegMetrics(int leg, std::vector<double>& row) const override;
-  // Statically unstable moments, an energy balance that did not close.
+  // Statically unstable moments.
   void AppendWarnings(std::vector<std::string>& warnings) const override;
 
  private:
@@ -67,7 +67,6 @@ class GaitMetrics final : public PartMetrics {
 
   const GaitPlan& plan_;
   GaitCommand command_;
-  EnergyBalance energy_;  // (after command_: it reads command_.joints)
   double walk_start_, steady_start_;
   // Where its signals are.
   int body_x_, body_y_, yaw_, height_, roll_, pitch_, margin_;
@@ -83,6 +82,7 @@ class GaitMetrics final : public PartMetrics {
   double min_margin_ = 1e300, min_finite_margin_ = 1e300, negative_margin_time_ = 0.0;
   double unsupported_time_ = 0.0;
   std::array<JointTypeLoad, 3> loads_{};
+  double electrical_ = 0.0;  // ∫ Σ V_s·I_a dt [J]
   // Per whole cycle of the steady state: its length and each foot's time
   // pinned (the duty factor over whole cycles only).
   std::vector<double> cycle_time_;

@@ -3,8 +3,8 @@
 // World z points down, so the surface's z is minus its height. A foot
 // whose world z is beyond it (z > SurfaceZ) is in the ground and touches
 // down there; the body centre beyond it ends the run (only the feet touch
-// the ground in this model). Implementations: flat_ground.h (the thesis's
-// z = 0 plane); register others in ground_registry.cc.
+// the ground in this model). Implementations: one header each (its
+// parameters, class and MakeGround), listed in ground_params.h.
 #pragma once
 
 #include <memory>

@@ -34,6 +34,7 @@ Hexapod::Hexapod(HexapodParts parts, double height_tolerance)
       signals_(SignalsFor(*parts_.drive, *parts_.commander)),
       scheme_(MakeScheme(parts_, state_)),
       height_tolerance_(height_tolerance) {
+  state_.drive.controllers = parts_.drive->InitialState();
   for (int n = 0; n < kLegs; ++n) {
     LegState& leg = state_.legs[static_cast<std::size_t>(n)];
     leg.theta = parts_.commander->Orders(n, 0.0, leg);
@@ -114,7 +115,14 @@ void Hexapod::Outputs(double t, const Eigen::VectorXd& x, double* y) {
       out[kTorque[i]] = leg.torque[k];
     }
   }
-  parts_.drive->WriteSignals(t, *parts_.commander, state_, signals_.drive, y);
+  if (!signals_.drive.empty()) {
+    LegOrders orders;
+    for (int n = 0; n < kLegs; ++n) {
+      const auto leg = static_cast<std::size_t>(n);
+      orders[leg] = parts_.commander->Orders(n, t, state_.legs[leg]);
+    }
+    parts_.drive->WriteSignals(t, orders, state_, signals_.drive, y);
+  }
   parts_.commander->WriteSignals(t, x, state_, signals_.commander, y);
 }
 

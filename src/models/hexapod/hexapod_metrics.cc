@@ -72,7 +72,7 @@ const sim::MetricsLayout& HexapodMetrics::Layout(const JointDrive& drive,
   auto& layout = layouts[drive.Kind() + " " + commander.Kind()];
   if (!layout) {
     layout = std::make_unique<sim::MetricsLayout>(DropTestLayout());
-    drive.DeclareMetrics(*layout);
+    drive.DeclareMetrics(*layout, commander.Window());
     commander.DeclareMetrics(*layout);
   }
   return *layout;
@@ -88,7 +88,7 @@ HexapodMetrics::HexapodMetrics(const std::vector<sim::Channel>& channels,
       leg_peak_(kLegs, 0.0),
       leg_touchdowns_(kLegs, 0),
       leg_contact_(kLegs, 0.0),
-      drive_(drive.MakeMetrics(channels)),
+      drive_(drive.MakeMetrics(channels, commander.Window())),
       commander_(commander.MakeMetrics(channels)) {
   const auto find = [&](const std::string& name) {
     return sim::RequireSignal(channels, name, "the drop-test metrics");

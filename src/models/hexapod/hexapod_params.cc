@@ -1,5 +1,5 @@
 // Cross-field checks of the hexapod parameters (the joints' own in their
-// parameter structs: servo_params.cc).
+// parameter structs: servo_joints.cc).
 #include "models/hexapod/hexapod_params.h"
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // Parameters of the Aquarobot hexapod with spring-damper joints (Chapter V,
-// Appendix D; docs/model.md "Hexapod") or servo joints (servo_params.h),
+// Appendix D; docs/model.md "Hexapod") or servo joints (servo_joints.h),
 // in SI. Immutable once validated.
 //
 // Body: a solid homogeneous cylinder, 500 kg, radius 0.30 m, height 0.50 m:
@@ -17,8 +17,9 @@
 #include <variant>
 
 #include "common/units.h"
+#include "models/hexapod/command_params.h"
 #include "models/hexapod/ground_params.h"
-#include "models/hexapod/servo_params.h"
+#include "models/hexapod/servo_joints.h"
 
 namespace aquasim::hexapod {
 
@@ -111,6 +112,8 @@ struct SpringDamperJoints {
                       "that reproduces Chapter VII.A's limit cycle)"});
   }
   void Validate(double) const {}  // no cross-field checks
+  // Springs have no orders but the stance.
+  CommandParams Command() const { return HoldStanceParams{}; }
 };
 
 using JointModel = std::variant<SpringDamperJoints, ServoJoints>;
@@ -208,6 +211,11 @@ struct HexapodParams {
   // `run_time`: how long the run lasts [s]; a check of what happens in
   // time (a gait's reach) looks no further.
   void Validate(double run_time = std::numeric_limits<double>::infinity()) const;
+
+  // What the legs are told to do (the joints' keys say).
+  CommandParams Command() const {
+    return std::visit([](const auto& j) { return j.Command(); }, joints);
+  }
 
   // Principal inertias of the cylinder [kg·m²].
   double Ixx() const {

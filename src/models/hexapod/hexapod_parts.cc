@@ -6,17 +6,12 @@
 #include <cstdio>
 #include <variant>
 
-#include "models/hexapod/flat_ground.h"
 #include "models/hexapod/gait_check.h"
 #include "models/hexapod/gait_commander.h"
-#include "models/hexapod/ground_registry.h"
-#include "models/hexapod/height_map_ground.h"
 #include "models/hexapod/hold_stance.h"
 #include "models/hexapod/joint_trajectories.h"
 #include "models/hexapod/servo_drive.h"
-#include "models/hexapod/slope_ground.h"
 #include "models/hexapod/spring_damper_drive.h"
-#include "models/hexapod/step_ground.h"
 
 namespace aquasim::hexapod {
 namespace {
@@ -26,23 +21,37 @@ Eigen::Vector3d DefaultAngles(const HexapodParams& params) {
   return Eigen::Vector3d(l.theta1_deg, l.theta2_deg, l.theta3_deg) * units::kRadPerDeg;
 }
 
-// The commander the joints' command selects: the gait, the joint
-// trajectories (servo joints), or the stance held.
-std::unique_ptr<Commander> MakeCommander(const HexapodParts& parts) {
-  const HexapodParams& params = parts.params;
-  const auto* servo = std::get_if<ServoJoints>(&params.joints);
-  if (servo == nullptr) return std::make_unique<HoldStance>(parts.default_angles);
-  if (!servo->gait) {
-    return std::make_unique<JointTrajectories>(servo->trajectory, parts.default_angles);
+std::array<LegGeometry, kLegs> LegGeometries(const HexapodParams& p) {
+  std::array<LegGeometry, kLegs> legs;
+  for (int i = 0; i < kLegs; ++i) {
+    legs[static_cast<std::size_t>(i)] =
+        LegGeometry{i * units::kPi / 3.0, p.legs.l0, p.legs.l1, p.legs.l2, p.legs.l3};
   }
-  const Eigen::Vector3d start(0.0, 0.0, parts.TouchingBodyZ() - params.initial.drop_height);
-  return std::make_unique<GaitCommander>(
-      ResolveGait(*servo->gait), parts.legs, parts.default_angles, *parts.ground, start,
-      params.initial.yaw_deg * units::kRadPerDeg,
-      GaitCommand{ResolveGait(*servo->gait), params.body.mass, params.gravity, *servo});
+  return legs;
+}
+
+double TouchingBodyZ(const HexapodParams& params) {
+  return params.legs.l2 * std::sin(DefaultAngles(params)[1]) - params.legs.l3;
 }
 
 }  // namespace
+
+CommanderSetting MakeCommanderSetting(const HexapodParams& params, const Ground& ground) {
+  return CommanderSetting{
+      LegGeometries(params),
+      DefaultAngles(params),
+      &ground,
+      Eigen::Vector3d(0.0, 0.0, TouchingBodyZ(params) - params.initial.drop_height),
+      params.initial.yaw_deg * units::kRadPerDeg,
+      params.body.mass,
+      params.gravity};
+}
+
+std::unique_ptr<Commander> MakeCommander(const HexapodParams& params, const Ground& ground) {
+  const CommanderSetting setting = MakeCommanderSetting(params, ground);
+  return std::visit([&](const auto& command) { return MakeCommander(command, setting); },
+                    params.Command());
+}
 
 std::unique_ptr<JointDrive> MakeJointDrive(const HexapodParams& params) {
   const DriveSetting setting{DefaultAngles(params), params.update_period};
@@ -68,16 +77,12 @@ HexapodParts::HexapodParts(const HexapodParams& p, std::unique_ptr<JointDrive> d
       commander(std::move(c)),
       omega_cross_r(drive->OmegaCrossR()) {
   if (const auto inertia = drive->RotorInertias()) rotors.emplace(*inertia, body);
-  for (int i = 0; i < kLegs; ++i) {
-    legs[static_cast<std::size_t>(i)] =
-        LegGeometry{i * units::kPi / 3.0, p.legs.l0, p.legs.l1, p.legs.l2, p.legs.l3};
-  }
-  if (!commander) commander = MakeCommander(*this);
+  legs = LegGeometries(p);
+  if (!commander) commander = MakeCommander(p, *ground);
 }
 
 void CheckCommand(const HexapodParams& params, double run_time) {
-  const auto* servo = std::get_if<ServoJoints>(&params.joints);
-  if (servo == nullptr || !servo->gait) return;
+  if (!std::holds_alternative<GaitParams>(params.Command())) return;
   // The gait on the flat plane: what the legs can do at all (terrain a
   // run meets is the run's: it fails with the reason).
   HexapodParams flat = params;
@@ -85,9 +90,7 @@ void CheckCommand(const HexapodParams& params, double run_time) {
   CheckGait(flat, run_time);
 }
 
-double HexapodParts::TouchingBodyZ() const {
-  return params.legs.l2 * std::sin(default_angles[1]) - params.legs.l3;
-}
+double HexapodParts::TouchingBodyZ() const { return hexapod::TouchingBodyZ(params); }
 
 Eigen::Vector3d HexapodParts::FreeFoot(int leg, const LegState& state, const Eigen::VectorXd& x,
                                        double t) const {

@@ -30,6 +30,11 @@ std::unique_ptr<JointDrive> MakeJointDrive(const HexapodParams& params);
 // each kind's header declares MakeGround for its own parameters.
 std::unique_ptr<Ground> MakeGround(const HexapodParams& params);
 
+// What the commander of `params` is built with, on `ground`; and that
+// commander, the one its joints' keys command (HexapodParams::Command).
+CommanderSetting MakeCommanderSetting(const HexapodParams& params, const Ground& ground);
+std::unique_ptr<Commander> MakeCommander(const HexapodParams& params, const Ground& ground);
+
 // The load-time checks of the command against the robot (a gait the legs
 // cannot walk): InvalidParameter naming the key.
 void CheckCommand(const HexapodParams& params, double run_time);

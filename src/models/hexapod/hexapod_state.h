@@ -1,9 +1,9 @@
 // Everything of the hexapod that changes during a run, apart from the
 // body's continuous state (rigid_body.h), in one copyable struct: the legs'
 // contact modes and their outputs at the last update, the held ground force
-// and moment (held leg forces), the joint drive's controllers, and the
-// events located between ticks. The parts (hexapod.h) are const and work on
-// this state; the model saves and restores it whole.
+// and moment (held leg forces), the joint drive's controllers (of the
+// drive's own type: sim::PartState), and the events located between ticks. The parts (hexapod.h)
+// are const and work on this state; the model saves and restores it whole.
 #pragma once
 
 #include <Eigen/Core>
@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "models/hexapod/servo_actuator.h"
 #include "sim/hybrid_model.h"
+#include "sim/part_state.h"
 
 namespace aquasim::hexapod {
 
@@ -58,12 +58,13 @@ struct LegState {
   }
 };
 
-// The joint drive's per-run state: its controllers, per joint at 3·leg + j.
+// The joint drive's per-run state: its controllers, of its own type (made
+// by JointDrive::InitialState, read only by the drive), and what every
+// drive may say.
 struct DriveState {
-  std::array<ServoState, kJoints> servos{};
-  std::array<bool, kJoints> overflowed{};  // beyond the counter's range now
-  std::optional<std::string> failure;      // the drive ends the run
-  bool sampling = true;                    // the controllers update at this tick
+  sim::PartState controllers;
+  std::optional<std::string> failure;  // the drive ends the run
+  bool sampling = true;                // the controllers update at this tick
 };
 
 // The rotors' part (rotor_inertia.h; unused without rotor inertia): each

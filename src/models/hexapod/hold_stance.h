@@ -2,6 +2,9 @@
 // angles (θ1, θ2, θ3) all the time (docs/model.md "Hexapod, commands").
 #pragma once
 
+#include <memory>
+
+#include "models/hexapod/command_params.h"
 #include "models/hexapod/commander.h"
 
 namespace aquasim::hexapod {
@@ -18,5 +21,10 @@ class HoldStance final : public Commander {
  private:
   Eigen::Vector3d stance_;
 };
+
+inline std::unique_ptr<Commander> MakeCommander(const HoldStanceParams&,
+                                                const CommanderSetting& setting) {
+  return std::make_unique<HoldStance>(setting.default_angles);
+}
 
 }  // namespace aquasim::hexapod

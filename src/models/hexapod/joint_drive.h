@@ -9,12 +9,12 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "models/hexapod/commander.h"
 #include "models/hexapod/hexapod_state.h"
 #include "models/hexapod/part_metrics.h"
 #include "models/hexapod/pinned_leg.h"
@@ -45,6 +45,20 @@ struct DriveSetting {
   double update_period;            // the model's update period [s]
 };
 
+// What the joints of each type (shoulder, knee1, knee2) can do: their
+// angle limits and how fast the drive turns them at most, unloaded — what
+// a commander checks its orders against (a gait's reach and speed).
+struct JointLimits {
+  static constexpr double kNone = std::numeric_limits<double>::infinity();
+  std::array<double, 3> min_angle_deg{-180.0, -180.0, -180.0};
+  std::array<double, 3> max_angle_deg{180.0, 180.0, 180.0};
+  Eigen::Vector3d top_rate = Eigen::Vector3d::Constant(kNone);  // [rad/s]
+  std::string top_rate_basis;  // what makes the top rate, for a message
+};
+
+// The ordered joint angles of the six legs at an output [rad].
+using LegOrders = std::array<Eigen::Vector3d, kLegs>;
+
 class JointDrive {
  public:
   virtual ~JointDrive() = default;
@@ -55,12 +69,18 @@ class JointDrive {
   // Whether a pinned foot's velocity relative to the body includes ω×r
   // (eq 5.22; false only in the Chapter VII.A ablation of the springs).
   virtual bool OmegaCrossR() const { return true; }
+  // Its controllers' state at the start of a run (DriveState::controllers;
+  // none by default).
+  virtual sim::PartState InitialState() const { return {}; }
   // How its feet leave the ground (see ReleaseRule).
   virtual ReleaseRule Release() const { return ReleaseRule::kComplementary; }
+  // What its joints can do (none: no limits).
+  virtual JointLimits Limits() const { return {}; }
   // Declares the drive's signals (after the body's and the legs'); returns
   // the indices it got, in its own order, for WriteSignals.
   virtual std::vector<int> DeclareSignals(sim::SignalLayout&) const { return {}; }
-  virtual void WriteSignals(double, const Commander&, const HexapodState&, const std::vector<int>&,
+  // At an output at t, with the legs' orders then.
+  virtual void WriteSignals(double, const LegOrders&, const HexapodState&, const std::vector<int>&,
                             double*) const {}
   // At the update at time t: whether the drive's controllers update now
   // (held inputs change). Sets drive.sampling.
@@ -93,10 +113,12 @@ class JointDrive {
   virtual Eigen::Vector3d RateSensitivity(int leg, const PinnedLeg& pinned,
                                           const DriveState& drive) const = 0;
   // Its run-metric columns and the signals they read, appended to the
-  // drop test's (the same for every drive of the kind), and its part of a
-  // run's metrics, reading its signals in `channels` by name.
-  virtual void DeclareMetrics(sim::MetricsLayout&) const {}
-  virtual std::unique_ptr<PartMetrics> MakeMetrics(const std::vector<sim::Channel>&) const {
+  // drop test's (the same for every drive of the kind and window), and its
+  // part of a run's metrics, reading its signals in `channels` by name;
+  // its totals over `window` (the commander's: Commander::Window).
+  virtual void DeclareMetrics(sim::MetricsLayout&, const MetricsWindow&) const {}
+  virtual std::unique_ptr<PartMetrics> MakeMetrics(const std::vector<sim::Channel>&,
+                                                   const MetricsWindow&) const {
     return std::make_unique<PartMetrics>();
   }
   // The rotors' inertia reflected to the joints of types shoulder, knee1,

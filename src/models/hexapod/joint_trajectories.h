@@ -8,10 +8,11 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "models/hexapod/commander.h"
-#include "models/hexapod/servo_params.h"
+#include "models/hexapod/trajectory_params.h"
 
 namespace aquasim::hexapod {
 
@@ -32,5 +33,10 @@ class JointTrajectories final : public Commander {
   std::vector<Eigen::Vector3d> angles_;
   std::array<bool, 6> follows_{};
 };
+
+inline std::unique_ptr<Commander> MakeCommander(const ServoTrajectory& trajectory,
+                                                const CommanderSetting& setting) {
+  return std::make_unique<JointTrajectories>(trajectory, setting.default_angles);
+}
 
 }  // namespace aquasim::hexapod

@@ -8,12 +8,22 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "sim/hybrid_model.h"
 
 namespace aquasim::hexapod {
+
+// The time over which the parts' totals (energies, peaks of a walk) are
+// measured, the commander's to say (Commander::Window): updates after
+// `start` [s], each for the interval before it; `label` says so in the
+// columns' descriptions ("in the run", "in the walk").
+struct MetricsWindow {
+  double start = -std::numeric_limits<double>::infinity();
+  std::string label = "in the run";
+};
 
 class PartMetrics {
  public:

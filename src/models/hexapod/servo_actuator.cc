@@ -8,7 +8,7 @@
 
 namespace aquasim::hexapod {
 
-ServoActuator::ServoActuator(const ServoJoints& servo, int joint)
+ServoActuator::ServoActuator(const ServoDriveParams& servo, int joint)
     : joint_(servo.Joint(joint)),
       pulses_per_rad_(joint_.TotalRatio() * servo.pulses_per_rev / (2.0 * units::kPi)),
       counter_limit_(servo.counter_limit),

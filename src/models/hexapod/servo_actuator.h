@@ -39,7 +39,7 @@ struct ServoState {
 // The servo of one joint type: parameters and constants; the state apart.
 class ServoActuator {
  public:
-  ServoActuator(const ServoJoints& servo, int joint);
+  ServoActuator(const ServoDriveParams& servo, int joint);
 
   // The controller's update at a tick; true if the counter is beyond its
   // range (overflow).

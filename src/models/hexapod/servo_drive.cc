@@ -19,10 +19,11 @@ class ServoDriverMetrics final : public PartMetrics {
   // Drivers at their clip in more than this fraction of their updates: a
   // warning (the legs lag their orders, the tracking is the motors').
   static constexpr double kClipWarning = 0.01;
-  ServoDriverMetrics(const std::vector<sim::Channel>& channels, const ServoJoints& joints)
-      : voltage_limit_(joints.voltage_limit) {
-    // Without a gait (whose walk has its own), the energy balance of the run.
-    if (!joints.gait) energy_.emplace(channels, joints, "the servos' energy balance");
+  ServoDriverMetrics(const std::vector<sim::Channel>& channels, const ServoDriveParams& joints,
+                     const MetricsWindow& window)
+      : voltage_limit_(joints.voltage_limit),
+        window_(window),
+        energy_(channels, joints, "the servos' energy balance") {
     for (int n = 0; n < kLegs; ++n) {
       for (int j = 0; j < 3; ++j) {
         const auto k = static_cast<std::size_t>(3 * n + j);
@@ -39,7 +40,9 @@ class ServoDriverMetrics final : public PartMetrics {
   }
   void OnTick(double t, const double* y, const sim::Event* events,
               std::size_t event_count) override {
-    if (energy_) energy_->Add(y, ticks_ == 0 ? 0.0 : t - last_t_);
+    // The energy over the window: each update after its start for the
+    // interval before it.
+    if (ticks_ > 0 && t > window_.start) energy_.Add(y, t - last_t_);
     last_t_ = t;
     ++ticks_;
     for (std::size_t e = 0; e < event_count; ++e) {
@@ -61,10 +64,8 @@ class ServoDriverMetrics final : public PartMetrics {
         run.end(),
         {peak_current_, peak_voltage_, static_cast<double>(clipped_updates_) / updates,
          static_cast<double>(overflows_), std::sqrt(tracking_squares_ / updates), tracking_max_});
-    if (energy_) {
-      run.push_back(energy_->electrical_energy());
-      energy_->AppendLines(run);
-    }
+    run.push_back(energy_.electrical_energy());
+    energy_.AppendLines(run);
   }
   void AppendWarnings(std::vector<std::string>& warnings) const override {
     const double fraction =
@@ -79,12 +80,13 @@ class ServoDriverMetrics final : public PartMetrics {
       warnings.push_back(
           FormatText("counter overflow: %d pulse counters ran out of range", overflows_));
     }
-    if (energy_) energy_->AppendWarnings(warnings, "in the run");
+    energy_.AppendWarnings(warnings, window_.label);
   }
 
  private:
   double voltage_limit_;
-  std::optional<EnergyBalance> energy_;
+  MetricsWindow window_;
+  EnergyBalance energy_;
   double last_t_ = 0.0;
   long long ticks_ = 0;
   std::array<int, 3 * kLegs> theta_{}, ordered_{}, voltage_{}, current_{};
@@ -96,8 +98,9 @@ class ServoDriverMetrics final : public PartMetrics {
 // With rotor inertia: the servos' metrics and the rotors'.
 class RotorDriverMetrics final : public PartMetrics {
  public:
-  RotorDriverMetrics(const std::vector<sim::Channel>& channels, const ServoJoints& joints)
-      : servos_(channels, joints),
+  RotorDriverMetrics(const std::vector<sim::Channel>& channels, const ServoDriveParams& joints,
+                     const MetricsWindow& window)
+      : servos_(channels, joints, window),
         impact_energy_(sim::RequireSignal(channels, "impact_energy", "rotor metrics")) {
     for (int n = 0; n < kLegs; ++n) {
       for (int j = 0; j < 3; ++j) {
@@ -128,7 +131,7 @@ class RotorDriverMetrics final : public PartMetrics {
 
 }  // namespace
 
-ServoDrive::ServoDrive(const ServoJoints& joints, double update_period)
+ServoDrive::ServoDrive(const ServoDriveParams& joints, double update_period)
     : joints_(joints),
       update_period_(update_period),
       updates_per_sample_(std::llround(joints.control_period / update_period)),
@@ -169,14 +172,15 @@ std::optional<Eigen::Vector3d> ServoDrive::RotorInertias() const {
                          joints_.JointRotorInertia(2));
 }
 
-void ServoDrive::WriteSignals(double t, const Commander& commander, const HexapodState& state,
+void ServoDrive::WriteSignals(double, const LegOrders& orders, const HexapodState& state,
                               const std::vector<int>& at, double* y) const {
+  const auto& servos = state.drive.controllers.As<ServoDriveState>().servos;
   std::size_t i = 0;
   for (int n = 0; n < kLegs; ++n) {
-    const Eigen::Vector3d ordered = commander.Orders(n, t, state.legs[static_cast<std::size_t>(n)]);
     const auto leg = static_cast<std::size_t>(n);
+    const Eigen::Vector3d& ordered = orders[leg];
     for (int j = 0; j < 3; ++j) {
-      const ServoState& servo = state.drive.servos[static_cast<std::size_t>(3 * n + j)];
+      const ServoState& servo = servos[static_cast<std::size_t>(3 * n + j)];
       // The current and torque at the update's joint rate (with the driver
       // sampled at this update, the saved current; between its samples,
       // the held V_s against the joint's rate now).
@@ -206,11 +210,12 @@ Eigen::Vector3d ServoDrive::UpdateFree(int leg, double t, const Eigen::Vector3d&
                                        std::vector<sim::Event>& events) const {
   if (!drive.sampling) return rates;
   const auto k = static_cast<std::size_t>(3 * leg);
-  const Eigen::Vector3d turned = ServoActuator::FollowLeg(
-      types_, {&drive.servos[k], &drive.servos[k + 1], &drive.servos[k + 2]}, rates, lag);
+  auto& servos = drive.controllers.As<ServoDriveState>().servos;
+  const Eigen::Vector3d turned =
+      ServoActuator::FollowLeg(types_, {&servos[k], &servos[k + 1], &servos[k + 2]}, rates, lag);
   for (int j = 0; j < 3; ++j) {
     // A joint lagging far enough runs its counter out of range.
-    const ServoState& servo = drive.servos[k + static_cast<std::size_t>(j)];
+    const ServoState& servo = servos[k + static_cast<std::size_t>(j)];
     CountOverflow(leg, j, t, std::abs(servo.raw_count) > joints_.counter_limit, servo, drive,
                   events);
   }
@@ -220,7 +225,8 @@ Eigen::Vector3d ServoDrive::UpdateFree(int leg, double t, const Eigen::Vector3d&
 void ServoDrive::CountOverflow(int leg, int j, double t, bool overflow, const ServoState& servo,
                                DriveState& drive, std::vector<sim::Event>& events) const {
   const auto k = static_cast<std::size_t>(3 * leg + j);
-  if (overflow && !drive.overflowed[k]) {
+  auto& overflowed = drive.controllers.As<ServoDriveState>().overflowed;
+  if (overflow && !overflowed[k]) {
     events.push_back(sim::Event::CounterOverflow(t, leg + 1, j + 1, servo.raw_count));
     if (joints_.overflow_fails && !drive.failure) {
       char buffer[160];
@@ -231,15 +237,16 @@ void ServoDrive::CountOverflow(int leg, int j, double t, bool overflow, const Se
       drive.failure = buffer;
     }
   }
-  drive.overflowed[k] = overflow;
+  overflowed[k] = overflow;
 }
 
 void ServoDrive::UpdatePinned(int leg, double t, const Eigen::Vector3d& ordered,
                               const PinnedLeg& pinned, DriveState& drive,
                               std::vector<sim::Event>& events) const {
   if (!drive.sampling) return;  // between the drivers' samples V_s is held
+  auto& servos = drive.controllers.As<ServoDriveState>().servos;
   for (int j = 0; j < 3; ++j) {
-    ServoState& servo = drive.servos[static_cast<std::size_t>(3 * leg + j)];
+    ServoState& servo = servos[static_cast<std::size_t>(3 * leg + j)];
     const bool overflow = types_[static_cast<std::size_t>(j)].Tick(
         servo, ordered[j], pinned.theta[j], pinned.rates[j]);
     CountOverflow(leg, j, t, overflow, servo, drive, events);
@@ -248,10 +255,11 @@ void ServoDrive::UpdatePinned(int leg, double t, const Eigen::Vector3d& ordered,
 
 Eigen::Vector3d ServoDrive::Torques(int leg, const PinnedLeg& pinned,
                                     const DriveState& drive) const {
+  const auto& servos = drive.controllers.As<ServoDriveState>().servos;
   Eigen::Vector3d torque;
   for (int j = 0; j < 3; ++j) {
     torque[j] = types_[static_cast<std::size_t>(j)].JointTorque(
-        drive.servos[static_cast<std::size_t>(3 * leg + j)], pinned.rates[j]);
+        servos[static_cast<std::size_t>(3 * leg + j)], pinned.rates[j]);
   }
   return torque;
 }
@@ -264,7 +272,7 @@ Eigen::Vector3d ServoDrive::RateSensitivity(int, const PinnedLeg& pinned, const 
   return slope;
 }
 
-void ServoDrive::DeclareMetrics(sim::MetricsLayout& layout) const {
+void ServoDrive::DeclareMetrics(sim::MetricsLayout& layout, const MetricsWindow& window) const {
   layout.run.push_back({"peak_current", "A", "largest |I_a| of the 18 joint motors"});
   layout.run.push_back({"peak_source_voltage", "V", "largest |V_s| of the 18 drivers"});
   layout.run.push_back(
@@ -279,11 +287,10 @@ void ServoDrive::DeclareMetrics(sim::MetricsLayout& layout) const {
         layout.signals.push_back(LegSignalName(n, what + std::to_string(j)));
     }
   }
-  if (!joints_.gait) {
-    layout.run.push_back({"electrical_energy", "J",
-                          "energy the 18 drivers delivered in the run, integral of sum V_s*I_a"});
-    EnergyBalance::Declare(layout, joints_.rotor_inertia.has_value(), "in the run");
-  }
+  layout.run.push_back(
+      {"electrical_energy", "J",
+       "energy the 18 drivers delivered " + window.label + ", integral of sum V_s*I_a"});
+  EnergyBalance::Declare(layout, joints_.rotor_inertia.has_value(), window.label);
   if (!joints_.rotor_inertia) return;
   layout.run.push_back(
       {"impact_energy", "J", "kinetic energy absorbed by the touchdowns' plastic impacts"});
@@ -297,12 +304,25 @@ void ServoDrive::DeclareMetrics(sim::MetricsLayout& layout) const {
   }
 }
 
-std::unique_ptr<PartMetrics> ServoDrive::MakeMetrics(
-    const std::vector<sim::Channel>& channels) const {
+std::unique_ptr<PartMetrics> ServoDrive::MakeMetrics(const std::vector<sim::Channel>& channels,
+                                                     const MetricsWindow& window) const {
   if (joints_.rotor_inertia) {
-    return std::make_unique<RotorDriverMetrics>(channels, joints_);
+    return std::make_unique<RotorDriverMetrics>(channels, joints_, window);
   }
-  return std::make_unique<ServoDriverMetrics>(channels, joints_);
+  return std::make_unique<ServoDriverMetrics>(channels, joints_, window);
+}
+
+JointLimits ServoDrive::Limits() const {
+  JointLimits limits;
+  for (int j = 0; j < 3; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    limits.min_angle_deg[k] = joints_.Joint(j).min_angle_deg;
+    limits.max_angle_deg[k] = joints_.Joint(j).max_angle_deg;
+    limits.top_rate[j] = types_[k].TopRate(1.0);
+  }
+  limits.top_rate_basis = FormatText("its motor unloaded at the %g V clip, against its friction",
+                                     joints_.voltage_limit);
+  return limits;
 }
 
 }  // namespace aquasim::hexapod

@@ -11,29 +11,39 @@
 // reflected to the joint). With rotor inertia (`joints.rotor_inertia`,
 // rotor_inertia.h) also legN_inertial_torqueJ N·m (I·θ̈, the rotor's share
 // of the motor's torque) and impact_energy J (absorbed by the touchdowns
-// so far). Without a gait, its metrics include the energy balance over the
-// run (energy_balance.h).
+// so far). Its metrics include the energy balance over the commander's
+// window (the run; a gait's walk: energy_balance.h).
 #pragma once
 
 #include <array>
 #include <memory>
 
-#include "models/hexapod/hexapod_params.h"
 #include "models/hexapod/joint_drive.h"
 #include "models/hexapod/servo_actuator.h"
+#include "models/hexapod/servo_params.h"
 
 namespace aquasim::hexapod {
 
+// The servos' controllers, per joint at 3·leg + j (DriveState::controllers).
+struct ServoDriveState {
+  std::array<ServoState, kJoints> servos{};
+  std::array<bool, kJoints> overflowed{};  // beyond the counter's range now
+};
+
 class ServoDrive final : public JointDrive {
  public:
-  ServoDrive(const ServoJoints& joints, double update_period);
+  ServoDrive(const ServoDriveParams& joints, double update_period);
 
   std::string Kind() const override {
     return joints_.rotor_inertia.has_value() ? "servo_rotors" : "servo";
   }
   std::optional<Eigen::Vector3d> RotorInertias() const override;
+  sim::PartState InitialState() const override { return sim::PartState::Of(ServoDriveState{}); }
+  // The joint types' angle limits; top rates unloaded at the clip, against
+  // the joint's friction (ServoActuator::TopRate).
+  JointLimits Limits() const override;
   std::vector<int> DeclareSignals(sim::SignalLayout& layout) const override;
-  void WriteSignals(double t, const Commander& commander, const HexapodState& state,
+  void WriteSignals(double t, const LegOrders& orders, const HexapodState& state,
                     const std::vector<int>& at, double* y) const override;
   bool BeginUpdate(double t, DriveState& drive) const override;
   Eigen::Vector3d UpdateFree(int leg, double t, const Eigen::Vector3d& rates,
@@ -48,10 +58,11 @@ class ServoDrive final : public JointDrive {
   // driver updates at the clip, counter overflows, and the RMS and largest
   // tracking error (ordered − actual joint angle) over all joints; with
   // rotor inertia the touchdowns' absorbed energy and the largest
-  // inertial torque.
-  void DeclareMetrics(sim::MetricsLayout& layout) const override;
-  std::unique_ptr<PartMetrics> MakeMetrics(
-      const std::vector<sim::Channel>& channels) const override;
+  // inertial torque; the electrical energy and the energy balance over
+  // `window`.
+  void DeclareMetrics(sim::MetricsLayout& layout, const MetricsWindow& window) const override;
+  std::unique_ptr<PartMetrics> MakeMetrics(const std::vector<sim::Channel>& channels,
+                                           const MetricsWindow& window) const override;
 
  private:
   // A counter beyond its range at t: the event when it goes there (and
@@ -59,7 +70,7 @@ class ServoDrive final : public JointDrive {
   void CountOverflow(int leg, int joint, double t, bool overflow, const ServoState& servo,
                      DriveState& drive, std::vector<sim::Event>& events) const;
 
-  ServoJoints joints_;
+  ServoDriveParams joints_;
   double update_period_;
   long long updates_per_sample_;
   std::array<ServoActuator, 3> types_;  // shoulder, knee1, knee2
@@ -67,7 +78,7 @@ class ServoDrive final : public JointDrive {
 
 // The drive of `joints.type: servo` (found by hexapod_parts.cc for that
 // alternative of JointModel).
-inline std::unique_ptr<JointDrive> MakeJointDrive(const ServoJoints& joints,
+inline std::unique_ptr<JointDrive> MakeJointDrive(const ServoDriveParams& joints,
                                                   const DriveSetting& setting) {
   return std::make_unique<ServoDrive>(joints, setting.update_period);
 }

@@ -12,16 +12,13 @@
 // Listing slips not copied: error = ordered − actual (it fed actual −
 // ordered); harmonic speed = bevel × joint speed and joint torque =
 // bevel × harmonic torque (it divided the speed).
-// Commands: hold the stance, a piecewise-linear trajectory of the three
-// joint angles for a group of legs (servo_trajectory), or a walking gait
-// (gait_params.h).
+// The commands the servos follow are not the drive's (servo_joints.h).
 #pragma once
 
 #include <optional>
 #include <vector>
 
 #include "common/units.h"
-#include "models/hexapod/gait_params.h"
 
 namespace aquasim::hexapod {
 
@@ -161,57 +158,10 @@ struct RotorInertiaParams {
   double AtJoint(int j, const ServoJointParams& joint) const;
 };
 
-// Joint-angle orders: piecewise-linear in time through the keyframes, for
-// the legs listed (the others hold the stance); before the first keyframe
-// the stance, after the last the last keyframe.
-struct ServoTrajectory {
-  std::vector<double> times;       // [s], strictly increasing
-  std::vector<double> theta1_deg;  // one per time
-  std::vector<double> theta2_deg;
-  std::vector<double> theta3_deg;
-  std::vector<double> legs{1, 2, 3, 4, 5, 6};
-
-  template <class A>
-  void Visit(A& a) {
-    a.NumberList("times", times,
-                 {.doc = "keyframe times, strictly increasing (empty: hold the stance)",
-                  .unit = "s",
-                  .max_items = 10000,
-                  .min = 0.0,
-                  .max = 1e6});
-    a.NumberList("theta1_deg", theta1_deg,
-                 {.doc = "ordered joint 1 angle at each keyframe",
-                  .unit = "deg",
-                  .max_items = 10000,
-                  .min = -180.0,
-                  .max = 180.0});
-    a.NumberList("theta2_deg", theta2_deg,
-                 {.doc = "ordered joint 2 angle at each keyframe",
-                  .unit = "deg",
-                  .max_items = 10000,
-                  .min = -180.0,
-                  .max = 180.0});
-    a.NumberList("theta3_deg", theta3_deg,
-                 {.doc = "ordered joint 3 angle at each keyframe",
-                  .unit = "deg",
-                  .max_items = 10000,
-                  .min = -180.0,
-                  .max = 180.0});
-    a.NumberList("legs", legs,
-                 {.doc = "legs (1-6) that follow the trajectory; the others hold the stance",
-                  .min_items = 1,
-                  .max_items = 6,
-                  .min = 1.0,
-                  .max = 6.0});
-  }
-};
-
-struct ServoJoints {
-  static constexpr const char* kType = "servo";
-  static constexpr const char* kDoc =
-      "the thesis's DC-servo joint actuator in every joint (Appendix B; docs/model.md, Servos): "
-      "pulse counter, D/A and F/V converters, driver, motor with brush drop and friction, "
-      "harmonic and bevel gears; inertialess, sampled at the update period";
+// The servo drive's own parameters: the three joint types, the converters,
+// the driver's clip and period, the rotors (the commands the legs follow are
+// the commander's: servo_joints.h adds them under the same `joints` keys).
+struct ServoDriveParams {
   // Limits: the shoulders within +-60 deg (the legs are 60 deg apart), the
   // knees within their physical fold.
   ServoJointParams shoulder{161.0, 1.0, {}, 150.0, 5.0, 0.5, -60.0, 60.0};
@@ -229,8 +179,6 @@ struct ServoJoints {
   double friction_smoothing = 0.05;  // Coulomb friction regularised below this [rad/s]
   bool overflow_fails = false;
   std::optional<RotorInertiaParams> rotor_inertia;  // none: inertialess
-  ServoTrajectory trajectory;
-  std::optional<GaitParams> gait;  // a walking gait instead of the trajectory
 
   template <class A>
   void Visit(A& a) {
@@ -283,12 +231,6 @@ struct ServoJoints {
                               "add to the body's mass matrix, a free leg's joints turn as their "
                               "motors drive them, a touchdown is a plastic impact (default: "
                               "none, the inertialess servos; {} for the NPS model's values)"});
-    a.Section("trajectory", trajectory,
-              {.doc = "joint-angle orders (default: hold the stance at the default angles)"});
-    a.OptionalSection("gait", gait,
-                      {.doc = "walk: a periodic wave gait whose joint orders come from the "
-                              "legs' inverse kinematics of the planned feet (instead of a "
-                              "trajectory; docs/model.md, the gait)"});
   }
   const ServoJointParams& Joint(int j) const {
     return j == 0 ? shoulder : (j == 1 ? knee1 : knee2);
@@ -296,10 +238,6 @@ struct ServoJoints {
   // Joint type j's rotor inertia reflected to the joint [kg·m²] (with
   // rotor_inertia given).
   double JointRotorInertia(int j) const { return rotor_inertia->AtJoint(j, Joint(j)); }
-  // The cross-field checks: the drivers' period a whole multiple of the
-  // model's update period, the trajectory's keyframes well formed and
-  // within each joint type's limits. Throws InvalidParameter.
-  void Validate(double update_period) const;
 };
 
 inline double RotorInertiaParams::AtJoint(int j, const ServoJointParams& joint) const {

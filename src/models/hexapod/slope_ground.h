@@ -9,9 +9,37 @@
 
 #include "common/units.h"
 #include "models/hexapod/ground.h"
-#include "models/hexapod/ground_params.h"
 
 namespace aquasim::hexapod {
+
+struct SlopeGroundParams {
+  static constexpr const char* kType = "slope";
+  static constexpr const char* kDoc =
+      "flat up to a line, then a plane rising at angle_deg in direction_deg";
+  double angle_deg = 5.0;
+  double direction_deg = 0.0;
+  double start = 0.0;  // [m] along the direction, where the slope begins
+
+  template <class A>
+  void Visit(A& a) {
+    a.Number("angle_deg", angle_deg,
+             {.doc = "angle of the slope (negative: it falls)",
+              .unit = "deg",
+              .min = -60.0,
+              .max = 60.0});
+    a.Number("direction_deg", direction_deg,
+             {.doc = "world direction in which it rises (0: +x)",
+              .unit = "deg",
+              .min = -360.0,
+              .max = 360.0});
+    a.Number("start", start,
+             {.doc = "distance from the origin, along the direction, of the line where the "
+                     "slope begins (flat before it)",
+              .unit = "m",
+              .min = -1e4,
+              .max = 1e4});
+  }
+};
 
 class SlopeGround final : public Ground {
  public:

@@ -70,14 +70,14 @@ class SpringDamperDrive final : public JointDrive {
     }
     return energy;
   }
-  void DeclareMetrics(sim::MetricsLayout& layout) const override {
+  void DeclareMetrics(sim::MetricsLayout& layout, const MetricsWindow&) const override {
     for (int n = 0; n < kLegs; ++n) {
       for (const char* theta : {"theta1", "theta2", "theta3"})
         layout.signals.push_back(LegSignalName(n, theta));
     }
   }
-  std::unique_ptr<PartMetrics> MakeMetrics(
-      const std::vector<sim::Channel>& channels) const override {
+  std::unique_ptr<PartMetrics> MakeMetrics(const std::vector<sim::Channel>& channels,
+                                           const MetricsWindow&) const override {
     return std::make_unique<SpringEnergy>(channels, joints_.stiffness, default_angles_);
   }
 

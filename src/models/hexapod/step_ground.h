@@ -9,9 +9,43 @@
 
 #include "common/units.h"
 #include "models/hexapod/ground.h"
-#include "models/hexapod/ground_params.h"
 
 namespace aquasim::hexapod {
+
+struct StepGroundParams {
+  static constexpr const char* kType = "step";
+  static constexpr const char* kDoc =
+      "a step of the given height at a distance along a direction; with a width, a strip "
+      "(height < 0: a ditch, > 0: a ridge)";
+  double height = 0.05;   // [m], up
+  double distance = 0.5;  // [m] from the origin along the direction to the edge
+  double direction_deg = 0.0;
+  double width = 0.0;  // [m]; 0: the step goes on
+
+  template <class A>
+  void Visit(A& a) {
+    a.Number("height", height,
+             {.doc = "height of the ground beyond the edge (negative: a drop or a ditch)",
+              .unit = "m",
+              .min = -10.0,
+              .max = 10.0});
+    a.Number("distance", distance,
+             {.doc = "distance from the origin to the edge, along the direction",
+              .unit = "m",
+              .min = -1e4,
+              .max = 1e4});
+    a.Number("direction_deg", direction_deg,
+             {.doc = "world direction across the edge (0: +x)",
+              .unit = "deg",
+              .min = -360.0,
+              .max = 360.0});
+    a.Number("width", width,
+             {.doc = "width of the strip beyond the edge (0: the step goes on)",
+              .unit = "m",
+              .min = 0.0,
+              .max = 1e4});
+  }
+};
 
 class StepGround final : public Ground {
  public:

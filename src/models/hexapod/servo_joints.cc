@@ -1,6 +1,6 @@
 // Checks of the servo joints' parameters against each other and the
-// update period (see servo_params.h).
-#include "models/hexapod/servo_params.h"
+// update period (see servo_joints.h).
+#include "models/hexapod/servo_joints.h"
 
 #include <cmath>
 #include <cstdio>
