@@ -107,8 +107,9 @@ void BM_WriteRun(benchmark::State& state) {
   const sim::RunResult result = runner::RunExperiment(config);
   const std::size_t runs = 64;
   io::ResultsHeader header;
-  header.channels = runner::RecordedChannels(config);
-  header.metrics = runner::MetricsLayoutOf(config);
+  const auto layout = std::visit([](const auto& model) { return model.Layout(); }, config.model);
+  header.channels = runner::RecordedChannels(config, *layout);
+  header.metrics = layout->metrics;
   header.run_count = runs;
   header.max_samples = result.samples;
   header.sample_period = config.output.sample_period;

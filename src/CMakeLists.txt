@@ -50,6 +50,7 @@ add_library(aquasim_core STATIC
   models/hexapod/support_polygon.cc
   models/hexapod/hexapod_parts.cc
   models/hexapod/hexapod_signals.cc
+  models/hexapod/hexapod_layout.cc
   models/hexapod/joint_trajectories.cc
   models/hexapod/leg_kinematics.cc
   models/hexapod/pinned_leg.cc

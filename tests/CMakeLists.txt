@@ -21,6 +21,7 @@ add_executable(aquasim_unit_tests
   unit/gait_test.cc
   unit/ground_test.cc
   unit/model_parts_test.cc
+  unit/model_layout_test.cc
   unit/rotor_inertia_test.cc
   unit/shard_test.cc
   unit/simulator_test.cc

@@ -26,9 +26,7 @@ int PlanSearch(const config::Experiment& experiment, const PlanOptions& options)
   const search::SearchCost cost = search::WorstCase(spec, per_round);
   const std::uint64_t searches = experiment.RunCount();
   if (!options.count_only) {
-    std::printf("%s",
-                search::DescribeSearch(spec, runner::MetricsLayoutOf(experiment.first()), per_round)
-                    .c_str());
+    std::printf("%s", search::DescribeSearch(spec, experiment.layout().metrics, per_round).c_str());
     if (spec.kind == config::SearchSpec::Kind::kBisect && spec.points_per_round == 0) {
       std::printf("  (points_per_round 0: %d, the threads of this machine; -j decides)\n", threads);
     }

@@ -19,6 +19,7 @@
 #include "models/joint_actuator/joint_commands.h"
 #include "sim/hybrid_model.h"
 #include "sim/metrics.h"
+#include "sim/model_layout.h"
 
 namespace aquasim::config {
 
@@ -57,10 +58,15 @@ struct JointActuatorModel : joint_actuator::JointActuatorParams, JointCommandSec
                ? "an open_loop command never completes; remove at_completion"
                : "";
   }
-  static const std::vector<sim::Channel>& Channels();
-  static const sim::MetricsLayout& Metrics();
+  // What it records and measures (sim/model_layout.h), and what decides
+  // that (equal keys, equal layouts).
+  std::shared_ptr<const sim::ModelLayout> Layout() const;
+  std::string LayoutKey() const { return kType; }
   double Period() const { return control_period; }
-  std::unique_ptr<sim::HybridModel> Build(const ExperimentConfig& experiment) const;
+  // Its model, built with the layout Layout() gave.
+  std::unique_ptr<sim::HybridModel> Build(
+      const ExperimentConfig& experiment,
+      const std::shared_ptr<const sim::ModelLayout>& layout) const;
 };
 
 struct HexapodModel : hexapod::HexapodParams, JointCommandSection {
@@ -75,11 +81,14 @@ struct HexapodModel : hexapod::HexapodParams, JointCommandSection {
   std::string CompletionProblem() const {
     return "a drop test never completes; remove at_completion";
   }
-  // The servo joints add their per-joint signals and metrics.
-  const std::vector<sim::Channel>& Channels() const;
-  const sim::MetricsLayout& Metrics() const;
+  // The servo joints add their per-joint signals and metrics, a gait its
+  // own (hexapod_layout.h).
+  std::shared_ptr<const sim::ModelLayout> Layout() const;
+  std::string LayoutKey() const;
   double Period() const { return update_period; }
-  std::unique_ptr<sim::HybridModel> Build(const ExperimentConfig& experiment) const;
+  std::unique_ptr<sim::HybridModel> Build(
+      const ExperimentConfig& experiment,
+      const std::shared_ptr<const sim::ModelLayout>& layout) const;
 };
 
 using ModelConfig = std::variant<JointActuatorModel, HexapodModel>;

@@ -39,12 +39,9 @@ long long WholeRatio(double numerator, double denominator) {
   return static_cast<long long>(nearest);
 }
 
-std::vector<std::string> ChannelNames(const ExperimentConfig& config) {
+std::vector<std::string> ChannelNames(const sim::ModelLayout& layout) {
   std::vector<std::string> names;
-  const auto& channels = std::visit(
-      [](const auto& model) -> const std::vector<sim::Channel>& { return model.Channels(); },
-      config.model);
-  for (const auto& channel : channels) names.push_back(channel.name);
+  for (const auto& channel : layout.channels) names.push_back(channel.name);
   return names;
 }
 
@@ -142,17 +139,16 @@ void CheckExperiment(const ExperimentConfig& config, const YamlReader& reader,
         std::visit([](const auto& model) { return model.CompletionProblem(); }, config.model);
     if (!problem.empty()) fail("stop.at_completion", problem);
   }
+}
 
-  // The metrics' signals are the model's (a declaration bug otherwise).
-  try {
-    std::visit(
-        [](const auto& model) { sim::CheckMetricSignals(model.Metrics(), model.Channels()); },
-        config.model);
-  } catch (const sim::MissingSignal& e) {
-    fail("model.type", e.what());
-  }
-  // Recorded signals exist, and the recording fits in memory.
-  const std::vector<std::string> names = ChannelNames(config);
+// What `config` records (its model's `layout`): the recorded signals exist,
+// and the recording fits in memory.
+void CheckRecording(const ExperimentConfig& config, const YamlReader& reader,
+                    const sim::ModelLayout& layout) {
+  const auto fail = [&](const std::string& path, const std::string& message) {
+    throw InputError(reader.Locate(path), path, message);
+  };
+  const std::vector<std::string> names = ChannelNames(layout);
   if (const auto problem = SelectionProblemOf(config.output.signals, names)) {
     fail("output.signals[" + std::to_string(problem->entry) + "]", problem->message);
   }
@@ -279,9 +275,7 @@ void Experiment::ReadSearch(const YAML::Node& search) {
 // ends) is a valid run of every run of the sweep, and the longest of them
 // sets the file's sample count.
 void Experiment::CheckSearch() {
-  search_->Resolve(
-      std::visit([](const auto& model) -> const sim::MetricsLayout& { return model.Metrics(); },
-                 first_.config.model));
+  search_->Resolve(layout().metrics);
   const std::size_t n = search_->parameters.size();
   for (std::uint64_t index = 0; index < RunCount(); ++index) {
     for (std::uint64_t corner = 0; corner < (std::uint64_t{1} << n); ++corner) {
@@ -318,6 +312,7 @@ void Experiment::ReadBase() {
     reader.ReadRoot(config);
     ReadModelFiles(config, source_path(), reader);
     CheckExperiment(config, reader, false, allow_long_);
+    CheckRecording(config, reader, *LayoutOf(config, reader));
     base_has_command_ = reader.Locate("command").line > 0;
     base_config_ = std::move(config);
   } catch (const InputError&) {
@@ -331,11 +326,6 @@ void Experiment::ReadBase() {
 // metrics: a sweep must not change them (e.g. by switching the hexapod's
 // joint model).
 void Experiment::CheckEveryRun(int threads, bool first_only) {
-  const auto recorded = [](const ExperimentConfig& config) {
-    return std::visit(
-        [](const auto& model) { return std::make_pair(&model.Channels(), &model.Metrics()); },
-        config.model);
-  };
   first_ = LoadRun(0);
   max_samples_ = SampleCount(first_.config);
   // Every run's model files: where read -> (as named, digest).
@@ -346,7 +336,7 @@ void Experiment::CheckEveryRun(int threads, bool first_only) {
     }
   };
   add_files(first_);
-  const auto reference = recorded(first_.config);
+
   const std::uint64_t count = first_only ? 1 : RunCount();
   std::atomic<std::uint64_t> next{1};
   std::mutex mutex;
@@ -362,7 +352,7 @@ void Experiment::CheckEveryRun(int threads, bool first_only) {
           if (i > failed_at) return;
         }
         const LoadedRun run = LoadRun(i);
-        if (recorded(run.config) != reference) ThrowOtherRecording(i);
+        if (run.layout != first_.layout) ThrowOtherRecording(i);
         const std::lock_guard<std::mutex> lock(mutex);
         max_samples_ = std::max<std::size_t>(max_samples_, SampleCount(run.config));
         add_files(run);
@@ -435,9 +425,9 @@ LoadedRun Experiment::Finish(ExperimentConfig config, const YamlReader& reader, 
   LoadedRun run;
   run.config = std::move(config);
   run.model_files = ReadModelFiles(run.config, source_path(), reader);
-  if (check) {
-    CheckExperiment(run.config, reader, patched && base_has_command_, allow_long_);
-  }
+  if (check) CheckExperiment(run.config, reader, patched && base_has_command_, allow_long_);
+  run.layout = LayoutOf(run.config, reader);
+  if (check) CheckRecording(run.config, reader, *run.layout);
   if (run.config.name.empty()) {
     run.config.name = std::filesystem::path(source_path()).stem().string();
   }
@@ -462,6 +452,27 @@ LoadedRun Experiment::Finish(ExperimentConfig config, const YamlReader& reader, 
     run.swept_values.push_back("{" + text + "}");
   }
   return run;
+}
+
+std::shared_ptr<const sim::ModelLayout> Experiment::LayoutOf(const ExperimentConfig& config,
+                                                             const YamlReader& reader) const {
+  const std::string key =
+      std::visit([](const auto& model) { return model.LayoutKey(); }, config.model);
+  {
+    const std::lock_guard<std::mutex> lock(layouts_->mutex);
+    const auto known = layouts_->by_key.find(key);
+    if (known != layouts_->by_key.end()) return known->second;
+  }
+  std::shared_ptr<const sim::ModelLayout> layout;
+  try {
+    layout = std::visit([](const auto& model) { return model.Layout(); }, config.model);
+    sim::CheckMetricSignals(layout->metrics, layout->channels);
+  } catch (const sim::MissingSignal& e) {
+    throw InputError(reader.Locate("model.type"), "model.type", e.what());
+  }
+  const std::lock_guard<std::mutex> lock(layouts_->mutex);
+  // (Another thread may have learned it meanwhile: the first one stays.)
+  return layouts_->by_key.emplace(key, std::move(layout)).first->second;
 }
 
 LoadedRun Experiment::LoadRunFromDocument(std::uint64_t index) const {

@@ -8,6 +8,8 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -48,6 +50,9 @@ struct LoadedRun {
   std::vector<std::string> swept_values;  // text of each swept key's value
   bool read_as_patch = false;             // the fast path of LoadRun was taken
   std::vector<ModelFile> model_files;     // the files its model read (a height map)
+  // What its model records and measures, shared by the runs of equal
+  // layout keys (the experiment's: Experiment::layout).
+  std::shared_ptr<const sim::ModelLayout> layout;
 };
 
 class Experiment {
@@ -89,6 +94,9 @@ class Experiment {
   const Sweep& sweep() const { return sweep_; }
   // Run 0's configuration (the sweep's structure is the same in every run).
   const ExperimentConfig& first() const { return first_.config; }
+  // What every run records and measures (run 0's: a sweep cannot change
+  // it), learned once.
+  const sim::ModelLayout& layout() const { return *first_.layout; }
   // Samples of the longest run.
   std::size_t max_samples() const { return max_samples_; }
 
@@ -113,6 +121,11 @@ class Experiment {
   // Everything after reading: cross-key checks, name, text, id, swept values.
   LoadedRun Finish(ExperimentConfig config, const YamlReader& reader, bool patched,
                    bool check) const;
+  // The layout of `config`'s model: learned once per layout key (the runs
+  // share it), a declaration bug (a metric reading a signal the model does
+  // not have) as bad input at model.type.
+  std::shared_ptr<const sim::ModelLayout> LayoutOf(const ExperimentConfig& config,
+                                                   const YamlReader& reader) const;
 
   std::map<std::string, std::string> texts_;  // every file read, by path
   std::vector<std::string> sets_;
@@ -129,6 +142,11 @@ class Experiment {
   std::vector<std::string> files_;
   std::string model_files_text_;
   LoadedRun first_;
+  struct LayoutMemo {
+    std::mutex mutex;  // (runs are checked on several threads)
+    std::map<std::string, std::shared_ptr<const sim::ModelLayout>> by_key;
+  };
+  std::shared_ptr<LayoutMemo> layouts_ = std::make_shared<LayoutMemo>();
   std::size_t max_samples_ = 0;
   // Every run passed its checks at load: LoadRun does not repeat them.
   bool runs_checked_ = false;

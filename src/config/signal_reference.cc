@@ -85,10 +85,12 @@ struct Variant {
   std::string item_table, item_name;
 };
 
-Variant Describe(std::string title, std::string intro, const std::vector<sim::Channel>& channels,
-                 const sim::MetricsLayout& metrics) {
-  return {std::move(title),        std::move(intro),   SignalsOf(channels), MetricsOf(metrics.run),
-          MetricsOf(metrics.item), metrics.item_table, metrics.item_name};
+Variant Describe(std::string title, std::string intro,
+                 const std::shared_ptr<const sim::ModelLayout>& layout) {
+  const sim::MetricsLayout& metrics = layout->metrics;
+  return {std::move(title),       std::move(intro),        SignalsOf(layout->channels),
+          MetricsOf(metrics.run), MetricsOf(metrics.item), metrics.item_table,
+          metrics.item_name};
 }
 
 void Write(std::ostringstream& out, const Variant& v, const Variant* base) {
@@ -128,28 +130,28 @@ std::string SignalReferenceText() {
       Describe("Joint actuator (`model.type: joint_actuator`)",
                "The thesis's DC-servo joint actuator on its bench (Chapter IV): moves, no-load "
                "runs and open-loop voltages. The per-item table has one row per move.",
-               JointActuatorModel::Channels(), JointActuatorModel::Metrics());
+               JointActuatorModel{}.Layout());
   Write(out, actuator, nullptr);
   const HexapodModel springs;
   const Variant spring_damper = Describe(
       "Hexapod, spring-damper joints (`model.type: hexapod`, the default joints)",
       "The drop test of Chapter V: the body, each leg's contact, foot, ground force, joint "
       "angles and torques. The per-item table has one row per leg.",
-      springs.Channels(), springs.Metrics());
+      springs.Layout());
   Write(out, spring_damper, nullptr);
   HexapodModel servo = ServoHexapod();
   const Variant servos =
       Describe("Hexapod, servo joints (`joints: {type: servo}`)",
                "The joint actuator in all 18 joints (Chapter VII.B): what it records and "
                "measures besides the spring-damper robot's signals and metrics.",
-               servo.Channels(), servo.Metrics());
+               servo.Layout());
   Write(out, servos, &spring_damper);
   HexapodModel rotors = ServoHexapod();
   std::get<hexapod::ServoJoints>(rotors.joints).rotor_inertia.emplace();
   Write(out,
         Describe("Hexapod, servo joints with rotor inertia (`joints.rotor_inertia`)",
                  "The rotors' reflected inertia (the added mass): besides the servo robot's.",
-                 rotors.Channels(), rotors.Metrics()),
+                 rotors.Layout()),
         &servos);
   HexapodModel walker = ServoHexapod();
   hexapod::GaitParams gait;
@@ -159,7 +161,7 @@ std::string SignalReferenceText() {
         Describe("Hexapod walking a gait (`joints.gait`)",
                  "The gait commander's signals and the walking metrics: besides the servo "
                  "robot's (docs/walking.md).",
-                 walker.Channels(), walker.Metrics()),
+                 walker.Layout()),
         &servos);
   return out.str();
 }

@@ -16,11 +16,11 @@ io::ResultsHeader MakeResultsHeader(const config::Experiment& experiment,
   header.resolved_text = experiment.LoadRun(0).resolved_text;
   header.model_files = experiment.model_files_text();
   header.command_line = command_line;
-  header.channels = RecordedChannels(first);
+  header.channels = RecordedChannels(first, experiment.layout());
   for (const config::SweptKey& key : experiment.recorded_keys()) {
     header.swept_keys.push_back({key.path, key.numeric});
   }
-  header.metrics = MetricsLayoutOf(first);
+  header.metrics = experiment.layout().metrics;
   header.run_count = experiment.RunCount();
   header.total_runs = experiment.RunCount();
   header.max_samples = experiment.max_samples();

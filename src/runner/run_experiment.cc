@@ -9,8 +9,9 @@
 namespace aquasim::runner {
 namespace {
 
-std::unique_ptr<sim::HybridModel> BuildModel(const config::ExperimentConfig& config) {
-  return std::visit([&](const auto& model) { return model.Build(config); }, config.model);
+std::unique_ptr<sim::HybridModel> BuildModel(
+    const config::ExperimentConfig& config, const std::shared_ptr<const sim::ModelLayout>& layout) {
+  return std::visit([&](const auto& model) { return model.Build(config, layout); }, config.model);
 }
 
 // Indices into the model's channels of the recorded signals (names and
@@ -26,16 +27,11 @@ std::vector<int> ChannelSelection(const config::ExperimentConfig& config,
   return selection;
 }
 
-const std::vector<sim::Channel>& ModelChannels(const config::ExperimentConfig& config) {
-  return std::visit(
-      [](const auto& model) -> const std::vector<sim::Channel>& { return model.Channels(); },
-      config.model);
-}
-
 }  // namespace
 
-std::vector<sim::Channel> RecordedChannels(const config::ExperimentConfig& config) {
-  const auto& all = ModelChannels(config);
+std::vector<sim::Channel> RecordedChannels(const config::ExperimentConfig& config,
+                                           const sim::ModelLayout& layout) {
+  const auto& all = layout.channels;
   std::vector<sim::Channel> recorded;
   for (const int i : ChannelSelection(config, all)) {
     recorded.push_back(all[static_cast<std::size_t>(i)]);
@@ -48,13 +44,15 @@ std::vector<sim::Channel> RecordedChannels(const config::ExperimentConfig& confi
   return recorded;
 }
 
-const sim::MetricsLayout& MetricsLayoutOf(const config::ExperimentConfig& config) {
-  return std::visit([](const auto& model) -> const sim::MetricsLayout& { return model.Metrics(); },
-                    config.model);
+sim::RunResult RunExperiment(const config::ExperimentConfig& config, sim::RunMonitor* monitor) {
+  return RunExperiment(
+      config, std::visit([](const auto& model) { return model.Layout(); }, config.model), monitor);
 }
 
-sim::RunResult RunExperiment(const config::ExperimentConfig& config, sim::RunMonitor* monitor) {
-  auto model = BuildModel(config);
+sim::RunResult RunExperiment(const config::ExperimentConfig& config,
+                             const std::shared_ptr<const sim::ModelLayout>& layout,
+                             sim::RunMonitor* monitor) {
+  auto model = BuildModel(config, layout);
   auto integrator =
       std::visit([&](const auto& chosen) { return chosen.Build(*model); }, config.integrator);
   sim::SimulationSettings settings;

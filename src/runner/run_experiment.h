@@ -10,14 +10,17 @@
 
 namespace aquasim::runner {
 
-// The channels an experiment records, in order.
-std::vector<sim::Channel> RecordedChannels(const config::ExperimentConfig& config);
+// The channels an experiment records, in order, of its model's `layout`.
+std::vector<sim::Channel> RecordedChannels(const config::ExperimentConfig& config,
+                                           const sim::ModelLayout& layout);
 
-// The metrics an experiment's model reports.
-const sim::MetricsLayout& MetricsLayoutOf(const config::ExperimentConfig& config);
-
-// Runs the experiment once (it must have passed the loader's checks);
+// Runs the experiment once (it must have passed the loader's checks), its
+// model built with `layout` (the loader's: config::LoadedRun::layout);
 // `monitor`, if given, watches it and can stop it (sim::RunMonitor).
+sim::RunResult RunExperiment(const config::ExperimentConfig& config,
+                             const std::shared_ptr<const sim::ModelLayout>& layout,
+                             sim::RunMonitor* monitor = nullptr);
+// The same, the layout learned here (one run alone: a benchmark, a test).
 sim::RunResult RunExperiment(const config::ExperimentConfig& config,
                              sim::RunMonitor* monitor = nullptr);
 

@@ -136,7 +136,7 @@ SearchRounds::SearchRounds(const config::Experiment& experiment, io::ResultsHead
                            std::ostream& notes)
     : experiment_(experiment),
       spec_(*experiment.search()),
-      layout_(MetricsLayoutOf(experiment.first())),
+      layout_(experiment.layout().metrics),
       header_(std::move(header)),
       output_(output),
       settings_(settings),

@@ -115,7 +115,7 @@ void SweepPool::Work(std::size_t worker) {
       record.id = run.id;
       record.seed = run.seed;
       record.swept_values = run.swept_values;
-      record.result = RunExperiment(run.config, &monitors_[worker]);
+      record.result = RunExperiment(run.config, run.layout, &monitors_[worker]);
       if (callbacks_.prepare && !record.result.stopped) callbacks_.prepare(record);
     } catch (...) {
       Fail(std::current_exception());

@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -26,6 +27,7 @@
 #include "models/hexapod/leg_kinematics.h"
 #include "models/hexapod/part_metrics.h"
 #include "sim/metrics.h"
+#include "sim/part_state.h"
 #include "sim/signal_layout.h"
 
 namespace aquasim::hexapod {
@@ -45,6 +47,24 @@ struct CommanderSetting {
   double gravity = 0.0;            // [m/s²]
 };
 
+// What the commanders of a kind record and measure, declared from their
+// parameters alone (learning an experiment's layout builds no commander and
+// no gait plan). Each commander's header overloads
+//   CommanderDeclarations Declarations(const ItsParams&)
+// for its parameters (command_params.h).
+struct CommanderDeclarations {
+  std::string kind;                         // its signals and metrics are the kind's
+  std::string window_label = "in the run";  // MetricsWindow::label
+  // Its signals after the drive's, and its metric columns after the
+  // drive's (the signals they read resolved in `channels`); what each got
+  // is handed back to WriteSignals and MakeMetrics.
+  std::function<sim::PartState(sim::SignalLayout&)> signals = [](sim::SignalLayout&) {
+    return sim::PartState();
+  };
+  std::function<sim::PartState(const std::vector<sim::Channel>&, sim::MetricsLayout&)> metrics =
+      [](const std::vector<sim::Channel>&, sim::MetricsLayout&) { return sim::PartState(); };
+};
+
 class Commander {
  public:
   virtual ~Commander() = default;
@@ -62,9 +82,6 @@ class Commander {
   }
   // Whether the orders change with time (not a stance held).
   virtual bool OrdersDependOnTime() const { return true; }
-  // A name of the commander's kind (its metrics are the same for every
-  // commander of the kind).
-  virtual std::string Kind() const { return "joint_orders"; }
   // For a foot of leg n that touches down at t: how late it is against the
   // plan [s] (negative: early), if the commander plans touchdowns and this
   // one is further off the plan than the commander's tolerance.
@@ -76,18 +93,18 @@ class Commander {
                                              const std::array<LegState, kLegs>&) const {
     return std::nullopt;
   }
-  // Its signals, after the drive's (the indices it got, for WriteSignals),
-  // written from the state x and the hexapod's state at an output.
-  virtual std::vector<int> DeclareSignals(sim::SignalLayout&) const { return {}; }
+  // Its signals at an output, from the state x and the hexapod's state,
+  // through what its kind's declaration got (CommanderDeclarations).
   virtual void WriteSignals(double, const Eigen::VectorXd&, const HexapodState&,
-                            const std::vector<int>&, double*) const {}
+                            const sim::PartState& signals, double*) const {
+    (void)signals;
+  }
   // Over which time the parts measure their totals (the whole run; a gait:
   // its walk).
   virtual MetricsWindow Window() const { return {}; }
-  // Its run-metric columns and signals, after the drive's, and its part
-  // of a run's metrics (as JointDrive::DeclareMetrics / MakeMetrics).
-  virtual void DeclareMetrics(sim::MetricsLayout&) const {}
-  virtual std::unique_ptr<PartMetrics> MakeMetrics(const std::vector<sim::Channel>&) const {
+  // Its part of a run's metrics, from what its kind's declaration got.
+  virtual std::unique_ptr<PartMetrics> MakeMetrics(const sim::PartState& declared) const {
+    (void)declared;
     return std::make_unique<PartMetrics>();
   }
 };

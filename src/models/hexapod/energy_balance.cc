@@ -9,58 +9,61 @@
 
 namespace aquasim::hexapod {
 
-void EnergyBalance::Declare(sim::MetricsLayout& layout, bool rotors, const std::string& window) {
-  auto& run = layout.run;
-  run.push_back({"copper_loss", "J", "integral of sum I_a^2 R_a " + window});
-  run.push_back({"brush_loss", "J", "integral of sum (V_s - V_a) I_a " + window});
-  run.push_back({"friction_loss", "J", "motor friction's share, integral of sum friction*w_h"});
-  run.push_back({"joint_work", "J", "the joints' work on the body, integral of sum torque*rate"});
-  run.push_back({"emf_constant_difference", "J",
-                 "integral of sum (K_b - K_t) w_h I_a: the spec sheet's back-EMF and torque "
-                 "constants differ"});
+EnergyBalance::Declared EnergyBalance::Declare(const std::vector<sim::Channel>& channels,
+                                               sim::MetricsLayout& layout, bool rotors,
+                                               const std::string& window) {
+  Declared d;
+  d.rotors = rotors;
+  d.electrical =
+      layout.AddRun({"electrical_energy", "J",
+                     "energy the 18 drivers delivered " + window + ", integral of sum V_s*I_a"});
+  d.copper = layout.AddRun({"copper_loss", "J", "integral of sum I_a^2 R_a " + window});
+  d.brush = layout.AddRun({"brush_loss", "J", "integral of sum (V_s - V_a) I_a " + window});
+  d.friction =
+      layout.AddRun({"friction_loss", "J", "motor friction's share, integral of sum friction*w_h"});
+  d.work = layout.AddRun(
+      {"joint_work", "J", "the joints' work on the body, integral of sum torque*rate"});
+  d.emf_difference =
+      layout.AddRun({"emf_constant_difference", "J",
+                     "integral of sum (K_b - K_t) w_h I_a: the spec sheet's back-EMF and torque "
+                     "constants differ"});
   if (rotors) {
-    run.push_back({"rotor_work", "J",
-                   "the motors' work on the rotors, integral of sum I*theta_ddot*rate " + window});
+    d.rotor_work = layout.AddRun(
+        {"rotor_work", "J",
+         "the motors' work on the rotors, integral of sum I*theta_ddot*rate " + window});
   }
-  run.push_back({"energy_residual", "J",
-                 "electrical energy less the lines it went to " + window +
-                     " (rounding, unless the drivers are sampled less often than the updates)"});
-  for (int n = 0; n < kLegs; ++n) {
-    for (int j = 1; j <= 3; ++j) {
-      for (const char* what : {"current", "voltage", "torque", "rate"}) {
-        layout.signals.push_back(LegSignalName(n, what + std::to_string(j)));
-      }
-      if (rotors) layout.signals.push_back(LegSignalName(n, "inertial_torque" + std::to_string(j)));
-    }
-  }
-}
-
-EnergyBalance::EnergyBalance(const std::vector<sim::Channel>& channels,
-                             const ServoDriveParams& joints, const char* user)
-    : joints_(joints), rotors_(joints.rotor_inertia.has_value()) {
+  d.residual = layout.AddRun(
+      {"energy_residual", "J",
+       "electrical energy less the lines it went to " + window +
+           " (rounding, unless the drivers are sampled less often than the updates)"});
   for (int n = 0; n < kLegs; ++n) {
     const auto leg = static_cast<std::size_t>(n);
     for (int j = 0; j < 3; ++j) {
       const auto k = static_cast<std::size_t>(j);
       const std::string joint = std::to_string(j + 1);
-      const auto find = [&](const char* what) {
-        return sim::RequireSignal(channels, LegSignalName(n, what + joint), user);
+      const auto read = [&](const char* what) {
+        return sim::ReadSignal(channels, layout, LegSignalName(n, what + joint),
+                               "the servos' energy balance");
       };
-      current_[leg][k] = find("current");
-      voltage_[leg][k] = find("voltage");
-      torque_[leg][k] = find("torque");
-      rate_[leg][k] = find("rate");
-      if (rotors_) inertial_[leg][k] = find("inertial_torque");
+      d.current[leg][k] = read("current");
+      d.voltage[leg][k] = read("voltage");
+      d.torque[leg][k] = read("torque");
+      d.rate[leg][k] = read("rate");
+      if (rotors) d.inertial[leg][k] = read("inertial_torque");
     }
   }
+  return d;
 }
+
+EnergyBalance::EnergyBalance(const Declared& declared, const ServoDriveParams& joints)
+    : at_(declared), joints_(joints) {}
 
 void EnergyBalance::Add(const double* y, double dt) {
   for (std::size_t n = 0; n < kLegs; ++n) {
     for (std::size_t j = 0; j < 3; ++j) {
-      const double current = y[current_[n][j]];
-      const double voltage = y[voltage_[n][j]];
-      const double rate = y[rate_[n][j]];
+      const double current = y[at_.current[n][j]];
+      const double voltage = y[at_.voltage[n][j]];
+      const double rate = y[at_.rate[n][j]];
       const ServoJointParams& p = joints_.Joint(static_cast<int>(j));
       const ServoMotorParams& m = p.motor;
       const double speed = p.bevel_ratio * rate;  // harmonic output [rad/s]
@@ -74,23 +77,31 @@ void EnergyBalance::Add(const double* y, double dt) {
       copper_ += current * current * m.armature_resistance * dt;
       brush_ += (voltage - applied) * current * dt;
       friction_ += friction * speed * dt;
-      work_ += y[torque_[n][j]] * rate * dt;
+      work_ += y[at_.torque[n][j]] * rate * dt;
       emf_difference_ += (m.BackEmf() - m.torque_constant) * speed * current * dt;
-      if (rotors_) rotor_work_ += y[inertial_[n][j]] * rate * dt;
+      if (at_.rotors) rotor_work_ += y[at_.inertial[n][j]] * rate * dt;
       electrical_ += voltage * current * dt;
     }
   }
 }
 
 double EnergyBalance::Residual() const {
-  return electrical_ -
-         (copper_ + brush_ + friction_ + work_ + emf_difference_ + (rotors_ ? rotor_work_ : 0.0));
+  return electrical_ - (copper_ + brush_ + friction_ + work_ + emf_difference_ +
+                        (at_.rotors ? rotor_work_ : 0.0));
 }
 
-void EnergyBalance::AppendLines(std::vector<double>& run) const {
-  run.insert(run.end(), {copper_, brush_, friction_, work_, emf_difference_});
-  if (rotors_) run.push_back(rotor_work_);
-  run.push_back(Residual());
+void EnergyBalance::WriteLines(std::vector<double>& run) const {
+  const auto set = [&run](sim::MetricSlot slot, double value) {
+    run[static_cast<std::size_t>(slot.index)] = value;
+  };
+  set(at_.electrical, electrical_);
+  set(at_.copper, copper_);
+  set(at_.brush, brush_);
+  set(at_.friction, friction_);
+  set(at_.work, work_);
+  set(at_.emf_difference, emf_difference_);
+  if (at_.rotors) set(at_.rotor_work, rotor_work_);
+  set(at_.residual, Residual());
 }
 
 void EnergyBalance::AppendWarnings(std::vector<std::string>& warnings,

@@ -32,17 +32,22 @@ namespace aquasim::hexapod {
 
 class EnergyBalance {
  public:
-  // Its columns after E (the lines, then the residual; `window` says over
-  // which time, "in the walk") and the signals it reads.
-  static void Declare(sim::MetricsLayout& layout, bool rotors, const std::string& window);
-  // The signals found by name in `channels` (`user` names the metrics for
-  // a missing one).
-  EnergyBalance(const std::vector<sim::Channel>& channels, const ServoDriveParams& joints,
-                const char* user);
+  // What declaring it got: the columns E, the lines, the residual, and the
+  // signals it reads.
+  struct Declared {
+    sim::MetricSlot electrical, copper, brush, friction, work, emf_difference, rotor_work, residual;
+    bool rotors = false;
+    std::array<std::array<int, 3>, kLegs> current{}, voltage{}, torque{}, rate{}, inertial{};
+  };
+  // Its columns (E, the lines, then the residual; `window` says over which
+  // time, "in the walk") and the signals it reads, resolved in `channels`.
+  static Declared Declare(const std::vector<sim::Channel>& channels, sim::MetricsLayout& layout,
+                          bool rotors, const std::string& window);
+  EnergyBalance(const Declared& declared, const ServoDriveParams& joints);
   // The update's outputs y, for the interval dt before it.
   void Add(const double* y, double dt);
-  // The lines in the declared order, then the residual.
-  void AppendLines(std::vector<double>& run) const;
+  // E, the lines and the residual into their slots.
+  void WriteLines(std::vector<double>& run) const;
   double electrical_energy() const { return electrical_; }
   // E less the lines [J], and a warning when it exceeds 1e-6 of |E| (or
   // 1e-9 J): the balance did not close.
@@ -50,9 +55,8 @@ class EnergyBalance {
   void AppendWarnings(std::vector<std::string>& warnings, const std::string& window) const;
 
  private:
+  Declared at_;
   const ServoDriveParams& joints_;
-  bool rotors_;
-  std::array<std::array<int, 3>, kLegs> current_{}, voltage_{}, torque_{}, rate_{}, inertial_{};
   double electrical_ = 0.0;
   double copper_ = 0.0, brush_ = 0.0, friction_ = 0.0, work_ = 0.0, emf_difference_ = 0.0;
   double rotor_work_ = 0.0;

@@ -149,41 +149,61 @@ std::optional<std::string> GaitCommander::Problem(double t, const Eigen::VectorX
   return std::nullopt;
 }
 
-std::vector<int> GaitCommander::DeclareSignals(sim::SignalLayout& layout) const {
-  std::vector<int> at;
-  at.push_back(layout.Add("stability_margin", "m",
-                          "static stability margin: distance of the body centre's ground "
-                          "projection inside (> 0) or outside the pinned feet's support polygon"));
+namespace {
+
+// The window of a gait's totals, in their descriptions.
+constexpr const char* kWalkWindow = "in the walk";
+
+// Where the gait's signals are.
+struct GaitSignals {
+  int margin = -1;
+  std::array<int, kLegs> planned_support{};
+};
+
+GaitSignals DeclareGaitSignals(sim::SignalLayout& layout) {
+  GaitSignals at;
+  at.margin = layout.Add("stability_margin", "m",
+                         "static stability margin: distance of the body centre's ground "
+                         "projection inside (> 0) or outside the pinned feet's support polygon");
   for (int n = 0; n < kLegs; ++n) {
-    at.push_back(layout.Add(LegSignalName(n, "planned_support"), "1",
-                            "1 while the gait plans the foot on the ground"));
+    at.planned_support[static_cast<std::size_t>(n)] = layout.Add(
+        LegSignalName(n, "planned_support"), "1", "1 while the gait plans the foot on the ground");
   }
   return at;
 }
 
+}  // namespace
+
+CommanderDeclarations Declarations(const GaitParams&) {
+  CommanderDeclarations declared{"gait", kWalkWindow};
+  declared.signals = [](sim::SignalLayout& layout) {
+    return sim::PartState::Of(DeclareGaitSignals(layout));
+  };
+  declared.metrics = [](const std::vector<sim::Channel>& channels, sim::MetricsLayout& layout) {
+    return sim::PartState::Of(GaitMetrics::Declare(channels, layout));
+  };
+  return declared;
+}
+
 void GaitCommander::WriteSignals(double t, const Eigen::VectorXd& x, const HexapodState& state,
-                                 const std::vector<int>& at, double* y) const {
+                                 const sim::PartState& signals, double* y) const {
+  const GaitSignals& at = signals.As<GaitSignals>();
   std::vector<Eigen::Vector2d> feet;
   for (const LegState& leg : state.legs) {
     if (leg.pinned) feet.emplace_back(leg.pin[0], leg.pin[1]);
   }
   const Eigen::Vector2d centre(x[RigidBody::kPosition], x[RigidBody::kPosition + 1]);
-  y[at[0]] = StabilityMargin(std::move(feet), centre);
+  y[at.margin] = StabilityMargin(std::move(feet), centre);
   const double s = plan_.Progress(t);
   for (int n = 0; n < kLegs; ++n) {
-    y[at[static_cast<std::size_t>(n) + 1]] = plan_.Phase(n, s).transfer ? 0.0 : 1.0;
+    y[at.planned_support[static_cast<std::size_t>(n)]] = plan_.Phase(n, s).transfer ? 0.0 : 1.0;
   }
 }
 
-MetricsWindow GaitCommander::Window() const { return {plan_.gait().start_time, "in the walk"}; }
+MetricsWindow GaitCommander::Window() const { return {plan_.gait().start_time, kWalkWindow}; }
 
-void GaitCommander::DeclareMetrics(sim::MetricsLayout& layout) const {
-  GaitMetrics::Declare(layout);
-}
-
-std::unique_ptr<PartMetrics> GaitCommander::MakeMetrics(
-    const std::vector<sim::Channel>& channels) const {
-  return std::make_unique<GaitMetrics>(channels, plan_, command_);
+std::unique_ptr<PartMetrics> GaitCommander::MakeMetrics(const sim::PartState& declared) const {
+  return std::make_unique<GaitMetrics>(declared.As<GaitMetrics::Declared>(), plan_, command_);
 }
 
 }  // namespace aquasim::hexapod

@@ -45,7 +45,6 @@ class GaitCommander final : public Commander {
   Eigen::Vector3d OrderRates(int leg, double t, const LegState& now) const override;
   ContactIntent Intent(int leg, double t) const override;
   std::optional<Eigen::Vector3d> OrderedFoot(int leg, double t, const LegState& now) const override;
-  std::string Kind() const override { return "gait"; }
   // The walk: from the gait's start time.
   MetricsWindow Window() const override;
   std::optional<double> TouchdownLateness(int leg, double t) const override;
@@ -53,12 +52,9 @@ class GaitCommander final : public Commander {
   // 5 cm) below its planned height.
   std::optional<std::string> Problem(double t, const Eigen::VectorXd& x,
                                      const std::array<LegState, kLegs>& legs) const override;
-  std::vector<int> DeclareSignals(sim::SignalLayout& layout) const override;
   void WriteSignals(double t, const Eigen::VectorXd& x, const HexapodState& state,
-                    const std::vector<int>& at, double* y) const override;
-  void DeclareMetrics(sim::MetricsLayout& layout) const override;
-  std::unique_ptr<PartMetrics> MakeMetrics(
-      const std::vector<sim::Channel>& channels) const override;
+                    const sim::PartState& signals, double* y) const override;
+  std::unique_ptr<PartMetrics> MakeMetrics(const sim::PartState& declared) const override;
 
   const GaitPlan& plan() const { return plan_; }
   const std::array<LegGeometry, kLegs>& legs() const { return legs_; }
@@ -98,6 +94,10 @@ class GaitCommander final : public Commander {
   };
   mutable std::array<AnglesMemo, kLegs> angles_{};
 };
+
+// What gait commanders record and measure: the signals above, the walking
+// metrics (gait_metrics.h), over the walk.
+CommanderDeclarations Declarations(const GaitParams& gait);
 
 // The gait's commander for the robot of `setting` (the gait check builds
 // it alone, the parts through MakeCommander).

@@ -36,96 +36,106 @@ void GaitMetrics::PathMeter::Add(double t, const Eigen::Vector2d& position) {
   last_t = t;
 }
 
-void GaitMetrics::Declare(sim::MetricsLayout& layout) {
-  auto& run = layout.run;
+GaitMetrics::Declared GaitMetrics::Declare(const std::vector<sim::Channel>& channels,
+                                           sim::MetricsLayout& layout) {
+  Declared d;
+  const auto run = [&](sim::MetricColumn column) { return layout.AddRun(std::move(column)); };
   const char* no_walk = "the run ended before the gait started";
   const char* no_steady = "the run ended before the steady state (one cycle after the ramp)";
-  run.push_back({"walk_distance", "m",
-                 "horizontal distance the body centre travelled, start "
-                 "of the gait to the end",
-                 no_walk});
-  run.push_back({"planned_distance", "m", "the plan's horizontal distance over the same time"});
-  run.push_back({"mean_speed", "m/s",
-                 "horizontal speed in the steady state (from one cycle "
-                 "after the ramp)",
-                 no_steady});
-  run.push_back({"commanded_speed", "m/s", "the gait's body speed"});
-  run.push_back({"speed_error", "1", "mean_speed / commanded_speed - 1",
-                 "no steady state, or a gait that does not go forward (commanded speed 0)"});
-  run.push_back({"heading_drift", "rad", "final yaw minus the plan's", no_walk});
-  run.push_back(
-      {"lateral_drift", "m", "final position off the plan's, across its heading", no_walk});
-  run.push_back({"heave_pp", "m",
-                 "peak-to-peak of the body height less the plan's, in the steady state",
-                 no_steady});
-  run.push_back({"roll_pp", "rad", "peak-to-peak roll in the steady state", no_steady});
-  run.push_back({"pitch_pp", "rad", "peak-to-peak pitch in the steady state", no_steady});
-  run.push_back({"min_stability_margin", "m",
-                 "smallest static stability margin in the walk (-inf: a moment with no foot "
-                 "down)",
-                 "no margin was measured in the walk"});
-  run.push_back(
-      {"negative_margin_time", "s", "time in the walk with a negative margin or no foot down"});
-  for (const char* type : kTypes) {
-    const std::string t = type;
-    run.push_back({"peak_current_" + t, "A", "largest |I_a| of the " + t + " motors in the walk"});
-    run.push_back(
+  d.walk_distance = run({"walk_distance", "m",
+                         "horizontal distance the body centre travelled, start "
+                         "of the gait to the end",
+                         no_walk});
+  d.planned_distance =
+      run({"planned_distance", "m", "the plan's horizontal distance over the same time"});
+  d.mean_speed = run({"mean_speed", "m/s",
+                      "horizontal speed in the steady state (from one cycle "
+                      "after the ramp)",
+                      no_steady});
+  d.commanded_speed = run({"commanded_speed", "m/s", "the gait's body speed"});
+  d.speed_error = run({"speed_error", "1", "mean_speed / commanded_speed - 1",
+                       "no steady state, or a gait that does not go forward (commanded speed 0)"});
+  d.heading_drift = run({"heading_drift", "rad", "final yaw minus the plan's", no_walk});
+  d.lateral_drift =
+      run({"lateral_drift", "m", "final position off the plan's, across its heading", no_walk});
+  d.heave_pp =
+      run({"heave_pp", "m", "peak-to-peak of the body height less the plan's, in the steady state",
+           no_steady});
+  d.roll_pp = run({"roll_pp", "rad", "peak-to-peak roll in the steady state", no_steady});
+  d.pitch_pp = run({"pitch_pp", "rad", "peak-to-peak pitch in the steady state", no_steady});
+  d.min_stability_margin =
+      run({"min_stability_margin", "m",
+           "smallest static stability margin in the walk (-inf: a moment with no foot "
+           "down)",
+           "no margin was measured in the walk"});
+  d.negative_margin_time =
+      run({"negative_margin_time", "s", "time in the walk with a negative margin or no foot down"});
+  DeclareLoads(d, layout, no_walk);
+  d.cost_of_transport = run(
+      {"cost_of_transport", "1", "electrical_energy / (m g walk_distance)", "no distance walked"});
+  d.lift_offs = run({"lift_offs", "1", "feet the gait lifted"});
+  d.unsupported_time =
+      run({"unsupported_time", "s", "time in the walk with no foot on the ground"});
+  d.early_touchdowns =
+      run({"early_touchdowns", "1", "touchdowns before the plan's (beyond its tolerance)"});
+  d.late_touchdowns =
+      run({"late_touchdowns", "1", "touchdowns after the plan's (beyond its tolerance)"});
+  d.duty_factor = layout.AddItem({"duty_factor", "1",
+                                  "fraction of the steady state's whole cycles the foot was pinned",
+                                  "the run ended before a whole cycle of the steady state"});
+  d.leg_lift_offs = layout.AddItem({"lift_offs", "1", "times the gait lifted the foot"});
+  d.leg_early_touchdowns =
+      layout.AddItem({"early_touchdowns", "1", "touchdowns before the plan's"});
+  d.leg_late_touchdowns = layout.AddItem({"late_touchdowns", "1", "touchdowns after the plan's"});
+  DeclareSignalsRead(d, channels, layout);
+  return d;
+}
+
+void GaitMetrics::DeclareLoads(Declared& d, sim::MetricsLayout& layout, const char* no_walk) {
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::string t = kTypes[k];
+    auto& slots = d.loads[k];
+    slots[0] = layout.AddRun(
+        {"peak_current_" + t, "A", "largest |I_a| of the " + t + " motors in the walk"});
+    slots[1] = layout.AddRun(
         {"rms_current_" + t, "A", "RMS I_a of the " + t + " motors in the walk", no_walk});
-    run.push_back({"peak_voltage_" + t, "V", "largest |V_s| of the " + t + " drivers in the walk"});
-    run.push_back(
+    slots[2] = layout.AddRun(
+        {"peak_voltage_" + t, "V", "largest |V_s| of the " + t + " drivers in the walk"});
+    slots[3] = layout.AddRun(
         {"rms_voltage_" + t, "V", "RMS V_s of the " + t + " drivers in the walk", no_walk});
   }
-  run.push_back(
-      {"cost_of_transport", "1", "electrical_energy / (m g walk_distance)", "no distance walked"});
-  run.push_back({"lift_offs", "1", "feet the gait lifted"});
-  run.push_back({"unsupported_time", "s", "time in the walk with no foot on the ground"});
-  run.push_back({"early_touchdowns", "1", "touchdowns before the plan's (beyond its tolerance)"});
-  run.push_back({"late_touchdowns", "1", "touchdowns after the plan's (beyond its tolerance)"});
-  layout.item.push_back({"duty_factor", "1",
-                         "fraction of the steady state's whole cycles the foot was pinned",
-                         "the run ended before a whole cycle of the steady state"});
-  layout.item.push_back({"lift_offs", "1", "times the gait lifted the foot"});
-  layout.item.push_back({"early_touchdowns", "1", "touchdowns before the plan's"});
-  layout.item.push_back({"late_touchdowns", "1", "touchdowns after the plan's"});
-  for (const char* name :
-       {"body_x", "body_y", "yaw", "height", "roll", "pitch", "stability_margin"}) {
-    layout.signals.emplace_back(name);
-  }
+}
+
+void GaitMetrics::DeclareSignalsRead(Declared& d, const std::vector<sim::Channel>& channels,
+                                     sim::MetricsLayout& layout) {
+  const auto read = [&](const std::string& name) {
+    return sim::ReadSignal(channels, layout, name, "the walking metrics");
+  };
+  d.body_x = read("body_x");
+  d.body_y = read("body_y");
+  d.yaw = read("yaw");
+  d.height = read("height");
+  d.roll = read("roll");
+  d.pitch = read("pitch");
+  d.margin = read("stability_margin");
   for (int n = 0; n < kLegs; ++n) {
-    layout.signals.push_back(LegSignalName(n, "contact"));
-    for (int j = 1; j <= 3; ++j) {
-      for (const char* what : {"current", "voltage"})
-        layout.signals.push_back(LegSignalName(n, what + std::to_string(j)));
+    const auto leg = static_cast<std::size_t>(n);
+    d.contact[leg] = read(LegSignalName(n, "contact"));
+    for (int j = 0; j < 3; ++j) {
+      const std::string k = std::to_string(j + 1);
+      d.current[leg][static_cast<std::size_t>(j)] = read(LegSignalName(n, "current" + k));
+      d.voltage[leg][static_cast<std::size_t>(j)] = read(LegSignalName(n, "voltage" + k));
     }
   }
 }
 
-GaitMetrics::GaitMetrics(const std::vector<sim::Channel>& channels, const GaitPlan& plan,
-                         const GaitCommand& command)
-    : plan_(plan),
+GaitMetrics::GaitMetrics(const Declared& declared, const GaitPlan& plan, const GaitCommand& command)
+    : at_(declared),
+      plan_(plan),
       command_(command),
       walk_start_(plan.gait().start_time),
       steady_start_(plan.gait().start_time + plan.gait().ramp_time + plan.gait().cycle_time) {
   walk_path_.interval = steady_path_.interval = plan.gait().cycle_time / 8.0;
-  const auto find = [&](const std::string& name) {
-    return sim::RequireSignal(channels, name, "the walking metrics");
-  };
-  body_x_ = find("body_x");
-  body_y_ = find("body_y");
-  yaw_ = find("yaw");
-  height_ = find("height");
-  roll_ = find("roll");
-  pitch_ = find("pitch");
-  margin_ = find("stability_margin");
-  for (int n = 0; n < kLegs; ++n) {
-    const auto leg = static_cast<std::size_t>(n);
-    contact_[leg] = find(LegSignalName(n, "contact"));
-    for (int j = 0; j < 3; ++j) {
-      const std::string k = std::to_string(j + 1);
-      current_[leg][static_cast<std::size_t>(j)] = find(LegSignalName(n, "current" + k));
-      voltage_[leg][static_cast<std::size_t>(j)] = find(LegSignalName(n, "voltage" + k));
-    }
-  }
 }
 
 void GaitMetrics::CountEvents(const sim::Event* events, std::size_t event_count) {
@@ -141,8 +151,8 @@ void GaitMetrics::CountEvents(const sim::Event* events, std::size_t event_count)
 void GaitMetrics::AddDrives(const double* y, double dt) {
   for (std::size_t n = 0; n < kLegs; ++n) {
     for (std::size_t j = 0; j < 3; ++j) {
-      const double current = y[current_[n][j]];
-      const double voltage = y[voltage_[n][j]];
+      const double current = y[at_.current[n][j]];
+      const double voltage = y[at_.voltage[n][j]];
       JointTypeLoad& load = loads_[j];
       load.peak_current = std::max(load.peak_current, std::abs(current));
       load.peak_voltage = std::max(load.peak_voltage, std::abs(voltage));
@@ -156,8 +166,8 @@ void GaitMetrics::AddDrives(const double* y, double dt) {
 void GaitMetrics::OnTick(double t, const double* y, const sim::Event* events,
                          std::size_t event_count) {
   CountEvents(events, event_count);
-  const Eigen::Vector2d position(y[body_x_], y[body_y_]);
-  const double yaw = y[yaw_];
+  const Eigen::Vector2d position(y[at_.body_x], y[at_.body_y]);
+  const double yaw = y[at_.yaw];
   unwrapped_yaw_ += started_ ? Wrap(yaw - last_yaw_) : 0.0;
   last_yaw_ = yaw;
   last_position_ = position;
@@ -175,7 +185,7 @@ void GaitMetrics::OnTick(double t, const double* y, const sim::Event* events,
   last_t_ = t;
   walk_time_ += dt;
   walk_path_.Add(t, position);
-  const double margin = y[margin_];
+  const double margin = y[at_.margin];
   // No foot down (NaN): no support at all, the margin -inf.
   min_margin_ = std::min(min_margin_, std::isnan(margin) ? -kInfinity : margin);
   if (!std::isnan(margin)) min_finite_margin_ = std::min(min_finite_margin_, margin);
@@ -186,9 +196,9 @@ void GaitMetrics::OnTick(double t, const double* y, const sim::Event* events,
   steady_path_.Add(t, position);
   if (t == steady_path_.first_t) return;  // where the steady state starts
   steady_time_ += dt;
-  heave_.Add(y[height_] + plan_.BodyPosition(t)[2]);  // against the plan's (z down)
-  roll_range_.Add(y[roll_]);
-  pitch_range_.Add(y[pitch_]);
+  heave_.Add(y[at_.height] + plan_.BodyPosition(t)[2]);  // against the plan's (z down)
+  roll_range_.Add(y[at_.roll]);
+  pitch_range_.Add(y[at_.pitch]);
   // The cycle this update's interval belongs to.
   const double cycle = plan_.gait().cycle_time;
   const auto k = static_cast<std::size_t>(std::floor((t - dt * 0.5 - steady_start_) / cycle));
@@ -198,11 +208,11 @@ void GaitMetrics::OnTick(double t, const double* y, const sim::Event* events,
   }
   cycle_time_[k] += dt;
   for (std::size_t n = 0; n < kLegs; ++n) {
-    if (y[contact_[n]] > 0.5) cycle_pinned_[k][n] += dt;
+    if (y[at_.contact[n]] > 0.5) cycle_pinned_[k][n] += dt;
   }
 }
 
-void GaitMetrics::AppendRunMetrics(std::vector<double>& run) const {
+void GaitMetrics::WriteRunMetrics(std::vector<double>& run) const {
   const ResolvedGait& gait = plan_.gait();
   const double end = last_t_;
   const Eigen::Vector3d planned_end = plan_.BodyPosition(end);
@@ -216,17 +226,28 @@ void GaitMetrics::AppendRunMetrics(std::vector<double>& run) const {
   const double heading = plan_.BodyYaw(end);
   const Eigen::Vector2d across(-std::sin(heading), std::cos(heading));
   const Eigen::Vector2d off = last_position_ - planned_end.head<2>();
-  run.insert(run.end(), {walked, planned, mean_speed, commanded,
-                         commanded > 0.0 ? mean_speed / commanded - 1.0 : kNaN,
-                         walk_time_ > 0.0 ? (unwrapped_yaw_ - start_yaw_) - planned_yaw : kNaN,
-                         walk_time_ > 0.0 ? off.dot(across) : kNaN, heave_.Spread(),
-                         roll_range_.Spread(), pitch_range_.Spread(),
-                         min_margin_ < 1e300 ? min_margin_ : kNaN, negative_margin_time_});
-  for (const JointTypeLoad& load : loads_) {
-    const double time = walk_time_ * kLegs;
-    run.insert(run.end(),
-               {load.peak_current, time > 0.0 ? std::sqrt(load.current_squares / time) : kNaN,
-                load.peak_voltage, time > 0.0 ? std::sqrt(load.voltage_squares / time) : kNaN});
+  const auto set = [&run](sim::MetricSlot slot, double value) {
+    run[static_cast<std::size_t>(slot.index)] = value;
+  };
+  set(at_.walk_distance, walked);
+  set(at_.planned_distance, planned);
+  set(at_.mean_speed, mean_speed);
+  set(at_.commanded_speed, commanded);
+  set(at_.speed_error, commanded > 0.0 ? mean_speed / commanded - 1.0 : kNaN);
+  set(at_.heading_drift, walk_time_ > 0.0 ? (unwrapped_yaw_ - start_yaw_) - planned_yaw : kNaN);
+  set(at_.lateral_drift, walk_time_ > 0.0 ? off.dot(across) : kNaN);
+  set(at_.heave_pp, heave_.Spread());
+  set(at_.roll_pp, roll_range_.Spread());
+  set(at_.pitch_pp, pitch_range_.Spread());
+  set(at_.min_stability_margin, min_margin_ < 1e300 ? min_margin_ : kNaN);
+  set(at_.negative_margin_time, negative_margin_time_);
+  const double time = walk_time_ * kLegs;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const JointTypeLoad& load = loads_[k];
+    set(at_.loads[k][0], load.peak_current);
+    set(at_.loads[k][1], time > 0.0 ? std::sqrt(load.current_squares / time) : kNaN);
+    set(at_.loads[k][2], load.peak_voltage);
+    set(at_.loads[k][3], time > 0.0 ? std::sqrt(load.voltage_squares / time) : kNaN);
   }
   const double weight = command_.mass * command_.gravity;
   int liftoffs = 0, early = 0, late = 0;
@@ -235,9 +256,11 @@ void GaitMetrics::AppendRunMetrics(std::vector<double>& run) const {
     early += early_[n];
     late += late_[n];
   }
-  run.push_back(walked > 0.0 ? electrical_ / (weight * walked) : kNaN);
-  run.insert(run.end(), {static_cast<double>(liftoffs), unsupported_time_,
-                         static_cast<double>(early), static_cast<double>(late)});
+  set(at_.cost_of_transport, walked > 0.0 ? electrical_ / (weight * walked) : kNaN);
+  set(at_.lift_offs, static_cast<double>(liftoffs));
+  set(at_.unsupported_time, unsupported_time_);
+  set(at_.early_touchdowns, static_cast<double>(early));
+  set(at_.late_touchdowns, static_cast<double>(late));
 }
 
 void GaitMetrics::AppendWarnings(std::vector<std::string>& warnings) const {
@@ -251,7 +274,7 @@ void GaitMetrics::AppendWarnings(std::vector<std::string>& warnings) const {
   }
 }
 
-void GaitMetrics::AppendLegMetrics(int leg, std::vector<double>& row) const {
+void GaitMetrics::WriteLegMetrics(int leg, std::vector<double>& row) const {
   const auto n = static_cast<std::size_t>(leg);
   // The whole cycles: all but a last one cut short by the end.
   const double cycle = plan_.gait().cycle_time;
@@ -261,8 +284,13 @@ void GaitMetrics::AppendLegMetrics(int leg, std::vector<double>& row) const {
     time += cycle_time_[k];
     pinned += cycle_pinned_[k][n];
   }
-  row.insert(row.end(), {time > 0.0 ? pinned / time : kNaN, static_cast<double>(liftoffs_[n]),
-                         static_cast<double>(early_[n]), static_cast<double>(late_[n])});
+  const auto set = [&row](sim::MetricSlot slot, double value) {
+    row[static_cast<std::size_t>(slot.index)] = value;
+  };
+  set(at_.duty_factor, time > 0.0 ? pinned / time : kNaN);
+  set(at_.leg_lift_offs, static_cast<double>(liftoffs_[n]));
+  set(at_.leg_early_touchdowns, static_cast<double>(early_[n]));
+  set(at_.leg_late_touchdowns, static_cast<double>(late_[n]));
 }
 
 }  // namespace aquasim::hexapod

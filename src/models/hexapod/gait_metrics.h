@@ -29,13 +29,28 @@ namespace aquasim::hexapod {
 
 class GaitMetrics final : public PartMetrics {
  public:
-  GaitMetrics(const std::vector<sim::Channel>& channels, const GaitPlan& plan,
-              const GaitCommand& command);
-  static void Declare(sim::MetricsLayout& layout);
+  // What declaring the walking metrics got: their slots, and the signals
+  // they read.
+  struct Declared {
+    sim::MetricSlot walk_distance, planned_distance, mean_speed, commanded_speed, speed_error,
+        heading_drift, lateral_drift, heave_pp, roll_pp, pitch_pp, min_stability_margin,
+        negative_margin_time, cost_of_transport, lift_offs, unsupported_time, early_touchdowns,
+        late_touchdowns;
+    // Per joint type: peak and RMS current, peak and RMS voltage.
+    std::array<std::array<sim::MetricSlot, 4>, 3> loads{};
+    // Per leg (the item table).
+    sim::MetricSlot duty_factor, leg_lift_offs, leg_early_touchdowns, leg_late_touchdowns;
+    int body_x = -1, body_y = -1, yaw = -1, height = -1, roll = -1, pitch = -1, margin = -1;
+    std::array<int, kLegs> contact{};
+    std::array<std::array<int, 3>, kLegs> current{}, voltage{};
+  };
+  static Declared Declare(const std::vector<sim::Channel>& channels, sim::MetricsLayout& layout);
+
+  GaitMetrics(const Declared& declared, const GaitPlan& plan, const GaitCommand& command);
   void OnTick(double t, const double* y, const sim::Event* events,
               std::size_t event_count) override;
-  void AppendRunMetrics(std::vector<double>& run) const override;
-  void AppendLegMetrics(int leg, std::vector<double>& row) const override;
+  void WriteRunMetrics(std::vector<double>& run) const override;
+  void WriteLegMetrics(int leg, std::vector<double>& row) const override;
   // Statically unstable moments.
   void AppendWarnings(std::vector<std::string>& warnings) const override;
 
@@ -62,16 +77,16 @@ class GaitMetrics final : public PartMetrics {
     double peak_current = 0.0, current_squares = 0.0;
     double peak_voltage = 0.0, voltage_squares = 0.0;
   };
+  static void DeclareLoads(Declared& d, sim::MetricsLayout& layout, const char* no_walk);
+  static void DeclareSignalsRead(Declared& d, const std::vector<sim::Channel>& channels,
+                                 sim::MetricsLayout& layout);
   void CountEvents(const sim::Event* events, std::size_t event_count);
   void AddDrives(const double* y, double dt);
 
+  Declared at_;  // its slots and signals
   const GaitPlan& plan_;
   GaitCommand command_;
   double walk_start_, steady_start_;
-  // Where its signals are.
-  int body_x_, body_y_, yaw_, height_, roll_, pitch_, margin_;
-  std::array<int, kLegs> contact_{};
-  std::array<std::array<int, 3>, kLegs> current_{}, voltage_{};
   // What it has measured.
   bool started_ = false;
   double last_t_ = 0.0, walk_time_ = 0.0, steady_time_ = 0.0;

@@ -26,12 +26,14 @@ std::unique_ptr<ForceScheme> MakeScheme(const HexapodParts& parts, HexapodState&
 
 }  // namespace
 
-Hexapod::Hexapod(const HexapodParams& params, double height_tolerance)
-    : Hexapod(HexapodParts(params), height_tolerance) {}
+Hexapod::Hexapod(const HexapodParams& params, double height_tolerance,
+                 std::shared_ptr<const HexapodLayout> layout)
+    : Hexapod(HexapodParts(params), height_tolerance, std::move(layout)) {}
 
-Hexapod::Hexapod(HexapodParts parts, double height_tolerance)
+Hexapod::Hexapod(HexapodParts parts, double height_tolerance,
+                 std::shared_ptr<const HexapodLayout> layout)
     : parts_(std::move(parts)),
-      signals_(SignalsFor(*parts_.drive, *parts_.commander)),
+      layout_(layout ? std::move(layout) : MakeHexapodLayout(parts_.params)),
       scheme_(MakeScheme(parts_, state_)),
       height_tolerance_(height_tolerance) {
   state_.drive.controllers = parts_.drive->InitialState();
@@ -41,14 +43,12 @@ Hexapod::Hexapod(HexapodParts parts, double height_tolerance)
   }
 }
 
-const std::vector<sim::Channel>& Hexapod::ChannelsFor(const HexapodParams& params) {
-  const HexapodParts parts(params);
-  return SignalsFor(*parts.drive, *parts.commander).layout.channels();
+std::vector<sim::Channel> Hexapod::ChannelsFor(const HexapodParams& params) {
+  return MakeHexapodLayout(params)->channels;
 }
 
-const sim::MetricsLayout& Hexapod::MetricsFor(const HexapodParams& params) {
-  const HexapodParts parts(params);
-  return HexapodMetrics::Layout(*parts.drive, *parts.commander);
+sim::MetricsLayout Hexapod::MetricsFor(const HexapodParams& params) {
+  return MakeHexapodLayout(params)->metrics;
 }
 
 Eigen::VectorXd Hexapod::InitialState() const {
@@ -115,15 +115,15 @@ void Hexapod::Outputs(double t, const Eigen::VectorXd& x, double* y) {
       out[kTorque[i]] = leg.torque[k];
     }
   }
-  if (!signals_.drive.empty()) {
+  if (!layout_->drive_signals.empty()) {
     LegOrders orders;
     for (int n = 0; n < kLegs; ++n) {
       const auto leg = static_cast<std::size_t>(n);
       orders[leg] = parts_.commander->Orders(n, t, state_.legs[leg]);
     }
-    parts_.drive->WriteSignals(t, orders, state_, signals_.drive, y);
+    parts_.drive->WriteSignals(t, orders, state_, layout_->drive_signals, y);
   }
-  parts_.commander->WriteSignals(t, x, state_, signals_.commander, y);
+  parts_.commander->WriteSignals(t, x, state_, layout_->commander_signals, y);
 }
 
 double Hexapod::Energy(const Eigen::VectorXd& x) const {
@@ -151,8 +151,9 @@ std::optional<double> Hexapod::EnergyBound(const Eigen::VectorXd& initial) const
 }
 
 std::unique_ptr<sim::MetricsObserver> Hexapod::MakeMetricsObserver() const {
-  return std::make_unique<HexapodMetrics>(Channels(), parts_.params, *parts_.drive,
-                                          *parts_.commander, -TouchingBodyZ(), height_tolerance_);
+  return std::make_unique<HexapodMetrics>(
+      layout_->metrics, layout_->drop_test, layout_->drive_metrics, layout_->commander_metrics,
+      parts_.params, *parts_.drive, *parts_.commander, -TouchingBodyZ(), height_tolerance_);
 }
 
 }  // namespace aquasim::hexapod

@@ -7,7 +7,8 @@
 // trajectories) and a force scheme (force_scheme.h: held per update as the
 // listing, or continuous in the state). What changes during a run is one
 // copyable state (hexapod_state.h); the outputs are named signals
-// (hexapod_signals.h).
+// (hexapod_signals.h), written and measured through the layout the model
+// is built with (hexapod_layout.h).
 #pragma once
 
 #include <memory>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "models/hexapod/force_scheme.h"
+#include "models/hexapod/hexapod_layout.h"
 #include "models/hexapod/hexapod_parts.h"
 #include "models/hexapod/hexapod_signals.h"
 #include "models/hexapod/hexapod_state.h"
@@ -26,14 +28,17 @@ namespace aquasim::hexapod {
 class Hexapod final : public sim::HybridModel {
  public:
   static constexpr int kLegs = hexapod::kLegs;
-  // `height_tolerance`: the settling band of the height metrics [m].
-  explicit Hexapod(const HexapodParams& params, double height_tolerance = 0.001);
+  // `height_tolerance`: the settling band of the height metrics [m];
+  // `layout`: the one of `params` (MakeHexapodLayout; made here if null).
+  explicit Hexapod(const HexapodParams& params, double height_tolerance = 0.001,
+                   std::shared_ptr<const HexapodLayout> layout = nullptr);
   // With parts other than those the parameters select (e.g. another ground).
-  Hexapod(HexapodParts parts, double height_tolerance);
+  Hexapod(HexapodParts parts, double height_tolerance,
+          std::shared_ptr<const HexapodLayout> layout = nullptr);
 
-  // The signals of a hexapod with the joints of `params`.
-  static const std::vector<sim::Channel>& ChannelsFor(const HexapodParams& params);
-  static const sim::MetricsLayout& MetricsFor(const HexapodParams& params);
+  // The signals and metrics of a hexapod with the parameters `params`.
+  static std::vector<sim::Channel> ChannelsFor(const HexapodParams& params);
+  static sim::MetricsLayout MetricsFor(const HexapodParams& params);
 
   // The body's 18; with rotor inertia the rotors' 36 after them.
   int StateSize() const override {
@@ -64,7 +69,7 @@ class Hexapod final : public sim::HybridModel {
                               std::vector<sim::Event>& events) override {
     return scheme_->Update(t, x, events);
   }
-  const std::vector<sim::Channel>& Channels() const override { return signals_.layout.channels(); }
+  const std::vector<sim::Channel>& Channels() const override { return layout_->channels; }
   void Outputs(double t, const Eigen::VectorXd& x, double* y) override;
   std::string Progress() const override { return "drop test"; }
   std::unique_ptr<sim::MetricsObserver> MakeMetricsObserver() const override;
@@ -92,7 +97,7 @@ class Hexapod final : public sim::HybridModel {
  private:
   HexapodParts parts_;
   HexapodState state_;
-  const HexapodSignals& signals_;
+  std::shared_ptr<const HexapodLayout> layout_;
   std::unique_ptr<ForceScheme> scheme_;
   double height_tolerance_;
 };

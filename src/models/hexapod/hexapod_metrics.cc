@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
-#include <mutex>
 #include <string>
 
 #include "common/text_format.h"
@@ -18,105 +16,85 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// The signals the drop-test metrics read themselves.
-std::vector<std::string> RequiredSignals() {
-  std::vector<std::string> names{"height", "roll", "pitch", "u", "v", "w", "p", "q", "r"};
-  for (int n = 0; n < kLegs; ++n) {
-    names.push_back(LegSignalName(n, "contact"));
-    names.push_back(LegSignalName(n, "force_z"));
-  }
-  return names;
-}
-
-// The drop test's own columns and signals.
-sim::MetricsLayout DropTestLayout() {
-  return {{
-              {"first_touchdown_time", "s", "time of the first touchdown", "no foot touched down"},
-              {"peak_vertical_force", "N", "largest total upward ground force"},
-              {"lowest_height", "m", "lowest height of the body centre"},
-              {"final_height", "m", "height of the body centre at the end"},
-              {"sag", "m", "drop-free stance height minus the final height"},
-              {"settling_time", "s",
-               "time after which the height stays within the tolerance of its final value"},
-              {"final_roll", "rad", "roll at the end"},
-              {"final_pitch", "rad", "pitch at the end"},
-              {"roll_decay_ratio", "1",
-               "largest |roll| in the last quarter over the largest after first touchdown",
-               "no roll after the first touchdown (a level drop), or no touchdown"},
-              {"contact_changes", "1", "touchdowns plus releases"},
-              {"energy_dissipated", "J",
-               "initial minus final total energy (kinetic, potential, springs)"},
-              {"energy_rise", "J",
-               "largest rise of the total energy above its lowest value since the first "
-               "touchdown: in a passive robot (springs and dampers) the energy can only fall "
-               "after touchdown, so a rise is energy the integration injected",
-               "no foot touched down"},
-          },
-          "leg_metrics",
-          "leg",
-          {
-              {"peak_vertical_force", "N", "largest upward ground force through this leg"},
-              {"touchdowns", "1", "number of touchdowns"},
-              {"final_contact", "1", "1 if the foot is on the ground at the end"},
-          },
-          RequiredSignals()};
-}
-
 }  // namespace
 
-const sim::MetricsLayout& HexapodMetrics::Layout(const JointDrive& drive,
-                                                 const Commander& commander) {
-  static std::mutex mutex;
-  static std::map<std::string, std::unique_ptr<sim::MetricsLayout>> layouts;
-  const std::lock_guard<std::mutex> lock(mutex);
-  auto& layout = layouts[drive.Kind() + " " + commander.Kind()];
-  if (!layout) {
-    layout = std::make_unique<sim::MetricsLayout>(DropTestLayout());
-    drive.DeclareMetrics(*layout, commander.Window());
-    commander.DeclareMetrics(*layout);
+HexapodMetrics::Declared HexapodMetrics::Declare(const std::vector<sim::Channel>& channels,
+                                                 sim::MetricsLayout& layout) {
+  Declared d;
+  const auto run = [&](sim::MetricColumn column) { return layout.AddRun(std::move(column)); };
+  d.first_touchdown_time =
+      run({"first_touchdown_time", "s", "time of the first touchdown", "no foot touched down"});
+  d.peak_vertical_force = run({"peak_vertical_force", "N", "largest total upward ground force"});
+  d.lowest_height = run({"lowest_height", "m", "lowest height of the body centre"});
+  d.final_height = run({"final_height", "m", "height of the body centre at the end"});
+  d.sag = run({"sag", "m", "drop-free stance height minus the final height"});
+  d.settling_time =
+      run({"settling_time", "s",
+           "time after which the height stays within the tolerance of its final value"});
+  d.final_roll = run({"final_roll", "rad", "roll at the end"});
+  d.final_pitch = run({"final_pitch", "rad", "pitch at the end"});
+  d.roll_decay_ratio =
+      run({"roll_decay_ratio", "1",
+           "largest |roll| in the last quarter over the largest after first touchdown",
+           "no roll after the first touchdown (a level drop), or no touchdown"});
+  d.contact_changes = run({"contact_changes", "1", "touchdowns plus releases"});
+  d.energy_dissipated = run(
+      {"energy_dissipated", "J", "initial minus final total energy (kinetic, potential, springs)"});
+  d.energy_rise = run({"energy_rise", "J",
+                       "largest rise of the total energy above its lowest value since the first "
+                       "touchdown: in a passive robot (springs and dampers) the energy can only "
+                       "fall after touchdown, so a rise is energy the integration injected",
+                       "no foot touched down"});
+  layout.item_table = "leg_metrics";
+  layout.item_name = "leg";
+  d.leg_peak_vertical_force =
+      layout.AddItem({"peak_vertical_force", "N", "largest upward ground force through this leg"});
+  d.leg_touchdowns = layout.AddItem({"touchdowns", "1", "number of touchdowns"});
+  d.leg_final_contact =
+      layout.AddItem({"final_contact", "1", "1 if the foot is on the ground at the end"});
+  const auto read = [&](const std::string& name) {
+    return sim::ReadSignal(channels, layout, name, "the drop-test metrics");
+  };
+  d.height = read("height");
+  d.roll = read("roll");
+  d.pitch = read("pitch");
+  const char* velocity[3] = {"u", "v", "w"};
+  const char* rates[3] = {"p", "q", "r"};
+  for (std::size_t i = 0; i < 3; ++i) d.velocity[i] = read(velocity[i]);
+  for (std::size_t i = 0; i < 3; ++i) d.rates[i] = read(rates[i]);
+  for (int n = 0; n < kLegs; ++n) {
+    const auto leg = static_cast<std::size_t>(n);
+    d.contact[leg] = read(LegSignalName(n, "contact"));
+    d.force_z[leg] = read(LegSignalName(n, "force_z"));
   }
-  return *layout;
+  return d;
 }
 
-HexapodMetrics::HexapodMetrics(const std::vector<sim::Channel>& channels,
+HexapodMetrics::HexapodMetrics(const sim::MetricsLayout& layout, const Declared& declared,
+                               const sim::PartState& drive_declared,
+                               const sim::PartState& commander_declared,
                                const HexapodParams& params, const JointDrive& drive,
                                const Commander& commander, double stance_height,
                                double height_tolerance)
-    : params_(params),
+    : layout_(layout),
+      at_(declared),
+      params_(params),
       stance_height_(stance_height),
       tolerance_(height_tolerance),
       leg_peak_(kLegs, 0.0),
       leg_touchdowns_(kLegs, 0),
       leg_contact_(kLegs, 0.0),
-      drive_(drive.MakeMetrics(channels, commander.Window())),
-      commander_(commander.MakeMetrics(channels)) {
-  const auto find = [&](const std::string& name) {
-    return sim::RequireSignal(channels, name, "the drop-test metrics");
-  };
-  height_ = find("height");
-  roll_ = find("roll");
-  pitch_ = find("pitch");
-  const char* velocity[3] = {"u", "v", "w"};
-  const char* rates[3] = {"p", "q", "r"};
-  for (int i = 0; i < 3; ++i) {
-    velocity_[static_cast<std::size_t>(i)] = find(velocity[i]);
-    rates_[static_cast<std::size_t>(i)] = find(rates[i]);
-  }
-  for (int n = 0; n < kLegs; ++n) {
-    const auto leg = static_cast<std::size_t>(n);
-    contact_[leg] = find(LegSignalName(n, "contact"));
-    force_z_[leg] = find(LegSignalName(n, "force_z"));
-  }
-}
+      drive_(drive.MakeMetrics(drive_declared, commander.Window())),
+      commander_(commander.MakeMetrics(commander_declared)) {}
 
 double HexapodMetrics::Energy(const double* y) const {
   const double m = params_.body.mass;
   const double ixx = params_.Ixx(), izz = params_.Izz();
-  const double u = y[velocity_[0]], v = y[velocity_[1]], w = y[velocity_[2]];
-  const double p = y[rates_[0]], q = y[rates_[1]], r = y[rates_[2]];
+  const double u = y[at_.velocity[0]], v = y[at_.velocity[1]], w = y[at_.velocity[2]];
+  const double p = y[at_.rates[0]], q = y[at_.rates[1]], r = y[at_.rates[2]];
   const double energy = 0.5 * m * (u * u + v * v + w * w) +
                         0.5 * (ixx * p * p + ixx * q * q + izz * r * r) +
-                        m * params_.gravity * y[height_];
+                        m * params_.gravity * y[at_.height];
   return drive_->AddStoredEnergy(energy, y);
 }
 
@@ -144,10 +122,10 @@ void HexapodMetrics::OnTick(double t, const double* y, const sim::Event* events,
   double total = 0.0;
   bool supported = false;
   for (std::size_t n = 0; n < kLegs; ++n) {
-    const double up = -y[force_z_[n]];  // world z is down
+    const double up = -y[at_.force_z[n]];  // world z is down
     total += up;
     leg_peak_[n] = std::max(leg_peak_[n], up);
-    leg_contact_[n] = y[contact_[n]];
+    leg_contact_[n] = y[at_.contact[n]];
     supported = supported || leg_contact_[n] > 0.5;
   }
   // No foot down after the first touchdown: the interval before counts.
@@ -156,7 +134,7 @@ void HexapodMetrics::OnTick(double t, const double* y, const sim::Event* events,
   }
   last_t_ = t;
   peak_force_ = std::max(peak_force_, total);
-  lowest_height_ = std::min(lowest_height_, y[height_]);
+  lowest_height_ = std::min(lowest_height_, y[at_.height]);
   last_energy_ = Energy(y);
   if (first_) {
     initial_energy_ = last_energy_;
@@ -172,9 +150,9 @@ void HexapodMetrics::OnTick(double t, const double* y, const sim::Event* events,
     energy_rise_ = std::max(energy_rise_, last_energy_ - lowest_energy_since_touchdown_);
   }
   times_.push_back(t);
-  heights_.push_back(y[height_]);
-  rolls_.push_back(y[roll_]);
-  final_pitch_ = y[pitch_];
+  heights_.push_back(y[at_.height]);
+  rolls_.push_back(y[at_.roll]);
+  final_pitch_ = y[at_.pitch];
 }
 
 void HexapodMetrics::CountChange(int leg, double t) {
@@ -212,7 +190,7 @@ std::vector<std::string> HexapodMetrics::Warnings() const {
 }
 
 sim::RunMetrics HexapodMetrics::Finish() {
-  sim::RunMetrics metrics;
+  sim::RunMetrics metrics = sim::RunMetrics::Rows(layout_, kLegs);
   const double final_height = heights_.empty() ? kNaN : heights_.back();
   // Settling: the first update after the last one outside the band.
   double settling = heights_.empty() ? kNaN : 0.0;
@@ -230,28 +208,31 @@ sim::RunMetrics HexapodMetrics::Finish() {
       after = std::max(after, std::abs(rolls_[k]));
     if (k >= quarter) late = std::max(late, std::abs(rolls_[k]));
   }
-  metrics.run = {
-      first_touchdown_ >= 0 ? first_touchdown_ : kNaN,
-      peak_force_,
-      lowest_height_,
-      final_height,
-      stance_height_ - final_height,
-      settling,
-      rolls_.empty() ? kNaN : rolls_.back(),
-      final_pitch_,
-      after > 1e-12 ? late / after : kNaN,
-      static_cast<double>(contact_changes_),
-      initial_energy_ - last_energy_,
-      energy_rise_ >= 0.0 ? energy_rise_ : kNaN,
+  const auto set = [&metrics](sim::MetricSlot slot, double value) {
+    metrics.run[static_cast<std::size_t>(slot.index)] = value;
   };
-  drive_->AppendRunMetrics(metrics.run);
-  commander_->AppendRunMetrics(metrics.run);
-  for (int n = 0; n < kLegs; ++n) {
-    metrics.items.push_back({leg_peak_[static_cast<std::size_t>(n)],
-                             static_cast<double>(leg_touchdowns_[static_cast<std::size_t>(n)]),
-                             leg_contact_[static_cast<std::size_t>(n)]});
-    drive_->AppendLegMetrics(n, metrics.items.back());
-    commander_->AppendLegMetrics(n, metrics.items.back());
+  set(at_.first_touchdown_time, first_touchdown_ >= 0 ? first_touchdown_ : kNaN);
+  set(at_.peak_vertical_force, peak_force_);
+  set(at_.lowest_height, lowest_height_);
+  set(at_.final_height, final_height);
+  set(at_.sag, stance_height_ - final_height);
+  set(at_.settling_time, settling);
+  set(at_.final_roll, rolls_.empty() ? kNaN : rolls_.back());
+  set(at_.final_pitch, final_pitch_);
+  set(at_.roll_decay_ratio, after > 1e-12 ? late / after : kNaN);
+  set(at_.contact_changes, static_cast<double>(contact_changes_));
+  set(at_.energy_dissipated, initial_energy_ - last_energy_);
+  set(at_.energy_rise, energy_rise_ >= 0.0 ? energy_rise_ : kNaN);
+  drive_->WriteRunMetrics(metrics.run);
+  commander_->WriteRunMetrics(metrics.run);
+  for (std::size_t n = 0; n < kLegs; ++n) {
+    std::vector<double>& row = metrics.items[n];
+    row[static_cast<std::size_t>(at_.leg_peak_vertical_force.index)] = leg_peak_[n];
+    row[static_cast<std::size_t>(at_.leg_touchdowns.index)] =
+        static_cast<double>(leg_touchdowns_[n]);
+    row[static_cast<std::size_t>(at_.leg_final_contact.index)] = leg_contact_[n];
+    drive_->WriteLegMetrics(static_cast<int>(n), row);
+    commander_->WriteLegMetrics(static_cast<int>(n), row);
   }
   metrics.warnings = Warnings();
   return metrics;

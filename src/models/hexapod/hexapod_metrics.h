@@ -32,14 +32,29 @@ class HexapodMetrics final : public sim::MetricsObserver {
   static constexpr int kChatterChanges = 5;
   static constexpr double kChatterWindow = 0.1;  // [s]
 
-  // The signals it reads are found by name in `channels`; `stance_height`
-  // is the height of the drop-free stance; `drive` adds its part.
-  HexapodMetrics(const std::vector<sim::Channel>& channels, const HexapodParams& params,
-                 const JointDrive& drive, const Commander& commander, double stance_height,
-                 double height_tolerance);
-  // The columns and signals with `drive` and `commander` (cached by their
-  // kinds).
-  static const sim::MetricsLayout& Layout(const JointDrive& drive, const Commander& commander);
+  // What declaring the drop test's own metrics got: their slots, and the
+  // signals they read.
+  struct Declared {
+    sim::MetricSlot first_touchdown_time, peak_vertical_force, lowest_height, final_height, sag,
+        settling_time, final_roll, final_pitch, roll_decay_ratio, contact_changes,
+        energy_dissipated, energy_rise;
+    sim::MetricSlot leg_peak_vertical_force, leg_touchdowns, leg_final_contact;
+    int height = -1, roll = -1, pitch = -1;
+    std::array<int, 3> velocity{}, rates{};
+    std::array<int, kLegs> contact{}, force_z{};
+  };
+  // The drop test's columns (the run's and the legs' table), the first of
+  // the layout, and the signals they read, resolved in `channels`.
+  static Declared Declare(const std::vector<sim::Channel>& channels, sim::MetricsLayout& layout);
+
+  // One run's: `layout` the whole model's, `declared` the drop test's part
+  // of it, `drive_declared` and `commander_declared` the parts'
+  // (JointDrive::DeclareMetrics, CommanderDeclarations); `stance_height`
+  // is the height of the drop-free stance.
+  HexapodMetrics(const sim::MetricsLayout& layout, const Declared& declared,
+                 const sim::PartState& drive_declared, const sim::PartState& commander_declared,
+                 const HexapodParams& params, const JointDrive& drive, const Commander& commander,
+                 double stance_height, double height_tolerance);
   void OnTick(double t, const double* outputs, const sim::Event* events,
               std::size_t event_count) override;
   sim::RunMetrics Finish() override;
@@ -50,10 +65,8 @@ class HexapodMetrics final : public sim::MetricsObserver {
   void CountChange(int leg, double t);
   std::vector<std::string> Warnings() const;
 
-  // Where its signals are in the outputs.
-  int height_, roll_, pitch_;
-  std::array<int, 3> velocity_{}, rates_{};
-  std::array<int, 6> contact_{}, force_z_{};
+  const sim::MetricsLayout& layout_;
+  Declared at_;  // its slots and signals
 
   HexapodParams params_;
   double stance_height_;

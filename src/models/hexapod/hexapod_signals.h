@@ -5,8 +5,8 @@
 // through the leg), legN_theta1..3, legN_torque1..3, then the joint drive's
 // own (servo_drive.h), then the commander's (gait_commander.h). The body's
 // and the legs' are fixed lists, their indices found by name at compile
-// time; the drive and the commander declare theirs at run time. One layout
-// per kind of drive and commander, built once.
+// time; the drive and the commander declare theirs after them
+// (hexapod_layout.h, once per experiment).
 #pragma once
 
 #include <array>
@@ -14,9 +14,7 @@
 #include <string_view>
 #include <vector>
 
-#include "models/hexapod/commander.h"
 #include "models/hexapod/hexapod_state.h"
-#include "models/hexapod/joint_drive.h"
 #include "sim/signal_layout.h"
 
 namespace aquasim::hexapod {
@@ -74,14 +72,8 @@ inline std::string LegSignalName(int leg, std::string_view name) {
   return "leg" + std::to_string(leg + 1) + "_" + std::string(name);
 }
 
-struct HexapodSignals {
-  sim::SignalLayout layout;
-  std::vector<int> drive;      // the drive's, in its order
-  std::vector<int> commander;  // the commander's, in its order
-};
-
-// The layout of a hexapod with `drive` and `commander` (cached by their
-// kinds).
-const HexapodSignals& SignalsFor(const JointDrive& drive, const Commander& commander);
+// Declares the body's and the legs' signals (the first of every hexapod's
+// layout, at the indices BodySignal and LegSignal give).
+void DeclareBodyAndLegSignals(sim::SignalLayout& layout);
 
 }  // namespace aquasim::hexapod

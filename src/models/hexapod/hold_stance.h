@@ -22,6 +22,8 @@ class HoldStance final : public Commander {
   Eigen::Vector3d stance_;
 };
 
+inline CommanderDeclarations Declarations(const HoldStanceParams&) { return {"joint_orders"}; }
+
 inline std::unique_ptr<Commander> MakeCommander(const HoldStanceParams&,
                                                 const CommanderSetting& setting) {
   return std::make_unique<HoldStance>(setting.default_angles);

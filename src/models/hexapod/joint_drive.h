@@ -19,6 +19,7 @@
 #include "models/hexapod/part_metrics.h"
 #include "models/hexapod/pinned_leg.h"
 #include "sim/metrics.h"
+#include "sim/part_state.h"
 #include "sim/signal_layout.h"
 
 namespace aquasim::hexapod {
@@ -76,12 +77,15 @@ class JointDrive {
   virtual ReleaseRule Release() const { return ReleaseRule::kComplementary; }
   // What its joints can do (none: no limits).
   virtual JointLimits Limits() const { return {}; }
-  // Declares the drive's signals (after the body's and the legs'); returns
-  // the indices it got, in its own order, for WriteSignals.
-  virtual std::vector<int> DeclareSignals(sim::SignalLayout&) const { return {}; }
+  // Declares the drive's signals (after the body's and the legs'); what it
+  // got (its signals' indices, of its own type) is kept in the model's
+  // layout and handed back to WriteSignals.
+  virtual sim::PartState DeclareSignals(sim::SignalLayout&) const { return {}; }
   // At an output at t, with the legs' orders then.
-  virtual void WriteSignals(double, const LegOrders&, const HexapodState&, const std::vector<int>&,
-                            double*) const {}
+  virtual void WriteSignals(double, const LegOrders&, const HexapodState&,
+                            const sim::PartState& signals, double*) const {
+    (void)signals;
+  }
   // At the update at time t: whether the drive's controllers update now
   // (held inputs change). Sets drive.sampling.
   virtual bool BeginUpdate(double, DriveState&) const { return false; }
@@ -112,13 +116,20 @@ class JointDrive {
   // takes implicitly over an update (≤ 0 for a passive joint).
   virtual Eigen::Vector3d RateSensitivity(int leg, const PinnedLeg& pinned,
                                           const DriveState& drive) const = 0;
-  // Its run-metric columns and the signals they read, appended to the
-  // drop test's (the same for every drive of the kind and window), and its
-  // part of a run's metrics, reading its signals in `channels` by name;
-  // its totals over `window` (the commander's: Commander::Window).
-  virtual void DeclareMetrics(sim::MetricsLayout&, const MetricsWindow&) const {}
-  virtual std::unique_ptr<PartMetrics> MakeMetrics(const std::vector<sim::Channel>&,
+  // Its run-metric columns, after the drop test's, and the signals they
+  // read, resolved in `channels` (`window_label` says over which time its
+  // totals run, in their descriptions); what it got (slots and signal
+  // indices) is kept in the model's layout and handed to MakeMetrics, which
+  // makes its part of one run's metrics, its totals over `window` (the
+  // commander's: Commander::Window).
+  virtual sim::PartState DeclareMetrics(const std::vector<sim::Channel>&, sim::MetricsLayout&,
+                                        const std::string& window_label) const {
+    (void)window_label;
+    return {};
+  }
+  virtual std::unique_ptr<PartMetrics> MakeMetrics(const sim::PartState& declared,
                                                    const MetricsWindow&) const {
+    (void)declared;
     return std::make_unique<PartMetrics>();
   }
   // The rotors' inertia reflected to the joints of types shoulder, knee1,

@@ -34,6 +34,8 @@ class JointTrajectories final : public Commander {
   std::array<bool, 6> follows_{};
 };
 
+inline CommanderDeclarations Declarations(const ServoTrajectory&) { return {"joint_orders"}; }
+
 inline std::unique_ptr<Commander> MakeCommander(const ServoTrajectory& trajectory,
                                                 const CommanderSetting& setting) {
   return std::make_unique<JointTrajectories>(trajectory, setting.default_angles);

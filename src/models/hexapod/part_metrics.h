@@ -3,8 +3,10 @@
 // update — the energy the joints store (springs), the drivers' currents,
 // voltages, clip and tracking (servos), the walk's distance, speed,
 // stability margin and cost (a gait). Each part declares its run-metric
-// columns and the signals they read (DeclareMetrics) and makes one of
-// these per run (MakeMetrics); the drop-test metrics know no part.
+// columns and the signals they read once (DeclareMetrics: the slots it got
+// and the signals' indices, kept in the model's layout) and makes one of
+// these per run from them (MakeMetrics); the drop-test metrics know no
+// part. Rows start as NaN; a part writes its own slots.
 #pragma once
 
 #include <cstddef>
@@ -41,14 +43,13 @@ class PartMetrics {
     (void)y;
     return energy;
   }
-  // Appends the part's run metrics, in its declared columns' order.
-  virtual void AppendRunMetrics(std::vector<double>& run) const { (void)run; }
+  // Writes the part's run metrics into their slots of `run`.
+  virtual void WriteRunMetrics(std::vector<double>& run) const { (void)run; }
   // Appends what the run did that its numbers should be read with (a
   // warning each, with its reason).
   virtual void AppendWarnings(std::vector<std::string>& warnings) const { (void)warnings; }
-  // Appends its per-leg metrics to leg n's row (0-5), in its declared
-  // item columns' order.
-  virtual void AppendLegMetrics(int leg, std::vector<double>& row) const {
+  // Writes its per-leg metrics into their slots of leg n's row (0-5).
+  virtual void WriteLegMetrics(int leg, std::vector<double>& row) const {
     (void)leg;
     (void)row;
   }

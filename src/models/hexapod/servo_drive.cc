@@ -13,31 +13,35 @@
 namespace aquasim::hexapod {
 namespace {
 
+// Where the servos' signals are, per joint at 3·leg + j.
+struct ServoSignals {
+  std::array<int, kJoints> ordered{}, count{}, voltage{}, current{}, motor_torque{}, rate{};
+  std::array<int, kJoints> inertial_torque{};  // with rotor inertia
+  int impact_energy = -1;                      // with rotor inertia
+};
+
+// What declaring the servos' metrics got: their slots, and the signals
+// they read (per joint at 3·leg + j).
+struct ServoMetricsDeclared {
+  sim::MetricSlot peak_current, peak_source_voltage, clipped_fraction, counter_overflows,
+      tracking_rms, tracking_max, impact_energy, peak_inertial_torque;
+  EnergyBalance::Declared energy;
+  std::array<int, kJoints> theta{}, ordered{}, voltage{}, current{}, inertial{};
+  int impact_energy_signal = -1;
+};
+
 // The servos' part of the drop-test metrics (see ServoDrive::DeclareMetrics).
 class ServoDriverMetrics final : public PartMetrics {
  public:
   // Drivers at their clip in more than this fraction of their updates: a
   // warning (the legs lag their orders, the tracking is the motors').
   static constexpr double kClipWarning = 0.01;
-  ServoDriverMetrics(const std::vector<sim::Channel>& channels, const ServoDriveParams& joints,
+  ServoDriverMetrics(const ServoMetricsDeclared& declared, const ServoDriveParams& joints,
                      const MetricsWindow& window)
-      : voltage_limit_(joints.voltage_limit),
+      : at_(declared),
+        voltage_limit_(joints.voltage_limit),
         window_(window),
-        energy_(channels, joints, "the servos' energy balance") {
-    for (int n = 0; n < kLegs; ++n) {
-      for (int j = 0; j < 3; ++j) {
-        const auto k = static_cast<std::size_t>(3 * n + j);
-        const std::string joint = std::to_string(j + 1);
-        const auto find = [&](const char* what) {
-          return sim::RequireSignal(channels, LegSignalName(n, what + joint), "servo metrics");
-        };
-        theta_[k] = find("theta");
-        ordered_[k] = find("ordered");
-        voltage_[k] = find("voltage");
-        current_[k] = find("current");
-      }
-    }
-  }
+        energy_(declared.energy, joints) {}
   void OnTick(double t, const double* y, const sim::Event* events,
               std::size_t event_count) override {
     // The energy over the window: each update after its start for the
@@ -48,24 +52,28 @@ class ServoDriverMetrics final : public PartMetrics {
     for (std::size_t e = 0; e < event_count; ++e) {
       if (events[e].kind == sim::EventKind::kCounterOverflow) ++overflows_;
     }
-    for (std::size_t k = 0; k < 3 * kLegs; ++k) {
-      const double error = y[ordered_[k]] - y[theta_[k]];
+    for (std::size_t k = 0; k < kJoints; ++k) {
+      const double error = y[at_.ordered[k]] - y[at_.theta[k]];
       tracking_max_ = std::max(tracking_max_, std::abs(error));
       tracking_squares_ += error * error;
-      peak_voltage_ = std::max(peak_voltage_, std::abs(y[voltage_[k]]));
-      peak_current_ = std::max(peak_current_, std::abs(y[current_[k]]));
+      peak_voltage_ = std::max(peak_voltage_, std::abs(y[at_.voltage[k]]));
+      peak_current_ = std::max(peak_current_, std::abs(y[at_.current[k]]));
       ++driver_updates_;
-      if (std::abs(y[voltage_[k]]) >= voltage_limit_) ++clipped_updates_;
+      if (std::abs(y[at_.voltage[k]]) >= voltage_limit_) ++clipped_updates_;
     }
   }
-  void AppendRunMetrics(std::vector<double>& run) const override {
+  void WriteRunMetrics(std::vector<double>& run) const override {
     const double updates = static_cast<double>(std::max<long long>(driver_updates_, 1));
-    run.insert(
-        run.end(),
-        {peak_current_, peak_voltage_, static_cast<double>(clipped_updates_) / updates,
-         static_cast<double>(overflows_), std::sqrt(tracking_squares_ / updates), tracking_max_});
-    run.push_back(energy_.electrical_energy());
-    energy_.AppendLines(run);
+    const auto set = [&run](sim::MetricSlot slot, double value) {
+      run[static_cast<std::size_t>(slot.index)] = value;
+    };
+    set(at_.peak_current, peak_current_);
+    set(at_.peak_source_voltage, peak_voltage_);
+    set(at_.clipped_fraction, static_cast<double>(clipped_updates_) / updates);
+    set(at_.counter_overflows, static_cast<double>(overflows_));
+    set(at_.tracking_rms, std::sqrt(tracking_squares_ / updates));
+    set(at_.tracking_max, tracking_max_);
+    energy_.WriteLines(run);
   }
   void AppendWarnings(std::vector<std::string>& warnings) const override {
     const double fraction =
@@ -84,12 +92,12 @@ class ServoDriverMetrics final : public PartMetrics {
   }
 
  private:
+  ServoMetricsDeclared at_;
   double voltage_limit_;
   MetricsWindow window_;
   EnergyBalance energy_;
   double last_t_ = 0.0;
   long long ticks_ = 0;
-  std::array<int, 3 * kLegs> theta_{}, ordered_{}, voltage_{}, current_{};
   double peak_current_ = 0.0, peak_voltage_ = 0.0, tracking_max_ = 0.0, tracking_squares_ = 0.0;
   long long driver_updates_ = 0, clipped_updates_ = 0;
   int overflows_ = 0;
@@ -98,36 +106,50 @@ class ServoDriverMetrics final : public PartMetrics {
 // With rotor inertia: the servos' metrics and the rotors'.
 class RotorDriverMetrics final : public PartMetrics {
  public:
-  RotorDriverMetrics(const std::vector<sim::Channel>& channels, const ServoDriveParams& joints,
+  RotorDriverMetrics(const ServoMetricsDeclared& declared, const ServoDriveParams& joints,
                      const MetricsWindow& window)
-      : servos_(channels, joints, window),
-        impact_energy_(sim::RequireSignal(channels, "impact_energy", "rotor metrics")) {
-    for (int n = 0; n < kLegs; ++n) {
-      for (int j = 0; j < 3; ++j) {
-        inertial_[static_cast<std::size_t>(3 * n + j)] = sim::RequireSignal(
-            channels, LegSignalName(n, "inertial_torque" + std::to_string(j + 1)), "rotor metrics");
-      }
-    }
-  }
+      : at_(declared), servos_(declared, joints, window) {}
   void OnTick(double t, const double* y, const sim::Event* events, std::size_t count) override {
     servos_.OnTick(t, y, events, count);
-    impact_energy_value_ = y[impact_energy_];
-    for (const int k : inertial_) peak_inertial_ = std::max(peak_inertial_, std::abs(y[k]));
+    impact_energy_value_ = y[at_.impact_energy_signal];
+    for (const int k : at_.inertial) peak_inertial_ = std::max(peak_inertial_, std::abs(y[k]));
   }
-  void AppendRunMetrics(std::vector<double>& run) const override {
-    servos_.AppendRunMetrics(run);
-    run.insert(run.end(), {impact_energy_value_, peak_inertial_});
+  void WriteRunMetrics(std::vector<double>& run) const override {
+    servos_.WriteRunMetrics(run);
+    run[static_cast<std::size_t>(at_.impact_energy.index)] = impact_energy_value_;
+    run[static_cast<std::size_t>(at_.peak_inertial_torque.index)] = peak_inertial_;
   }
   void AppendWarnings(std::vector<std::string>& warnings) const override {
     servos_.AppendWarnings(warnings);
   }
 
  private:
+  ServoMetricsDeclared at_;
   ServoDriverMetrics servos_;
-  int impact_energy_;
-  std::array<int, 3 * kLegs> inertial_{};
   double impact_energy_value_ = 0.0, peak_inertial_ = 0.0;
 };
+
+// The signals the servos' metrics read, resolved in `channels`.
+void ReadServoSignals(const std::vector<sim::Channel>& channels, sim::MetricsLayout& layout,
+                      bool rotors, ServoMetricsDeclared& d) {
+  for (int n = 0; n < kLegs; ++n) {
+    for (int j = 0; j < 3; ++j) {
+      const auto k = static_cast<std::size_t>(3 * n + j);
+      const std::string joint = std::to_string(j + 1);
+      const auto read = [&](const char* what) {
+        return sim::ReadSignal(channels, layout, LegSignalName(n, what + joint), "servo metrics");
+      };
+      d.theta[k] = read("theta");
+      d.ordered[k] = read("ordered");
+      d.voltage[k] = read("voltage");
+      d.current[k] = read("current");
+      if (rotors) d.inertial[k] = read("inertial_torque");
+    }
+  }
+  if (rotors) {
+    d.impact_energy_signal = sim::ReadSignal(channels, layout, "impact_energy", "rotor metrics");
+  }
+}
 
 }  // namespace
 
@@ -137,33 +159,34 @@ ServoDrive::ServoDrive(const ServoDriveParams& joints, double update_period)
       updates_per_sample_(std::llround(joints.control_period / update_period)),
       types_{ServoActuator(joints, 0), ServoActuator(joints, 1), ServoActuator(joints, 2)} {}
 
-std::vector<int> ServoDrive::DeclareSignals(sim::SignalLayout& layout) const {
-  std::vector<int> at;
+sim::PartState ServoDrive::DeclareSignals(sim::SignalLayout& layout) const {
+  ServoSignals at;
   for (int n = 1; n <= kLegs; ++n) {
     const std::string leg = "leg" + std::to_string(n);
     for (int j = 1; j <= 3; ++j) {
       const std::string k = std::to_string(j);
-      at.push_back(layout.Add(leg + "_ordered" + k, "rad", "ordered joint angle"));
-      at.push_back(layout.Add(leg + "_count" + k, "1", "pulse counter count (pulses, saturated)"));
-      at.push_back(
-          layout.Add(leg + "_voltage" + k, "V", "driver output V_s (held over the update)"));
-      at.push_back(layout.Add(leg + "_current" + k, "A", "armature current I_a"));
-      at.push_back(layout.Add(leg + "_motor_torque" + k, "N*m",
-                              "developed torque K_t*I_a at the harmonic gear's output"));
-      at.push_back(layout.Add(leg + "_rate" + k, "rad/s",
+      const auto i = static_cast<std::size_t>(3 * (n - 1) + (j - 1));
+      at.ordered[i] = layout.Add(leg + "_ordered" + k, "rad", "ordered joint angle");
+      at.count[i] = layout.Add(leg + "_count" + k, "1", "pulse counter count (pulses, saturated)");
+      at.voltage[i] =
+          layout.Add(leg + "_voltage" + k, "V", "driver output V_s (held over the update)");
+      at.current[i] = layout.Add(leg + "_current" + k, "A", "armature current I_a");
+      at.motor_torque[i] = layout.Add(leg + "_motor_torque" + k, "N*m",
+                                      "developed torque K_t*I_a at the harmonic gear's output");
+      at.rate[i] = layout.Add(leg + "_rate" + k, "rad/s",
                               "joint rate the driver saw at the update (pinned: from the body; "
                               "free: the orders', slower where the driver clips; with rotor "
-                              "inertia the rotor's, reflected to the joint)"));
+                              "inertia the rotor's, reflected to the joint)");
       if (!joints_.rotor_inertia) continue;
-      at.push_back(layout.Add(leg + "_inertial_torque" + k, "N*m",
-                              "the rotor's inertial torque I*theta_ddot at the joint"));
+      at.inertial_torque[i] = layout.Add(leg + "_inertial_torque" + k, "N*m",
+                                         "the rotor's inertial torque I*theta_ddot at the joint");
     }
   }
   if (joints_.rotor_inertia) {
-    at.push_back(layout.Add("impact_energy", "J",
-                            "kinetic energy the touchdowns' plastic impacts absorbed so far"));
+    at.impact_energy = layout.Add("impact_energy", "J",
+                                  "kinetic energy the touchdowns' plastic impacts absorbed so far");
   }
-  return at;
+  return sim::PartState::Of(at);
 }
 
 std::optional<Eigen::Vector3d> ServoDrive::RotorInertias() const {
@@ -173,30 +196,31 @@ std::optional<Eigen::Vector3d> ServoDrive::RotorInertias() const {
 }
 
 void ServoDrive::WriteSignals(double, const LegOrders& orders, const HexapodState& state,
-                              const std::vector<int>& at, double* y) const {
+                              const sim::PartState& signals, double* y) const {
+  const ServoSignals& at = signals.As<ServoSignals>();
   const auto& servos = state.drive.controllers.As<ServoDriveState>().servos;
-  std::size_t i = 0;
   for (int n = 0; n < kLegs; ++n) {
     const auto leg = static_cast<std::size_t>(n);
     const Eigen::Vector3d& ordered = orders[leg];
     for (int j = 0; j < 3; ++j) {
-      const ServoState& servo = servos[static_cast<std::size_t>(3 * n + j)];
+      const auto i = static_cast<std::size_t>(3 * n + j);
+      const ServoState& servo = servos[i];
       // The current and torque at the update's joint rate (with the driver
       // sampled at this update, the saved current; between its samples,
       // the held V_s against the joint's rate now).
       const double rate = state.legs[leg].rates[j];
       const double current = types_[static_cast<std::size_t>(j)].Current(servo, rate);
-      y[at[i++]] = ordered[j];
-      y[at[i++]] = servo.count;
-      y[at[i++]] = servo.source_voltage;
-      y[at[i++]] = current;
-      y[at[i++]] = current * joints_.Joint(j).motor.torque_constant;
-      y[at[i++]] = rate;
+      y[at.ordered[i]] = ordered[j];
+      y[at.count[i]] = servo.count;
+      y[at.voltage[i]] = servo.source_voltage;
+      y[at.current[i]] = current;
+      y[at.motor_torque[i]] = current * joints_.Joint(j).motor.torque_constant;
+      y[at.rate[i]] = rate;
       if (!joints_.rotor_inertia) continue;
-      y[at[i++]] = joints_.JointRotorInertia(j) * state.rotors.acceleration[leg][j];
+      y[at.inertial_torque[i]] = joints_.JointRotorInertia(j) * state.rotors.acceleration[leg][j];
     }
   }
-  if (joints_.rotor_inertia) y[at[i++]] = state.rotors.impact_energy;
+  if (joints_.rotor_inertia) y[at.impact_energy] = state.rotors.impact_energy;
 }
 
 bool ServoDrive::BeginUpdate(double t, DriveState& drive) const {
@@ -272,44 +296,36 @@ Eigen::Vector3d ServoDrive::RateSensitivity(int, const PinnedLeg& pinned, const 
   return slope;
 }
 
-void ServoDrive::DeclareMetrics(sim::MetricsLayout& layout, const MetricsWindow& window) const {
-  layout.run.push_back({"peak_current", "A", "largest |I_a| of the 18 joint motors"});
-  layout.run.push_back({"peak_source_voltage", "V", "largest |V_s| of the 18 drivers"});
-  layout.run.push_back(
+sim::PartState ServoDrive::DeclareMetrics(const std::vector<sim::Channel>& channels,
+                                          sim::MetricsLayout& layout,
+                                          const std::string& window_label) const {
+  ServoMetricsDeclared d;
+  d.peak_current = layout.AddRun({"peak_current", "A", "largest |I_a| of the 18 joint motors"});
+  d.peak_source_voltage =
+      layout.AddRun({"peak_source_voltage", "V", "largest |V_s| of the 18 drivers"});
+  d.clipped_fraction = layout.AddRun(
       {"clipped_fraction", "1", "fraction of driver updates with the driver at its clip"});
-  layout.run.push_back({"counter_overflows", "1", "pulse counter overflow events"});
-  layout.run.push_back(
+  d.counter_overflows = layout.AddRun({"counter_overflows", "1", "pulse counter overflow events"});
+  d.tracking_rms = layout.AddRun(
       {"tracking_rms", "rad", "RMS of ordered - actual joint angle over joints and updates"});
-  layout.run.push_back({"tracking_max", "rad", "largest |ordered - actual joint angle|"});
-  for (int n = 0; n < kLegs; ++n) {
-    for (const char* what : {"theta", "ordered", "voltage", "current"}) {
-      for (int j = 1; j <= 3; ++j)
-        layout.signals.push_back(LegSignalName(n, what + std::to_string(j)));
-    }
+  d.tracking_max = layout.AddRun({"tracking_max", "rad", "largest |ordered - actual joint angle|"});
+  const bool rotors = joints_.rotor_inertia.has_value();
+  ReadServoSignals(channels, layout, rotors, d);
+  d.energy = EnergyBalance::Declare(channels, layout, rotors, window_label);
+  if (rotors) {
+    d.impact_energy = layout.AddRun(
+        {"impact_energy", "J", "kinetic energy absorbed by the touchdowns' plastic impacts"});
+    d.peak_inertial_torque = layout.AddRun(
+        {"peak_inertial_torque", "N*m", "largest |I*theta_ddot| of the 18 rotors at the joints"});
   }
-  layout.run.push_back(
-      {"electrical_energy", "J",
-       "energy the 18 drivers delivered " + window.label + ", integral of sum V_s*I_a"});
-  EnergyBalance::Declare(layout, joints_.rotor_inertia.has_value(), window.label);
-  if (!joints_.rotor_inertia) return;
-  layout.run.push_back(
-      {"impact_energy", "J", "kinetic energy absorbed by the touchdowns' plastic impacts"});
-  layout.run.push_back(
-      {"peak_inertial_torque", "N*m", "largest |I*theta_ddot| of the 18 rotors at the joints"});
-  layout.signals.push_back("impact_energy");
-  for (int n = 0; n < kLegs; ++n) {
-    for (int j = 1; j <= 3; ++j) {
-      layout.signals.push_back(LegSignalName(n, "inertial_torque" + std::to_string(j)));
-    }
-  }
+  return sim::PartState::Of(d);
 }
 
-std::unique_ptr<PartMetrics> ServoDrive::MakeMetrics(const std::vector<sim::Channel>& channels,
+std::unique_ptr<PartMetrics> ServoDrive::MakeMetrics(const sim::PartState& declared,
                                                      const MetricsWindow& window) const {
-  if (joints_.rotor_inertia) {
-    return std::make_unique<RotorDriverMetrics>(channels, joints_, window);
-  }
-  return std::make_unique<ServoDriverMetrics>(channels, joints_, window);
+  const auto& d = declared.As<ServoMetricsDeclared>();
+  if (joints_.rotor_inertia) return std::make_unique<RotorDriverMetrics>(d, joints_, window);
+  return std::make_unique<ServoDriverMetrics>(d, joints_, window);
 }
 
 JointLimits ServoDrive::Limits() const {

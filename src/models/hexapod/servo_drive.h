@@ -42,9 +42,9 @@ class ServoDrive final : public JointDrive {
   // The joint types' angle limits; top rates unloaded at the clip, against
   // the joint's friction (ServoActuator::TopRate).
   JointLimits Limits() const override;
-  std::vector<int> DeclareSignals(sim::SignalLayout& layout) const override;
+  sim::PartState DeclareSignals(sim::SignalLayout& layout) const override;
   void WriteSignals(double t, const LegOrders& orders, const HexapodState& state,
-                    const std::vector<int>& at, double* y) const override;
+                    const sim::PartState& signals, double* y) const override;
   bool BeginUpdate(double t, DriveState& drive) const override;
   Eigen::Vector3d UpdateFree(int leg, double t, const Eigen::Vector3d& rates,
                              const Eigen::Vector3d& lag, DriveState& drive,
@@ -60,8 +60,10 @@ class ServoDrive final : public JointDrive {
   // rotor inertia the touchdowns' absorbed energy and the largest
   // inertial torque; the electrical energy and the energy balance over
   // `window`.
-  void DeclareMetrics(sim::MetricsLayout& layout, const MetricsWindow& window) const override;
-  std::unique_ptr<PartMetrics> MakeMetrics(const std::vector<sim::Channel>& channels,
+  sim::PartState DeclareMetrics(const std::vector<sim::Channel>& channels,
+                                sim::MetricsLayout& layout,
+                                const std::string& window_label) const override;
+  std::unique_ptr<PartMetrics> MakeMetrics(const sim::PartState& declared,
                                            const MetricsWindow& window) const override;
 
  private:

@@ -19,18 +19,29 @@ namespace aquasim::hexapod {
 // the feet are pinned, from the joint angles in the outputs.
 class SpringEnergy final : public PartMetrics {
  public:
-  SpringEnergy(const std::vector<sim::Channel>& channels, double stiffness,
-               const Eigen::Vector3d& default_angles)
-      : stiffness_(stiffness), default_angles_(default_angles) {
+  // The signals it reads.
+  struct Declared {
+    std::array<int, kLegs> contact{};
+    std::array<std::array<int, 3>, kLegs> theta{};
+  };
+  static Declared Declare(const std::vector<sim::Channel>& channels, sim::MetricsLayout& layout) {
+    Declared d;
     for (int n = 0; n < kLegs; ++n) {
       const auto leg = static_cast<std::size_t>(n);
-      contact_[leg] = sim::RequireSignal(channels, LegSignalName(n, "contact"), "spring metrics");
       for (std::size_t j = 0; j < 3; ++j) {
-        theta_[leg][j] = sim::RequireSignal(
-            channels, LegSignalName(n, "theta" + std::to_string(j + 1)), "spring metrics");
+        d.theta[leg][j] = sim::ReadSignal(
+            channels, layout, LegSignalName(n, "theta" + std::to_string(j + 1)), "spring metrics");
       }
+      // (The drop test reads it too.)
+      d.contact[leg] = sim::RequireSignal(channels, LegSignalName(n, "contact"), "spring metrics");
     }
+    return d;
   }
+  SpringEnergy(const Declared& declared, double stiffness, const Eigen::Vector3d& default_angles)
+      : stiffness_(stiffness),
+        default_angles_(default_angles),
+        contact_(declared.contact),
+        theta_(declared.theta) {}
   double AddStoredEnergy(double energy, const double* y) const override {
     for (std::size_t n = 0; n < kLegs; ++n) {
       if (y[contact_[n]] < 0.5) continue;
@@ -70,15 +81,14 @@ class SpringDamperDrive final : public JointDrive {
     }
     return energy;
   }
-  void DeclareMetrics(sim::MetricsLayout& layout, const MetricsWindow&) const override {
-    for (int n = 0; n < kLegs; ++n) {
-      for (const char* theta : {"theta1", "theta2", "theta3"})
-        layout.signals.push_back(LegSignalName(n, theta));
-    }
+  sim::PartState DeclareMetrics(const std::vector<sim::Channel>& channels,
+                                sim::MetricsLayout& layout, const std::string&) const override {
+    return sim::PartState::Of(SpringEnergy::Declare(channels, layout));
   }
-  std::unique_ptr<PartMetrics> MakeMetrics(const std::vector<sim::Channel>& channels,
+  std::unique_ptr<PartMetrics> MakeMetrics(const sim::PartState& declared,
                                            const MetricsWindow&) const override {
-    return std::make_unique<SpringEnergy>(channels, joints_.stiffness, default_angles_);
+    return std::make_unique<SpringEnergy>(declared.As<SpringEnergy::Declared>(), joints_.stiffness,
+                                          default_angles_);
   }
 
  private:

@@ -31,37 +31,53 @@ double CrossingTime(const std::vector<double>& history, double dt, double level)
 
 }  // namespace
 
-const sim::MetricsLayout& JointActuatorMetrics::Layout() {
-  static const sim::MetricsLayout layout{
-      {
-          {"sequence_time", "s", "time at which the last move completed",
-           "a move did not complete (or the run has no moves)"},
-          {"peak_source_voltage", "V", "largest |V_s|"},
-          {"clipped_fraction", "1", "fraction of control ticks with the driver clipped",
-           "an open-loop run (no driver)"},
-          {"peak_current", "A", "largest |I_a| just after a tick"},
-          {"rms_error", "rad", "RMS of the pulse counter's count over the run", "an open-loop run"},
-          {"final_motor_speed", "rad/s", "open loop: motor speed at the end", "a closed-loop run"},
-          {"time_to_63_percent", "s", "open loop: time to 63.2 % of the final speed",
-           "a closed-loop run, or the speed never reached it"},
-          {"time_to_95_percent", "s", "open loop: time to 95 % of the final speed",
-           "a closed-loop run, or the speed never reached it"},
-      },
-      "move_metrics",
-      "move",
-      {
-          {"size", "rev", "the move, in joint revolutions"},
-          {"start_time", "s", "time the move started"},
-          {"completion_time", "s", "time from start to the thesis's completion test passing",
-           "the move did not complete"},
-          {"overshoot", "rev", "largest travel beyond the target"},
-          {"overshoot_percent", "%", "overshoot as a percentage of |move|", "a move of size 0"},
-          {"settling_time", "s", "time from start until the joint stays within the settling band",
-           "the joint had not settled when the next move started (or the run ended)"},
-          {"error_sign_changes", "1", "sign changes of target - joint position"},
-      },
-      {"joint_position", "motor_speed", "position_error", "source_voltage", "driver_demand",
-       "armature_current"}};
+namespace {
+
+JointActuatorMetrics::DeclaredLayout DeclareMoveMetrics() {
+  JointActuatorMetrics::DeclaredLayout declared;
+  sim::MetricsLayout& layout = declared.layout;
+  JointActuatorMetrics::Declared& d = declared.slots;
+  d.sequence_time = layout.AddRun({"sequence_time", "s", "time at which the last move completed",
+                                   "a move did not complete (or the run has no moves)"});
+  d.peak_source_voltage = layout.AddRun({"peak_source_voltage", "V", "largest |V_s|"});
+  d.clipped_fraction =
+      layout.AddRun({"clipped_fraction", "1", "fraction of control ticks with the driver clipped",
+                     "an open-loop run (no driver)"});
+  d.peak_current = layout.AddRun({"peak_current", "A", "largest |I_a| just after a tick"});
+  d.rms_error = layout.AddRun(
+      {"rms_error", "rad", "RMS of the pulse counter's count over the run", "an open-loop run"});
+  d.final_motor_speed = layout.AddRun(
+      {"final_motor_speed", "rad/s", "open loop: motor speed at the end", "a closed-loop run"});
+  d.time_to_63_percent =
+      layout.AddRun({"time_to_63_percent", "s", "open loop: time to 63.2 % of the final speed",
+                     "a closed-loop run, or the speed never reached it"});
+  d.time_to_95_percent =
+      layout.AddRun({"time_to_95_percent", "s", "open loop: time to 95 % of the final speed",
+                     "a closed-loop run, or the speed never reached it"});
+  layout.item_table = "move_metrics";
+  layout.item_name = "move";
+  d.size = layout.AddItem({"size", "rev", "the move, in joint revolutions"});
+  d.start_time = layout.AddItem({"start_time", "s", "time the move started"});
+  d.completion_time = layout.AddItem({"completion_time", "s",
+                                      "time from start to the thesis's completion test passing",
+                                      "the move did not complete"});
+  d.overshoot = layout.AddItem({"overshoot", "rev", "largest travel beyond the target"});
+  d.overshoot_percent = layout.AddItem(
+      {"overshoot_percent", "%", "overshoot as a percentage of |move|", "a move of size 0"});
+  d.settling_time = layout.AddItem(
+      {"settling_time", "s", "time from start until the joint stays within the settling band",
+       "the joint had not settled when the next move started (or the run ended)"});
+  d.error_sign_changes =
+      layout.AddItem({"error_sign_changes", "1", "sign changes of target - joint position"});
+  layout.signals = {"joint_position", "motor_speed",   "position_error",
+                    "source_voltage", "driver_demand", "armature_current"};
+  return declared;
+}
+
+}  // namespace
+
+const JointActuatorMetrics::DeclaredLayout& JointActuatorMetrics::Layout() {
+  static const DeclaredLayout layout = DeclareMoveMetrics();
   return layout;
 }
 
@@ -149,31 +165,38 @@ void JointActuatorMetrics::OnTick(double t, const double* y, const sim::Event* e
 }
 
 sim::RunMetrics JointActuatorMetrics::Finish() {
-  sim::RunMetrics metrics;
+  sim::RunMetrics metrics = sim::RunMetrics::Rows(Layout().layout, moves_.size());
   const double dt = static_cast<double>(stride_) * period_;
   const double final_speed = std::abs(final_speed_);
-  metrics.run = {
-      sequence_time_ >= 0.0 ? sequence_time_ : kNaN,
-      peak_voltage_,
-      open_loop_ ? kNaN : static_cast<double>(clipped_ticks_) / static_cast<double>(ticks_),
-      peak_current_,
-      open_loop_ ? kNaN : std::sqrt(error_squares_ / static_cast<double>(ticks_)),
-      open_loop_ ? final_speed_ : kNaN,
-      open_loop_ ? CrossingTime(speed_history_, dt, (1.0 - std::exp(-1.0)) * final_speed) : kNaN,
-      open_loop_ ? CrossingTime(speed_history_, dt, 0.95 * final_speed) : kNaN,
+  const Declared& at = Layout().slots;
+  const auto set = [](std::vector<double>& row, sim::MetricSlot slot, double value) {
+    row[static_cast<std::size_t>(slot.index)] = value;
   };
-  for (const Move& move : moves_) {
+  std::vector<double>& run = metrics.run;
+  set(run, at.sequence_time, sequence_time_ >= 0.0 ? sequence_time_ : kNaN);
+  set(run, at.peak_source_voltage, peak_voltage_);
+  set(run, at.clipped_fraction,
+      open_loop_ ? kNaN : static_cast<double>(clipped_ticks_) / static_cast<double>(ticks_));
+  set(run, at.peak_current, peak_current_);
+  set(run, at.rms_error,
+      open_loop_ ? kNaN : std::sqrt(error_squares_ / static_cast<double>(ticks_)));
+  set(run, at.final_motor_speed, open_loop_ ? final_speed_ : kNaN);
+  set(run, at.time_to_63_percent,
+      open_loop_ ? CrossingTime(speed_history_, dt, (1.0 - std::exp(-1.0)) * final_speed) : kNaN);
+  set(run, at.time_to_95_percent,
+      open_loop_ ? CrossingTime(speed_history_, dt, 0.95 * final_speed) : kNaN);
+  for (std::size_t k = 0; k < moves_.size(); ++k) {
+    const Move& move = moves_[k];
+    std::vector<double>& row = metrics.items[k];
     const double size = std::abs(move.size);
     const bool settled = !move.outside_at_end && move.last_outside >= 0.0;
-    metrics.items.push_back({
-        units::RadToRev(move.size),
-        move.start,
-        move.completion >= 0.0 ? move.completion : kNaN,
-        units::RadToRev(move.overshoot),
-        size > 0.0 ? 100.0 * move.overshoot / size : kNaN,
-        settled ? move.last_outside + period_ - move.start : kNaN,
-        static_cast<double>(move.sign_changes),
-    });
+    set(row, at.size, units::RadToRev(move.size));
+    set(row, at.start_time, move.start);
+    set(row, at.completion_time, move.completion >= 0.0 ? move.completion : kNaN);
+    set(row, at.overshoot, units::RadToRev(move.overshoot));
+    set(row, at.overshoot_percent, size > 0.0 ? 100.0 * move.overshoot / size : kNaN);
+    set(row, at.settling_time, settled ? move.last_outside + period_ - move.start : kNaN);
+    set(row, at.error_sign_changes, static_cast<double>(move.sign_changes));
   }
   return metrics;
 }

@@ -22,7 +22,20 @@ class JointActuatorMetrics final : public sim::MetricsObserver {
                        bool open_loop, double voltage_limit, double settling_band,
                        double control_period);
 
-  static const sim::MetricsLayout& Layout();
+  // Its columns' slots, as declaring them returned them.
+  struct Declared {
+    sim::MetricSlot sequence_time, peak_source_voltage, clipped_fraction, peak_current, rms_error,
+        final_motor_speed, time_to_63_percent, time_to_95_percent;
+    sim::MetricSlot size, start_time, completion_time, overshoot, overshoot_percent, settling_time,
+        error_sign_changes;
+  };
+  // The layout (the same for every run: a constant, made once) and its
+  // slots.
+  struct DeclaredLayout {
+    sim::MetricsLayout layout;
+    Declared slots;
+  };
+  static const DeclaredLayout& Layout();
 
   void OnTick(double t, const double* outputs, const sim::Event* events,
               std::size_t event_count) override;
