@@ -27,6 +27,7 @@ def rows_of(results, which):
 
 
 def as_json(frame, units):
+    """JSON: {"units": {column: unit}, "rows": [{column: value}, ...]}, NaN as null."""
     records = []
     for row in frame.reset_index().to_dict(orient="records"):
         records.append({k: (None if isinstance(v, float) and math.isnan(v) else
@@ -34,14 +35,26 @@ def as_json(frame, units):
     return json.dumps({"units": units, "rows": records}, indent=1, allow_nan=False) + "\n"
 
 
-def main():
+def as_csv(frame, units):
+    """CSV: one header row, each column named "name [unit]" where it has a unit."""
+    frame = frame.rename(columns={c: f"{c} [{units[c]}]" for c in frame.columns if units.get(c)})
+    return frame.to_csv(index=False, lineterminator="\n")
+
+
+# The formats by name, each a function (table, units by column) -> text. A
+# new format is one entry here (docs/design-notes.md, "What adding a part
+# takes"): --format offers every key.
+FORMATS = {"csv": as_csv, "json": as_json}
+
+
+def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("results", help="aquasim results file (HDF5)")
     parser.add_argument("-o", "--output", help="file to write (default: standard output)")
-    parser.add_argument("--format", choices=("csv", "json"), default="csv")
+    parser.add_argument("--format", choices=sorted(FORMATS), default="csv")
     parser.add_argument("--table", choices=("runs", "items", "events"), default="runs",
                         help="runs (default), the per-item metrics, or the events")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     if args.output is not None:
         checked_output("--output", args.output, [args.results])
     try:
@@ -54,12 +67,7 @@ def main():
         fail(str(e))
     if args.table == "runs":
         frame = frame.reset_index()
-    if args.format == "json":
-        text = as_json(frame, units)
-    else:
-        frame = frame.rename(columns={c: f"{c} [{units[c]}]" for c in frame.columns
-                                      if units.get(c)})
-        text = frame.to_csv(index=False, lineterminator="\n")
+    text = FORMATS[args.format](frame, units)
     if args.output is not None:
         write_or_fail("--output", args.output, text, [args.results])
     else:

@@ -43,6 +43,16 @@ struct JointCommandSection {
   }
 };
 
+// A kind of run a model records and measures differently, for the signal
+// reference (docs/signals.md): its title, what it is, its layout, and the
+// earlier kind (of the same model's list) it is described against (what it
+// adds), or -1.
+struct DocumentedLayout {
+  std::string title, intro;
+  std::shared_ptr<const sim::ModelLayout> layout;
+  int base = -1;
+};
+
 struct JointActuatorModel : joint_actuator::JointActuatorParams, JointCommandSection {
   static constexpr const char* kType = "joint_actuator";
   static constexpr const char* kDoc =
@@ -62,6 +72,8 @@ struct JointActuatorModel : joint_actuator::JointActuatorParams, JointCommandSec
   // that (equal keys, equal layouts).
   std::shared_ptr<const sim::ModelLayout> Layout() const;
   std::string LayoutKey() const { return kType; }
+  // Its kinds of runs, for the signal reference.
+  static std::vector<DocumentedLayout> DocumentedLayouts();
   double Period() const { return control_period; }
   // Its model, built with the layout Layout() gave.
   std::unique_ptr<sim::HybridModel> Build(
@@ -85,6 +97,9 @@ struct HexapodModel : hexapod::HexapodParams, JointCommandSection {
   // own (hexapod_layout.h).
   std::shared_ptr<const sim::ModelLayout> Layout() const;
   std::string LayoutKey() const;
+  // Its kinds of runs, for the signal reference: the spring-damper drop
+  // test, and what servos, their rotors and a gait add.
+  static std::vector<DocumentedLayout> DocumentedLayouts();
   double Period() const { return update_period; }
   std::unique_ptr<sim::HybridModel> Build(
       const ExperimentConfig& experiment,

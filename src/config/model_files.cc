@@ -56,30 +56,50 @@ fs::path FolderOf(const std::string& key, const std::string& experiment_path,
 
 }  // namespace
 
-std::vector<ModelFile> ReadModelFiles(ExperimentConfig& config, const std::string& experiment_path,
-                                      const YamlReader& reader) {
-  auto* hexapod = std::get_if<HexapodModel>(&config.model);
-  if (hexapod == nullptr || !hexapod->ground) return {};
-  auto* map = std::get_if<hexapod::HeightMapGroundParams>(&*hexapod->ground);
-  if (map == nullptr) return {};
-  const std::string key = "model.ground.file";
-  const fs::path file(map->file);
+namespace {
+
+// Finds and reads one file a model's parameters name (see ReadModelFiles).
+ModelFile ReadModelFile(const hexapod::ModelFileField& field, const std::string& experiment_path,
+                        const YamlReader& reader) {
+  const std::string key = "model." + field.key;
+  const fs::path file(*field.file);
   if (!file.is_absolute()) {
     const fs::path top = fs::path(experiment_path).parent_path();
     const fs::path found = (FolderOf(key, experiment_path, reader) / file).lexically_normal();
-    map->resolved_file = found.string();
+    *field.resolved_file = found.string();
     const fs::path from_top = top.empty() ? found : found.lexically_relative(top);
-    if (!from_top.empty()) map->file = from_top.string();
+    if (!from_top.empty()) *field.file = from_top.string();
   } else {
-    map->resolved_file = file.lexically_normal().string();
+    *field.resolved_file = file.lexically_normal().string();
   }
   try {
-    map->grid = LoadGrid(map->resolved_file, map->dataset);
+    *field.grid = LoadGrid(*field.resolved_file, *field.dataset);
   } catch (const io::HeightGridError& e) {
     throw InputError(reader.Locate(key), key,
-                     "height map '" + map->resolved_file + "' " + e.what());
+                     "height map '" + *field.resolved_file + "' " + e.what());
   }
-  return {ModelFile{key, map->file, map->resolved_file, Digest(*map->grid)}};
+  return ModelFile{key, *field.file, *field.resolved_file, Digest(**field.grid)};
+}
+
+}  // namespace
+
+std::vector<ModelFile> ReadModelFiles(ExperimentConfig& config, const std::string& experiment_path,
+                                      const YamlReader& reader) {
+  // Whatever the model, the files its parameters say they name.
+  const std::vector<hexapod::ModelFileField> fields = std::visit(
+      [](auto& model) -> std::vector<hexapod::ModelFileField> {
+        if constexpr (requires { model.Files(); }) {
+          return model.Files();
+        } else {
+          return {};
+        }
+      },
+      config.model);
+  std::vector<ModelFile> files;
+  for (const hexapod::ModelFileField& field : fields) {
+    files.push_back(ReadModelFile(field, experiment_path, reader));
+  }
+  return files;
 }
 
 std::string ModelFilesIdText(const std::vector<ModelFile>& files) {

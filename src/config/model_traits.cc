@@ -20,6 +20,41 @@ std::unique_ptr<sim::HybridModel> JointActuatorModel::Build(
   return joint_actuator::MakeJointActuator(*this, command, experiment.metrics.settling_band);
 }
 
+std::vector<DocumentedLayout> JointActuatorModel::DocumentedLayouts() {
+  return {{"Joint actuator (`model.type: joint_actuator`)",
+           "The thesis's DC-servo joint actuator on its bench (Chapter IV): moves, no-load "
+           "runs and open-loop voltages. The per-item table has one row per move.",
+           JointActuatorModel{}.Layout()}};
+}
+
+std::vector<DocumentedLayout> HexapodModel::DocumentedLayouts() {
+  HexapodModel servo;
+  servo.joints = hexapod::ServoJoints{};
+  HexapodModel rotors = servo;
+  std::get<hexapod::ServoJoints>(rotors.joints).rotor_inertia.emplace();
+  HexapodModel walker = servo;
+  hexapod::GaitParams gait;
+  gait.stride_length = 0.2;  // any walkable gait: the signals are the same for all
+  std::get<hexapod::ServoJoints>(walker.joints).gait = gait;
+  return {
+      {"Hexapod, spring-damper joints (`model.type: hexapod`, the default joints)",
+       "The drop test of Chapter V: the body, each leg's contact, foot, ground force, joint "
+       "angles and torques. The per-item table has one row per leg.",
+       HexapodModel{}.Layout()},
+      {"Hexapod, servo joints (`joints: {type: servo}`)",
+       "The joint actuator in all 18 joints (Chapter VII.B): what it records and "
+       "measures besides the spring-damper robot's signals and metrics.",
+       servo.Layout(), 0},
+      {"Hexapod, servo joints with rotor inertia (`joints.rotor_inertia`)",
+       "The rotors' reflected inertia (the added mass): besides the servo robot's.",
+       rotors.Layout(), 1},
+      {"Hexapod walking a gait (`joints.gait`)",
+       "The gait commander's signals and the walking metrics: besides the servo "
+       "robot's (docs/walking.md).",
+       walker.Layout(), 1},
+  };
+}
+
 std::shared_ptr<const sim::ModelLayout> HexapodModel::Layout() const {
   return hexapod::MakeHexapodLayout(*this);
 }

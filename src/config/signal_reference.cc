@@ -107,10 +107,21 @@ void Write(std::ostringstream& out, const Variant& v, const Variant* base) {
   Table(out, items.c_str(), "definition", part(v.item, base ? base->item : v.item));
 }
 
-HexapodModel ServoHexapod() {
-  HexapodModel m;
-  m.joints = hexapod::ServoJoints{};
-  return m;
+// Every kind of run of model config T, after the ones before it.
+template <class T>
+void WriteModel(std::ostringstream& out) {
+  const std::vector<DocumentedLayout> kinds = T::DocumentedLayouts();
+  std::vector<Variant> written;
+  for (const DocumentedLayout& kind : kinds) {
+    written.push_back(Describe(kind.title, kind.intro, kind.layout));
+    const Variant* base = kind.base >= 0 ? &written[static_cast<std::size_t>(kind.base)] : nullptr;
+    Write(out, written.back(), base);
+  }
+}
+
+template <class... Models>
+void WriteModels(std::ostringstream& out, const std::variant<Models...>*) {
+  (WriteModel<Models>(out), ...);
 }
 
 }  // namespace
@@ -126,43 +137,7 @@ std::string SignalReferenceText() {
          "2 and 3 the knees). Metrics are measured at every control tick (update), not only at\n"
          "the recorded samples; a metric is NaN when the run never reached what it measures\n"
          "(the tables say when). The model equations: [model.md](model.md).\n\n";
-  const Variant actuator =
-      Describe("Joint actuator (`model.type: joint_actuator`)",
-               "The thesis's DC-servo joint actuator on its bench (Chapter IV): moves, no-load "
-               "runs and open-loop voltages. The per-item table has one row per move.",
-               JointActuatorModel{}.Layout());
-  Write(out, actuator, nullptr);
-  const HexapodModel springs;
-  const Variant spring_damper = Describe(
-      "Hexapod, spring-damper joints (`model.type: hexapod`, the default joints)",
-      "The drop test of Chapter V: the body, each leg's contact, foot, ground force, joint "
-      "angles and torques. The per-item table has one row per leg.",
-      springs.Layout());
-  Write(out, spring_damper, nullptr);
-  HexapodModel servo = ServoHexapod();
-  const Variant servos =
-      Describe("Hexapod, servo joints (`joints: {type: servo}`)",
-               "The joint actuator in all 18 joints (Chapter VII.B): what it records and "
-               "measures besides the spring-damper robot's signals and metrics.",
-               servo.Layout());
-  Write(out, servos, &spring_damper);
-  HexapodModel rotors = ServoHexapod();
-  std::get<hexapod::ServoJoints>(rotors.joints).rotor_inertia.emplace();
-  Write(out,
-        Describe("Hexapod, servo joints with rotor inertia (`joints.rotor_inertia`)",
-                 "The rotors' reflected inertia (the added mass): besides the servo robot's.",
-                 rotors.Layout()),
-        &servos);
-  HexapodModel walker = ServoHexapod();
-  hexapod::GaitParams gait;
-  gait.stride_length = 0.2;  // any walkable gait: the signals are the same for all
-  std::get<hexapod::ServoJoints>(walker.joints).gait = gait;
-  Write(out,
-        Describe("Hexapod walking a gait (`joints.gait`)",
-                 "The gait commander's signals and the walking metrics: besides the servo "
-                 "robot's (docs/walking.md).",
-                 walker.Layout()),
-        &servos);
+  WriteModels(out, static_cast<const ModelConfig*>(nullptr));
   return out.str();
 }
 

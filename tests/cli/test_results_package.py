@@ -106,5 +106,30 @@ class ResultsPackage(unittest.TestCase):
         self.assertIn("error:", bad.stderr)
 
 
+    def test_an_export_format_added_the_documented_way_is_offered_and_written(self):
+        # One entry in export.FORMATS (docs/design-notes.md): --format takes
+        # it and writes what it returns, with the table and its units.
+        import contextlib
+        import io
+        sys.path.insert(0, os.path.join(SOURCE_DIR, "analysis"))
+        import export
+        seen = {}
+
+        def as_tsv(frame, units):
+            seen["units"] = units
+            return frame.to_csv(index=False, sep="\t", lineterminator="\n")
+
+        export.FORMATS["tsv"] = as_tsv
+        self.addCleanup(export.FORMATS.pop, "tsv")
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out):
+            export.main([self.path, "--format", "tsv"])
+        header = out.getvalue().splitlines()[0].split("\t")
+        self.assertIn("impact_energy", header)
+        self.assertEqual(seen["units"]["impact_energy"], "J")
+        with package.Results(self.path) as r:
+            self.assertEqual(len(out.getvalue().splitlines()), 1 + len(r.runs()))
+
+
 if __name__ == "__main__":
     unittest.main()

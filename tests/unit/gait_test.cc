@@ -10,6 +10,7 @@
 // touchdowns recorded.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
@@ -97,6 +98,28 @@ HexapodParams Walk(const GaitParams& gait) {
 
 const GaitCommander& CommanderOf(const HexapodParts& parts) {
   return dynamic_cast<const GaitCommander&>(*parts.commander);
+}
+
+// A pattern is one row of kGaitPatterns (gait_patterns.h): every row is a
+// keyword an experiment file can name (its documentation listing it), and
+// the plan walks it with the row's duty factor and phases.
+TEST(GaitPatterns, EveryRowIsAKeywordAndWalksWithItsDutyFactorAndPhases) {
+  const std::string doc = GaitPatternDoc();
+  for (const GaitPattern& row : kGaitPatterns) {
+    const std::vector<std::string> keywords = GaitPatternKeywords();
+    EXPECT_NE(std::find(keywords.begin(), keywords.end(), row.name), keywords.end()) << row.name;
+    EXPECT_NE(doc.find(std::string(row.name) + " ("), std::string::npos) << doc;
+    const config::Experiment experiment = config::Experiment::LoadText(
+        std::string("model: {type: hexapod, update_period: 0.001, joints: {type: servo, gait: "
+                    "{stride_length: 0.2, pattern: ") +
+            row.name + "}}}\nstop: {time: 0.1}\n",
+        "pattern.yaml");
+    const auto& model = std::get<config::HexapodModel>(experiment.first().model);
+    const ResolvedGait gait = ResolveGait(*std::get<ServoJoints>(model.joints).gait);
+    EXPECT_EQ(gait.duty_factor, row.duty_factor) << row.name;
+    for (std::size_t n = 0; n < kLegs; ++n) EXPECT_EQ(gait.phases[n], row.phases[n]) << row.name;
+  }
+  EXPECT_EQ(GaitPatternKeywords().back(), "free");
 }
 
 TEST(GaitPlan, FeetLeaveAndReachTheGroundAtRestAndFootholdsAreAStrideApart) {

@@ -9,9 +9,13 @@
 #include <string>
 
 #include "common/errors.h"
+#include "common/units.h"
 #include "config/experiment_loader.h"
+#include "models/hexapod/flat_ground.h"
+#include "models/hexapod/hexapod.h"
 #include "models/hexapod/hexapod_layout.h"
 #include "models/hexapod/hexapod_parts.h"
+#include "models/hexapod/spring_damper_drive.h"
 #include "runner/run_experiment.h"
 #include "sim/metrics.h"
 
@@ -113,6 +117,93 @@ TEST(HexapodLayout, EveryColumnThatIsNeverNaNIsWrittenByARunOfEachKind) {
       }
     }
   }
+}
+
+// A metric added the documented way (docs/design-notes.md, "What adding a
+// part takes"): a part declares its column, keeps the slot it got, and
+// writes the slot. Here a drive that is the springs plus one metric of its
+// own, the time of the last update its metrics saw, defined in the test.
+class SpringsWithAClock final : public hexapod::JointDrive {
+ public:
+  explicit SpringsWithAClock(const hexapod::HexapodParams& p)
+      : springs_(std::get<hexapod::SpringDamperJoints>(p.joints),
+                 Eigen::Vector3d(p.legs.theta1_deg, p.legs.theta2_deg, p.legs.theta3_deg) *
+                     units::kRadPerDeg) {}
+  std::string Kind() const override { return "springs_with_a_clock"; }
+  hexapod::ReleaseRule Release() const override { return springs_.Release(); }
+  Eigen::Vector3d Torques(int leg, const hexapod::PinnedLeg& pinned,
+                          const hexapod::DriveState& drive) const override {
+    return springs_.Torques(leg, pinned, drive);
+  }
+  Eigen::Vector3d RateSensitivity(int leg, const hexapod::PinnedLeg& pinned,
+                                  const hexapod::DriveState& drive) const override {
+    return springs_.RateSensitivity(leg, pinned, drive);
+  }
+  double AddStoredEnergy(double energy,
+                         const std::array<hexapod::LegState, hexapod::kLegs>& legs) const override {
+    return springs_.AddStoredEnergy(energy, legs);
+  }
+  // The springs' declaration, then the clock's column: its slot.
+  struct Declared {
+    sim::PartState springs;
+    sim::MetricSlot last_update;
+  };
+  sim::PartState DeclareMetrics(const std::vector<sim::Channel>& channels,
+                                sim::MetricsLayout& layout,
+                                const std::string& window) const override {
+    Declared d{springs_.DeclareMetrics(channels, layout, window), {}};
+    d.last_update = layout.AddRun({"last_update", "s", "time of the last update seen"});
+    return sim::PartState::Of(d);
+  }
+  std::unique_ptr<hexapod::PartMetrics> MakeMetrics(
+      const sim::PartState& declared, const hexapod::MetricsWindow& window) const override {
+    const Declared& d = declared.As<Declared>();
+    return std::make_unique<Clock>(springs_.MakeMetrics(d.springs, window), d.last_update);
+  }
+
+ private:
+  class Clock final : public hexapod::PartMetrics {
+   public:
+    Clock(std::unique_ptr<hexapod::PartMetrics> springs, sim::MetricSlot slot)
+        : springs_(std::move(springs)), slot_(slot) {}
+    void OnTick(double t, const double* y, const sim::Event* events, std::size_t n) override {
+      springs_->OnTick(t, y, events, n);
+      last_ = t;
+    }
+    double AddStoredEnergy(double energy, const double* y) const override {
+      return springs_->AddStoredEnergy(energy, y);
+    }
+    void WriteRunMetrics(std::vector<double>& run) const override {
+      springs_->WriteRunMetrics(run);
+      run[static_cast<std::size_t>(slot_.index)] = last_;
+    }
+
+   private:
+    std::unique_ptr<hexapod::PartMetrics> springs_;
+    sim::MetricSlot slot_;
+    double last_ = std::numeric_limits<double>::quiet_NaN();
+  };
+  hexapod::SpringDamperDrive springs_;
+};
+
+TEST(HexapodLayout, AMetricAddedByAPartIsDeclaredWrittenAndReported) {
+  hexapod::HexapodParams p;
+  p.initial.drop_height = 0.05;
+  hexapod::Hexapod model(hexapod::HexapodParts(p, std::make_unique<SpringsWithAClock>(p),
+                                               std::make_unique<hexapod::FlatGround>(), nullptr),
+                         0.001);
+  const sim::MetricsLayout& layout = model.layout().metrics;
+  ASSERT_EQ(layout.run.back().name, "last_update");
+  const auto euler = model.MakeFixedStepIntegrator(1);
+  sim::SimulationSettings settings;
+  settings.ticks = 50;
+  const sim::RunResult result = sim::Simulate(model, *euler, settings, {});
+  ASSERT_EQ(result.status, sim::RunStatus::kOk) << result.message;
+  ASSERT_EQ(result.metrics.run.size(), layout.run.size());
+  EXPECT_NEAR(result.metrics.run.back(), 50 * p.update_period, 1e-12);
+  // The springs' own part still counts: the energy with the springs' store.
+  const hexapod::Hexapod plain(p, 0.001);
+  EXPECT_EQ(layout.run.size(), plain.layout().metrics.run.size() + 1);
 }
 
 }  // namespace

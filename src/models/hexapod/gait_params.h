@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "models/hexapod/gait_patterns.h"
+
 namespace aquasim::hexapod {
 
 struct GaitParams {
@@ -37,9 +39,7 @@ struct GaitParams {
 
   template <class A>
   void Visit(A& a) {
-    a.Keyword("pattern", pattern, {"tripod", "ripple", "wave", "free"},
-              {.doc = "tripod (duty factor 1/2), ripple (2/3), wave (5/6), or free (give "
-                      "duty_factor and phases)"});
+    a.Keyword("pattern", pattern, GaitPatternKeywords(), {.doc = GaitPatternDoc()});
     a.Number("duty_factor", duty_factor,
              {.doc = "fraction of a cycle each foot is on the ground (0: the pattern's, or "
                      "from transfer_speed)",

@@ -15,27 +15,7 @@ namespace {
 
 std::string Number(double value) { return FormatText("%.6g", value); }
 
-struct Pattern {
-  const char* name;
-  double duty_factor;
-  std::array<double, kLegs> phases;
-};
-
-// Legs 1-6 at 0°, 60°, ..., 300° around the body.
-constexpr std::array<Pattern, 3> kPatterns{{
-    {"tripod", 0.5, {0.0, 0.5, 0.0, 0.5, 0.0, 0.5}},
-    {"ripple", 2.0 / 3.0, {0.0, 1.0 / 3.0, 2.0 / 3.0, 0.0, 1.0 / 3.0, 2.0 / 3.0}},
-    {"wave", 5.0 / 6.0, {0.0, 1.0 / 6.0, 2.0 / 6.0, 3.0 / 6.0, 4.0 / 6.0, 5.0 / 6.0}},
-}};
-
-const Pattern* FindPattern(const std::string& name) {
-  for (const Pattern& p : kPatterns) {
-    if (name == p.name) return &p;
-  }
-  return nullptr;
-}
-
-double DutyFactor(const GaitParams& p, const Pattern* pattern, double speed) {
+double DutyFactor(const GaitParams& p, const GaitPattern* pattern, double speed) {
   if (p.duty_factor > 0.0) return p.duty_factor;
   if (p.transfer_speed > 0.0) {
     if (!(speed > 0.0)) {
@@ -84,7 +64,7 @@ double Smooth(double tau) { return tau * tau * (3.0 - 2.0 * tau); }
 }  // namespace
 
 ResolvedGait ResolveGait(const GaitParams& p) {
-  const Pattern* pattern = FindPattern(p.pattern);
+  const GaitPattern* pattern = FindGaitPattern(p.pattern);
   ResolvedGait g;
   g.velocity = Eigen::Vector2d(p.forward_speed, p.sideways_speed);
   const double speed = g.velocity.norm();

@@ -20,6 +20,20 @@ struct HeightGrid {
   std::vector<double> heights;  // row-major [m], up
 };
 
+// A file that parameters name, which the loader finds and reads into them
+// (config/model_files.h): the key naming it (under `model.`), the name as
+// written (rewritten relative to the experiment file's folder), the path it
+// was found at, and the grid read from it (the one kind of model file: a
+// height grid, from `dataset` of an HDF5 file or from CSV). A parameter
+// struct that names files has `std::vector<ModelFileField> Files()`.
+struct ModelFileField {
+  std::string key;
+  std::string* file;
+  std::string* resolved_file;
+  const std::string* dataset;
+  std::shared_ptr<const HeightGrid>* grid;
+};
+
 struct HeightMapGroundParams {
   static constexpr const char* kType = "height_map";
   static constexpr const char* kDoc =
@@ -33,6 +47,11 @@ struct HeightMapGroundParams {
   // Not in the file: the file's path as found and its grid (the loader's).
   std::string resolved_file;
   std::shared_ptr<const HeightGrid> grid;
+
+  // The file it names, for the loader to find and read (ModelFileField).
+  std::vector<ModelFileField> Files() {
+    return {{"ground.file", &file, &resolved_file, &dataset, &grid}};
+  }
 
   template <class A>
   void Visit(A& a) {

@@ -33,7 +33,8 @@ Hexapod::Hexapod(const HexapodParams& params, double height_tolerance,
 Hexapod::Hexapod(HexapodParts parts, double height_tolerance,
                  std::shared_ptr<const HexapodLayout> layout)
     : parts_(std::move(parts)),
-      layout_(layout ? std::move(layout) : MakeHexapodLayout(parts_.params)),
+      layout_(layout ? std::move(layout)
+                     : MakeHexapodLayout(*parts_.drive, CommanderDeclarationsOf(parts_.params))),
       scheme_(MakeScheme(parts_, state_)),
       height_tolerance_(height_tolerance) {
   state_.drive.controllers = parts_.drive->InitialState();

@@ -29,7 +29,8 @@ class Hexapod final : public sim::HybridModel {
  public:
   static constexpr int kLegs = hexapod::kLegs;
   // `height_tolerance`: the settling band of the height metrics [m];
-  // `layout`: the one of `params` (MakeHexapodLayout; made here if null).
+  // `layout`: the one of `params` (MakeHexapodLayout; made here if null,
+  // from the parts' drive).
   explicit Hexapod(const HexapodParams& params, double height_tolerance = 0.001,
                    std::shared_ptr<const HexapodLayout> layout = nullptr);
   // With parts other than those the parameters select (e.g. another ground).
@@ -91,6 +92,8 @@ class Hexapod final : public sim::HybridModel {
   const HexapodParams& params() const { return parts_.params; }
   const HexapodParts& parts() const { return parts_; }
   const HexapodState& state() const { return state_; }
+  // What it records and measures (its signals' and metrics' places).
+  const HexapodLayout& layout() const { return *layout_; }
   // The stance body z at which the level feet just touch (−0.8002 m).
   double TouchingBodyZ() const { return parts_.TouchingBodyZ(); }
 

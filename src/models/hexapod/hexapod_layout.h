@@ -9,8 +9,10 @@
 #include <memory>
 #include <string>
 
+#include "models/hexapod/commander.h"
 #include "models/hexapod/hexapod_metrics.h"
 #include "models/hexapod/hexapod_params.h"
+#include "models/hexapod/joint_drive.h"
 #include "sim/model_layout.h"
 #include "sim/part_state.h"
 
@@ -23,6 +25,12 @@ struct HexapodLayout final : sim::ModelLayout {
 };
 
 std::shared_ptr<const HexapodLayout> MakeHexapodLayout(const HexapodParams& params);
+// The same for a drive of any kind (one a test defines) and the commander
+// of `commander`'s declarations.
+std::shared_ptr<const HexapodLayout> MakeHexapodLayout(const JointDrive& drive,
+                                                       const CommanderDeclarations& commander);
+// What the commander of `params` declares (HexapodParams::Command).
+CommanderDeclarations CommanderDeclarationsOf(const HexapodParams& params);
 
 // What decides the layout: the kinds of its drive and its commander. Runs
 // whose keys are equal record and measure the same.

@@ -212,6 +212,21 @@ struct HexapodParams {
   // time (a gait's reach) looks no further.
   void Validate(double run_time = std::numeric_limits<double>::infinity()) const;
 
+  // The files its parameters name (a height map's), each part's own
+  // (`Files()` of a part's parameters that name any).
+  std::vector<ModelFileField> Files() {
+    if (!ground) return {};
+    return std::visit(
+        [](auto& kind) -> std::vector<ModelFileField> {
+          if constexpr (requires { kind.Files(); }) {
+            return kind.Files();
+          } else {
+            return {};
+          }
+        },
+        *ground);
+  }
+
   // What the legs are told to do (the joints' keys say).
   CommandParams Command() const {
     return std::visit([](const auto& j) { return j.Command(); }, joints);
