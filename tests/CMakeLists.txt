@@ -22,6 +22,7 @@ add_executable(aquasim_unit_tests
   unit/ground_test.cc
   unit/model_parts_test.cc
   unit/model_layout_test.cc
+  unit/integrator_choice_test.cc
   unit/rotor_inertia_test.cc
   unit/shard_test.cc
   unit/simulator_test.cc

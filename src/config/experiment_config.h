@@ -14,6 +14,7 @@
 #include "config/sweep_config.h"
 #include "integrators/cvode_integrator.h"
 #include "integrators/explicit_euler.h"
+#include "integrators/semi_implicit_euler.h"
 #include "models/hexapod/hexapod_params.h"
 #include "models/joint_actuator/joint_actuator_params.h"
 #include "models/joint_actuator/joint_commands.h"
@@ -74,6 +75,11 @@ struct JointActuatorModel : joint_actuator::JointActuatorParams, JointCommandSec
   std::string LayoutKey() const { return kType; }
   // Its kinds of runs, for the signal reference.
   static std::vector<DocumentedLayout> DocumentedLayouts();
+  // Why semi_implicit_euler cannot step it, or "".
+  static std::string SemiImplicitProblem() {
+    return "the joint actuator's state has no velocities apart from a configuration (its "
+           "listing steps it with explicit Euler): use euler, explicit_euler or cvode";
+  }
   double Period() const { return control_period; }
   // Its model, built with the layout Layout() gave.
   std::unique_ptr<sim::HybridModel> Build(
@@ -100,6 +106,13 @@ struct HexapodModel : hexapod::HexapodParams, JointCommandSection {
   // Its kinds of runs, for the signal reference: the spring-damper drop
   // test, and what servos, their rotors and a gait add.
   static std::vector<DocumentedLayout> DocumentedLayouts();
+  // Why semi_implicit_euler cannot step it, or "".
+  std::string SemiImplicitProblem() const {
+    if (leg_forces != hexapod::LegForces::kContinuous) return "";
+    return "with leg_forces: continuous the contacts change between steps and the state is "
+           "stepped whole: use leg_forces held or held_implicit, or euler, explicit_euler or "
+           "cvode";
+  }
   double Period() const { return update_period; }
   std::unique_ptr<sim::HybridModel> Build(
       const ExperimentConfig& experiment,
@@ -107,7 +120,9 @@ struct HexapodModel : hexapod::HexapodParams, JointCommandSection {
 };
 
 using ModelConfig = std::variant<JointActuatorModel, HexapodModel>;
-using IntegratorConfig = std::variant<integrators::EulerConfig, integrators::CvodeConfig>;
+using IntegratorConfig =
+    std::variant<integrators::EulerConfig, integrators::CvodeConfig,
+                 integrators::ExplicitEulerConfig, integrators::SemiImplicitEulerConfig>;
 
 struct StopConfig {
   double time = 0.0;

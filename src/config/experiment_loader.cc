@@ -111,6 +111,13 @@ void CheckExperiment(const ExperimentConfig& config, const YamlReader& reader,
     fail("model." + e.key_path(), e.what());
   }
 
+  // An integrator the model can be stepped with.
+  if (std::holds_alternative<integrators::SemiImplicitEulerConfig>(config.integrator)) {
+    const std::string problem =
+        std::visit([](const auto& model) { return model.SemiImplicitProblem(); }, config.model);
+    if (!problem.empty()) fail("integrator.type", "semi_implicit_euler: " + problem);
+  }
+
   // The model says whether it needs a command (or takes none).
   const bool has_command = command_in_base || reader.Locate("command").line > 0;
   const std::string command_problem = std::visit(

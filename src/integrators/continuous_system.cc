@@ -1,13 +1,12 @@
-// The default step-end handling of guards and fixed-step scheme (see
-// continuous_system.h).
+// The default step-end handling of guards (see continuous_system.h).
 #include "integrators/continuous_system.h"
 
-#include "integrators/explicit_euler.h"
+#include "integrators/integrator.h"
 
 namespace aquasim::integrators {
 
 void ContinuousSystem::AtStepEnd(double t_start, double t, const Eigen::VectorXd& before,
-                                 Eigen::VectorXd& after) {
+                                 Eigen::VectorXd& after, RootHandler& roots) {
   const std::vector<Guard*>& guards = Guards();
   if (guards.empty()) return;
   // Every guard on both states first: an action changes the mode, which
@@ -24,13 +23,13 @@ void ContinuousSystem::AtStepEnd(double t_start, double t, const Eigen::VectorXd
   const double start = GuardsDependOnTime() ? t_start : t;
   for (std::size_t i = 0; i < guards.size(); ++i) at_start[i] = guards[i]->Value(start, before);
   for (std::size_t i = 0; i < guards.size(); ++i) at_end[i] = guards[i]->Value(t, after);
+  std::vector<int> fired;  // (allocated only when a guard crossed)
   for (std::size_t i = 0; i < guards.size(); ++i) {
-    if (Crossed(guards[i]->crossing(), at_start[i], at_end[i])) guards[i]->Act(t, after);
+    if (Crossed(guards[i]->crossing(), at_start[i], at_end[i])) {
+      fired.push_back(static_cast<int>(i));
+    }
   }
-}
-
-std::unique_ptr<Integrator> ContinuousSystem::MakeFixedStepIntegrator(int substeps) {
-  return std::make_unique<ExplicitEuler>(substeps);
+  if (!fired.empty()) roots.OnRoots(*this, t, after, fired);
 }
 
 }  // namespace aquasim::integrators

@@ -12,10 +12,19 @@
 namespace aquasim::integrators {
 
 class Integrator;
+class MechanicalSystem;
+class RootHandler;
 
 // The physical quantity a state component is, so that a variable-step
 // integrator can give each its own absolute tolerance (SI units of each).
 enum class StateQuantity { kAngle, kAngularSpeed, kLength, kSpeed, kAttitude, kOther };
+
+// One component of the state: its name (for messages) and the quantity it
+// is.
+struct StateComponent {
+  std::string name;
+  StateQuantity quantity = StateQuantity::kOther;
+};
 
 class ContinuousSystem {
  public:
@@ -25,8 +34,8 @@ class ContinuousSystem {
   // an evaluation may record why it could not be done, or warm-start a
   // solver the model uses inside.
   virtual void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) = 0;
-  // What each state component is (empty: kOther for all).
-  virtual std::vector<StateQuantity> StateQuantities() const { return {}; }
+  // The state's components in order (empty: unnamed, kOther for all).
+  virtual std::vector<StateComponent> StateComponents() const { return {}; }
   // Whether the right-hand side changes only at control ticks (a sampled
   // controller holding its outputs over each interval, true) or is a
   // continuous function of time and state through the ticks (an analog
@@ -47,20 +56,22 @@ class ContinuousSystem {
     return none;
   }
   // What an explicit fixed step from `before` at t_start to `after` at t
-  // does at its end: by default the guards that crossed act, in order, as
-  // a root finder would have them — evaluated at t on both states, or, for
-  // guards that depend on time themselves (GuardsDependOnTime), `before` at
-  // t_start. A model whose listing has its own step-end rule (the joint
-  // actuator's stick rule) applies it instead.
+  // does at its end: by default the guards that crossed are reported to
+  // `roots` (which acts on them), in order, as a root finder would find
+  // them — evaluated at t on both states, or, for guards that depend on
+  // time themselves (GuardsDependOnTime), `before` at t_start. A model
+  // whose listing has its own step-end rule (the joint actuator's stick
+  // rule) applies it instead.
   virtual void AtStepEnd(double t_start, double t, const Eigen::VectorXd& before,
-                         Eigen::VectorXd& after);
+                         Eigen::VectorXd& after, RootHandler& roots);
   // Whether a guard's value changes with time at a fixed state (a free
   // foot following time-varying orders).
   virtual bool GuardsDependOnTime() const { return false; }
-  // The integrator `integrator: {type: euler, substeps}` means for this
-  // system: explicit Euler, or the system's listing's own fixed-step scheme
-  // (the hexapod's semi-implicit update with held leg forces).
-  virtual std::unique_ptr<Integrator> MakeFixedStepIntegrator(int substeps);
+  // The system's state partition, when it has one: its velocities apart
+  // from its configuration, which moves with them (MechanicalSystem), what
+  // the semi-implicit step needs (the hexapod with held leg forces); null:
+  // a state of one kind.
+  virtual MechanicalSystem* Mechanical() { return nullptr; }
 };
 
 }  // namespace aquasim::integrators

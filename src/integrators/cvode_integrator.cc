@@ -103,11 +103,11 @@ struct CvodeIntegrator::Solver {
   void Restart(double t, const Eigen::VectorXd& x, bool held, double t1, IntegratorStats& stats);
   [[noreturn]] void Fail(int flag, double t, IntegratorStats& stats);
   // The located roots' guards act at t (x there); whether anything changed.
-  bool OnRoots(double t, Eigen::VectorXd& x, IntegratorStats& stats);
-  void AdvanceHeld(double t0, double t1, Eigen::VectorXd& x, IntegratorStats& stats,
-                   bool continues);
+  bool OnRoots(double t, Eigen::VectorXd& x, IntegratorStats& stats, RootHandler& handler);
+  void AdvanceHeld(double t0, double t1, Eigen::VectorXd& x, IntegratorStats& stats, bool continues,
+                   RootHandler& handler);
   void AdvanceContinuous(double t0, double t1, Eigen::VectorXd& x, IntegratorStats& stats,
-                         bool continues);
+                         bool continues, RootHandler& handler);
 };
 
 CvodeIntegrator::CvodeIntegrator(const CvodeConfig& config) : config_(config) {}
@@ -157,12 +157,13 @@ void CvodeIntegrator::Solver::Create(ContinuousSystem& system, const CvodeConfig
   Check(CVodeSetErrHandlerFn(memory, &SilentErrors, nullptr), "CVodeSetErrHandlerFn");
   Check(CVodeSetUserData(memory, this), "CVodeSetUserData");
   // Absolute tolerances per component, by the quantity each is.
-  const std::vector<StateQuantity> quantities = system.StateQuantities();
+  const std::vector<StateComponent> components = system.StateComponents();
   double* tolerances = NV_DATA_S(abstol);
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    tolerances[i] = k < quantities.size() ? config.atol_by_quantity.For(quantities[k], config.atol)
-                                          : config.atol;
+    tolerances[i] = k < components.size()
+                        ? config.atol_by_quantity.For(components[k].quantity, config.atol)
+                        : config.atol;
   }
   Check(CVodeSVtolerances(memory, config.rtol, abstol), "CVodeSVtolerances");
   if (config.nonlinear_solver == CvodeConfig::NonlinearSolver::kFixedPoint) {
@@ -229,18 +230,20 @@ void CvodeIntegrator::Solver::Fail(int flag, double t, IntegratorStats& stats) {
   throw IntegrationFailure(message);
 }
 
-bool CvodeIntegrator::Solver::OnRoots(double t, Eigen::VectorXd& state, IntegratorStats& stats) {
+bool CvodeIntegrator::Solver::OnRoots(double t, Eigen::VectorXd& state, IntegratorStats& stats,
+                                      RootHandler& handler) {
   ++stats.root_events;
   CVodeGetRootInfo(memory, roots.data());
-  bool changed = false;
+  std::vector<int> fired;
   for (std::size_t g = 0; g < guards.size(); ++g) {
-    if (roots[g] != 0) changed = guards[g]->Act(t, state) || changed;
+    if (roots[g] != 0) fired.push_back(static_cast<int>(g));
   }
-  return changed;
+  return handler.OnRoots(*system, t, state, fired);
 }
 
 void CvodeIntegrator::Solver::AdvanceHeld(double t0, double t1, Eigen::VectorXd& state,
-                                          IntegratorStats& stats, bool continues) {
+                                          IntegratorStats& stats, bool continues,
+                                          RootHandler& handler) {
   // Afresh at a tick that changed the right-hand side, else on from the
   // last tick (in the solver's own steps); stopping exactly at the next.
   if (continues) {
@@ -254,13 +257,16 @@ void CvodeIntegrator::Solver::AdvanceHeld(double t0, double t1, Eigen::VectorXd&
     if (flag < 0) Fail(flag, t, stats);
     const double* values = NV_DATA_S(y);
     std::copy(values, values + size, state.data());
-    if (flag == CV_ROOT_RETURN && OnRoots(t, state, stats)) Restart(t, state, true, t1, stats);
+    if (flag == CV_ROOT_RETURN && OnRoots(t, state, stats, handler)) {
+      Restart(t, state, true, t1, stats);
+    }
   }
   Collect(stats);
 }
 
 void CvodeIntegrator::Solver::AdvanceContinuous(double t0, double t1, Eigen::VectorXd& state,
-                                                IntegratorStats& stats, bool continues) {
+                                                IntegratorStats& stats, bool continues,
+                                                RootHandler& handler) {
   // Step by step through the ticks, interpolating x(t1) in the step that
   // covers it (roots are located over each whole step).
   if (!continues) {
@@ -273,7 +279,7 @@ void CvodeIntegrator::Solver::AdvanceContinuous(double t0, double t1, Eigen::Vec
     if (root_pending && root_time <= t1) {
       root_pending = false;
       state = root_state;
-      if (OnRoots(root_time, state, stats)) {
+      if (OnRoots(root_time, state, stats, handler)) {
         Restart(root_time, state, false, t1, stats);
         reached = root_time;
       }
@@ -302,7 +308,7 @@ void CvodeIntegrator::Solver::AdvanceContinuous(double t0, double t1, Eigen::Vec
 }
 
 void CvodeIntegrator::Advance(ContinuousSystem& system, double t0, double t1, Eigen::VectorXd& x,
-                              IntegratorStats& stats, bool rhs_changed) {
+                              IntegratorStats& stats, bool rhs_changed, RootHandler& roots) {
   // First use: build the solver for this system.
   if (!solver_) {
     solver_ = std::make_unique<Solver>();
@@ -318,9 +324,9 @@ void CvodeIntegrator::Advance(ContinuousSystem& system, double t0, double t1, Ei
                          s.last_state.size() == n &&
                          std::equal(x.data(), x.data() + n, s.last_state.data());
   if (system.HeldOverIntervals()) {
-    s.AdvanceHeld(t0, t1, x, stats, continues);
+    s.AdvanceHeld(t0, t1, x, stats, continues, roots);
   } else {
-    s.AdvanceContinuous(t0, t1, x, stats, continues);
+    s.AdvanceContinuous(t0, t1, x, stats, continues, roots);
   }
   s.continuing = true;
   s.last_time = t1;

@@ -132,8 +132,9 @@ class CvodeIntegrator final : public Integrator {
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
+  using Integrator::Advance;
   void Advance(ContinuousSystem& system, double t0, double t1, Eigen::VectorXd& x,
-               IntegratorStats& stats, bool rhs_changed) override;
+               IntegratorStats& stats, bool rhs_changed, RootHandler& roots) override;
 
  private:
   struct Solver;  // the SUNDIALS objects

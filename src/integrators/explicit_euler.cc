@@ -3,8 +3,19 @@
 
 namespace aquasim::integrators {
 
+std::unique_ptr<Integrator> EulerConfig::Build(ContinuousSystem& system) const {
+  if (MechanicalSystem* mechanical = system.Mechanical()) {
+    return std::make_unique<SemiImplicitEuler>(*mechanical, substeps);
+  }
+  return std::make_unique<ExplicitEuler>(substeps);
+}
+
+std::unique_ptr<Integrator> ExplicitEulerConfig::Build(ContinuousSystem&) const {
+  return std::make_unique<ExplicitEuler>(substeps);
+}
+
 void ExplicitEuler::Advance(ContinuousSystem& system, double t0, double t1, Eigen::VectorXd& x,
-                            IntegratorStats& stats, bool) {
+                            IntegratorStats& stats, bool, RootHandler& roots) {
   const double h = (t1 - t0) / substeps_;
   const Eigen::Index n = x.size();
   if (xdot_.size() != n) {
@@ -24,7 +35,7 @@ void ExplicitEuler::Advance(ContinuousSystem& system, double t0, double t1, Eige
       before[j] = state[j];
       state[j] += h * rate[j];
     }
-    system.AtStepEnd(t, t + h, before_, x);
+    system.AtStepEnd(t, t + h, before_, x, roots);
   }
   stats.steps += static_cast<std::uint64_t>(substeps_);
   stats.rhs_evaluations += static_cast<std::uint64_t>(substeps_);

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "integrators/continuous_system.h"
 
@@ -29,14 +30,46 @@ class IntegrationFailure : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Where an integrator reports the guards that crossed: it finds them (a
+// located root, a step's end), the one who drives the run acts on them
+// (sim::Simulate). `fired`: indices into the system's Guards(), ascending,
+// of those that crossed at t, the state there x; the handler takes their
+// actions (they may change x and the mode) and returns whether the
+// right-hand side changed, so that the integrator restarts from there.
+class RootHandler {
+ public:
+  virtual ~RootHandler() = default;
+  virtual bool OnRoots(ContinuousSystem& system, double t, Eigen::VectorXd& x,
+                       const std::vector<int>& fired) = 0;
+};
+
+// The handler that takes the fired guards' own actions, in order.
+class GuardActions final : public RootHandler {
+ public:
+  bool OnRoots(ContinuousSystem& system, double t, Eigen::VectorXd& x,
+               const std::vector<int>& fired) override {
+    const std::vector<Guard*>& guards = system.Guards();
+    bool changed = false;
+    for (const int g : fired) changed = guards[static_cast<std::size_t>(g)]->Act(t, x) || changed;
+    return changed;
+  }
+};
+
 class Integrator {
  public:
   virtual ~Integrator() = default;
   // From x(t0) to x(t1). `rhs_changed`: the control tick at t0 changed the
   // right-hand side (its held inputs or the mode), so a solver that carries
-  // history from the last interval must start afresh.
+  // history from the last interval must start afresh. Guards that cross on
+  // the way are reported to `roots`, which acts on them.
   virtual void Advance(ContinuousSystem& system, double t0, double t1, Eigen::VectorXd& x,
-                       IntegratorStats& stats, bool rhs_changed) = 0;
+                       IntegratorStats& stats, bool rhs_changed, RootHandler& roots) = 0;
+  // The same, the guards taking their own actions (GuardActions).
+  void Advance(ContinuousSystem& system, double t0, double t1, Eigen::VectorXd& x,
+               IntegratorStats& stats, bool rhs_changed) {
+    GuardActions actions;
+    Advance(system, t0, t1, x, stats, rhs_changed, actions);
+  }
 };
 
 }  // namespace aquasim::integrators

@@ -3,11 +3,19 @@
 
 namespace aquasim::integrators {
 
+std::unique_ptr<Integrator> SemiImplicitEulerConfig::Build(ContinuousSystem& system) const {
+  MechanicalSystem* mechanical = system.Mechanical();
+  if (mechanical == nullptr) {
+    throw std::logic_error("semi_implicit_euler on a system without a mechanical partition");
+  }
+  return std::make_unique<SemiImplicitEuler>(*mechanical, substeps);
+}
+
 SemiImplicitEuler::SemiImplicitEuler(MechanicalSystem& system, int substeps)
     : mechanical_(system), substeps_(substeps), rates_(system.VelocityCount()) {}
 
 void SemiImplicitEuler::Advance(ContinuousSystem&, double t0, double t1, Eigen::VectorXd& x,
-                                IntegratorStats& stats, bool) {
+                                IntegratorStats& stats, bool, RootHandler&) {
   const double h = (t1 - t0) / substeps_;
   const int first = mechanical_.VelocityOffset();
   const int count = mechanical_.VelocityCount();

@@ -91,11 +91,7 @@ class HybridModel : public integrators::ContinuousSystem {
  public:
   // Initial continuous state.
   virtual Eigen::VectorXd InitialState() const = 0;
-  // Names of the state components, for messages.
-  virtual std::vector<std::string> StateNames() const = 0;
   virtual double ControlPeriod() const = 0;
-  // Whether the command can complete (an open-loop run cannot).
-  virtual bool HasCompletion() const = 0;
   // The sampled controller at time t with the state at that time. It may
   // change the state (a jump at the tick: a touchdown's plastic impact);
   // a solver then restarts from the changed state.
@@ -104,8 +100,9 @@ class HybridModel : public integrators::ContinuousSystem {
   // Output values, in Channels() order, just after the tick at time t (not
   // const: computing them may warm-start a solver the model uses inside).
   virtual void Outputs(double t, const Eigen::VectorXd& x, double* y) = 0;
-  // Where the command stands, for an incomplete run's message.
-  virtual std::string Progress() const = 0;
+  // Where the model's command stands (for an incomplete run's message), or
+  // nothing when it has none that completes (a drop test, an open loop).
+  virtual std::optional<std::string> CommandProgress() const = 0;
   // Projects the state back onto its manifold after each control interval
   // (the hexapod's attitude back to a rotation); identity by default.
   virtual void Project(Eigen::VectorXd& x) const { (void)x; }

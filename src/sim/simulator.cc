@@ -12,13 +12,16 @@ namespace {
 // it went bad and the last good state's time.
 std::string NonFiniteMessage(const HybridModel& model, const Eigen::VectorXd& x, double good,
                              double bad) {
-  const std::vector<std::string> names = model.StateNames();
+  const std::vector<integrators::StateComponent> components = model.StateComponents();
   for (int i = 0; i < x.size(); ++i) {
     if (!std::isfinite(x[i])) {
+      const auto k = static_cast<std::size_t>(i);
+      const std::string name =
+          k < components.size() ? components[k].name : "x[" + std::to_string(i) + "]";
       char buffer[200];
       std::snprintf(buffer, sizeof(buffer),
                     "state %s became non-finite (%g) at t = %.6g s (last good state at t = %.6g s)",
-                    names[static_cast<std::size_t>(i)].c_str(), x[i], bad, good);
+                    name.c_str(), x[i], bad, good);
       return buffer;
     }
   }
@@ -70,11 +73,12 @@ bool EndsAtTick(const HybridModel& model, const TickReport& report,
   }
   if (report.complete && settings.stop_at_completion) return true;
   if (k != settings.ticks) return false;
-  if (model.HasCompletion() && !report.complete) {
+  if (report.complete) return true;
+  if (const std::optional<std::string> progress = model.CommandProgress()) {
     result.status = RunStatus::kIncomplete;
     char buffer[64];
     std::snprintf(buffer, sizeof(buffer), "stopped at t = %g s with ", t);
-    result.message = buffer + model.Progress();
+    result.message = buffer + *progress;
   }
   return true;
 }
@@ -108,7 +112,10 @@ bool AdvanceToNextTick(HybridModel& model, integrators::Integrator& integrator, 
                        double next, bool rhs_changed, const std::optional<double>& energy_bound,
                        Eigen::VectorXd& x, RunResult& result) {
   try {
-    integrator.Advance(model, t, next, x, result.stats, rhs_changed);
+    // The integrator reports the guards it finds crossing; their actions
+    // (the mode changes) are taken here.
+    integrators::GuardActions actions;
+    integrator.Advance(model, t, next, x, result.stats, rhs_changed, actions);
   } catch (const integrators::IntegrationFailure& e) {
     result.status = RunStatus::kFailed;
     result.message = e.what();

@@ -159,9 +159,9 @@ class EnergyMeter final : public integrators::ContinuousSystem {
     // Euler's own energy error per step is ½J(h·ω̇)².
     euler_bound += 0.5 * reflected_.inertia * (h_ * xdot[1]) * (h_ * xdot[1]);
   }
-  void AtStepEnd(double t_start, double t, const Eigen::VectorXd& before,
-                 Eigen::VectorXd& after) override {
-    model_.AtStepEnd(t_start, t, before, after);
+  void AtStepEnd(double t_start, double t, const Eigen::VectorXd& before, Eigen::VectorXd& after,
+                 integrators::RootHandler& roots) override {
+    model_.AtStepEnd(t_start, t, before, after, roots);
   }
   double electrical_in = 0, resistive = 0, mechanical = 0, frictional = 0, euler_bound = 0;
 

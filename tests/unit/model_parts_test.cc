@@ -107,8 +107,9 @@ hexapod::HexapodParams Drop(double height, double dt, double roll_deg = 0.0) {
   return p;
 }
 
+// The model's own fixed-step scheme (`integrator: euler`).
 auto FixedStep(sim::HybridModel& model) {
-  return [&model] { return model.MakeFixedStepIntegrator(1); };
+  return [&model] { return integrators::EulerConfig{}.Build(model); };
 }
 
 auto Cvode() {

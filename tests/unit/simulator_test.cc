@@ -30,16 +30,15 @@ class Growth final : public HybridModel {
     xdot[0] = rate_ * x[0];
   }
   Eigen::VectorXd InitialState() const override { return Eigen::VectorXd::Ones(1); }
-  std::vector<std::string> StateNames() const override { return {"x"}; }
+  std::vector<integrators::StateComponent> StateComponents() const override { return {{"x"}}; }
   double ControlPeriod() const override { return 0.01; }
-  bool HasCompletion() const override { return false; }
   TickReport ControlTick(double, Eigen::VectorXd&, std::vector<Event>&) override { return {}; }
   const std::vector<Channel>& Channels() const override {
     static const std::vector<Channel> channels{{"x", "1", "state"}};
     return channels;
   }
   void Outputs(double, const Eigen::VectorXd& x, double* y) override { y[0] = x[0]; }
-  std::string Progress() const override { return ""; }
+  std::optional<std::string> CommandProgress() const override { return std::nullopt; }
   std::optional<double> EnergyBound(const Eigen::VectorXd&) const override { return bound_; }
   double Energy(const Eigen::VectorXd& x) const override { return x[0] * x[0]; }
   std::unique_ptr<MetricsObserver> MakeMetricsObserver() const override {

@@ -39,11 +39,6 @@ ContinuousLegForces::ContinuousLegForces(const HexapodParts& parts, HexapodState
   }
 }
 
-std::unique_ptr<integrators::Integrator> ContinuousLegForces::MakeFixedStepIntegrator(
-    int substeps) {
-  return std::make_unique<integrators::ExplicitEuler>(substeps);
-}
-
 const ContinuousLegForces::Coupling& ContinuousLegForces::CoupledAt(
     const Eigen::VectorXd& x) const {
   Coupling& c = coupling_;

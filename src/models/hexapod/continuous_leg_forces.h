@@ -31,7 +31,6 @@ class ContinuousLegForces final : public ForceScheme {
   sim::TickReport Update(double t, Eigen::VectorXd& x, std::vector<sim::Event>& events) override;
   void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override;
   const std::vector<integrators::Guard*>& Guards() override { return guards_.views(); }
-  std::unique_ptr<integrators::Integrator> MakeFixedStepIntegrator(int substeps) override;
   // Only past 1e-7: a projection restarts CVODE.
   double ProjectionTolerance() const override { return 1e-7; }
   void StateRestored() override { coupling_.valid = false; }

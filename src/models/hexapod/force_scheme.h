@@ -26,7 +26,8 @@ class ForceScheme {
   virtual sim::TickReport Update(double t, Eigen::VectorXd& x, std::vector<sim::Event>& events) = 0;
   virtual void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) = 0;
   virtual const std::vector<integrators::Guard*>& Guards() = 0;
-  virtual std::unique_ptr<integrators::Integrator> MakeFixedStepIntegrator(int substeps) = 0;
+  // Its state partition for the semi-implicit step, if it has one.
+  virtual integrators::MechanicalSystem* Mechanical() { return nullptr; }
   // The attitude's drift from a rotation beyond which it is projected back
   // after an interval (0: always; a projection restarts a variable-step
   // solver that steps through the ticks).

@@ -39,9 +39,7 @@ class HeldLegForces final : public ForceScheme, public integrators::MechanicalSy
     parts_.body.Derivatives(x, state_.force, state_.moment, xdot);
   }
   const std::vector<integrators::Guard*>& Guards() override { return no_guards_; }
-  std::unique_ptr<integrators::Integrator> MakeFixedStepIntegrator(int substeps) override {
-    return std::make_unique<integrators::SemiImplicitEuler>(*this, substeps);
-  }
+  integrators::MechanicalSystem* Mechanical() override { return this; }
   double ProjectionTolerance() const override { return 0.0; }
 
   int VelocityOffset() const override { return RigidBody::kVelocity; }

@@ -68,23 +68,25 @@ Eigen::VectorXd Hexapod::InitialState() const {
 
 namespace {
 
-// The body's entries, then (with rotor inertia) the rotors'.
-template <class T>
-std::vector<T> BodyThenRotors(std::vector<T> body, bool rotors, const std::vector<T>& rotor) {
-  if (rotors) body.insert(body.end(), rotor.begin(), rotor.end());
-  return body;
+// The body's names and quantities, then (with rotor inertia) the rotors'.
+std::vector<integrators::StateComponent> Components(
+    const std::vector<std::string>& names,
+    const std::vector<integrators::StateQuantity>& quantities) {
+  std::vector<integrators::StateComponent> components;
+  for (std::size_t i = 0; i < names.size(); ++i) components.push_back({names[i], quantities[i]});
+  return components;
 }
 
 }  // namespace
 
-std::vector<std::string> Hexapod::StateNames() const {
-  return BodyThenRotors(RigidBody::StateNames(), parts_.rotors.has_value(),
-                        RotorInertia::StateNames());
-}
-
-std::vector<integrators::StateQuantity> Hexapod::StateQuantities() const {
-  return BodyThenRotors(RigidBody::StateQuantities(), parts_.rotors.has_value(),
-                        RotorInertia::StateQuantities());
+std::vector<integrators::StateComponent> Hexapod::StateComponents() const {
+  std::vector<integrators::StateComponent> state =
+      Components(RigidBody::StateNames(), RigidBody::StateQuantities());
+  if (parts_.rotors) {
+    const auto rotors = Components(RotorInertia::StateNames(), RotorInertia::StateQuantities());
+    state.insert(state.end(), rotors.begin(), rotors.end());
+  }
+  return state;
 }
 
 void Hexapod::Outputs(double t, const Eigen::VectorXd& x, double* y) {

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "integrators/explicit_euler.h"
 #include "models/hexapod/force_scheme.h"
 #include "models/hexapod/hexapod_layout.h"
 #include "models/hexapod/hexapod_parts.h"
@@ -46,10 +47,8 @@ class Hexapod final : public sim::HybridModel {
     return parts_.rotors ? RotorInertia::kStateSize : RigidBody::kStateSize;
   }
   Eigen::VectorXd InitialState() const override;
-  std::vector<std::string> StateNames() const override;
-  std::vector<integrators::StateQuantity> StateQuantities() const override;
+  std::vector<integrators::StateComponent> StateComponents() const override;
   double ControlPeriod() const override { return parts_.params.update_period; }
-  bool HasCompletion() const override { return false; }
   bool HeldOverIntervals() const override { return scheme_->HeldOverIntervals(); }
   void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
     scheme_->Derivatives(t, x, xdot);
@@ -58,8 +57,11 @@ class Hexapod final : public sim::HybridModel {
   const std::vector<integrators::Guard*>& Guards() override { return scheme_->Guards(); }
   // A free foot's contact guard moves with its orders.
   bool GuardsDependOnTime() const override { return parts_.commander->OrdersDependOnTime(); }
-  std::unique_ptr<integrators::Integrator> MakeFixedStepIntegrator(int substeps) override {
-    return scheme_->MakeFixedStepIntegrator(substeps);
+  integrators::MechanicalSystem* Mechanical() override { return scheme_->Mechanical(); }
+  // The model's fixed-step scheme (`integrator: euler`), `substeps` steps a
+  // period (for tests and benchmarks that build models by hand).
+  std::unique_ptr<integrators::Integrator> MakeFixedStepIntegrator(int substeps) {
+    return integrators::EulerConfig{substeps}.Build(*this);
   }
   // The attitude back to the nearest rotation: a variable-step integrator's
   // R drifts from orthonormal.
@@ -72,7 +74,8 @@ class Hexapod final : public sim::HybridModel {
   }
   const std::vector<sim::Channel>& Channels() const override { return layout_->channels; }
   void Outputs(double t, const Eigen::VectorXd& x, double* y) override;
-  std::string Progress() const override { return "drop test"; }
+  // A drop test has no command that completes.
+  std::optional<std::string> CommandProgress() const override { return std::nullopt; }
   std::unique_ptr<sim::MetricsObserver> MakeMetricsObserver() const override;
   // Energy [J]: kinetic (the body's and the rotors'), potential (height
   // above z = 0), the drive's stored.

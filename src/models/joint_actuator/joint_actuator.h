@@ -39,18 +39,19 @@ class JointActuatorWith final : public sim::HybridModel {
 
   int StateSize() const override { return 2; }
   Eigen::VectorXd InitialState() const override { return Eigen::VectorXd::Zero(2); }
-  std::vector<std::string> StateNames() const override { return {"motor_position", "motor_speed"}; }
-  std::vector<integrators::StateQuantity> StateQuantities() const override {
-    return {integrators::StateQuantity::kAngle, integrators::StateQuantity::kAngularSpeed};
+  std::vector<integrators::StateComponent> StateComponents() const override {
+    return {{"motor_position", integrators::StateQuantity::kAngle},
+            {"motor_speed", integrators::StateQuantity::kAngularSpeed}};
   }
   double ControlPeriod() const override { return mechanics_.params().control_period; }
-  bool HasCompletion() const override { return !open_loop(); }
   bool HeldOverIntervals() const override { return controller_.HeldOverIntervals(); }
   void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
     mechanics_.Derivatives(x, controller_.Torque(t, x), controller_.direction(), xdot);
   }
   const std::vector<integrators::Guard*>& Guards() override { return controller_.Guards(); }
-  void AtStepEnd(double, double t, const Eigen::VectorXd& before, Eigen::VectorXd& after) override {
+  // (The listing's step-end rule: no guard crossings to report.)
+  void AtStepEnd(double, double t, const Eigen::VectorXd& before, Eigen::VectorXd& after,
+                 integrators::RootHandler&) override {
     controller_.AtStepEnd(t, before, after);
   }
   sim::TickReport ControlTick(double t, Eigen::VectorXd& x,
@@ -61,7 +62,11 @@ class JointActuatorWith final : public sim::HybridModel {
   void Outputs(double t, const Eigen::VectorXd& x, double* y) override {
     mechanics_.WriteOutputs(x, open_loop(), controller_.Drive(t, x), y);
   }
-  std::string Progress() const override { return controller_.Progress(); }
+  // (An open-loop run never completes: it has no progress to report.)
+  std::optional<std::string> CommandProgress() const override {
+    if (open_loop()) return std::nullopt;
+    return controller_.Progress();
+  }
   double Energy(const Eigen::VectorXd& x) const override { return mechanics_.Energy(x); }
   std::optional<double> EnergyBound(const Eigen::VectorXd&) const override {
     double largest = mechanics_.params().driver.voltage_limit;
