@@ -103,7 +103,7 @@ MUTANTS = [
            "if (!std::isnan(margin)) min_margin_ = std::min(min_margin_, margin);",
            "moments with no foot down left out of the minimum margin"),
     Mutant("servo_metric_unwritten", "src/models/hexapod/servo_drive.cc",
-           "set(at_.tracking_max, tracking_max_);", "(void)set;",
+           "row[at_.tracking_max] = tracking_max_;", "(void)row;",
            "a declared metric (the servos' largest tracking error) left unwritten, NaN"),
     Mutant("chatter_needs_six", "src/models/hexapod/hexapod_metrics.h",
            "static constexpr int kChatterChanges = 5;", "static constexpr int kChatterChanges = 6;",

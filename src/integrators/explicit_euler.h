@@ -16,21 +16,16 @@
 
 namespace aquasim::integrators {
 
-struct EulerConfig {
+struct EulerConfig : FixedSteps {
   static constexpr const char* kType = "euler";
   static constexpr const char* kDoc =
       "the model's own fixed-step scheme, as its listing stepped (semi-implicit Euler for the "
       "hexapod with held leg forces, explicit Euler otherwise), `substeps` steps per "
       "control period";
-  int substeps = 1;
-
   template <class A>
   void Visit(A& a) {
-    a.Integer("substeps", substeps,
-              {.doc = "Euler steps per control period (dt = T_c/substeps); "
-                      "1 is the thesis's scheme",
-               .min = 1,
-               .max = 1000000});
+    VisitSubsteps(a,
+                  "Euler steps per control period (dt = T_c/substeps); 1 is the thesis's scheme");
   }
   // The system's own fixed-step scheme with `substeps` steps a period.
   std::unique_ptr<Integrator> Build(ContinuousSystem& system) const;
@@ -39,7 +34,7 @@ struct EulerConfig {
 // Explicit Euler named as such, for any model (the hexapod with held leg
 // forces too: x ← x + h·f with the forces held, velocities and
 // configuration from the same old state).
-struct ExplicitEulerConfig {
+struct ExplicitEulerConfig : FixedSteps {
   static constexpr const char* kType = "explicit_euler";
   static constexpr const char* kDoc =
       "fixed-step explicit Euler for any model, `substeps` steps per control period";

@@ -55,6 +55,17 @@ class GuardActions final : public RootHandler {
   }
 };
 
+// The steps per control period of a fixed-step scheme (`substeps`), the
+// key all three share.
+struct FixedSteps {
+  int substeps = 1;
+
+  template <class A>
+  void VisitSubsteps(A& a, const char* doc) {
+    a.Integer("substeps", substeps, {.doc = doc, .min = 1, .max = 1000000});
+  }
+};
+
 class Integrator {
  public:
   virtual ~Integrator() = default;

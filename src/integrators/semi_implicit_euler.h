@@ -30,19 +30,16 @@ class MechanicalSystem {
 
 // The semi-implicit step named as such, for a model with a mechanical
 // partition (the loader refuses it for others).
-struct SemiImplicitEulerConfig {
+struct SemiImplicitEulerConfig : FixedSteps {
   static constexpr const char* kType = "semi_implicit_euler";
   static constexpr const char* kDoc =
       "fixed-step semi-implicit (symplectic) Euler, velocities first, then the configuration "
       "with the new velocities (the hexapod listing's update): for a model whose state has "
       "velocities apart from its configuration (the hexapod with held or held_implicit leg "
       "forces), `substeps` steps per control period";
-  int substeps = 1;
-
   template <class A>
   void Visit(A& a) {
-    a.Integer("substeps", substeps,
-              {.doc = "steps per control period (dt = T_c/substeps)", .min = 1, .max = 1000000});
+    VisitSubsteps(a, "steps per control period (dt = T_c/substeps)");
   }
   std::unique_ptr<Integrator> Build(ContinuousSystem& system) const;
 };

@@ -34,6 +34,17 @@ struct MetricSlot {
   int index = -1;
 };
 
+// A row written by the slots its columns' declarations returned:
+// `SlotWriter row(metrics.run); row[at.peak_current] = value;`.
+class SlotWriter {
+ public:
+  explicit SlotWriter(std::vector<double>& row) : row_(row) {}
+  double& operator[](MetricSlot slot) const { return row_[static_cast<std::size_t>(slot.index)]; }
+
+ private:
+  std::vector<double>& row_;
+};
+
 // The metrics a model reports: run columns, and an item table.
 struct MetricsLayout {
   std::vector<MetricColumn> run;

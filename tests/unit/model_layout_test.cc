@@ -175,7 +175,8 @@ class SpringsWithAClock final : public hexapod::JointDrive {
     }
     void WriteRunMetrics(std::vector<double>& run) const override {
       springs_->WriteRunMetrics(run);
-      run[static_cast<std::size_t>(slot_.index)] = last_;
+      const sim::SlotWriter row(run);
+      row[slot_] = last_;
     }
 
    private:

@@ -91,17 +91,15 @@ double EnergyBalance::Residual() const {
 }
 
 void EnergyBalance::WriteLines(std::vector<double>& run) const {
-  const auto set = [&run](sim::MetricSlot slot, double value) {
-    run[static_cast<std::size_t>(slot.index)] = value;
-  };
-  set(at_.electrical, electrical_);
-  set(at_.copper, copper_);
-  set(at_.brush, brush_);
-  set(at_.friction, friction_);
-  set(at_.work, work_);
-  set(at_.emf_difference, emf_difference_);
-  if (at_.rotors) set(at_.rotor_work, rotor_work_);
-  set(at_.residual, Residual());
+  const sim::SlotWriter row(run);
+  row[at_.electrical] = electrical_;
+  row[at_.copper] = copper_;
+  row[at_.brush] = brush_;
+  row[at_.friction] = friction_;
+  row[at_.work] = work_;
+  row[at_.emf_difference] = emf_difference_;
+  if (at_.rotors) row[at_.rotor_work] = rotor_work_;
+  row[at_.residual] = Residual();
 }
 
 void EnergyBalance::AppendWarnings(std::vector<std::string>& warnings,

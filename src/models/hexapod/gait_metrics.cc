@@ -226,28 +226,26 @@ void GaitMetrics::WriteRunMetrics(std::vector<double>& run) const {
   const double heading = plan_.BodyYaw(end);
   const Eigen::Vector2d across(-std::sin(heading), std::cos(heading));
   const Eigen::Vector2d off = last_position_ - planned_end.head<2>();
-  const auto set = [&run](sim::MetricSlot slot, double value) {
-    run[static_cast<std::size_t>(slot.index)] = value;
-  };
-  set(at_.walk_distance, walked);
-  set(at_.planned_distance, planned);
-  set(at_.mean_speed, mean_speed);
-  set(at_.commanded_speed, commanded);
-  set(at_.speed_error, commanded > 0.0 ? mean_speed / commanded - 1.0 : kNaN);
-  set(at_.heading_drift, walk_time_ > 0.0 ? (unwrapped_yaw_ - start_yaw_) - planned_yaw : kNaN);
-  set(at_.lateral_drift, walk_time_ > 0.0 ? off.dot(across) : kNaN);
-  set(at_.heave_pp, heave_.Spread());
-  set(at_.roll_pp, roll_range_.Spread());
-  set(at_.pitch_pp, pitch_range_.Spread());
-  set(at_.min_stability_margin, min_margin_ < 1e300 ? min_margin_ : kNaN);
-  set(at_.negative_margin_time, negative_margin_time_);
+  const sim::SlotWriter row(run);
+  row[at_.walk_distance] = walked;
+  row[at_.planned_distance] = planned;
+  row[at_.mean_speed] = mean_speed;
+  row[at_.commanded_speed] = commanded;
+  row[at_.speed_error] = commanded > 0.0 ? mean_speed / commanded - 1.0 : kNaN;
+  row[at_.heading_drift] = walk_time_ > 0.0 ? (unwrapped_yaw_ - start_yaw_) - planned_yaw : kNaN;
+  row[at_.lateral_drift] = walk_time_ > 0.0 ? off.dot(across) : kNaN;
+  row[at_.heave_pp] = heave_.Spread();
+  row[at_.roll_pp] = roll_range_.Spread();
+  row[at_.pitch_pp] = pitch_range_.Spread();
+  row[at_.min_stability_margin] = min_margin_ < 1e300 ? min_margin_ : kNaN;
+  row[at_.negative_margin_time] = negative_margin_time_;
   const double time = walk_time_ * kLegs;
   for (std::size_t k = 0; k < 3; ++k) {
     const JointTypeLoad& load = loads_[k];
-    set(at_.loads[k][0], load.peak_current);
-    set(at_.loads[k][1], time > 0.0 ? std::sqrt(load.current_squares / time) : kNaN);
-    set(at_.loads[k][2], load.peak_voltage);
-    set(at_.loads[k][3], time > 0.0 ? std::sqrt(load.voltage_squares / time) : kNaN);
+    row[at_.loads[k][0]] = load.peak_current;
+    row[at_.loads[k][1]] = time > 0.0 ? std::sqrt(load.current_squares / time) : kNaN;
+    row[at_.loads[k][2]] = load.peak_voltage;
+    row[at_.loads[k][3]] = time > 0.0 ? std::sqrt(load.voltage_squares / time) : kNaN;
   }
   const double weight = command_.mass * command_.gravity;
   int liftoffs = 0, early = 0, late = 0;
@@ -256,11 +254,11 @@ void GaitMetrics::WriteRunMetrics(std::vector<double>& run) const {
     early += early_[n];
     late += late_[n];
   }
-  set(at_.cost_of_transport, walked > 0.0 ? electrical_ / (weight * walked) : kNaN);
-  set(at_.lift_offs, static_cast<double>(liftoffs));
-  set(at_.unsupported_time, unsupported_time_);
-  set(at_.early_touchdowns, static_cast<double>(early));
-  set(at_.late_touchdowns, static_cast<double>(late));
+  row[at_.cost_of_transport] = walked > 0.0 ? electrical_ / (weight * walked) : kNaN;
+  row[at_.lift_offs] = static_cast<double>(liftoffs);
+  row[at_.unsupported_time] = unsupported_time_;
+  row[at_.early_touchdowns] = static_cast<double>(early);
+  row[at_.late_touchdowns] = static_cast<double>(late);
 }
 
 void GaitMetrics::AppendWarnings(std::vector<std::string>& warnings) const {
@@ -284,13 +282,11 @@ void GaitMetrics::WriteLegMetrics(int leg, std::vector<double>& row) const {
     time += cycle_time_[k];
     pinned += cycle_pinned_[k][n];
   }
-  const auto set = [&row](sim::MetricSlot slot, double value) {
-    row[static_cast<std::size_t>(slot.index)] = value;
-  };
-  set(at_.duty_factor, time > 0.0 ? pinned / time : kNaN);
-  set(at_.leg_lift_offs, static_cast<double>(liftoffs_[n]));
-  set(at_.leg_early_touchdowns, static_cast<double>(early_[n]));
-  set(at_.leg_late_touchdowns, static_cast<double>(late_[n]));
+  const sim::SlotWriter out(row);
+  out[at_.duty_factor] = time > 0.0 ? pinned / time : kNaN;
+  out[at_.leg_lift_offs] = static_cast<double>(liftoffs_[n]);
+  out[at_.leg_early_touchdowns] = static_cast<double>(early_[n]);
+  out[at_.leg_late_touchdowns] = static_cast<double>(late_[n]);
 }
 
 }  // namespace aquasim::hexapod

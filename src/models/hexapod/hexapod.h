@@ -61,7 +61,9 @@ class Hexapod final : public sim::HybridModel {
   // The model's fixed-step scheme (`integrator: euler`), `substeps` steps a
   // period (for tests and benchmarks that build models by hand).
   std::unique_ptr<integrators::Integrator> MakeFixedStepIntegrator(int substeps) {
-    return integrators::EulerConfig{substeps}.Build(*this);
+    integrators::EulerConfig euler;
+    euler.substeps = substeps;
+    return euler.Build(*this);
   }
   // The attitude back to the nearest rotation: a variable-step integrator's
   // R drifts from orthonormal.

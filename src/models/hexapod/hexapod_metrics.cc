@@ -208,31 +208,28 @@ sim::RunMetrics HexapodMetrics::Finish() {
       after = std::max(after, std::abs(rolls_[k]));
     if (k >= quarter) late = std::max(late, std::abs(rolls_[k]));
   }
-  const auto set = [&metrics](sim::MetricSlot slot, double value) {
-    metrics.run[static_cast<std::size_t>(slot.index)] = value;
-  };
-  set(at_.first_touchdown_time, first_touchdown_ >= 0 ? first_touchdown_ : kNaN);
-  set(at_.peak_vertical_force, peak_force_);
-  set(at_.lowest_height, lowest_height_);
-  set(at_.final_height, final_height);
-  set(at_.sag, stance_height_ - final_height);
-  set(at_.settling_time, settling);
-  set(at_.final_roll, rolls_.empty() ? kNaN : rolls_.back());
-  set(at_.final_pitch, final_pitch_);
-  set(at_.roll_decay_ratio, after > 1e-12 ? late / after : kNaN);
-  set(at_.contact_changes, static_cast<double>(contact_changes_));
-  set(at_.energy_dissipated, initial_energy_ - last_energy_);
-  set(at_.energy_rise, energy_rise_ >= 0.0 ? energy_rise_ : kNaN);
+  const sim::SlotWriter row(metrics.run);
+  row[at_.first_touchdown_time] = first_touchdown_ >= 0 ? first_touchdown_ : kNaN;
+  row[at_.peak_vertical_force] = peak_force_;
+  row[at_.lowest_height] = lowest_height_;
+  row[at_.final_height] = final_height;
+  row[at_.sag] = stance_height_ - final_height;
+  row[at_.settling_time] = settling;
+  row[at_.final_roll] = rolls_.empty() ? kNaN : rolls_.back();
+  row[at_.final_pitch] = final_pitch_;
+  row[at_.roll_decay_ratio] = after > 1e-12 ? late / after : kNaN;
+  row[at_.contact_changes] = static_cast<double>(contact_changes_);
+  row[at_.energy_dissipated] = initial_energy_ - last_energy_;
+  row[at_.energy_rise] = energy_rise_ >= 0.0 ? energy_rise_ : kNaN;
   drive_->WriteRunMetrics(metrics.run);
   commander_->WriteRunMetrics(metrics.run);
   for (std::size_t n = 0; n < kLegs; ++n) {
-    std::vector<double>& row = metrics.items[n];
-    row[static_cast<std::size_t>(at_.leg_peak_vertical_force.index)] = leg_peak_[n];
-    row[static_cast<std::size_t>(at_.leg_touchdowns.index)] =
-        static_cast<double>(leg_touchdowns_[n]);
-    row[static_cast<std::size_t>(at_.leg_final_contact.index)] = leg_contact_[n];
-    drive_->WriteLegMetrics(static_cast<int>(n), row);
-    commander_->WriteLegMetrics(static_cast<int>(n), row);
+    const sim::SlotWriter leg(metrics.items[n]);
+    leg[at_.leg_peak_vertical_force] = leg_peak_[n];
+    leg[at_.leg_touchdowns] = static_cast<double>(leg_touchdowns_[n]);
+    leg[at_.leg_final_contact] = leg_contact_[n];
+    drive_->WriteLegMetrics(static_cast<int>(n), metrics.items[n]);
+    commander_->WriteLegMetrics(static_cast<int>(n), metrics.items[n]);
   }
   metrics.warnings = Warnings();
   return metrics;

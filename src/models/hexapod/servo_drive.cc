@@ -64,15 +64,13 @@ class ServoDriverMetrics final : public PartMetrics {
   }
   void WriteRunMetrics(std::vector<double>& run) const override {
     const double updates = static_cast<double>(std::max<long long>(driver_updates_, 1));
-    const auto set = [&run](sim::MetricSlot slot, double value) {
-      run[static_cast<std::size_t>(slot.index)] = value;
-    };
-    set(at_.peak_current, peak_current_);
-    set(at_.peak_source_voltage, peak_voltage_);
-    set(at_.clipped_fraction, static_cast<double>(clipped_updates_) / updates);
-    set(at_.counter_overflows, static_cast<double>(overflows_));
-    set(at_.tracking_rms, std::sqrt(tracking_squares_ / updates));
-    set(at_.tracking_max, tracking_max_);
+    const sim::SlotWriter row(run);
+    row[at_.peak_current] = peak_current_;
+    row[at_.peak_source_voltage] = peak_voltage_;
+    row[at_.clipped_fraction] = static_cast<double>(clipped_updates_) / updates;
+    row[at_.counter_overflows] = static_cast<double>(overflows_);
+    row[at_.tracking_rms] = std::sqrt(tracking_squares_ / updates);
+    row[at_.tracking_max] = tracking_max_;
     energy_.WriteLines(run);
   }
   void AppendWarnings(std::vector<std::string>& warnings) const override {
@@ -116,8 +114,9 @@ class RotorDriverMetrics final : public PartMetrics {
   }
   void WriteRunMetrics(std::vector<double>& run) const override {
     servos_.WriteRunMetrics(run);
-    run[static_cast<std::size_t>(at_.impact_energy.index)] = impact_energy_value_;
-    run[static_cast<std::size_t>(at_.peak_inertial_torque.index)] = peak_inertial_;
+    const sim::SlotWriter row(run);
+    row[at_.impact_energy] = impact_energy_value_;
+    row[at_.peak_inertial_torque] = peak_inertial_;
   }
   void AppendWarnings(std::vector<std::string>& warnings) const override {
     servos_.AppendWarnings(warnings);

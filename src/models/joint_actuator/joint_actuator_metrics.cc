@@ -169,34 +169,30 @@ sim::RunMetrics JointActuatorMetrics::Finish() {
   const double dt = static_cast<double>(stride_) * period_;
   const double final_speed = std::abs(final_speed_);
   const Declared& at = Layout().slots;
-  const auto set = [](std::vector<double>& row, sim::MetricSlot slot, double value) {
-    row[static_cast<std::size_t>(slot.index)] = value;
-  };
-  std::vector<double>& run = metrics.run;
-  set(run, at.sequence_time, sequence_time_ >= 0.0 ? sequence_time_ : kNaN);
-  set(run, at.peak_source_voltage, peak_voltage_);
-  set(run, at.clipped_fraction,
-      open_loop_ ? kNaN : static_cast<double>(clipped_ticks_) / static_cast<double>(ticks_));
-  set(run, at.peak_current, peak_current_);
-  set(run, at.rms_error,
-      open_loop_ ? kNaN : std::sqrt(error_squares_ / static_cast<double>(ticks_)));
-  set(run, at.final_motor_speed, open_loop_ ? final_speed_ : kNaN);
-  set(run, at.time_to_63_percent,
-      open_loop_ ? CrossingTime(speed_history_, dt, (1.0 - std::exp(-1.0)) * final_speed) : kNaN);
-  set(run, at.time_to_95_percent,
-      open_loop_ ? CrossingTime(speed_history_, dt, 0.95 * final_speed) : kNaN);
+  const sim::SlotWriter run(metrics.run);
+  run[at.sequence_time] = sequence_time_ >= 0.0 ? sequence_time_ : kNaN;
+  run[at.peak_source_voltage] = peak_voltage_;
+  run[at.clipped_fraction] =
+      open_loop_ ? kNaN : static_cast<double>(clipped_ticks_) / static_cast<double>(ticks_);
+  run[at.peak_current] = peak_current_;
+  run[at.rms_error] = open_loop_ ? kNaN : std::sqrt(error_squares_ / static_cast<double>(ticks_));
+  run[at.final_motor_speed] = open_loop_ ? final_speed_ : kNaN;
+  run[at.time_to_63_percent] =
+      open_loop_ ? CrossingTime(speed_history_, dt, (1.0 - std::exp(-1.0)) * final_speed) : kNaN;
+  run[at.time_to_95_percent] =
+      open_loop_ ? CrossingTime(speed_history_, dt, 0.95 * final_speed) : kNaN;
   for (std::size_t k = 0; k < moves_.size(); ++k) {
     const Move& move = moves_[k];
-    std::vector<double>& row = metrics.items[k];
+    const sim::SlotWriter item(metrics.items[k]);
     const double size = std::abs(move.size);
     const bool settled = !move.outside_at_end && move.last_outside >= 0.0;
-    set(row, at.size, units::RadToRev(move.size));
-    set(row, at.start_time, move.start);
-    set(row, at.completion_time, move.completion >= 0.0 ? move.completion : kNaN);
-    set(row, at.overshoot, units::RadToRev(move.overshoot));
-    set(row, at.overshoot_percent, size > 0.0 ? 100.0 * move.overshoot / size : kNaN);
-    set(row, at.settling_time, settled ? move.last_outside + period_ - move.start : kNaN);
-    set(row, at.error_sign_changes, static_cast<double>(move.sign_changes));
+    item[at.size] = units::RadToRev(move.size);
+    item[at.start_time] = move.start;
+    item[at.completion_time] = move.completion >= 0.0 ? move.completion : kNaN;
+    item[at.overshoot] = units::RadToRev(move.overshoot);
+    item[at.overshoot_percent] = size > 0.0 ? 100.0 * move.overshoot / size : kNaN;
+    item[at.settling_time] = settled ? move.last_outside + period_ - move.start : kNaN;
+    item[at.error_sign_changes] = static_cast<double>(move.sign_changes);
   }
   return metrics;
 }
