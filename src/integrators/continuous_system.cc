@@ -20,8 +20,9 @@ void ContinuousSystem::AtStepEnd(double t_start, double t, const Eigen::VectorXd
   }
   double* at_start = guards.size() > kFew ? many_start.data() : few_start;
   double* at_end = guards.size() > kFew ? many_end.data() : few_end;
-  const double start = GuardsDependOnTime() ? t_start : t;
-  for (std::size_t i = 0; i < guards.size(); ++i) at_start[i] = guards[i]->Value(start, before);
+  for (std::size_t i = 0; i < guards.size(); ++i) {
+    at_start[i] = guards[i]->Value(guards[i]->depends_on_time() ? t_start : t, before);
+  }
   for (std::size_t i = 0; i < guards.size(); ++i) at_end[i] = guards[i]->Value(t, after);
   std::vector<int> fired;  // (allocated only when a guard crossed)
   for (std::size_t i = 0; i < guards.size(); ++i) {

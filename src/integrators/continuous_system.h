@@ -59,14 +59,11 @@ class ContinuousSystem {
   // does at its end: by default the guards that crossed are reported to
   // `roots` (which acts on them), in order, as a root finder would find
   // them — evaluated at t on both states, or, for guards that depend on
-  // time themselves (GuardsDependOnTime), `before` at t_start. A model
+  // time themselves (Guard::depends_on_time), `before` at t_start. A model
   // whose listing has its own step-end rule (the joint actuator's stick
   // rule) applies it instead.
   virtual void AtStepEnd(double t_start, double t, const Eigen::VectorXd& before,
                          Eigen::VectorXd& after, RootHandler& roots);
-  // Whether a guard's value changes with time at a fixed state (a free
-  // foot following time-varying orders).
-  virtual bool GuardsDependOnTime() const { return false; }
   // The system's state partition, when it has one: its velocities apart
   // from its configuration, which moves with them (MechanicalSystem), what
   // the semi-implicit step needs (the hexapod with held leg forces); null:

@@ -35,11 +35,15 @@ inline bool Crossed(Crossing crossing, double before, double after) {
 
 class Guard {
  public:
-  Guard(std::string name, Crossing crossing) : name_(std::move(name)), crossing_(crossing) {}
+  // `depends_on_time`: its value changes with time at a fixed state (a
+  // free foot's contact, following orders that change with time).
+  Guard(std::string name, Crossing crossing, bool depends_on_time = false)
+      : name_(std::move(name)), crossing_(crossing), depends_on_time_(depends_on_time) {}
   virtual ~Guard() = default;
 
   const std::string& name() const { return name_; }
   Crossing crossing() const { return crossing_; }
+  bool depends_on_time() const { return depends_on_time_; }
   // The guard function at time t and state x (evaluating it may update the
   // system's solver memory, e.g. a warm start).
   virtual double Value(double t, const Eigen::VectorXd& x) = 0;
@@ -51,6 +55,7 @@ class Guard {
  private:
   std::string name_;
   Crossing crossing_;
+  bool depends_on_time_;
 };
 
 // A guard made of two functions (a part's guards are usually lambdas on
@@ -59,8 +64,11 @@ class FunctionGuard final : public Guard {
  public:
   using ValueFunction = std::function<double(double, const Eigen::VectorXd&)>;
   using ActFunction = std::function<bool(double, Eigen::VectorXd&)>;
-  FunctionGuard(std::string name, Crossing crossing, ValueFunction value, ActFunction act)
-      : Guard(std::move(name), crossing), value_(std::move(value)), act_(std::move(act)) {}
+  FunctionGuard(std::string name, Crossing crossing, ValueFunction value, ActFunction act,
+                bool depends_on_time = false)
+      : Guard(std::move(name), crossing, depends_on_time),
+        value_(std::move(value)),
+        act_(std::move(act)) {}
   double Value(double t, const Eigen::VectorXd& x) override { return value_(t, x); }
   bool Act(double t, Eigen::VectorXd& x) override { return act_(t, x); }
 
@@ -80,9 +88,9 @@ class GuardSet {
     owned_.push_back(std::move(guard));
   }
   void Add(std::string name, Crossing crossing, FunctionGuard::ValueFunction value,
-           FunctionGuard::ActFunction act) {
-    Add(std::make_unique<FunctionGuard>(std::move(name), crossing, std::move(value),
-                                        std::move(act)));
+           FunctionGuard::ActFunction act, bool depends_on_time = false) {
+    Add(std::make_unique<FunctionGuard>(std::move(name), crossing, std::move(value), std::move(act),
+                                        depends_on_time));
   }
   const std::vector<Guard*>& views() const { return views_; }
 

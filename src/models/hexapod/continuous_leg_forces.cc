@@ -35,7 +35,9 @@ ContinuousLegForces::ContinuousLegForces(const HexapodParts& parts, HexapodState
           if (!Separates(n, t, x, pinned, false)) return false;
           Release(n, t, pinned.force_world[2], x);
           return true;
-        });
+        },
+        // A free foot's contact moves with its orders.
+        parts_.commander->OrdersDependOnTime());
   }
 }
 

@@ -55,8 +55,6 @@ class Hexapod final : public sim::HybridModel {
   }
   std::string EvaluationProblem() const override { return state_.evaluation_problem; }
   const std::vector<integrators::Guard*>& Guards() override { return scheme_->Guards(); }
-  // A free foot's contact guard moves with its orders.
-  bool GuardsDependOnTime() const override { return parts_.commander->OrdersDependOnTime(); }
   integrators::MechanicalSystem* Mechanical() override { return scheme_->Mechanical(); }
   // The model's fixed-step scheme (`integrator: euler`), `substeps` steps a
   // period (for tests and benchmarks that build models by hand).
