@@ -343,7 +343,6 @@ void Experiment::CheckEveryRun(int threads, bool first_only) {
     }
   };
   add_files(first_);
-
   const std::uint64_t count = first_only ? 1 : RunCount();
   std::atomic<std::uint64_t> next{1};
   std::mutex mutex;

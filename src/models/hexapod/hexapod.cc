@@ -66,24 +66,11 @@ Eigen::VectorXd Hexapod::InitialState() const {
   return x;
 }
 
-namespace {
-
-// The body's names and quantities, then (with rotor inertia) the rotors'.
-std::vector<integrators::StateComponent> Components(
-    const std::vector<std::string>& names,
-    const std::vector<integrators::StateQuantity>& quantities) {
-  std::vector<integrators::StateComponent> components;
-  for (std::size_t i = 0; i < names.size(); ++i) components.push_back({names[i], quantities[i]});
-  return components;
-}
-
-}  // namespace
-
+// The body's states, then (with rotor inertia) the rotors'.
 std::vector<integrators::StateComponent> Hexapod::StateComponents() const {
-  std::vector<integrators::StateComponent> state =
-      Components(RigidBody::StateNames(), RigidBody::StateQuantities());
+  std::vector<integrators::StateComponent> state = RigidBody::StateComponents();
   if (parts_.rotors) {
-    const auto rotors = Components(RotorInertia::StateNames(), RotorInertia::StateQuantities());
+    const auto rotors = RotorInertia::StateComponents();
     state.insert(state.end(), rotors.begin(), rotors.end());
   }
   return state;

@@ -25,18 +25,16 @@ void RigidBody::SetAttitude(Eigen::VectorXd& x, const Matrix3d& r) {
   }
 }
 
-std::vector<std::string> RigidBody::StateNames() {
-  return {"x",   "y",   "z",   "R00", "R01", "R02", "R10", "R11", "R12",
-          "R20", "R21", "R22", "u",   "v",   "w",   "p",   "q",   "r"};
-}
-
-std::vector<integrators::StateQuantity> RigidBody::StateQuantities() {
+std::vector<integrators::StateComponent> RigidBody::StateComponents() {
   using integrators::StateQuantity;
-  std::vector<StateQuantity> q(3, StateQuantity::kLength);
-  q.insert(q.end(), 9, StateQuantity::kAttitude);
-  q.insert(q.end(), 3, StateQuantity::kSpeed);
-  q.insert(q.end(), 3, StateQuantity::kAngularSpeed);
-  return q;
+  std::vector<integrators::StateComponent> state;
+  for (const char* name : {"x", "y", "z"}) state.push_back({name, StateQuantity::kLength});
+  for (const char* name : {"R00", "R01", "R02", "R10", "R11", "R12", "R20", "R21", "R22"}) {
+    state.push_back({name, StateQuantity::kAttitude});
+  }
+  for (const char* name : {"u", "v", "w"}) state.push_back({name, StateQuantity::kSpeed});
+  for (const char* name : {"p", "q", "r"}) state.push_back({name, StateQuantity::kAngularSpeed});
+  return state;
 }
 
 Eigen::VectorXd RigidBody::InitialState(double z0, const InitialPose& pose) const {

@@ -29,8 +29,8 @@ class RigidBody {
 
   static Eigen::Matrix3d Attitude(const Eigen::VectorXd& x);
   static void SetAttitude(Eigen::VectorXd& x, const Eigen::Matrix3d& r);
-  static std::vector<std::string> StateNames();
-  static std::vector<integrators::StateQuantity> StateQuantities();
+  // Its 18 states' names and quantities, in order.
+  static std::vector<integrators::StateComponent> StateComponents();
 
   // At rest at centre height z0 in the pose and with the rates of `pose`.
   Eigen::VectorXd InitialState(double z0, const InitialPose& pose) const;

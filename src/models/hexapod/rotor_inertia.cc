@@ -11,22 +11,18 @@ RotorInertia::RotorInertia(const Vector3d& inertia, const RigidBody& body) : ine
   body_mass_ << Vector3d::Constant(body.mass()), body.inertia();
 }
 
-std::vector<std::string> RotorInertia::StateNames() {
-  std::vector<std::string> names;
-  for (const char* what : {"rotor_rate", "rotor_angle"}) {
+std::vector<integrators::StateComponent> RotorInertia::StateComponents() {
+  using integrators::StateQuantity;
+  std::vector<integrators::StateComponent> state;
+  for (const auto& [what, quantity] : {std::pair{"rotor_rate", StateQuantity::kAngularSpeed},
+                                       std::pair{"rotor_angle", StateQuantity::kAngle}}) {
     for (int n = 1; n <= kLegs; ++n) {
       for (int j = 1; j <= 3; ++j) {
-        names.push_back("leg" + std::to_string(n) + "_" + what + std::to_string(j));
+        state.push_back({"leg" + std::to_string(n) + "_" + what + std::to_string(j), quantity});
       }
     }
   }
-  return names;
-}
-
-std::vector<integrators::StateQuantity> RotorInertia::StateQuantities() {
-  std::vector<integrators::StateQuantity> q(kJoints, integrators::StateQuantity::kAngularSpeed);
-  q.insert(q.end(), kJoints, integrators::StateQuantity::kAngle);
-  return q;
+  return state;
 }
 
 PinnedMotion RotorInertia::Motion(const LegGeometry& leg, const PinnedLeg& pinned,

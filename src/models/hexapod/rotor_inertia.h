@@ -69,8 +69,8 @@ class RotorInertia {
     x.segment<3>(kAngles + 3 * leg) = angles;
     x.segment<3>(kRates + 3 * leg) = rates;
   }
-  static std::vector<std::string> StateNames();
-  static std::vector<integrators::StateQuantity> StateQuantities();
+  // The rotors' 36 states' names and quantities (after the body's).
+  static std::vector<integrators::StateComponent> StateComponents();
 
   // The body's mass matrix diag(m, m, m, Ixx, Iyy, Izz).
   Vector6d BodyMass() const { return body_mass_; }
