@@ -12,6 +12,11 @@ import numpy as np
 from .files import ResultsError
 
 
+# The ground types this reader draws: every `model.ground.type` of the
+# program (checked against its schema by tests/cli/test_habits.py).
+KNOWN_TYPES = ("flat", "slope", "step", "height_map")
+
+
 class Ground:
     """A ground description (the experiment's `model.ground` mapping, with
     the height map's grid loaded) and its height at world (x, y)."""
@@ -20,7 +25,7 @@ class Ground:
         self.spec = dict(spec or {"type": "flat"})
         self.kind = self.spec.get("type", "flat")
         self.grid = grid
-        if self.kind not in ("flat", "slope", "step", "height_map"):
+        if self.kind not in KNOWN_TYPES:
             raise ResultsError(f"ground of type '{self.kind}' is not known to this script")
 
     def height(self, x, y):

@@ -26,14 +26,22 @@ struct StateComponent {
   StateQuantity quantity = StateQuantity::kOther;
 };
 
+// What one evaluation of the right-hand side gave: done, or why it could
+// not be (e.g. a pinned foot out of reach), when the rates it wrote are
+// non-finite and a variable-step integrator retries a smaller step.
+struct Evaluation {
+  std::string problem;  // empty: done
+  bool done() const { return problem.empty(); }
+};
+
 class ContinuousSystem {
  public:
   virtual ~ContinuousSystem() = default;
   virtual int StateSize() const = 0;
-  // ẋ = f(t, x) with the mode and the controller's outputs held. Not const:
-  // an evaluation may record why it could not be done, or warm-start a
-  // solver the model uses inside.
-  virtual void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) = 0;
+  // ẋ = f(t, x) with the mode and the controller's outputs held, and
+  // whether it could be evaluated. Not const: an evaluation may warm-start
+  // a solver the model uses inside.
+  virtual Evaluation Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) = 0;
   // The state's components in order (empty: unnamed, kOther for all).
   virtual std::vector<StateComponent> StateComponents() const { return {}; }
   // Whether the right-hand side changes only at control ticks (a sampled
@@ -45,10 +53,6 @@ class ContinuousSystem {
   // tick only where the tick changed the right-hand side
   // (sim::TickReport::rhs_changed).
   virtual bool HeldOverIntervals() const { return true; }
-  // Why the last evaluation could not be done, if it could not (e.g. a
-  // pinned foot out of reach); empty otherwise. Derivatives then returns
-  // non-finite rates and a variable-step integrator retries a smaller step.
-  virtual std::string EvaluationProblem() const { return {}; }
   // The system's guards, for root finding (owned by the system, the same
   // objects for the whole run).
   virtual const std::vector<Guard*>& Guards() {

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "integrators/small_vector_ops.h"
@@ -44,6 +45,7 @@ struct CvodeIntegrator::Solver {
   ContinuousSystem* system = nullptr;
   std::vector<Guard*> guards;  // the system's, fixed for the run
   Eigen::VectorXd x, xdot;     // copies for the system's Eigen interface
+  std::string problem;         // why the last evaluation could not be done
   int size = 0;
   std::vector<int> roots;
   // Continuous systems: where the last call ended, to continue from there;
@@ -74,7 +76,7 @@ struct CvodeIntegrator::Solver {
     auto* solver = static_cast<Solver*>(data);
     const double* in = NV_DATA_S(y);
     for (int i = 0; i < solver->size; ++i) solver->x[i] = in[i];
-    solver->system->Derivatives(t, solver->x, solver->xdot);
+    solver->problem = std::move(solver->system->Derivatives(t, solver->x, solver->xdot).problem);
     double* out = NV_DATA_S(ydot);
     for (int i = 0; i < solver->size; ++i) {
       if (!std::isfinite(solver->xdot[i])) return 1;  // recoverable: CVODE retries smaller
@@ -225,7 +227,6 @@ void CvodeIntegrator::Solver::Fail(int flag, double t, IntegratorStats& stats) {
   char where[64];
   std::snprintf(where, sizeof(where), " at t = %.9g s", t);
   std::string message = "CVODE: " + FlagName(flag) + where;
-  const std::string problem = system->EvaluationProblem();
   if (!problem.empty()) message += " (" + problem + ")";
   throw IntegrationFailure(message);
 }

@@ -5,6 +5,7 @@
 // with units.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -87,8 +88,32 @@ struct TickReport {
   bool rhs_changed = true;
 };
 
+// The command a model carries out, as far as the simulator needs to know:
+// where it stands, for the message of a run that ends before it completes
+// (its completion is reported at the tick it happens: TickReport).
+class Command {
+ public:
+  Command() = default;
+  Command(const Command&) = default;
+  Command& operator=(const Command&) = default;
+  virtual ~Command() = default;
+  virtual std::string Progress() const = 0;
+};
+
+// Divergence guard: the total mechanical energy [J] of a state, and a bound
+// far above anything the physical system can reach from its initial state;
+// a run whose energy passes it has diverged numerically and is ended as
+// failed at that step.
+struct EnergyGuard {
+  std::function<double(const Eigen::VectorXd&)> energy;  // [J]
+  double bound = 0.0;                                    // [J]
+};
+
 class HybridModel : public integrators::ContinuousSystem {
  public:
+  // `channels`: the signals the model records (outliving it: its layout's).
+  explicit HybridModel(const std::vector<Channel>& channels) : channels_(&channels) {}
+
   // Initial continuous state.
   virtual Eigen::VectorXd InitialState() const = 0;
   virtual double ControlPeriod() const = 0;
@@ -96,27 +121,21 @@ class HybridModel : public integrators::ContinuousSystem {
   // change the state (a jump at the tick: a touchdown's plastic impact);
   // a solver then restarts from the changed state.
   virtual TickReport ControlTick(double t, Eigen::VectorXd& x, std::vector<Event>& events) = 0;
-  virtual const std::vector<Channel>& Channels() const = 0;
+  // Its signals, as declared when it was built.
+  const std::vector<Channel>& Channels() const { return *channels_; }
   // Output values, in Channels() order, just after the tick at time t (not
   // const: computing them may warm-start a solver the model uses inside).
   virtual void Outputs(double t, const Eigen::VectorXd& x, double* y) = 0;
-  // Where the model's command stands (for an incomplete run's message), or
-  // nothing when it has none that completes (a drop test, an open loop).
-  virtual std::optional<std::string> CommandProgress() const = 0;
+  // The command the model carries out, or null when it has none that
+  // completes (a drop test, an open loop, a gait).
+  const Command* command() const { return command_; }
   // Projects the state back onto its manifold after each control interval
   // (the hexapod's attitude back to a rotation); identity by default.
   virtual void Project(Eigen::VectorXd& x) const { (void)x; }
-  // Divergence guard: the total mechanical energy [J] of state `x`, and a
-  // bound (from the initial state) far above anything the physical system
-  // can reach; a run whose energy passes it has diverged numerically and is
-  // ended as failed at that step. No bound (nullopt): no guard.
-  virtual std::optional<double> EnergyBound(const Eigen::VectorXd& initial) const {
+  // Its divergence guard for a run from `initial`, if it has one.
+  virtual std::optional<EnergyGuard> DivergenceGuard(const Eigen::VectorXd& initial) const {
     (void)initial;
     return std::nullopt;
-  }
-  virtual double Energy(const Eigen::VectorXd& x) const {
-    (void)x;
-    return 0.0;
   }
   // The observer that measures this run's metrics (with the model's own
   // settings of how, given when it was built).
@@ -126,6 +145,14 @@ class HybridModel : public integrators::ContinuousSystem {
   // from a restored state is the same as one never interrupted.
   virtual std::unique_ptr<ModelState> SaveState() const = 0;
   virtual void RestoreState(const ModelState& state) = 0;
+
+ protected:
+  // Set once by a model whose command completes, in its constructor.
+  void SetCommand(const Command* command) { command_ = command; }
+
+ private:
+  const std::vector<Channel>* channels_;
+  const Command* command_ = nullptr;
 };
 
 }  // namespace aquasim::sim

@@ -74,11 +74,11 @@ bool EndsAtTick(const HybridModel& model, const TickReport& report,
   if (report.complete && settings.stop_at_completion) return true;
   if (k != settings.ticks) return false;
   if (report.complete) return true;
-  if (const std::optional<std::string> progress = model.CommandProgress()) {
+  if (const Command* command = model.command()) {
     result.status = RunStatus::kIncomplete;
     char buffer[64];
     std::snprintf(buffer, sizeof(buffer), "stopped at t = %g s with ", t);
-    result.message = buffer + *progress;
+    result.message = buffer + command->Progress();
   }
   return true;
 }
@@ -86,30 +86,30 @@ bool EndsAtTick(const HybridModel& model, const TickReport& report,
 // Whether the state at `next` (reached from the good state at t) is fit to
 // go on: finite and within the model's energy bound; else the run fails.
 bool StateIsSound(const HybridModel& model, const Eigen::VectorXd& x, double t, double next,
-                  const std::optional<double>& energy_bound, RunResult& result) {
+                  const std::optional<EnergyGuard>& guard, RunResult& result) {
   if (!x.allFinite()) {
     result.status = RunStatus::kFailed;
     result.end_time = next;
     result.message = NonFiniteMessage(model, x, t, next);
     return false;
   }
-  if (!energy_bound) return true;
-  const double energy = model.Energy(x);
-  if (energy <= *energy_bound) return true;
+  if (!guard) return true;
+  const double energy = guard->energy(x);
+  if (energy <= guard->bound) return true;
   result.status = RunStatus::kFailed;
   result.end_time = next;
   char buffer[256];
   std::snprintf(buffer, sizeof(buffer),
                 "diverged: energy %.4g J at t = %.6g s is above the physical bound %.4g J "
                 "(last good state at t = %.6g s; a smaller step or tighter tolerances?)",
-                energy, next, *energy_bound, t);
+                energy, next, guard->bound, t);
   result.message = buffer;
   return false;
 }
 
 // Integrates from the tick at t to the next; false when the run failed.
 bool AdvanceToNextTick(HybridModel& model, integrators::Integrator& integrator, double t,
-                       double next, bool rhs_changed, const std::optional<double>& energy_bound,
+                       double next, bool rhs_changed, const std::optional<EnergyGuard>& guard,
                        Eigen::VectorXd& x, RunResult& result) {
   try {
     // The integrator reports the guards it finds crossing; their actions
@@ -122,7 +122,7 @@ bool AdvanceToNextTick(HybridModel& model, integrators::Integrator& integrator, 
     return false;
   }
   model.Project(x);
-  return StateIsSound(model, x, t, next, energy_bound, result);
+  return StateIsSound(model, x, t, next, guard, result);
 }
 
 // The recorded columns: one per channel asked for, on the sample grid.
@@ -142,7 +142,7 @@ RunResult Simulate(HybridModel& model, integrators::Integrator& integrator,
   std::vector<double> outputs(model.Channels().size());
   const double period = model.ControlPeriod();
   Eigen::VectorXd x = model.InitialState();
-  const std::optional<double> energy_bound = model.EnergyBound(x);
+  const std::optional<EnergyGuard> energy_guard = model.DivergenceGuard(x);
   const std::unique_ptr<MetricsObserver> metrics = model.MakeMetricsObserver();
 
   long long until_sample = 0;  // ticks to the next sample (no division per tick)
@@ -173,7 +173,7 @@ RunResult Simulate(HybridModel& model, integrators::Integrator& integrator,
     // Integrate to the next tick (its time from its index too, so that
     // consecutive intervals meet exactly).
     const double next = static_cast<double>(k + 1) * period;
-    if (!AdvanceToNextTick(model, integrator, t, next, report.rhs_changed, energy_bound, x,
+    if (!AdvanceToNextTick(model, integrator, t, next, report.rhs_changed, energy_guard, x,
                            result)) {
       break;
     }

@@ -1,7 +1,9 @@
 """Habits the build enforces (docs/design-notes.md "Habits the build checks"):
 no function longer than a screen, 80 lines, in the sources, tests,
 benchmarks and fuzzers; and the checker itself finds what it is for."""
+import json
 import os
+import re
 import subprocess
 import sys
 import textwrap
@@ -87,6 +89,49 @@ class FunctionLengthTest(unittest.TestCase):
             }
             """)
         self.assertEqual(lengths(code), {"F": 9})
+
+
+def virtuals_of(header, name):
+    """The names of the virtual functions class NAME of HEADER declares."""
+    with open(os.path.join(SOURCE_DIR, header)) as f:
+        text = f.read()
+    body = re.search(r"^class " + name + r"\b[^{]*\{(.*?)^\};", text, re.S | re.M).group(1)
+    return sorted(re.findall(r"virtual [^;{(]*?\b(\w+)\(", body.replace("~", "DESTRUCTOR_")))
+
+
+class ModelInterfaceTest(unittest.TestCase):
+    """The model interface holds what differs between models, nothing an
+    integrator or the simulator could own (docs/design-notes.md "Models as
+    parts"): a new virtual is a decision, made here and in the notes."""
+
+    def test_the_model_interface_is_its_sixteen_virtuals(self):
+        system = virtuals_of("src/integrators/continuous_system.h", "ContinuousSystem")
+        model = virtuals_of("src/sim/hybrid_model.h", "HybridModel")
+        self.assertEqual(system, sorted(["DESTRUCTOR_ContinuousSystem", "StateSize", "Derivatives",
+                                         "StateComponents", "HeldOverIntervals", "Guards",
+                                         "AtStepEnd", "Mechanical"]))
+        self.assertEqual(model, sorted(["InitialState", "ControlPeriod", "ControlTick", "Outputs",
+                                        "Project", "DivergenceGuard", "MakeMetricsObserver",
+                                        "SaveState", "RestoreState"]))
+        self.assertEqual(len(system) - 1 + len(model), 16)
+
+
+class RecipesKeptTrue(unittest.TestCase):
+    """The touch points docs/design-notes.md's recipes name outside the
+    C++ registration, checked so that none is forgotten."""
+
+    def test_the_replays_ground_reader_knows_every_ground_of_the_program(self):
+        sys.path.insert(0, os.path.join(SOURCE_DIR, "analysis"))
+        from aquasim import ground  # noqa: E402
+        with open(os.path.join(SOURCE_DIR, "schemas", "experiment.schema.json")) as f:
+            schema = json.load(f)
+        types = set()
+        for model in schema["properties"]["model"]["oneOf"]:
+            spec = model.get("properties", {}).get("ground")
+            for variant in (spec or {}).get("oneOf", []):
+                types.add(variant["properties"]["type"]["const"])
+        self.assertIn("slope", types)
+        self.assertEqual(types, set(ground.KNOWN_TYPES))
 
 
 if __name__ == "__main__":

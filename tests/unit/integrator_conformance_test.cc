@@ -27,8 +27,9 @@ class Decay final : public ContinuousSystem, public Continuity {
  public:
   bool HeldOverIntervals() const override { return !continuous; }
   int StateSize() const override { return 1; }
-  void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
+  Evaluation Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
     xdot[0] = -2.0 * x[0];
+    return {};
   }
 };
 
@@ -36,9 +37,10 @@ class Oscillator final : public ContinuousSystem, public Continuity {
  public:
   bool HeldOverIntervals() const override { return !continuous; }
   int StateSize() const override { return 2; }
-  void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
+  Evaluation Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
     xdot[0] = x[1];
     xdot[1] = -4.0 * x[0];  // ω = 2 rad/s
+    return {};
   }
 };
 
@@ -47,9 +49,10 @@ class FallingBall final : public ContinuousSystem, public Continuity {
  public:
   bool HeldOverIntervals() const override { return !continuous; }
   int StateSize() const override { return 2; }
-  void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
+  Evaluation Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
     xdot[0] = landed ? 0.0 : x[1];
     xdot[1] = landed ? 0.0 : -9.8;
+    return {};
   }
   FallingBall() {
     guards_.Add(
@@ -192,8 +195,9 @@ TYPED_TEST(IntegratorConformance, FreeFallContactIsLocated) {
 class HeldStaircase final : public ContinuousSystem {
  public:
   int StateSize() const override { return 1; }
-  void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
+  Evaluation Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
     xdot[0] = input - x[0];
+    return {};
   }
   void Tick(int k) {
     const double next = std::floor(k / 25.0);

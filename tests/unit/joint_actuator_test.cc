@@ -144,7 +144,8 @@ class EnergyMeter final : public integrators::ContinuousSystem {
   EnergyMeter(SampledJointActuator& model, const JointActuatorParams& p, double h)
       : model_(model), p_(p), h_(h), reflected_(ReflectToMotor(p.motor, p.gear, p.load)) {}
   int StateSize() const override { return 2; }
-  void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
+  integrators::Evaluation Derivatives(double t, const Eigen::VectorXd& x,
+                                      Eigen::VectorXd& xdot) override {
     model_.Derivatives(t, x, xdot);
     const double w = x[1];
     auto& sampled = model_.controller();
@@ -158,6 +159,7 @@ class EnergyMeter final : public integrators::ContinuousSystem {
     frictional += FrictionLoss(friction, w, torque) * w * h_;
     // Euler's own energy error per step is ½J(h·ω̇)².
     euler_bound += 0.5 * reflected_.inertia * (h_ * xdot[1]) * (h_ * xdot[1]);
+    return {};
   }
   void AtStepEnd(double t_start, double t, const Eigen::VectorXd& before, Eigen::VectorXd& after,
                  integrators::RootHandler& roots) override {

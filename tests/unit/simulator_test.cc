@@ -24,23 +24,23 @@ class NoMetrics final : public MetricsObserver {
 // x' = rate·x from x = 1, energy x², control period 10 ms.
 class Growth final : public HybridModel {
  public:
-  Growth(double rate, std::optional<double> bound) : rate_(rate), bound_(bound) {}
+  Growth(double rate, std::optional<double> bound)
+      : HybridModel(TheChannels()), rate_(rate), bound_(bound) {}
   int StateSize() const override { return 1; }
-  void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
+  integrators::Evaluation Derivatives(double, const Eigen::VectorXd& x,
+                                      Eigen::VectorXd& xdot) override {
     xdot[0] = rate_ * x[0];
+    return {};
   }
   Eigen::VectorXd InitialState() const override { return Eigen::VectorXd::Ones(1); }
   std::vector<integrators::StateComponent> StateComponents() const override { return {{"x"}}; }
   double ControlPeriod() const override { return 0.01; }
   TickReport ControlTick(double, Eigen::VectorXd&, std::vector<Event>&) override { return {}; }
-  const std::vector<Channel>& Channels() const override {
-    static const std::vector<Channel> channels{{"x", "1", "state"}};
-    return channels;
-  }
   void Outputs(double, const Eigen::VectorXd& x, double* y) override { y[0] = x[0]; }
-  std::optional<std::string> CommandProgress() const override { return std::nullopt; }
-  std::optional<double> EnergyBound(const Eigen::VectorXd&) const override { return bound_; }
-  double Energy(const Eigen::VectorXd& x) const override { return x[0] * x[0]; }
+  std::optional<EnergyGuard> DivergenceGuard(const Eigen::VectorXd&) const override {
+    if (!bound_) return std::nullopt;
+    return EnergyGuard{[](const Eigen::VectorXd& x) { return x[0] * x[0]; }, *bound_};
+  }
   std::unique_ptr<MetricsObserver> MakeMetricsObserver() const override {
     return std::make_unique<NoMetrics>();
   }
@@ -51,6 +51,11 @@ class Growth final : public HybridModel {
   void RestoreState(const ModelState&) override {}
 
  private:
+  static const std::vector<Channel>& TheChannels() {
+    static const std::vector<Channel> channels{{"x", "1", "state"}};
+    return channels;
+  }
+
   double rate_;
   std::optional<double> bound_;
 };

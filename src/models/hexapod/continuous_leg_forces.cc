@@ -77,18 +77,19 @@ void ContinuousLegForces::RotorDerivatives(const Eigen::VectorXd& x, const Coupl
   }
 }
 
-void ContinuousLegForces::Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) {
-  state_.evaluation_problem.clear();
+integrators::Evaluation ContinuousLegForces::Derivatives(double, const Eigen::VectorXd& x,
+                                                         Eigen::VectorXd& xdot) {
+  integrators::Evaluation evaluation;
   if (parts_.rotors) {
     const Coupling& c = CoupledAt(x);
     if (!c.ok) {
-      state_.evaluation_problem = c.problem;
+      evaluation.problem = c.problem;
       xdot.setConstant(std::numeric_limits<double>::quiet_NaN());
-      return;
+      return evaluation;
     }
     parts_.body.Derivatives(x, c.force, c.moment, xdot);
     RotorDerivatives(x, c, xdot);
-    return;
+    return evaluation;
   }
   // The pinned legs' forces at this very state.
   Vector3d force = Vector3d::Zero(), moment = Vector3d::Zero();
@@ -96,14 +97,15 @@ void ContinuousLegForces::Derivatives(double, const Eigen::VectorXd& x, Eigen::V
     const LegState& leg = state_.legs[static_cast<std::size_t>(n)];
     if (!leg.pinned) continue;
     PinnedLeg pinned;
-    if (!parts_.Pinned(n, leg, x, state_.drive, pinned, &state_.evaluation_problem)) {
+    if (!parts_.Pinned(n, leg, x, state_.drive, pinned, &evaluation.problem)) {
       xdot.setConstant(std::numeric_limits<double>::quiet_NaN());
-      return;
+      return evaluation;
     }
     force += pinned.force_body;
     moment += pinned.foot_body.cross(pinned.force_body);
   }
   parts_.body.Derivatives(x, force, moment, xdot);
+  return evaluation;
 }
 
 double ContinuousLegForces::ContactGuard(int n, double t, const Eigen::VectorXd& x) const {

@@ -29,7 +29,8 @@ class ContinuousLegForces final : public ForceScheme {
 
   bool HeldOverIntervals() const override { return false; }
   sim::TickReport Update(double t, Eigen::VectorXd& x, std::vector<sim::Event>& events) override;
-  void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override;
+  integrators::Evaluation Derivatives(double t, const Eigen::VectorXd& x,
+                                      Eigen::VectorXd& xdot) override;
   const std::vector<integrators::Guard*>& Guards() override { return guards_.views(); }
   // Only past 1e-7: a projection restarts CVODE.
   double ProjectionTolerance() const override { return 1e-7; }

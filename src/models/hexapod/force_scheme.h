@@ -24,7 +24,8 @@ class ForceScheme {
   // The update at time t (the model's control tick); it may change x (a
   // touchdown's impact with rotor inertia).
   virtual sim::TickReport Update(double t, Eigen::VectorXd& x, std::vector<sim::Event>& events) = 0;
-  virtual void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) = 0;
+  virtual integrators::Evaluation Derivatives(double t, const Eigen::VectorXd& x,
+                                              Eigen::VectorXd& xdot) = 0;
   virtual const std::vector<integrators::Guard*>& Guards() = 0;
   // Its state partition for the semi-implicit step, if it has one.
   virtual integrators::MechanicalSystem* Mechanical() { return nullptr; }

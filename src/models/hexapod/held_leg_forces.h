@@ -35,8 +35,10 @@ class HeldLegForces final : public ForceScheme, public integrators::MechanicalSy
 
   bool HeldOverIntervals() const override { return true; }
   sim::TickReport Update(double t, Eigen::VectorXd& x, std::vector<sim::Event>& events) override;
-  void Derivatives(double, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
+  integrators::Evaluation Derivatives(double, const Eigen::VectorXd& x,
+                                      Eigen::VectorXd& xdot) override {
     parts_.body.Derivatives(x, state_.force, state_.moment, xdot);
+    return {};
   }
   const std::vector<integrators::Guard*>& Guards() override { return no_guards_; }
   integrators::MechanicalSystem* Mechanical() override { return this; }

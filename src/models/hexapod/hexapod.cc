@@ -32,9 +32,16 @@ Hexapod::Hexapod(const HexapodParams& params, double height_tolerance,
 
 Hexapod::Hexapod(HexapodParts parts, double height_tolerance,
                  std::shared_ptr<const HexapodLayout> layout)
-    : parts_(std::move(parts)),
-      layout_(layout ? std::move(layout)
-                     : MakeHexapodLayout(*parts_.drive, CommanderDeclarationsOf(parts_.params))),
+    : Hexapod(
+          std::move(parts),
+          layout ? layout : MakeHexapodLayout(*parts.drive, CommanderDeclarationsOf(parts.params)),
+          height_tolerance) {}
+
+Hexapod::Hexapod(HexapodParts&& parts, const std::shared_ptr<const HexapodLayout>& layout,
+                 double height_tolerance)
+    : sim::HybridModel(layout->channels),
+      parts_(std::move(parts)),
+      layout_(layout),
       scheme_(MakeScheme(parts_, state_)),
       height_tolerance_(height_tolerance) {
   state_.drive.controllers = parts_.drive->InitialState();
@@ -136,8 +143,9 @@ double Hexapod::Energy(const Eigen::VectorXd& x) const {
   return parts_.drive->AddStoredEnergy(energy, state_.legs);
 }
 
-std::optional<double> Hexapod::EnergyBound(const Eigen::VectorXd& initial) const {
-  return Energy(initial) + 10.0 * parts_.params.body.mass * parts_.params.gravity;
+std::optional<sim::EnergyGuard> Hexapod::DivergenceGuard(const Eigen::VectorXd& initial) const {
+  return sim::EnergyGuard{[this](const Eigen::VectorXd& x) { return Energy(x); },
+                          Energy(initial) + 10.0 * parts_.params.body.mass * parts_.params.gravity};
 }
 
 std::unique_ptr<sim::MetricsObserver> Hexapod::MakeMetricsObserver() const {

@@ -50,10 +50,10 @@ class Hexapod final : public sim::HybridModel {
   std::vector<integrators::StateComponent> StateComponents() const override;
   double ControlPeriod() const override { return parts_.params.update_period; }
   bool HeldOverIntervals() const override { return scheme_->HeldOverIntervals(); }
-  void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
-    scheme_->Derivatives(t, x, xdot);
+  integrators::Evaluation Derivatives(double t, const Eigen::VectorXd& x,
+                                      Eigen::VectorXd& xdot) override {
+    return scheme_->Derivatives(t, x, xdot);
   }
-  std::string EvaluationProblem() const override { return state_.evaluation_problem; }
   const std::vector<integrators::Guard*>& Guards() override { return scheme_->Guards(); }
   integrators::MechanicalSystem* Mechanical() override { return scheme_->Mechanical(); }
   // The model's fixed-step scheme (`integrator: euler`), `substeps` steps a
@@ -72,18 +72,15 @@ class Hexapod final : public sim::HybridModel {
                               std::vector<sim::Event>& events) override {
     return scheme_->Update(t, x, events);
   }
-  const std::vector<sim::Channel>& Channels() const override { return layout_->channels; }
   void Outputs(double t, const Eigen::VectorXd& x, double* y) override;
-  // A drop test has no command that completes.
-  std::optional<std::string> CommandProgress() const override { return std::nullopt; }
   std::unique_ptr<sim::MetricsObserver> MakeMetricsObserver() const override;
   // Energy [J]: kinetic (the body's and the rotors'), potential (height
   // above z = 0), the drive's stored.
-  double Energy(const Eigen::VectorXd& x) const override;
+  double Energy(const Eigen::VectorXd& x) const;
   // The robot is passive after release (springs store, dampers dissipate):
   // its energy cannot rise above the initial one. Bound: the initial energy
   // plus that of a further 10 m drop.
-  std::optional<double> EnergyBound(const Eigen::VectorXd& initial) const override;
+  std::optional<sim::EnergyGuard> DivergenceGuard(const Eigen::VectorXd& initial) const override;
   std::unique_ptr<sim::ModelState> SaveState() const override {
     return std::make_unique<sim::StateCopy<HexapodState>>(state_);
   }
@@ -101,6 +98,10 @@ class Hexapod final : public sim::HybridModel {
   double TouchingBodyZ() const { return parts_.TouchingBodyZ(); }
 
  private:
+  // With its layout made (or given).
+  Hexapod(HexapodParts&& parts, const std::shared_ptr<const HexapodLayout>& layout,
+          double height_tolerance);
+
   HexapodParts parts_;
   HexapodState state_;
   std::shared_ptr<const HexapodLayout> layout_;

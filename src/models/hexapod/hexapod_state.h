@@ -83,7 +83,6 @@ struct HexapodState {
   DriveState drive;
   RotorState rotors;
   std::vector<sim::Event> pending_events;  // located since the last tick
-  std::string evaluation_problem;          // why the last evaluation failed
 };
 
 }  // namespace aquasim::hexapod

@@ -127,10 +127,6 @@ DriveValues AnalogController::Drive(double t, const Eigen::VectorXd& x) {
           drive.applied_voltage, drive.current};
 }
 
-std::string AnalogController::Progress() const {
-  return open_loop() ? "open loop" : state_.sequencer.Progress();
-}
-
 std::unique_ptr<sim::ModelState> AnalogController::SaveState() const {
   return std::make_unique<sim::StateCopy<State>>(state_);
 }

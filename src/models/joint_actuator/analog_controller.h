@@ -44,7 +44,7 @@ class AnalogController {
   const std::vector<integrators::Guard*>& Guards() { return guards_.views(); }
   void AtStepEnd(double t, const Eigen::VectorXd& before, Eigen::VectorXd& after);
   DriveValues Drive(double t, const Eigen::VectorXd& x);
-  std::string Progress() const;
+  const sim::Command& command() const { return state_.sequencer; }
   std::unique_ptr<sim::ModelState> SaveState() const;
   void RestoreState(const sim::ModelState& state);
 

@@ -32,10 +32,14 @@ class JointActuatorWith final : public sim::HybridModel {
   // `settling_band`: of the move metrics (a fraction of a move's size).
   JointActuatorWith(const JointActuatorParams& params, const JointCommand& command,
                     double settling_band = 0.02)
-      : mechanics_(params),
+      : sim::HybridModel(JointMechanics::Channels()),
+        mechanics_(params),
         plan_(PlanOf(command)),
         settling_band_(settling_band),
-        controller_(mechanics_, plan_) {}
+        controller_(mechanics_, plan_) {
+    // (An open-loop run never completes: it has no progress to report.)
+    if (!open_loop()) SetCommand(&controller_.command());
+  }
 
   int StateSize() const override { return 2; }
   Eigen::VectorXd InitialState() const override { return Eigen::VectorXd::Zero(2); }
@@ -45,8 +49,10 @@ class JointActuatorWith final : public sim::HybridModel {
   }
   double ControlPeriod() const override { return mechanics_.params().control_period; }
   bool HeldOverIntervals() const override { return controller_.HeldOverIntervals(); }
-  void Derivatives(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
+  integrators::Evaluation Derivatives(double t, const Eigen::VectorXd& x,
+                                      Eigen::VectorXd& xdot) override {
     mechanics_.Derivatives(x, controller_.Torque(t, x), controller_.direction(), xdot);
+    return {};
   }
   const std::vector<integrators::Guard*>& Guards() override { return controller_.Guards(); }
   // (The listing's step-end rule: no guard crossings to report.)
@@ -58,20 +64,14 @@ class JointActuatorWith final : public sim::HybridModel {
                               std::vector<sim::Event>& events) override {
     return controller_.Tick(t, x, events);
   }
-  const std::vector<sim::Channel>& Channels() const override { return JointMechanics::Channels(); }
   void Outputs(double t, const Eigen::VectorXd& x, double* y) override {
     mechanics_.WriteOutputs(x, open_loop(), controller_.Drive(t, x), y);
   }
-  // (An open-loop run never completes: it has no progress to report.)
-  std::optional<std::string> CommandProgress() const override {
-    if (open_loop()) return std::nullopt;
-    return controller_.Progress();
-  }
-  double Energy(const Eigen::VectorXd& x) const override { return mechanics_.Energy(x); }
-  std::optional<double> EnergyBound(const Eigen::VectorXd&) const override {
+  std::optional<sim::EnergyGuard> DivergenceGuard(const Eigen::VectorXd&) const override {
     double largest = mechanics_.params().driver.voltage_limit;
     if (open_loop()) largest = std::max(largest, std::abs(plan_.open_loop_voltage));
-    return mechanics_.EnergyBound(largest);
+    return sim::EnergyGuard{[this](const Eigen::VectorXd& x) { return mechanics_.Energy(x); },
+                            mechanics_.EnergyBound(largest)};
   }
   std::unique_ptr<sim::MetricsObserver> MakeMetricsObserver() const override {
     const JointActuatorParams& p = mechanics_.params();

@@ -47,7 +47,7 @@ std::string SpeedTimeoutMessage(double ordered_speed, double timeout, double joi
 std::string SequenceProgress(std::size_t move, std::size_t moves, bool done);
 std::string SpeedProgress(bool reached, double ordered_speed, double joint_speed);
 
-class JointCommandSequencer {
+class JointCommandSequencer final : public sim::Command {
  public:
   JointCommandSequencer(const CommandPlan& plan, double control_period);
   JointCommandSequencer(const JointCommand& command, double control_period)
@@ -60,7 +60,7 @@ class JointCommandSequencer {
   double open_loop_voltage() const { return plan_.open_loop_voltage; }
   // The moves in joint rad (empty unless a move command).
   const std::vector<double>& moves() const { return plan_.moves; }
-  std::string Progress() const;
+  std::string Progress() const override;
 
  private:
   using Kind = CommandPlan::Kind;

@@ -43,7 +43,7 @@ concept JointController = requires(C c, const C cc, double t, const Eigen::Vecto
   {c.AtStepEnd(t, x, y)};
   // The drive's values for the outputs, where the command stands, state.
   { c.Drive(t, x) } -> std::same_as<DriveValues>;
-  { cc.Progress() } -> std::same_as<std::string>;
+  { cc.command() } -> std::same_as<const sim::Command&>;
   { cc.SaveState() } -> std::same_as<std::unique_ptr<sim::ModelState>>;
   {c.RestoreState(saved)};
 };

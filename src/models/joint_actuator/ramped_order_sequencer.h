@@ -23,7 +23,7 @@
 
 namespace aquasim::joint_actuator {
 
-class RampedOrderSequencer {
+class RampedOrderSequencer final : public sim::Command {
  public:
   static constexpr int kGuards = 2;
 
@@ -47,7 +47,7 @@ class RampedOrderSequencer {
   sim::TickReport Tick(double t, const ShaftState& shaft, std::vector<sim::Event>& events);
 
   const std::vector<double>& moves() const { return plan_.moves; }
-  std::string Progress() const;
+  std::string Progress() const override;
 
  private:
   enum class Phase { kEntering, kSettling, kDone };

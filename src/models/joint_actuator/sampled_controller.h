@@ -46,7 +46,7 @@ class SampledController {
     return {state_.counter.Ordered(), state_.source_voltage, state_.driver_demand,
             state_.applied_voltage, Current(x[JointMechanics::kMotorSpeed])};
   }
-  std::string Progress() const { return state_.sequencer.Progress(); }
+  const sim::Command& command() const { return state_.sequencer; }
   std::unique_ptr<sim::ModelState> SaveState() const;
   void RestoreState(const sim::ModelState& state);
 
