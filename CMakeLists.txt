@@ -131,6 +131,12 @@ if(AQUASIM_HELP2MAN)
 else()
   message(STATUS "help2man not found: no man page (Debian: help2man; scripts/bootstrap.sh installs it)")
 endif()
+# The cluster scripts (a Slurm array and its merge; the Make recipe for any
+# machine): P/share/aquasim/slurm, P/share/aquasim/shards.mk.
+install(PROGRAMS scripts/slurm/submit.sh scripts/slurm/aquasim-shard.sbatch
+                 scripts/slurm/aquasim-merge.sbatch
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/aquasim/slurm)
+install(FILES scripts/shards.mk DESTINATION ${CMAKE_INSTALL_DATADIR}/aquasim)
 install(FILES scripts/aquasim-completion.bash
         DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME aquasim)
 

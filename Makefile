@@ -57,8 +57,10 @@ help:
 bootstrap:
 	@scripts/bootstrap.sh
 
+# CMAKE_OPTIONS: more for CMake, e.g. -DAQUASIM_BUILD_VIEWER=OFF on a
+# machine without Node.js (README, "Building without root or apt").
 configure: bootstrap
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_OPTIONS) >/dev/null
 
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)

@@ -18,6 +18,20 @@ packages=(
 # npm: Debian's package, unless the installed nodejs brings its own.
 if ! command -v npm >/dev/null 2>&1; then packages+=(npm); fi
 
+# AQUASIM_SKIP_BOOTSTRAP=1: nothing checked or installed, for a machine
+# without root or apt whose dependencies are there otherwise (modules, a
+# prefix of your own); CMake then names any it does not find.
+if [ -n "${AQUASIM_SKIP_BOOTSTRAP:-}" ] && [ "${AQUASIM_SKIP_BOOTSTRAP}" != 0 ]; then
+  echo "bootstrap: skipped (AQUASIM_SKIP_BOOTSTRAP): the dependencies must be present;" \
+       "CMake names any it does not find" >&2
+  exit 0
+fi
+if ! command -v dpkg-query >/dev/null 2>&1; then
+  echo "bootstrap: not a Debian system (no dpkg-query): install the dependencies yourself" \
+       "(README, \"Building without root or apt\") and build with AQUASIM_SKIP_BOOTSTRAP=1" >&2
+  exit 1
+fi
+
 # Extra packages for optional targets (make fuzz: clang and its runtime).
 if [ -n "${AQUASIM_EXTRA_PACKAGES:-}" ]; then
   read -r -a extra <<< "$AQUASIM_EXTRA_PACKAGES"

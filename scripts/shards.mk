@@ -7,7 +7,9 @@
 # so an interrupted make resumes at the shards still missing; a shard whose
 # runs partly failed (exit 1) still counts as made, its failures are in
 # the merged file.
-AQUASIM ?= build/src/aquasim
+# The program: the clone's build if there is one here, else aquasim on PATH
+# (an installed copy: PREFIX/share/aquasim/shards.mk).
+AQUASIM ?= $(if $(wildcard build/src/aquasim),build/src/aquasim,aquasim)
 SHARDS ?= 4
 ifndef EXPERIMENT
 $(error set EXPERIMENT=path/to/experiment.yaml)

@@ -4,9 +4,12 @@
 #
 #   scripts/slurm/submit.sh EXPERIMENT N OUTDIR MERGED.h5 [aquasim run options]
 #
-# Extra sbatch options (partition, time, account, cores a task) go in
-# SBATCH_OPTIONS, e.g.
-#   SBATCH_OPTIONS="--partition=short --time=01:00:00 --cpus-per-task=4" scripts/slurm/submit.sh ...
+# Extra sbatch options (partition, time, memory, account, cores a task, log
+# files) go in SBATCH_OPTIONS, e.g.
+#   SBATCH_OPTIONS="--partition=short --time=01:00:00 --mem=2G --cpus-per-task=4 \
+#     --output=logs/%x-%A_%a.out" scripts/slurm/submit.sh ...
+# The merge job takes SBATCH_MERGE_OPTIONS instead when set (it runs on one
+# core, and its time and memory are not a task's), else SBATCH_OPTIONS.
 # A task asking for more cores than any node of the partition has is refused
 # here (it would pend forever).
 set -euo pipefail
@@ -53,6 +56,6 @@ array=$(sbatch --parsable ${SBATCH_OPTIONS:-} --array="1-$shards" \
   "$here/aquasim-shard.sbatch" "$experiment" "$outdir" "$@")
 array=${array%%;*}
 # shellcheck disable=SC2086
-merge=$(sbatch --parsable ${SBATCH_OPTIONS:-} --dependency="afterany:$array" \
+merge=$(sbatch --parsable ${SBATCH_MERGE_OPTIONS-${SBATCH_OPTIONS:-}} --dependency="afterany:$array" \
   "$here/aquasim-merge.sbatch" "$outdir" "$merged")
 echo "shards: job $array ($shards tasks) -> $outdir; merge: job ${merge%%;*} -> $merged"

@@ -11,7 +11,7 @@ import subprocess
 import tempfile
 import unittest
 
-from aquasim_test_support import AQUASIM, PYTHON, temp_dir
+from aquasim_test_support import AQUASIM, PYTHON, SOURCE_DIR, temp_dir
 
 BUILD_DIR = os.environ.get("AQUASIM_BUILD_DIR",
                            os.path.dirname(os.path.dirname(os.path.abspath(AQUASIM))))
@@ -101,6 +101,50 @@ class Installed(unittest.TestCase):
                      ("share", "bash-completion", "completions", "aquasim")):
             self.assertTrue(os.path.isfile(os.path.join(self.prefix, *part)), part)
 
+    def test_the_cluster_scripts_from_the_prefix(self):
+        directory = temp_dir(self)
+        slurm = os.path.join(self.prefix, "share", "aquasim", "slurm")
+        for name in ("submit.sh", "aquasim-shard.sbatch", "aquasim-merge.sbatch"):
+            self.assertTrue(os.access(os.path.join(slurm, name), os.X_OK), name)
+        # submit.sh against a stand-in sbatch that records its arguments: the
+        # array runs the installed shard script with SBATCH_OPTIONS, the
+        # merge the installed merge script with SBATCH_MERGE_OPTIONS.
+        shims = os.path.join(directory, "shims")
+        os.makedirs(shims)
+        calls = os.path.join(directory, "sbatch.calls")
+        with open(os.path.join(shims, "sbatch"), "w") as f:
+            f.write(f'#!/bin/bash\necho "$*" >> {calls}\necho 41\n')
+        with open(os.path.join(shims, "sinfo"), "w") as f:
+            f.write("#!/bin/bash\necho 8\n")
+        for name in ("sbatch", "sinfo"):
+            os.chmod(os.path.join(shims, name), 0o755)
+        env = dict(PATH=shims + ":/usr/bin:/bin",
+                   SBATCH_OPTIONS="--time=02:00:00 --mem=4G --cpus-per-task=4",
+                   SBATCH_MERGE_OPTIONS="--time=00:10:00 --mem=1G")
+        submitted = run(os.path.join(slurm, "submit.sh"), "study.yaml", "3", "shards", "study.h5",
+                        env=env, cwd=directory)
+        self.assertEqual(submitted.returncode, 0, submitted.stderr)
+        with open(calls) as f:
+            array, merge = f.read().splitlines()
+        self.assertEqual(array, "--parsable --time=02:00:00 --mem=4G --cpus-per-task=4 "
+                         f"--array=1-3 {slurm}/aquasim-shard.sbatch study.yaml shards")
+        self.assertEqual(merge, "--parsable --time=00:10:00 --mem=1G --dependency=afterany:41 "
+                         f"{slurm}/aquasim-merge.sbatch shards study.h5")
+        # The Make recipe from the prefix, with the installed program on PATH.
+        experiment = os.path.join(directory, "study.yaml")
+        with open(experiment, "w") as f:
+            f.write("extends: " + os.path.join(self.prefix, "share", "aquasim", "experiments",
+                                               "thesis", "fig6_5b.yaml") +
+                    "\nsweep:\n  grid:\n    model.driver.error_gain: [50, 100, 200]\n")
+        made = run("make", "-s", "-f", os.path.join(self.prefix, "share", "aquasim", "shards.mk"),
+                   f"EXPERIMENT={experiment}", "OUT=study.h5", "SHARDS=2",
+                   env={"PATH": os.path.join(self.prefix, "bin") + ":/usr/bin:/bin"},
+                   cwd=directory)
+        self.assertEqual(made.returncode, 0, made.stdout + made.stderr)
+        info = run(os.path.join(self.prefix, "bin", "aquasim"), "info",
+                   os.path.join(directory, "study.h5"))
+        self.assertRegex(info.stdout, r"\n  runs +3 \(")
+
     @unittest.skipUnless(shutil.which("help2man"), "help2man is not installed (make test's "
                          "bootstrap installs it)")
     def test_the_man_page_says_what_each_commands_help_says(self):
@@ -143,6 +187,48 @@ class Installed(unittest.TestCase):
         self.assertEqual(set(run("bash", "-c", script).stdout.split()), set(SUBCOMMANDS))
 
 
+@unittest.skipUnless(os.geteuid() == 0 and shutil.which("runuser"),
+                     "runs make as another user: needs root and runuser")
+class BuildWithoutRootOrApt(unittest.TestCase):
+    """The README's build for a machine without root or apt: make with the
+    bootstrap skipped, run as a plain user whose apt-get, sudo and
+    dpkg-query fail if called, configures the build from the dependencies
+    present."""
+
+    def test_make_configures_as_a_plain_user_with_the_bootstrap_skipped(self):
+        directory = temp_dir(self)
+        os.chmod(directory, 0o777)
+        if run("runuser", "-u", "nobody", "--", "test", "-r",
+               os.path.join(SOURCE_DIR, "Makefile")).returncode != 0:
+            self.skipTest(f"user nobody cannot read {SOURCE_DIR}")
+        shims = os.path.join(directory, "shims")
+        os.makedirs(shims)
+        called = os.path.join(directory, "called")
+        for name in ("apt-get", "sudo", "dpkg-query"):
+            with open(os.path.join(shims, name), "w") as f:
+                f.write(f"#!/bin/sh\necho {name} >> {called}\nexit 1\n")
+            os.chmod(os.path.join(shims, name), 0o755)
+        build = os.path.join(directory, "build")
+        made = run("runuser", "-u", "nobody", "--", "env", "-i", f"PATH={shims}:/usr/bin:/bin",
+                   f"HOME={directory}", "AQUASIM_SKIP_BOOTSTRAP=1", "make", "-s", "-C",
+                   SOURCE_DIR, "configure", f"BUILD={build}",
+                   "CMAKE_OPTIONS=-DAQUASIM_BUILD_VIEWER=OFF -DAQUASIM_BUILD_TESTS=OFF "
+                   "-DAQUASIM_BUILD_BENCHMARKS=OFF")
+        self.assertEqual(made.returncode, 0, made.stdout + made.stderr)
+        self.assertIn("bootstrap: skipped (AQUASIM_SKIP_BOOTSTRAP)", made.stderr)
+        self.assertFalse(os.path.exists(called), "the bootstrap called apt-get, sudo or dpkg-query")
+        with open(os.path.join(build, "CMakeCache.txt")) as f:
+            cache = f.read()
+        self.assertIn("AQUASIM_BUILD_VIEWER:BOOL=OFF", cache)
+        self.assertEqual(os.stat(build).st_uid, 65534)
+        # Without the skip, a machine without dpkg-query is told what to do.
+        told = run("/bin/bash", os.path.join(SOURCE_DIR, "scripts", "bootstrap.sh"),
+                   env={"PATH": "/nonexistent"})
+        self.assertEqual(told.returncode, 1, told.stdout + told.stderr)
+        self.assertIn("not a Debian system (no dpkg-query)", told.stderr)
+        self.assertIn("AQUASIM_SKIP_BOOTSTRAP=1", told.stderr)
+
+
 class DebianPackage(unittest.TestCase):
     def test_the_package_holds_the_install_and_names_its_dependencies(self):
         directory = temp_dir(self)
@@ -172,7 +258,10 @@ class DebianPackage(unittest.TestCase):
                      "./usr/share/aquasim/experiments/thesis/fig6_5b.yaml",
                      "./usr/share/bash-completion/completions/aquasim",
                      "./usr/share/doc/aquasim/copyright", "./usr/share/doc/aquasim/LICENSE",
-                     "./usr/share/doc/aquasim/CITATION.cff"):
+                     "./usr/share/doc/aquasim/CITATION.cff",
+                     "./usr/share/aquasim/slurm/submit.sh",
+                     "./usr/share/aquasim/slurm/aquasim-shard.sbatch",
+                     "./usr/share/aquasim/shards.mk"):
             self.assertIn(path, contents)
         # apt accepts it: every dependency resolves against the archive
         # (simulated; on a fresh Debian `apt install ./aquasim_*.deb` pulls them).
