@@ -51,7 +51,7 @@ def main():
                 notes.add(style.run_name(parameters, index), warned[index])
                 axes[k][0].plot(t, height, color="tab:blue")
                 axes[k][0].set_ylabel("body height [m]")
-                axes[k][0].set_title(title)
+                style.row_title(axes[k], title)
                 axes[k][1].plot(t, roll * DEG, label="roll")
                 axes[k][1].plot(t, pitch * DEG, label="pitch")
                 axes[k][1].set_ylabel("attitude [deg]")

@@ -3,10 +3,12 @@
 
 For every run in the results file: motor and joint position (top), motor and
 joint speed (bottom) against time, motor scales on the left and joint scales
-on the right, as in the thesis. Positions in revolutions, speeds in RPM
-(converted from the file's SI units). --thesis-scales wraps positions as the
-thesis's display did (motor mod 1000 rev, joint mod 1 rev) and fixes the
-speed axes at +-4000 / +-40 RPM.
+on the right, as in the thesis. The gear is rigid (joint = motor / ratio), so
+the two traces are one curve: it is drawn once, read on either scale. Positions
+in revolutions, speeds in RPM (converted from the file's SI units). The title
+gives the driver's gains, or the open loop's voltage. --thesis-scales wraps
+positions as the thesis's display did (motor mod 1000 rev, joint mod 1 rev,
+then two traces) and fixes the speed axes at +-4000 / +-40 RPM.
 
     plot_joint_response.py results.h5 -o figure.png
 """
@@ -44,21 +46,24 @@ def draw_run(axes, f, run, label, thesis_scales):
         motor_rev, joint_rev = wrap(motor_rev, 1000.0), wrap(joint_rev, 1.0)
 
     top, bottom = axes
-    # The motor's trace is n times the joint's: on scales n apart they lie
-    # on each other, so the joint's is drawn dashed and thicker beneath it.
+    style.row_title([top], label)
+    ratio = gear_ratio(motor_rev, joint_rev)
+    if ratio is not None and not thesis_scales:
+        # One curve, the joint's scale the motor's divided by the ratio.
+        draw_on_both_scales(top, t, motor_rev, ratio, "position θ", "rev")
+        draw_on_both_scales(bottom, t, motor_speed / RAD_S_PER_RPM, ratio, "speed ω", "RPM")
+        bottom.set_xlabel("time [s]")
+        return
     top_right = top.twinx()
-    top_right.plot(t, joint_rev, color="tab:blue", lw=2.2, ls="--", alpha=0.7,
-                   label="joint θ_L (right)")
+    top_right.plot(t, joint_rev, color="tab:blue", lw=1, ls="--", label="joint θ_L (right)")
     top.plot(t, motor_rev, color="tab:red", lw=1, label="motor θ_m (left)")
     top.set_ylabel("motor position θ_m [rev]", color="tab:red")
     top_right.set_ylabel("joint position θ_L [rev]", color="tab:blue")
-    top.set_title(label)
     lines = top.get_lines() + top_right.get_lines()
     top.legend(lines, [line.get_label() for line in lines], loc="upper left")
 
     bottom_right = bottom.twinx()
-    bottom_right.plot(t, joint_speed / RAD_S_PER_RPM, color="tab:blue", lw=2.2, ls="--",
-                      alpha=0.7)
+    bottom_right.plot(t, joint_speed / RAD_S_PER_RPM, color="tab:blue", lw=1, ls="--")
     bottom.plot(t, motor_speed / RAD_S_PER_RPM, color="tab:red", lw=1)
     bottom.set_ylabel("motor speed ω_m [RPM]", color="tab:red")
     bottom_right.set_ylabel("joint speed ω_L [RPM]", color="tab:blue")
@@ -72,11 +77,44 @@ def draw_run(axes, f, run, label, thesis_scales):
     bottom_right.grid(False)
 
 
+def gear_ratio(motor, joint):
+    """The ratio n when the joint trace is the motor's divided by n (a
+    rigid gear: to 1e-9 of the motor's range), else None."""
+    span = float(np.max(np.abs(motor))) if len(motor) else 0.0
+    moving = np.abs(joint) > 1e-12 * max(span, 1e-300)
+    if span == 0.0 or not moving.any():
+        return None
+    ratio = float(np.median(motor[moving] / joint[moving]))
+    if not np.isfinite(ratio) or ratio == 0.0:
+        return None
+    return ratio if np.max(np.abs(motor - ratio * joint)) <= 1e-9 * span else None
+
+
+def draw_on_both_scales(ax, t, motor, ratio, quantity, unit):
+    """The motor's trace, read in motor units on the left and joint units
+    (divided by the ratio) on the right."""
+    symbol = quantity.split()[-1]
+    ax.plot(t, motor, color="tab:red", lw=1)
+    ax.set_ylabel(f"motor {quantity}_m [{unit}]", color="tab:red")
+    right = ax.secondary_yaxis("right", functions=(lambda m: m / ratio, lambda j: j * ratio))
+    right.set_ylabel(f"joint {symbol}_L = {symbol}_m / {ratio:g} [{unit}]", color="tab:blue",
+                     labelpad=8)
+
+
 def gains(f, path):
-    """'G_e = 150, G_v = 5, G_i = 0.5 V/A' of run 0's driver (not swept keys)."""
+    """'G_e = 150, G_v = 5, G_i = 0.5 V/A' of run 0's driver (not swept
+    keys); for an open loop, which uses none of them, its voltage."""
     try:
-        driver = experiment_text(f, path)["model"]["driver"]
-    except (KeyError, TypeError, ResultsError):
+        experiment = experiment_text(f, path)
+    except ResultsError:
+        return ""
+    command = (experiment or {}).get("command") or {}
+    if command.get("type") == "open_loop":
+        voltage = command.get("source_voltage")
+        return "open loop" + (f", V_s = {voltage:g} V" if isinstance(voltage, (int, float)) else "")
+    try:
+        driver = experiment["model"]["driver"]
+    except (KeyError, TypeError):
         return ""
     swept = {key for key, _ in swept_parameters(f)}
     parts = [style.setting(f"model.driver.{name}", driver[name])

@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
-"""Walking figures of a hexapod gait experiment, a row per run: the footfall
-(gait) diagram, feet pinned (bars) against the plan's support (thin lines);
-the body's path seen from above with the footprints of the pinned feet;
-body height, roll and pitch; the static stability margin; and the armature
-currents of the three joint types (each type's six motors). A run's title
+"""Walking figures of a hexapod gait experiment, two rows of three panels per
+run: the footfall (gait) diagram, feet pinned (bars) against the plan's
+support (thin lines); the body's path seen from above (+x right) with the
+footprints of the pinned feet; the static stability margin; then the body's
+height change [mm], its roll and pitch [deg], and the armature currents of
+the three joint types (each type's six motors). A run's title
 says its status, and a run with warnings (chatter, support lost, statically
 unstable, clipping, ...) is marked "⚠ warning (KINDS)" there, with the
 warnings' texts in the figure's footnote and on stderr.
@@ -11,6 +12,7 @@ warnings' texts in the figure's footnote and on stderr.
     plot_walk.py results.h5 -o figure.png [--max-runs N (at most 6)] [--runs A,B,...]
 """
 import math
+import textwrap
 
 import matplotlib
 
@@ -58,14 +60,20 @@ def path(ax, f, index):
     ax.legend(fontsize=6, ncol=2, markerscale=4)
 
 
-def attitude(ax, f, index, t):
+def heave(ax, f, index, t):
     height, _ = signal(f, "height", index, "m")
+    ax.plot(t, (height - height[0]) * 1000, color="tab:blue")
+    ax.set_ylabel("body height - start [mm]")
+
+
+def attitude(ax, f, index, t):
     roll, _ = signal(f, "roll", index, "rad")
     pitch, _ = signal(f, "pitch", index, "rad")
-    ax.plot(t, (height - height[0]) * 1000, label="height - start [mm]")
-    ax.plot(t, roll * DEG * 100, label="roll [0.01 deg]")
-    ax.plot(t, pitch * DEG * 100, label="pitch [0.01 deg]")
-    ax.set_ylabel("body")
+    ax.plot(t, roll * DEG, label="roll")
+    ax.plot(t, pitch * DEG, label="pitch")
+    ax.set_ylabel("body attitude [deg]")
+    # A straight walk's 1e-15 deg of roll is rounding, not motion.
+    style.least_span(ax, np.concatenate((roll, pitch)) * DEG, 0.02)
     ax.legend(fontsize=6)
 
 
@@ -101,30 +109,34 @@ def main():
     inputs = [args.results]
     checked_output("--output", args.output, inputs, figure=True)
     with open_or_fail(args.results) as f:
-        try:  # at most 6 rows: the figure is 22 inches wide already
+        try:  # at most 6 runs: 40 inches of figure
             chosen = style.choose_runs(list(runs(f)), args.runs, args.max_runs, limit=6)
         except ValueError as e:
             fail(f"{args.results}: {e}")
         parameters = swept_parameters(f)
         warned = warnings_by_run(f)
         notes = style.WarningNotes()
-        fig, axes = plt.subplots(len(chosen), 5, figsize=(22, 3.6 * len(chosen)), squeeze=False)
+        fig, axes = plt.subplots(2 * len(chosen), 3, figsize=(15, 6.6 * len(chosen)),
+                                 squeeze=False)
         try:
             for k, (index, _, status, message) in enumerate(chosen):
                 n = int(f["runs"]["samples"][index])
                 t = np.asarray(f["time"][:n])
-                row = axes[k]
-                footfall(row[0], f, index, t)
-                path(row[1], f, index)
-                attitude(row[2], f, index, t)
-                margin(row[3], f, index, t)
-                currents(row[4], f, index, t)
-                row[0].set_title(title_of(f, index, status, message, parameters, warned[index]),
-                                 fontsize=8, loc="left")
+                first, second = axes[2 * k], axes[2 * k + 1]
+                footfall(first[0], f, index, t)
+                path(first[1], f, index)
+                margin(first[2], f, index, t)
+                heave(second[0], f, index, t)
+                attitude(second[1], f, index, t)
+                currents(second[2], f, index, t)
+                title = title_of(f, index, status, message, parameters, warned[index])
+                # Wrapped to the figure's width (a failed run's message is long).
+                width = int(0.9 * fig.get_figwidth() * 72 / (0.55 * 9))
+                first[0].set_title("\n".join(textwrap.wrap(title, width)), fontsize=9, loc="left")
                 notes.add(style.run_name(parameters, index), warned[index])
-                for ax in (row[0], row[2], row[3], row[4]):
+                for ax in (first[0], first[2], *second):
                     ax.set_xlabel("time [s]")
-                for ax in row:
+                for ax in (*first, *second):
                     ax.grid(True, ls=":", lw=0.5)
         except ResultsError as e:
             fail(f"{args.results}: {e}")

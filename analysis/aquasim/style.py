@@ -113,6 +113,18 @@ def metric_label(name, units):
     return f"{words} [{unit}]" if unit and unit != "1" else words
 
 
+def row_title(axes_row, title):
+    """A title over a row of panels: centred over the row's middle panel and
+    wrapped to the figure's width, so a failed run's long message is never
+    clipped at the figure's edge."""
+    import textwrap
+    ax = axes_row[len(axes_row) // 2]
+    size = ax.title.get_fontsize()
+    # A character of a proportional font is about 0.55 of its size wide.
+    width = int(0.9 * ax.figure.get_figwidth() * 72 / (0.55 * size))
+    ax.set_title("\n".join(textwrap.wrap(title, width)) or title)
+
+
 def least_span(ax, values, span):
     """Widen the y axis to at least `span` around the data, so numerical
     noise of 1e-15 does not fill the panel."""

@@ -1,7 +1,9 @@
 """The analysis scripts draw figures from real results files and refuse
 files that are not aquasim results."""
 import os
+import shutil
 import subprocess
+import tempfile
 import unittest
 
 import h5py
@@ -220,6 +222,118 @@ class PlotJointResponse(unittest.TestCase):
         self.assertEqual(result.returncode, 1)
         self.assertIn("not an aquasim results file", result.stderr)
         self.assertFalse(os.path.exists(os.path.join(directory, "x.png")))
+
+
+def drawn(test_case, module_name, *args):
+    """The figure a script draws (in this process: matplotlib's objects
+    instead of its file)."""
+    import importlib
+    import io
+    import sys
+    from unittest import mock
+    if ANALYSIS not in sys.path:
+        sys.path.insert(0, ANALYSIS)
+    module = importlib.import_module(module_name)
+    figures = []
+    argv = [module_name + ".py", *args, "-o", os.path.join(temp_dir(test_case), "figure.png")]
+    with mock.patch.object(module, "save_figure", lambda fig, *a: figures.append(fig)), \
+            mock.patch.object(sys, "argv", argv), mock.patch.object(sys, "stderr", io.StringIO()), \
+            mock.patch.object(sys, "stdout", io.StringIO()):
+        module.main()
+    test_case.assertEqual(len(figures), 1)
+    fig = figures[0]
+    test_case.addCleanup(__import__("matplotlib.pyplot").pyplot.close, fig)
+    fig.canvas.draw()
+    return fig
+
+
+def texts_outside(fig):
+    """The titles, axis labels and figure texts of a drawn figure that reach
+    past its edges."""
+    renderer = fig.canvas.get_renderer()
+    box = fig.bbox
+    texts = [fig._suptitle] + list(fig.texts)
+    for ax in fig.axes:
+        texts += [ax.title, ax._left_title, ax._right_title, ax.xaxis.label, ax.yaxis.label]
+    outside = []
+    for text in texts:
+        if text is None or not text.get_text() or not text.get_visible():
+            continue
+        extent = text.get_window_extent(renderer)
+        if extent.x0 < box.x0 - 1 or extent.x1 > box.x1 + 1:
+            outside.append(text.get_text())
+    return outside
+
+
+def suptitle(fig):
+    return fig._suptitle.get_text() if fig._suptitle is not None else ""
+
+
+class ReviewedFigures(unittest.TestCase):
+    """A reviewer's pass over the figures (issue 38): what each title claims
+    is what the run did, no title runs off the figure, no panel is empty or
+    hides a line behind another, units on every axis."""
+
+    @classmethod
+    def setUpClass(cls):
+        directory = tempfile.mkdtemp(prefix="aquasim-test-")
+        cls.addClassCleanup(shutil.rmtree, directory)
+        cls.results = {}
+        for group, name, extra in (("thesis", "fig6_1_no_load", []), ("thesis", "fig6_5b", []),
+                                   ("thesis", "droptest_cpp", []),
+                                   ("walking", "tripod_flat", ["--set", "stop.time=6"])):
+            out = os.path.join(directory, name + ".h5")
+            result = aquasim("run", experiment(group, name + ".yaml"), "-o", out, "-q", *extra)
+            assert result.returncode in (0, 1), result.stderr
+            cls.results[name] = out
+
+    def test_the_open_loops_title_gives_its_voltage_not_driver_gains(self):
+        fig = drawn(self, "plot_joint_response", self.results["fig6_1_no_load"])
+        self.assertEqual(suptitle(fig), "fig6_1_no_load: open loop, V_s = 75 V")
+        closed = drawn(self, "plot_joint_response", self.results["fig6_5b"])
+        self.assertEqual(suptitle(closed), "fig6_5b: G_e = 150, G_v = 5, G_i = 0.5 V/A")
+
+    def test_a_rigid_gears_motor_and_joint_traces_are_one_line_on_two_scales(self):
+        fig = drawn(self, "plot_joint_response", self.results["fig6_5b"])
+        panels = [ax for ax in fig.axes if ax.get_lines()]
+        self.assertEqual(len(panels), 2)  # position, speed: no twin axes
+        for ax in panels:
+            self.assertEqual(len(ax.get_lines()), 1)
+            right = [child for child in ax.get_children()
+                     if type(child).__name__ == "SecondaryAxis"]
+            self.assertEqual(len(right), 1)
+            self.assertIn("/ 200 [", right[0].get_ylabel())
+            # The right scale is the left one divided by the gear ratio.
+            self.assertAlmostEqual(right[0]._functions[0](400.0), 2.0)
+        # The thesis's wrapped scales wrap the two differently: two traces.
+        wrapped = drawn(self, "plot_joint_response", self.results["fig6_5b"], "--thesis-scales")
+        self.assertEqual(sum(len(ax.get_lines()) for ax in wrapped.axes), 4)
+
+    def test_a_single_runs_metrics_fill_their_figure(self):
+        fig = drawn(self, "plot_metrics", self.results["fig6_5b"])
+        self.assertEqual(len(fig.axes), 3)
+        self.assertLess(fig.get_figheight(), 5)
+        self.assertIn("driver clipped 50.6 % of the time", suptitle(fig))
+        overshoot = fig.axes[0]
+        self.assertIn("no overshoot: 0 in every move", [t.get_text() for t in overshoot.texts])
+        for ax in fig.axes[1:]:
+            self.assertGreater(max(p.get_height() for p in ax.patches), 1.0)
+
+    def test_a_failed_runs_message_stays_inside_the_figure(self):
+        fig = drawn(self, "plot_droptest", self.results["droptest_cpp"])
+        titles = [ax.get_title() for ax in fig.axes if ax.get_title()]
+        self.assertEqual(len(titles), 1)
+        self.assertIn("foot out of reach", titles[0])
+        self.assertEqual(texts_outside(fig), [])
+
+    def test_a_walks_panels_each_have_one_unit_and_the_figure_a_page_shape(self):
+        fig = drawn(self, "plot_walk", self.results["tripod_flat"])
+        self.assertLessEqual(fig.get_figwidth() / fig.get_figheight(), 2.5)
+        labels = [ax.get_ylabel() for ax in fig.axes]
+        self.assertIn("body height - start [mm]", labels)
+        self.assertIn("body attitude [deg]", labels)
+        self.assertFalse([label for label in labels if "0.01 deg" in label])
+        self.assertEqual(texts_outside(fig), [])
 
 
 if __name__ == "__main__":

@@ -288,7 +288,8 @@ class Warnings(unittest.TestCase):
         import matplotlib.pyplot as plt
         fig, stderr = self.drawn("plot_walk", self.slope, "--max-runs", "2")  # runs 0 and 7
         self.assertEqual(notes(stderr), [("run 7 (slope = 35 deg)", OVERFLOW)])
-        titles = [ax.get_title(loc="left") for ax in fig.axes]
+        # (A long title wraps to the figure's width.)
+        titles = [ax.get_title(loc="left").replace("\n", " ") for ax in fig.axes]
         marked = [t for t in titles if "⚠" in t]
         self.assertEqual(len(marked), 1, titles)
         self.assertTrue(marked[0].startswith("angle_deg = 35 - run 7: failed"), marked[0])
@@ -316,7 +317,7 @@ class Warnings(unittest.TestCase):
         self.assertEqual(notes(stderr), [])
         self.assertIn("note: runs with warnings not drawn here: 7 (--runs to draw them", stderr)
         self.assertIn("runs with warnings not drawn here: 7", footnote_of(fig).get_text())
-        self.assertEqual(len(fig.axes), 2 * 5)
+        self.assertEqual(len(fig.axes), 2 * 6)  # two runs, two rows of three panels
         plt.close(fig)
         # A summary plot rings the warned run's points, named in the legend.
         fig, _ = self.drawn("plot_metrics", self.sweep)
