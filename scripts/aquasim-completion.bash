@@ -3,7 +3,17 @@
 # `source scripts/aquasim-completion.bash`). Completes the subcommands (and
 # `help CMD`), each
 # one's options (tests/cli/test_install.py checks them against --help),
-# experiment files (*.yaml) and results files (*.h5).
+# the experiment keys after --set (from the program's own key reference,
+# `aquasim schema --format markdown`, read once a shell), experiment files
+# (*.yaml) and results files (*.h5).
+_aquasim_keys() {
+  if [ -z "${_aquasim_key_list:-}" ]; then
+    _aquasim_key_list=$("$1" schema --format markdown 2>/dev/null |
+      sed -n 's/^| `\([^`*]*\)`.*/\1/p' | sort -u)
+  fi
+  printf '%s\n' "$_aquasim_key_list"
+}
+
 _aquasim() {
   local cur prev sub options
   cur="${COMP_WORDS[COMP_CWORD]}"
@@ -32,7 +42,13 @@ _aquasim() {
   case "$prev" in
     -o|--output|--depfile) COMPREPLY=($(compgen -f -- "$cur")); return ;;
     -f|--format) COMPREPLY=($(compgen -W "json markdown signals" -- "$cur")); return ;;
-    -j|--jobs|--set|--shard|--progress-every|--checkpoint-every|--runs) return ;;
+    --set)  # KEY=VALUE: the keys, then the value is the user's
+      if [[ "$cur" != *=* ]]; then
+        COMPREPLY=($(compgen -W "$(_aquasim_keys "${COMP_WORDS[0]}")" -S = -- "$cur"))
+        compopt -o nospace 2>/dev/null
+      fi
+      return ;;
+    -j|--jobs|--shard|--progress-every|--checkpoint-every|--runs) return ;;
   esac
   if [[ "$cur" == -* ]]; then
     COMPREPLY=($(compgen -W "$options" -- "$cur"))

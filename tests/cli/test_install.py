@@ -185,6 +185,15 @@ class Installed(unittest.TestCase):
         script = (f"source {completion}; COMP_WORDS=(aquasim help ''); COMP_CWORD=2; _aquasim; "
                   "printf '%s\\n' \"${COMPREPLY[@]}\"")
         self.assertEqual(set(run("bash", "-c", script).stdout.split()), set(SUBCOMMANDS))
+        # After --set: the experiment keys the program documents, with '='.
+        program = os.path.join(self.prefix, "bin", "aquasim")
+        script = (f"source {completion}; COMP_WORDS=({program} run x.yaml --set "
+                  "model.driver.e); COMP_CWORD=4; _aquasim; printf '%s\\n' \"${COMPREPLY[@]}\"")
+        self.assertEqual(run("bash", "-c", script).stdout.split(), ["model.driver.error_gain="])
+        script = (f"source {completion}; COMP_WORDS=({program} plan x.yaml --set stop.); "
+                  "COMP_CWORD=4; _aquasim; printf '%s\\n' \"${COMPREPLY[@]}\"")
+        self.assertEqual(run("bash", "-c", script).stdout.split(),
+                         ["stop.at_completion=", "stop.time="])
 
 
 @unittest.skipUnless(os.geteuid() == 0 and shutil.which("runuser"),
