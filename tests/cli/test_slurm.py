@@ -184,14 +184,14 @@ class SlurmCluster(unittest.TestCase):
         self.assertFalse(os.path.exists(os.path.join(shards, "shard-1-of-2.h5")))
         self.assertTrue(os.path.isdir(partial))
         # The node done with the stopped task (its epilog run, no COMPLETING
-        # flag): a task requeued and started before that may be refused by
-        # the node's daemon (a launch failure, exit 1 after 0 s), a Slurm
-        # race that is not the task's.
+        # flag) before it is requeued.
         self.wait_for_node_settled()
         self.slurm("scontrol", "requeue", task)
-        # A requeued job is held back (BeginTime) for a while to stop a
-        # failing job from thrashing the queue; this one may start now.
-        self.slurm("scontrol", "update", f"JobId={task}", "StartTime=now")
+        # Slurm holds a requeued job back (BeginTime) for the credential
+        # lifetime, cred_expire (tests/slurm/cluster.sh: 5 s): slurmd refuses
+        # a job it killed for as long ("Job credential revoked"), so starting
+        # it sooner (scontrol update StartTime=now, as this test once did)
+        # makes it fail at once with ExitCode 1 and RunTime 0.
         self.wait_for_state(task, "COMPLETED", log=log, Restarts="1")
         self.wait_until_done(array)
         merged = os.path.join(self.work, "merged.h5")

@@ -51,7 +51,11 @@ SlurmctldHost=$host
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
-AuthInfo=socket=$dir/munge.socket
+# cred_expire: how long a job's credential lives, and so how long slurmd
+# refuses a job it killed and Slurm holds a requeued job back before it
+# starts again (default 120 s; a requeued job started sooner on the same node
+# is killed at once, "Job credential revoked": FAILED, ExitCode 1, RunTime 0).
+AuthInfo=socket=$dir/munge.socket,cred_expire=5
 CredType=cred/munge
 SlurmctldPort=${AQUASIM_SLURMCTLD_PORT:-16817}
 SlurmdPort=${AQUASIM_SLURMD_PORT:-16818}
@@ -68,6 +72,9 @@ MpiDefault=none
 SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 SchedulerType=sched/backfill
+# The scheduling loops every second (defaults 60 s and 30 s): a requeued job
+# whose hold ran out starts at once.
+SchedulerParameters=sched_interval=1,bf_interval=1
 JobCompType=jobcomp/none
 AccountingStorageType=accounting_storage/none
 JobAcctGatherType=jobacct_gather/none
