@@ -42,6 +42,11 @@ add_library(aquasim_core STATIC
   models/hexapod/gait_plan.cc
   models/hexapod/height_map_ground.cc
   models/hexapod/held_leg_forces.cc
+  models/hexapod/held_inertial_leg_forces.cc
+  models/hexapod/continuous_inertial_leg_forces.cc
+  models/hexapod/leg_dynamics.cc
+  models/hexapod/massless_legs.cc
+  models/hexapod/inertial_legs.cc
   models/hexapod/implicit_damping.cc
   models/hexapod/hexapod.cc
   models/hexapod/hexapod_metrics.cc

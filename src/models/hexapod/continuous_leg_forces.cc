@@ -22,16 +22,8 @@ ContinuousLegForces::ContinuousLegForces(const HexapodParts& parts, HexapodState
           }
           // Pulling: released if the foot leaves the ground (else it bears
           // on it still, and the update looks again).
-          const LegState& leg = state_.legs[static_cast<std::size_t>(n)];
           PinnedLeg pinned;
-          if (parts_.rotors) {
-            const Coupling& c = CoupledAt(x);
-            if (!c.ok) return false;
-            pinned = c.legs[static_cast<std::size_t>(n)];
-          } else {
-            std::string why;
-            if (!parts_.Pinned(n, leg, x, state_.drive, pinned, &why)) return false;
-          }
+          if (!PinnedNow(n, x, pinned)) return false;
           if (!Separates(n, t, x, pinned, false)) return false;
           Release(n, t, pinned.force_world[2], x);
           return true;
@@ -41,56 +33,14 @@ ContinuousLegForces::ContinuousLegForces(const HexapodParts& parts, HexapodState
   }
 }
 
-const ContinuousLegForces::Coupling& ContinuousLegForces::CoupledAt(
-    const Eigen::VectorXd& x) const {
-  Coupling& c = coupling_;
-  if (c.valid && c.x.size() == x.size() && c.x == x) return c;
-  c.x = x;
-  c.valid = true;
-  c.ok = false;
-  c.problem.clear();
-  std::array<PinnedLeg*, kLegs> in_contact{};
-  for (int n = 0; n < kLegs; ++n) {
-    const auto k = static_cast<std::size_t>(n);
-    if (!state_.legs[k].pinned) continue;
-    // The motors' torques first; the coupling takes the rotors' share.
-    if (!parts_.Pinned(n, state_.legs[k], x, state_.drive, c.legs[k], &c.problem)) return c;
-    in_contact[k] = &c.legs[k];
-  }
-  c.rotors = state_.rotors;
-  parts_.CoupleRotors(x, in_contact, c.rotors, c.force, c.moment);
-  c.ok = true;
-  return c;
-}
-
-void ContinuousLegForces::RotorDerivatives(const Eigen::VectorXd& x, const Coupling& c,
-                                           Eigen::VectorXd& xdot) const {
-  for (int n = 0; n < kLegs; ++n) {
-    const auto k = static_cast<std::size_t>(n);
-    const bool pinned = state_.legs[k].pinned;
-    // A pinned leg's rotors move with the body; a free one's under its motors.
-    const Vector3d rates = pinned ? c.legs[k].rates : Vector3d(RotorInertia::Rates(x, n));
-    const Vector3d acceleration =
-        pinned ? c.rotors.acceleration[k] : parts_.FreeRotorAcceleration(n, x, state_.drive);
-    xdot.segment<3>(RotorInertia::kRates + 3 * n) = acceleration;
-    xdot.segment<3>(RotorInertia::kAngles + 3 * n) = rates;
-  }
+bool ContinuousLegForces::PinnedNow(int n, const Eigen::VectorXd& x, PinnedLeg& out) const {
+  std::string why;
+  return parts_.Pinned(n, state_.legs[static_cast<std::size_t>(n)], x, state_.drive, out, &why);
 }
 
 integrators::Evaluation ContinuousLegForces::Derivatives(double, const Eigen::VectorXd& x,
                                                          Eigen::VectorXd& xdot) {
   integrators::Evaluation evaluation;
-  if (parts_.rotors) {
-    const Coupling& c = CoupledAt(x);
-    if (!c.ok) {
-      evaluation.problem = c.problem;
-      xdot.setConstant(std::numeric_limits<double>::quiet_NaN());
-      return evaluation;
-    }
-    parts_.body.Derivatives(x, c.force, c.moment, xdot);
-    RotorDerivatives(x, c, xdot);
-    return evaluation;
-  }
   // The pinned legs' forces at this very state.
   Vector3d force = Vector3d::Zero(), moment = Vector3d::Zero();
   for (int n = 0; n < kLegs; ++n) {
@@ -115,15 +65,9 @@ double ContinuousLegForces::ContactGuard(int n, double t, const Eigen::VectorXd&
     const Vector3d foot = parts_.FreeFoot(n, state_.legs[static_cast<std::size_t>(n)], x, t);
     return foot[2] - parts_.ground->SurfaceZ(foot[0], foot[1]);  // > 0: in the ground
   }
-  if (parts_.rotors) {
-    const Coupling& c = CoupledAt(x);
-    return c.ok ? c.legs[static_cast<std::size_t>(n)].force_world[2] : -1.0;
-  }
-  std::string why;
   PinnedLeg pinned;
   // Out of reach: no sign change to locate (the update reports it).
-  return parts_.Pinned(n, leg, x, state_.drive, pinned, &why) ? pinned.force_world[2]
-                                                              : -1.0;  // > 0: pulling down
+  return PinnedNow(n, x, pinned) ? pinned.force_world[2] : -1.0;  // > 0: pulling down
 }
 
 bool ContinuousLegForces::Separates(int n, double t, const Eigen::VectorXd& x,
@@ -144,17 +88,19 @@ bool ContinuousLegForces::Separates(int n, double t, const Eigen::VectorXd& x,
     force += others[k].force_body;
     moment += others[k].foot_body.cross(others[k].force_body);
   }
-  Vector6d acceleration;
-  if (parts_.rotors) {
-    RotorState rotors = state_.rotors;
-    acceleration = parts_.CoupleRotors(x, in_contact, rotors, force, moment);
-  } else {
-    Vector3d angular;
-    const Vector3d linear = parts_.body.Acceleration(x, force, moment, angular);
-    acceleration << linear, angular;
-  }
+  const Vector6d acceleration = BodyAccelerationUnder(x, in_contact, force, moment);
   return parts_.Separates(n, state_.legs[static_cast<std::size_t>(n)], pinned,
                           parts_.BodyStepOn(x, acceleration), t, state_.drive, 0.0);
+}
+
+Vector6d ContinuousLegForces::BodyAccelerationUnder(const Eigen::VectorXd& x,
+                                                    const std::array<PinnedLeg*, kLegs>&,
+                                                    Vector3d& force, Vector3d& moment) const {
+  Vector3d angular;
+  const Vector3d linear = parts_.body.Acceleration(x, force, moment, angular);
+  Vector6d acceleration;
+  acceleration << linear, angular;
+  return acceleration;
 }
 
 void ContinuousLegForces::Touchdown(int n, double t, Eigen::VectorXd& x) {
@@ -162,20 +108,12 @@ void ContinuousLegForces::Touchdown(int n, double t, Eigen::VectorXd& x) {
   const Vector3d foot = parts_.FreeFoot(n, state_.legs[static_cast<std::size_t>(n)], x, t);
   parts_.TouchDown(n, leg, Vector3d(foot[0], foot[1], parts_.ground->SurfaceZ(foot[0], foot[1])), t,
                    state_.pending_events);
-  if (!parts_.rotors) return;
-  coupling_.valid = false;
-  std::array<bool, kLegs> touching{};
-  touching[static_cast<std::size_t>(n)] = true;
-  // Out of reach at the impact: the evaluation after it reports it.
-  (void)parts_.TouchdownImpact(x, state_.legs, touching, state_.rotors);
+  AfterTouchdown(n, x);
 }
 
 void ContinuousLegForces::Release(int n, double t, double vertical_force, Eigen::VectorXd& x) {
   LegState& leg = state_.legs[static_cast<std::size_t>(n)];
-  if (parts_.rotors) {
-    parts_.ReleaseRotors(n, leg, x);
-    coupling_.valid = false;
-  }
+  StartFree(n, leg, x);
   leg.pinned = false;
   state_.pending_events.push_back(sim::Event::Release(t, n + 1, vertical_force));
 }
@@ -219,10 +157,7 @@ bool ContinuousLegForces::CatchUpReleases(double t, Eigen::VectorXd& x,
       continue;
     }
     if (lifted) {
-      if (parts_.rotors) {
-        parts_.ReleaseRotors(n, leg, x);
-        coupling_.valid = false;
-      }
+      StartFree(n, leg, x);
       leg.pinned = false;
       leg.lifted_off = true;
       state_.pending_events.push_back(sim::Event::LiftOff(t, n + 1, leg.force_world[2]));
@@ -231,11 +166,7 @@ bool ContinuousLegForces::CatchUpReleases(double t, Eigen::VectorXd& x,
     }
     parts_.HoldFree(n, leg, x, t);
     parts_.UpdateFreeDrive(n, leg, t, state_.drive, x, events);
-    // Its rotors now turn under their motors alone.
-    if (parts_.rotors) {
-      state_.rotors.acceleration[static_cast<std::size_t>(n)] =
-          parts_.FreeRotorAcceleration(n, x, state_.drive);
-    }
+    FreeLegAtUpdate(n, x);
     // At this instant it is where it stood (see HeldLegForces::Free).
     if (lifted || parts_.drive->Release() == ReleaseRule::kComplementary) {
       leg.theta = pinned.theta;
@@ -255,10 +186,7 @@ std::optional<std::string> ContinuousLegForces::UpdateLegOutputs(double t, const
     if (!leg.pinned) {
       parts_.HoldFree(n, leg, x, t);
       parts_.UpdateFreeDrive(n, leg, t, state_.drive, x, events);
-      if (parts_.rotors) {
-        state_.rotors.acceleration[static_cast<std::size_t>(n)] =
-            parts_.FreeRotorAcceleration(n, x, state_.drive);
-      }
+      FreeLegAtUpdate(n, x);
       continue;
     }
     std::string why;
@@ -268,11 +196,7 @@ std::optional<std::string> ContinuousLegForces::UpdateLegOutputs(double t, const
     }
     in_contact[static_cast<std::size_t>(n)] = &pinned;
   }
-  // With rotors, the legs' outputs are the coupled ones.
-  if (parts_.rotors) {
-    Vector3d force, moment;
-    parts_.CoupleRotors(x, in_contact, state_.rotors, force, moment);
-  }
+  CoupleAtUpdate(x, in_contact);
   for (int n = 0; n < kLegs; ++n) {
     if (in_contact[static_cast<std::size_t>(n)] == nullptr) continue;
     LegState& leg = state_.legs[static_cast<std::size_t>(n)];
@@ -291,7 +215,7 @@ sim::TickReport ContinuousLegForces::Update(double t, Eigen::VectorXd& x,
   sim::TickReport report;
   // The drive's sampled controllers change V_s: the right-hand side changes.
   report.rhs_changed = parts_.drive->BeginUpdate(t, state_.drive);
-  coupling_.valid = false;
+  Forget();
   if (auto problem = parts_.UpdateProblem(t, x, state_.legs)) {
     report.failure = std::move(problem);
     return report;

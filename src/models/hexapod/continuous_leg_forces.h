@@ -9,10 +9,9 @@
 // no root could see are caught up (a foot that starts on the ground, a
 // guard starting at zero, a commander lifting a leg). Fixed step: explicit
 // Euler, with the guards tested at each step's end.
-// With rotor inertia (rotor_inertia.h): the pinned legs are coupled through
-// the rotors at every evaluation (the release guard on the coupled force),
-// the free rotors turn under their motors, a touchdown is an impact on the
-// state, and a released leg's rotors start from its pinned motion.
+// This class is the scheme for massless legs (massless_legs.h); legs with
+// inertia at the joints couple the legs through the hooks below
+// (continuous_inertial_leg_forces.h).
 #pragma once
 
 #include <array>
@@ -23,7 +22,7 @@
 
 namespace aquasim::hexapod {
 
-class ContinuousLegForces final : public ForceScheme {
+class ContinuousLegForces : public ForceScheme {
  public:
   ContinuousLegForces(const HexapodParts& parts, HexapodState& state);
 
@@ -34,7 +33,33 @@ class ContinuousLegForces final : public ForceScheme {
   const std::vector<integrators::Guard*>& Guards() override { return guards_.views(); }
   // Only past 1e-7: a projection restarts CVODE.
   double ProjectionTolerance() const override { return 1e-7; }
-  void StateRestored() override { coupling_.valid = false; }
+  void StateRestored() override { Forget(); }
+
+ protected:
+  // Where the legs' dynamics change the scheme (continuous_inertial_leg_forces.h).
+  // Pinned leg n at x, its torques the drive's (false: out of reach).
+  virtual bool PinnedNow(int n, const Eigen::VectorXd& x, PinnedLeg& out) const;
+  // The body's accelerations at x under the pinned legs `in_contact`,
+  // whose forces and moments sum to `force`, `moment` (body frame).
+  virtual Vector6d BodyAccelerationUnder(const Eigen::VectorXd& x,
+                                         const std::array<PinnedLeg*, kLegs>& in_contact,
+                                         Eigen::Vector3d& force, Eigen::Vector3d& moment) const;
+  // Leg n just pinned (touchdown), or leaving the ground (its state still
+  // the pinned one's): what of the state jumps or starts from the pinned
+  // motion (nothing by default).
+  virtual void AfterTouchdown(int, Eigen::VectorXd&) {}
+  virtual void StartFree(int, const LegState&, Eigen::VectorXd&) {}
+  // A free leg at an update, after its drive's (nothing by default).
+  virtual void FreeLegAtUpdate(int, const Eigen::VectorXd&) {}
+  // The pinned legs' outputs at an update, once all are in (as they are
+  // by default).
+  virtual void CoupleAtUpdate(const Eigen::VectorXd&, const std::array<PinnedLeg*, kLegs>&) {}
+  // Anything kept from evaluations is stale: an update, a contact change,
+  // a restored state (nothing kept by default).
+  virtual void Forget() {}
+
+  const HexapodParts& parts_;
+  HexapodState& state_;
 
  private:
   // A leg's guard at (t, x): foot depth while free, vertical force pinned.
@@ -55,24 +80,8 @@ class ContinuousLegForces final : public ForceScheme {
   // The legs' outputs (and the drive's update) at the update's state.
   std::optional<std::string> UpdateLegOutputs(double t, const Eigen::VectorXd& x,
                                               std::vector<sim::Event>& events);
-  // With rotors: the pinned legs at x coupled through the rotors (kept for
-  // the guards and the right-hand side at the same x and mode; ok false
-  // with the problem when a leg cannot be evaluated).
-  struct Coupling {
-    Eigen::VectorXd x;
-    bool valid = false, ok = false;
-    std::array<PinnedLeg, kLegs> legs;
-    Eigen::Vector3d force, moment;
-    RotorState rotors;
-    std::string problem;
-  };
-  const Coupling& CoupledAt(const Eigen::VectorXd& x) const;
-  void RotorDerivatives(const Eigen::VectorXd& x, const Coupling& c, Eigen::VectorXd& xdot) const;
 
-  const HexapodParts& parts_;
-  HexapodState& state_;
   integrators::GuardSet guards_;
-  mutable Coupling coupling_;
 };
 
 }  // namespace aquasim::hexapod

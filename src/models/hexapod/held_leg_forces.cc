@@ -13,22 +13,10 @@ void HeldLegForces::VelocityRates(double, const Eigen::VectorXd& x, double* rate
     rates[i] = linear[i];
     rates[3 + i] = angular[i];
   }
-  if (!parts_.rotors) return;
-  // The rotors: a pinned leg's held, a free leg's from its motors now.
-  for (int n = 0; n < kLegs; ++n) {
-    const auto k = static_cast<std::size_t>(n);
-    const Vector3d acceleration =
-        state_.legs[k].pinned
-            ? state_.rotors.acceleration[k]
-            : parts_.FreeRotorAcceleration(n, x, state_.drive, rule_->ImplicitPeriod());
-    for (int j = 0; j < 3; ++j) rates[6 + 3 * n + j] = acceleration[j];
-  }
 }
 
 void HeldLegForces::MoveConfiguration(double h, Eigen::VectorXd& x) const {
   RigidBody::MovePose(h, x);
-  if (!parts_.rotors) return;
-  x.segment<kJoints>(RotorInertia::kAngles) += h * x.segment<kJoints>(RotorInertia::kRates);
 }
 
 sim::TickReport HeldLegForces::Update(double t, Eigen::VectorXd& x,
@@ -39,32 +27,21 @@ sim::TickReport HeldLegForces::Update(double t, Eigen::VectorXd& x,
     report.failure = std::move(below);
     return report;
   }
-  if (parts_.rotors) {
-    if (auto failure = Touchdowns(t, x, events)) {
-      report.failure = std::move(failure);
-      return report;
-    }
+  if (auto failure = PinFeetInTheGround(t, x, events)) {
+    report.failure = std::move(failure);
+    return report;
   }
   state_.force.setZero();
   state_.moment.setZero();
   rule_->Begin();
   for (int n = 0; n < kLegs; ++n) {
     if (auto failure = UpdateLeg(n, t, x, events)) {
-      // The failing update's outputs show the legs it got through bearing
-      // as they stood (without rotors; coupled legs are summed only once
-      // all are in).
-      for (std::size_t k = 0; !parts_.rotors && k < static_cast<std::size_t>(n); ++k) {
-        if (coupled_[k]) Bear(static_cast<int>(k));
-      }
+      ShowBearingBefore(n);
       report.failure = std::move(failure);
       return report;
     }
   }
-  if (parts_.rotors) {
-    CoupleRotors(t, x, events);
-  } else {
-    ReleaseTogether(t, x, events);
-  }
+  ReleaseAndHold(t, x, events);
   rule_->Finish(x, state_.force, state_.moment);
   // The commander's orders for the legs as they now are (after this
   // update's touchdowns and lift-offs).
@@ -102,10 +79,10 @@ std::optional<std::string> HeldLegForces::UpdateLeg(int n, double t, Eigen::Vect
   }
   // still_in_contact: a force pulling the body down releases the foot once
   // it leaves the ground, decided for all such legs together once every
-  // leg is in (ReleaseTogether; with rotors on the coupled forces,
-  // CoupleRotors); a foot the commander lifts leaves so, once its servos
-  // have unloaded it.
-  const bool pulls = !parts_.rotors && pinned.force_world[2] > 0.0;
+  // leg is in (ReleaseTogether; with inertia at the joints on the coupled
+  // forces, ReleaseAndHold); a foot the commander lifts leaves so, once its
+  // servos have unloaded it.
+  const bool pulls = PullsOnItsOwn(pinned);
   coupled_[k] = true;
   if (parts_.drive->Release() == ReleaseRule::kListing) {
     // The listing's rule: a pulling foot is released at once, in leg order
@@ -121,6 +98,14 @@ std::optional<std::string> HeldLegForces::UpdateLeg(int n, double t, Eigen::Vect
   // (its servos unload it first); one that pulls leaves if it separates.
   wishing_[k] = pulls;
   return std::nullopt;
+}
+
+void HeldLegForces::ShowBearingBefore(int n) {
+  // The failing update's outputs show the legs it got through bearing as
+  // they stood.
+  for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k) {
+    if (coupled_[k]) Bear(static_cast<int>(k));
+  }
 }
 
 void HeldLegForces::Bear(int n) {
@@ -185,8 +170,7 @@ void HeldLegForces::Free(int n, double t, const PinnedLeg& pinned, bool lifted, 
   LegState& leg = state_.legs[static_cast<std::size_t>(n)];
   leg.pinned = false;
   leg.lifted_off = lifted;
-  // With rotors, they go on from the pinned motion.
-  if (parts_.rotors) RotorInertia::SetRotors(x, n, pinned.theta, pinned.rates);
+  StartFree(n, pinned, x);
   leg.theta = parts_.FreeAngles(n, leg, x, t);
   // Its foot is where those angles put it: the recorded foot is always the
   // forward kinematics of the recorded angles.
@@ -205,90 +189,6 @@ void HeldLegForces::Free(int n, double t, const PinnedLeg& pinned, bool lifted, 
   if (lifted || parts_.drive->Release() == ReleaseRule::kComplementary) {
     leg.theta = pinned.theta;
     leg.foot = leg.pin;
-  }
-}
-
-std::optional<std::string> HeldLegForces::Touchdowns(double t, Eigen::VectorXd& x,
-                                                     std::vector<sim::Event>& events) {
-  std::array<bool, kLegs> touching{};
-  bool any = false;
-  for (int n = 0; n < kLegs; ++n) {
-    LegState& leg = state_.legs[static_cast<std::size_t>(n)];
-    if (leg.pinned) continue;
-    const Vector3d foot = parts_.FreeFoot(n, leg, x, t);
-    const double surface = parts_.ground->SurfaceZ(foot[0], foot[1]);
-    if (!(foot[2] > surface)) continue;
-    parts_.TouchDown(n, leg, Vector3d(foot[0], foot[1], surface), t, events);
-    touching[static_cast<std::size_t>(n)] = true;
-    any = true;
-  }
-  if (!any) return std::nullopt;
-  return parts_.TouchdownImpact(x, state_.legs, touching, state_.rotors);
-}
-
-void HeldLegForces::CoupleRotors(double t, Eigen::VectorXd& x, std::vector<sim::Event>& events) {
-  Matrix6d mass;
-  // The pinned legs, coupled through the rotors, without those in `gone`:
-  // their torques (from the motors' each time) and forces into `coupled`.
-  std::array<PinnedLeg, kLegs> coupled;
-  const auto couple = [&](const std::array<bool, kLegs>& gone, RotorState& rotors, Vector3d& force,
-                          Vector3d& moment) {
-    std::array<PinnedLeg*, kLegs> in_contact{};
-    for (std::size_t n = 0; n < kLegs; ++n) {
-      if (!coupled_[n] || gone[n]) continue;
-      coupled[n] = pinned_[n];
-      in_contact[n] = &coupled[n];
-    }
-    parts_.CoupleRotors(x, in_contact, rotors, force, moment, &mass);
-  };
-  for (;;) {
-    // The legs that pull on the coupled forces, or that the commander
-    // lifts, leave the ground together if they separate.
-    couple({}, state_.rotors, state_.force, state_.moment);
-    std::array<bool, kLegs> wishing{};
-    for (int n = 0; n < kLegs; ++n) {
-      const auto k = static_cast<std::size_t>(n);
-      wishing[k] = coupled_[k] && coupled[k].force_world[2] > 0.0;
-    }
-    const std::array<PinnedLeg, kLegs> at_motors = coupled;
-    const std::array<bool, kLegs> leaving =
-        parts_.LeavingLegs(wishing, state_.legs, at_motors, x, t, state_.drive,
-                           rule_->ImplicitPeriod(), [&](const std::array<bool, kLegs>& gone) {
-                             // The body under what the coupled legs that stay would hold.
-                             RotorState rotors = state_.rotors;
-                             Vector3d force, moment;
-                             couple(gone, rotors, force, moment);
-                             return TrialAcceleration(coupled, gone, x, force, moment, &mass);
-                           });
-    bool released = false;
-    for (int n = 0; n < kLegs; ++n) {
-      const auto k = static_cast<std::size_t>(n);
-      if (!leaving[k]) continue;
-      Free(n, t, at_motors[k], parts_.commander->Intent(n, t) == ContactIntent::kLift, x, events);
-      coupled_[k] = false;
-      released = true;
-    }
-    if (released) continue;
-    couple({}, state_.rotors, state_.force, state_.moment);
-    for (int n = 0; n < kLegs; ++n) {
-      const auto k = static_cast<std::size_t>(n);
-      LegState& leg = state_.legs[k];
-      if (!coupled_[k]) {
-        if (!leg.pinned) {
-          state_.rotors.acceleration[k] = parts_.FreeRotorAcceleration(n, x, state_.drive);
-        }
-        continue;
-      }
-      leg.theta = coupled[k].theta;
-      leg.rates = coupled[k].rates;
-      leg.torque = coupled[k].torque;
-      leg.force_world = coupled[k].force_world;
-      leg.foot = leg.pin;
-      RotorInertia::SetRotors(x, n, coupled[k].theta, coupled[k].rates);
-      rule_->AddPinnedLeg(n, coupled[k], state_.drive);
-    }
-    rule_->SetAddedMass(mass);
-    return;
   }
 }
 

@@ -9,13 +9,9 @@
 // the joints' damping implicit: held_force_rule.h). Fixed step: the
 // semi-implicit update (semi_implicit_euler.h): accelerations from the held
 // forces, then the velocities, then the pose with the new velocities.
-// With rotor inertia (rotor_inertia.h): the update first pins every free
-// foot in the ground and takes the touchdowns' impact, then the pinned
-// legs' torques are coupled through the rotors' inertia (the release test
-// on the coupled forces, the coupling redone without a released leg); the
-// pinned rotors' accelerations are held, the free rotors' follow their
-// motors at every step (their damping implicit over the update with
-// held_implicit).
+// This class is the scheme for massless legs (massless_legs.h); with
+// inertia at the joints the update couples the legs instead
+// (held_inertial_leg_forces.h), through the hooks below.
 #pragma once
 
 #include <memory>
@@ -27,7 +23,7 @@
 
 namespace aquasim::hexapod {
 
-class HeldLegForces final : public ForceScheme, public integrators::MechanicalSystem {
+class HeldLegForces : public ForceScheme, public integrators::MechanicalSystem {
  public:
   // `rule`: what is held (held_force_rule.h).
   HeldLegForces(const HexapodParts& parts, HexapodState& state, std::unique_ptr<HeldForceRule> rule)
@@ -45,26 +41,45 @@ class HeldLegForces final : public ForceScheme, public integrators::MechanicalSy
   double ProjectionTolerance() const override { return 0.0; }
 
   int VelocityOffset() const override { return RigidBody::kVelocity; }
-  int VelocityCount() const override { return parts_.rotors ? 6 + kJoints : 6; }
+  // The body's: its velocities' rates from the held forces, its pose.
+  int VelocityCount() const override { return 6; }
   void VelocityRates(double t, const Eigen::VectorXd& x, double* rates) override;
   void MoveConfiguration(double h, Eigen::VectorXd& x) const override;
 
- private:
+ protected:
+  // Where the legs' dynamics change the update (held_inertial_leg_forces.h):
+  // the free feet in the ground pinned before the legs are updated (for a
+  // joint impact), or, by default, each at its leg's update.
+  virtual std::optional<std::string> PinFeetInTheGround(double, Eigen::VectorXd&,
+                                                        std::vector<sim::Event>&) {
+    return std::nullopt;
+  }
+  // Whether a pinned leg wishes to leave at its own update, on its own
+  // force pulling the body down (by default), or only on the coupled
+  // forces once every leg is in.
+  virtual bool PullsOnItsOwn(const PinnedLeg& pinned) const { return pinned.force_world[2] > 0.0; }
+  // The update failing at leg n: the legs before it shown bearing as they
+  // stood (by default; coupled legs are summed only once all are in).
+  virtual void ShowBearingBefore(int n);
+  // Once every leg is in: the legs that leave, and the held forces of those
+  // that stay (by default ReleaseTogether).
+  virtual void ReleaseAndHold(double t, Eigen::VectorXd& x, std::vector<sim::Event>& events) {
+    ReleaseTogether(t, x, events);
+  }
+  // A leg leaving the ground: what of the state starts from its pinned
+  // motion (nothing by default).
+  virtual void StartFree(int, const PinnedLeg&, Eigen::VectorXd&) const {}
+
   // One leg at the update: its contact, outputs and its share of F and M;
   // the failure, if it cannot be evaluated.
   std::optional<std::string> UpdateLeg(int n, double t, Eigen::VectorXd& x,
                                        std::vector<sim::Event>& events);
-  // With rotors: the free feet in the ground pinned, and their impact.
-  std::optional<std::string> Touchdowns(double t, Eigen::VectorXd& x,
-                                        std::vector<sim::Event>& events);
-  // With rotors: the pinned legs coupled, released if they pull, summed.
-  void CoupleRotors(double t, Eigen::VectorXd& x, std::vector<sim::Event>& events);
-  // Without rotors: the legs that wish to leave the ground leave it if they
-  // separate, decided together (HexapodParts::LeavingLegs); the others bear.
+  // The legs that wish to leave the ground leave it if they separate,
+  // decided together (HexapodParts::LeavingLegs); the others bear.
   void ReleaseTogether(double t, Eigen::VectorXd& x, std::vector<sim::Event>& events);
   // The body's accelerations over the update if the legs in `gone` left
   // the ground: a rule of this update's kind holding the other coupled legs
-  // of `legs` (with the rotors' `added_mass`, if given), from the sums
+  // of `legs` (with the legs' `added_mass`, if given), from the sums
   // `force`, `moment` (body frame) of those legs.
   Vector6d TrialAcceleration(const std::array<PinnedLeg, kLegs>& legs,
                              const std::array<bool, kLegs>& gone, const Eigen::VectorXd& x,
@@ -81,7 +96,7 @@ class HeldLegForces final : public ForceScheme, public integrators::MechanicalSy
   HexapodState& state_;
   std::unique_ptr<HeldForceRule> rule_;
   std::vector<integrators::Guard*> no_guards_;
-  std::array<PinnedLeg, kLegs> pinned_;  // with rotors: this update's pinned legs
+  std::array<PinnedLeg, kLegs> pinned_;  // this update's pinned legs
   std::array<bool, kLegs> coupled_{};    // and which of them stay pinned
   std::array<bool, kLegs> wishing_{};    // pinned legs that would leave (ReleaseTogether)
 };

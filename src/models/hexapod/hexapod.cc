@@ -1,30 +1,10 @@
 // The hexapod composed of its parts (see hexapod.h).
 #include "models/hexapod/hexapod.h"
 
-#include "models/hexapod/continuous_leg_forces.h"
-#include "models/hexapod/held_leg_forces.h"
 #include "models/hexapod/hexapod_metrics.h"
-#include "models/hexapod/implicit_damping.h"
 #include "models/hexapod/rotation.h"
 
 namespace aquasim::hexapod {
-namespace {
-
-std::unique_ptr<ForceScheme> MakeScheme(const HexapodParts& parts, HexapodState& state) {
-  switch (parts.params.leg_forces) {
-    case LegForces::kContinuous:
-      return std::make_unique<ContinuousLegForces>(parts, state);
-    case LegForces::kHeldImplicit:
-      return std::make_unique<HeldLegForces>(
-          parts, state,
-          std::make_unique<ImplicitDamping>(parts.body, *parts.drive, parts.params.update_period));
-    case LegForces::kHeld:
-      break;
-  }
-  return std::make_unique<HeldLegForces>(parts, state, std::make_unique<ListingHold>());
-}
-
-}  // namespace
 
 Hexapod::Hexapod(const HexapodParams& params, double height_tolerance,
                  std::shared_ptr<const HexapodLayout> layout)
@@ -42,7 +22,7 @@ Hexapod::Hexapod(HexapodParts&& parts, const std::shared_ptr<const HexapodLayout
     : sim::HybridModel(layout->channels),
       parts_(std::move(parts)),
       layout_(layout),
-      scheme_(MakeScheme(parts_, state_)),
+      scheme_(parts_.leg_dynamics->MakeForceScheme(parts_, state_)),
       height_tolerance_(height_tolerance) {
   state_.drive.controllers = parts_.drive->InitialState();
   for (int n = 0; n < kLegs; ++n) {
@@ -62,24 +42,14 @@ sim::MetricsLayout Hexapod::MetricsFor(const HexapodParams& params) {
 Eigen::VectorXd Hexapod::InitialState() const {
   const Eigen::VectorXd body = parts_.body.InitialState(
       parts_.TouchingBodyZ() - parts_.params.initial.drop_height, parts_.params.initial);
-  if (!parts_.rotors) return body;
-  // The rotors at rest at the legs' first orders.
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(RotorInertia::kStateSize);
-  x.head<RigidBody::kStateSize>() = body;
-  for (int n = 0; n < kLegs; ++n) {
-    RotorInertia::SetRotors(x, n, state_.legs[static_cast<std::size_t>(n)].theta,
-                            Eigen::Vector3d::Zero());
-  }
-  return x;
+  return parts_.leg_dynamics->InitialState(body, state_.legs);
 }
 
-// The body's states, then (with rotor inertia) the rotors'.
+// The body's states, then the legs'.
 std::vector<integrators::StateComponent> Hexapod::StateComponents() const {
   std::vector<integrators::StateComponent> state = RigidBody::StateComponents();
-  if (parts_.rotors) {
-    const auto rotors = RotorInertia::StateComponents();
-    state.insert(state.end(), rotors.begin(), rotors.end());
-  }
+  const auto legs = parts_.leg_dynamics->StateComponents();
+  state.insert(state.end(), legs.begin(), legs.end());
   return state;
 }
 
@@ -124,22 +94,8 @@ void Hexapod::Outputs(double t, const Eigen::VectorXd& x, double* y) {
 }
 
 double Hexapod::Energy(const Eigen::VectorXd& x) const {
-  double energy = parts_.body.Energy(x);
-  if (parts_.rotors) {
-    // A pinned leg's rotors turn with the body (its kinematics at x), a
-    // free leg's as their states say.
-    for (int n = 0; n < kLegs; ++n) {
-      const LegState& leg = state_.legs[static_cast<std::size_t>(n)];
-      Eigen::Vector3d rates = RotorInertia::Rates(x, n);
-      PinnedLeg pinned;
-      std::string why;
-      if (leg.pinned && PinnedKinematics(parts_.legs[static_cast<std::size_t>(n)], leg.pin, x,
-                                         parts_.omega_cross_r, pinned, &why)) {
-        rates = pinned.rates;
-      }
-      energy += parts_.rotors->KineticEnergy(rates);
-    }
-  }
+  const double energy =
+      parts_.leg_dynamics->AddKineticEnergy(parts_, x, state_.legs, parts_.body.Energy(x));
   return parts_.drive->AddStoredEnergy(energy, state_.legs);
 }
 

@@ -42,10 +42,8 @@ class Hexapod final : public sim::HybridModel {
   static std::vector<sim::Channel> ChannelsFor(const HexapodParams& params);
   static sim::MetricsLayout MetricsFor(const HexapodParams& params);
 
-  // The body's 18; with rotor inertia the rotors' 36 after them.
-  int StateSize() const override {
-    return parts_.rotors ? RotorInertia::kStateSize : RigidBody::kStateSize;
-  }
+  // The body's 18 and the legs' after them (54 with rotor inertia).
+  int StateSize() const override { return parts_.leg_dynamics->StateSize(); }
   Eigen::VectorXd InitialState() const override;
   std::vector<integrators::StateComponent> StateComponents() const override;
   double ControlPeriod() const override { return parts_.params.update_period; }

@@ -75,8 +75,8 @@ HexapodParts::HexapodParts(const HexapodParams& p, std::unique_ptr<JointDrive> d
       drive(std::move(d)),
       ground(std::move(g)),
       commander(std::move(c)),
-      omega_cross_r(drive->OmegaCrossR()) {
-  if (const auto inertia = drive->RotorInertias()) rotors.emplace(*inertia, body);
+      omega_cross_r(drive->OmegaCrossR()),
+      leg_dynamics(MakeLegDynamics(*drive, body)) {
   legs = LegGeometries(p);
   if (!commander) commander = MakeCommander(p, *ground);
 }
@@ -91,127 +91,6 @@ void CheckCommand(const HexapodParams& params, double run_time) {
 }
 
 double HexapodParts::TouchingBodyZ() const { return hexapod::TouchingBodyZ(params); }
-
-Eigen::Vector3d HexapodParts::FreeFoot(int leg, const LegState& state, const Eigen::VectorXd& x,
-                                       double t) const {
-  if (rotors || state.Lagging()) {
-    return FootInWorld(legs[static_cast<std::size_t>(leg)], FreeAngles(leg, state, x, t), x);
-  }
-  if (const auto foot = commander->OrderedFoot(leg, t, state)) {
-    return x.segment<3>(RigidBody::kPosition) + RigidBody::Attitude(x) * *foot;
-  }
-  return FootInWorld(legs[static_cast<std::size_t>(leg)], commander->Orders(leg, t, state), x);
-}
-
-Eigen::Vector3d HexapodParts::FreeAngles(int leg, const LegState& state, const Eigen::VectorXd& x,
-                                         double t) const {
-  if (rotors) return RotorInertia::Angles(x, leg);
-  Eigen::Vector3d theta = commander->Orders(leg, t, state);
-  for (int j = 0; j < 3; ++j) {
-    if (state.follow[static_cast<std::size_t>(j)] == LegState::Follow::kOrders) continue;
-    theta[j] = state.lag_theta[j] + (t - state.lag_from) * state.rates[j];
-  }
-  return theta;
-}
-
-void HexapodParts::UpdateFreeDrive(int leg, LegState& state, double t, DriveState& d,
-                                   const Eigen::VectorXd& x,
-                                   std::vector<sim::Event>& events) const {
-  if (rotors) {
-    // The drivers sample the rotors as they sample a pinned leg's joints.
-    state.rates = RotorInertia::Rates(x, leg);
-    if (!d.sampling) return;
-    PinnedLeg joints;
-    joints.theta = RotorInertia::Angles(x, leg);
-    joints.rates = state.rates;
-    drive->UpdatePinned(leg, t, commander->Orders(leg, t, state), joints, d, events);
-    return;
-  }
-  if (!d.sampling) return;
-  // Joints that caught up follow their orders from now on.
-  for (auto& follow : state.follow) {
-    if (follow == LegState::Follow::kCatchingUp) follow = LegState::Follow::kOrders;
-  }
-  const Eigen::Vector3d ordered = commander->Orders(leg, t, state);
-  const Eigen::Vector3d theta = state.Lagging() ? FreeAngles(leg, state, x, t) : ordered;
-  Eigen::Vector3d wanted = commander->OrderRates(leg, t, state);
-  if (state.Lagging()) {
-    // A lagging joint asks for the rate that reaches its order by the next update.
-    const double h = params.update_period;
-    const Eigen::Vector3d next = commander->Orders(leg, t + h, state);
-    for (int j = 0; j < 3; ++j) {
-      if (state.follow[static_cast<std::size_t>(j)] != LegState::Follow::kOrders) {
-        wanted[j] = (next[j] - theta[j]) / h;
-      }
-    }
-  }
-  const Eigen::Vector3d turned = drive->UpdateFree(leg, t, wanted, ordered - theta, d, events);
-  for (int j = 0; j < 3; ++j) {
-    auto& follow = state.follow[static_cast<std::size_t>(j)];
-    if (turned[j] != wanted[j]) {
-      follow = LegState::Follow::kLagging;
-    } else if (follow == LegState::Follow::kLagging) {
-      follow = LegState::Follow::kCatchingUp;
-    }
-  }
-  state.theta = theta;
-  state.rates = turned;
-  state.lag_theta = theta;
-  state.lag_from = t;
-}
-
-Eigen::Vector3d HexapodParts::FreeRotorAcceleration(int leg, const Eigen::VectorXd& x,
-                                                    const DriveState& d,
-                                                    double implicit_period) const {
-  PinnedLeg joints;
-  joints.theta = RotorInertia::Angles(x, leg);
-  joints.rates = RotorInertia::Rates(x, leg);
-  const Eigen::Vector3d torque = drive->Torques(leg, joints, d);
-  if (implicit_period <= 0.0) return torque.cwiseQuotient(rotors->inertia());
-  const Eigen::Vector3d slope = drive->RateSensitivity(leg, joints, d);
-  return torque.cwiseQuotient(rotors->inertia() - implicit_period * slope);
-}
-
-Vector6d HexapodParts::CoupleRotors(const Eigen::VectorXd& x,
-                                    const std::array<PinnedLeg*, kLegs>& pinned,
-                                    RotorState& rotor_state, Eigen::Vector3d& force,
-                                    Eigen::Vector3d& moment, Matrix6d* mass) const {
-  std::array<PinnedMotion, kLegs> motions;
-  for (std::size_t n = 0; n < kLegs; ++n) {
-    if (pinned[n] != nullptr) motions[n] = RotorInertia::Motion(legs[n], *pinned[n], x);
-  }
-  return rotors->Couple(body, x, pinned, motions, rotor_state.acceleration, force, moment, mass);
-}
-
-std::optional<std::string> HexapodParts::TouchdownImpact(Eigen::VectorXd& x,
-                                                         const std::array<LegState, kLegs>& states,
-                                                         const std::array<bool, kLegs>& touching,
-                                                         RotorState& rotor_state) const {
-  std::array<PinnedLeg, kLegs> pinned;
-  std::array<const PinnedLeg*, kLegs> in_contact{};
-  std::array<PinnedMotion, kLegs> motions;
-  for (std::size_t n = 0; n < kLegs; ++n) {
-    if (!states[n].pinned) continue;
-    std::string why;
-    if (!PinnedKinematics(legs[n], states[n].pin, x, omega_cross_r, pinned[n], &why)) {
-      return "leg " + std::to_string(n + 1) + " at touchdown: " + why;
-    }
-    motions[n] = RotorInertia::Motion(legs[n], pinned[n], x);
-    in_contact[n] = &pinned[n];
-  }
-  rotor_state.impact_energy += rotors->Impact(x, in_contact, motions, touching);
-  return std::nullopt;
-}
-
-void HexapodParts::ReleaseRotors(int leg, const LegState& state, Eigen::VectorXd& x) const {
-  PinnedLeg pinned;
-  std::string why;
-  // Out of reach: the rotors keep their states.
-  if (PinnedKinematics(legs[static_cast<std::size_t>(leg)], state.pin, x, omega_cross_r, pinned,
-                       &why)) {
-    RotorInertia::SetRotors(x, leg, pinned.theta, pinned.rates);
-  }
-}
 
 void HexapodParts::HoldFree(int leg, LegState& state, const Eigen::VectorXd& x, double t) const {
   state.theta = FreeAngles(leg, state, x, t);
@@ -245,26 +124,10 @@ bool HexapodParts::PinnedAtUpdate(int leg, const LegState& state, const Eigen::V
 bool HexapodParts::Separates(int leg, const LegState& state, const PinnedLeg& pinned,
                              const Eigen::VectorXd& next, double t, const DriveState& d,
                              double implicit_period) const {
-  const double h = params.update_period;
   LegState freed = state;
   freed.pinned = false;
-  Eigen::Vector3d theta;
-  if (rotors) {
-    // Its rotors from the pinned motion under their motors, their drivers
-    // sampling them against the free leg's orders (UpdateFreeDrive), as the
-    // step moves them: rates first, then angles.
-    DriveState after = d;
-    std::vector<sim::Event> unused;
-    if (after.sampling)
-      drive->UpdatePinned(leg, t, commander->Orders(leg, t, freed), pinned, after, unused);
-    const Eigen::Vector3d slope = drive->RateSensitivity(leg, pinned, after);
-    const Eigen::Vector3d acceleration =
-        drive->Torques(leg, pinned, after)
-            .cwiseQuotient(rotors->inertia() - implicit_period * slope);
-    theta = pinned.theta + h * (pinned.rates + h * acceleration);
-  } else {
-    theta = commander->Orders(leg, t + h, freed);
-  }
+  const Eigen::Vector3d theta =
+      leg_dynamics->FreedAnglesAStepOn(*this, leg, freed, pinned, t, d, implicit_period);
   const Eigen::Vector3d foot = FootInWorld(legs[static_cast<std::size_t>(leg)], theta, next);
   return !(foot[2] > ground->SurfaceZ(foot[0], foot[1]));
 }

@@ -1,8 +1,8 @@
 // The parts the hexapod is composed of (docs/model.md "Hexapod"; adding a
 // part: docs/design-notes.md), all const during a run: the body, the six
-// legs' geometry, a joint drive, a ground and a commander, and the leg
-// operations both force schemes share. The force scheme (force_scheme.h)
-// composes them with the run's state (hexapod_state.h).
+// legs' geometry and their dynamics (leg_dynamics.h), a joint drive, a
+// ground and a commander, and the leg operations both force schemes share. The force scheme
+// (force_scheme.h) composes them with the run's state (hexapod_state.h).
 #pragma once
 
 #include <array>
@@ -16,10 +16,15 @@
 #include "models/hexapod/hexapod_params.h"
 #include "models/hexapod/hexapod_state.h"
 #include "models/hexapod/joint_drive.h"
+#include "models/hexapod/leg_dynamics.h"
 #include "models/hexapod/leg_kinematics.h"
 #include "models/hexapod/pinned_leg.h"
 #include "models/hexapod/rigid_body.h"
-#include "models/hexapod/rotor_inertia.h"
+
+namespace aquasim::hexapod {
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+}  // namespace aquasim::hexapod
 
 namespace aquasim::hexapod {
 
@@ -56,53 +61,35 @@ struct HexapodParts {
   std::unique_ptr<Ground> ground;
   std::unique_ptr<Commander> commander;
   bool omega_cross_r;  // the drive's (eq 5.22's ω×r term)
-  // The rotors' inertia, when the drive has it: the state then carries the
-  // joints' rotors (rotor_inertia.h).
-  std::optional<RotorInertia> rotors;
+  // How the legs move: massless, or with the drive's rotor inertia at the
+  // joints (the state then carries them: leg_dynamics.h).
+  std::unique_ptr<const LegDynamics> leg_dynamics;
 
   // The stance body z at which the level feet at the default angles just
   // touch the plane z = 0 (−0.8002 m).
   double TouchingBodyZ() const;
   // A free leg's foot at its angles (FreeAngles) at time t, in world
-  // coordinates (at its orders, the commander's ordered foot when it has
-  // it: Commander::OrderedFoot).
+  // coordinates (massless legs at their orders: the commander's ordered
+  // foot when it has it, Commander::OrderedFoot).
   Eigen::Vector3d FreeFoot(int leg, const LegState& state, const Eigen::VectorXd& x,
-                           double t) const;
-  // A free leg's joint angles at t: its orders', but for joints that lag
-  // (LegState::follow); with rotors, the rotors' in x.
+                           double t) const {
+    return leg_dynamics->FreeFoot(*this, leg, state, x, t);
+  }
+  // A free leg's joint angles at t: massless, its orders', but for joints
+  // that lag (LegState::follow); with inertia, the joints' states in x.
   Eigen::Vector3d FreeAngles(int leg, const LegState& state, const Eigen::VectorXd& x,
-                             double t) const;
+                             double t) const {
+    return leg_dynamics->FreeAngles(*this, leg, state, x, t);
+  }
   // A free leg's drive at an update: its controllers follow the orders.
-  // Its rates are then its orders', but where the drive cannot turn a joint
-  // that fast: the joint lags (LegState::follow) at the rate it can. With
-  // rotors: its controllers sample the rotors (x) against the orders, and
-  // its rates are the rotors'.
+  // Massless, its rates are then its orders', but where the drive cannot
+  // turn a joint that fast: the joint lags (LegState::follow) at the rate it
+  // can. With inertia: its controllers sample the joints' states (x)
+  // against the orders, and its rates are theirs.
   void UpdateFreeDrive(int leg, LegState& state, double t, DriveState& drive,
-                       const Eigen::VectorXd& x, std::vector<sim::Event>& events) const;
-  // A free leg's rotor accelerations [rad/s²] at x: I·θ̈ = τ_motor(θ̇);
-  // with `implicit_period` h > 0, the rate-dependent torque taken
-  // implicitly over h: θ̈ = τ/(I − h·∂τ/∂θ̇).
-  Eigen::Vector3d FreeRotorAcceleration(int leg, const Eigen::VectorXd& x, const DriveState& drive,
-                                        double implicit_period = 0.0) const;
-  // The pinned legs (pinned[n] non-null) coupled through the rotors'
-  // inertia at x (RotorInertia::Couple): their torques and forces less
-  // the rotors' inertial torques, the accelerations into `rotor_state`,
-  // the sums into `force`, `moment`. False with `why` when a leg's
-  // kinematics cannot be had.
-  Vector6d CoupleRotors(const Eigen::VectorXd& x, const std::array<PinnedLeg*, kLegs>& pinned,
-                        RotorState& rotor_state, Eigen::Vector3d& force, Eigen::Vector3d& moment,
-                        Matrix6d* mass = nullptr) const;
-  // The touchdown impact of the legs in `touching` (already pinned in
-  // `legs`) at x: x's velocities and pinned rotors jump
-  // (RotorInertia::Impact), the energy absorbed is added to `rotor_state`.
-  // The failure if a pinned leg's kinematics cannot be had.
-  std::optional<std::string> TouchdownImpact(Eigen::VectorXd& x,
-                                             const std::array<LegState, kLegs>& legs,
-                                             const std::array<bool, kLegs>& touching,
-                                             RotorState& rotor_state) const;
-  // The rotors of a leg that leaves the ground start from its pinned
-  // motion: its angles and joint rates at x.
-  void ReleaseRotors(int leg, const LegState& state, Eigen::VectorXd& x) const;
+                       const Eigen::VectorXd& x, std::vector<sim::Event>& events) const {
+    leg_dynamics->UpdateFreeDrive(*this, leg, state, t, drive, x, events);
+  }
   // A free leg's outputs at time t: its angles (FreeAngles), no torque or
   // force, the foot where those angles put it.
   void HoldFree(int leg, LegState& state, const Eigen::VectorXd& x, double t) const;
@@ -118,11 +105,11 @@ struct HexapodParts {
   // Whether pinned leg n's foot, freed at t, leaves the ground by the next
   // update (contact is complementary: a pinned foot bears on the ground, a
   // freed one leaves it; a foot that would stay in the ground is not
-  // released): its free foot a step on — at its orders then (with rotors:
-  // its rotors from the pinned motion under their motors) with the body
-  // moved on at its velocities — is not in the ground.
+  // released): its free foot a step on — at its angles then
+  // (LegDynamics::FreedAnglesAStepOn) with the body moved on at its
+  // velocities — is not in the ground.
   // `next`: the body a step on (BodyStepOn); `implicit_period`: a free
-  // rotor's rate-dependent torque taken implicitly over it (0: explicitly).
+  // joint's rate-dependent torque taken implicitly over it (0: explicitly).
   bool Separates(int leg, const LegState& state, const PinnedLeg& pinned,
                  const Eigen::VectorXd& next, double t, const DriveState& drive,
                  double implicit_period) const;

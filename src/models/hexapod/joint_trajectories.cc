@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "common/units.h"
+
 namespace aquasim::hexapod {
 
 JointTrajectories::JointTrajectories(const ServoTrajectory& trajectory,
