@@ -3,9 +3,10 @@
 vertical force, settling time and lowest height against it; with two, heat
 maps of settling time and sag over the pair (e.g. K x D). Failed runs are
 marked (x), runs with warnings ringed, with the warnings' texts in a
-footnote and on stderr.
+footnote and on stderr. --runs draws only the runs listed (a note names
+those left out).
 
-    plot_drop_study.py results.h5 -o study.png
+    plot_drop_study.py results.h5 -o study.png [--runs A,B-C]
 """
 
 import matplotlib
@@ -36,8 +37,17 @@ def main():
         ok = np.array([text(s) == "ok" for s in f["runs"]["status"]])
         name = text(f["experiment"].attrs["name"])
         by_run = warnings_by_run(f)  # in /runs order, as the metrics
+        indices = f["runs"]["index"][:]
+        try:
+            keep = style.chosen_rows(indices, args.runs)
+        except ValueError as e:
+            fail(f"{args.results}: {e}")
+    metrics, ok = {name: column[keep] for name, column in metrics.items()}, ok[keep]
+    parameters = [(key, values[keep]) for key, values in parameters]
+    all_runs, by_run = by_run, {i: t for (i, t), k in zip(by_run.items(), keep) if k}
     warned = np.array([bool(w) for w in by_run.values()], dtype=bool)
     notes = style.WarningNotes()
+    notes.not_drawn(all_runs, list(by_run))
     for row, (index, texts) in enumerate(by_run.items()):
         notes.add(style.run_name(parameters, index, row), texts)
     if not parameters:
@@ -81,7 +91,7 @@ def main():
             ax.set_xlabel(style.parameter_label(key))
             ax.set_ylabel(style.metric_label(metric, units))
             ax.set_title(title)
-    fig.suptitle(name)
+    fig.suptitle(name + style.subset_label(indices, keep))
     notes.draw(fig)
     save_figure(fig, "--output", args.output, inputs)
     print(args.output)

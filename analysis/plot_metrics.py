@@ -6,7 +6,8 @@ fraction, peak current, RMS error) and the per-move metrics (overshoot in %
 of the move, completion time, settling time) against the first swept
 parameter, one line per move. For a single run: the per-move metrics as bars
 under a line of its run metrics (a metric that is zero for every move says
-so in its panel instead of drawing nothing).
+so in its panel instead of drawing nothing). --runs draws only the runs
+listed (a note names those left out).
 Failed runs are marked (x), runs with warnings ringed ("⚠ warning"), with
 the warnings' texts in a footnote and on stderr.
 
@@ -31,6 +32,19 @@ MOVE_METRICS = [("overshoot_percent", "overshoot"), ("completion_time", "complet
 
 def label(name, units):
     return style.metric_label(name, units)
+
+
+def only_rows(keep, indices, run_metrics, status, parameters, moves, by_run):
+    """The tables cut to the runs kept (--runs); the move table's `run`
+    becomes the kept run's row."""
+    row_of = {int(i): row for row, i in enumerate(np.asarray(indices)[keep])}
+    kept_moves = np.isin(moves["run"].astype(int), list(row_of))
+    moves = {name: column[kept_moves] for name, column in moves.items()}
+    moves["run"] = np.array([row_of[int(r)] for r in moves["run"]], dtype=int)
+    return ({name: column[keep] for name, column in run_metrics.items()},
+            [s for s, k in zip(status, keep) if k],
+            [(key, values[keep]) for key, values in parameters], moves,
+            {i: t for (i, t), k in zip(by_run.items(), keep) if k})
 
 
 def run_summary(run_metrics, run_units):
@@ -120,15 +134,24 @@ def main():
         parameters = swept_parameters(f)
         status = [text(s) for s in f["runs"]["status"]]
         by_run = warnings_by_run(f)  # in /runs order, as the metrics
-    warned = list(by_run.values())
+        indices = f["runs"]["index"][:]
+        try:
+            keep = style.chosen_rows(indices, args.runs)
+        except ValueError as e:
+            fail(f"{args.results}: {e}")
     notes = style.WarningNotes()
+    notes.not_drawn(by_run, [int(i) for i, k in zip(indices, keep) if k])
+    run_metrics, status, parameters, moves, by_run = only_rows(
+        keep, indices, run_metrics, status, parameters, moves, by_run)
+    warned = list(by_run.values())
     for row, (index, texts) in enumerate(by_run.items()):
         notes.add(style.run_name(parameters, index, row), texts)
 
     if parameters:
         fig = draw_sweep(parameters[0], status, warned, run_metrics, run_units, moves,
                          move_units)
-        fig.suptitle(f"{name}: metrics against {style.parameter_symbol(parameters[0][0])[0]}")
+        fig.suptitle(f"{name}: metrics against {style.parameter_symbol(parameters[0][0])[0]}"
+                     + style.subset_label(indices, keep))
     else:
         fig = draw_single_run(moves, move_units)
         summary = run_summary(run_metrics, run_units)

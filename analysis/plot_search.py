@@ -250,6 +250,11 @@ def answer_words(search, answers, objective):
 def main():
     style.use()
     args = script_arguments(__doc__).parse_args()
+    if args.runs:
+        # A bisection's bracket by round, a boundary, a minimiser's path: each
+        # is drawn from every evaluation, so a subset would draw a false one.
+        fail("--runs: a search's figure draws every evaluation (its bracket, boundary or path "
+             "comes from them all); `aquasim info --runs` shows single runs", code=2)
     inputs = [args.results]
     checked_output("--output", args.output, inputs, figure=True)
     with open_or_fail(args.results) as f:

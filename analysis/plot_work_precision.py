@@ -9,7 +9,8 @@ and its right-hand-side evaluations, Euler and CVODE as separate series.
 The signal defaults to joint_position (joint actuator) or height (hexapod);
 --table also prints the numbers as a Markdown table (docs/performance.md).
 Runs with warnings are ringed and their labels marked ⚠ (in the table too),
-with the warnings' texts in a footnote and on stderr.
+with the warnings' texts in a footnote and on stderr. --runs draws only the
+runs listed (each still against the reference; a note names those left out).
 """
 import re
 
@@ -59,16 +60,25 @@ def main():
         name = text(f["experiment"].attrs["name"])
         steps = f["runs"]["steps"][:]
         by_run = warnings_by_run(f)  # in /runs order, as the settings
+        indices = f["runs"]["index"][:]
+        try:  # (the reference, the last run, is always compared with)
+            keep = style.chosen_rows(indices, args.runs)
+        except ValueError as e:
+            fail(f"{args.results}: {e}")
     warned = [bool(w) for w in by_run.values()]
     notes = style.WarningNotes()
+    notes.not_drawn(by_run, [int(i) for i, k in zip(indices, keep) if k])
     for row, (index, texts) in enumerate(by_run.items()):
         kind, what = label(settings[row])
-        notes.add(f"run {index} ({kind} {what})", texts)
+        if keep[row] or row == len(settings) - 1:
+            notes.add(f"run {index} ({kind} {what})", texts)
     sign = lambda i: f" {style.WARNING_SIGN}" if warned[i] else ""  # noqa: E731
     if args.table:
         print(f"| integrator | steps | RHS evaluations | wall time [ms] | max error [{unit}] |")
         print("| --- | --- | --- | --- | --- |")
         for i, error in enumerate(errors):
+            if not keep[i]:
+                continue
             kind, what = label(settings[i])
             print(f"| {kind} {what}{sign(i)} | {steps[i]} | {rhs[i]} | {1e3 * wall[i]:.2f} | "
                   f"{error:.2e} |")
@@ -78,7 +88,7 @@ def main():
             print(f"- {style.WARNING_SIGN} {line}")
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     for kind, marker in (("euler", "o-"), ("cvode", "s-")):
-        rows = [i for i in range(len(errors)) if label(settings[i])[0] == kind]
+        rows = [i for i in range(len(errors)) if keep[i] and label(settings[i])[0] == kind]
         if not rows:
             continue
         for ax, cost in zip(axes, (wall, rhs)):
@@ -96,7 +106,7 @@ def main():
         ax.grid(True, which="both", ls=":", lw=0.5)
         ax.legend()
     fig.suptitle(f"{name}: work-precision (reference: {label(settings[-1])[1]}"
-                 f"{sign(len(settings) - 1)})")
+                 f"{sign(len(settings) - 1)}){style.subset_label(indices, keep)}")
     notes.draw(fig)
     save_figure(fig, "--output", args.output, inputs)
     print(args.output)

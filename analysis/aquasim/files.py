@@ -178,9 +178,11 @@ def warnings(f, run):
     return split_warnings(f["runs"][WARNINGS_COLUMN][int(rows[0])])
 
 
-def fail(message):
+def fail(message, code=1):
+    """Print the error and exit: 1 for a file that cannot be drawn, 2 for a
+    command line that asks for what the script does not do."""
     print(f"error: {message}", file=sys.stderr)
-    sys.exit(1)
+    sys.exit(code)
 
 
 def table(f, name):
@@ -232,7 +234,8 @@ def script_arguments(doc, results_help="aquasim results file (HDF5)", max_runs=F
         parser.add_argument("--max-runs", type=int, default=12,
                             help="draw at most this many runs, spread over the file (default 12;"
                                  " a note says when runs are left out)")
-        parser.add_argument("--runs", help="draw these runs (indices, e.g. 0,3,5)")
+    parser.add_argument("--runs", help="draw these runs only (indices, e.g. 0,3,5 or 2-6; a note "
+                                       "names those left out)")
     return parser
 
 

@@ -137,14 +137,77 @@ def least_span(ax, values, span):
         ax.set_ylim(middle - span / 2, middle + span / 2)
 
 
+def run_list(selection):
+    """The run indices of a --runs value, '0,3,5', '2-6' or '0,4-6', in
+    order, each once; ValueError for other text."""
+    runs = []
+    for part in selection.split(","):
+        part = part.strip()
+        if not part:
+            continue
+        try:
+            if "-" in part[1:]:
+                first, last = part.split("-", 1)
+                runs.extend(range(int(first), int(last) + 1))
+            else:
+                runs.append(int(part))
+        except ValueError:
+            raise ValueError(f"--runs {selection}: expected run indices such as 0,3,5 or 2-6") \
+                from None
+    if not runs:
+        raise ValueError(f"--runs {selection!r}: no runs given")
+    return list(dict.fromkeys(runs))
+
+
+def ranges(indices):
+    """'0-2, 5, 7-9' of sorted run indices."""
+    parts, start = [], None
+    for i, index in enumerate(indices):
+        if start is None:
+            start = index
+        if i + 1 == len(indices) or indices[i + 1] != index + 1:
+            parts.append(f"{start}" if start == index else f"{start}-{index}")
+            start = None
+    return ", ".join(parts)
+
+
+def chosen_rows(indices, selection):
+    """Which of a file's runs (their indices, in /runs order) a summary
+    figure draws: all without --runs; with it a boolean mask of those
+    listed, and a note on stderr naming the runs left out. ValueError for a
+    run not in the file."""
+    indices = [int(i) for i in indices]
+    if not selection:
+        return np.ones(len(indices), dtype=bool)
+    wanted = run_list(selection)
+    missing = sorted(set(wanted) - set(indices))
+    if missing:
+        raise ValueError(f"no run {', '.join(map(str, missing))} in the file "
+                         f"(runs {ranges(sorted(indices))})")
+    mask = np.array([i in wanted for i in indices], dtype=bool)
+    left_out = [i for i, keep in zip(indices, mask) if not keep]
+    if left_out:
+        print(f"note: drawing {int(mask.sum())} of {len(indices)} runs (--runs); left out: "
+              f"{ranges(sorted(left_out))}", file=sys.stderr)
+    return mask
+
+
+def subset_label(indices, keep):
+    """' (runs 0-20 of 154)' for a figure drawing a subset, else ''."""
+    if keep.all():
+        return ""
+    chosen = [int(i) for i, k in zip(indices, keep) if k]
+    return f" (runs {ranges(chosen)} of {len(keep)})"
+
+
 def choose_runs(all_runs, selection, most, limit=None):
-    """The runs to draw: those listed in `selection` ('0,3,5'), else all when
-    at most `most` (and the figure's own `limit`), else that many spread over
-    the file with a note on stderr."""
+    """The runs to draw: those listed in `selection` ('0,3,5', '2-6'), else
+    all when at most `most` (and the figure's own `limit`), else that many
+    spread over the file with a note on stderr."""
     capped = limit is not None and limit < most
     most = min(most, limit) if limit is not None else most
     if selection:
-        wanted = [int(x) for x in selection.split(",") if x.strip()]
+        wanted = run_list(selection)
         chosen = [r for r in all_runs if r[0] in wanted]
         missing = sorted(set(wanted) - {r[0] for r in chosen})
         if missing:

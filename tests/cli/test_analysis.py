@@ -236,12 +236,14 @@ def drawn(test_case, module_name, *args):
     module = importlib.import_module(module_name)
     figures = []
     argv = [module_name + ".py", *args, "-o", os.path.join(temp_dir(test_case), "figure.png")]
+    stderr = io.StringIO()
     with mock.patch.object(module, "save_figure", lambda fig, *a: figures.append(fig)), \
-            mock.patch.object(sys, "argv", argv), mock.patch.object(sys, "stderr", io.StringIO()), \
+            mock.patch.object(sys, "argv", argv), mock.patch.object(sys, "stderr", stderr), \
             mock.patch.object(sys, "stdout", io.StringIO()):
         module.main()
     test_case.assertEqual(len(figures), 1)
     fig = figures[0]
+    fig.stderr_text = stderr.getvalue()
     test_case.addCleanup(__import__("matplotlib.pyplot").pyplot.close, fig)
     fig.canvas.draw()
     return fig
@@ -334,6 +336,70 @@ class ReviewedFigures(unittest.TestCase):
         self.assertIn("body attitude [deg]", labels)
         self.assertFalse([label for label in labels if "0.01 deg" in label])
         self.assertEqual(texts_outside(fig), [])
+
+
+class RunsSelection(unittest.TestCase):
+    """Every figure script draws exactly the runs --runs lists and names on
+    stderr those it leaves out; a search's figure, drawn from all its
+    evaluations, refuses it."""
+
+    @classmethod
+    def setUpClass(cls):
+        directory = tempfile.mkdtemp(prefix="aquasim-test-")
+        cls.addClassCleanup(shutil.rmtree, directory)
+        cls.results = {}
+        for group, name in (("studies", "drop_height"), ("thesis", "error_gain"),
+                            ("studies", "integrators")):
+            out = os.path.join(directory, name + ".h5")
+            result = aquasim("run", experiment(group, name + ".yaml"), "-o", out, "-q")
+            assert result.returncode in (0, 1), result.stderr
+            cls.results[name] = out
+        with h5py.File(cls.results["error_gain"], "r") as f:
+            cls.error_gains = list(f["parameters"]["model.driver.error_gain"][:])
+
+    def test_a_drop_studys_lines_have_the_chosen_runs_points(self):
+        fig = drawn(self, "plot_drop_study", self.results["drop_height"], "--runs", "0,2-3")
+        for ax in fig.axes:
+            self.assertEqual(len(ax.get_lines()[0].get_xdata()), 3)
+        self.assertIn("note: drawing 3 of 11 runs (--runs); left out: 1, 4-10", fig.stderr_text)
+        self.assertIn("(runs 0, 2-3 of 11)", suptitle(fig))
+
+    def test_a_joint_studys_metrics_have_the_chosen_runs_points(self):
+        fig = drawn(self, "plot_metrics", self.results["error_gain"], "--runs", "1,5")
+        first = fig.axes[0].get_lines()[0]
+        self.assertEqual(sorted(first.get_xdata()), sorted(self.error_gains[i] for i in (1, 5)))
+        for line in fig.axes[4].get_lines():  # overshoot per move, a line a move
+            self.assertLessEqual(len(line.get_xdata()), 2)
+        self.assertIn("left out: 0, 2-4, 6", fig.stderr_text)
+
+    def test_a_work_precision_diagram_draws_the_chosen_runs_against_the_reference(self):
+        fig = drawn(self, "plot_work_precision", self.results["integrators"], "--runs", "0,5")
+        points = sum(len(line.get_xdata()) for line in fig.axes[0].get_lines()
+                     if line.get_linestyle() != "None")
+        self.assertEqual(points, 2)
+        self.assertIn("left out: 1-4, 6-8", fig.stderr_text)
+
+    def test_run_by_run_figures_draw_the_chosen_runs(self):
+        fig = drawn(self, "plot_joint_response", self.results["error_gain"], "--runs", "2-3")
+        titles = [ax.get_title() for ax in fig.axes if ax.get_title()]
+        self.assertEqual(len(titles), 2)
+        self.assertTrue(all("G_e" in title for title in titles), titles)
+        fig = drawn(self, "plot_droptest", self.results["drop_height"], "--runs", "4")
+        self.assertEqual(len(fig.axes), 3)
+
+    def test_a_run_not_in_the_file_and_a_search_are_refused(self):
+        figure = os.path.join(temp_dir(self), "x.png")
+        missing = subprocess.run([PYTHON, os.path.join(ANALYSIS, "plot_drop_study.py"),
+                                  self.results["drop_height"], "-o", figure, "--runs", "11"],
+                                 capture_output=True, text=True, timeout=300)
+        self.assertEqual(missing.returncode, 1)
+        self.assertIn("no run 11 in the file (runs 0-10)", missing.stderr)
+        search = subprocess.run([PYTHON, os.path.join(ANALYSIS, "plot_search.py"),
+                                 self.results["drop_height"], "-o", figure, "--runs", "1"],
+                                capture_output=True, text=True, timeout=300)
+        self.assertEqual(search.returncode, 2)
+        self.assertIn("a search's figure draws every evaluation", search.stderr)
+        self.assertFalse(os.path.exists(figure))
 
 
 if __name__ == "__main__":
