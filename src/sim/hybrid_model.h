@@ -93,11 +93,14 @@ struct TickReport {
 // (its completion is reported at the tick it happens: TickReport).
 class Command {
  public:
+  virtual ~Command() = default;
+  virtual std::string Progress() const = 0;
+
+ protected:
+  // (Copied as the object it is, never through this base.)
   Command() = default;
   Command(const Command&) = default;
   Command& operator=(const Command&) = default;
-  virtual ~Command() = default;
-  virtual std::string Progress() const = 0;
 };
 
 // Divergence guard: the total mechanical energy [J] of a state, and a bound
@@ -113,6 +116,11 @@ class HybridModel : public integrators::ContinuousSystem {
  public:
   // `channels`: the signals the model records (outliving it: its layout's).
   explicit HybridModel(const std::vector<Channel>& channels) : channels_(&channels) {}
+  HybridModel(std::vector<Channel>&&) = delete;  // (kept by reference: no temporary)
+  // A model's parts refer to one another and to its state: it is built in
+  // place, never copied or moved.
+  HybridModel(const HybridModel&) = delete;
+  HybridModel& operator=(const HybridModel&) = delete;
 
   // Initial continuous state.
   virtual Eigen::VectorXd InitialState() const = 0;

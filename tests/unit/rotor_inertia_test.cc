@@ -454,5 +454,41 @@ TEST(RotorHexapod, HeldImplicitConvergesToTheListingScheme) {
   EXPECT_NEAR(testing::FittedSlope(log_step, log_error), 1.0, 0.25);
 }
 
+TEST(RotorHexapod, HeldForcesGiveAVariableStepIntegratorTheWholeStatesRates) {
+  // Held leg forces with rotors under CVODE or explicit Euler: every one of
+  // the 54 rates written (the rotors' too, not only the body's 18), the
+  // rotor angles moving at the rotor rates, and the rotor rates' rates those
+  // the semi-implicit step uses (held without implicit damping: the same
+  // held accelerations, the same motors).
+  const HexapodParams p = RotorParams(0.02, 1e-3);
+  Hexapod model(p);
+  Eigen::VectorXd x = model.InitialState();
+  std::vector<sim::Event> events;
+  integrators::IntegratorStats stats;
+  const std::unique_ptr<integrators::Integrator> euler = model.MakeFixedStepIntegrator(1);
+  for (int k = 0; k < 120; ++k) {  // through the touchdowns: pinned and free legs
+    const double t = k * p.update_period;
+    const sim::TickReport report = model.ControlTick(t, x, events);
+    ASSERT_FALSE(report.failure) << *report.failure;
+    euler->Advance(model, t, t + p.update_period, x, stats, report.rhs_changed);
+  }
+  const double t = 120 * p.update_period;
+  ASSERT_FALSE(model.ControlTick(t, x, events).failure);
+  int pinned = 0;
+  for (const LegState& leg : model.state().legs) pinned += leg.pinned ? 1 : 0;
+  ASSERT_GT(pinned, 0);
+  Eigen::VectorXd xdot = Eigen::VectorXd::Constant(x.size(), std::nan(""));
+  ASSERT_TRUE(model.Derivatives(t, x, xdot).done());
+  ASSERT_TRUE(xdot.allFinite());
+  EXPECT_EQ(xdot.segment<kJoints>(RotorInertia::kAngles), x.segment<kJoints>(RotorInertia::kRates));
+  integrators::MechanicalSystem* mechanical = model.Mechanical();
+  ASSERT_NE(mechanical, nullptr);
+  std::vector<double> rates(static_cast<std::size_t>(mechanical->VelocityCount()));
+  mechanical->VelocityRates(t, x, rates.data());
+  for (int i = 0; i < 6 + kJoints; ++i) {
+    EXPECT_EQ(xdot[RigidBody::kVelocity + i], rates[static_cast<std::size_t>(i)]) << i;
+  }
+}
+
 }  // namespace
 }  // namespace aquasim::hexapod

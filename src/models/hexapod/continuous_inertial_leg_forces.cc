@@ -24,7 +24,7 @@ const ContinuousInertialLegForces::Coupling& ContinuousInertialLegForces::Couple
     in_contact[k] = &c.legs[k];
   }
   c.rotors = state_.rotors;
-  legs_.Couple(parts_, x, in_contact, c.rotors, c.force, c.moment);
+  inertia_.Couple(parts_, x, in_contact, c.rotors, c.force, c.moment);
   c.ok = true;
   return c;
 }
@@ -37,7 +37,7 @@ void ContinuousInertialLegForces::RotorDerivatives(const Eigen::VectorXd& x, con
     // A pinned leg's rotors move with the body; a free one's under its motors.
     const Vector3d rates = pinned ? c.legs[k].rates : Vector3d(RotorInertia::Rates(x, n));
     const Vector3d acceleration =
-        pinned ? c.rotors.acceleration[k] : legs_.FreeAcceleration(parts_, n, x, state_.drive);
+        pinned ? c.rotors.acceleration[k] : inertia_.FreeAcceleration(parts_, n, x, state_.drive);
     xdot.segment<3>(RotorInertia::kRates + 3 * n) = acceleration;
     xdot.segment<3>(RotorInertia::kAngles + 3 * n) = rates;
   }
@@ -68,7 +68,7 @@ Vector6d ContinuousInertialLegForces::BodyAccelerationUnder(
     const Eigen::VectorXd& x, const std::array<PinnedLeg*, kLegs>& in_contact, Vector3d& force,
     Vector3d& moment) const {
   RotorState rotors = state_.rotors;
-  return legs_.Couple(parts_, x, in_contact, rotors, force, moment);
+  return inertia_.Couple(parts_, x, in_contact, rotors, force, moment);
 }
 
 void ContinuousInertialLegForces::AfterTouchdown(int n, Eigen::VectorXd& x) {
@@ -76,11 +76,11 @@ void ContinuousInertialLegForces::AfterTouchdown(int n, Eigen::VectorXd& x) {
   std::array<bool, kLegs> touching{};
   touching[static_cast<std::size_t>(n)] = true;
   // Out of reach at the impact: the evaluation after it reports it.
-  (void)legs_.TouchdownImpact(parts_, x, state_.legs, touching, state_.rotors);
+  (void)inertia_.TouchdownImpact(parts_, x, state_.legs, touching, state_.rotors);
 }
 
 void ContinuousInertialLegForces::StartFree(int n, const LegState& leg, Eigen::VectorXd& x) {
-  legs_.Release(parts_, n, leg, x);
+  inertia_.Release(parts_, n, leg, x);
   coupling_.valid = false;
 }
 

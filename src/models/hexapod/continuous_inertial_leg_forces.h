@@ -17,7 +17,7 @@ class ContinuousInertialLegForces final : public ContinuousLegForces {
  public:
   ContinuousInertialLegForces(const HexapodParts& parts, const InertialLegs& legs,
                               HexapodState& state)
-      : ContinuousLegForces(parts, state), legs_(legs) {}
+      : ContinuousLegForces(parts, state), inertia_(legs) {}
 
   integrators::Evaluation Derivatives(double t, const Eigen::VectorXd& x,
                                       Eigen::VectorXd& xdot) override;
@@ -33,13 +33,13 @@ class ContinuousInertialLegForces final : public ContinuousLegForces {
   // Its rotors now turn under their motors alone.
   void FreeLegAtUpdate(int n, const Eigen::VectorXd& x) override {
     state_.rotors.acceleration[static_cast<std::size_t>(n)] =
-        legs_.FreeAcceleration(parts_, n, x, state_.drive);
+        inertia_.FreeAcceleration(parts_, n, x, state_.drive);
   }
   // The legs' outputs are the coupled ones.
   void CoupleAtUpdate(const Eigen::VectorXd& x,
                       const std::array<PinnedLeg*, kLegs>& in_contact) override {
     Eigen::Vector3d force, moment;
-    legs_.Couple(parts_, x, in_contact, state_.rotors, force, moment);
+    inertia_.Couple(parts_, x, in_contact, state_.rotors, force, moment);
   }
   void Forget() override { coupling_.valid = false; }
 
@@ -57,7 +57,7 @@ class ContinuousInertialLegForces final : public ContinuousLegForces {
   const Coupling& CoupledAt(const Eigen::VectorXd& x) const;
   void RotorDerivatives(const Eigen::VectorXd& x, const Coupling& c, Eigen::VectorXd& xdot) const;
 
-  const InertialLegs& legs_;
+  const InertialLegs& inertia_;
   mutable Coupling coupling_;
 };
 

@@ -5,17 +5,30 @@ namespace aquasim::hexapod {
 
 using Eigen::Vector3d;
 
+Vector3d HeldInertialLegForces::RotorAcceleration(int n, const Eigen::VectorXd& x,
+                                                  double implicit_period) const {
+  const auto k = static_cast<std::size_t>(n);
+  return state_.legs[k].pinned
+             ? state_.rotors.acceleration[k]
+             : inertia_.FreeAcceleration(parts_, n, x, state_.drive, implicit_period);
+}
+
 void HeldInertialLegForces::VelocityRates(double t, const Eigen::VectorXd& x, double* rates) {
   HeldLegForces::VelocityRates(t, x, rates);
-  // The rotors: a pinned leg's held, a free leg's from its motors now.
   for (int n = 0; n < kLegs; ++n) {
-    const auto k = static_cast<std::size_t>(n);
-    const Vector3d acceleration =
-        state_.legs[k].pinned
-            ? state_.rotors.acceleration[k]
-            : legs_.FreeAcceleration(parts_, n, x, state_.drive, rule_->ImplicitPeriod());
+    const Vector3d acceleration = RotorAcceleration(n, x, rule_->ImplicitPeriod());
     for (int j = 0; j < 3; ++j) rates[6 + 3 * n + j] = acceleration[j];
   }
+}
+
+integrators::Evaluation HeldInertialLegForces::Derivatives(double t, const Eigen::VectorXd& x,
+                                                           Eigen::VectorXd& xdot) {
+  HeldLegForces::Derivatives(t, x, xdot);
+  for (int n = 0; n < kLegs; ++n) {
+    xdot.segment<3>(RotorInertia::kRates + 3 * n) = RotorAcceleration(n, x, 0.0);
+    xdot.segment<3>(RotorInertia::kAngles + 3 * n) = RotorInertia::Rates(x, n);
+  }
+  return {};
 }
 
 void HeldInertialLegForces::MoveConfiguration(double h, Eigen::VectorXd& x) const {
@@ -38,7 +51,7 @@ std::optional<std::string> HeldInertialLegForces::PinFeetInTheGround(
     any = true;
   }
   if (!any) return std::nullopt;
-  return legs_.TouchdownImpact(parts_, x, state_.legs, touching, state_.rotors);
+  return inertia_.TouchdownImpact(parts_, x, state_.legs, touching, state_.rotors);
 }
 
 void HeldInertialLegForces::ReleaseAndHold(double t, Eigen::VectorXd& x,
@@ -55,7 +68,7 @@ void HeldInertialLegForces::ReleaseAndHold(double t, Eigen::VectorXd& x,
       coupled[n] = pinned_[n];
       in_contact[n] = &coupled[n];
     }
-    legs_.Couple(parts_, x, in_contact, rotors, force, moment, &mass);
+    inertia_.Couple(parts_, x, in_contact, rotors, force, moment, &mass);
   };
   for (;;) {
     // The legs that pull on the coupled forces, or that the commander
@@ -91,7 +104,7 @@ void HeldInertialLegForces::ReleaseAndHold(double t, Eigen::VectorXd& x,
       LegState& leg = state_.legs[k];
       if (!coupled_[k]) {
         if (!leg.pinned) {
-          state_.rotors.acceleration[k] = legs_.FreeAcceleration(parts_, n, x, state_.drive);
+          state_.rotors.acceleration[k] = inertia_.FreeAcceleration(parts_, n, x, state_.drive);
         }
         continue;
       }

@@ -18,8 +18,14 @@ class HeldInertialLegForces final : public HeldLegForces {
  public:
   HeldInertialLegForces(const HexapodParts& parts, const InertialLegs& legs, HexapodState& state,
                         std::unique_ptr<HeldForceRule> rule)
-      : HeldLegForces(parts, state, std::move(rule)), legs_(legs) {}
+      : HeldLegForces(parts, state, std::move(rule)), inertia_(legs) {}
 
+  // The whole state's rates for an integrator that is not the semi-implicit
+  // step (CVODE, explicit Euler): the body's under the held forces, a
+  // pinned leg's rotors at their held accelerations, a free leg's under
+  // their motors, every rotor angle at its rate.
+  integrators::Evaluation Derivatives(double t, const Eigen::VectorXd& x,
+                                      Eigen::VectorXd& xdot) override;
   // The body's velocities and the 18 rotor rates.
   int VelocityCount() const override { return 6 + kJoints; }
   void VelocityRates(double t, const Eigen::VectorXd& x, double* rates) override;
@@ -38,7 +44,11 @@ class HeldInertialLegForces final : public HeldLegForces {
     RotorInertia::SetRotors(x, n, pinned.theta, pinned.rates);
   }
 
-  const InertialLegs& legs_;
+  // The rotors' accelerations at x: a pinned leg's held, a free leg's from
+  // its motors now (its damping implicit over `implicit_period`, or not).
+  Eigen::Vector3d RotorAcceleration(int n, const Eigen::VectorXd& x, double implicit_period) const;
+
+  const InertialLegs& inertia_;
 };
 
 }  // namespace aquasim::hexapod

@@ -79,9 +79,9 @@ std::optional<std::string> HeldLegForces::UpdateLeg(int n, double t, Eigen::Vect
   }
   // still_in_contact: a force pulling the body down releases the foot once
   // it leaves the ground, decided for all such legs together once every
-  // leg is in (ReleaseTogether; with inertia at the joints on the coupled
-  // forces, ReleaseAndHold); a foot the commander lifts leaves so, once its
-  // servos have unloaded it.
+  // leg is in (ReleaseAndHold: ReleaseTogether; with inertia at the joints
+  // on the coupled forces, HeldInertialLegForces::ReleaseAndHold); a foot
+  // the commander lifts leaves so, once its servos have unloaded it.
   const bool pulls = PullsOnItsOwn(pinned);
   coupled_[k] = true;
   if (parts_.drive->Release() == ReleaseRule::kListing) {

@@ -72,8 +72,8 @@ class Hexapod final : public sim::HybridModel {
   }
   void Outputs(double t, const Eigen::VectorXd& x, double* y) override;
   std::unique_ptr<sim::MetricsObserver> MakeMetricsObserver() const override;
-  // Energy [J]: kinetic (the body's and the rotors'), potential (height
-  // above z = 0), the drive's stored.
+  // Energy [J]: kinetic (the body's and the legs', LegDynamics), potential
+  // (height above z = 0), the drive's stored.
   double Energy(const Eigen::VectorXd& x) const;
   // The robot is passive after release (springs store, dampers dissipate):
   // its energy cannot rise above the initial one. Bound: the initial energy

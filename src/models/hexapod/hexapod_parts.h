@@ -1,7 +1,8 @@
 // The parts the hexapod is composed of (docs/model.md "Hexapod"; adding a
 // part: docs/design-notes.md), all const during a run: the body, the six
 // legs' geometry and their dynamics (leg_dynamics.h), a joint drive, a
-// ground and a commander, and the leg operations both force schemes share. The force scheme
+// ground and a commander, and the leg operations both force schemes
+// share. The force scheme
 // (force_scheme.h) composes them with the run's state (hexapod_state.h).
 #pragma once
 
@@ -20,11 +21,6 @@
 #include "models/hexapod/leg_kinematics.h"
 #include "models/hexapod/pinned_leg.h"
 #include "models/hexapod/rigid_body.h"
-
-namespace aquasim::hexapod {
-using Vector6d = Eigen::Matrix<double, 6, 1>;
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
-}  // namespace aquasim::hexapod
 
 namespace aquasim::hexapod {
 

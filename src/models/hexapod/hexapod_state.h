@@ -67,7 +67,8 @@ struct DriveState {
   bool sampling = true;                // the controllers update at this tick
 };
 
-// The rotors' part (rotor_inertia.h; unused without rotor inertia): each
+// The state of legs with inertia at their joints (inertial_legs.h; unused
+// by massless legs): each
 // joint's acceleration at the last update or evaluation, and the kinetic
 // energy the touchdowns' plastic impacts absorbed so far.
 struct RotorState {

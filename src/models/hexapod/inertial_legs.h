@@ -11,6 +11,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "models/hexapod/leg_dynamics.h"
 #include "models/hexapod/rotor_inertia.h"

@@ -20,6 +20,10 @@
 
 namespace aquasim::hexapod {
 
+// The body's 6 degrees of freedom (v, ω) together: velocities, a mass matrix.
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
 class RigidBody {
  public:
   static constexpr int kStateSize = 18;

@@ -38,9 +38,6 @@
 
 namespace aquasim::hexapod {
 
-using Vector6d = Eigen::Matrix<double, 6, 1>;
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
-
 // A pinned leg's joint motion in terms of the body's: θ̇ = A·ν, θ̈ = A·ν̇ + b.
 struct PinnedMotion {
   Eigen::Matrix<double, 3, 6> map;  // A
