@@ -454,6 +454,48 @@ TEST(RotorHexapod, HeldImplicitConvergesToTheListingScheme) {
   EXPECT_NEAR(testing::FittedSlope(log_step, log_error), 1.0, 0.25);
 }
 
+TEST(RotorHexapod, TheEnergyMetricCountsTheRotorsKineticEnergy) {
+  // energy_dissipated, from the recorded signals (body velocities, height,
+  // the joints' rates), equals the model's own energy from its state
+  // (Hexapod::Energy: body, rotors, potential) at the first tick less that
+  // at the last, to rounding: a 5 cm drop whose rotors still turn at its
+  // end (0.15 s, legs just pinned and moving with the body).
+  const HexapodParams p = RotorParams(0.05, 1e-4);
+  Hexapod model(p);
+  const std::unique_ptr<sim::MetricsObserver> metrics = model.MakeMetricsObserver();
+  Eigen::VectorXd x = model.InitialState();
+  std::vector<sim::Event> events;
+  std::vector<double> y(model.Channels().size());
+  integrators::IntegratorStats stats;
+  const std::unique_ptr<integrators::Integrator> euler = model.MakeFixedStepIntegrator(1);
+  double first = 0.0, last = 0.0;
+  const int ticks = 1500;
+  for (int k = 0; k <= ticks; ++k) {
+    const double t = k * p.update_period;
+    const std::size_t before = events.size();
+    const sim::TickReport report = model.ControlTick(t, x, events);
+    ASSERT_FALSE(report.failure) << *report.failure;
+    model.Outputs(t, x, y.data());
+    metrics->OnTick(t, y.data(), events.data() + before, events.size() - before);
+    (k == 0 ? first : last) = model.Energy(x);
+    if (k == ticks) break;
+    euler->Advance(model, t, t + p.update_period, x, stats, report.rhs_changed);
+    model.Project(x);
+  }
+  std::array<Eigen::Vector3d, kLegs> rates;
+  for (std::size_t n = 0; n < kLegs; ++n) rates[n] = model.state().legs[n].rates;
+  const double rotors = model.parts().leg_dynamics->AddJointKineticEnergy(rates, 0.0);
+  ASSERT_GT(rotors, 1e-3);  // the rotors hold energy at the end
+  const sim::RunMetrics r = metrics->Finish();
+  const auto& columns = model.layout().metrics.run;
+  std::size_t at = columns.size();
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (columns[i].name == "energy_dissipated") at = i;
+  }
+  ASSERT_LT(at, columns.size());
+  EXPECT_NEAR(r.run[at], first - last, 1e-9 * std::abs(first));
+}
+
 TEST(RotorHexapod, HeldForcesGiveAVariableStepIntegratorTheWholeStatesRates) {
   // Held leg forces with rotors under CVODE or explicit Euler: every one of
   // the 54 rates written (the rotors' too, not only the body's 18), the

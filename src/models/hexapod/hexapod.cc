@@ -107,7 +107,8 @@ std::optional<sim::EnergyGuard> Hexapod::DivergenceGuard(const Eigen::VectorXd& 
 std::unique_ptr<sim::MetricsObserver> Hexapod::MakeMetricsObserver() const {
   return std::make_unique<HexapodMetrics>(
       layout_->metrics, layout_->drop_test, layout_->drive_metrics, layout_->commander_metrics,
-      parts_.params, *parts_.drive, *parts_.commander, -TouchingBodyZ(), height_tolerance_);
+      parts_.params, *parts_.drive, *parts_.commander, *parts_.leg_dynamics, -TouchingBodyZ(),
+      height_tolerance_);
 }
 
 }  // namespace aquasim::hexapod

@@ -38,8 +38,10 @@ HexapodMetrics::Declared HexapodMetrics::Declare(const std::vector<sim::Channel>
            "largest |roll| in the last quarter over the largest after first touchdown",
            "no roll after the first touchdown (a level drop), or no touchdown"});
   d.contact_changes = run({"contact_changes", "1", "touchdowns plus releases"});
-  d.energy_dissipated = run(
-      {"energy_dissipated", "J", "initial minus final total energy (kinetic, potential, springs)"});
+  d.energy_dissipated =
+      run({"energy_dissipated", "J",
+           "initial minus final total energy (kinetic of the body and the legs, potential, "
+           "springs)"});
   d.energy_rise = run({"energy_rise", "J",
                        "largest rise of the total energy above its lowest value since the first "
                        "touchdown: in a passive robot (springs and dampers) the energy can only "
@@ -67,6 +69,12 @@ HexapodMetrics::Declared HexapodMetrics::Declare(const std::vector<sim::Channel>
     d.contact[leg] = read(LegSignalName(n, "contact"));
     d.force_z[leg] = read(LegSignalName(n, "force_z"));
   }
+  // Every joint's rate, or none (a drive records them all or none).
+  if (!sim::FindSignal(channels, LegSignalName(0, "rate1"))) return d;
+  for (int n = 0; n < kLegs; ++n) {
+    for (int j = 1; j <= 3; ++j)
+      d.joint_rates.push_back(read(LegSignalName(n, "rate" + std::to_string(j))));
+  }
   return d;
 }
 
@@ -74,10 +82,11 @@ HexapodMetrics::HexapodMetrics(const sim::MetricsLayout& layout, const Declared&
                                const sim::PartState& drive_declared,
                                const sim::PartState& commander_declared,
                                const HexapodParams& params, const JointDrive& drive,
-                               const Commander& commander, double stance_height,
-                               double height_tolerance)
+                               const Commander& commander, const LegDynamics& legs,
+                               double stance_height, double height_tolerance)
     : layout_(layout),
       at_(declared),
+      legs_(legs),
       params_(params),
       stance_height_(stance_height),
       tolerance_(height_tolerance),
@@ -92,9 +101,18 @@ double HexapodMetrics::Energy(const double* y) const {
   const double ixx = params_.Ixx(), izz = params_.Izz();
   const double u = y[at_.velocity[0]], v = y[at_.velocity[1]], w = y[at_.velocity[2]];
   const double p = y[at_.rates[0]], q = y[at_.rates[1]], r = y[at_.rates[2]];
-  const double energy = 0.5 * m * (u * u + v * v + w * w) +
-                        0.5 * (ixx * p * p + ixx * q * q + izz * r * r) +
-                        m * params_.gravity * y[at_.height];
+  double energy = 0.5 * m * (u * u + v * v + w * w) +
+                  0.5 * (ixx * p * p + ixx * q * q + izz * r * r) +
+                  m * params_.gravity * y[at_.height];
+  // The legs' share, at the joint rates the drive records (none recorded:
+  // massless legs, whose share is none).
+  if (!at_.joint_rates.empty()) {
+    std::array<Eigen::Vector3d, kLegs> rates;
+    for (std::size_t k = 0; k < at_.joint_rates.size(); ++k) {
+      rates[k / 3][static_cast<Eigen::Index>(k % 3)] = y[at_.joint_rates[k]];
+    }
+    energy = legs_.AddJointKineticEnergy(rates, energy);
+  }
   return drive_->AddStoredEnergy(energy, y);
 }
 

@@ -21,6 +21,7 @@
 #include "models/hexapod/commander.h"
 #include "models/hexapod/hexapod_params.h"
 #include "models/hexapod/joint_drive.h"
+#include "models/hexapod/leg_dynamics.h"
 #include "models/hexapod/part_metrics.h"
 #include "sim/hybrid_model.h"
 #include "sim/metrics.h"
@@ -42,6 +43,9 @@ class HexapodMetrics final : public sim::MetricsObserver {
     int height = -1, roll = -1, pitch = -1;
     std::array<int, 3> velocity{}, rates{};
     std::array<int, kLegs> contact{}, force_z{};
+    // The joints' rates (the drive's `legN_rateJ`, where it records them:
+    // the legs' kinetic energy), joint 3·leg + j; empty without them.
+    std::vector<int> joint_rates;
   };
   // The drop test's columns (the run's and the legs' table), the first of
   // the layout, and the signals they read, resolved in `channels`.
@@ -54,7 +58,7 @@ class HexapodMetrics final : public sim::MetricsObserver {
   HexapodMetrics(const sim::MetricsLayout& layout, const Declared& declared,
                  const sim::PartState& drive_declared, const sim::PartState& commander_declared,
                  const HexapodParams& params, const JointDrive& drive, const Commander& commander,
-                 double stance_height, double height_tolerance);
+                 const LegDynamics& legs, double stance_height, double height_tolerance);
   void OnTick(double t, const double* outputs, const sim::Event* events,
               std::size_t event_count) override;
   sim::RunMetrics Finish() override;
@@ -67,6 +71,7 @@ class HexapodMetrics final : public sim::MetricsObserver {
 
   const sim::MetricsLayout& layout_;
   Declared at_;  // its slots and signals
+  const LegDynamics& legs_;
 
   HexapodParams params_;
   double stance_height_;

@@ -31,6 +31,11 @@ class InertialLegs final : public LegDynamics {
                                const std::array<LegState, kLegs>& legs) const override;
   double AddKineticEnergy(const HexapodParts& parts, const Eigen::VectorXd& x,
                           const std::array<LegState, kLegs>& legs, double energy) const override;
+  double AddJointKineticEnergy(const std::array<Eigen::Vector3d, kLegs>& rates,
+                               double energy) const override {
+    for (const Eigen::Vector3d& leg : rates) energy += rotors_.KineticEnergy(leg);
+    return energy;
+  }
   // The rotors' angles in x.
   Eigen::Vector3d FreeAngles(const HexapodParts& parts, int leg, const LegState& state,
                              const Eigen::VectorXd& x, double t) const override;

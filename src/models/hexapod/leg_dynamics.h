@@ -45,6 +45,12 @@ class LegDynamics {
   virtual double AddKineticEnergy(const HexapodParts& parts, const Eigen::VectorXd& x,
                                   const std::array<LegState, kLegs>& legs, double energy) const = 0;
 
+  // `energy` [J] plus the legs' kinetic energy at the joint rates `rates`
+  // (leg by leg, as recorded: the drive's `legN_rateJ`); the energy
+  // metrics' share of the legs.
+  virtual double AddJointKineticEnergy(const std::array<Eigen::Vector3d, kLegs>& rates,
+                                       double energy) const = 0;
+
   // A free leg's joint angles at time t and state x.
   virtual Eigen::Vector3d FreeAngles(const HexapodParts& parts, int leg, const LegState& state,
                                      const Eigen::VectorXd& x, double t) const = 0;

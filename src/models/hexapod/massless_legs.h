@@ -21,6 +21,10 @@ class MasslessLegs final : public LegDynamics {
                           const std::array<LegState, kLegs>&, double energy) const override {
     return energy;
   }
+  double AddJointKineticEnergy(const std::array<Eigen::Vector3d, kLegs>&,
+                               double energy) const override {
+    return energy;
+  }
   Eigen::Vector3d FreeAngles(const HexapodParts& parts, int leg, const LegState& state,
                              const Eigen::VectorXd& x, double t) const override;
   Eigen::Vector3d FreeFoot(const HexapodParts& parts, int leg, const LegState& state,
