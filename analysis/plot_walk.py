@@ -12,7 +12,6 @@ warnings' texts in the figure's footnote and on stderr.
     plot_walk.py results.h5 -o figure.png [--max-runs N (at most 6)] [--runs A,B,...]
 """
 import math
-import textwrap
 
 import matplotlib
 
@@ -130,9 +129,7 @@ def main():
                 attitude(second[1], f, index, t)
                 currents(second[2], f, index, t)
                 title = title_of(f, index, status, message, parameters, warned[index])
-                # Wrapped to the figure's width (a failed run's message is long).
-                width = int(0.9 * fig.get_figwidth() * 72 / (0.55 * 9))
-                first[0].set_title("\n".join(textwrap.wrap(title, width)), fontsize=9, loc="left")
+                first[0].set_title(style.wrapped_to_figure(title, fig, 9), fontsize=9, loc="left")
                 notes.add(style.run_name(parameters, index), warned[index])
                 for ax in (first[0], first[2], *second):
                     ax.set_xlabel("time [s]")

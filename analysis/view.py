@@ -25,7 +25,7 @@ import os
 import re
 import sys
 
-from aquasim import ResultsError, checked_output, fail, open_results, write_or_fail
+from aquasim import ResultsError, checked_output, fail, open_results, style, write_or_fail
 from aquasim.replay import default_plots, replay_payload
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -47,23 +47,6 @@ def viewer_script():
     fail("the viewer is not built (looked for " + ", ".join(candidates) + "): build it with "
          "`make build` (needs Node.js, npm and viewer/node_modules: scripts/bootstrap.sh) or "
          "set AQUASIM_VIEWER_JS")
-
-
-def parse_runs(text, option):
-    runs = []
-    for part in text.split(","):
-        part = part.strip()
-        try:
-            if "-" in part[1:]:
-                a, b = part.split("-", 1)
-                runs.extend(range(int(a), int(b) + 1))
-            else:
-                runs.append(int(part))
-        except ValueError:
-            fail(f"{option} {text}: expected run indices such as 0,3,5 or 0-9")
-    if not runs:
-        fail(f"{option}: no runs given")
-    return list(dict.fromkeys(runs))
 
 
 # Characters that could end or confuse the script element the JSON sits in
@@ -117,7 +100,10 @@ def main():
     args = arguments()
     if not (math.isfinite(args.force_scale) and args.force_scale > 0):
         fail(f"--force-scale {args.force_scale}: must be a finite number > 0 [m/N]")
-    runs = parse_runs(args.runs, "--runs") if args.runs else [args.run or 0]
+    try:
+        runs = style.run_list(args.runs) if args.runs else [args.run or 0]
+    except ValueError as e:
+        fail(str(e))
     script_path, script = viewer_script()
     inputs = [args.results, script_path]
     checked_output("--output", args.output, inputs)

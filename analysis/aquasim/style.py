@@ -113,16 +113,21 @@ def metric_label(name, units):
     return f"{words} [{unit}]" if unit and unit != "1" else words
 
 
+def wrapped_to_figure(text, fig, size):
+    """`text` wrapped into lines that fit the figure's width at font size
+    `size` [pt] (a failed run's message is long)."""
+    import textwrap
+    # A character of a proportional font is about 0.55 of its size wide.
+    width = int(0.9 * fig.get_figwidth() * 72 / (0.55 * size))
+    return "\n".join(textwrap.wrap(text, width)) or text
+
+
 def row_title(axes_row, title):
     """A title over a row of panels: centred over the row's middle panel and
     wrapped to the figure's width, so a failed run's long message is never
     clipped at the figure's edge."""
-    import textwrap
     ax = axes_row[len(axes_row) // 2]
-    size = ax.title.get_fontsize()
-    # A character of a proportional font is about 0.55 of its size wide.
-    width = int(0.9 * ax.figure.get_figwidth() * 72 / (0.55 * size))
-    ax.set_title("\n".join(textwrap.wrap(title, width)) or title)
+    ax.set_title(wrapped_to_figure(title, ax.figure, ax.title.get_fontsize()))
 
 
 def least_span(ax, values, span):
